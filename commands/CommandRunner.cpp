@@ -1,0 +1,55 @@
+#include "commands/CommandRunner.h"
+
+#include <cstdio>
+#include <iostream>
+
+#include "core/ParseError.h"
+#include "objects/CorruptObject.h"
+#include "vcs/Backend.h"
+#include "vcs/Error.h"
+
+namespace mvcs::commands {
+
+Args split_args(int argc, char** argv) {
+  Args a{argc, argv, {}};
+  for (int i = 1; i < argc; ++i)
+    if (std::string_view(argv[i]) == "--") {
+      a.argc = i;
+      for (int j = i + 1; j < argc; ++j) a.after_dashdash.emplace_back(argv[j]);
+      break;
+    }
+  return a;
+}
+
+void add_quiet(CLI::App& app, bool& quiet) { app.add_flag("-q,--quiet", quiet, "Print nothing but errors"); }
+
+int run_command(CLI::App& app, Args& args, const std::function<int()>& body) {
+  try {
+    app.parse(args.argc, args.argv);
+  } catch (const CLI::CallForHelp& e) {
+    std::cout << app.help();
+    return kOk;
+  } catch (const CLI::ParseError& e) {
+    std::cerr << "mvcs " << app.get_name() << ": " << e.what() << "\n"
+              << "Run 'mvcs " << app.get_name() << " --help' for usage.\n";
+    return kError;
+  }
+  try {
+    return body();
+  } catch (const vcs::Error& e) {
+    std::cerr << "mvcs: error: " << e.what() << "\n";
+  } catch (const core::ParseError& e) {
+    std::cerr << "mvcs: error: " << e.what() << "\n";
+  } catch (const objects::CorruptObject& e) {
+    std::cerr << "mvcs: fatal: corrupt repository: " << e.what() << " (run mvcs fsck)\n";
+  } catch (const vcs::StorageError& e) {
+    std::cerr << "mvcs: fatal: " << e.what() << "\n";
+  } catch (const std::bad_alloc&) {
+    std::cerr << "mvcs: fatal: out of memory\n";
+  } catch (const std::exception& e) {
+    std::cerr << "mvcs: fatal: " << e.what() << "\n";
+  }
+  return kError;
+}
+
+}  // namespace mvcs::commands

@@ -1,0 +1,34 @@
+// What every command shares: parsing with CLI11, the exit-code contract, error messages.
+//
+// Exit codes: 0 ok; 1 the answer is "no" (differences, problems, nothing to commit);
+// 2 an error (bad usage, bad input, a refusal), with a message on stderr and the
+// repository left as it was.
+#pragma once
+
+#include <CLI/CLI.hpp>
+
+#include <functional>
+#include <string>
+#include <vector>
+
+namespace mvcs::commands {
+
+inline constexpr int kOk = 0, kNo = 1, kError = 2;
+
+// Arguments of one command: argv[0] is the command's name.
+struct Args {
+  int argc;
+  char** argv;
+  std::vector<std::string> after_dashdash;  // what followed a literal "--"
+};
+
+// Splits off what follows "--" (git's path separator), which CLI11 must not see.
+Args split_args(int argc, char** argv);
+
+// Parses `args` into `app`, then runs `body` and maps errors to exit codes and messages.
+int run_command(CLI::App& app, Args& args, const std::function<int()>& body);
+
+// Adds -q/--quiet, which every command accepts.
+void add_quiet(CLI::App& app, bool& quiet);
+
+}  // namespace mvcs::commands

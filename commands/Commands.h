@@ -1,0 +1,26 @@
+// The commands, one per file (commands/cmd_NAME.cpp), each: parse options with CLI11,
+// call one library function, print, map errors to exit codes.
+#pragma once
+
+#include "commands/CommandRunner.h"
+
+namespace mvcs::commands {
+
+int cmd_init(Args& a);
+int cmd_add(Args& a);
+int cmd_rm(Args& a);
+int cmd_status(Args& a);
+int cmd_commit(Args& a);
+int cmd_log(Args& a);
+int cmd_show(Args& a);
+int cmd_restore(Args& a);
+int cmd_checkout(Args& a);
+int cmd_switch(Args& a);
+int cmd_branch(Args& a);
+int cmd_tag(Args& a);
+int cmd_fsck(Args& a);
+int cmd_gc(Args& a);
+int cmd_cat_object(Args& a);
+int cmd_config(Args& a);
+
+}  // namespace mvcs::commands

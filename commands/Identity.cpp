@@ -1,0 +1,97 @@
+#include "commands/Identity.h"
+
+#include <cstdlib>
+#include <ctime>
+
+#include "vcs/Error.h"
+
+namespace mvcs::commands {
+
+std::string global_config_path() {
+  if (const char* p = std::getenv("MVCS_CONFIG_GLOBAL")) return p;
+  const char* home = std::getenv("HOME");
+  return std::string(home ? home : ".") + "/.mvcsconfig";
+}
+
+vcs::Config global_config() { return vcs::Config::load(global_config_path()); }
+
+namespace {
+
+bool parse_zone(std::string_view z, int32_t& minutes) {
+  if (z == "Z" || z == "z") { minutes = 0; return true; }
+  if (z.size() < 5 || (z[0] != '+' && z[0] != '-')) return false;
+  std::string digits;
+  for (char c : z.substr(1))
+    if (c != ':') digits += c;
+  if (digits.size() != 4 || digits.find_first_not_of("0123456789") != std::string::npos) return false;
+  int m = std::stoi(digits.substr(0, 2)) * 60 + std::stoi(digits.substr(2));
+  minutes = z[0] == '-' ? -m : m;
+  return m <= 24 * 60;
+}
+
+}  // namespace
+
+objects::Signature with_date(objects::Signature s, const std::string& date) {
+  auto bad = [&] { return vcs::Error(vcs::ErrorCode::BadInput, "invalid date '" + date + "'"); };
+  std::string d = date;
+  if (!d.empty() && d[0] == '@') d = d.substr(1);
+  size_t space = d.find(' ');
+  std::string first = d.substr(0, space);
+  if (!first.empty() && first.find_first_not_of("0123456789") == std::string::npos) {
+    s.time = std::stoll(first);
+    s.tz_minutes = 0;
+    if (space != std::string::npos && !parse_zone(d.substr(space + 1), s.tz_minutes)) throw bad();
+    return s;
+  }
+  std::tm tm{};
+  const char* rest = strptime(d.c_str(), "%Y-%m-%dT%H:%M:%S", &tm);
+  if (!rest) rest = strptime(d.c_str(), "%Y-%m-%d %H:%M:%S", &tm);
+  if (!rest) throw bad();
+  int32_t zone = 0;
+  if (*rest && !parse_zone(rest, zone)) throw bad();
+  s.time = int64_t(timegm(&tm)) - int64_t(zone) * 60;
+  s.tz_minutes = zone;
+  return s;
+}
+
+objects::Signature current_identity(vcs::Repository& repo) {
+  objects::Signature s;
+  vcs::Config global = global_config();
+  auto pick = [&](const char* env, const char* key) -> std::optional<std::string> {
+    if (const char* v = std::getenv(env); v && *v) return std::string(v);
+    if (auto v = repo.config().get(key)) return v;
+    return global.get(key);
+  };
+  auto name = pick("MVCS_AUTHOR_NAME", "user.name");
+  auto email = pick("MVCS_AUTHOR_EMAIL", "user.email");
+  if (!name || !email)
+    throw vcs::Error(vcs::ErrorCode::BadInput,
+                     "author identity unknown\n\n  mvcs config --global user.name \"Your Name\"\n"
+                     "  mvcs config --global user.email \"you@example.com\"\n\nto set your identity");
+  s.name = *name;
+  s.email = *email;
+  if (const char* date = std::getenv("MVCS_AUTHOR_DATE"); date && *date) return with_date(s, date);
+  s.time = int64_t(std::time(nullptr));
+  std::tm local{};
+  time_t now = time_t(s.time);
+  localtime_r(&now, &local);
+  s.tz_minutes = int32_t(local.tm_gmtoff / 60);
+  return s;
+}
+
+std::string format_date(const objects::Signature& s) {
+  time_t shifted = time_t(s.time + int64_t(s.tz_minutes) * 60);
+  std::tm tm{};
+  gmtime_r(&shifted, &tm);
+  char buf[64];
+  std::strftime(buf, sizeof buf, "%a %b %e %H:%M:%S %Y", &tm);
+  int m = s.tz_minutes < 0 ? -s.tz_minutes : s.tz_minutes;
+  char zone[8];
+  std::snprintf(zone, sizeof zone, "%c%02d%02d", s.tz_minutes < 0 ? '-' : '+', m / 60, m % 60);
+  std::string out = buf;
+  // git prints the day without padding ("Dec 2"), strftime's %e pads it.
+  if (size_t pos = out.find("  "); pos != std::string::npos) out.erase(pos, 1);
+  return out + " " + zone;
+}
+
+}  // namespace mvcs::commands

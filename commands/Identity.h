@@ -1,0 +1,27 @@
+// Who is committing, and when: from the environment (MVCS_AUTHOR_NAME, MVCS_AUTHOR_EMAIL,
+// MVCS_AUTHOR_DATE), else `user.name`/`user.email` from the repository's config, else the
+// global config ($MVCS_CONFIG_GLOBAL, or ~/.mvcsconfig), and the current time.
+#pragma once
+
+#include <optional>
+#include <string>
+
+#include "objects/Signature.h"
+#include "vcs/Config.h"
+#include "vcs/Repository.h"
+
+namespace mvcs::commands {
+
+std::string global_config_path();
+vcs::Config global_config();
+
+// Raises vcs::Error(BadInput) when no name or email is configured, or the date is bad.
+objects::Signature current_identity(vcs::Repository& repo);
+
+// "@1700000000 +0100", "1700000000", or ISO 8601 "2026-12-12T05:34:46Z" / "...+01:00".
+objects::Signature with_date(objects::Signature s, const std::string& date);
+
+// git's default date format: "Sat Dec 12 05:34:46 2026 +0000" in the signer's zone.
+std::string format_date(const objects::Signature& s);
+
+}  // namespace mvcs::commands

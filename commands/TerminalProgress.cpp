@@ -1,0 +1,51 @@
+#include "commands/TerminalProgress.h"
+
+#include <unistd.h>
+
+#include <cstdio>
+
+namespace mvcs::commands {
+namespace {
+// Short operations finish before this and never draw: no flicker on small repositories.
+constexpr auto kDelay = std::chrono::milliseconds(300);
+constexpr auto kInterval = std::chrono::milliseconds(100);
+}  // namespace
+
+TerminalProgress::TerminalProgress(bool quiet) : enabled_(!quiet && ::isatty(STDERR_FILENO)) {}
+
+void TerminalProgress::start(std::string_view what, uint64_t total) {
+  what_ = what;
+  total_ = total;
+  done_ = 0;
+  drawn_ = false;
+  started_ = last_ = std::chrono::steady_clock::now();
+}
+
+void TerminalProgress::advance(uint64_t done) {
+  done_ = done;
+  auto now = std::chrono::steady_clock::now();
+  if (now - started_ < kDelay || now - last_ < kInterval) return;
+  last_ = now;
+  draw(false);
+}
+
+void TerminalProgress::finish() {
+  if (drawn_) draw(true);
+}
+
+void TerminalProgress::draw(bool final) {
+  drawn_ = true;
+  if (total_ == 0) {
+    std::fprintf(stderr, "\r%s: %llu%s", what_.c_str(), (unsigned long long)done_, final ? ", done.\n" : "");
+    return;
+  }
+  constexpr int kWidth = 30;
+  uint64_t shown = final ? total_ : done_;
+  int filled = int(kWidth * shown / total_);
+  std::string bar(size_t(filled), '#');
+  bar.resize(kWidth, ' ');
+  std::fprintf(stderr, "\r%s: [%s] %3d%% (%llu/%llu)%s", what_.c_str(), bar.c_str(), int(100 * shown / total_),
+               (unsigned long long)shown, (unsigned long long)total_, final ? ", done.\n" : "");
+}
+
+}  // namespace mvcs::commands

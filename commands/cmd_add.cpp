@@ -1,0 +1,31 @@
+#include <iostream>
+
+#include "commands/Commands.h"
+#include "commands/TerminalProgress.h"
+#include "commands/UserPaths.h"
+#include "vcs/Add.h"
+
+namespace mvcs::commands {
+
+int cmd_add(Args& a) {
+  CLI::App app{"Stage the current content of files. Meshes (.obj .ply .off .stl) are parsed "
+               "and stored as face deltas; anything else is stored as a blob.", "add"};
+  std::vector<std::string> paths;
+  bool quiet = false, verbose = false;
+  app.add_option("paths", paths, "Files or directories to stage")->required();
+  app.add_flag("-v,--verbose", verbose, "Name each staged path");
+  add_quiet(app, quiet);
+  return run_command(app, a, [&] {
+    auto repo = open_here();
+    for (const auto& p : a.after_dashdash) paths.push_back(p);
+    TerminalProgress progress(quiet);
+    vcs::AddResult r = vcs::add(repo, repo_paths(repo, paths), progress.get());
+    if (verbose && !quiet) {
+      for (const auto& p : r.staged) std::cout << "add '" << p << "'\n";
+      for (const auto& p : r.removed) std::cout << "remove '" << p << "'\n";
+    }
+    return kOk;
+  });
+}
+
+}  // namespace mvcs::commands

@@ -1,0 +1,44 @@
+#include "commands/Commands.h"
+#include "commands/SwitchReport.h"
+#include "commands/TerminalProgress.h"
+#include "commands/UserPaths.h"
+#include "vcs/Branches.h"
+#include "vcs/Checkout.h"
+#include "vcs/Error.h"
+
+namespace mvcs::commands {
+
+int cmd_checkout(Args& a) {
+  CLI::App app{"Switch to a branch or commit (git's form), or with `REV -- PATH...` restore paths "
+               "from REV into the index and the work tree.", "checkout"};
+  std::string target, create;
+  bool quiet = false;
+  app.add_option("target", target, "Branch name or revision");
+  app.add_option("-b", create, "Create branch NEW at the target (default HEAD) and switch to it");
+  add_quiet(app, quiet);
+  return run_command(app, a, [&] {
+    auto repo = open_here();
+    TerminalProgress progress(quiet);
+    if (!a.after_dashdash.empty()) {
+      vcs::RestoreOptions o;
+      o.source = target.empty() ? std::nullopt : std::optional(target);
+      o.staged = o.source.has_value();
+      o.worktree = true;
+      vcs::restore(repo, repo_paths(repo, a.after_dashdash), o, progress.get());
+      return kOk;
+    }
+    vcs::SwitchResult r;
+    if (!create.empty()) {
+      r = vcs::switch_to(repo, create, false, true, target.empty() ? std::nullopt : std::optional(target), progress.get());
+    } else {
+      if (target.empty()) throw vcs::Error(vcs::ErrorCode::BadInput, "checkout needs a branch, a revision, or -- PATH");
+      bool is_branch = false;
+      for (const auto& b : vcs::list_branches(repo)) is_branch |= b.name == target;
+      r = vcs::switch_to(repo, target, !is_branch, false, std::nullopt, progress.get());
+    }
+    if (!quiet) print_switch(r);
+    return kOk;
+  });
+}
+
+}  // namespace mvcs::commands

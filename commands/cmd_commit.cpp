@@ -1,0 +1,41 @@
+#include <iostream>
+
+#include "commands/ChangeFormat.h"
+#include "commands/Commands.h"
+#include "commands/Identity.h"
+#include "commands/TerminalProgress.h"
+#include "commands/UserPaths.h"
+#include "vcs/CreateCommit.h"
+
+namespace mvcs::commands {
+
+int cmd_commit(Args& a) {
+  CLI::App app{"Record the staged changes as a new commit on the current branch.", "commit"};
+  std::vector<std::string> messages;
+  vcs::CommitOptions o;
+  bool quiet = false;
+  app.add_option("-m,--message", messages, "The commit message (several -m make paragraphs)")->required();
+  app.add_flag("-a,--all", o.all, "First stage every modified or deleted tracked file");
+  app.add_flag("--allow-empty", o.allow_empty, "Commit even when nothing changed");
+  add_quiet(app, quiet);
+  return run_command(app, a, [&] {
+    auto repo = open_here();
+    for (size_t i = 0; i < messages.size(); ++i) o.message += (i ? "\n\n" : "") + messages[i];
+    o.author = o.committer = current_identity(repo);
+    TerminalProgress progress(quiet);
+    vcs::CommitResult r = vcs::create_commit(repo, o, progress.get());
+    if (r.nothing_to_commit) {
+      if (!quiet) std::cout << "nothing to commit, working tree clean\n";
+      return kNo;
+    }
+    if (quiet) return kOk;
+    std::string first_line = o.message.substr(0, o.message.find('\n'));
+    std::cout << "[" << (r.branch ? *r.branch : "detached HEAD") << (r.parent ? "" : " (root-commit)") << " "
+              << r.id.short_hex(7) << "] " << first_line << "\n";
+    std::cout << stat_block(r.changes);
+    if (any_mesh(r.changes)) std::cout << " " << kExactIdentityNote << "\n";
+    return kOk;
+  });
+}
+
+}  // namespace mvcs::commands

@@ -1,0 +1,52 @@
+#include <iostream>
+
+#include "commands/Commands.h"
+#include "commands/Identity.h"
+#include "commands/UserPaths.h"
+#include "vcs/Error.h"
+
+namespace mvcs::commands {
+
+int cmd_config(Args& a) {
+  CLI::App app{"Get or set an option: `config KEY` prints it, `config KEY VALUE` sets it.", "config"};
+  std::string key, value;
+  bool quiet = false, global = false, list = false, unset = false;
+  app.add_option("key", key, "section.name, e.g. user.name");
+  app.add_option("value", value, "New value");
+  app.add_flag("--global", global, "Use the global file ($MVCS_CONFIG_GLOBAL or ~/.mvcsconfig)");
+  app.add_flag("-l,--list", list, "List every option");
+  app.add_flag("--unset", unset, "Remove the option");
+  add_quiet(app, quiet);
+  return run_command(app, a, [&] {
+    std::optional<vcs::Repository> repo;
+    if (!global) repo.emplace(open_here());
+    vcs::Config config = global ? global_config() : repo->config();
+    if (list) {
+      if (!global)
+        for (const auto& [k, v] : global_config().entries()) std::cout << k << "=" << v << "\n";
+      for (const auto& [k, v] : config.entries()) std::cout << k << "=" << v << "\n";
+      return kOk;
+    }
+    if (key.empty()) throw vcs::Error(vcs::ErrorCode::BadInput, "config needs a key (or --list)");
+    if (!vcs::Config::valid_key(key)) throw vcs::Error(vcs::ErrorCode::BadInput, "invalid key '" + key + "'");
+    if (key == "core.formatversion" && (app.count("value") || unset))
+      throw vcs::Error(vcs::ErrorCode::Refused, "core.formatversion is managed by mvcs");
+    if (unset) {
+      if (!config.unset(key)) return kNo;
+      config.save();
+      return kOk;
+    }
+    if (!app.count("value")) {
+      auto v = config.get(key);
+      if (!v && !global) v = global_config().get(key);
+      if (!v) return kNo;
+      std::cout << *v << "\n";
+      return kOk;
+    }
+    config.set(key, value);
+    config.save();
+    return kOk;
+  });
+}
+
+}  // namespace mvcs::commands

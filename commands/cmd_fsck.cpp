@@ -1,0 +1,28 @@
+#include <iostream>
+
+#include "commands/Commands.h"
+#include "commands/TerminalProgress.h"
+#include "commands/UserPaths.h"
+#include "vcs/Fsck.h"
+
+namespace mvcs::commands {
+
+int cmd_fsck(Args& a) {
+  CLI::App app{"Verify the repository: decode and re-hash every reachable object, rebuild every "
+               "mesh version from its deltas, check keyframes and refs. Exit 1 on any problem.", "fsck"};
+  bool quiet = false;
+  add_quiet(app, quiet);
+  return run_command(app, a, [&] {
+    auto repo = open_here();
+    TerminalProgress progress(quiet);
+    vcs::FsckReport r = vcs::fsck(repo, progress.get());
+    for (const auto& p : r.problems) std::cout << "error: " << p << "\n";
+    if (!quiet)
+      std::cout << "checked " << r.objects << " objects, " << r.mesh_versions << " mesh versions, " << r.keyframes
+                << " keyframes, " << r.refs << " refs; " << r.dangling << " unreachable objects"
+                << (r.problems.empty() ? "; no problems\n" : "; " + std::to_string(r.problems.size()) + " problems\n");
+    return r.problems.empty() ? kOk : kNo;
+  });
+}
+
+}  // namespace mvcs::commands

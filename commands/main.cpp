@@ -1,0 +1,64 @@
+// mvcs: version control for polygonal meshes. Dispatches `mvcs COMMAND ARGS...`.
+#include <cstdio>
+#include <cstring>
+#include <string_view>
+
+#include "commands/Commands.h"
+
+namespace {
+
+struct CommandInfo {
+  const char* name;
+  int (*run)(mvcs::commands::Args&);
+  const char* summary;
+};
+
+constexpr CommandInfo kCommands[] = {
+    {"init", mvcs::commands::cmd_init, "Create an empty repository"},
+    {"add", mvcs::commands::cmd_add, "Stage file contents (meshes are parsed and stored as face deltas)"},
+    {"rm", mvcs::commands::cmd_rm, "Remove files from the work tree and the index"},
+    {"status", mvcs::commands::cmd_status, "Show staged, unstaged and untracked changes"},
+    {"commit", mvcs::commands::cmd_commit, "Record the staged changes"},
+    {"log", mvcs::commands::cmd_log, "Show the commit history"},
+    {"show", mvcs::commands::cmd_show, "Show a commit and what it changed"},
+    {"restore", mvcs::commands::cmd_restore, "Restore work-tree or staged files"},
+    {"checkout", mvcs::commands::cmd_checkout, "Switch to a branch or commit, or restore paths from one"},
+    {"switch", mvcs::commands::cmd_switch, "Switch branches"},
+    {"branch", mvcs::commands::cmd_branch, "List, create or delete branches"},
+    {"tag", mvcs::commands::cmd_tag, "List, create or delete tags"},
+    {"fsck", mvcs::commands::cmd_fsck, "Verify every object, delta chain and ref"},
+    {"gc", mvcs::commands::cmd_gc, "Drop unreachable objects, refresh keyframes, compact"},
+    {"cat-object", mvcs::commands::cmd_cat_object, "Print a stored object (plumbing)"},
+    {"config", mvcs::commands::cmd_config, "Get and set options"},
+};
+
+void usage(FILE* out) {
+  std::fprintf(out, "usage: mvcs <command> [<args>]\n\nVersion control for polygonal meshes.\n\nCommands:\n");
+  for (const auto& c : kCommands) std::fprintf(out, "  %-12s %s\n", c.name, c.summary);
+  std::fprintf(out, "\nRun 'mvcs <command> --help' for a command's options.\n");
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  if (argc < 2) {
+    usage(stderr);
+    return mvcs::commands::kError;
+  }
+  std::string_view cmd = argv[1];
+  if (cmd == "--help" || cmd == "-h" || cmd == "help") {
+    usage(stdout);
+    return mvcs::commands::kOk;
+  }
+  if (cmd == "--version") {
+    std::printf("mvcs version 0.1.0\n");
+    return mvcs::commands::kOk;
+  }
+  for (const auto& c : kCommands)
+    if (cmd == c.name) {
+      auto args = mvcs::commands::split_args(argc - 1, argv + 1);
+      return c.run(args);
+    }
+  std::fprintf(stderr, "mvcs: '%s' is not an mvcs command. See 'mvcs --help'.\n", argv[1]);
+  return mvcs::commands::kError;
+}

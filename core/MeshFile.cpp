@@ -1,0 +1,85 @@
+#include "core/MeshFile.h"
+
+#include "core/ObjFormat.h"
+#include "core/OffFormat.h"
+#include "core/PlyFormat.h"
+#include "core/StlFormat.h"
+#include "core/TextScanner.h"
+
+namespace mvcs::core {
+namespace {
+
+bool iequals(std::string_view a, std::string_view b) {
+  if (a.size() != b.size()) return false;
+  for (size_t i = 0; i < a.size(); ++i)
+    if ((a[i] | 0x20) != (b[i] | 0x20)) return false;
+  return true;
+}
+
+bool is_obj_statement(std::string_view w) {
+  static constexpr std::string_view kStatements[] = {
+      "v", "vt", "vn", "vp", "f", "l", "p", "o", "g", "s", "usemtl", "mtllib", "cstype", "deg", "curv", "curv2", "surf"};
+  for (std::string_view s : kStatements)
+    if (w == s) return true;
+  return false;
+}
+
+}  // namespace
+
+std::optional<MeshFormat> format_from_path(std::string_view path) {
+  size_t slash = path.find_last_of("/\\");
+  std::string_view file = slash == std::string_view::npos ? path : path.substr(slash + 1);
+  size_t dot = file.rfind('.');
+  if (dot == std::string_view::npos || dot == 0) return std::nullopt;
+  std::string_view ext = file.substr(dot + 1);
+  if (iequals(ext, "obj")) return MeshFormat::Obj;
+  if (iequals(ext, "ply")) return MeshFormat::Ply;
+  if (iequals(ext, "off")) return MeshFormat::Off;
+  if (iequals(ext, "stl")) return MeshFormat::Stl;
+  return std::nullopt;
+}
+
+std::optional<MeshFormat> sniff_format(std::string_view bytes) {
+  if (is_binary_stl_size(bytes)) return MeshFormat::Stl;
+  // The first word that is not a comment decides; only the start of the file is read.
+  std::string_view head = bytes.substr(0, 1 << 16);
+  const std::string name = "<sniff>";
+  TextScanner sc(head, name);
+  std::string_view line;
+  while (sc.next_line(line)) {
+    size_t s = 0;
+    while (s < line.size() && TextScanner::is_blank(line[s])) ++s;
+    if (s == line.size() || line[s] == '#') continue;
+    size_t e = s;
+    while (e < line.size() && !TextScanner::is_blank(line[e])) ++e;
+    std::string_view word = line.substr(s, e - s);
+    if (word == "ply") return MeshFormat::Ply;
+    if (is_off_keyword(word)) return MeshFormat::Off;
+    if (iequals(word, "solid")) return MeshFormat::Stl;
+    if (is_obj_statement(word)) return MeshFormat::Obj;
+    return std::nullopt;
+  }
+  return std::nullopt;
+}
+
+Mesh read_mesh(std::string_view bytes, MeshFormat format, const std::string& name, const ReadOptions& options) {
+  switch (format) {
+    case MeshFormat::Obj: return read_obj(bytes, name, options);
+    case MeshFormat::Ply: return read_ply(bytes, name, options);
+    case MeshFormat::Off: return read_off(bytes, name, options);
+    case MeshFormat::Stl: return read_stl(bytes, name, options);
+  }
+  throw ParseError(name, 0, "unknown mesh format");
+}
+
+std::string write_mesh(const Mesh& mesh) {
+  switch (mesh.format) {
+    case MeshFormat::Obj: return write_obj(mesh);
+    case MeshFormat::Ply: return write_ply(mesh);
+    case MeshFormat::Off: return write_off(mesh);
+    case MeshFormat::Stl: return write_stl(mesh);
+  }
+  throw std::invalid_argument("unknown mesh format");
+}
+
+}  // namespace mvcs::core

@@ -1,0 +1,42 @@
+// Reading and writing mesh files: OBJ, PLY (ASCII, binary LE/BE), OFF, STL (ASCII, binary).
+//
+// Contract
+// - read_mesh() parses bytes that are entirely in memory and returns the exact arrays
+//   (see core/Mesh.h). It throws ParseError("name:line: what") on anything malformed:
+//   bad or out-of-range indices, truncation, counts that the bytes cannot hold (checked
+//   before allocating), unsupported statements. It never repairs or drops data.
+// - write_mesh() returns file bytes in mesh.format/mesh.encoding such that
+//   read_mesh(write_mesh(m)) == m. Numbers are written in shortest round-trip form.
+// - NaN and Inf coordinates are data, not errors: they are kept bit for bit
+//   (docs/format.md, "Non-finite coordinates").
+// - Pure functions: no file system, no globals; thread-safe.
+#pragma once
+
+#include <optional>
+#include <string>
+#include <string_view>
+
+#include "core/Mesh.h"
+#include "core/ParseError.h"
+
+namespace mvcs::core {
+
+struct ReadOptions {
+  // Upper bound on vertices, faces or corners that a header may declare; larger counts
+  // are refused before anything is allocated.
+  size_t max_elements = size_t(1) << 30;
+};
+
+// The format a path's extension names (case-insensitive .obj .ply .off .stl), if any.
+std::optional<MeshFormat> format_from_path(std::string_view path);
+
+// The format the bytes look like (PLY/OFF magic, STL size or "solid", OBJ statements),
+// for callers with no useful file name, such as git's temporary files.
+std::optional<MeshFormat> sniff_format(std::string_view bytes);
+
+Mesh read_mesh(std::string_view bytes, MeshFormat format, const std::string& name,
+               const ReadOptions& options = {});
+
+std::string write_mesh(const Mesh& mesh);
+
+}  // namespace mvcs::core

@@ -1,0 +1,80 @@
+// The growing byte buffer every mesh writer fills: text and binary appends, no iostreams.
+//
+// Contract
+// - put_double() writes the shortest text that std::from_chars reads back to the same
+//   bits: "nan"/"-nan" (sign kept; payloads are not representable in text), "inf"/"-inf",
+//   "-0" for negative zero.
+// - put_scalar<T>() writes T's bytes in the requested byte order.
+// - take() returns the bytes written so far and leaves the buffer empty.
+#pragma once
+
+#include <algorithm>
+#include <charconv>
+#include <cstdint>
+#include <cstring>
+#include <string>
+#include <string_view>
+
+#include "core/ByteOrder.h"
+
+namespace mvcs::core {
+
+class OutputBuffer {
+ public:
+  explicit OutputBuffer(size_t expected_size = 0) { buf_.resize(expected_size < 256 ? 256 : expected_size); }
+
+  void put(char c) {
+    room(1);
+    buf_[size_++] = c;
+  }
+  void put(std::string_view s) {
+    room(s.size());
+    std::memcpy(buf_.data() + size_, s.data(), s.size());
+    size_ += s.size();
+  }
+  void put_double(double v) {
+    room(32);
+    char* b = buf_.data() + size_;
+    size_ = std::to_chars(b, b + 32, v).ptr - buf_.data();
+  }
+  void put_uint(uint64_t v) {
+    room(24);
+    char* b = buf_.data() + size_;
+    size_ = std::to_chars(b, b + 24, v).ptr - buf_.data();
+  }
+  void put_int(int64_t v) {
+    room(24);
+    char* b = buf_.data() + size_;
+    size_ = std::to_chars(b, b + 24, v).ptr - buf_.data();
+  }
+  template <class T>
+  void put_scalar(T v, bool big_endian) {
+    room(sizeof(T));
+    store<T>(buf_.data() + size_, v, big_endian);
+    size_ += sizeof(T);
+  }
+  void put_bytes(const void* p, size_t n) {
+    room(n);
+    std::memcpy(buf_.data() + size_, p, n);
+    size_ += n;
+  }
+
+  size_t size() const { return size_; }
+
+  std::string take() {
+    buf_.resize(size_);
+    size_ = 0;
+    return std::move(buf_);
+  }
+
+ private:
+  // Growth is geometric, so appends are amortised O(1); resize() zero-fills once per growth.
+  void room(size_t n) {
+    if (buf_.size() - size_ < n) buf_.resize(std::max(buf_.size() * 2, size_ + n));
+  }
+
+  std::string buf_;
+  size_t size_ = 0;
+};
+
+}  // namespace mvcs::core

@@ -1,0 +1,35 @@
+// STL: binary (little endian) and ASCII.
+//
+// Reading
+// - Binary when the size is exactly 84 + 50 * (the triangle count at byte 80); else ASCII
+//   when the text starts with "solid" (after blanks); else a ParseError giving the
+//   count, the size it implies and the actual size. A file that starts with "solid",
+//   fails as ASCII and contains NUL bytes is reported as a binary size mismatch.
+// - Corners with identical position bits are welded into one vertex; vertices are
+//   numbered in order of first appearance.
+// - Binary: Mesh::header is the 80-byte header verbatim; positions_are_float32; face
+//   Columns "nx","ny","nz" (Float32) and "attribute" (UInt16).
+// - ASCII: Mesh::header is the rest of the "solid" line after one blank; facets have 3 or
+//   more vertices; face Columns "nx","ny","nz" (Float64); keywords are case-insensitive;
+//   "endsolid" must end the file.
+//
+// Writing: the same kind again (Encoding::Ascii or BinaryLittleEndian). Binary needs
+// triangles. Throws std::invalid_argument for data STL cannot hold (vertex columns,
+// other face columns, obj_only_data()) or faces it cannot express.
+#pragma once
+
+#include <string>
+#include <string_view>
+
+#include "core/MeshFile.h"
+
+namespace mvcs::core {
+
+// True when the bytes have the exact size of a binary STL with the triangle count they
+// state.
+bool is_binary_stl_size(std::string_view bytes);
+
+Mesh read_stl(std::string_view bytes, const std::string& name, const ReadOptions& options = {});
+std::string write_stl(const Mesh& mesh);
+
+}  // namespace mvcs::core

@@ -1,0 +1,44 @@
+// Reads what ByteWriter wrote. Every read is bounds-checked: malformed input raises
+// CorruptObject naming `what` (the object being decoded), never undefined behaviour.
+#pragma once
+
+#include <cstdint>
+#include <string>
+#include <string_view>
+
+#include "objects/ObjectId.h"
+
+namespace mvcs::objects {
+
+class ByteReader {
+ public:
+  ByteReader(std::string_view bytes, std::string what) : p_(bytes), what_(std::move(what)) {}
+
+  uint8_t u8();
+  uint32_t u32le();
+  uint64_t u64le();
+  uint64_t varint();
+  int64_t svarint() {
+    uint64_t v = varint();
+    return int64_t(v >> 1) ^ -int64_t(v & 1);
+  }
+  // A varint that must not exceed `limit` (a count that sizes an allocation).
+  uint64_t count(uint64_t limit);
+  float f32();
+  double f64_bits();
+  double decimal();
+  std::string str();
+  std::string_view view(size_t n);
+  ObjectId id();
+
+  bool done() const { return p_.empty(); }
+  size_t remaining() const { return p_.size(); }
+  void expect_done();
+  [[noreturn]] void fail(const std::string& why) const;
+
+ private:
+  std::string_view p_;
+  std::string what_;
+};
+
+}  // namespace mvcs::objects

@@ -1,0 +1,59 @@
+#include "objects/ByteWriter.h"
+
+#include <bit>
+#include <cmath>
+#include <charconv>
+#include <cstring>
+
+namespace mvcs::objects {
+
+void ByteWriter::u32le(uint32_t v) {
+  for (int i = 0; i < 4; ++i) out_.push_back(char(v >> (8 * i)));
+}
+
+void ByteWriter::u64le(uint64_t v) {
+  for (int i = 0; i < 8; ++i) out_.push_back(char(v >> (8 * i)));
+}
+
+void ByteWriter::varint(uint64_t v) {
+  while (v >= 0x80) {
+    out_.push_back(char(v | 0x80));
+    v >>= 7;
+  }
+  out_.push_back(char(v));
+}
+
+void ByteWriter::f32(float v) { u32le(std::bit_cast<uint32_t>(v)); }
+void ByteWriter::f64_bits(double v) { u64le(std::bit_cast<uint64_t>(v)); }
+
+// Decimal form: varint h; h == 0 means 8 raw bytes follow. Otherwise the exponent is
+// unzigzag(h - 1) and a zigzag mantissa follows; the value is mantissa * 10^exponent as
+// parsed by from_chars, which restores the exact double because the digits are the
+// shortest round-trip form (to_chars). Typical artist data ("0.499000") takes 3-4 bytes.
+void ByteWriter::decimal(double v) {
+  if (!std::isfinite(v) || (v == 0.0 && std::signbit(v))) {
+    varint(0);
+    f64_bits(v);
+    return;
+  }
+  char buf[64];
+  auto r = std::to_chars(buf, buf + sizeof buf, v, std::chars_format::scientific);
+  // buf = [-]d[.ddd]e[+-]xx
+  int64_t mantissa = 0;
+  int digits_after_point = 0;
+  bool negative = false, after_point = false;
+  char* p = buf;
+  if (*p == '-') { negative = true; ++p; }
+  for (; p < r.ptr && *p != 'e'; ++p) {
+    if (*p == '.') { after_point = true; continue; }
+    mantissa = mantissa * 10 + (*p - '0');
+    if (after_point) ++digits_after_point;
+  }
+  int exp10 = 0;
+  std::from_chars(p + 1 + (p[1] == '+'), r.ptr, exp10);
+  int64_t exponent = int64_t(exp10) - digits_after_point;
+  varint((uint64_t(exponent << 1) ^ uint64_t(exponent >> 63)) + 1);
+  svarint(negative ? -mantissa : mantissa);
+}
+
+}  // namespace mvcs::objects

@@ -1,0 +1,31 @@
+#include "objects/ContentHash.h"
+
+#include <cryptopp/sha.h>
+
+#include <string>
+
+namespace mvcs::objects {
+
+ObjectId hash_object(ObjectType type, std::string_view bytes) {
+  std::string prefix = "mvcs ";
+  prefix += type_name(type);
+  prefix += ' ';
+  prefix += std::to_string(bytes.size());
+  prefix.push_back('\0');
+  CryptoPP::SHA256 h;
+  h.Update(reinterpret_cast<const CryptoPP::byte*>(prefix.data()), prefix.size());
+  h.Update(reinterpret_cast<const CryptoPP::byte*>(bytes.data()), bytes.size());
+  ObjectId id;
+  h.Final(id.bytes.data());
+  return id;
+}
+
+ObjectId sha256(std::string_view bytes) {
+  CryptoPP::SHA256 h;
+  h.Update(reinterpret_cast<const CryptoPP::byte*>(bytes.data()), bytes.size());
+  ObjectId id;
+  h.Final(id.bytes.data());
+  return id;
+}
+
+}  // namespace mvcs::objects

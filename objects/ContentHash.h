@@ -1,0 +1,17 @@
+// Object identity: SHA-256 over "mvcs <type> <length>\0" followed by the object's bytes
+// (docs/format.md, "Object ids"). Frozen by tests/objects/ContentHashTest.cpp.
+#pragma once
+
+#include <string_view>
+
+#include "objects/ObjectId.h"
+#include "objects/ObjectType.h"
+
+namespace mvcs::objects {
+
+ObjectId hash_object(ObjectType type, std::string_view bytes);
+
+// SHA-256 of arbitrary bytes, for face hashes and tests.
+ObjectId sha256(std::string_view bytes);
+
+}  // namespace mvcs::objects

@@ -1,0 +1,72 @@
+// One version of a mesh as a change against its base version (docs/format.md, "Mesh delta").
+//
+// The change follows the thesis's rule (ch. 3.4.1): a child face whose record (see
+// objects/MeshRecords.h) equals a parent face's is unchanged; the parent's other faces
+// are deleted, the child's other faces are added. The delta also carries whatever
+// rebuilds the child exactly: runs that copy parent vertices, texcoords, normals and
+// faces in order, the records the child adds, the child's header, and "overrides" for
+// the rare unchanged face whose corners are written differently (another rotation, or a
+// different one of two identical vertices). Its size follows the change, not the mesh.
+#pragma once
+
+#include <cstdint>
+#include <optional>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "core/Mesh.h"
+#include "objects/MeshRecordCodec.h"
+#include "objects/ObjectId.h"
+
+namespace mvcs::objects {
+
+// `length` child records: copied from parent [parent_start, parent_start+length), or,
+// when `added`, taken in order from the delta's new records.
+struct Run {
+  uint32_t length = 0;
+  bool added = false;
+  uint32_t parent_start = 0;
+  bool operator==(const Run&) const = default;
+};
+
+struct MeshDelta {
+  std::optional<ObjectId> base;  // the base version's delta object; none for a first version
+  ObjectId result;               // content id of the mesh this delta produces
+  uint64_t depth = 1;            // versions in the chain up to and including this one
+  uint64_t faces_added = 0;      // child faces with no equal parent face
+  uint64_t faces_deleted = 0;    // parent faces with no equal child face
+  TableCounts parent;            // table sizes the base mesh must have
+  uint8_t child_fields = 0;      // MeshRecordCodec::Field bits of the child's faces
+  // The child's header (schema, names, comments, ...) and its new records: new vertices,
+  // texcoords and normals in child order; new faces in child order, then the override
+  // faces. Face indices in `added` are child indices.
+  core::Mesh added;
+  std::vector<Run> vertex_runs, texcoord_runs, normal_runs, face_runs;
+  std::vector<uint32_t> override_faces;  // child face indices, increasing
+};
+
+// The delta from `parent` (nullptr: the empty mesh) to `child`.
+MeshDelta compute_delta(const core::Mesh* parent, const core::Mesh& child,
+                        std::optional<ObjectId> base, uint64_t base_depth);
+
+// Rebuilds the child. Throws CorruptObject when the delta does not fit `parent`.
+core::Mesh apply_delta(const core::Mesh* parent, const MeshDelta& delta);
+
+std::string encode_delta(const MeshDelta& delta);
+MeshDelta decode_delta(std::string_view bytes);  // throws CorruptObject
+
+// The fixed prefix of a delta, read without decoding its records.
+struct DeltaSummary {
+  std::optional<ObjectId> base;
+  ObjectId result;
+  uint64_t depth = 0, faces_added = 0, faces_deleted = 0;
+  TableCounts parent;
+};
+DeltaSummary read_delta_summary(std::string_view bytes);  // throws CorruptObject
+
+// The thesis's view: child faces added and parent faces deleted, as increasing indices.
+std::vector<uint32_t> added_faces(const MeshDelta& delta);
+std::vector<uint32_t> deleted_faces(const MeshDelta& delta);
+
+}  // namespace mvcs::objects

@@ -1,0 +1,156 @@
+#include "objects/MeshRecords.h"
+
+#include <cstring>
+#include <string>
+#include <vector>
+
+#include "objects/ContentHash.h"
+
+namespace mvcs::objects {
+using core::kNone;
+using core::Mesh;
+
+namespace {
+
+void put_u32(std::string& out, uint32_t v) {
+  char b[4] = {char(v), char(v >> 8), char(v >> 16), char(v >> 24)};
+  out.append(b, 4);
+}
+
+void put_f64(std::string& out, double d) {
+  uint64_t v;
+  std::memcpy(&v, &d, 8);
+  char b[8];
+  for (int i = 0; i < 8; ++i) b[i] = char(v >> (8 * i));
+  out.append(b, 8);
+}
+
+void put_column_value(std::string& out, const core::Column& c, size_t i) {
+  if (!c.is_list) { put_f64(out, c.values[i]); return; }
+  put_u32(out, c.offsets[i + 1] - c.offsets[i]);
+  for (uint32_t k = c.offsets[i]; k < c.offsets[i + 1]; ++k) put_f64(out, c.values[k]);
+}
+
+void put_name(std::string& out, const Mesh& m, const std::vector<uint32_t>& state, size_t f) {
+  uint32_t n = state.empty() ? kNone : state[f];
+  if (n == kNone) { out.push_back(0); return; }
+  out.push_back(1);
+  put_u32(out, uint32_t(m.names[n].size()));
+  out.append(m.names[n]);
+}
+
+void put_corner(std::string& out, const Mesh& m, uint32_t c) {
+  uint32_t v = m.corner_vertices[c];
+  for (int k = 0; k < 3; ++k) put_f64(out, m.positions[3 * size_t(v) + k]);
+  for (const auto& col : m.vertex_columns) put_column_value(out, col, v);
+  uint32_t t = m.corner_texcoords.empty() ? kNone : m.corner_texcoords[c];
+  out.push_back(t != kNone);
+  if (t != kNone)
+    for (int k = 0; k < m.texcoord_dim; ++k) put_f64(out, m.texcoords[size_t(t) * m.texcoord_dim + k]);
+  uint32_t n = m.corner_normals.empty() ? kNone : m.corner_normals[c];
+  out.push_back(n != kNone);
+  if (n != kNone)
+    for (int k = 0; k < 3; ++k) put_f64(out, m.normals[size_t(n) * 3 + k]);
+}
+
+// Canonical start of face f given its corner records in `corners` (offsets in `at`).
+uint32_t least_rotation(std::string_view corners, const std::vector<size_t>& at) {
+  size_t n = at.size() - 1;
+  auto corner = [&](size_t i) { return corners.substr(at[i % n], at[i % n + 1] - at[i % n]); };
+  uint32_t best = 0;
+  for (uint32_t r = 1; r < n; ++r) {
+    for (size_t k = 0; k < n; ++k) {
+      int cmp = corner(r + k).compare(corner(best + k));
+      if (cmp < 0) { best = r; break; }
+      if (cmp > 0) break;
+    }
+  }
+  return best;
+}
+
+class FaceRecordBuilder {
+ public:
+  explicit FaceRecordBuilder(const Mesh& m) : m_(m) {}
+
+  uint32_t rotation(size_t f) {
+    corners_.clear();
+    at_.assign(1, 0);
+    for (uint32_t c = m_.face_offsets[f]; c < m_.face_offsets[f + 1]; ++c) {
+      put_corner(corners_, m_, c);
+      at_.push_back(corners_.size());
+    }
+    return least_rotation(corners_, at_);
+  }
+
+  void append(std::string& out, size_t f) {
+    uint32_t r = rotation(f);
+    size_t n = at_.size() - 1;
+    put_u32(out, uint32_t(n));
+    out.append(corners_, at_[r], corners_.size() - at_[r]);
+    out.append(corners_, 0, at_[r]);
+    for (const auto& col : m_.face_columns) put_column_value(out, col, f);
+    put_name(out, m_, m_.face_objects, f);
+    put_name(out, m_, m_.face_groups, f);
+    put_name(out, m_, m_.face_materials, f);
+    put_u32(out, m_.face_smoothing.empty() ? 0 : m_.face_smoothing[f]);
+  }
+
+ private:
+  const Mesh& m_;
+  std::string corners_;
+  std::vector<size_t> at_;
+};
+
+}  // namespace
+
+RecordTable face_records(const Mesh& m) {
+  RecordTable t;
+  t.offsets.reserve(m.face_count() + 1);
+  t.bytes.reserve(m.corner_count() * 26 + m.face_count() * 8);
+  FaceRecordBuilder b(m);
+  for (size_t f = 0; f < m.face_count(); ++f) {
+    b.append(t.bytes, f);
+    t.end_record();
+  }
+  return t;
+}
+
+uint32_t canonical_rotation(const Mesh& m, size_t f) { return FaceRecordBuilder(m).rotation(f); }
+
+RecordTable vertex_records(const Mesh& m) {
+  RecordTable t;
+  size_t n = m.vertex_count();
+  t.offsets.reserve(n + 1);
+  t.bytes.reserve(n * 24);
+  for (size_t v = 0; v < n; ++v) {
+    for (int k = 0; k < 3; ++k) put_f64(t.bytes, m.positions[3 * v + k]);
+    for (const auto& col : m.vertex_columns) put_column_value(t.bytes, col, v);
+    t.end_record();
+  }
+  return t;
+}
+
+namespace {
+RecordTable fixed_records(const std::vector<double>& values, size_t dim) {
+  RecordTable t;
+  size_t n = dim ? values.size() / dim : 0;
+  t.offsets.reserve(n + 1);
+  for (size_t i = 0; i < n; ++i) {
+    for (size_t k = 0; k < dim; ++k) put_f64(t.bytes, values[i * dim + k]);
+    t.end_record();
+  }
+  return t;
+}
+}  // namespace
+
+RecordTable texcoord_records(const Mesh& m) { return fixed_records(m.texcoords, m.texcoord_dim); }
+RecordTable normal_records(const Mesh& m) { return fixed_records(m.normals, 3); }
+
+FaceHash face_hash(std::string_view face_record) {
+  ObjectId full = sha256(face_record);
+  FaceHash h;
+  std::memcpy(h.data(), full.bytes.data(), h.size());
+  return h;
+}
+
+}  // namespace mvcs::objects

@@ -1,0 +1,60 @@
+#include "vcs/Add.h"
+
+#include <set>
+
+#include "vcs/Error.h"
+#include "vcs/FlatTree.h"
+#include "vcs/PathSpec.h"
+#include "vcs/RepoTransaction.h"
+#include "vcs/Staging.h"
+#include "vcs/WorkTree.h"
+
+namespace mvcs::vcs {
+
+AddResult add(Repository& repo, const std::vector<std::string>& specs, Progress* progress) {
+  RepoTransaction t(repo, true);
+  FlatTree head = read_commit_files(t.store, t.refs.resolve(kHead));
+  auto index = t.index.all();
+  std::set<std::string> files;
+  for (const std::string& spec : specs) {
+    size_t before = files.size();
+    bool matched = false;
+    for (const std::string& f : list_work_files(repo.work_tree(), spec)) {
+      files.insert(f);
+      matched = true;
+    }
+    for (const auto& [path, e] : index)
+      if (path_matches(path, spec)) {
+        files.insert(path);
+        matched = true;
+      }
+    if (!matched && files.size() == before && !spec.empty())
+      throw Error(ErrorCode::NotFound, "pathspec '" + spec + "' did not match any files");
+  }
+  AddResult result;
+  ProgressScope bar(progress, "Staging", files.size());
+  uint64_t done = 0;
+  for (const std::string& path : files) {
+    bar.advance(++done);
+    auto current = index.find(path);
+    std::optional<IndexEntry> cur = current == index.end() ? std::nullopt : std::optional(current->second);
+    std::optional<WorkFile> loaded;
+    WorkState state = cur ? compare_work_file(repo.work_tree(), path, *cur, &loaded) : WorkState::Modified;
+    if (state == WorkState::Deleted) {
+      t.index.remove(path);
+      result.removed.push_back(path);
+      continue;
+    }
+    if (state == WorkState::Unchanged && !loaded) continue;
+    if (!loaded) loaded = read_work_file(repo.work_tree(), path);
+    auto h = head.find(path);
+    IndexEntry e = stage_file(t.store, t.chain, *loaded, h == head.end() ? std::nullopt : std::optional(h->second), cur);
+    // An unchanged file re-read only for its stat data gets fresh stat data, nothing else.
+    t.index.put(path, e);
+    if (state != WorkState::Unchanged) result.staged.push_back(path);
+  }
+  t.commit();
+  return result;
+}
+
+}  // namespace mvcs::vcs

@@ -1,0 +1,22 @@
+// `mvcs add`: stage the current content of work files.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "vcs/Progress.h"
+#include "vcs/Repository.h"
+
+namespace mvcs::vcs {
+
+struct AddResult {
+  std::vector<std::string> staged;   // paths whose staged content changed
+  std::vector<std::string> removed;  // tracked paths gone from the work tree, now unstaged
+};
+
+// Stages every file at or below each repo path ("" is the whole work tree), and stages
+// the deletion of tracked files that are gone. One transaction: on any error (a mesh
+// that does not parse, a path that matches nothing) nothing is staged.
+AddResult add(Repository& repo, const std::vector<std::string>& paths, Progress* progress = nullptr);
+
+}  // namespace mvcs::vcs

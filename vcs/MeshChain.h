@@ -1,0 +1,55 @@
+// Meshes as chains of deltas, with keyframes (docs/format.md, "Keyframes").
+//
+// Every stored version of a mesh is a delta object against its base version. load()
+// rebuilds a version from the nearest keyframe (a snapshot cached for a delta id in the
+// Keyframes table) or from the chain's start, and keeps the last few meshes it built so
+// that walking a history in order applies each delta once. A keyframe is written every
+// `keyframe_interval` versions; keyframes are a cache that gc may rebuild, never the only
+// copy of a version.
+#pragma once
+
+#include <list>
+#include <optional>
+#include <utility>
+
+#include "core/Mesh.h"
+#include "objects/ObjectId.h"
+#include "vcs/ObjectStore.h"
+#include "vcs/Repository.h"
+
+namespace mvcs::vcs {
+
+struct StoredMesh {
+  objects::ObjectId delta;    // the delta object
+  objects::ObjectId content;  // the mesh's content id
+  uint64_t faces_added = 0, faces_deleted = 0;
+};
+
+class MeshChain {
+ public:
+  MeshChain(ObjectStore& store, const RepositorySettings& settings) : store_(store), settings_(settings) {}
+
+  // The mesh a delta produces. Raises Error(MissingObject) or CorruptObject; with
+  // `verify`, also CorruptObject when a rebuilt mesh's content id is not the delta's.
+  core::Mesh load(const objects::ObjectId& delta, bool verify = false);
+
+  // Stores `mesh` (whose content id is `content`) as a delta against `base` (a delta id,
+  // or nullopt for a first version); writes a keyframe when the interval says so.
+  StoredMesh store(const core::Mesh& mesh, const objects::ObjectId& content,
+                   const std::optional<objects::ObjectId>& base);
+
+  // Snapshot id of a delta's keyframe, if one is cached.
+  std::optional<objects::ObjectId> keyframe(const objects::ObjectId& delta) const;
+  ObjectStore& store() const { return store_; }
+  void write_keyframe(const objects::ObjectId& delta, const core::Mesh& mesh);
+
+ private:
+  const core::Mesh* cached(const objects::ObjectId& id) const;
+  void remember(const objects::ObjectId& id, core::Mesh mesh);
+
+  ObjectStore& store_;
+  const RepositorySettings& settings_;
+  std::list<std::pair<objects::ObjectId, core::Mesh>> cache_;  // most recent first
+};
+
+}  // namespace mvcs::vcs

@@ -1,0 +1,96 @@
+#include "vcs/Repository.h"
+
+#include "vcs/Error.h"
+#include "vcs/LmdbBackend.h"
+#include "vcs/MemoryBackend.h"
+#include "vcs/Refs.h"
+
+namespace mvcs::vcs {
+namespace fs = std::filesystem;
+
+Repository::Repository(fs::path work_tree, fs::path dir, Config config, std::unique_ptr<Backend> backend)
+    : work_tree_(std::move(work_tree)), dir_(std::move(dir)), config_(std::move(config)),
+      backend_(std::move(backend)) {
+  read_settings();
+}
+
+void Repository::read_settings() {
+  auto number = [&](const char* key, int& out, int lo, int hi) {
+    if (auto v = config_.get(key)) {
+      try {
+        int n = std::stoi(*v);
+        if (n >= lo && n <= hi) out = n;
+      } catch (...) {
+        throw Error(ErrorCode::BadInput, config_.file().string() + ": " + key + " is not a number");
+      }
+    }
+  };
+  number("core.keyframeinterval", settings_.keyframe_interval, 1, 1 << 20);
+  number("core.compression", settings_.compression_level, 1, 22);
+  number("gc.compression", settings_.gc_level, 1, 22);
+}
+
+Repository Repository::init(const fs::path& dir_in) {
+  std::error_code ec;
+  fs::create_directories(dir_in, ec);
+  fs::path work = fs::absolute(dir_in).lexically_normal();
+  if (work.filename().empty()) work = work.parent_path();
+  fs::path dir = work / ".mvcs";
+  if (fs::exists(dir / "config"))
+    throw Error(ErrorCode::AlreadyExists, "a repository already exists at " + work.string());
+  fs::create_directories(dir / "store", ec);
+  if (ec) throw Error(ErrorCode::Io, dir.string() + ": " + ec.message());
+  auto backend = LmdbBackend::open(dir / "store", true);
+  {
+    auto txn = backend->begin(true);
+    Refs(*txn).set_symbolic(kHead, std::string(kBranchPrefix) + "main");
+    txn->commit();
+  }
+  // The config is written last: a half-made repository without it is not a repository.
+  Config config = Config::load(dir / "config");
+  config.set("core.formatversion", std::to_string(kFormatVersion));
+  config.save();
+  return Repository(work, dir, std::move(config), std::move(backend));
+}
+
+Repository Repository::open(const fs::path& start) {
+  fs::path p = fs::absolute(start).lexically_normal();
+  for (;;) {
+    if (fs::exists(p / ".mvcs" / "config")) break;
+    if (!p.has_parent_path() || p.parent_path() == p)
+      throw Error(ErrorCode::NotARepository, "not an mvcs repository (or any parent up to /): " +
+                                                 fs::absolute(start).string());
+    p = p.parent_path();
+  }
+  fs::path dir = p / ".mvcs";
+  Config config = Config::load(dir / "config");
+  auto version = config.get("core.formatversion");
+  int v = 0;
+  try {
+    v = version ? std::stoi(*version) : 0;
+  } catch (...) {
+  }
+  if (v < 1)
+    throw Error(ErrorCode::UnsupportedFormat, (dir / "config").string() + ": core.formatversion is missing or invalid");
+  if (v > kFormatVersion)
+    throw Error(ErrorCode::UnsupportedFormat,
+                "repository format version " + std::to_string(v) + " is newer than this mvcs supports (" +
+                    std::to_string(kFormatVersion) + "); upgrade mvcs to use " + p.string());
+  auto backend = LmdbBackend::open(dir / "store", false);
+  return Repository(p, dir, std::move(config), std::move(backend));
+}
+
+Repository Repository::in_memory(const fs::path& work_tree) {
+  fs::path work = fs::absolute(work_tree).lexically_normal();
+  auto backend = std::make_unique<MemoryBackend>();
+  {
+    auto txn = backend->begin(true);
+    Refs(*txn).set_symbolic(kHead, std::string(kBranchPrefix) + "main");
+    txn->commit();
+  }
+  Config config;
+  config.set("core.formatversion", std::to_string(kFormatVersion));
+  return Repository(work, work / ".mvcs", std::move(config), std::move(backend));
+}
+
+}  // namespace mvcs::vcs

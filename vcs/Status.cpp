@@ -1,0 +1,59 @@
+#include "vcs/Status.h"
+
+#include "objects/MeshDelta.h"
+#include "vcs/FlatTree.h"
+#include "vcs/RepoTransaction.h"
+#include "vcs/Staging.h"
+#include "vcs/WorkTree.h"
+
+namespace mvcs::vcs {
+
+Status status(Repository& repo, Progress* progress) {
+  RepoTransaction t(repo, false);
+  Status s;
+  if (auto b = t.refs.head_branch()) s.branch = b->substr(kBranchPrefix.size());
+  s.head = t.refs.resolve(kHead);
+  FlatTree head = read_commit_files(t.store, s.head);
+  auto index = t.index.all();
+  FlatTree staged;
+  for (const auto& [path, e] : index) staged[path] = FileEntry{e.kind, e.executable, e.id, e.content};
+  s.staged = compare_trees(t.chain, head, staged);
+
+  ProgressScope bar(progress, "Checking work tree", index.size());
+  uint64_t done = 0;
+  for (const auto& [path, e] : index) {
+    bar.advance(++done);
+    std::optional<WorkFile> loaded;
+    WorkState w = compare_work_file(repo.work_tree(), path, e, &loaded);
+    if (w == WorkState::Unchanged) continue;
+    PathChange c;
+    c.path = path;
+    c.old_entry = FileEntry{e.kind, e.executable, e.id, e.content};
+    c.mesh = e.kind == objects::EntryKind::Mesh;
+    if (w == WorkState::Deleted) {
+      c.kind = PathChange::Kind::Deleted;
+      if (c.mesh) c.faces_deleted = stored_face_count(t.store, e.id);
+    } else {
+      c.kind = PathChange::Kind::Modified;
+      if (!loaded) loaded = read_work_file(repo.work_tree(), path);
+      c.new_entry = FileEntry{loaded->kind, loaded->executable, loaded->content, loaded->content};
+      if (loaded->mesh) {
+        c.mesh = true;
+        if (e.kind == objects::EntryKind::Mesh) {
+          core::Mesh staged_mesh = t.chain.load(e.id);
+          auto d = objects::compute_delta(&staged_mesh, *loaded->mesh, std::nullopt, 0);
+          c.faces_added = d.faces_added;
+          c.faces_deleted = d.faces_deleted;
+        } else {
+          c.faces_added = loaded->mesh->face_count();
+        }
+      }
+    }
+    s.unstaged.push_back(std::move(c));
+  }
+  for (const std::string& f : list_work_files(repo.work_tree()))
+    if (!index.count(f)) s.untracked.push_back(f);
+  return s;
+}
+
+}  // namespace mvcs::vcs

@@ -1,0 +1,28 @@
+// `mvcs status`: HEAD vs index (staged), index vs work tree (unstaged), untracked files.
+#pragma once
+
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "objects/ObjectId.h"
+#include "vcs/PathChange.h"
+#include "vcs/Progress.h"
+#include "vcs/Repository.h"
+
+namespace mvcs::vcs {
+
+struct Status {
+  std::optional<std::string> branch;         // short name; nullopt when detached
+  std::optional<objects::ObjectId> head;     // nullopt on an unborn branch
+  std::vector<PathChange> staged;            // HEAD -> index
+  std::vector<PathChange> unstaged;          // index -> work tree (new_entry holds the
+                                             // work file's kind and content id)
+  std::vector<std::string> untracked;
+  bool clean() const { return staged.empty() && unstaged.empty() && untracked.empty(); }
+};
+
+// Read-only: the store is not changed (stat data is not refreshed).
+Status status(Repository& repo, Progress* progress = nullptr);
+
+}  // namespace mvcs::vcs
