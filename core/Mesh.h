@@ -95,7 +95,9 @@ struct Mesh {
   std::vector<Column> face_columns;       // each has one value (or list) per face
 
   // OBJ grouping state per face, as indices into `names` (kNone: never set). Each
-  // vector is empty when the file never used the statement.
+  // vector is empty when the file never used the statement (or has no faces). A state
+  // once set is never kNone again for later faces, and `names` holds exactly the names
+  // used, in order of first use by faces and then by polylines.
   std::vector<std::string> names;         // interned in order of first use
   std::vector<uint32_t> face_objects;     // `o`
   std::vector<uint32_t> face_groups;      // `g` (all names of one statement, as written)
@@ -106,9 +108,11 @@ struct Mesh {
   std::vector<std::string> material_libraries;  // OBJ `mtllib`, in order
 
   // --- file-level ------------------------------------------------------------------
-  std::vector<std::string> comments;      // OBJ/OFF `#` lines, PLY `comment`/`obj_info`
+  std::vector<std::string> comments;      // OBJ/OFF: the text after `#`; PLY: the text
+                                          // after `comment `, or a whole `obj_info` line
   std::string header;                     // STL: the 80-byte binary header, or the
-                                          // ASCII `solid` name
+                                          // ASCII `solid` name; OFF: a nonzero edge
+                                          // count as decimal text
   std::string off_keyword = "OFF";        // OFF: OFF, COFF, NOFF, CNOFF, ...
   PlyLayout ply;                          // PLY only
 

@@ -6,7 +6,15 @@
 //   bad or out-of-range indices, truncation, counts that the bytes cannot hold (checked
 //   before allocating), unsupported statements. It never repairs or drops data.
 // - write_mesh() returns file bytes in mesh.format/mesh.encoding such that
-//   read_mesh(write_mesh(m)) == m. Numbers are written in shortest round-trip form.
+//   read_mesh(write_mesh(m)) == m for every m that read_mesh() returned (and any edit
+//   of it that keeps the invariants in core/Mesh.h). Numbers are written in shortest
+//   round-trip form. It throws std::invalid_argument, rather than drop anything, for a
+//   mesh its format cannot store (e.g. texcoords in a PLY, quads in a binary STL).
+// - What each format reads and writes exactly: core/ObjFormat.h, core/PlyFormat.h,
+//   core/OffFormat.h, core/StlFormat.h.
+// - Text formats accept LF and CRLF alike (identical results) and skip a UTF-8 BOM; a
+//   NUL byte in text is an error. Line numbers in errors are 1-based; binary errors
+//   have line 0 and a byte offset in the message.
 // - NaN and Inf coordinates are data, not errors: they are kept bit for bit
 //   (docs/format.md, "Non-finite coordinates").
 // - Pure functions: no file system, no globals; thread-safe.
@@ -31,7 +39,8 @@ struct ReadOptions {
 std::optional<MeshFormat> format_from_path(std::string_view path);
 
 // The format the bytes look like (PLY/OFF magic, STL size or "solid", OBJ statements),
-// for callers with no useful file name, such as git's temporary files.
+// for callers with no useful file name, such as git's temporary files. Only the start of
+// the bytes is inspected; nullopt when nothing matches (also for comments only).
 std::optional<MeshFormat> sniff_format(std::string_view bytes);
 
 Mesh read_mesh(std::string_view bytes, MeshFormat format, const std::string& name,

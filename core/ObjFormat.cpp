@@ -9,7 +9,7 @@
 namespace mvcs::core {
 namespace {
 
-using Blank = TextScanner;
+bool is_blank(char c) { return TextScanner::is_blank(c); }
 
 // The vertex component counts OBJ allows and the Columns the extra components become.
 const std::vector<std::string>& vertex_column_names(size_t components) {
@@ -66,19 +66,22 @@ class ObjReader {
     while (sc_.next_line(line)) {
       const char* p = line.data();
       const char* e = p + line.size();
-      while (p != e && Blank::is_blank(*p)) ++p;
+      while (p != e && is_blank(*p)) ++p;
       if (p == e) continue;
+      // A comment line never continues, so a comment ending in a backslash stays one line.
+      if (*p != '#' && e[-1] == '\\') {
+        std::string_view joined = sc_.join_continued(std::string_view(p, size_t(e - p)));
+        p = joined.data();
+        e = p + joined.size();
+        while (p != e && is_blank(*p)) ++p;
+        if (p == e) continue;
+      }
       if (*p == '#') {
         m_.comments.emplace_back(p + 1, e);
         continue;
       }
-      if (e[-1] == '\\') {
-        std::string_view joined = sc_.join_continued(std::string_view(p, size_t(e - p)));
-        p = joined.data();
-        e = p + joined.size();
-      }
       const char* k = p;
-      while (p != e && !Blank::is_blank(*p)) ++p;
+      while (p != e && !is_blank(*p)) ++p;
       statement(std::string_view(k, size_t(p - k)), p, e);
     }
     finish();
@@ -115,7 +118,7 @@ class ObjReader {
   size_t numbers(const char* p, const char* e, double* out, size_t max, const char* what) {
     size_t n = 0;
     for (;;) {
-      while (p != e && Blank::is_blank(*p)) ++p;
+      while (p != e && is_blank(*p)) ++p;
       if (p == e) break;
       if (*p == '#') {
         comment(p, e);
@@ -123,9 +126,9 @@ class ObjReader {
       }
       if (n == max) sc_.fail(std::string("too many components for '") + what + "' (at most " + std::to_string(max) + ")");
       const char* q = TextScanner::parse_double(p, e, out[n]);
-      if (!q || (q != e && !Blank::is_blank(*q))) {
+      if (!q || (q != e && !is_blank(*q))) {
         const char* t = p;
-        while (t != e && !Blank::is_blank(*t)) ++t;
+        while (t != e && !is_blank(*t)) ++t;
         sc_.to_double(std::string_view(p, size_t(t - p)));  // throws with the precise reason
         sc_.fail("bad number");
       }
@@ -198,7 +201,7 @@ class ObjReader {
 
   [[noreturn]] void bad_corner(const char* s, const char* e) {
     const char* t = s;
-    while (t != e && !Blank::is_blank(*t)) ++t;
+    while (t != e && !is_blank(*t)) ++t;
     sc_.fail("bad corner " + TextScanner::quote(std::string_view(s, size_t(t - s))) +
              " (expected v, v/vt, v//vn or v/vt/vn)");
   }
@@ -206,7 +209,7 @@ class ObjReader {
   void face(const char* p, const char* e) {
     const size_t first = m_.corner_vertices.size();
     for (;;) {
-      while (p != e && Blank::is_blank(*p)) ++p;
+      while (p != e && is_blank(*p)) ++p;
       if (p == e) break;
       if (*p == '#') {
         comment(p, e);
@@ -229,13 +232,19 @@ class ObjReader {
           ni = resolve(v, normal_count_, normal_use_, "normal");
         }
       }
-      if (p != e && !Blank::is_blank(*p)) bad_corner(s, e);
-      size_t corner = m_.corner_vertices.size();
-      if (ti != kNone && m_.corner_texcoords.empty()) m_.corner_texcoords.assign(corner, kNone);
-      if (ni != kNone && m_.corner_normals.empty()) m_.corner_normals.assign(corner, kNone);
+      if (p != e && !is_blank(*p)) bad_corner(s, e);
+      // Corner attributes exist from the first corner that has one; earlier corners get kNone.
+      if (ti != kNone && !has_corner_texcoords_) {
+        has_corner_texcoords_ = true;
+        m_.corner_texcoords.assign(m_.corner_vertices.size(), kNone);
+      }
+      if (ni != kNone && !has_corner_normals_) {
+        has_corner_normals_ = true;
+        m_.corner_normals.assign(m_.corner_vertices.size(), kNone);
+      }
       m_.corner_vertices.push_back(vi);
-      if (!m_.corner_texcoords.empty()) m_.corner_texcoords.push_back(ti);
-      if (!m_.corner_normals.empty()) m_.corner_normals.push_back(ni);
+      if (has_corner_texcoords_) m_.corner_texcoords.push_back(ti);
+      if (has_corner_normals_) m_.corner_normals.push_back(ni);
     }
     if (m_.corner_vertices.size() == first) sc_.fail("a face needs at least one vertex");
     if (m_.corner_vertices.size() > options_.max_elements) sc_.fail("too many face corners");
@@ -248,8 +257,9 @@ class ObjReader {
 
   void polyline(const char* p, const char* e) {
     Polyline pl;
+    bool has_texcoords = false;
     for (;;) {
-      while (p != e && Blank::is_blank(*p)) ++p;
+      while (p != e && is_blank(*p)) ++p;
       if (p == e) break;
       if (*p == '#') {
         comment(p, e);
@@ -265,10 +275,13 @@ class ObjReader {
         if (!parse_index(p, e, v)) sc_.fail("a polyline vertex is v or v/vt");
         ti = resolve(v, texcoord_count_, texcoord_use_, "texture coordinate");
       }
-      if (p != e && !Blank::is_blank(*p)) sc_.fail("a polyline vertex is v or v/vt");
-      if (ti != kNone && pl.texcoords.empty()) pl.texcoords.assign(pl.vertices.size(), kNone);
+      if (p != e && !is_blank(*p)) sc_.fail("a polyline vertex is v or v/vt");
+      if (ti != kNone && !has_texcoords) {
+        has_texcoords = true;
+        pl.texcoords.assign(pl.vertices.size(), kNone);
+      }
       pl.vertices.push_back(vi);
-      if (!pl.texcoords.empty()) pl.texcoords.push_back(ti);
+      if (has_texcoords) pl.texcoords.push_back(ti);
     }
     if (pl.vertices.empty()) sc_.fail("a polyline needs at least one vertex");
     // Raw ids for now: polylines take their place in `names` after all faces (finish()).
@@ -280,15 +293,15 @@ class ObjReader {
 
   // The rest of a statement as one name: trimmed, up to an inline comment.
   std::string_view rest_as_name(const char* p, const char* e) {
-    while (p != e && Blank::is_blank(*p)) ++p;
+    while (p != e && is_blank(*p)) ++p;
     for (const char* q = p; q != e; ++q) {
-      if (*q == '#' && (q == p || Blank::is_blank(q[-1]))) {
+      if (*q == '#' && (q == p || is_blank(q[-1]))) {
         comment(q, e);
         e = q;
         break;
       }
     }
-    while (e != p && Blank::is_blank(e[-1])) --e;
+    while (e != p && is_blank(e[-1])) --e;
     return std::string_view(p, size_t(e - p));
   }
 
@@ -337,14 +350,14 @@ class ObjReader {
 
   void mtllib(const char* p, const char* e) {
     for (;;) {
-      while (p != e && Blank::is_blank(*p)) ++p;
+      while (p != e && is_blank(*p)) ++p;
       if (p == e) break;
       if (*p == '#') {
         comment(p, e);
         break;
       }
       const char* s = p;
-      while (p != e && !Blank::is_blank(*p)) ++p;
+      while (p != e && !is_blank(*p)) ++p;
       m_.material_libraries.emplace_back(s, p);
     }
   }
@@ -374,6 +387,7 @@ class ObjReader {
   Mesh m_;
   size_t vertex_components_ = 0;
   size_t vertex_count_ = 0, texcoord_count_ = 0, normal_count_ = 0;
+  bool has_corner_texcoords_ = false, has_corner_normals_ = false;
   IndexUse vertex_use_, texcoord_use_, normal_use_;
   NameState object_, group_, material_;
   bool smoothing_seen_ = false;

@@ -57,6 +57,13 @@ double type_max(ScalarType t) {
 
 enum class Role : uint8_t { X, Y, Z, Indices, Column };
 
+// Room for `extra` more elements, growing geometrically so that many small requests
+// stay linear overall.
+template <class T>
+void reserve_more(std::vector<T>& v, size_t extra) {
+  if (v.capacity() - v.size() < extra) v.reserve(std::max(v.size() + extra, 2 * v.capacity()));
+}
+
 struct Element {
   enum Kind { Vertex, Face, Tristrips } kind;
   uint64_t count = 0;
@@ -422,7 +429,9 @@ class PlyReader {
       strip.clear();
     };
     for (uint64_t s = 0; s < el.count; ++s) {
-      int64_t n = list_count(src, p);
+      int64_t n = list_count(src, p);  // bounded by the bytes left, so safe to reserve for
+      reserve_more(m_.corner_vertices, 3 * size_t(n));
+      reserve_more(m_.face_offsets, size_t(n));
       for (int64_t i = 0; i < n; ++i) {
         int64_t v = src.integer(p.type, "vertex index");
         if (v == -1 || (p.type == ScalarType::UInt32 && v == 0xFFFFFFFF)) {

@@ -29,6 +29,7 @@ CommitResult create_commit(Repository& repo, const CommitOptions& o, Progress* p
         continue;
       }
       if (w == WorkState::Modified) {
+        if (!loaded) loaded = read_work_file(repo.work_tree(), it->first);
         auto h = head.find(it->first);
         it->second = stage_file(t.store, t.chain, *loaded, h == head.end() ? std::nullopt : std::optional(h->second),
                                 it->second);

@@ -11,7 +11,6 @@
 namespace mvcs::vcs {
 namespace {
 
-constexpr size_t kInitialMap = size_t(1) << 30;
 constexpr const char* kTableNames[kTableCount] = {"objects", "refs", "index", "keyframes", "state"};
 
 [[noreturn]] void fail(const char* what, int rc) {
@@ -27,6 +26,7 @@ struct LmdbBackend::Env {
   MDB_env* env = nullptr;
   std::array<MDB_dbi, kTableCount> dbi{};
   std::filesystem::path dir;
+  size_t initial_map = 0;
   int lock_fd = -1;
   ~Env() {
     if (env) mdb_env_close(env);
@@ -159,12 +159,14 @@ class LmdbTransaction : public Transaction {
 void LmdbBackend::Env::open_env() {
   if (int rc = mdb_env_create(&env)) fail("creating the environment", rc);
   mdb_env_set_maxdbs(env, kTableCount + 2);
-  size_t map = kInitialMap;
+  size_t map = initial_map;
   std::error_code size_ec;
   auto size = std::filesystem::file_size(dir / "data.mdb", size_ec);
   if (!size_ec && size * 2 > map) map = size * 2;
   mdb_env_set_mapsize(env, map);
-  if (int rc = mdb_env_open(env, dir.c_str(), 0, 0644)) {
+  // NOTLS: read transactions are not tied to threads, so one thread may hold a reader
+  // while it writes (as a command that reads history before committing does).
+  if (int rc = mdb_env_open(env, dir.c_str(), MDB_NOTLS, 0644)) {
     mdb_env_close(env);
     env = nullptr;
     fail(("opening " + dir.string()).c_str(), rc);
@@ -191,12 +193,13 @@ void LmdbBackend::Env::open_env() {
   }
 }
 
-std::unique_ptr<LmdbBackend> LmdbBackend::open(const std::filesystem::path& dir, bool create) {
+std::unique_ptr<LmdbBackend> LmdbBackend::open(const std::filesystem::path& dir, bool create, size_t initial_map) {
   std::error_code ec;
   if (create) std::filesystem::create_directories(dir, ec);
   if (!std::filesystem::is_directory(dir)) throw StorageError("object store: no directory " + dir.string());
   auto env = std::make_shared<Env>();
   env->dir = dir;
+  env->initial_map = initial_map;
   env->lock_fd = ::open((dir / "open.lock").c_str(), O_RDWR | O_CREAT | O_CLOEXEC, 0644);
   if (env->lock_fd < 0 || ::flock(env->lock_fd, LOCK_SH) != 0)
     throw StorageError("object store: cannot lock " + (dir / "open.lock").string());

@@ -18,8 +18,11 @@ namespace mvcs::vcs {
 
 class LmdbBackend : public Backend {
  public:
-  // Opens (creating if `create`) the environment in `dir`.
-  static std::unique_ptr<LmdbBackend> open(const std::filesystem::path& dir, bool create);
+  static constexpr size_t kDefaultMap = size_t(1) << 30;
+  // Opens (creating if `create`) the environment in `dir`. The map starts at
+  // `initial_map` bytes (or twice the file) and doubles whenever it fills.
+  static std::unique_ptr<LmdbBackend> open(const std::filesystem::path& dir, bool create,
+                                           size_t initial_map = kDefaultMap);
   ~LmdbBackend() override;
   std::unique_ptr<Transaction> begin(bool write) override;
   // Every open holds a shared lock on DIR/open.lock; compaction needs it exclusively.

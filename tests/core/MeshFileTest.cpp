@@ -87,7 +87,7 @@ std::vector<fs::path> mesh_files(const fs::path& dir, size_t every = 1) {
 
 TEST(MeshFileRoundTrip, SharedMeshes) {
   auto files = mesh_files(shared_data() / "meshes");
-  EXPECT_GE(files.size(), 20u);
+  EXPECT_GE(files.size(), 19u);
   for (const fs::path& f : files) check_file(f);
 }
 

@@ -3,8 +3,13 @@
 // else, or allocate far beyond its size.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cstdio>
+#include <cstdlib>
+#include <cstring>
+#include <optional>
+#include <typeinfo>
 
 #include "core/MeshFile.h"
 #include "tests/core/MeshTestSupport.h"
@@ -155,7 +160,7 @@ void mutate(std::string& s, Rng& rng) {
                                   "\\\n", "\r\n", "1073741825", "2147483648"};
   static const char kBytes[] = {'\0', '\r', '\n', '\\', '#', '/', '-', '+', ' ', '\t', '.', 'e', '9', '\xFF'};
   size_t pos = rng.below(s.size() + 1);
-  switch (rng.below(9)) {
+  switch (rng.below(10)) {
     case 0:  // byte set to anything
       if (!s.empty()) s[rng.below(s.size())] = char(rng.next());
       break;
@@ -194,6 +199,14 @@ void mutate(std::string& s, Rng& rng) {
       if (s.size() >= 4) std::memcpy(&s[rng.below(s.size() - 3)], &w, 4);
       break;
     }
+    case 9: {  // a number near the start (where the counts are) replaced
+      size_t from = rng.below(std::min<size_t>(s.size(), 256) + 1);
+      size_t b = s.find_first_of("0123456789", from);
+      if (b == std::string::npos) break;
+      size_t e = s.find_first_not_of("0123456789", b);
+      s.replace(b, (e == std::string::npos ? s.size() : e) - b, kTokens[rng.below(std::size(kTokens))]);
+      break;
+    }
   }
 }
 
@@ -229,7 +242,16 @@ class AddressSpaceCap {
   bool active_ = false;
 };
 
+// MVCS_FUZZ_SCALE=N runs N times as many iterations with other seeds, for long runs.
+size_t fuzz_scale() {
+  const char* e = std::getenv("MVCS_FUZZ_SCALE");
+  return e && std::atoi(e) > 0 ? size_t(std::atoi(e)) : 1;
+}
+
 void fuzz(MeshFormat format, uint64_t seed, size_t iterations) {
+  const size_t scale = fuzz_scale();
+  iterations *= scale;
+  if (scale > 1) seed ^= uint64_t(scale) << 32;
   std::vector<Seed> inputs = seeds(format);
   ASSERT_FALSE(inputs.empty());
   for (const Seed& s : inputs) {
@@ -270,10 +292,10 @@ void fuzz(MeshFormat format, uint64_t seed, size_t iterations) {
   EXPECT_GT(refused, iterations / 20);
 }
 
-TEST(MeshFuzz, Obj) { fuzz(MeshFormat::Obj, 0x0B1Eull, 4000); }
-TEST(MeshFuzz, Off) { fuzz(MeshFormat::Off, 0x0FFull, 4000); }
-TEST(MeshFuzz, Ply) { fuzz(MeshFormat::Ply, 0x91Aull, 5000); }
-TEST(MeshFuzz, Stl) { fuzz(MeshFormat::Stl, 0x5717ull, 3000); }
+TEST(MeshFuzz, Obj) { fuzz(MeshFormat::Obj, 0x0B1Eull, 20000); }
+TEST(MeshFuzz, Off) { fuzz(MeshFormat::Off, 0x0FFull, 20000); }
+TEST(MeshFuzz, Ply) { fuzz(MeshFormat::Ply, 0x91Aull, 25000); }
+TEST(MeshFuzz, Stl) { fuzz(MeshFormat::Stl, 0x5717ull, 15000); }
 
 }  // namespace
 }  // namespace mvcs::core

@@ -193,6 +193,10 @@ TEST(ObjFormat, PolylinesNameAfterFaces) {
   EXPECT_EQ(m.polylines[1].group, 1u);
   // The polyline without an object must be written before the face that sets one.
   EXPECT_TRUE(round_trips(m));
+
+  Mesh first = obj("v 0 0 0\nvt 0 0\nl 1/1 1\nf 1/1 1 1\n");
+  EXPECT_EQ(first.polylines[0].texcoords, (Ids{0, kNone}));
+  EXPECT_EQ(first.corner_texcoords, (Ids{0, kNone, kNone}));
 }
 
 TEST(ObjFormat, CommentsAreKeptVerbatim) {
@@ -218,6 +222,9 @@ TEST(ObjFormat, LineContinuation) {
   EXPECT_EQ(m.corner_vertices, (Ids{0, 1, 2, 0, 1, 2}));
   EXPECT_EQ(m.names, (std::vector<std::string>{"a b"}));
   EXPECT_EQ(obj_error("v 0 0 0\nf 1 \\\n 1 0\n").line(), 2u);
+  Mesh lead = obj("\\\nv 1 2 3\n \\\n\\\n# joined comment\nv 4 5 6 \\");
+  EXPECT_EQ(lead.positions, (std::vector<double>{1, 2, 3, 4, 5, 6}));
+  EXPECT_EQ(lead.comments, (std::vector<std::string>{" joined comment"}));
   // A name ending in a backslash is written so that it does not continue.
   Mesh b = obj("v 0 0 0\ng a\\ \nf 1 1 1\n");
   EXPECT_EQ(b.names, (std::vector<std::string>{"a\\"}));

@@ -116,12 +116,14 @@ TEST(PlyFormat, AsciiIntegerPropertiesMustHoldIntegers) {
   EXPECT_FALSE(std::signbit(z.vertex_columns[0].values[0]));
   EXPECT_TRUE(round_trips(z));
   EXPECT_EQ(ply_error(head + "0 0 0 1 2\n").line(), 9u);  // trailing data
-  EXPECT_EQ(ply_error(head + "0 0 0\n").line(), 9u);      // truncated
+  EXPECT_EQ(ply_error(head + "0 0 0\n").line(), 3u);      // too short, known from the header
+  EXPECT_EQ(ply_error(head + "0 0 0      \n").line(), 9u);  // truncated
 }
 
 TEST(PlyFormat, BinaryFloatBitsSurvive) {
   for (bool big : {false, true}) {
-    Bytes d{big};
+    Bytes d;
+    d.big = big;
     const uint32_t snan = 0x7F800001u, qnan_payload = 0xFFC12345u, neg_zero = 0x80000000u;
     d.put(std::bit_cast<float>(snan)).put(std::bit_cast<float>(qnan_payload)).put(std::bit_cast<float>(neg_zero));
     d.put(1.5f).put(-2.0f).put(1e-45f);  // a subnormal

@@ -1,0 +1,32 @@
+#!/usr/bin/env bash
+# Commits the boxship snapshots one by one and shows the history with face counts.
+set -euo pipefail
+here=$(cd "$(dirname "$0")" && pwd)
+mvcs=$(realpath "${1:-build/mvcs}")
+dir=${2:-$(mktemp -d /tmp/mvcs-demo.XXXXXX)}
+export MVCS_AUTHOR_NAME=${MVCS_AUTHOR_NAME:-"Demo Artist"}
+export MVCS_AUTHOR_EMAIL=${MVCS_AUTHOR_EMAIL:-"artist@example.com"}
+
+mkdir -p "$dir" && cd "$dir"
+"$mvcs" init
+echo "Shipyard notes" > notes.txt
+messages=("Block out the hull" "Extrude the wings" "Add the cockpit" "Refine the engines" "Final details")
+i=0
+for snapshot in "$here"/boxship/*.obj; do
+  cp "$snapshot" ship.obj
+  "$mvcs" add ship.obj notes.txt
+  "$mvcs" commit -q -m "${messages[$i]}"
+  i=$((i + 1))
+done
+"$mvcs" tag -m "First complete ship" v1.0
+echo
+echo "\$ mvcs log --stat -n 3"
+"$mvcs" log --stat -n 3
+echo
+echo "\$ mvcs log --oneline"
+"$mvcs" log --oneline
+echo
+echo "\$ mvcs fsck"
+"$mvcs" fsck
+echo
+echo "Repository left in $dir"

@@ -1,0 +1,86 @@
+// Freezes docs/format.md. The expected values of the hash tests were computed
+// independently from the spec (Python's hashlib and struct); the snapshot bytes are
+// frozen from the first implementation and must never change within format version 1.
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "core/MeshFile.h"
+#include "objects/ByteReader.h"
+#include "objects/ByteWriter.h"
+#include "objects/ContentHash.h"
+#include "objects/MeshRecords.h"
+#include "objects/MeshSnapshot.h"
+
+namespace mvcs::objects {
+namespace {
+
+std::string hex(std::string_view bytes) {
+  static const char* d = "0123456789abcdef";
+  std::string s;
+  for (unsigned char c : bytes) {
+    s += d[c >> 4];
+    s += d[c & 15];
+  }
+  return s;
+}
+
+std::string hex(const FaceHash& h) { return hex(std::string_view(reinterpret_cast<const char*>(h.data()), h.size())); }
+
+const char* kTwoTriangles =
+    "OFF\n4 2 5\n 0.0 0.0 0.0\n 1.0 0.0 0.0\n 1.0 1.0 1.0\n 2.0 1.0 0.0\n 3 0 1 2\n 3 1 3 2\n";
+
+TEST(GoldenFormat, ObjectIdIsSha256OfTypedPrefixAndBytes) {
+  EXPECT_EQ(hash_object(ObjectType::Blob, "hello").hex(),
+            "126390d95696a34c5198cace31e370cb9fd14442e4607f17ed2e257f8480b7c7");
+}
+
+TEST(GoldenFormat, DecimalIsShortestMantissaAndExponent) {
+  ByteWriter w;
+  w.decimal(0.499);
+  EXPECT_EQ(hex(w.bytes()), "06e607");  // zigzag(-3)+1 = 6; zigzag(499) = 998
+  ByteWriter escape;
+  escape.decimal(-0.0);
+  EXPECT_EQ(hex(escape.bytes()), "000000000000000080");
+}
+
+TEST(GoldenFormat, DecimalRoundTripsEveryKindOfDouble) {
+  for (double x : {0.0, -0.0, 1.0, -2.5, 0.1, 1e-300, 5e-324, 1.7976931348623157e308, 123456789.123456789,
+                   std::nan(""), -std::numeric_limits<double>::infinity(), 3.14159265358979}) {
+    ByteWriter w;
+    w.decimal(x);
+    ByteReader r(w.bytes(), "test");
+    double y = r.decimal();
+    EXPECT_EQ(std::bit_cast<uint64_t>(x), std::bit_cast<uint64_t>(y)) << x;
+  }
+}
+
+TEST(GoldenFormat, FaceHashFollowsTheSpec) {
+  core::Mesh m = core::read_mesh(kTwoTriangles, core::MeshFormat::Off, "two.off");
+  RecordTable faces = face_records(m);
+  ASSERT_EQ(faces.size(), 2u);
+  EXPECT_EQ(hex(face_hash(faces[0])), "d82b72be8d10ea7d236bfca396458f17");
+  // Face 1 is (1,0,0) (2,1,0) (1,1,1); bytewise, 2.0's little-endian bits sort before
+  // 1.0's, so its canonical rotation starts at (2,1,0).
+  EXPECT_EQ(canonical_rotation(m, 1), 1u);
+  EXPECT_EQ(hex(face_hash(faces[1])), "b8ce24b54f20a54fa5c6d64df0702d79");
+}
+
+TEST(GoldenFormat, FaceIdentityIgnoresRotationNotWinding) {
+  core::Mesh a = core::read_mesh("OFF\n3 1 0\n0 0 0\n1 0 0\n0 1 0\n3 0 1 2\n", core::MeshFormat::Off, "a");
+  core::Mesh rotated = core::read_mesh("OFF\n3 1 0\n1 0 0\n0 1 0\n0 0 0\n3 2 0 1\n", core::MeshFormat::Off, "b");
+  core::Mesh flipped = core::read_mesh("OFF\n3 1 0\n0 0 0\n1 0 0\n0 1 0\n3 0 2 1\n", core::MeshFormat::Off, "c");
+  EXPECT_EQ(face_records(a)[0], face_records(rotated)[0]);
+  EXPECT_NE(face_records(a)[0], face_records(flipped)[0]);
+}
+
+TEST(GoldenFormat, SnapshotBytesAndContentIdAreFrozen) {
+  core::Mesh m = core::read_mesh(kTwoTriangles, core::MeshFormat::Off, "two.off");
+  std::string bytes = encode_snapshot(m);
+  EXPECT_EQ(hex(bytes), "02000002034f464601350000000100000000000004000002060100010001000102010001000102010201020104010201000303000202010401");
+  EXPECT_EQ(mesh_content_id(m).hex(), "f1a15a083a3213908f81ee45773e691766896589bfbb7462c741435d6171c49e");
+  EXPECT_EQ(decode_snapshot(bytes), m);
+}
+
+}  // namespace
+}  // namespace mvcs::objects

@@ -1,0 +1,177 @@
+// Everyday repository operations through the library, on the LMDB store and on the
+// in-memory store alike.
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+#include <iterator>
+
+#include "core/MeshFile.h"
+#include "vcs/Add.h"
+#include "vcs/Branches.h"
+#include "vcs/Checkout.h"
+#include "vcs/CreateCommit.h"
+#include "vcs/Error.h"
+#include "vcs/Fsck.h"
+#include "vcs/Gc.h"
+#include "vcs/Log.h"
+#include "vcs/Remove.h"
+#include "vcs/Repository.h"
+#include "vcs/Status.h"
+
+namespace mvcs::vcs {
+namespace {
+namespace fs = std::filesystem;
+
+std::string slurp(const fs::path& p) {
+  std::ifstream in(p, std::ios::binary);
+  return std::string(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
+}
+
+fs::path boxship(int i) {
+  char name[32];
+  std::snprintf(name, sizeof name, "%04d.obj", i);
+  return fs::path(MVCS_SHARED_DIR) / "data/workflows/boxship" / name;
+}
+
+class RepositoryFlow : public ::testing::TestWithParam<bool> {
+ protected:
+  void SetUp() override {
+    work_ = fs::temp_directory_path() / ("mvcs-flow-" + std::to_string(::getpid()) + "-" + std::to_string(GetParam()) +
+                                         "-" + ::testing::UnitTest::GetInstance()->current_test_info()->name());
+    fs::remove_all(work_);
+    fs::create_directories(work_);
+    repo_.emplace(GetParam() ? Repository::init(work_) : Repository::in_memory(work_));
+  }
+  void TearDown() override {
+    repo_.reset();
+    fs::remove_all(work_);
+  }
+  objects::ObjectId commit(const std::string& msg) {
+    CommitOptions o;
+    o.message = msg;
+    o.author = o.committer = {"Tester", "t@example.com", 1700000000, 0};
+    o.all = true;
+    return create_commit(*repo_, o).id;
+  }
+  void put(const std::string& path, const fs::path& from) { fs::copy_file(from, work_ / path, fs::copy_options::overwrite_existing); }
+  core::Mesh mesh_at(const std::string& path) {
+    return core::read_mesh(slurp(work_ / path), core::MeshFormat::Obj, path);
+  }
+  core::Mesh mesh_of(const fs::path& p) { return core::read_mesh(slurp(p), core::MeshFormat::Obj, p.string()); }
+
+  fs::path work_;
+  std::optional<Repository> repo_;
+};
+
+TEST_P(RepositoryFlow, CommitsCountFacesByIdentityAndLogShowsThem) {
+  put("ship.obj", boxship(100));
+  add(*repo_, {""});
+  commit("first");
+  put("ship.obj", boxship(101));
+  Status s = status(*repo_);
+  ASSERT_EQ(s.unstaged.size(), 1u);
+  EXPECT_TRUE(s.unstaged[0].mesh);
+  EXPECT_GT(s.unstaged[0].faces_added, 0u);
+  commit("second");
+  LogOptions lo;
+  lo.with_changes = true;
+  auto entries = log(*repo_, lo);
+  ASSERT_EQ(entries.size(), 2u);
+  EXPECT_EQ(entries[0].commit.message, "second\n");
+  ASSERT_EQ(entries[0].changes.size(), 1u);
+  EXPECT_EQ(entries[0].changes[0].faces_added, s.unstaged[0].faces_added);
+  EXPECT_EQ(entries[0].changes[0].faces_deleted, s.unstaged[0].faces_deleted);
+  EXPECT_TRUE(status(*repo_).clean());
+}
+
+TEST_P(RepositoryFlow, SwitchRestoresEachBranchExactly) {
+  put("ship.obj", boxship(50));
+  add(*repo_, {""});
+  commit("base");
+  create_branch(*repo_, "feature", "HEAD");
+  switch_to(*repo_, "feature", false, false, std::nullopt);
+  put("ship.obj", boxship(200));
+  commit("feature work");
+  switch_to(*repo_, "main", false, false, std::nullopt);
+  EXPECT_EQ(mesh_at("ship.obj"), mesh_of(boxship(50)));
+  switch_to(*repo_, "feature", false, false, std::nullopt);
+  EXPECT_EQ(mesh_at("ship.obj"), mesh_of(boxship(200)));
+  EXPECT_TRUE(status(*repo_).clean());
+}
+
+TEST_P(RepositoryFlow, SwitchRefusesToOverwriteLocalChanges) {
+  put("ship.obj", boxship(10));
+  add(*repo_, {""});
+  commit("base");
+  create_branch(*repo_, "other", "HEAD");
+  put("ship.obj", boxship(20));
+  commit("main moves on");
+  put("ship.obj", boxship(30));  // uncommitted
+  try {
+    switch_to(*repo_, "other", false, false, std::nullopt);
+    FAIL() << "switch overwrote local changes";
+  } catch (const Error& e) {
+    EXPECT_EQ(e.code(), ErrorCode::WouldOverwrite);
+    EXPECT_NE(std::string(e.what()).find("ship.obj"), std::string::npos);
+  }
+  EXPECT_EQ(mesh_at("ship.obj"), mesh_of(boxship(30)));
+  EXPECT_EQ(repo_->begin(false)->get(Table::Refs, "HEAD"), "ref: refs/heads/main");
+}
+
+TEST_P(RepositoryFlow, ABadMeshLeavesTheRepositoryAsItWas) {
+  put("ship.obj", boxship(10));
+  add(*repo_, {""});
+  commit("base");
+  { std::ofstream(work_ / "bad.obj") << "v 0 0 0\nf 1 2 3\n"; }
+  put("ship.obj", boxship(11));
+  EXPECT_THROW(add(*repo_, {""}), Error);
+  Status s = status(*repo_);
+  EXPECT_TRUE(s.staged.empty()) << "nothing may be staged when one file fails";
+  EXPECT_TRUE(fsck(*repo_).problems.empty());
+}
+
+TEST_P(RepositoryFlow, RemoveAndRestore) {
+  put("a.obj", boxship(5));
+  { std::ofstream(work_ / "notes.txt") << "hello\n"; }
+  add(*repo_, {""});
+  commit("two files");
+  remove(*repo_, {"notes.txt"}, {});
+  EXPECT_FALSE(fs::exists(work_ / "notes.txt"));
+  RestoreOptions staged_from_head;
+  staged_from_head.staged = true;
+  staged_from_head.worktree = true;
+  restore(*repo_, {"notes.txt"}, staged_from_head);
+  EXPECT_EQ(slurp(work_ / "notes.txt"), "hello\n");
+  EXPECT_TRUE(status(*repo_).clean());
+}
+
+TEST_P(RepositoryFlow, LongHistoryUsesKeyframesAndSurvivesGc) {
+  std::vector<objects::ObjectId> commits;
+  for (int i = 0; i <= 60; i += 2) {
+    put("ship.obj", boxship(i));
+    if (i == 0) add(*repo_, {""});
+    commits.push_back(commit("step " + std::to_string(i)));
+  }
+  FsckReport before = fsck(*repo_);
+  EXPECT_TRUE(before.problems.empty()) << before.problems[0];
+  EXPECT_EQ(before.mesh_versions, commits.size());
+  EXPECT_GE(before.keyframes, 1u) << "a keyframe every 16 versions";
+  GcReport g = gc(*repo_);
+  EXPECT_EQ(g.objects_removed, 0u);
+  FsckReport after = fsck(*repo_);
+  EXPECT_TRUE(after.problems.empty());
+  for (size_t k = 0; k < commits.size(); k += 7) {
+    RestoreOptions o;
+    o.source = commits[k].hex();
+    o.staged = true;
+    restore(*repo_, {"ship.obj"}, o);
+    EXPECT_EQ(mesh_at("ship.obj"), mesh_of(boxship(int(2 * k)))) << k;
+  }
+}
+
+INSTANTIATE_TEST_SUITE_P(Stores, RepositoryFlow, ::testing::Values(true, false),
+                         [](const auto& info) { return info.param ? "lmdb" : "memory"; });
+
+}  // namespace
+}  // namespace mvcs::vcs
