@@ -113,17 +113,24 @@ bool copies_exactly(const Mesh& parent, uint32_t p, const Mesh& child, uint32_t 
   return true;
 }
 
-// Matching only makes sense where records of both meshes have the same layout.
-std::vector<uint32_t> match_table(bool comparable, const RecordTable& parent, const RecordTable& child) {
-  if (!comparable) return std::vector<uint32_t>(child.size(), kUnmatched);
-  return match_records(parent, child);
+// Matching only makes sense where records of both meshes have the same layout, and
+// costs nothing where one side is empty (a first version).
+std::vector<uint32_t> match_table(bool comparable, const Mesh& parent, const Mesh& child, size_t parent_count,
+                                  size_t child_count, std::vector<RecordKey> (*keys)(const Mesh&)) {
+  if (!comparable || parent_count == 0 || child_count == 0) return std::vector<uint32_t>(child_count, kUnmatched);
+  return match_records(keys(parent), keys(child));
 }
 
-void copy_values(Column& dst, const Column& src, size_t i) {
-  if (!src.is_list) { dst.values.push_back(src.values[i]); return; }
-  dst.values.insert(dst.values.end(), src.values.begin() + src.offsets[i],
-                    src.values.begin() + src.offsets[i + 1]);
-  dst.offsets.push_back(uint32_t(dst.values.size()));
+// Appends records [first, first+count) of a column.
+void copy_values(Column& dst, const Column& src, size_t first, size_t count) {
+  if (!src.is_list) {
+    dst.values.insert(dst.values.end(), src.values.begin() + first, src.values.begin() + first + count);
+    return;
+  }
+  uint32_t base = uint32_t(dst.values.size()) - src.offsets[first];
+  dst.values.insert(dst.values.end(), src.values.begin() + src.offsets[first],
+                    src.values.begin() + src.offsets[first + count]);
+  for (size_t i = first + 1; i <= first + count; ++i) dst.offsets.push_back(src.offsets[i] + base);
 }
 
 struct FaceMaps {
@@ -138,26 +145,39 @@ uint32_t through(const std::vector<uint32_t>* map, uint32_t i) {
   return i < map->size() ? (*map)[i] : kNone;
 }
 
-// Appends face f of `src` to `dst`, translating indices by `maps`; `fields` are dst's.
-void append_face(Mesh& dst, const Mesh& src, uint32_t f, const FaceMaps& maps, uint8_t fields) {
-  for (uint32_t c = src.face_offsets[f]; c < src.face_offsets[f + 1]; ++c) {
+// Appends faces [first, first+count) of `src` to `dst`, translating indices by `maps`;
+// `fields` are dst's. Array by array, so long copy runs cost little more than memcpy.
+void append_faces(Mesh& dst, const Mesh& src, uint32_t first, uint32_t count, const FaceMaps& maps, uint8_t fields) {
+  if (count == 0) return;
+  uint32_t c0 = src.face_offsets[first], c1 = src.face_offsets[first + count];
+  uint32_t shift = uint32_t(dst.corner_vertices.size()) - c0;
+  for (uint32_t f = first + 1; f <= first + count; ++f) dst.face_offsets.push_back(src.face_offsets[f] + shift);
+  size_t at = dst.corner_vertices.size();
+  dst.corner_vertices.resize(at + (c1 - c0));
+  for (uint32_t c = c0; c < c1; ++c) {
     uint32_t v = through(maps.vertices, src.corner_vertices[c]);
     if (v == kNone) throw CorruptObject("mesh delta: copies a face whose vertex was not kept");
-    dst.corner_vertices.push_back(v);
-    if (fields & MeshRecordCodec::kCornerTexcoords)
-      dst.corner_texcoords.push_back(
-          src.corner_texcoords.empty() ? kNone : through(maps.texcoords, src.corner_texcoords[c]));
-    if (fields & MeshRecordCodec::kCornerNormals)
-      dst.corner_normals.push_back(
-          src.corner_normals.empty() ? kNone : through(maps.normals, src.corner_normals[c]));
+    dst.corner_vertices[at + (c - c0)] = v;
   }
-  dst.face_offsets.push_back(uint32_t(dst.corner_vertices.size()));
-  for (size_t k = 0; k < dst.face_columns.size(); ++k)
-    copy_values(dst.face_columns[k], src.face_columns[k], f);
+  auto corners = [&](uint8_t bit, std::vector<uint32_t>& d, const std::vector<uint32_t>& s,
+                     const std::vector<uint32_t>* map) {
+    if (!(fields & bit)) return;
+    if (s.empty()) {
+      d.insert(d.end(), c1 - c0, kNone);
+      return;
+    }
+    for (uint32_t c = c0; c < c1; ++c) d.push_back(through(map, s[c]));
+  };
+  corners(MeshRecordCodec::kCornerTexcoords, dst.corner_texcoords, src.corner_texcoords, maps.texcoords);
+  corners(MeshRecordCodec::kCornerNormals, dst.corner_normals, src.corner_normals, maps.normals);
+  for (size_t k = 0; k < dst.face_columns.size(); ++k) copy_values(dst.face_columns[k], src.face_columns[k], first, count);
   auto state = [&](uint8_t bit, std::vector<uint32_t>& d, const std::vector<uint32_t>& s, bool names) {
     if (!(fields & bit)) return;
-    uint32_t x = s.empty() ? (names ? kNone : 0) : s[f];
-    d.push_back(names ? through(maps.names, x) : x);
+    if (s.empty()) {
+      d.insert(d.end(), count, names ? kNone : 0);
+      return;
+    }
+    for (uint32_t f = first; f < first + count; ++f) d.push_back(names ? through(maps.names, s[f]) : s[f]);
   };
   state(MeshRecordCodec::kObjects, dst.face_objects, src.face_objects, true);
   state(MeshRecordCodec::kGroups, dst.face_groups, src.face_groups, true);
@@ -165,11 +185,11 @@ void append_face(Mesh& dst, const Mesh& src, uint32_t f, const FaceMaps& maps, u
   state(MeshRecordCodec::kSmoothing, dst.face_smoothing, src.face_smoothing, false);
 }
 
-void append_vertex(Mesh& dst, const Mesh& src, size_t v) {
-  dst.positions.insert(dst.positions.end(), src.positions.begin() + 3 * v,
-                       src.positions.begin() + 3 * v + 3);
+void append_vertices(Mesh& dst, const Mesh& src, size_t first, size_t count) {
+  dst.positions.insert(dst.positions.end(), src.positions.begin() + 3 * first,
+                       src.positions.begin() + 3 * (first + count));
   for (size_t k = 0; k < dst.vertex_columns.size(); ++k)
-    copy_values(dst.vertex_columns[k], src.vertex_columns[k], v);
+    copy_values(dst.vertex_columns[k], src.vertex_columns[k], first, count);
 }
 
 size_t runs_total(const std::vector<Run>& runs) {
@@ -283,9 +303,10 @@ MeshDelta compute_delta(const Mesh* parent, const Mesh& child, std::optional<Obj
   d.added = header_of(child);
 
   bool vertices_comparable = same_schema(p.vertex_columns, child.vertex_columns);
-  auto vmatch = match_table(vertices_comparable, vertex_records(p), vertex_records(child));
-  auto tmatch = match_table(p.texcoord_dim == child.texcoord_dim, texcoord_records(p), texcoord_records(child));
-  auto nmatch = match_table(true, normal_records(p), normal_records(child));
+  auto vmatch = match_table(vertices_comparable, p, child, p.vertex_count(), child.vertex_count(), vertex_keys);
+  auto tmatch = match_table(p.texcoord_dim == child.texcoord_dim, p, child, p.texcoord_count(),
+                            child.texcoord_count(), texcoord_keys);
+  auto nmatch = match_table(true, p, child, p.normal_count(), child.normal_count(), normal_keys);
   d.vertex_runs = runs_of(vmatch);
   d.texcoord_runs = runs_of(tmatch);
   d.normal_runs = runs_of(nmatch);
@@ -294,7 +315,7 @@ MeshDelta compute_delta(const Mesh* parent, const Mesh& child, std::optional<Obj
   auto nmap = parent_to_child(d.normal_runs, p.normal_count());
 
   bool faces_comparable = same_schema(p.face_columns, child.face_columns);
-  auto fmatch = match_table(faces_comparable, face_records(p), face_records(child));
+  auto fmatch = match_table(faces_comparable, p, child, p.face_count(), child.face_count(), face_keys);
   d.face_runs = runs_of(fmatch);
   size_t kept = 0;
   for (uint32_t c = 0; c < fmatch.size(); ++c) {
@@ -305,7 +326,7 @@ MeshDelta compute_delta(const Mesh* parent, const Mesh& child, std::optional<Obj
   d.faces_added = child.face_count() - kept;
   d.faces_deleted = p.face_count() - kept;
 
-  for (uint32_t v : added_indices(vmatch)) append_vertex(d.added, child, v);
+  for (uint32_t v : added_indices(vmatch)) append_vertices(d.added, child, v, 1);
   for (uint32_t t : added_indices(tmatch))
     d.added.texcoords.insert(d.added.texcoords.end(), child.texcoords.begin() + size_t(t) * child.texcoord_dim,
                              child.texcoords.begin() + (size_t(t) + 1) * child.texcoord_dim);
@@ -314,7 +335,7 @@ MeshDelta compute_delta(const Mesh* parent, const Mesh& child, std::optional<Obj
                            child.normals.begin() + size_t(n) * 3 + 3);
   auto new_faces = added_indices(fmatch);
   new_faces.insert(new_faces.end(), d.override_faces.begin(), d.override_faces.end());
-  for (uint32_t f : new_faces) append_face(d.added, child, f, {}, d.child_fields);
+  for (uint32_t f : new_faces) append_faces(d.added, child, f, 1, {}, d.child_fields);
   return d;
 }
 
@@ -334,13 +355,13 @@ Mesh apply_delta(const Mesh* parent, const MeshDelta& d) {
     for (const Run& r : d.vertex_runs) {
       if (r.added) {
         if (next + r.length > a.vertex_count()) throw CorruptObject("mesh delta: too few new vertices");
-        for (uint32_t i = 0; i < r.length; ++i) append_vertex(child, a, next + i);
+        append_vertices(child, a, next, r.length);
         next += r.length;
       } else {
         if (!same) throw CorruptObject("mesh delta: copies vertices across a schema change");
         if (uint64_t(r.parent_start) + r.length > p.vertex_count())
           throw CorruptObject("mesh delta: copies vertices the base does not have");
-        for (uint32_t i = 0; i < r.length; ++i) append_vertex(child, p, r.parent_start + i);
+        append_vertices(child, p, r.parent_start, r.length);
       }
     }
   }
@@ -364,23 +385,35 @@ Mesh apply_delta(const Mesh* parent, const MeshDelta& d) {
   size_t new_count = runs_added(d.face_runs);
   if (new_count + d.override_faces.size() != a.face_count())
     throw CorruptObject("mesh delta: face records do not match its runs");
+  child.face_offsets.reserve(d.parent.faces + a.face_count() + 1);
+  child.corner_vertices.reserve(p.corner_count() + a.corner_count());
   size_t next_new = 0, next_override = 0;
-  uint32_t c = 0;
+  uint32_t c = 0;  // child index of the run's first face
   for (const Run& r : d.face_runs) {
-    for (uint32_t i = 0; i < r.length; ++i, ++c) {
-      if (r.added) {
-        append_face(child, a, uint32_t(next_new++), {}, d.child_fields);
-        continue;
-      }
-      if (next_override < d.override_faces.size() && d.override_faces[next_override] == c) {
-        append_face(child, a, uint32_t(new_count + next_override++), {}, d.child_fields);
-        continue;
-      }
-      if (!faces_same) throw CorruptObject("mesh delta: copies faces across a schema change");
-      if (uint64_t(r.parent_start) + i >= p.face_count())
-        throw CorruptObject("mesh delta: copies faces the base does not have");
-      append_face(child, p, r.parent_start + i, maps, d.child_fields);
+    if (r.added) {
+      append_faces(child, a, uint32_t(next_new), r.length, {}, d.child_fields);
+      next_new += r.length;
+      c += r.length;
+      continue;
     }
+    if (!faces_same) throw CorruptObject("mesh delta: copies faces across a schema change");
+    if (uint64_t(r.parent_start) + r.length > p.face_count())
+      throw CorruptObject("mesh delta: copies faces the base does not have");
+    // Copy the run in stretches between its override faces.
+    uint32_t done = 0;
+    while (done < r.length) {
+      uint32_t stop = r.length;
+      if (next_override < d.override_faces.size() && d.override_faces[next_override] < c + r.length)
+        stop = d.override_faces[next_override] - c;
+      if (stop < done) throw CorruptObject("mesh delta: override faces out of order");
+      append_faces(child, p, r.parent_start + done, stop - done, maps, d.child_fields);
+      done = stop;
+      if (done < r.length) {
+        append_faces(child, a, uint32_t(new_count + next_override++), 1, {}, d.child_fields);
+        ++done;
+      }
+    }
+    c += r.length;
   }
   if (next_override != d.override_faces.size()) throw CorruptObject("mesh delta: stray override");
   if (std::string problem = core::mesh_problem(child); !problem.empty())

@@ -103,48 +103,49 @@ class FaceRecordBuilder {
 
 }  // namespace
 
-RecordTable face_records(const Mesh& m) {
-  RecordTable t;
-  t.offsets.reserve(m.face_count() + 1);
-  t.bytes.reserve(m.corner_count() * 26 + m.face_count() * 8);
+std::string face_record(const Mesh& m, size_t f) {
+  std::string out;
+  FaceRecordBuilder(m).append(out, f);
+  return out;
+}
+
+std::vector<RecordKey> face_keys(const Mesh& m) {
+  std::vector<RecordKey> keys(m.face_count());
   FaceRecordBuilder b(m);
-  for (size_t f = 0; f < m.face_count(); ++f) {
-    b.append(t.bytes, f);
-    t.end_record();
+  std::string record;
+  for (size_t f = 0; f < keys.size(); ++f) {
+    record.clear();
+    b.append(record, f);
+    keys[f] = record_key(record);
   }
-  return t;
+  return keys;
 }
 
 uint32_t canonical_rotation(const Mesh& m, size_t f) { return FaceRecordBuilder(m).rotation(f); }
 
-RecordTable vertex_records(const Mesh& m) {
-  RecordTable t;
-  size_t n = m.vertex_count();
-  t.offsets.reserve(n + 1);
-  t.bytes.reserve(n * 24);
-  for (size_t v = 0; v < n; ++v) {
-    for (int k = 0; k < 3; ++k) put_f64(t.bytes, m.positions[3 * v + k]);
-    for (const auto& col : m.vertex_columns) put_column_value(t.bytes, col, v);
-    t.end_record();
+std::vector<RecordKey> vertex_keys(const Mesh& m) {
+  std::vector<RecordKey> keys(m.vertex_count());
+  std::string record;
+  for (size_t v = 0; v < keys.size(); ++v) {
+    record.clear();
+    for (int k = 0; k < 3; ++k) put_f64(record, m.positions[3 * v + k]);
+    for (const auto& col : m.vertex_columns) put_column_value(record, col, v);
+    keys[v] = record_key(record);
   }
-  return t;
+  return keys;
 }
 
 namespace {
-RecordTable fixed_records(const std::vector<double>& values, size_t dim) {
-  RecordTable t;
-  size_t n = dim ? values.size() / dim : 0;
-  t.offsets.reserve(n + 1);
-  for (size_t i = 0; i < n; ++i) {
-    for (size_t k = 0; k < dim; ++k) put_f64(t.bytes, values[i * dim + k]);
-    t.end_record();
-  }
-  return t;
+std::vector<RecordKey> pool_keys(const std::vector<double>& values, size_t dim) {
+  std::vector<RecordKey> keys(dim ? values.size() / dim : 0);
+  for (size_t i = 0; i < keys.size(); ++i)
+    keys[i] = record_key(std::string_view(reinterpret_cast<const char*>(values.data() + i * dim), dim * sizeof(double)));
+  return keys;
 }
 }  // namespace
 
-RecordTable texcoord_records(const Mesh& m) { return fixed_records(m.texcoords, m.texcoord_dim); }
-RecordTable normal_records(const Mesh& m) { return fixed_records(m.normals, 3); }
+std::vector<RecordKey> texcoord_keys(const Mesh& m) { return pool_keys(m.texcoords, m.texcoord_dim); }
+std::vector<RecordKey> normal_keys(const Mesh& m) { return pool_keys(m.normals, 3); }
 
 FaceHash face_hash(std::string_view face_record) {
   ObjectId full = sha256(face_record);

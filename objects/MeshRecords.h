@@ -12,20 +12,26 @@
 #include <cstdint>
 #include <string_view>
 
+#include <string>
+#include <vector>
+
 #include "core/Mesh.h"
-#include "objects/RecordTable.h"
+#include "objects/RecordKey.h"
 
 namespace mvcs::objects {
 
 using FaceHash = std::array<uint8_t, 16>;
 
-// One record per face, in face order.
-RecordTable face_records(const core::Mesh& m);
-// One record per vertex: position bits and vertex column values.
-RecordTable vertex_records(const core::Mesh& m);
-// One record per texcoord / normal pool entry: the value bits.
-RecordTable texcoord_records(const core::Mesh& m);
-RecordTable normal_records(const core::Mesh& m);
+// The record of face f.
+std::string face_record(const core::Mesh& m, size_t f);
+
+// Keys of every face's record, in face order.
+std::vector<RecordKey> face_keys(const core::Mesh& m);
+// Keys of every vertex's record (position bits, then vertex column values).
+std::vector<RecordKey> vertex_keys(const core::Mesh& m);
+// Keys of every texcoord / normal pool entry (the value bits).
+std::vector<RecordKey> texcoord_keys(const core::Mesh& m);
+std::vector<RecordKey> normal_keys(const core::Mesh& m);
 
 // The first corner of face f in canonical order (0 <= result < face_size(f)).
 uint32_t canonical_rotation(const core::Mesh& m, size_t f);

@@ -29,7 +29,7 @@ std::optional<FileEntry> as_file(const std::optional<IndexEntry>& e) {
 
 // Writes a stored file into the work tree and returns its index entry.
 IndexEntry write_entry(Repository& repo, RepoTransaction& t, const std::string& path, const FileEntry& f) {
-  std::string bytes = f.kind == EntryKind::Mesh ? mesh_file_bytes(t.chain.load(f.id))
+  std::string bytes = f.kind == EntryKind::Mesh ? mesh_file_bytes(*t.chain.load(f.id))
                                                 : t.store.read(f.id, objects::ObjectType::Blob).bytes;
   std::filesystem::path file = repo.work_tree() / path;
   std::error_code ec;

@@ -14,13 +14,13 @@ namespace {
 constexpr size_t kCacheSize = 3;
 }
 
-const core::Mesh* MeshChain::cached(const ObjectId& id) const {
+std::shared_ptr<const core::Mesh> MeshChain::cached(const ObjectId& id) const {
   for (const auto& [k, m] : cache_)
-    if (k == id) return &m;
+    if (k == id) return m;
   return nullptr;
 }
 
-void MeshChain::remember(const ObjectId& id, core::Mesh mesh) {
+void MeshChain::remember(const ObjectId& id, std::shared_ptr<const core::Mesh> mesh) {
   for (auto it = cache_.begin(); it != cache_.end(); ++it)
     if (it->first == id) {
       cache_.erase(it);
@@ -41,20 +41,18 @@ void MeshChain::write_keyframe(const ObjectId& delta, const core::Mesh& mesh) {
   store_.transaction().put(Table::Keyframes, delta.raw(), snap.raw());
 }
 
-core::Mesh MeshChain::load(const ObjectId& id, bool verify) {
-  if (const core::Mesh* m = cached(id)) return *m;
+std::shared_ptr<const core::Mesh> MeshChain::load(const ObjectId& id, bool verify) {
+  if (auto m = cached(id)) return m;
   // Walk back to a mesh we already have: cached, keyframed, or the empty mesh.
   std::vector<std::pair<ObjectId, objects::MeshDelta>> chain;
-  std::optional<core::Mesh> start;
+  std::shared_ptr<const core::Mesh> mesh;
   std::optional<ObjectId> cur = id;
   while (cur) {
-    if (const core::Mesh* m = cached(*cur)) {
-      start = *m;
-      break;
-    }
+    if ((mesh = cached(*cur))) break;
     if (!verify) {
       if (auto snap = keyframe(*cur)) {
-        start = objects::decode_snapshot(store_.read(*snap, ObjectType::MeshSnapshot).bytes);
+        mesh = std::make_shared<const core::Mesh>(
+            objects::decode_snapshot(store_.read(*snap, ObjectType::MeshSnapshot).bytes));
         break;
       }
     }
@@ -64,32 +62,27 @@ core::Mesh MeshChain::load(const ObjectId& id, bool verify) {
     if (chain.size() > (1u << 24)) throw objects::CorruptObject("mesh delta chain does not end");
     cur = base;
   }
-  core::Mesh mesh = start ? std::move(*start) : core::Mesh{};
-  bool have = start.has_value();
   for (auto it = chain.rbegin(); it != chain.rend(); ++it) {
-    mesh = objects::apply_delta(have ? &mesh : nullptr, it->second);
-    have = true;
-    if (verify && objects::mesh_content_id(mesh) != it->second.result)
+    mesh = std::make_shared<const core::Mesh>(objects::apply_delta(mesh.get(), it->second));
+    if (verify && objects::mesh_content_id(*mesh) != it->second.result)
       throw objects::CorruptObject("mesh delta " + it->first.hex() + " does not rebuild its content " +
                                    it->second.result.hex());
-    if (std::next(it) != chain.rend()) remember(it->first, mesh);
   }
   remember(id, mesh);
   return mesh;
 }
 
 StoredMesh MeshChain::store(const core::Mesh& mesh, const ObjectId& content, const std::optional<ObjectId>& base) {
-  std::optional<core::Mesh> parent;
+  std::shared_ptr<const core::Mesh> parent;
   uint64_t depth = 0;
   if (base) {
     parent = load(*base);
     depth = store_.delta_summary(*base).depth;
   }
-  objects::MeshDelta d = objects::compute_delta(parent ? &*parent : nullptr, mesh, base, depth);
+  objects::MeshDelta d = objects::compute_delta(parent.get(), mesh, base, depth);
   d.result = content;
   ObjectId id = store_.put(ObjectType::MeshDelta, objects::encode_delta(d));
   if (d.depth % uint64_t(settings_.keyframe_interval) == 0 && !keyframe(id)) write_keyframe(id, mesh);
-  remember(id, mesh);
   return {id, content, d.faces_added, d.faces_deleted};
 }
 

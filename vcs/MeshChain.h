@@ -9,6 +9,7 @@
 #pragma once
 
 #include <list>
+#include <memory>
 #include <optional>
 #include <utility>
 
@@ -29,9 +30,10 @@ class MeshChain {
  public:
   MeshChain(ObjectStore& store, const RepositorySettings& settings) : store_(store), settings_(settings) {}
 
-  // The mesh a delta produces. Raises Error(MissingObject) or CorruptObject; with
-  // `verify`, also CorruptObject when a rebuilt mesh's content id is not the delta's.
-  core::Mesh load(const objects::ObjectId& delta, bool verify = false);
+  // The mesh a delta produces, shared with the chain's cache (valid as long as the
+  // caller holds it). Raises Error(MissingObject) or CorruptObject; with `verify`, also
+  // CorruptObject when a rebuilt mesh's content id is not the delta's.
+  std::shared_ptr<const core::Mesh> load(const objects::ObjectId& delta, bool verify = false);
 
   // Stores `mesh` (whose content id is `content`) as a delta against `base` (a delta id,
   // or nullopt for a first version); writes a keyframe when the interval says so.
@@ -44,12 +46,12 @@ class MeshChain {
   void write_keyframe(const objects::ObjectId& delta, const core::Mesh& mesh);
 
  private:
-  const core::Mesh* cached(const objects::ObjectId& id) const;
-  void remember(const objects::ObjectId& id, core::Mesh mesh);
+  std::shared_ptr<const core::Mesh> cached(const objects::ObjectId& id) const;
+  void remember(const objects::ObjectId& id, std::shared_ptr<const core::Mesh> mesh);
 
   ObjectStore& store_;
   const RepositorySettings& settings_;
-  std::list<std::pair<objects::ObjectId, core::Mesh>> cache_;  // most recent first
+  std::list<std::pair<objects::ObjectId, std::shared_ptr<const core::Mesh>>> cache_;  // most recent first
 };
 
 }  // namespace mvcs::vcs

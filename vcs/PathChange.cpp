@@ -32,9 +32,9 @@ PathChange compare_entries(MeshChain& chain, const std::string& path, const std:
       c.faces_added = s.faces_added;
       c.faces_deleted = s.faces_deleted;
     } else {
-      core::Mesh old_mesh_data = chain.load(a->id);
-      core::Mesh new_mesh_data = chain.load(b->id);
-      objects::MeshDelta d = objects::compute_delta(&old_mesh_data, new_mesh_data, std::nullopt, 0);
+      auto old_mesh_data = chain.load(a->id);
+      auto new_mesh_data = chain.load(b->id);
+      objects::MeshDelta d = objects::compute_delta(old_mesh_data.get(), *new_mesh_data, std::nullopt, 0);
       c.faces_added = d.faces_added;
       c.faces_deleted = d.faces_deleted;
     }

@@ -40,8 +40,8 @@ Status status(Repository& repo, Progress* progress) {
       if (loaded->mesh) {
         c.mesh = true;
         if (e.kind == objects::EntryKind::Mesh) {
-          core::Mesh staged_mesh = t.chain.load(e.id);
-          auto d = objects::compute_delta(&staged_mesh, *loaded->mesh, std::nullopt, 0);
+          auto staged_mesh = t.chain.load(e.id);
+          auto d = objects::compute_delta(staged_mesh.get(), *loaded->mesh, std::nullopt, 0);
           c.faces_added = d.faces_added;
           c.faces_deleted = d.faces_deleted;
         } else {

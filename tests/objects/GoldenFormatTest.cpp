@@ -57,21 +57,21 @@ TEST(GoldenFormat, DecimalRoundTripsEveryKindOfDouble) {
 
 TEST(GoldenFormat, FaceHashFollowsTheSpec) {
   core::Mesh m = core::read_mesh(kTwoTriangles, core::MeshFormat::Off, "two.off");
-  RecordTable faces = face_records(m);
-  ASSERT_EQ(faces.size(), 2u);
-  EXPECT_EQ(hex(face_hash(faces[0])), "d82b72be8d10ea7d236bfca396458f17");
+  ASSERT_EQ(m.face_count(), 2u);
+  EXPECT_EQ(hex(face_hash(face_record(m, 0))), "d82b72be8d10ea7d236bfca396458f17");
   // Face 1 is (1,0,0) (2,1,0) (1,1,1); bytewise, 2.0's little-endian bits sort before
   // 1.0's, so its canonical rotation starts at (2,1,0).
   EXPECT_EQ(canonical_rotation(m, 1), 1u);
-  EXPECT_EQ(hex(face_hash(faces[1])), "b8ce24b54f20a54fa5c6d64df0702d79");
+  EXPECT_EQ(hex(face_hash(face_record(m, 1))), "b8ce24b54f20a54fa5c6d64df0702d79");
 }
 
 TEST(GoldenFormat, FaceIdentityIgnoresRotationNotWinding) {
   core::Mesh a = core::read_mesh("OFF\n3 1 0\n0 0 0\n1 0 0\n0 1 0\n3 0 1 2\n", core::MeshFormat::Off, "a");
   core::Mesh rotated = core::read_mesh("OFF\n3 1 0\n1 0 0\n0 1 0\n0 0 0\n3 2 0 1\n", core::MeshFormat::Off, "b");
   core::Mesh flipped = core::read_mesh("OFF\n3 1 0\n0 0 0\n1 0 0\n0 1 0\n3 0 2 1\n", core::MeshFormat::Off, "c");
-  EXPECT_EQ(face_records(a)[0], face_records(rotated)[0]);
-  EXPECT_NE(face_records(a)[0], face_records(flipped)[0]);
+  EXPECT_EQ(face_record(a, 0), face_record(rotated, 0));
+  EXPECT_NE(face_record(a, 0), face_record(flipped, 0));
+  EXPECT_EQ(face_keys(a), face_keys(rotated));
 }
 
 TEST(GoldenFormat, SnapshotBytesAndContentIdAreFrozen) {
