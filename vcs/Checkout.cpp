@@ -31,6 +31,7 @@ std::optional<FileEntry> as_file(const std::optional<IndexEntry>& e) {
 IndexEntry write_entry(Repository& repo, RepoTransaction& t, const std::string& path, const FileEntry& f) {
   std::string bytes = f.kind == EntryKind::Mesh ? mesh_file_bytes(*t.chain.load(f.id))
                                                 : t.store.read(f.id, objects::ObjectType::Blob).bytes;
+  check_no_symlink_parents(repo.work_tree(), path);
   std::filesystem::path file = repo.work_tree() / path;
   std::error_code ec;
   if (std::filesystem::is_directory(std::filesystem::symlink_status(file, ec)))
@@ -104,6 +105,8 @@ SwitchResult switch_to(Repository& repo, const std::string& name, bool detach, b
     throw Error(ErrorCode::WouldOverwrite, msg);
   }
 
+  // Refuse before anything is written, not halfway through.
+  for (const std::string& p : changing) check_no_symlink_parents(repo.work_tree(), p);
   ProgressScope bar(progress, "Checking out", changing.size());
   uint64_t done = 0;
   for (const std::string& p : changing) {
@@ -145,6 +148,8 @@ std::vector<std::string> restore(Repository& repo, const std::vector<std::string
       if (path_matches(p, spec) && (o.staged || o.source)) { paths.insert(p); matched = true; }
     if (!matched) throw Error(ErrorCode::NotFound, "pathspec '" + spec + "' did not match any file(s) known to mvcs");
   }
+  if (o.worktree)
+    for (const std::string& p : paths) check_no_symlink_parents(repo.work_tree(), p);
   ProgressScope bar(progress, "Restoring", paths.size());
   uint64_t done = 0;
   std::vector<std::string> out;

@@ -87,6 +87,28 @@ size_t ObjectStore::stored_size(const ObjectId& id) const {
   return v ? v->size() : 0;
 }
 
+std::string ObjectStore::read_prefix(const ObjectId& id, size_t n) const {
+  auto v = txn_.get(Table::Objects, id.raw());
+  if (!v) throw Error(ErrorCode::MissingObject, "missing object " + id.hex());
+  if (v->size() < 2 || uint8_t((*v)[0]) != kValueFormat) throw CorruptObject("object " + id.hex() + ": unknown storage format");
+  std::string out(n, '\0');
+  ZSTD_DCtx* ctx = ZSTD_createDCtx();
+  ZSTD_inBuffer in{v->data() + 2, v->size() - 2, 0};
+  ZSTD_outBuffer o{out.data(), out.size(), 0};
+  // Stop as soon as the output buffer is full or the frame ends.
+  while (o.pos < o.size) {
+    size_t rc = ZSTD_decompressStream(ctx, &o, &in);
+    if (ZSTD_isError(rc)) {
+      ZSTD_freeDCtx(ctx);
+      throw CorruptObject("object " + id.hex() + ": does not decompress");
+    }
+    if (rc == 0 || (in.pos == in.size && o.pos < o.size)) break;
+  }
+  ZSTD_freeDCtx(ctx);
+  out.resize(o.pos);
+  return out;
+}
+
 objects::Commit ObjectStore::commit(const ObjectId& id) const {
   return objects::decode_commit(read(id, ObjectType::Commit).bytes);
 }
@@ -100,7 +122,9 @@ objects::MeshDelta ObjectStore::delta(const ObjectId& id) const {
   return objects::decode_delta(read(id, ObjectType::MeshDelta).bytes);
 }
 objects::DeltaSummary ObjectStore::delta_summary(const ObjectId& id) const {
-  return objects::read_delta_summary(read(id, ObjectType::MeshDelta).bytes);
+  if (type_of(id) != ObjectType::MeshDelta) read(id, ObjectType::MeshDelta);  // raises the right error
+  // The prefix is at most 1 + 32 + 32 + 7 varints; no need to inflate a whole mesh.
+  return objects::read_delta_summary(read_prefix(id, 160));
 }
 
 }  // namespace mvcs::vcs

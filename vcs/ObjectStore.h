@@ -42,6 +42,8 @@ class ObjectStore {
   StoredObject read(const objects::ObjectId& id, bool verify = false) const;
   StoredObject read(const objects::ObjectId& id, objects::ObjectType expected, bool verify = false) const;
   size_t stored_size(const objects::ObjectId& id) const;  // bytes kept, 0 if absent
+  // The first `n` bytes of an object (fewer if it is shorter), decompressing no more.
+  std::string read_prefix(const objects::ObjectId& id, size_t n) const;
 
   objects::Commit commit(const objects::ObjectId& id) const;
   objects::Tree tree(const objects::ObjectId& id) const;

@@ -11,13 +11,14 @@ namespace {
 constexpr int64_t kRacyWindowNs = 2'000'000'000;
 }
 
+bool racy(const IndexEntry& e) { return e.stat.mtime_ns + kRacyWindowNs >= e.staged_ns; }
+
 WorkState compare_work_file(const std::filesystem::path& work_tree, const std::string& path,
                             const IndexEntry& entry, std::optional<WorkFile>* loaded) {
   FileStat st;
   bool exec = false;
   if (!stat_file(work_tree / path, st, exec)) return WorkState::Deleted;
-  if (st == entry.stat && exec == entry.executable && st.mtime_ns + kRacyWindowNs < entry.staged_ns)
-    return WorkState::Unchanged;
+  if (st == entry.stat && exec == entry.executable && !racy(entry)) return WorkState::Unchanged;
   if (entry.kind == EntryKind::Blob && st.size != entry.stat.size && entry.stat.size != 0)
     return WorkState::Modified;
   WorkFile f = read_work_file(work_tree, path);

@@ -16,6 +16,10 @@ namespace mvcs::vcs {
 
 enum class WorkState { Unchanged, Modified, Deleted };
 
+// Whether a staged entry's stat data can no longer vouch for the file: it was staged
+// within the timestamp granularity of the file's last modification.
+bool racy(const IndexEntry& entry);
+
 // Compares the work file at `path` with `entry`, trusting unchanged stat data unless the
 // file may have changed within the timestamp's granularity of staging (racy). When the
 // file had to be read, `*loaded` receives it.

@@ -8,8 +8,33 @@
 
 namespace mvcs::vcs {
 
+namespace {
+
+// Re-stamps entries whose content was just verified, if their stat data then stops being
+// racy and nobody changed them meanwhile (compare-and-swap on the stored entry).
+void refresh(Repository& repo, const std::vector<std::pair<std::string, IndexEntry>>& verified) {
+  if (verified.empty()) return;
+  RepoTransaction t(repo, true);
+  bool any = false;
+  for (const auto& [path, old] : verified) {
+    IndexEntry e = old;
+    FileStat st;
+    bool exec = false;
+    if (!stat_file(repo.work_tree() / path, st, exec) || st != old.stat) continue;
+    e.staged_ns = now_ns();
+    if (racy(e) || t.index.get(path).has_value() == false) continue;
+    if (encode_index_entry(*t.index.get(path)) != encode_index_entry(old)) continue;
+    t.index.put(path, e);
+    any = true;
+  }
+  if (any) t.commit();
+}
+
+}  // namespace
+
 Status status(Repository& repo, Progress* progress) {
-  RepoTransaction t(repo, false);
+  std::optional<RepoTransaction> tx(std::in_place, repo, false);
+  RepoTransaction& t = *tx;
   Status s;
   if (auto b = t.refs.head_branch()) s.branch = b->substr(kBranchPrefix.size());
   s.head = t.refs.resolve(kHead);
@@ -21,11 +46,15 @@ Status status(Repository& repo, Progress* progress) {
 
   ProgressScope bar(progress, "Checking work tree", index.size());
   uint64_t done = 0;
+  std::vector<std::pair<std::string, IndexEntry>> verified;  // racy entries found unchanged
   for (const auto& [path, e] : index) {
     bar.advance(++done);
     std::optional<WorkFile> loaded;
     WorkState w = compare_work_file(repo.work_tree(), path, e, &loaded);
-    if (w == WorkState::Unchanged) continue;
+    if (w == WorkState::Unchanged) {
+      if (loaded && racy(e)) verified.emplace_back(path, e);
+      continue;
+    }
     PathChange c;
     c.path = path;
     c.old_entry = FileEntry{e.kind, e.executable, e.id, e.content};
@@ -53,6 +82,12 @@ Status status(Repository& repo, Progress* progress) {
   }
   for (const std::string& f : list_work_files(repo.work_tree()))
     if (!index.count(f)) s.untracked.push_back(f);
+  tx.reset();
+  try {
+    refresh(repo, verified);
+  } catch (const StorageError&) {
+    // Only an optimisation: a read-only store simply stays racy.
+  }
   return s;
 }
 

@@ -22,7 +22,8 @@ struct Status {
   bool clean() const { return staged.empty() && unstaged.empty() && untracked.empty(); }
 };
 
-// Read-only: the store is not changed (stat data is not refreshed).
+// Changes nothing the user sees. Like git status, it refreshes the stat data of entries
+// it had to read and found unchanged, so the next status need not read them again.
 Status status(Repository& repo, Progress* progress = nullptr);
 
 }  // namespace mvcs::vcs

@@ -63,6 +63,19 @@ std::vector<std::string> list_work_files(const fs::path& work_tree, const std::s
   return out;
 }
 
+void check_no_symlink_parents(const fs::path& work_tree, const std::string& repo_path) {
+  fs::path p = work_tree;
+  fs::path rel(repo_path);
+  for (auto it = rel.begin(); it != rel.end(); ++it) {
+    if (std::next(it) == rel.end()) break;
+    p /= *it;
+    std::error_code ec;
+    if (fs::is_symlink(fs::symlink_status(p, ec)))
+      throw Error(ErrorCode::BadPath, "'" + repo_path + "' lies beyond a symbolic link (" +
+                                          p.lexically_relative(work_tree).generic_string() + ")");
+  }
+}
+
 std::string read_file(const fs::path& file) {
   int fd = ::open(file.c_str(), O_RDONLY | O_CLOEXEC);
   if (fd < 0) throw Error(ErrorCode::Io, file.string() + ": " + std::strerror(errno));
@@ -128,6 +141,7 @@ void write_file_atomic(const fs::path& file, std::string_view bytes, bool execut
 }
 
 void remove_work_file(const fs::path& work_tree, const std::string& repo_path) {
+  check_no_symlink_parents(work_tree, repo_path);
   std::error_code ec;
   fs::path p = work_tree / repo_path;
   fs::remove(p, ec);

@@ -26,6 +26,10 @@ std::string to_repo_path(const std::filesystem::path& work_tree, const std::file
 // paths, skipping .mvcs. Symbolic links are not followed.
 std::vector<std::string> list_work_files(const std::filesystem::path& work_tree, const std::string& under = "");
 
+// Raises Error(BadPath) when a directory on the way to `repo_path` is a symbolic link,
+// through which a write or delete could leave the work tree.
+void check_no_symlink_parents(const std::filesystem::path& work_tree, const std::string& repo_path);
+
 std::string read_file(const std::filesystem::path& file);  // Error(Io) on failure
 bool stat_file(const std::filesystem::path& file, FileStat& out, bool& executable);
 void write_file_atomic(const std::filesystem::path& file, std::string_view bytes, bool executable);
