@@ -24,14 +24,15 @@ Args split_args(int argc, char** argv) {
 void add_quiet(CLI::App& app, bool& quiet) { app.add_flag("-q,--quiet", quiet, "Print nothing but errors"); }
 
 int run_command(CLI::App& app, Args& args, const std::function<int()>& body) {
+  std::string name = "mvcs " + app.get_name();
+  app.name(name);  // so that usage reads "mvcs log [OPTIONS]"
   try {
     app.parse(args.argc, args.argv);
   } catch (const CLI::CallForHelp& e) {
     std::cout << app.help();
     return kOk;
   } catch (const CLI::ParseError& e) {
-    std::cerr << "mvcs " << app.get_name() << ": " << e.what() << "\n"
-              << "Run 'mvcs " << app.get_name() << " --help' for usage.\n";
+    std::cerr << name << ": " << e.what() << "\n" << "Run '" << name << " --help' for usage.\n";
     return kError;
   }
   try {
