@@ -22,9 +22,9 @@ inline U byteswap_unsigned(U v) {
 
 template <class T>
 inline T load(const void* p, bool big_endian) {
-  using U = std::conditional_t<sizeof(T) == 1, uint8_t,
-            std::conditional_t<sizeof(T) == 2, uint16_t,
-            std::conditional_t<sizeof(T) == 4, uint32_t, uint64_t>>>;
+  using U = std::conditional_t<
+      sizeof(T) == 1, uint8_t,
+      std::conditional_t<sizeof(T) == 2, uint16_t, std::conditional_t<sizeof(T) == 4, uint32_t, uint64_t>>>;
   U u;
   std::memcpy(&u, p, sizeof(U));
   if (big_endian != (std::endian::native == std::endian::big)) u = byteswap_unsigned(u);
@@ -33,9 +33,9 @@ inline T load(const void* p, bool big_endian) {
 
 template <class T>
 inline void store(void* p, T v, bool big_endian) {
-  using U = std::conditional_t<sizeof(T) == 1, uint8_t,
-            std::conditional_t<sizeof(T) == 2, uint16_t,
-            std::conditional_t<sizeof(T) == 4, uint32_t, uint64_t>>>;
+  using U = std::conditional_t<
+      sizeof(T) == 1, uint8_t,
+      std::conditional_t<sizeof(T) == 2, uint16_t, std::conditional_t<sizeof(T) == 4, uint32_t, uint64_t>>>;
   U u = std::bit_cast<U>(v);
   if (big_endian != (std::endian::native == std::endian::big)) u = byteswap_unsigned(u);
   std::memcpy(p, &u, sizeof(U));

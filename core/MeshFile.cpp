@@ -17,8 +17,9 @@ bool iequals(std::string_view a, std::string_view b) {
 }
 
 bool is_obj_statement(std::string_view w) {
-  static constexpr std::string_view kStatements[] = {
-      "v", "vt", "vn", "vp", "f", "l", "p", "o", "g", "s", "usemtl", "mtllib", "cstype", "deg", "curv", "curv2", "surf"};
+  static constexpr std::string_view kStatements[] = {"v",      "vt",  "vn",   "vp",    "f",      "l",
+                                                     "p",      "o",   "g",    "s",     "usemtl", "mtllib",
+                                                     "cstype", "deg", "curv", "curv2", "surf"};
   for (std::string_view s : kStatements)
     if (w == s) return true;
   return false;

@@ -124,7 +124,8 @@ class ObjReader {
         comment(p, e);
         break;
       }
-      if (n == max) sc_.fail(std::string("too many components for '") + what + "' (at most " + std::to_string(max) + ")");
+      if (n == max)
+        sc_.fail(std::string("too many components for '") + what + "' (at most " + std::to_string(max) + ")");
       const char* q = TextScanner::parse_double(p, e, out[n]);
       if (!q || (q != e && !is_blank(*q))) {
         const char* t = p;
@@ -142,8 +143,8 @@ class ObjReader {
     double c[7];
     size_t n = numbers(p, e, c, 7, "v");
     if (n != 3 && n != 4 && n != 6 && n != 7)
-      sc_.fail("a vertex has x y z, x y z w, x y z r g b or x y z r g b a; this one has " +
-               std::to_string(n) + " components");
+      sc_.fail("a vertex has x y z, x y z w, x y z r g b or x y z r g b a; this one has " + std::to_string(n) +
+               " components");
     if (vertex_components_ != n) {
       if (vertex_components_ != 0)
         sc_.fail("mixed vertex components are not supported: earlier vertices have " +
@@ -194,8 +195,8 @@ class ObjReader {
     }
     if (v == 0) sc_.fail(std::string(what) + " index 0 is invalid (OBJ indices start at 1)");
     if (-v > int64_t(count))
-      sc_.fail(std::string("bad negative ") + what + " index " + std::to_string(v) + ": only " +
-               std::to_string(count) + " defined so far");
+      sc_.fail(std::string("bad negative ") + what + " index " + std::to_string(v) + ": only " + std::to_string(count) +
+               " defined so far");
     return uint32_t(int64_t(count) + v);
   }
 
@@ -364,8 +365,8 @@ class ObjReader {
 
   void check_range(const IndexUse& use, size_t count, const char* what, const char* plural) {
     if (use.max > int64_t(count))
-      sc_.fail_at(use.line, std::string(what) + " index " + std::to_string(use.max) + " is out of range (the file has " +
-                                std::to_string(count) + " " + plural + ")");
+      sc_.fail_at(use.line, std::string(what) + " index " + std::to_string(use.max) +
+                                " is out of range (the file has " + std::to_string(count) + " " + plural + ")");
   }
 
   void finish() {
@@ -399,9 +400,7 @@ class ObjReader {
 
 // --- writing --------------------------------------------------------------------------
 
-[[noreturn]] void unwritable(const std::string& what) {
-  throw std::invalid_argument("cannot write as OBJ: " + what);
-}
+[[noreturn]] void unwritable(const std::string& what) { throw std::invalid_argument("cannot write as OBJ: " + what); }
 
 void check_writable(const Mesh& m) {
   const size_t nv = m.vertex_count(), nc = m.corner_count(), nf = m.face_count();
@@ -500,8 +499,8 @@ Mesh read_obj(std::string_view bytes, const std::string& name, const ReadOptions
 std::string write_obj(const Mesh& m) {
   check_writable(m);
   const size_t nv = m.vertex_count(), nf = m.face_count();
-  OutputBuffer out(m.positions.size() * 10 + m.corner_count() * 8 + m.texcoords.size() * 10 +
-                   m.normals.size() * 10 + 1024);
+  OutputBuffer out(m.positions.size() * 10 + m.corner_count() * 8 + m.texcoords.size() * 10 + m.normals.size() * 10 +
+                   1024);
   for (const std::string& c : m.comments) {
     out.put('#');
     out.put(c);
@@ -610,10 +609,8 @@ std::string write_obj(const Mesh& m) {
       int a = polyline_mask(m.polylines[p]), b = face_mask(f);
       polyline_first = a != b && (a & b) == a;
     }
-    if (f == nf || polyline_first)
-      write_polyline(m.polylines[p++]);
-    else
-      write_face(f++);
+    if (f == nf || polyline_first) write_polyline(m.polylines[p++]);
+    else write_face(f++);
   }
   // A statement that occurred in the file although no face took a name from it still
   // makes its per-face vector non-empty (all kNone); a nameless statement at the end

@@ -66,8 +66,7 @@ class OffReader {
     if (!parse_keyword(kw, layout_)) {
       if (kw.size() > 3 && kw.substr(kw.size() - 4) == "nOFF")
         sc_.fail("nOFF (vertices of a declared dimension) is not supported");
-      sc_.fail("not an OFF file: expected a keyword such as OFF, COFF, NOFF or CNOFF, found " +
-               TextScanner::quote(kw));
+      sc_.fail("not an OFF file: expected a keyword such as OFF, COFF, NOFF or CNOFF, found " + TextScanner::quote(kw));
     }
     m_.off_keyword = std::string(kw);
     std::string_view t = sc_.expect_token("the vertex count");
@@ -78,8 +77,8 @@ class OffReader {
     if (ne) m_.header = std::to_string(ne);
 
     // Every value is a token of at least one byte plus a separator.
-    uint64_t per_vertex = 3 + (layout_.four ? 1 : 0) + (layout_.normal ? 3 : 0) + (layout_.color ? 3 : 0) +
-                          (layout_.st ? 2 : 0);
+    uint64_t per_vertex =
+        3 + (layout_.four ? 1 : 0) + (layout_.normal ? 3 : 0) + (layout_.color ? 3 : 0) + (layout_.st ? 2 : 0);
     uint64_t tokens = nv_ * per_vertex + nf_;
     if (tokens * 2 > sc_.rest().size() + 1)
       sc_.fail("the header declares " + std::to_string(nv_) + " vertices and " + std::to_string(nf_) +
@@ -169,9 +168,7 @@ class OffReader {
   uint64_t nv_ = 0, nf_ = 0;
 };
 
-[[noreturn]] void unwritable(const std::string& what) {
-  throw std::invalid_argument("cannot write as OFF: " + what);
-}
+[[noreturn]] void unwritable(const std::string& what) { throw std::invalid_argument("cannot write as OFF: " + what); }
 
 }  // namespace
 

@@ -1,9 +1,9 @@
 // The growing byte buffer every mesh writer fills: text and binary appends, no iostreams.
 //
 // Contract
-// - put_double() writes the shortest text that std::from_chars reads back to the same
-//   bits: "nan"/"-nan" (sign kept; payloads are not representable in text), "inf"/"-inf",
-//   "-0" for negative zero.
+// - put_double() / put_float() write the shortest text that std::from_chars reads back
+//   to the same bits: "nan"/"-nan" (sign kept; payloads are not representable in text),
+//   "inf"/"-inf", "-0" for negative zero.
 // - put_scalar<T>() writes T's bytes in the requested byte order.
 // - take() returns the bytes written so far and leaves the buffer empty.
 #pragma once
@@ -33,6 +33,12 @@ class OutputBuffer {
     size_ += s.size();
   }
   void put_double(double v) {
+    room(32);
+    char* b = buf_.data() + size_;
+    size_ = std::to_chars(b, b + 32, v).ptr - buf_.data();
+  }
+  // The shortest text from which std::from_chars(float) gives back the same float.
+  void put_float(float v) {
     room(32);
     char* b = buf_.data() + size_;
     size_ = std::to_chars(b, b + 32, v).ptr - buf_.data();

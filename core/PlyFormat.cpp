@@ -19,11 +19,11 @@ struct TypeName {
 };
 // The first spelling of each type is the one written.
 constexpr TypeName kTypeNames[] = {
-    {"char", ScalarType::Int8},     {"uchar", ScalarType::UInt8},    {"short", ScalarType::Int16},
-    {"ushort", ScalarType::UInt16}, {"int", ScalarType::Int32},      {"uint", ScalarType::UInt32},
-    {"float", ScalarType::Float32}, {"double", ScalarType::Float64}, {"int8", ScalarType::Int8},
-    {"uint8", ScalarType::UInt8},   {"int16", ScalarType::Int16},    {"uint16", ScalarType::UInt16},
-    {"int32", ScalarType::Int32},   {"uint32", ScalarType::UInt32},  {"float32", ScalarType::Float32},
+    {"char", ScalarType::Int8},      {"uchar", ScalarType::UInt8},    {"short", ScalarType::Int16},
+    {"ushort", ScalarType::UInt16},  {"int", ScalarType::Int32},      {"uint", ScalarType::UInt32},
+    {"float", ScalarType::Float32},  {"double", ScalarType::Float64}, {"int8", ScalarType::Int8},
+    {"uint8", ScalarType::UInt8},    {"int16", ScalarType::Int16},    {"uint16", ScalarType::UInt16},
+    {"int32", ScalarType::Int32},    {"uint32", ScalarType::UInt32},  {"float32", ScalarType::Float32},
     {"float64", ScalarType::Float64}};
 
 bool parse_type(std::string_view s, ScalarType& t) {
@@ -141,6 +141,9 @@ class AsciiSource {
 
   double value(ScalarType t) {
     std::string_view tok = sc_.expect_token("a property value");
+    // A float property holds the float nearest to its text, as binary32 would, so that
+    // its values are exactly floats whatever the encoding.
+    if (t == ScalarType::Float32) return widen(sc_.to_float(tok));
     double v = sc_.to_double(tok);
     if (is_integer(t)) {
       if (!(v == std::trunc(v) && v >= type_min(t) && v <= type_max(t)))
@@ -234,7 +237,8 @@ class PlyReader {
         else sc_.fail("unsupported PLY element " + TextScanner::quote(t[1]));
         for (const Element& e : elements_)
           if (e.kind == el.kind || (e.kind != Element::Vertex && el.kind != Element::Vertex))
-            sc_.fail("a second '" + std::string(t[1]) + "' element (only one vertex and one face or tristrips element are supported)");
+            sc_.fail("a second '" + std::string(t[1]) +
+                     "' element (only one vertex and one face or tristrips element are supported)");
         el.count = sc_.to_uint(t[2], options_.max_elements, "element count");
         el.line = sc_.line();
         elements_.push_back(std::move(el));
@@ -457,9 +461,7 @@ class PlyReader {
 
 // --- writing --------------------------------------------------------------------------
 
-[[noreturn]] void unwritable(const std::string& what) {
-  throw std::invalid_argument("cannot write as PLY: " + what);
-}
+[[noreturn]] void unwritable(const std::string& what) { throw std::invalid_argument("cannot write as PLY: " + what); }
 
 // One property as written: where its values come from.
 struct Field {
@@ -499,7 +501,8 @@ std::vector<Field> default_fields(const Mesh& m, bool vertex) {
   std::vector<Field> fields;
   if (vertex) {
     ScalarType t = m.positions_are_float32 ? ScalarType::Float32 : ScalarType::Float64;
-    for (const char* n : {"x", "y", "z"}) fields.push_back({PlyProperty{n, t, false, ScalarType::UInt8}, Role(n[0] - 'x')});
+    for (const char* n : {"x", "y", "z"})
+      fields.push_back({PlyProperty{n, t, false, ScalarType::UInt8}, Role(n[0] - 'x')});
   } else {
     uint32_t longest = 0;
     for (size_t f = 0; f < m.face_count(); ++f) longest = std::max(longest, m.face_size(f));
@@ -521,8 +524,10 @@ int64_t to_integer(double v, ScalarType t) {
 class PlyWriter {
  public:
   explicit PlyWriter(const Mesh& m)
-      : m_(m), out_(m.positions.size() * 6 + m.corner_count() * 6 + 1024),
-        ascii_(m.encoding == Encoding::Ascii), big_(m.encoding == Encoding::BinaryBigEndian) {}
+      : m_(m),
+        out_(m.positions.size() * 6 + m.corner_count() * 6 + 1024),
+        ascii_(m.encoding == Encoding::Ascii),
+        big_(m.encoding == Encoding::BinaryBigEndian) {}
 
   std::string run() {
     if (const char* what = obj_only_data(m_)) unwritable(std::string("PLY cannot store ") + what);
@@ -558,7 +563,8 @@ class PlyWriter {
     bool vertex_first = m_.ply.vertex_first || !has_vertex || !has_face;
     for (int pass = 0; pass < 2; ++pass) {
       bool vertex = (pass == 0) == vertex_first;
-      if (vertex ? has_vertex : has_face) declare(vertex ? "vertex" : "face", vertex ? m_.vertex_count() : m_.face_count(), vertex ? vf : ff);
+      if (vertex ? has_vertex : has_face)
+        declare(vertex ? "vertex" : "face", vertex ? m_.vertex_count() : m_.face_count(), vertex ? vf : ff);
     }
     out_.put("end_header\n");
     for (int pass = 0; pass < 2; ++pass) {
@@ -604,6 +610,7 @@ class PlyWriter {
   void value(ScalarType t, double v) {
     if (ascii_) {
       if (is_integer(t)) out_.put_int(to_integer(v, t));
+      else if (t == ScalarType::Float32) out_.put_float(narrow(v));
       else out_.put_double(v);
       return;
     }
@@ -632,9 +639,7 @@ class PlyWriter {
       switch (f.role) {
         case Role::X:
         case Role::Y:
-        case Role::Z:
-          value(f.decl.type, m_.positions[3 * i + size_t(f.role)]);
-          break;
+        case Role::Z: value(f.decl.type, m_.positions[3 * i + size_t(f.role)]); break;
         case Role::Indices: {
           uint32_t b = m_.face_offsets[i], e = m_.face_offsets[i + 1];
           count(f.decl.count_type, e - b, f.decl.name);

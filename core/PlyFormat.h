@@ -16,11 +16,14 @@
 //   is kept whole, "obj_info" included.
 // - Counts above ReadOptions::max_elements, or more than the remaining bytes can hold,
 //   are refused before allocating. Indices must be in [0, vertex count). ASCII values of
-//   integer properties must be integers in the type's range; float values are kept as
-//   the doubles the text denotes; binary floats are widened bit-exactly.
+//   integer properties must be integers in the type's range; of float properties, the
+//   nearest float (beyond float range is an error); of double properties, the nearest
+//   double. Binary floats are widened bit-exactly. So a Float32 value is always exactly
+//   a float, whatever the encoding.
 // - Errors in binary data have line 0 and give the byte offset in the message.
 //
-// Writing: the encoding, element order and types of Mesh::ply, whose non-position,
+// Writing: ASCII floats in the shortest text that reads back to the same float (or
+// double). The encoding, element order and types of Mesh::ply, whose non-position,
 // non-index properties must name the columns in order; a mesh without such a layout
 // (e.g. read from another format) gets x y z (float, or double unless
 // positions_are_float32), "vertex_indices" and its columns. Integer columns are written

@@ -81,14 +81,16 @@ std::string size_mismatch(std::string_view bytes) {
     return "not an STL file: too short for binary STL (" + std::to_string(bytes.size()) +
            " bytes, at least 84 needed) and it does not start with 'solid'";
   uint64_t n = stated_count(bytes);
-  return "binary STL size mismatch: the count says " + std::to_string(n) + " triangles = " +
-         std::to_string(84 + 50 * n) + " bytes, the file has " + std::to_string(bytes.size());
+  return "binary STL size mismatch: the count says " + std::to_string(n) +
+         " triangles = " + std::to_string(84 + 50 * n) + " bytes, the file has " + std::to_string(bytes.size());
 }
 
 Mesh read_binary(std::string_view bytes, const std::string& name, const ReadOptions& options) {
   const size_t n = stated_count(bytes);
   if (3 * uint64_t(n) > options.max_elements)
-    throw ParseError(name, 0, std::to_string(n) + " triangles exceed the limit of " + std::to_string(options.max_elements) + " corners");
+    throw ParseError(
+        name, 0,
+        std::to_string(n) + " triangles exceed the limit of " + std::to_string(options.max_elements) + " corners");
   Mesh m;
   m.format = MeshFormat::Stl;
   m.encoding = Encoding::BinaryLittleEndian;
@@ -105,8 +107,8 @@ Mesh read_binary(std::string_view bytes, const std::string& name, const ReadOpti
     for (int k = 0; k < 3; ++k) m.face_columns[k].values.push_back(widen(load<float>(p + 4 * k, false)));
     for (int c = 0; c < 3; ++c) {
       const char* q = p + 12 + 12 * c;
-      m.corner_vertices[3 * t + c] = welder.add(widen(load<float>(q, false)), widen(load<float>(q + 4, false)),
-                                                widen(load<float>(q + 8, false)));
+      m.corner_vertices[3 * t + c] =
+          welder.add(widen(load<float>(q, false)), widen(load<float>(q + 4, false)), widen(load<float>(q + 8, false)));
     }
     m.face_columns[3].values.push_back(load<uint16_t>(p + 48, false));
     m.face_offsets[t + 1] = uint32_t(3 * (t + 1));
@@ -166,14 +168,13 @@ Mesh read_ascii(std::string_view bytes, const std::string& name, const ReadOptio
   return m;
 }
 
-[[noreturn]] void unwritable(const std::string& what) {
-  throw std::invalid_argument("cannot write as STL: " + what);
-}
+[[noreturn]] void unwritable(const std::string& what) { throw std::invalid_argument("cannot write as STL: " + what); }
 
 }  // namespace
 
 bool is_binary_stl_size(std::string_view bytes) {
-  return bytes.size() >= kHeaderSize + 4 && bytes.size() == kHeaderSize + 4 + kTriangleSize * uint64_t(stated_count(bytes));
+  return bytes.size() >= kHeaderSize + 4 &&
+         bytes.size() == kHeaderSize + 4 + kTriangleSize * uint64_t(stated_count(bytes));
 }
 
 Mesh read_stl(std::string_view bytes, const std::string& name, const ReadOptions& options) {
@@ -213,8 +214,9 @@ std::string write_stl(const Mesh& m) {
   if (binary) {
     if (nf > UINT32_MAX) unwritable("too many triangles");
     for (size_t f = 0; f < nf; ++f)
-      if (m.face_size(f) != 3) unwritable("binary STL stores only triangles, face " + std::to_string(f) + " has " +
-                                          std::to_string(m.face_size(f)) + " corners");
+      if (m.face_size(f) != 3)
+        unwritable("binary STL stores only triangles, face " + std::to_string(f) + " has " +
+                   std::to_string(m.face_size(f)) + " corners");
     OutputBuffer out(kHeaderSize + 4 + kTriangleSize * nf);
     char header[kHeaderSize] = {};
     std::memcpy(header, m.header.data(), std::min(m.header.size(), kHeaderSize));

@@ -102,16 +102,34 @@ std::string_view TextScanner::expect_token(const char* what) {
   return t;
 }
 
+namespace {
+
+// The whole token as a T, with one optional leading '+' (which from_chars refuses).
+template <class T>
+std::errc parse_whole(std::string_view token, T& value) {
+  const char* s = token.data();
+  const char* e = s + token.size();
+  if (e - s > 1 && *s == '+' && s[1] != '-' && s[1] != '+') ++s;
+  auto r = std::from_chars(s, e, value);
+  if (r.ec == std::errc() && r.ptr != e) return std::errc::invalid_argument;
+  return r.ec;
+}
+
+}  // namespace
+
 double TextScanner::to_double(std::string_view token) const {
   double v;
-  const char* e = token.data() + token.size();
-  const char* p = parse_double(token.data(), e, v);
-  if (p == e) return v;
-  double dummy;
-  const char* s = token.data();
-  if (s != e && *s == '+') ++s;
-  if (std::from_chars(s, e, dummy).ec == std::errc::result_out_of_range)
-    fail("number out of the range of a double: " + quote(token));
+  std::errc ec = parse_whole(token, v);
+  if (ec == std::errc()) return v;
+  if (ec == std::errc::result_out_of_range) fail("number out of the range of a double: " + quote(token));
+  fail("bad number " + quote(token));
+}
+
+float TextScanner::to_float(std::string_view token) const {
+  float v;
+  std::errc ec = parse_whole(token, v);
+  if (ec == std::errc()) return v;
+  if (ec == std::errc::result_out_of_range) fail("number out of the range of a float: " + quote(token));
   fail("bad number " + quote(token));
 }
 
@@ -130,9 +148,7 @@ uint64_t TextScanner::to_uint(std::string_view token, uint64_t max, const char* 
 
 void TextScanner::fail(const std::string& message) const { throw ParseError(name_, line_, message); }
 
-void TextScanner::fail_at(size_t line, const std::string& message) const {
-  throw ParseError(name_, line, message);
-}
+void TextScanner::fail_at(size_t line, const std::string& message) const { throw ParseError(name_, line, message); }
 
 std::string TextScanner::quote(std::string_view token) {
   std::string q = "'";

@@ -14,7 +14,7 @@
 // - All errors are ParseError(name, line, message); fail() uses the current line().
 // - Numbers: to_double() accepts what std::from_chars(double) accepts (including "nan",
 //   "inf", exponents) plus one leading '+'; the whole token must be the number. Values
-//   that overflow or underflow a double are errors, never silently inf or 0.
+//   that overflow or underflow the type are errors, never silently inf or 0.
 #pragma once
 
 #include <charconv>
@@ -69,6 +69,8 @@ class TextScanner {
     return r.ec == std::errc() ? r.ptr : nullptr;
   }
   double to_double(std::string_view token) const;
+  // The same for a binary32: the nearest float to the text (not a rounded double).
+  float to_float(std::string_view token) const;
   // A non-negative decimal integer no larger than `max`.
   uint64_t to_uint(std::string_view token, uint64_t max, const char* what) const;
 

@@ -1,10 +1,9 @@
-#include "core/MeshFile.h"
-
 #include <gtest/gtest.h>
 
 #include <algorithm>
 #include <filesystem>
 
+#include "core/MeshFile.h"
 #include "tests/core/MeshTestSupport.h"
 
 namespace mvcs::core {
@@ -39,7 +38,8 @@ TEST(MeshFile, SniffFormat) {
   EXPECT_EQ(sniff_format("hello world\n"), std::nullopt);
   EXPECT_EQ(sniff_format("# only a comment\n"), std::nullopt);
   EXPECT_EQ(sniff_format(""), std::nullopt);
-  for (const char* f : {"c3d_horse.ply", "c3d_igea.ply", "c3d_homer.off", "igl_cube.off", "c3d_beetle.obj", "c3d_spot.obj"})
+  for (const char* f :
+       {"c3d_horse.ply", "c3d_igea.ply", "c3d_homer.off", "igl_cube.off", "c3d_beetle.obj", "c3d_spot.obj"})
     EXPECT_EQ(sniff_format(read_file(shared_data() / "meshes" / f)), format_from_path(f)) << f;
   EXPECT_EQ(sniff_format(read_file(shared_data() / "histories/prusa-i3_x-carriage/0008.stl")), MeshFormat::Stl);
   EXPECT_EQ(sniff_format(read_file(shared_data() / "histories/prusa-i3_x-carriage/0007.stl")), MeshFormat::Stl);

@@ -14,7 +14,10 @@
 #include "core/MeshFile.h"
 #include "tests/core/MeshTestSupport.h"
 
-#ifdef __linux__
+// Sanitizers reserve address space of their own, so the cap below is Linux-only and off
+// under them.
+#if defined(__linux__) && !defined(__SANITIZE_ADDRESS__) && !defined(__SANITIZE_THREAD__)
+#define MVCS_FUZZ_CAP_ADDRESS_SPACE 1
 #include <sys/resource.h>
 #endif
 
@@ -92,9 +95,7 @@ Seed from_shared(const char* rel, size_t faces, std::optional<Encoding> encoding
   return {std::string(rel) + "[" + std::to_string(faces) + " faces]", format, write_mesh(s)};
 }
 
-Seed whole(const char* rel) {
-  return {rel, *format_from_path(rel), read_file(shared_data() / rel)};
-}
+Seed whole(const char* rel) { return {rel, *format_from_path(rel), read_file(shared_data() / rel)}; }
 
 // An ASCII STL cut after `facets` facets and closed again.
 Seed stl_prefix(const char* rel, size_t facets) {
@@ -115,7 +116,8 @@ std::vector<Seed> seeds(MeshFormat format) {
                "vt 0 0 0\nvt 1 1 1\nvn 0 0 1\no obj\ng a b\nusemtl m\ns 2\nf 1/1/1 2/2/1 3//1\n"
                "f -1 -2 -3 # inline\ng\ns off\nf 1/1 2/2 4/1\nl 1 2/1 3\nusemtl x\nl 4 1\n"}};
     case MeshFormat::Off:
-      return {whole("meshes/igl_2triangles.off"), whole("meshes/igl_cube.off"),
+      return {whole("meshes/igl_2triangles.off"),
+              whole("meshes/igl_cube.off"),
               from_shared("meshes/c3d_homer.off", 24),
               {"handmade.off", MeshFormat::Off,
                "# c\nCOFF 4 3 6\n0 0 0 255 0 0\n1 0 0 0 255 0\n0 1 0 0 0 255\n1 1 1 9 9 9\n"
@@ -155,9 +157,13 @@ std::string printable(const std::string& s) {
 }
 
 void mutate(std::string& s, Rng& rng) {
-  static const char* kTokens[] = {"1e999", "4294967296", "99999999999999999999", "-2147483649", "1e-400", "nan",
-                                  "-nan", "inf", "-1", "0", "2147483647", "65536", "+", "-", "/", "//", " # ",
-                                  "\\\n", "\r\n", "1073741825", "2147483648"};
+  static const char* kTokens[] = {"1e999",       "4294967296", "99999999999999999999",
+                                  "-2147483649", "1e-400",     "nan",
+                                  "-nan",        "inf",        "-1",
+                                  "0",           "2147483647", "65536",
+                                  "+",           "-",          "/",
+                                  "//",          " # ",        "\\\n",
+                                  "\r\n",        "1073741825", "2147483648"};
   static const char kBytes[] = {'\0', '\r', '\n', '\\', '#', '/', '-', '+', ' ', '\t', '.', 'e', '9', '\xFF'};
   size_t pos = rng.below(s.size() + 1);
   switch (rng.below(10)) {
@@ -215,7 +221,7 @@ void mutate(std::string& s, Rng& rng) {
 class AddressSpaceCap {
  public:
   explicit AddressSpaceCap(size_t headroom) {
-#ifdef __linux__
+#ifdef MVCS_FUZZ_CAP_ADDRESS_SPACE
     if (getrlimit(RLIMIT_AS, &old_) != 0) return;
     FILE* f = std::fopen("/proc/self/statm", "r");
     unsigned long pages = 0;
@@ -230,13 +236,13 @@ class AddressSpaceCap {
 #endif
   }
   ~AddressSpaceCap() {
-#ifdef __linux__
+#ifdef MVCS_FUZZ_CAP_ADDRESS_SPACE
     if (active_) setrlimit(RLIMIT_AS, &old_);
 #endif
   }
 
  private:
-#ifdef __linux__
+#ifdef MVCS_FUZZ_CAP_ADDRESS_SPACE
   rlimit old_{};
 #endif
   bool active_ = false;
@@ -290,6 +296,28 @@ void fuzz(MeshFormat format, uint64_t seed, size_t iterations) {
   // Both outcomes must actually occur, or the mutations are not exercising the parser.
   EXPECT_GT(parsed, iterations / 20);
   EXPECT_GT(refused, iterations / 20);
+}
+
+// Every prefix of every seed: a text cut where the rest is still a complete file may
+// parse (and must then round-trip); any other cut must be a ParseError.
+TEST(MeshFuzz, EveryTruncation) {
+  for (MeshFormat format : {MeshFormat::Obj, MeshFormat::Off, MeshFormat::Ply, MeshFormat::Stl}) {
+    for (const Seed& s : seeds(format)) {
+      size_t parsed = 0;
+      for (size_t cut = 0; cut < s.bytes.size(); ++cut) {
+        std::string_view prefix(s.bytes.data(), cut);
+        try {
+          Mesh m = read_mesh(prefix, format, s.name);
+          ++parsed;
+          ASSERT_TRUE(test::round_trips(m, s.name)) << "cut at " << cut;
+        } catch (const ParseError&) {
+        }
+      }
+      if (format != MeshFormat::Obj) {
+        EXPECT_LT(parsed, s.bytes.size() / 4) << s.name;
+      }
+    }
+  }
 }
 
 TEST(MeshFuzz, Obj) { fuzz(MeshFormat::Obj, 0x0B1Eull, 20000); }

@@ -7,6 +7,7 @@
 #include <fstream>
 #include <iterator>
 #include <string>
+#include <utility>
 
 #include "core/MeshFile.h"
 
@@ -21,16 +22,32 @@ inline std::string read_file(const std::filesystem::path& path) {
 
 // The first member in which two meshes differ, for failure messages ("" if equal).
 inline std::string first_difference(const Mesh& a, const Mesh& b) {
-#define MVCS_DIFF(member) \
-  if (!(a.member == b.member)) return #member;
-  MVCS_DIFF(format) MVCS_DIFF(encoding) MVCS_DIFF(positions_are_float32) MVCS_DIFF(vertex_columns)
-  MVCS_DIFF(texcoord_dim) MVCS_DIFF(face_offsets) MVCS_DIFF(corner_vertices) MVCS_DIFF(corner_texcoords)
-  MVCS_DIFF(corner_normals) MVCS_DIFF(face_columns) MVCS_DIFF(names) MVCS_DIFF(face_objects)
-  MVCS_DIFF(face_groups) MVCS_DIFF(face_materials) MVCS_DIFF(face_smoothing) MVCS_DIFF(polylines)
-  MVCS_DIFF(material_libraries) MVCS_DIFF(comments) MVCS_DIFF(header) MVCS_DIFF(off_keyword) MVCS_DIFF(ply)
-#undef MVCS_DIFF
-  if (!(a == b)) return "positions, texcoords or normals (bits)";
-  return "";
+  const std::pair<const char*, bool> same[] = {
+      {"format", a.format == b.format},
+      {"encoding", a.encoding == b.encoding},
+      {"positions_are_float32", a.positions_are_float32 == b.positions_are_float32},
+      {"vertex_columns", a.vertex_columns == b.vertex_columns},
+      {"texcoord_dim", a.texcoord_dim == b.texcoord_dim},
+      {"face_offsets", a.face_offsets == b.face_offsets},
+      {"corner_vertices", a.corner_vertices == b.corner_vertices},
+      {"corner_texcoords", a.corner_texcoords == b.corner_texcoords},
+      {"corner_normals", a.corner_normals == b.corner_normals},
+      {"face_columns", a.face_columns == b.face_columns},
+      {"names", a.names == b.names},
+      {"face_objects", a.face_objects == b.face_objects},
+      {"face_groups", a.face_groups == b.face_groups},
+      {"face_materials", a.face_materials == b.face_materials},
+      {"face_smoothing", a.face_smoothing == b.face_smoothing},
+      {"polylines", a.polylines == b.polylines},
+      {"material_libraries", a.material_libraries == b.material_libraries},
+      {"comments", a.comments == b.comments},
+      {"header", a.header == b.header},
+      {"off_keyword", a.off_keyword == b.off_keyword},
+      {"ply", a.ply == b.ply},
+  };
+  for (const auto& [member, equal] : same)
+    if (!equal) return member;
+  return a == b ? "" : "positions, texcoords or normals (compared by bits)";
 }
 
 // read(write(m)) == m, and writing that again gives the same bytes.
@@ -42,7 +59,8 @@ inline ::testing::AssertionResult round_trips(const Mesh& m, const std::string& 
   } catch (const ParseError& e) {
     return ::testing::AssertionFailure() << "the written file does not parse: " << e.what();
   }
-  if (!(again == m)) return ::testing::AssertionFailure() << name << ": re-read differs in " << first_difference(m, again);
+  if (!(again == m))
+    return ::testing::AssertionFailure() << name << ": re-read differs in " << first_difference(m, again);
   if (write_mesh(again) != written) return ::testing::AssertionFailure() << name << ": second write differs";
   return ::testing::AssertionSuccess();
 }

@@ -1,11 +1,10 @@
-#include "core/ObjFormat.h"
-
 #include <gtest/gtest.h>
 
 #include <bit>
 #include <cmath>
 #include <limits>
 
+#include "core/ObjFormat.h"
 #include "tests/core/MeshTestSupport.h"
 
 namespace mvcs::core {
@@ -28,13 +27,13 @@ ParseError obj_error(std::string_view text) {
 }
 
 TEST(ObjFormat, IndexFormsPerCorner) {
-  Mesh m = obj(
-      "v 0 0 0\nv 1 0 0\nv 0 1 0\nv 1 1 0\n"
-      "vt 0 0\nvt 1 0\nvn 0 0 1\n"
-      "f 1 2 3\n"
-      "f 1/1 2/2 3/1\n"
-      "f 1//1 2//1 4//1\n"
-      "f 1/1/1 2 3//1 4/2\n");
+  Mesh m =
+      obj("v 0 0 0\nv 1 0 0\nv 0 1 0\nv 1 1 0\n"
+          "vt 0 0\nvt 1 0\nvn 0 0 1\n"
+          "f 1 2 3\n"
+          "f 1/1 2/2 3/1\n"
+          "f 1//1 2//1 4//1\n"
+          "f 1/1/1 2 3//1 4/2\n");
   EXPECT_EQ(m.vertex_count(), 4u);
   EXPECT_EQ(m.texcoord_dim, 2);
   EXPECT_EQ(m.face_offsets, (Ids{0, 3, 6, 9, 13}));
@@ -141,13 +140,13 @@ TEST(ObjFormat, TexcoordDimensionComesFromTheFirst) {
 }
 
 TEST(ObjFormat, GroupingStatePerFace) {
-  Mesh m = obj(
-      "mtllib a.mtl b.mtl\nmtllib c.mtl\n"
-      "v 0 0 0\nv 1 0 0\nv 0 1 0\n"
-      "f 1 2 3\n"
-      "o body\ng a b\nusemtl skin\ns 1\nf 1 2 3\n"
-      "g\ns off\nf 1 2 3\n"
-      "usemtl never used\nusemtl skin\nf 1 2 3\n");
+  Mesh m =
+      obj("mtllib a.mtl b.mtl\nmtllib c.mtl\n"
+          "v 0 0 0\nv 1 0 0\nv 0 1 0\n"
+          "f 1 2 3\n"
+          "o body\ng a b\nusemtl skin\ns 1\nf 1 2 3\n"
+          "g\ns off\nf 1 2 3\n"
+          "usemtl never used\nusemtl skin\nf 1 2 3\n");
   EXPECT_EQ(m.material_libraries, (std::vector<std::string>{"a.mtl", "b.mtl", "c.mtl"}));
   EXPECT_EQ(m.names, (std::vector<std::string>{"body", "a b", "skin", ""}));
   EXPECT_EQ(m.face_objects, (Ids{kNone, 0, 0, 0}));
@@ -177,11 +176,11 @@ TEST(ObjFormat, StatementsAfterTheLastFaceStillCount) {
 }
 
 TEST(ObjFormat, PolylinesNameAfterFaces) {
-  Mesh m = obj(
-      "v 0 0 0\nv 1 0 0\nv 0 1 0\nvt 0 0\n"
-      "g wire\nl 1 2/1 3\n"
-      "o thing\ng faces\nf 1 2 3\n"
-      "l 3 1\n");
+  Mesh m =
+      obj("v 0 0 0\nv 1 0 0\nv 0 1 0\nvt 0 0\n"
+          "g wire\nl 1 2/1 3\n"
+          "o thing\ng faces\nf 1 2 3\n"
+          "l 3 1\n");
   ASSERT_EQ(m.polylines.size(), 2u);
   EXPECT_EQ(m.names, (std::vector<std::string>{"thing", "faces", "wire"}));
   EXPECT_EQ(m.polylines[0].vertices, (Ids{0, 1, 2}));

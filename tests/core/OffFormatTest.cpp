@@ -1,7 +1,6 @@
-#include "core/OffFormat.h"
-
 #include <gtest/gtest.h>
 
+#include "core/OffFormat.h"
 #include "tests/core/MeshTestSupport.h"
 
 namespace mvcs::core {
@@ -102,8 +101,10 @@ TEST(OffFormat, KeywordVariants) {
 }
 
 TEST(OffFormat, CommentsAnywhere) {
-  Mesh m = off("# before\nOFF # on the keyword line\n# between\n3 1 0\n0 0 0 # v0\n1 0 0\n0 1 0\n3 0 1 2 # face\n# end\n");
-  EXPECT_EQ(m.comments, (std::vector<std::string>{" before", " on the keyword line", " between", " v0", " face", " end"}));
+  Mesh m =
+      off("# before\nOFF # on the keyword line\n# between\n3 1 0\n0 0 0 # v0\n1 0 0\n0 1 0\n3 0 1 2 # face\n# end\n");
+  EXPECT_EQ(m.comments,
+            (std::vector<std::string>{" before", " on the keyword line", " between", " v0", " face", " end"}));
   EXPECT_TRUE(m.face_columns.empty());
   EXPECT_TRUE(round_trips(m));
 }
@@ -120,6 +121,10 @@ TEST(OffFormat, Errors) {
   EXPECT_NE(e.message().find("larger than"), std::string::npos) << e.what();
   e = off_error("OFF\n1000000 1000000 0\n0 0 0\n");
   EXPECT_NE(e.message().find("remaining"), std::string::npos) << e.what();
+  ReadOptions generous;
+  generous.max_elements = size_t(1) << 40;
+  e = off_error("OFF\n2147483648 0 0\n0 0 0\n", generous);
+  EXPECT_NE(e.message().find("remaining 7 bytes"), std::string::npos) << e.what();
   ReadOptions small;
   small.max_elements = 2;
   EXPECT_EQ(off_error("OFF\n3 0 0\n0 0 0\n0 0 0\n0 0 0\n", small).line(), 2u);

@@ -1,5 +1,3 @@
-#include "core/PlyFormat.h"
-
 #include <gtest/gtest.h>
 
 #include <bit>
@@ -7,6 +5,7 @@
 #include <cstring>
 
 #include "core/ByteOrder.h"
+#include "core/PlyFormat.h"
 #include "tests/core/MeshTestSupport.h"
 
 namespace mvcs::core {
@@ -105,8 +104,27 @@ TEST(PlyFormat, AsciiAllTypesAndColumns) {
   }
 }
 
+TEST(PlyFormat, AsciiFloatPropertiesHoldFloats) {
+  // Stored meshes keep Float32 values as 32-bit floats, so ASCII must read them as floats.
+  const std::string head =
+      "ply\nformat ascii 1.0\nelement vertex 1\nproperty float x\nproperty float y\nproperty float z\n"
+      "property double d\nend_header\n";
+  Mesh m = ply(head + "0.1 0.123456789 -0 0.1\n");
+  EXPECT_EQ(m.positions[0], double(0.1f));
+  EXPECT_EQ(m.positions[1], double(0.123456789f));
+  EXPECT_TRUE(std::signbit(m.positions[2]));
+  EXPECT_EQ(m.vertex_columns[0].values[0], 0.1);
+  std::string w = write_ply(m);
+  EXPECT_EQ(w.substr(w.find("end_header\n") + 11), "0.1 0.12345679 -0 0.1\n");
+  EXPECT_TRUE(round_trips(m));
+  EXPECT_NE(ply_error(head + "1e300 0 0 1e300\n").message().find("range of a float"), std::string::npos);
+  EXPECT_EQ(ply(head + "0 0 0 1e300\n").vertex_columns[0].values[0], 1e300);
+}
+
 TEST(PlyFormat, AsciiIntegerPropertiesMustHoldIntegers) {
-  std::string head = "ply\nformat ascii 1.0\nelement vertex 1\nproperty float x\nproperty float y\nproperty float z\nproperty uchar u\nend_header\n";
+  std::string head =
+      "ply\nformat ascii 1.0\nelement vertex 1\nproperty float x\nproperty float y\nproperty float z\nproperty uchar "
+      "u\nend_header\n";
   EXPECT_EQ(ply(head + "0 0 0 255.0\n").vertex_columns[0].values, (Values{255}));
   EXPECT_EQ(ply_error(head + "0 0 0 256\n").line(), 9u);
   EXPECT_EQ(ply_error(head + "0 0 0 1.5\n").line(), 9u);
@@ -115,8 +133,8 @@ TEST(PlyFormat, AsciiIntegerPropertiesMustHoldIntegers) {
   Mesh z = ply(head + "0 0 0 -0\n");
   EXPECT_FALSE(std::signbit(z.vertex_columns[0].values[0]));
   EXPECT_TRUE(round_trips(z));
-  EXPECT_EQ(ply_error(head + "0 0 0 1 2\n").line(), 9u);  // trailing data
-  EXPECT_EQ(ply_error(head + "0 0 0\n").line(), 3u);      // too short, known from the header
+  EXPECT_EQ(ply_error(head + "0 0 0 1 2\n").line(), 9u);    // trailing data
+  EXPECT_EQ(ply_error(head + "0 0 0\n").line(), 3u);        // too short, known from the header
   EXPECT_EQ(ply_error(head + "0 0 0      \n").line(), 9u);  // truncated
 }
 
@@ -130,7 +148,8 @@ TEST(PlyFormat, BinaryFloatBitsSurvive) {
     d.put(uint8_t(3)).put(int32_t(0)).put(int32_t(1)).put(int32_t(1));
     std::string file = std::string("ply\nformat ") + (big ? "binary_big_endian" : "binary_little_endian") +
                        " 1.0\nelement vertex 2\nproperty float x\nproperty float y\nproperty float z\n"
-                       "element face 1\nproperty list uchar int vertex_indices\nend_header\n" + d.s;
+                       "element face 1\nproperty list uchar int vertex_indices\nend_header\n" +
+                       d.s;
     Mesh m = ply(file);
     EXPECT_EQ(m.encoding, big ? Encoding::BinaryBigEndian : Encoding::BinaryLittleEndian);
     EXPECT_TRUE(m.positions_are_float32);
@@ -145,7 +164,8 @@ TEST(PlyFormat, PositionTypesAreKept) {
   d.put(int16_t(-3)).put(uint32_t(70000)).put(7.25);
   std::string file =
       "ply\nformat binary_little_endian 1.0\nelement vertex 1\nproperty short x\nproperty uint y\n"
-      "property double z\nend_header\n" + d.s;
+      "property double z\nend_header\n" +
+      d.s;
   Mesh m = ply(file);
   EXPECT_FALSE(m.positions_are_float32);
   EXPECT_EQ(m.positions, (Values{-3, 70000, 7.25}));
@@ -153,15 +173,17 @@ TEST(PlyFormat, PositionTypesAreKept) {
   EXPECT_EQ(write_ply(m), file);
   EXPECT_TRUE(round_trips(m));
 
-  Mesh dbl = ply("ply\nformat ascii 1.0\nelement vertex 1\nproperty double x\nproperty double y\nproperty double z\nend_header\n1 2 3\n");
+  Mesh dbl =
+      ply("ply\nformat ascii 1.0\nelement vertex 1\nproperty double x\nproperty double y\nproperty double "
+          "z\nend_header\n1 2 3\n");
   EXPECT_FALSE(dbl.positions_are_float32);
 }
 
 TEST(PlyFormat, FaceBeforeVertexAndVertexIndexName) {
-  Mesh m = ply(
-      "ply\r\nformat ascii 1.0\r\nelement face 1\r\nproperty list ushort uint vertex_index\r\n"
-      "element vertex 3\r\nproperty float z\r\nproperty float y\r\nproperty float x\r\nend_header\r\n"
-      "3 2 1 0\r\n1 2 3\r\n4 5 6\r\n7 8 9\r\n");
+  Mesh m =
+      ply("ply\r\nformat ascii 1.0\r\nelement face 1\r\nproperty list ushort uint vertex_index\r\n"
+          "element vertex 3\r\nproperty float z\r\nproperty float y\r\nproperty float x\r\nend_header\r\n"
+          "3 2 1 0\r\n1 2 3\r\n4 5 6\r\n7 8 9\r\n");
   EXPECT_FALSE(m.ply.vertex_first);
   EXPECT_EQ(m.ply.face_properties[0].name, "vertex_index");
   EXPECT_EQ(m.ply.face_properties[0].count_type, ScalarType::UInt16);
@@ -203,14 +225,20 @@ TEST(PlyFormat, HugeCountsAreRefusedBeforeAllocating) {
   EXPECT_NE(e.message().find("larger than"), std::string::npos) << e.what();
   e = ply_error(head + "1000000" + props + std::string(24, '\0'));
   EXPECT_NE(e.message().find("remaining"), std::string::npos) << e.what();
+  ReadOptions generous;
+  generous.max_elements = size_t(1) << 40;  // then only the bytes left can refuse 2^31
+  e = ply_error(head + "2147483648" + props + std::string(24, '\0'), generous);
+  EXPECT_NE(e.message().find("remaining 24 bytes"), std::string::npos) << e.what();
   ReadOptions small;
   small.max_elements = 1;
   EXPECT_EQ(ply_error(head + "2" + props + std::string(24, '\0'), small).line(), 3u);
   // A list count larger than the rest of the file.
   Bytes d;
   d.put(int32_t(0x7FFFFFFF));
-  e = ply_error("ply\nformat binary_little_endian 1.0\nelement vertex 0\nproperty float x\nproperty float y\n"
-                "property float z\nelement face 1\nproperty list int int vertex_indices\nend_header\n" + d.s);
+  e = ply_error(
+      "ply\nformat binary_little_endian 1.0\nelement vertex 0\nproperty float x\nproperty float y\n"
+      "property float z\nelement face 1\nproperty list int int vertex_indices\nend_header\n" +
+      d.s);
   EXPECT_NE(e.message().find("past the end"), std::string::npos) << e.what();
   EXPECT_NE(e.message().find("byte offset"), std::string::npos) << e.what();
 }
@@ -226,7 +254,9 @@ TEST(PlyFormat, IndexAndStructureErrors) {
                 .message()
                 .find("unsupported PLY element 'edge'"),
             std::string::npos);
-  EXPECT_EQ(ply_error("ply\nformat ascii 1.0\nelement vertex 0\nproperty float x\nproperty float y\nend_header\n").line(), 3u);
+  EXPECT_EQ(
+      ply_error("ply\nformat ascii 1.0\nelement vertex 0\nproperty float x\nproperty float y\nend_header\n").line(),
+      3u);
   EXPECT_EQ(ply_error("ply\nformat ascii 1.0\nelement vertex 0\nproperty float x\nproperty float x\n").line(), 5u);
   EXPECT_EQ(ply_error("ply\nformat ascii 1.0\nelement vertex 0\nproperty quad x\n").line(), 4u);
   EXPECT_EQ(ply_error("ply\nformat ascii 1.0\nelement vertex 0\n").line(), 3u);  // no end_header
@@ -236,8 +266,10 @@ TEST(PlyFormat, IndexAndStructureErrors) {
 
   Bytes d;
   d.put(1.0f).put(2.0f);  // cut inside the first vertex
-  ParseError e = ply_error("ply\nformat binary_little_endian 1.0\nelement vertex 1\nproperty float x\nproperty float y\n"
-                           "property float z\nelement face 0\nproperty list uchar int vertex_indices\nend_header\n" + d.s);
+  ParseError e = ply_error(
+      "ply\nformat binary_little_endian 1.0\nelement vertex 1\nproperty float x\nproperty float y\n"
+      "property float z\nelement face 0\nproperty list uchar int vertex_indices\nend_header\n" +
+      d.s);
   EXPECT_NE(e.message().find("remaining"), std::string::npos) << e.what();  // known from the header alone
 }
 
@@ -260,15 +292,17 @@ TEST(PlyFormat, BinaryErrorsGiveByteOffsets) {
   Bytes f;
   f.put(uint8_t(2)).put(int32_t(0)).put(int32_t(0)).put(0.0f);
   EXPECT_NE(ply_error("ply\nformat binary_little_endian 1.0\nelement face 1\nproperty list uchar int vertex_indices\n"
-                      "element vertex 1\nproperty float x\nproperty float y\nproperty float z\nend_header\n" + f.s + "abcd")
+                      "element vertex 1\nproperty float x\nproperty float y\nproperty float z\nend_header\n" +
+                      f.s + "abcd")
                 .message()
                 .find("ends inside"),
             std::string::npos);
 }
 
 TEST(PlyFormat, CommentsRoundTrip) {
-  Mesh m = ply("ply\nformat ascii 1.0\ncomment\ncomment  two\nobj_info\tx\ncomment obj_info y\nelement vertex 0\n"
-               "property float x\nproperty float y\nproperty float z\nend_header\n");
+  Mesh m =
+      ply("ply\nformat ascii 1.0\ncomment\ncomment  two\nobj_info\tx\ncomment obj_info y\nelement vertex 0\n"
+          "property float x\nproperty float y\nproperty float z\nend_header\n");
   EXPECT_EQ(m.comments, (std::vector<std::string>{"", " two", "obj_info\tx", "obj_info y"}));
   EXPECT_TRUE(round_trips(m));
 }

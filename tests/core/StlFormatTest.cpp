@@ -1,11 +1,10 @@
-#include "core/StlFormat.h"
-
 #include <gtest/gtest.h>
 
 #include <bit>
 #include <cmath>
 
 #include "core/ByteOrder.h"
+#include "core/StlFormat.h"
 #include "tests/core/MeshTestSupport.h"
 
 namespace mvcs::core {
@@ -99,7 +98,8 @@ TEST(StlFormat, AsciiErrors) {
   std::string a = kAscii;
   EXPECT_EQ(stl_error(a.substr(0, a.size() - 24)).line(), 16u);  // no endsolid
   EXPECT_EQ(stl_error(a + "solid again\nendsolid\n").line(), 18u);
-  std::string two = "solid x\nfacet normal 0 0 1\nouter loop\nvertex 0 0 0\nvertex 1 1 1\nendloop\nendfacet\nendsolid\n";
+  std::string two =
+      "solid x\nfacet normal 0 0 1\nouter loop\nvertex 0 0 0\nvertex 1 1 1\nendloop\nendfacet\nendsolid\n";
   EXPECT_EQ(stl_error(two).line(), 6u);
   EXPECT_EQ(stl_error("solid x\nfacet normal 0 0\nouter loop\n").line(), 3u);
   EXPECT_EQ(stl_error("solid x\nfacet normal 0 0 1e999\n").line(), 2u);
