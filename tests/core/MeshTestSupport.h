@@ -10,15 +10,12 @@
 #include <utility>
 
 #include "core/MeshFile.h"
+#include "tests/SharedData.h"
 
 namespace mvcs::core::test {
 
-inline std::filesystem::path shared_data() { return std::filesystem::path(MVCS_SHARED_DIR) / "data"; }
-
-inline std::string read_file(const std::filesystem::path& path) {
-  std::ifstream in(path, std::ios::binary);
-  return std::string(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
-}
+using mvcs::test::read_file;
+using mvcs::test::shared_data;
 
 // The first member in which two meshes differ, for failure messages ("" if equal).
 inline std::string first_difference(const Mesh& a, const Mesh& b) {

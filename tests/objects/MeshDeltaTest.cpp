@@ -12,19 +12,12 @@
 #include "core/MeshFile.h"
 #include "objects/CorruptObject.h"
 #include "objects/MeshSnapshot.h"
+#include "tests/SharedData.h"
 
 namespace mvcs::objects {
 namespace {
 
-std::string slurp(const std::filesystem::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  return std::string(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
-}
-
-core::Mesh load(const std::string& rel) {
-  auto p = std::filesystem::path(MVCS_SHARED_DIR) / "data" / rel;
-  return core::read_mesh(slurp(p), *core::format_from_path(p.string()), p.string());
-}
+using test::load_mesh;
 
 // Encodes, decodes and applies, as the store does.
 core::Mesh round_trip(const core::Mesh* parent, const core::Mesh& child, MeshDelta* out = nullptr,
@@ -40,7 +33,7 @@ core::Mesh round_trip(const core::Mesh* parent, const core::Mesh& child, MeshDel
 }
 
 TEST(MeshDelta, FirstVersionRebuildsExactly) {
-  core::Mesh m = load("meshes/c3d_spot.obj");
+  core::Mesh m = load_mesh("meshes/c3d_spot.obj");
   MeshDelta d;
   EXPECT_EQ(round_trip(nullptr, m, &d), m);
   EXPECT_EQ(d.faces_added, m.face_count());
@@ -48,7 +41,7 @@ TEST(MeshDelta, FirstVersionRebuildsExactly) {
 }
 
 TEST(MeshDelta, OneMovedVertexReplacesOnlyItsFaces) {
-  core::Mesh a = load("meshes/c3d_spot.obj");
+  core::Mesh a = load_mesh("meshes/c3d_spot.obj");
   core::Mesh b = a;
   uint32_t v = 1234;
   b.positions[3 * v] += 0.01;
@@ -62,7 +55,7 @@ TEST(MeshDelta, OneMovedVertexReplacesOnlyItsFaces) {
 }
 
 TEST(MeshDelta, ReorderingAndRotatingIsNoChangeOfFaces) {
-  core::Mesh a = load("meshes/igl_cube_40k.obj");
+  core::Mesh a = load_mesh("meshes/igl_cube_40k.obj");
   // Shuffle vertices and faces, rotate every face's corners: the same faces, other arrays.
   std::mt19937 rng(7);
   std::vector<uint32_t> vperm(a.vertex_count());
@@ -125,14 +118,14 @@ TEST(MeshDelta, BoxshipHistoryRebuildsEveryVersion) {
   for (int i = 0; i <= 306; i += 3) {
     char name[64];
     std::snprintf(name, sizeof name, "workflows/boxship/%04d.obj", i);
-    core::Mesh m = load(name);
+    core::Mesh m = load_mesh(name);
     ASSERT_EQ(round_trip(prev ? &*prev : nullptr, m), m) << name;
     prev = std::move(m);
   }
 }
 
 TEST(MeshDelta, CorruptBytesAreRejectedNotTrusted) {
-  core::Mesh a = load("meshes/c3d_suzanne.obj");
+  core::Mesh a = load_mesh("meshes/c3d_suzanne.obj");
   core::Mesh b = a;
   b.positions[0] += 1;
   MeshDelta d = compute_delta(&a, b, ObjectId{}, 0);

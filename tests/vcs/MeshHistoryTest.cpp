@@ -11,15 +11,11 @@
 #include "objects/MeshRecords.h"
 #include "vcs/Add.h"
 #include "vcs/CreateCommit.h"
+#include "tests/SharedData.h"
 
 namespace mvcs::vcs {
 namespace {
 namespace fs = std::filesystem;
-
-std::string slurp(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  return std::string(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
-}
 
 TEST(MeshHistory, StepsReplayTheHistoryFaceForFace) {
   fs::path work = fs::temp_directory_path() / ("mvcs-history-" + std::to_string(::getpid()));
@@ -29,10 +25,7 @@ TEST(MeshHistory, StepsReplayTheHistoryFaceForFace) {
   std::vector<int> versions;
   for (int i = 0; i <= 120; i += 8) versions.push_back(i);
   for (int i : versions) {
-    char name[32];
-    std::snprintf(name, sizeof name, "%04d.obj", i);
-    fs::copy_file(fs::path(MVCS_SHARED_DIR) / "data/workflows/boxship" / name, work / "ship.obj",
-                  fs::copy_options::overwrite_existing);
+    fs::copy_file(test::boxship(i), work / "ship.obj", fs::copy_options::overwrite_existing);
     { std::ofstream(work / "log.txt") << i; }  // a commit that also changes another file
     add(repo, {""});
     CommitOptions o;

@@ -18,21 +18,15 @@
 #include "vcs/Remove.h"
 #include "vcs/Repository.h"
 #include "vcs/Status.h"
+#include "tests/SharedData.h"
 
 namespace mvcs::vcs {
 namespace {
 namespace fs = std::filesystem;
 
-std::string slurp(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  return std::string(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
-}
-
-fs::path boxship(int i) {
-  char name[32];
-  std::snprintf(name, sizeof name, "%04d.obj", i);
-  return fs::path(MVCS_SHARED_DIR) / "data/workflows/boxship" / name;
-}
+using test::boxship;
+using test::load_mesh;
+using test::read_file;
 
 class RepositoryFlow : public ::testing::TestWithParam<bool> {
  protected:
@@ -55,10 +49,8 @@ class RepositoryFlow : public ::testing::TestWithParam<bool> {
     return create_commit(*repo_, o).id;
   }
   void put(const std::string& path, const fs::path& from) { fs::copy_file(from, work_ / path, fs::copy_options::overwrite_existing); }
-  core::Mesh mesh_at(const std::string& path) {
-    return core::read_mesh(slurp(work_ / path), core::MeshFormat::Obj, path);
-  }
-  core::Mesh mesh_of(const fs::path& p) { return core::read_mesh(slurp(p), core::MeshFormat::Obj, p.string()); }
+  core::Mesh mesh_at(const std::string& path) { return load_mesh(work_ / path); }
+  core::Mesh mesh_of(const fs::path& p) { return load_mesh(p); }
 
   fs::path work_;
   std::optional<Repository> repo_;
@@ -142,7 +134,7 @@ TEST_P(RepositoryFlow, RemoveAndRestore) {
   staged_from_head.staged = true;
   staged_from_head.worktree = true;
   restore(*repo_, {"notes.txt"}, staged_from_head);
-  EXPECT_EQ(slurp(work_ / "notes.txt"), "hello\n");
+  EXPECT_EQ(read_file(work_ / "notes.txt"), "hello\n");
   EXPECT_TRUE(status(*repo_).clean());
 }
 
