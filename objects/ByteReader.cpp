@@ -57,21 +57,47 @@ uint64_t ByteReader::count(uint64_t limit) {
 float ByteReader::f32() { return std::bit_cast<float>(u32le()); }
 double ByteReader::f64_bits() { return std::bit_cast<double>(u64le()); }
 
+namespace {
+
+double compose_decimal(const ByteReader& r, int64_t mantissa, int64_t exponent) {
+  if (exponent < -400 || exponent > 400) r.fail("decimal exponent out of range");
+  char buf[64];
+  auto end = std::to_chars(buf, buf + 40, mantissa).ptr;
+  *end++ = 'e';
+  end = std::to_chars(end, buf + sizeof buf, exponent).ptr;
+  double v = 0;
+  if (std::from_chars(buf, end, v).ec != std::errc()) r.fail("bad decimal");
+  return v;
+}
+
+int64_t unzigzag(uint64_t z) { return int64_t(z >> 1) ^ -int64_t(z & 1); }
+
+}  // namespace
+
 double ByteReader::decimal() {
   uint64_t h = varint();
   if (h == 0) return f64_bits();
-  uint64_t z = h - 1;
-  int64_t exponent = int64_t(z >> 1) ^ -int64_t(z & 1);
-  int64_t mantissa = svarint();
-  if (exponent < -400 || exponent > 400) fail("decimal exponent out of range");
-  char buf[64];
-  auto r = std::to_chars(buf, buf + 40, mantissa);
-  *r.ptr++ = 'e';
-  r = std::to_chars(r.ptr, buf + sizeof buf, exponent);
-  double v = 0;
-  auto parsed = std::from_chars(buf, r.ptr, v);
-  if (parsed.ec != std::errc()) fail("bad decimal");
-  return v;
+  int64_t exponent = unzigzag(h - 1);
+  return compose_decimal(*this, svarint(), exponent);
+}
+
+double ByteReader::decimal_delta(DecimalStream& s) {
+  uint64_t h = varint();
+  if (h == 0) return f64_bits();
+  if (h == 1) {
+    s.mantissa = int64_t(uint64_t(s.mantissa) + uint64_t(svarint()));  // wraps, never UB
+  } else {
+    s.exponent = unzigzag(h - 2);
+    s.mantissa = svarint();
+  }
+  return compose_decimal(*this, s.mantissa, s.exponent);
+}
+
+float ByteReader::f32_delta(uint32_t& prev) {
+  int64_t bits = int64_t(prev) + svarint();
+  if (bits < 0 || bits > int64_t(UINT32_MAX)) fail("float bits out of range");
+  prev = uint32_t(bits);
+  return std::bit_cast<float>(prev);
 }
 
 std::string ByteReader::str() {

@@ -27,6 +27,11 @@ class ByteReader {
   float f32();
   double f64_bits();
   double decimal();
+  struct DecimalStream {
+    int64_t exponent = 0, mantissa = 0;
+  };
+  double decimal_delta(DecimalStream& s);
+  float f32_delta(uint32_t& prev_bits);
   std::string str();
   std::string_view view(size_t n);
   ObjectId id();

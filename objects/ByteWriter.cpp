@@ -26,34 +26,81 @@ void ByteWriter::varint(uint64_t v) {
 void ByteWriter::f32(float v) { u32le(std::bit_cast<uint32_t>(v)); }
 void ByteWriter::f64_bits(double v) { u64le(std::bit_cast<uint64_t>(v)); }
 
+namespace {
+
+// x = mantissa * 10^exponent with the digits of the shortest round-trip form, or false
+// for values without one (NaN, Inf, -0.0).
+bool split_decimal(double v, int64_t& mantissa, int64_t& exponent) {
+  if (!std::isfinite(v) || (v == 0.0 && std::signbit(v))) return false;
+  char buf[64];
+  auto r = std::to_chars(buf, buf + sizeof buf, v, std::chars_format::scientific);
+  // buf = [-]d[.ddd]e[+-]xx
+  int64_t m = 0;
+  int digits_after_point = 0;
+  bool negative = false, after_point = false;
+  char* p = buf;
+  if (*p == '-') {
+    negative = true;
+    ++p;
+  }
+  for (; p < r.ptr && *p != 'e'; ++p) {
+    if (*p == '.') {
+      after_point = true;
+      continue;
+    }
+    m = m * 10 + (*p - '0');
+    if (after_point) ++digits_after_point;
+  }
+  int exp10 = 0;
+  std::from_chars(p + 1 + (p[1] == '+'), r.ptr, exp10);
+  exponent = int64_t(exp10) - digits_after_point;
+  mantissa = negative ? -m : m;
+  return true;
+}
+
+uint64_t zigzag(int64_t v) { return uint64_t(v << 1) ^ uint64_t(v >> 63); }
+
+}  // namespace
+
 // Decimal form: varint h; h == 0 means 8 raw bytes follow. Otherwise the exponent is
 // unzigzag(h - 1) and a zigzag mantissa follows; the value is mantissa * 10^exponent as
 // parsed by from_chars, which restores the exact double because the digits are the
 // shortest round-trip form (to_chars). Typical artist data ("0.499000") takes 3-4 bytes.
 void ByteWriter::decimal(double v) {
-  if (!std::isfinite(v) || (v == 0.0 && std::signbit(v))) {
+  int64_t m, e;
+  if (!split_decimal(v, m, e)) {
     varint(0);
     f64_bits(v);
     return;
   }
-  char buf[64];
-  auto r = std::to_chars(buf, buf + sizeof buf, v, std::chars_format::scientific);
-  // buf = [-]d[.ddd]e[+-]xx
-  int64_t mantissa = 0;
-  int digits_after_point = 0;
-  bool negative = false, after_point = false;
-  char* p = buf;
-  if (*p == '-') { negative = true; ++p; }
-  for (; p < r.ptr && *p != 'e'; ++p) {
-    if (*p == '.') { after_point = true; continue; }
-    mantissa = mantissa * 10 + (*p - '0');
-    if (after_point) ++digits_after_point;
+  varint(zigzag(e) + 1);
+  svarint(m);
+}
+
+// Delta form: varint h; 0: raw bits follow; 1: same exponent as the stream's last value,
+// then zigzag(mantissa - last mantissa); else exponent unzigzag(h - 2), then mantissa.
+void ByteWriter::decimal_delta(double v, DecimalStream& s) {
+  int64_t m, e;
+  if (!split_decimal(v, m, e)) {
+    varint(0);
+    f64_bits(v);
+    return;
   }
-  int exp10 = 0;
-  std::from_chars(p + 1 + (p[1] == '+'), r.ptr, exp10);
-  int64_t exponent = int64_t(exp10) - digits_after_point;
-  varint((uint64_t(exponent << 1) ^ uint64_t(exponent >> 63)) + 1);
-  svarint(negative ? -mantissa : mantissa);
+  if (e == s.exponent) {
+    varint(1);
+    svarint(m - s.mantissa);
+  } else {
+    varint(zigzag(e) + 2);
+    svarint(m);
+  }
+  s.exponent = e;
+  s.mantissa = m;
+}
+
+void ByteWriter::f32_delta(float v, uint32_t& prev) {
+  uint32_t bits = std::bit_cast<uint32_t>(v);
+  svarint(int64_t(bits) - int64_t(prev));
+  prev = bits;
 }
 
 }  // namespace mvcs::objects

@@ -21,6 +21,14 @@ class ByteWriter {
   // A double as its shortest round-trip decimal (mantissa, exponent), or its raw bits
   // when it has no such form (NaN, Inf, -0.0). Exact: read_decimal gives the same bits.
   void decimal(double v);
+  // The same, delta-coded against the previous value of a stream (docs/format.md,
+  // "decimalΔ"): neighbouring coordinates share an exponent and differ in few digits.
+  struct DecimalStream {
+    int64_t exponent = 0, mantissa = 0;
+  };
+  void decimal_delta(double v, DecimalStream& s);
+  // binary32 bits delta-coded against the previous value of a stream ("f32Δ").
+  void f32_delta(float v, uint32_t& prev_bits);
   void str(std::string_view s) { varint(s.size()); out_.append(s); }
   void id(const ObjectId& id) { out_.append(id.raw()); }
   void raw(std::string_view s) { out_.append(s); }

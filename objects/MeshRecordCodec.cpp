@@ -259,45 +259,63 @@ uint8_t MeshRecordCodec::fields_of(const Mesh& m) {
                  (m.face_smoothing.empty() ? 0 : kSmoothing));
 }
 
+namespace {
+
+// A pool of `dim`-component values, one component at a time, each a delta stream: a
+// component of neighbouring records shares its exponent and leading digits.
+void write_pool(ByteWriter& w, const std::vector<double>& values, size_t dim, bool float32,
+                std::span<const uint32_t> which, size_t all) {
+  for (size_t k = 0; k < dim; ++k) {
+    ByteWriter::DecimalStream ds;
+    uint32_t bits = 0;
+    for_each_index(which, all, [&](uint32_t i) {
+      double x = values[size_t(i) * dim + k];
+      if (float32) w.f32_delta(core::narrow(x), bits);
+      else w.decimal_delta(x, ds);
+    });
+  }
+}
+
+void read_pool(ByteReader& r, std::vector<double>& values, size_t dim, bool float32, size_t n) {
+  size_t first = values.size();
+  values.resize(first + n * dim);
+  for (size_t k = 0; k < dim; ++k) {
+    ByteReader::DecimalStream ds;
+    uint32_t bits = 0;
+    for (size_t i = 0; i < n; ++i)
+      values[first + i * dim + k] = float32 ? core::widen(r.f32_delta(bits)) : r.decimal_delta(ds);
+  }
+}
+
+}  // namespace
+
 void MeshRecordCodec::write_vertices(ByteWriter& w, const Mesh& m, std::span<const uint32_t> which) {
-  size_t all = m.vertex_count();
-  for_each_index(which, all, [&](uint32_t v) {
-    for (int k = 0; k < 3; ++k) {
-      double x = m.positions[3 * size_t(v) + k];
-      if (m.positions_are_float32) w.f32(core::narrow(x)); else w.decimal(x);
-    }
-  });
-  write_columns(w, m.vertex_columns, which, all);
+  write_pool(w, m.positions, 3, m.positions_are_float32, which, m.vertex_count());
+  write_columns(w, m.vertex_columns, which, m.vertex_count());
 }
 
 void MeshRecordCodec::read_vertices(ByteReader& r, Mesh& m, size_t n) {
   if (n > r.remaining()) r.fail("vertex count exceeds the bytes");
-  m.positions.reserve(m.positions.size() + 3 * n);
-  for (size_t i = 0; i < 3 * n; ++i)
-    m.positions.push_back(m.positions_are_float32 ? core::widen(r.f32()) : r.decimal());
+  read_pool(r, m.positions, 3, m.positions_are_float32, n);
   read_columns(r, m.vertex_columns, n);
 }
 
 void MeshRecordCodec::write_texcoords(ByteWriter& w, const Mesh& m, std::span<const uint32_t> which) {
-  for_each_index(which, m.texcoord_count(), [&](uint32_t t) {
-    for (int k = 0; k < m.texcoord_dim; ++k) w.decimal(m.texcoords[size_t(t) * m.texcoord_dim + k]);
-  });
+  write_pool(w, m.texcoords, m.texcoord_dim, false, which, m.texcoord_count());
 }
 
 void MeshRecordCodec::read_texcoords(ByteReader& r, Mesh& m, size_t n) {
   if (n > r.remaining()) r.fail("texcoord count exceeds the bytes");
-  for (size_t i = 0; i < n * m.texcoord_dim; ++i) m.texcoords.push_back(r.decimal());
+  read_pool(r, m.texcoords, m.texcoord_dim, false, n);
 }
 
 void MeshRecordCodec::write_normals(ByteWriter& w, const Mesh& m, std::span<const uint32_t> which) {
-  for_each_index(which, m.normal_count(), [&](uint32_t t) {
-    for (int k = 0; k < 3; ++k) w.decimal(m.normals[size_t(t) * 3 + k]);
-  });
+  write_pool(w, m.normals, 3, false, which, m.normal_count());
 }
 
 void MeshRecordCodec::read_normals(ByteReader& r, Mesh& m, size_t n) {
   if (n > r.remaining()) r.fail("normal count exceeds the bytes");
-  for (size_t i = 0; i < n * 3; ++i) m.normals.push_back(r.decimal());
+  read_pool(r, m.normals, 3, false, n);
 }
 
 void MeshRecordCodec::write_faces(ByteWriter& w, const Mesh& m, std::span<const uint32_t> which,

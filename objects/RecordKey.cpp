@@ -19,43 +19,43 @@ struct KeyHash {
 
 std::vector<uint32_t> match_records(const std::vector<RecordKey>& parent, const std::vector<RecordKey>& child) {
   constexpr uint32_t kNone = UINT32_MAX;
+  constexpr size_t kWindow = 16;
   const size_t np = parent.size(), nc = child.size();
   std::vector<uint32_t> match(nc, kNone);
-  if (np == 0 || nc == 0) return match;
-
-  // Equal parent keys chain through `next` in increasing order; the map holds each
-  // chain's first not-yet-used index (advanced lazily) and its last index while building.
-  struct Chain {
-    uint32_t head, tail;
-  };
-  std::unordered_map<RecordKey, Chain, KeyHash> chains;
-  chains.reserve(np);
-  std::vector<uint32_t> next(np, kNone);
-  for (uint32_t p = 0; p < np; ++p) {
-    auto [it, fresh] = chains.try_emplace(parent[p], Chain{p, p});
-    if (!fresh) {
-      next[it->second.tail] = p;
-      it->second.tail = p;
-    }
-  }
   std::vector<bool> used(np, false);
-  uint32_t prev = kNone;
-  for (uint32_t c = 0; c < nc; ++c) {
-    const RecordKey& key = child[c];
-    if (prev != kNone && prev + 1 < np && !used[prev + 1] && parent[prev + 1] == key) {
-      match[c] = prev = prev + 1;
-      used[prev] = true;
+
+  // Pass 1 walks both sequences together, as edits keep most of a file's order: equal
+  // keys pair up; a short insertion or deletion is stepped over by looking a few records
+  // ahead on either side; anything else counts as one replaced record on each side.
+  size_t i = 0, j = 0;
+  while (i < nc && j < np) {
+    if (child[i] == parent[j]) {
+      match[i++] = uint32_t(j);
+      used[j++] = true;
       continue;
     }
-    prev = kNone;
-    auto it = chains.find(key);
-    if (it == chains.end()) continue;
-    uint32_t p = it->second.head;
-    while (p != kNone && used[p]) p = next[p];
-    it->second.head = p;
-    if (p == kNone) continue;
-    used[p] = true;
-    match[c] = prev = p;
+    size_t skip_parent = 0, skip_child = 0;
+    for (size_t k = 1; k <= kWindow && !skip_parent && !skip_child; ++k) {
+      if (j + k < np && child[i] == parent[j + k]) skip_parent = k;
+      else if (i + k < nc && child[i + k] == parent[j]) skip_child = k;
+    }
+    if (skip_parent) j += skip_parent;
+    else if (skip_child) i += skip_child;
+    else ++i, ++j;
+  }
+
+  // Pass 2 pairs what is left by key, wherever it lies, so every key ends up matched
+  // min(parent count, child count) times, as the delta rule demands.
+  std::unordered_map<RecordKey, std::vector<uint32_t>, KeyHash> spare;
+  for (size_t p = np; p-- > 0;)
+    if (!used[p]) spare[parent[p]].push_back(uint32_t(p));  // reversed: pop_back gives the lowest
+  if (spare.empty()) return match;
+  for (size_t c = 0; c < nc; ++c) {
+    if (match[c] != kNone) continue;
+    auto it = spare.find(child[c]);
+    if (it == spare.end() || it->second.empty()) continue;
+    match[c] = it->second.back();
+    it->second.pop_back();
   }
   return match;
 }

@@ -20,8 +20,9 @@ struct RecordKey {
 RecordKey record_key(std::string_view record);
 
 // For each child key, the index of an equal parent key or UINT32_MAX. Each parent index
-// is used at most once. Where possible a match continues the previous child's run
-// (child c+1 -> parent p+1), so unchanged stretches come out as few long runs.
+// is used at most once and every key is matched as often as both sides have it. Records
+// that kept their order pair up in order, so unchanged stretches come out as few long
+// runs, in time linear in the sizes plus a hash map over only the unpaired records.
 std::vector<uint32_t> match_records(const std::vector<RecordKey>& parent, const std::vector<RecordKey>& child);
 
 }  // namespace mvcs::objects

@@ -1,5 +1,6 @@
 #include "vcs/Gc.h"
 
+#include <map>
 #include <set>
 
 #include "objects/MeshSnapshot.h"
@@ -35,29 +36,52 @@ GcReport gc(Repository& repo, Progress* progress) {
     r.objects_removed = doomed.size();
     r.keyframes_removed = doomed_keyframes.size();
 
-    // Keyframes: one every interval along each chain, and one at each version a ref or
-    // the index points to, so checking out a branch tip decodes one snapshot.
-    std::set<ObjectId> tips;
-    for (const auto& [path, e] : t.index.all())
-      if (e.kind == objects::EntryKind::Mesh) tips.insert(e.id);
-    for (const auto& [ref, id] : t.refs.list(kBranchPrefix))
-      for (const auto& [path, f] : read_commit_files(t.store, id))
-        if (f.kind == objects::EntryKind::Mesh) tips.insert(f.id);
+    // Keyframes: where keyframe_due() puts them along each chain, and nowhere else.
     std::vector<std::string> problems;
-    const uint64_t interval = uint64_t(repo.settings().keyframe_interval);
+    std::map<ObjectId, uint64_t> work;  // rebuild work of each version from its keyframe
+    std::set<ObjectId> wanted;
     for_each_mesh_version(
         t.store, g,
         [&](const ObjectId& id, const core::Mesh& mesh) {
-          uint64_t depth = t.store.delta_summary(id).depth;
-          bool want = depth % interval == 0 || (tips.count(id) && depth > 1);
-          if (want && !t.chain.keyframe(id)) {
-            t.chain.write_keyframe(id, mesh);
-            ++r.keyframes_written;
+          uint64_t elements = mesh.face_count() + mesh.vertex_count();
+          const auto& base = g.delta_base.at(id);
+          uint64_t w = elements + (base && !wanted.count(*base) ? work[*base] : 0);
+          if (keyframe_due(w, elements, repo.settings())) {
+            wanted.insert(id);
+            w = 0;
+            if (!t.chain.keyframe(id)) {
+              t.chain.write_keyframe(id, mesh);
+              ++r.keyframes_written;
+            }
           }
+          work[id] = w;
           return true;
         },
         problems, progress);
     if (!problems.empty()) throw Error(ErrorCode::Refused, "gc refused: " + problems.front());
+    std::vector<std::string> stale;
+    t.txn->scan(Table::Keyframes, "", [&](std::string_view key, std::string_view) {
+      if (!wanted.count(ObjectId::from_raw(key))) stale.emplace_back(key);
+      return true;
+    });
+    for (const auto& k : stale) t.txn->erase(Table::Keyframes, k);
+    r.keyframes_removed += stale.size();
+    // Snapshots of dropped keyframes are unreachable now; drop them too.
+    {
+      std::set<ObjectId> keep;
+      t.txn->scan(Table::Keyframes, "", [&](std::string_view, std::string_view v) {
+        keep.insert(ObjectId::from_raw(v));
+        return true;
+      });
+      std::vector<std::string> orphans;
+      t.txn->scan(Table::Objects, "", [&](std::string_view key, std::string_view value) {
+        if (value.size() > 1 && uint8_t(value[1]) == uint8_t(ObjectType::MeshSnapshot) && !keep.count(ObjectId::from_raw(key)))
+          orphans.emplace_back(key);
+        return true;
+      });
+      for (const auto& k : orphans) t.txn->erase(Table::Objects, k);
+      r.objects_removed += orphans.size();
+    }
 
     // Recompress everything kept at the gc level.
     ObjectStore dense(*t.txn, repo.settings().gc_level);

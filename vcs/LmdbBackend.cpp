@@ -5,16 +5,55 @@
 #include <sys/file.h>
 #include <unistd.h>
 
-#include <array>
+#include <algorithm>
 #include <vector>
 
 namespace mvcs::vcs {
 namespace {
 
-constexpr const char* kTableNames[kTableCount] = {"objects", "refs", "index", "keyframes", "state"};
+// Enough for every process and daemon connection that reads at once; each slot costs
+// 64 bytes of lock.mdb.
+constexpr unsigned kMaxReaders = 64;
 
 [[noreturn]] void fail(const char* what, int rc) {
   throw StorageError(std::string("object store: ") + what + ": " + mdb_strerror(rc));
+}
+
+// All tables live in LMDB's main database, each key prefixed by its table's byte: one
+// B-tree packs small stores into far fewer pages than one database per table would.
+std::string table_key(Table t, std::string_view key) {
+  std::string k(1, char(t));
+  k.append(key);
+  return k;
+}
+
+// Large values are split so that LMDB wastes no partial pages on them: pieces of exactly
+// one overflow page's payload, and a remainder in pieces small enough to sit inside leaf
+// pages beside other keys. The pieces live under a hidden table byte (0x80 | table), so
+// scans of the table never see them; the main key keeps a one-byte header.
+constexpr size_t kPagePayload = 4096 - 16;  // an overflow page's bytes after its header
+constexpr size_t kInline = 1900;            // fits a leaf node with its key
+constexpr char kWhole = 'V', kSplit = 'C';
+
+std::string piece_key(std::string_view main_key, uint32_t i) {
+  std::string k(main_key);
+  k[0] = char(uint8_t(k[0]) | 0x80);
+  for (int s = 24; s >= 0; s -= 8) k.push_back(char(i >> s));
+  return k;
+}
+
+// The pieces of a value: full pages, then inline-sized remainders.
+std::vector<std::string_view> pieces_of(std::string_view v) {
+  std::vector<std::string_view> out;
+  while (v.size() >= kPagePayload) {
+    out.push_back(v.substr(0, kPagePayload));
+    v.remove_prefix(kPagePayload);
+  }
+  while (!v.empty()) {
+    out.push_back(v.substr(0, kInline));
+    v.remove_prefix(std::min(v.size(), kInline));
+  }
+  return out;
 }
 
 MDB_val val(std::string_view s) { return MDB_val{s.size(), const_cast<char*>(s.data())}; }
@@ -24,20 +63,48 @@ std::string_view view(const MDB_val& v) { return {static_cast<const char*>(v.mv_
 
 struct LmdbBackend::Env {
   MDB_env* env = nullptr;
-  std::array<MDB_dbi, kTableCount> dbi{};
+  MDB_dbi dbi = 0;
   std::filesystem::path dir;
   size_t initial_map = 0;
   int lock_fd = -1;
+
   ~Env() {
     if (env) mdb_env_close(env);
     if (lock_fd >= 0) ::close(lock_fd);
   }
-  void open_env();
+
+  void open_env() {
+    if (int rc = mdb_env_create(&env)) fail("creating the environment", rc);
+    mdb_env_set_maxreaders(env, kMaxReaders);
+    size_t map = initial_map;
+    std::error_code ec;
+    auto size = std::filesystem::file_size(dir / "data.mdb", ec);
+    if (!ec && size * 2 > map) map = size * 2;
+    mdb_env_set_mapsize(env, map);
+    // NOTLS: read transactions are not tied to threads, so one thread may hold a reader
+    // while it writes (as a command that reads history before committing does).
+    if (int rc = mdb_env_open(env, dir.c_str(), MDB_NOTLS, 0644)) {
+      mdb_env_close(env);
+      env = nullptr;
+      fail(("opening " + dir.string()).c_str(), rc);
+    }
+    int dead = 0;
+    mdb_reader_check(env, &dead);
+    MDB_txn* txn = begin_txn(false);
+    int rc = mdb_dbi_open(txn, nullptr, 0, &dbi);
+    if (rc) {
+      mdb_txn_abort(txn);
+      fail("opening the database", rc);
+    }
+    if ((rc = mdb_txn_commit(txn))) fail("opening the database", rc);
+  }
+
   void grow() {
     MDB_envinfo info;
     mdb_env_info(env, &info);
     if (int rc = mdb_env_set_mapsize(env, info.me_mapsize * 2)) fail("growing the map", rc);
   }
+
   MDB_txn* begin_txn(bool write) {
     for (;;) {
       MDB_txn* txn = nullptr;
@@ -63,43 +130,55 @@ class LmdbTransaction : public Transaction {
   }
 
   std::optional<std::string> get(Table t, std::string_view key) override {
-    MDB_val k = val(key), v;
-    int rc = mdb_get(txn_, env_->dbi[int(t)], &k, &v);
-    if (rc == MDB_NOTFOUND) return std::nullopt;
-    if (rc) fail("reading", rc);
-    return std::string(view(v));
+    MDB_val v;
+    std::string k = table_key(t, key);
+    if (!find(k, v)) return std::nullopt;
+    return assemble(k, view(v));
   }
 
   bool contains(Table t, std::string_view key) override {
-    MDB_val k = val(key), v;
-    int rc = mdb_get(txn_, env_->dbi[int(t)], &k, &v);
-    if (rc == MDB_NOTFOUND) return false;
-    if (rc) fail("reading", rc);
-    return true;
+    MDB_val v;
+    return find(table_key(t, key), v);
   }
 
   void put(Table t, std::string_view key, std::string_view value) override {
-    log_.push_back({t, std::string(key), std::string(value), false});
-    if (!try_apply(log_.back())) replay();
+    std::string k = table_key(t, key);
+    remove_pieces(k);
+    if (value.size() <= kInline) {
+      std::string whole(1, kWhole);
+      whole.append(value);
+      return write(std::move(k), std::move(whole));
+    }
+    auto pieces = pieces_of(value);
+    for (uint32_t i = 0; i < pieces.size(); ++i) write(piece_key(k, i), std::string(pieces[i]));
+    std::string head(1, kSplit);
+    for (int s = 24; s >= 0; s -= 8) head.push_back(char(uint32_t(pieces.size()) >> s));
+    write(std::move(k), std::move(head));
   }
 
   void erase(Table t, std::string_view key) override {
-    log_.push_back({t, std::string(key), {}, true});
+    std::string k = table_key(t, key);
+    remove_pieces(k);
+    log_.push_back({std::move(k), {}, true});
     if (!try_apply(log_.back())) replay();
   }
 
   void scan(Table t, std::string_view prefix,
             const std::function<bool(std::string_view, std::string_view)>& visit) override {
     MDB_cursor* cur = nullptr;
-    if (int rc = mdb_cursor_open(txn_, env_->dbi[int(t)], &cur)) fail("opening a cursor", rc);
-    struct Close { MDB_cursor* c; ~Close() { mdb_cursor_close(c); } } close{cur};
-    MDB_val k = val(prefix), v;
-    int rc = prefix.empty() ? mdb_cursor_get(cur, &k, &v, MDB_FIRST)
-                            : mdb_cursor_get(cur, &k, &v, MDB_SET_RANGE);
+    if (int rc = mdb_cursor_open(txn_, env_->dbi, &cur)) fail("opening a cursor", rc);
+    struct Close {
+      MDB_cursor* c;
+      ~Close() { mdb_cursor_close(c); }
+    } close{cur};
+    std::string start = table_key(t, prefix);
+    MDB_val k = val(start), v;
+    int rc = mdb_cursor_get(cur, &k, &v, MDB_SET_RANGE);
     while (rc == 0) {
       std::string_view key = view(k);
-      if (key.substr(0, prefix.size()) != prefix) break;
-      if (!visit(key, view(v))) break;
+      if (key.substr(0, start.size()) != start) break;
+      std::string value = assemble(std::string(key), view(v));
+      if (!visit(key.substr(1), value)) break;
       rc = mdb_cursor_get(cur, &k, &v, MDB_NEXT);
     }
     if (rc && rc != MDB_NOTFOUND) fail("scanning", rc);
@@ -117,17 +196,56 @@ class LmdbTransaction : public Transaction {
 
  private:
   struct Write {
-    Table table;
     std::string key, value;
     bool erase;
   };
+
+  void write(std::string key, std::string value) {
+    log_.push_back({std::move(key), std::move(value), false});
+    if (!try_apply(log_.back())) replay();
+  }
+
+  uint32_t piece_count(std::string_view head) const {
+    uint32_t n = 0;
+    for (size_t i = 1; i < 5 && i < head.size(); ++i) n = (n << 8) | uint8_t(head[i]);
+    return n;
+  }
+
+  std::string assemble(const std::string& key, std::string_view stored) {
+    if (stored.empty()) throw StorageError("object store: empty value under a key");
+    if (stored[0] == kWhole) return std::string(stored.substr(1));
+    if (stored[0] != kSplit || stored.size() != 5) throw StorageError("object store: malformed value header");
+    std::string out;
+    for (uint32_t i = 0, n = piece_count(stored); i < n; ++i) {
+      MDB_val v;
+      if (!find(piece_key(key, i), v)) throw StorageError("object store: a piece of a value is missing");
+      out.append(view(v));
+    }
+    return out;
+  }
+
+  void remove_pieces(const std::string& key) {
+    MDB_val v;
+    if (!find(key, v) || view(v).empty() || view(v)[0] != kSplit) return;
+    for (uint32_t i = 0, n = piece_count(view(v)); i < n; ++i) {
+      log_.push_back({piece_key(key, i), {}, true});
+      if (!try_apply(log_.back())) replay();
+    }
+  }
+
+  bool find(const std::string& k, MDB_val& v) {
+    MDB_val mk = val(k);
+    int rc = mdb_get(txn_, env_->dbi, &mk, &v);
+    if (rc == MDB_NOTFOUND) return false;
+    if (rc) fail("reading", rc);
+    return true;
+  }
 
   // False when the map is full; any other failure raises.
   bool try_apply(const Write& w) {
     if (!write_) throw StorageError("object store: write in a read-only transaction");
     MDB_val k = val(w.key), v = val(w.value);
-    int rc = w.erase ? mdb_del(txn_, env_->dbi[int(w.table)], &k, nullptr)
-                     : mdb_put(txn_, env_->dbi[int(w.table)], &k, &v, 0);
+    int rc = w.erase ? mdb_del(txn_, env_->dbi, &k, nullptr) : mdb_put(txn_, env_->dbi, &k, &v, 0);
     if (rc == MDB_MAP_FULL) return false;
     if (rc && !(w.erase && rc == MDB_NOTFOUND)) fail(w.erase ? "deleting" : "writing", rc);
     return true;
@@ -143,7 +261,10 @@ class LmdbTransaction : public Transaction {
       txn_ = env_->begin_txn(true);
       bool done = true;
       for (const Write& w : log_)
-        if (!try_apply(w)) { done = false; break; }
+        if (!try_apply(w)) {
+          done = false;
+          break;
+        }
       if (done) return;
     }
   }
@@ -155,43 +276,6 @@ class LmdbTransaction : public Transaction {
 };
 
 }  // namespace
-
-void LmdbBackend::Env::open_env() {
-  if (int rc = mdb_env_create(&env)) fail("creating the environment", rc);
-  mdb_env_set_maxdbs(env, kTableCount + 2);
-  size_t map = initial_map;
-  std::error_code size_ec;
-  auto size = std::filesystem::file_size(dir / "data.mdb", size_ec);
-  if (!size_ec && size * 2 > map) map = size * 2;
-  mdb_env_set_mapsize(env, map);
-  // NOTLS: read transactions are not tied to threads, so one thread may hold a reader
-  // while it writes (as a command that reads history before committing does).
-  if (int rc = mdb_env_open(env, dir.c_str(), MDB_NOTLS, 0644)) {
-    mdb_env_close(env);
-    env = nullptr;
-    fail(("opening " + dir.string()).c_str(), rc);
-  }
-  int dead = 0;
-  mdb_reader_check(env, &dead);
-  // Readers open the tables in a read transaction so they never wait for a writer; only
-  // a new store needs a write transaction to create them.
-  for (bool write : {false, true}) {
-    MDB_txn* txn = begin_txn(write);
-    int rc = 0;
-    for (int t = 0; t < kTableCount && rc == 0; ++t)
-      rc = mdb_dbi_open(txn, kTableNames[t], write ? MDB_CREATE : 0, &dbi[t]);
-    if (rc == MDB_NOTFOUND && !write) {
-      mdb_txn_abort(txn);
-      continue;
-    }
-    if (rc) {
-      mdb_txn_abort(txn);
-      fail("opening a table", rc);
-    }
-    if ((rc = mdb_txn_commit(txn))) fail("opening tables", rc);
-    break;
-  }
-}
 
 std::unique_ptr<LmdbBackend> LmdbBackend::open(const std::filesystem::path& dir, bool create, size_t initial_map) {
   std::error_code ec;
@@ -207,6 +291,51 @@ std::unique_ptr<LmdbBackend> LmdbBackend::open(const std::filesystem::path& dir,
   return std::unique_ptr<LmdbBackend>(new LmdbBackend(std::move(env)));
 }
 
+LmdbBackend::~LmdbBackend() = default;
+
+std::unique_ptr<Transaction> LmdbBackend::begin(bool write) { return std::make_unique<LmdbTransaction>(env_, write); }
+
+// Copies the database into a fresh environment in key order with MDB_APPEND, which fills
+// each page: LMDB's own compacting copy keeps the half-full pages that random keys
+// (object ids) leave behind.
+int LmdbBackend::rewrite_dense(const std::filesystem::path& target) {
+  MDB_env* out = nullptr;
+  int rc = mdb_env_create(&out);
+  if (rc) return rc;
+  mdb_env_set_maxreaders(out, kMaxReaders);
+  std::error_code ec;
+  auto size = std::filesystem::file_size(env_->dir / "data.mdb", ec);
+  mdb_env_set_mapsize(out, std::max<size_t>(env_->initial_map, ec ? 0 : size * 2));
+  // No sync per page while copying; the one sync below makes the copy durable before it
+  // replaces the original.
+  if ((rc = mdb_env_open(out, target.c_str(), MDB_NOTLS | MDB_NOSYNC, 0644))) {
+    mdb_env_close(out);
+    return rc;
+  }
+  MDB_txn* src = env_->begin_txn(false);
+  MDB_txn* dst = nullptr;
+  if ((rc = mdb_txn_begin(out, nullptr, 0, &dst)) == 0) {
+    MDB_dbi d = 0;
+    MDB_cursor* cur = nullptr;
+    if ((rc = mdb_dbi_open(dst, nullptr, 0, &d)) == 0 && (rc = mdb_cursor_open(src, env_->dbi, &cur)) == 0) {
+      MDB_val k, v;
+      int c = mdb_cursor_get(cur, &k, &v, MDB_FIRST);
+      while (c == 0 && rc == 0) {
+        rc = mdb_put(dst, d, &k, &v, MDB_APPEND);
+        c = mdb_cursor_get(cur, &k, &v, MDB_NEXT);
+      }
+      mdb_cursor_close(cur);
+      if (rc == 0 && c != MDB_NOTFOUND) rc = c;
+    }
+    if (rc) mdb_txn_abort(dst);
+    else rc = mdb_txn_commit(dst);
+  }
+  mdb_txn_abort(src);
+  if (rc == 0) rc = mdb_env_sync(out, 1);
+  mdb_env_close(out);
+  return rc;
+}
+
 bool LmdbBackend::compact() {
   // Only when this is the sole process with the store open: another one would go on
   // writing to the file this replaces.
@@ -216,7 +345,7 @@ bool LmdbBackend::compact() {
   std::error_code ec;
   fs::remove_all(tmp, ec);
   fs::create_directories(tmp, ec);
-  int rc = mdb_env_copy2(env_->env, tmp.c_str(), MDB_CP_COMPACT);
+  int rc = rewrite_dense(tmp);
   if (rc == 0) {
     mdb_env_close(env_->env);
     env_->env = nullptr;
@@ -228,12 +357,6 @@ bool LmdbBackend::compact() {
   if (rc) fail("compacting", rc);
   if (ec) throw StorageError("object store: compacting: " + ec.message());
   return true;
-}
-
-LmdbBackend::~LmdbBackend() = default;
-
-std::unique_ptr<Transaction> LmdbBackend::begin(bool write) {
-  return std::make_unique<LmdbTransaction>(env_, write);
 }
 
 }  // namespace mvcs::vcs

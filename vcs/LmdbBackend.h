@@ -1,5 +1,5 @@
-// Backend on LMDB: one environment (data.mdb + lock.mdb in a directory), one named
-// database per Table.
+// Backend on LMDB: one environment (data.mdb + lock.mdb in a directory) whose main
+// database holds every Table, keys prefixed by the table's byte.
 //
 // - Durable: default LMDB flags, every write transaction is synced on commit.
 // - Write transactions hold LMDB's writer lock from begin() to commit or destruction, so
@@ -27,6 +27,11 @@ class LmdbBackend : public Backend {
   std::unique_ptr<Transaction> begin(bool write) override;
   // Every open holds a shared lock on DIR/open.lock; compaction needs it exclusively.
   bool compact() override;
+
+ private:
+  int rewrite_dense(const std::filesystem::path& target);
+
+ public:
 
   struct Env;  // implementation detail, shared with transactions
 

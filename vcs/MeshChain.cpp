@@ -14,19 +14,27 @@ namespace {
 constexpr size_t kCacheSize = 3;
 }
 
-std::shared_ptr<const core::Mesh> MeshChain::cached(const ObjectId& id) const {
-  for (const auto& [k, m] : cache_)
-    if (k == id) return m;
+bool keyframe_due(uint64_t work, uint64_t elements, const RepositorySettings& settings) {
+  return work > uint64_t(settings.keyframe_factor) * elements && work > uint64_t(settings.keyframe_floor);
+}
+
+namespace {
+uint64_t elements(const core::Mesh& m) { return m.face_count() + m.vertex_count(); }
+}  // namespace
+
+const MeshChain::Cached* MeshChain::cached(const ObjectId& id) const {
+  for (const auto& c : cache_)
+    if (c.id == id) return &c;
   return nullptr;
 }
 
-void MeshChain::remember(const ObjectId& id, std::shared_ptr<const core::Mesh> mesh) {
+void MeshChain::remember(Cached entry) {
   for (auto it = cache_.begin(); it != cache_.end(); ++it)
-    if (it->first == id) {
+    if (it->id == entry.id) {
       cache_.erase(it);
       break;
     }
-  cache_.emplace_front(id, std::move(mesh));
+  cache_.push_front(std::move(entry));
   if (cache_.size() > kCacheSize) cache_.pop_back();
 }
 
@@ -42,13 +50,22 @@ void MeshChain::write_keyframe(const ObjectId& delta, const core::Mesh& mesh) {
 }
 
 std::shared_ptr<const core::Mesh> MeshChain::load(const ObjectId& id, bool verify) {
-  if (auto m = cached(id)) return m;
+  return load_counting(id, verify).mesh;
+}
+
+MeshChain::Cached MeshChain::load_counting(const ObjectId& id, bool verify) {
+  if (const Cached* c = cached(id)) return *c;
   // Walk back to a mesh we already have: cached, keyframed, or the empty mesh.
   std::vector<std::pair<ObjectId, objects::MeshDelta>> chain;
   std::shared_ptr<const core::Mesh> mesh;
+  uint64_t work = 0;
   std::optional<ObjectId> cur = id;
   while (cur) {
-    if ((mesh = cached(*cur))) break;
+    if (const Cached* c = cached(*cur)) {
+      mesh = c->mesh;
+      work = c->work;
+      break;
+    }
     if (!verify) {
       if (auto snap = keyframe(*cur)) {
         mesh = std::make_shared<const core::Mesh>(
@@ -64,25 +81,29 @@ std::shared_ptr<const core::Mesh> MeshChain::load(const ObjectId& id, bool verif
   }
   for (auto it = chain.rbegin(); it != chain.rend(); ++it) {
     mesh = std::make_shared<const core::Mesh>(objects::apply_delta(mesh.get(), it->second));
+    work += elements(*mesh);
     if (verify && objects::mesh_content_id(*mesh) != it->second.result)
       throw objects::CorruptObject("mesh delta " + it->first.hex() + " does not rebuild its content " +
                                    it->second.result.hex());
   }
-  remember(id, mesh);
-  return mesh;
+  Cached entry{id, mesh, work};
+  remember(entry);
+  return entry;
 }
 
 StoredMesh MeshChain::store(const core::Mesh& mesh, const ObjectId& content, const std::optional<ObjectId>& base) {
   std::shared_ptr<const core::Mesh> parent;
-  uint64_t depth = 0;
+  uint64_t depth = 0, work = 0;
   if (base) {
-    parent = load(*base);
+    Cached c = load_counting(*base, false);
+    parent = c.mesh;
+    work = c.work;
     depth = store_.delta_summary(*base).depth;
   }
   objects::MeshDelta d = objects::compute_delta(parent.get(), mesh, base, depth);
   d.result = content;
   ObjectId id = store_.put(ObjectType::MeshDelta, objects::encode_delta(d));
-  if (d.depth % uint64_t(settings_.keyframe_interval) == 0 && !keyframe(id)) write_keyframe(id, mesh);
+  if (keyframe_due(work + elements(mesh), elements(mesh), settings_) && !keyframe(id)) write_keyframe(id, mesh);
   return {id, content, d.faces_added, d.faces_deleted};
 }
 

@@ -3,9 +3,10 @@
 // Every stored version of a mesh is a delta object against its base version. load()
 // rebuilds a version from the nearest keyframe (a snapshot cached for a delta id in the
 // Keyframes table) or from the chain's start, and keeps the last few meshes it built so
-// that walking a history in order applies each delta once. A keyframe is written every
-// `keyframe_interval` versions; keyframes are a cache that gc may rebuild, never the only
-// copy of a version.
+// that walking a history in order applies each delta once. Applying a delta copies the
+// whole mesh, so a version gets a keyframe when its rebuild work would pass the budget of
+// keyframe_due(); keyframes are a cache that gc may rebuild, never the only copy of a
+// version.
 #pragma once
 
 #include <list>
@@ -19,6 +20,10 @@
 #include "vcs/Repository.h"
 
 namespace mvcs::vcs {
+
+// Whether a version of `elements` faces + vertices, whose rebuild from the last keyframe
+// copies `work` elements, should get a keyframe.
+bool keyframe_due(uint64_t work, uint64_t elements, const RepositorySettings& settings);
 
 struct StoredMesh {
   objects::ObjectId delta;    // the delta object
@@ -36,7 +41,7 @@ class MeshChain {
   std::shared_ptr<const core::Mesh> load(const objects::ObjectId& delta, bool verify = false);
 
   // Stores `mesh` (whose content id is `content`) as a delta against `base` (a delta id,
-  // or nullopt for a first version); writes a keyframe when the interval says so.
+  // or nullopt for a first version); writes a keyframe when keyframe_due() says so.
   StoredMesh store(const core::Mesh& mesh, const objects::ObjectId& content,
                    const std::optional<objects::ObjectId>& base);
 
@@ -46,12 +51,18 @@ class MeshChain {
   void write_keyframe(const objects::ObjectId& delta, const core::Mesh& mesh);
 
  private:
-  std::shared_ptr<const core::Mesh> cached(const objects::ObjectId& id) const;
-  void remember(const objects::ObjectId& id, std::shared_ptr<const core::Mesh> mesh);
+  struct Cached {
+    objects::ObjectId id;
+    std::shared_ptr<const core::Mesh> mesh;
+    uint64_t work;  // elements copied to rebuild it from its last keyframe
+  };
+  const Cached* cached(const objects::ObjectId& id) const;
+  void remember(Cached entry);
+  Cached load_counting(const objects::ObjectId& id, bool verify);
 
   ObjectStore& store_;
   const RepositorySettings& settings_;
-  std::list<std::pair<objects::ObjectId, std::shared_ptr<const core::Mesh>>> cache_;  // most recent first
+  std::list<Cached> cache_;  // most recent first
 };
 
 }  // namespace mvcs::vcs

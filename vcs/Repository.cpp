@@ -25,7 +25,10 @@ void Repository::read_settings() {
       }
     }
   };
-  number("core.keyframeinterval", settings_.keyframe_interval, 1, 1 << 20);
+  number("core.keyframefactor", settings_.keyframe_factor, 1, 1 << 20);
+  int floor = int(settings_.keyframe_floor);
+  number("core.keyframefloor", floor, 0, 1 << 30);
+  settings_.keyframe_floor = floor;
   number("core.compression", settings_.compression_level, 1, 22);
   number("gc.compression", settings_.gc_level, 1, 22);
 }
@@ -38,9 +41,9 @@ Repository Repository::init(const fs::path& dir_in) {
   fs::path dir = work / ".mvcs";
   if (fs::exists(dir / "config"))
     throw Error(ErrorCode::AlreadyExists, "a repository already exists at " + work.string());
-  fs::create_directories(dir / "store", ec);
+  fs::create_directories(dir, ec);
   if (ec) throw Error(ErrorCode::Io, dir.string() + ": " + ec.message());
-  auto backend = LmdbBackend::open(dir / "store", true);
+  auto backend = LmdbBackend::open(dir, true);
   {
     auto txn = backend->begin(true);
     Refs(*txn).set_symbolic(kHead, std::string(kBranchPrefix) + "main");
@@ -76,7 +79,7 @@ Repository Repository::open(const fs::path& start) {
     throw Error(ErrorCode::UnsupportedFormat,
                 "repository format version " + std::to_string(v) + " is newer than this mvcs supports (" +
                     std::to_string(kFormatVersion) + "); upgrade mvcs to use " + p.string());
-  auto backend = LmdbBackend::open(dir / "store", false);
+  auto backend = LmdbBackend::open(dir, false);
   return Repository(p, dir, std::move(config), std::move(backend));
 }
 

@@ -1,6 +1,7 @@
 // A repository: its work tree, its .mvcs directory, its configuration and its store.
 //
-// Layout: WORK/.mvcs/config (format version, settings), WORK/.mvcs/store/ (LMDB).
+// Layout: WORK/.mvcs/config (format version, settings) and the LMDB store beside it
+// (WORK/.mvcs/data.mdb, lock.mdb, open.lock).
 // A repository is opened once per command and passed explicitly (no global state).
 // Every mutating operation runs in one write transaction from begin(true).
 #pragma once
@@ -17,7 +18,12 @@ namespace mvcs::vcs {
 inline constexpr int kFormatVersion = 1;
 
 struct RepositorySettings {
-  int keyframe_interval = 16;  // a keyframe every this many versions of a mesh
+  // A version gets a keyframe when rebuilding it from the last one would copy more than
+  // keyframe_factor times its own elements (faces + vertices), and more than
+  // keyframe_floor elements in all: about one snapshot's decoding work, never less than a
+  // few milliseconds' (tiny meshes need no keyframes at all).
+  int keyframe_factor = 12;
+  int64_t keyframe_floor = int64_t(1) << 22;
   int compression_level = 3;   // zstd level for new objects (gc uses gc_level)
   int gc_level = 19;
 };
@@ -37,6 +43,8 @@ class Repository {
   const std::filesystem::path& dir() const { return dir_; }
   Config& config() { return config_; }
   const RepositorySettings& settings() const { return settings_; }
+  // Re-reads the settings from config() after it was changed in memory.
+  void apply_config() { read_settings(); }
   Backend& backend() { return *backend_; }
   std::unique_ptr<Transaction> begin(bool write) { return backend_->begin(write); }
 

@@ -77,8 +77,8 @@ TEST(GoldenFormat, FaceIdentityIgnoresRotationNotWinding) {
 TEST(GoldenFormat, SnapshotBytesAndContentIdAreFrozen) {
   core::Mesh m = core::read_mesh(kTwoTriangles, core::MeshFormat::Off, "two.off");
   std::string bytes = encode_snapshot(m);
-  EXPECT_EQ(hex(bytes), "02000002034f464601350000000100000000000004000002060100010001000102010001000102010201020104010201000303000202010401");
-  EXPECT_EQ(mesh_content_id(m).hex(), "f1a15a083a3213908f81ee45773e691766896589bfbb7462c741435d6171c49e");
+  EXPECT_EQ(hex(bytes), "02000002034f464601350000000100000000000004000002060100010201000102010001000102010001000100010201010303000202010401");
+  EXPECT_EQ(mesh_content_id(m).hex(), "da7637b27a5fc156ced214fd377411a180e591e47cdd401ba2131ad8c97cb736");
   EXPECT_EQ(decode_snapshot(bytes), m);
 }
 

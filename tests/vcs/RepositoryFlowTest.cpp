@@ -139,6 +139,9 @@ TEST_P(RepositoryFlow, RemoveAndRestore) {
 }
 
 TEST_P(RepositoryFlow, LongHistoryUsesKeyframesAndSurvivesGc) {
+  // boxship is small enough to need no keyframes; without a floor it gets them.
+  repo_->config().set("core.keyframefloor", "0");
+  repo_->apply_config();
   std::vector<objects::ObjectId> commits;
   for (int i = 0; i <= 60; i += 2) {
     put("ship.obj", boxship(i));
@@ -148,7 +151,7 @@ TEST_P(RepositoryFlow, LongHistoryUsesKeyframesAndSurvivesGc) {
   FsckReport before = fsck(*repo_);
   EXPECT_TRUE(before.problems.empty()) << before.problems[0];
   EXPECT_EQ(before.mesh_versions, commits.size());
-  EXPECT_GE(before.keyframes, 1u) << "a keyframe every 16 versions";
+  EXPECT_GE(before.keyframes, 1u) << "a keyframe whenever rebuilding copies 12 meshes' worth";
   GcReport g = gc(*repo_);
   EXPECT_EQ(g.objects_removed, 0u);
   FsckReport after = fsck(*repo_);
