@@ -28,6 +28,7 @@ int cmd_branch(Args& a) {
       return kOk;
     }
     if (quiet) return kOk;
+    if (auto head = vcs::detached_head(repo)) std::cout << "* (HEAD detached at " << head->short_hex(7) << ")\n";
     for (const auto& b : vcs::list_branches(repo)) std::cout << (b.current ? "* " : "  ") << b.name << "\n";
     return kOk;
   });

@@ -6,6 +6,7 @@
 #include "commands/TerminalProgress.h"
 #include "commands/UserPaths.h"
 #include "vcs/CreateCommit.h"
+#include "vcs/Status.h"
 
 namespace mvcs::commands {
 
@@ -14,7 +15,9 @@ int cmd_commit(Args& a) {
   std::vector<std::string> messages;
   vcs::CommitOptions o;
   bool quiet = false;
-  app.add_option("-m,--message", messages, "The commit message (several -m make paragraphs)")->required();
+  app.add_option("-m,--message", messages, "The commit message (several -m make paragraphs)")
+      ->required()
+      ->allow_extra_args(false);  // `-m msg path` must not swallow `path`
   app.add_flag("-a,--all", o.all, "First stage every modified or deleted tracked file");
   app.add_flag("--allow-empty", o.allow_empty, "Commit even when nothing changed");
   add_quiet(app, quiet);
@@ -25,7 +28,11 @@ int cmd_commit(Args& a) {
     TerminalProgress progress(quiet);
     vcs::CommitResult r = vcs::create_commit(repo, o, progress.get());
     if (r.nothing_to_commit) {
-      if (!quiet) std::cout << "nothing to commit, working tree clean\n";
+      if (quiet) return kNo;
+      vcs::Status s = vcs::status(repo);
+      if (!s.unstaged.empty()) std::cout << "no changes added to commit (use \"mvcs add\" and/or \"mvcs commit -a\")\n";
+      else if (!s.untracked.empty()) std::cout << "nothing added to commit but untracked files present (use \"mvcs add\" to track)\n";
+      else std::cout << "nothing to commit, working tree clean\n";
       return kNo;
     }
     if (quiet) return kOk;

@@ -22,8 +22,10 @@ int cmd_config(Args& a) {
     if (!global) repo.emplace(open_here());
     vcs::Config config = global ? global_config() : repo->config();
     if (list) {
-      if (!global)
-        for (const auto& [k, v] : global_config().entries()) std::cout << k << "=" << v << "\n";
+      if (!global) {
+        vcs::Config outer = global_config();
+        for (const auto& [k, v] : outer.entries()) std::cout << k << "=" << v << "\n";
+      }
       for (const auto& [k, v] : config.entries()) std::cout << k << "=" << v << "\n";
       return kOk;
     }

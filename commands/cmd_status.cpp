@@ -16,7 +16,8 @@ void print_section(const char* title, const char* hint, const std::vector<vcs::P
   for (const auto& c : changes) {
     std::string word = change_word(c) + ":";
     std::cout << "\t" << word << std::string(12 - std::min<size_t>(12, word.size()), ' ') << c.path;
-    if (c.mesh) std::cout << " (" << face_counts(c) << ")";
+    if (!c.unreadable.empty()) std::cout << " (does not parse: " << c.unreadable << ")";
+    else if (c.mesh) std::cout << " (" << face_counts(c) << ")";
     std::cout << "\n";
   }
   std::cout << "\n";

@@ -53,10 +53,47 @@ void put_corner(std::string& out, const Mesh& m, uint32_t c) {
     for (int k = 0; k < 3; ++k) put_f64(out, m.normals[size_t(n) * 3 + k]);
 }
 
+// Booth's least-rotation algorithm over n elements compared through `at(i)`, then the
+// smallest start among equal rotations (the result modulo the sequence's period), as the
+// direct comparison would pick.
+template <class At>
+uint32_t booth_least_rotation(size_t n, const At& at) {
+  std::vector<long> f(2 * n, -1);
+  size_t k = 0;
+  for (size_t j = 1; j < 2 * n; ++j) {
+    auto sj = at(j);
+    long i = f[j - k - 1];
+    while (i != -1 && sj != at(k + size_t(i) + 1)) {
+      if (sj < at(k + size_t(i) + 1)) k = j - size_t(i) - 1;
+      i = f[size_t(i)];
+    }
+    if (sj != at(k + size_t(i) + 1)) {  // here i == -1
+      if (sj < at(k)) k = j;
+      f[j - k] = -1;
+    } else {
+      f[j - k] = i + 1;
+    }
+  }
+  // Period by the prefix function: equal rotations repeat every `period` corners.
+  std::vector<size_t> pi(n, 0);
+  for (size_t q = 1; q < n; ++q) {
+    size_t m = pi[q - 1];
+    while (m > 0 && at(q) != at(m)) m = pi[m - 1];
+    if (at(q) == at(m)) ++m;
+    pi[q] = m;
+  }
+  size_t period = n - pi[n - 1];
+  if (n % period) period = n;
+  return uint32_t(k % n % period);
+}
+
 // Canonical start of face f given its corner records in `corners` (offsets in `at`).
 uint32_t least_rotation(std::string_view corners, const std::vector<size_t>& at) {
   size_t n = at.size() - 1;
   auto corner = [&](size_t i) { return corners.substr(at[i % n], at[i % n + 1] - at[i % n]); };
+  // Large faces whose corners repeat (a hand-made n-gon over coincident vertices) would
+  // make the direct comparison quadratic; Booth's algorithm is linear.
+  if (n > 16) return booth_least_rotation(n, corner);
   uint32_t best = 0;
   for (uint32_t r = 1; r < n; ++r) {
     for (size_t k = 0; k < n; ++k) {

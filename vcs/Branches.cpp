@@ -41,6 +41,12 @@ std::vector<BranchInfo> list_branches(Repository& repo) {
   return out;
 }
 
+std::optional<ObjectId> detached_head(Repository& repo) {
+  RepoTransaction t(repo, false);
+  if (t.refs.head_branch()) return std::nullopt;
+  return t.refs.resolve(kHead);
+}
+
 ObjectId create_branch(Repository& repo, const std::string& name, const std::string& start) {
   if (!valid_ref_name(name)) throw Error(ErrorCode::BadRevision, "'" + name + "' is not a valid branch name");
   RepoTransaction t(repo, true);

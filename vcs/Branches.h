@@ -19,6 +19,8 @@ struct BranchInfo {
 };
 
 std::vector<BranchInfo> list_branches(Repository& repo);
+// The commit HEAD points at when it is detached, else nullopt.
+std::optional<objects::ObjectId> detached_head(Repository& repo);
 // Raises Error(AlreadyExists), Error(BadRevision) for a bad name or start point.
 objects::ObjectId create_branch(Repository& repo, const std::string& name, const std::string& start);
 // Refuses the current branch, and (unless `force`) a branch not merged into HEAD.

@@ -18,7 +18,8 @@ namespace mvcs::vcs {
 
 class LmdbBackend : public Backend {
  public:
-  static constexpr size_t kDefaultMap = size_t(1) << 30;
+  // Address space, not memory: the map doubles whenever it fills.
+  static constexpr size_t kDefaultMap = size_t(64) << 20;
   // Opens (creating if `create`) the environment in `dir`. The map starts at
   // `initial_map` bytes (or twice the file) and doubles whenever it fills.
   static std::unique_ptr<LmdbBackend> open(const std::filesystem::path& dir, bool create,

@@ -24,6 +24,7 @@ struct PathChange {
   bool mesh = false;                   // either side is a mesh
   uint64_t faces_added = 0;            // meshes: replaced or added faces
   uint64_t faces_deleted = 0;          // meshes: removed faces
+  std::string unreadable;              // status: why the work file does not parse, if so
 };
 
 // The change from `old_entry` to `new_entry` (at least one present, and different).

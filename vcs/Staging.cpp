@@ -1,5 +1,6 @@
 #include "vcs/Staging.h"
 
+#include "vcs/Error.h"
 #include "vcs/WorkTree.h"
 
 namespace mvcs::vcs {
@@ -21,7 +22,13 @@ WorkState compare_work_file(const std::filesystem::path& work_tree, const std::s
   if (st == entry.stat && exec == entry.executable && !racy(entry)) return WorkState::Unchanged;
   if (entry.kind == EntryKind::Blob && st.size != entry.stat.size && entry.stat.size != 0)
     return WorkState::Modified;
-  WorkFile f = read_work_file(work_tree, path);
+  WorkFile f;
+  try {
+    f = read_work_file(work_tree, path);
+  } catch (const Error& e) {
+    if (e.code() == ErrorCode::BadInput) return WorkState::Modified;
+    throw;
+  }
   bool same = f.kind == entry.kind && f.content == entry.content && f.executable == entry.executable;
   if (loaded) *loaded = std::move(f);
   return same ? WorkState::Unchanged : WorkState::Modified;

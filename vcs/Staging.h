@@ -22,7 +22,8 @@ bool racy(const IndexEntry& entry);
 
 // Compares the work file at `path` with `entry`, trusting unchanged stat data unless the
 // file may have changed within the timestamp's granularity of staging (racy). When the
-// file had to be read, `*loaded` receives it.
+// file had to be read, `*loaded` receives it. A mesh that no longer parses is Modified
+// (and `*loaded` stays empty): only staging it is an error.
 WorkState compare_work_file(const std::filesystem::path& work_tree, const std::string& path,
                             const IndexEntry& entry, std::optional<WorkFile>* loaded = nullptr);
 

@@ -1,6 +1,7 @@
 #include "vcs/Status.h"
 
 #include "objects/MeshDelta.h"
+#include "vcs/Error.h"
 #include "vcs/FlatTree.h"
 #include "vcs/RepoTransaction.h"
 #include "vcs/Staging.h"
@@ -64,7 +65,16 @@ Status status(Repository& repo, Progress* progress) {
       if (c.mesh) c.faces_deleted = stored_face_count(t.store, e.id);
     } else {
       c.kind = PathChange::Kind::Modified;
-      if (!loaded) loaded = read_work_file(repo.work_tree(), path);
+      if (!loaded) {
+        try {
+          loaded = read_work_file(repo.work_tree(), path);
+        } catch (const Error& err) {
+          if (err.code() != ErrorCode::BadInput) throw;
+          c.unreadable = err.what();
+          s.unstaged.push_back(std::move(c));
+          continue;
+        }
+      }
       c.new_entry = FileEntry{loaded->kind, loaded->executable, loaded->content, loaded->content};
       if (loaded->mesh) {
         c.mesh = true;

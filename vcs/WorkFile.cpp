@@ -29,6 +29,7 @@ void check_material_libraries(const core::Mesh& m, const std::string& repo_path)
 
 WorkFile read_work_file(const fs::path& work_tree, const std::string& repo_path) {
   WorkFile f;
+  check_no_symlink_parents(work_tree, repo_path);
   fs::path file = work_tree / repo_path;
   if (!stat_file(file, f.stat, f.executable)) throw Error(ErrorCode::Io, repo_path + ": not a regular file");
   f.bytes = read_file(file);

@@ -43,6 +43,7 @@ std::string to_repo_path(const fs::path& work_tree, const fs::path& cwd, const f
 
 std::vector<std::string> list_work_files(const fs::path& work_tree, const std::string& under) {
   std::vector<std::string> out;
+  if (!under.empty()) check_no_symlink_parents(work_tree, under + "/x");
   fs::path start = under.empty() ? work_tree : work_tree / under;
   std::error_code ec;
   if (fs::is_regular_file(fs::symlink_status(start, ec))) return {under};

@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <random>
 
 #include "core/MeshFile.h"
 #include "objects/ByteReader.h"
@@ -72,6 +73,34 @@ TEST(GoldenFormat, FaceIdentityIgnoresRotationNotWinding) {
   EXPECT_EQ(face_record(a, 0), face_record(rotated, 0));
   EXPECT_NE(face_record(a, 0), face_record(flipped, 0));
   EXPECT_EQ(face_keys(a), face_keys(rotated));
+}
+
+TEST(GoldenFormat, CanonicalRotationOfLargeFacesWithRepeatsIsTheLeastAndFirst) {
+  std::mt19937 rng(5);
+  for (int trial = 0; trial < 300; ++trial) {
+    size_t n = 17 + rng() % 40, distinct = 1 + rng() % 3, period = 1 + rng() % 4;
+    std::string off = "OFF\n" + std::to_string(distinct) + " 1 0\n";
+    for (size_t v = 0; v < distinct; ++v) off += std::to_string(v) + " 0 0\n";
+    std::vector<uint32_t> seq(n);
+    for (size_t i = 0; i < n; ++i) seq[i] = i < period ? uint32_t(rng() % distinct) : seq[i % period];
+    off += std::to_string(n);
+    for (uint32_t v : seq) off += " " + std::to_string(v);
+    off += "\n";
+    core::Mesh m = core::read_mesh(off, core::MeshFormat::Off, "t.off");
+    // The direct definition: the first rotation whose corner records are least.
+    auto rec = [&](size_t r) {
+      std::string s;
+      for (size_t k = 0; k < n; ++k) {
+        double x = m.positions[3 * seq[(r + k) % n]];
+        s.append(reinterpret_cast<const char*>(&x), 8);
+      }
+      return s;
+    };
+    size_t best = 0;
+    for (size_t r = 1; r < n; ++r)
+      if (rec(r) < rec(best)) best = r;
+    ASSERT_EQ(canonical_rotation(m, 0), best) << off;
+  }
 }
 
 TEST(GoldenFormat, SnapshotBytesAndContentIdAreFrozen) {

@@ -1,0 +1,521 @@
+// End-to-end basics of the CLI: help, unknown commands, the exit-code contract, -q, the
+// --json shapes (docs/json.md), the repository format version, config and identity.
+#include <gtest/gtest.h>
+
+#include <regex>
+#include <set>
+
+#include "tests/commands/CliHarness.h"
+
+namespace mvcs::test {
+namespace {
+
+bool is_hex_id(const std::string& s) { return std::regex_match(s, std::regex("[0-9a-f]{64}")); }
+
+std::set<std::string> key_set(const Json& o) {
+  auto k = o.keys();
+  return {k.begin(), k.end()};
+}
+
+// The command names `mvcs --help` lists under "Commands:".
+std::vector<std::string> listed_commands(const std::string& help) {
+  std::vector<std::string> out;
+  bool in = false;
+  for (const auto& line : split_lines(help)) {
+    if (line == "Commands:") {
+      in = true;
+      continue;
+    }
+    if (!in) continue;
+    if (line.empty()) break;
+    std::istringstream s(line);
+    std::string name;
+    s >> name;
+    out.push_back(name);
+  }
+  return out;
+}
+
+TEST(CliBasicsTest, HelpWorksForEveryListedCommand) {
+  CliHarness h;
+  CliResult top = h.run({"--help"});
+  ASSERT_EQ(top.exit, 0) << top.describe();
+  EXPECT_TRUE(contains(top.out, "usage: mvcs")) << top.out;
+  auto commands = listed_commands(top.out);
+  ASSERT_GE(commands.size(), 16u) << top.out;
+  for (const char* expected : {"init", "add", "rm", "status", "commit", "log", "show", "restore", "checkout",
+                               "switch", "branch", "tag", "fsck", "gc", "cat-object", "config"})
+    EXPECT_NE(std::find(commands.begin(), commands.end(), expected), commands.end()) << expected;
+  for (const auto& cmd : commands) {
+    SCOPED_TRACE(cmd);
+    for (const char* flag : {"--help", "-h"}) {
+      CliResult r = h.run({cmd, flag});  // outside any repository: help needs none
+      EXPECT_EQ(r.exit, 0) << r.describe();
+      EXPECT_TRUE(contains(r.out, "Usage:") || contains(r.out, "usage:")) << r.describe();
+      EXPECT_TRUE(contains(r.out, cmd)) << "the usage should name the command\n" << r.describe();
+      EXPECT_TRUE(r.err.empty()) << r.describe();
+    }
+  }
+  EXPECT_EQ(h.run({"help"}).exit, 0);
+  EXPECT_EQ(h.run({"-h"}).exit, 0);
+  CliResult v = h.run({"--version"});
+  EXPECT_EQ(v.exit, 0);
+  EXPECT_TRUE(contains(v.out, "mvcs")) << v.describe();
+}
+
+TEST(CliBasicsTest, UnknownCommandAndBadUsageExit2) {
+  CliHarness h;
+  h.init();
+  CliResult r = h.run({"frobnicate"});
+  EXPECT_EQ(r.exit, kExitError) << r.describe();
+  EXPECT_TRUE(contains(r.err, "frobnicate")) << r.describe();
+  EXPECT_TRUE(r.out.empty());
+  CliResult none = h.run({});
+  EXPECT_EQ(none.exit, kExitError) << none.describe();
+  EXPECT_TRUE(contains(none.err, "usage")) << "no command: usage on stderr\n" << none.describe();
+  CliResult opt = h.run({"status", "--frobnicate"});
+  EXPECT_EQ(opt.exit, kExitError) << opt.describe();
+  EXPECT_TRUE(contains(opt.err, "--frobnicate")) << opt.describe();
+  CliResult count = h.run({"log", "-n", "notanumber"});
+  EXPECT_EQ(count.exit, kExitError) << count.describe();
+  EXPECT_EQ(h.run({"add"}).exit, kExitError) << "add needs a path";
+  EXPECT_EQ(h.run({"rm"}).exit, kExitError) << "rm needs a path";
+  EXPECT_EQ(h.run({"restore"}).exit, kExitError) << "restore needs a path";
+  EXPECT_EQ(h.run({"checkout"}).exit, kExitError);
+  EXPECT_EQ(h.run({"cat-object"}).exit, kExitError);
+}
+
+// git: `commit -m MSG PATH` commits PATH; an argument after the message is never part
+// of the message. mvcs may support paths or refuse them, but must not swallow them.
+TEST(CliBasicsTest, CommitDoesNotSwallowArgumentsIntoTheMessage) {
+  CliHarness h;
+  h.init();
+  h.write("a.txt", "a\n");
+  h.write("b.txt", "b\n");
+  ASSERT_EQ(h.run({"add", "."}).exit, 0);
+  ASSERT_EQ(h.run({"commit", "-q", "-m", "init"}).exit, 0);
+  h.write("a.txt", "aa\n");
+  h.write("b.txt", "bb\n");
+  CliResult r = h.run({"commit", "-m", "msg", "a.txt"});
+  EXPECT_TRUE(r.exit == 0 || r.exit == kExitError) << "a path after -m MSG must be committed or refused\n"
+                                                   << r.describe();
+  if (r.exit == 0) {
+    Json top = h.log_json({"-n", "1"}).at(0);
+    EXPECT_EQ(top["message"].str(), "msg\n");
+    ASSERT_EQ(top["changes"].size(), 1u);
+    EXPECT_EQ(top["changes"].at(0)["path"].str(), "a.txt");
+  }
+  CliResult e = h.run({"commit", "--allow-empty", "-q", "-m", "empty", "stray"});
+  if (e.exit == 0) {
+    EXPECT_EQ(h.log_json({"-n", "1"}).at(0)["message"].str(), "empty\n")
+        << "a stray argument became part of the message";
+  } else {
+    EXPECT_EQ(e.exit, kExitError) << e.describe();
+  }
+}
+
+// With unstaged changes and nothing staged, git says "no changes added to commit"; it
+// never claims the working tree is clean when it is not.
+TEST(CliBasicsTest, NothingToCommitDoesNotClaimADirtyTreeIsClean) {
+  CliHarness h;
+  h.init();
+  h.write("a.txt", "a\n");
+  ASSERT_EQ(h.run({"add", "a.txt"}).exit, 0);
+  ASSERT_EQ(h.run({"commit", "-q", "-m", "init"}).exit, 0);
+  CliResult clean = h.run({"commit", "-m", "again"});
+  EXPECT_EQ(clean.exit, kExitNo);
+  EXPECT_TRUE(contains(clean.out, "working tree clean")) << clean.describe();
+  h.write("a.txt", "changed\n");
+  CliResult dirty = h.run({"commit", "-m", "again"});
+  EXPECT_EQ(dirty.exit, kExitNo) << dirty.describe();
+  EXPECT_FALSE(contains(dirty.out + dirty.err, "working tree clean"))
+      << "the tree has an unstaged change\n" << dirty.describe();
+  h.write("new.txt", "untracked\n");
+  h.write("a.txt", "a\n");
+  CliResult untracked = h.run({"commit", "-m", "again"});
+  EXPECT_EQ(untracked.exit, kExitNo);
+  EXPECT_FALSE(contains(untracked.out + untracked.err, "working tree clean")) << untracked.describe();
+}
+
+TEST(CliBasicsTest, ExitCodeContract) {
+  CliHarness h;
+  // Outside a repository: an error with a message.
+  CliResult outside = h.run({"status"});
+  EXPECT_EQ(outside.exit, kExitError) << outside.describe();
+  EXPECT_TRUE(contains(outside.err, "not an mvcs repository")) << outside.describe();
+  h.init();
+  CliResult again = h.run({"init"});
+  EXPECT_EQ(again.exit, kExitError) << "init over a repository\n" << again.describe();
+  // Nothing to commit is "no".
+  CliResult empty = h.run({"commit", "-m", "nothing"});
+  EXPECT_EQ(empty.exit, kExitNo) << empty.describe();
+  h.copy_shared("meshes/igl_cube.off", "cube.off");
+  // A dirty status is still a successful status.
+  EXPECT_EQ(h.run({"status"}).exit, 0);
+  EXPECT_EQ(h.run({"add", "cube.off"}).exit, 0);
+  EXPECT_EQ(h.run({"commit", "-m", "cube"}).exit, 0);
+  EXPECT_EQ(h.run({"commit", "-m", "cube"}).exit, kExitNo);
+  EXPECT_EQ(h.run({"fsck"}).exit, 0);
+  // Errors: bad revision, missing path.
+  CliResult badrev = h.run({"show", "nosuchrev"});
+  EXPECT_EQ(badrev.exit, kExitError);
+  EXPECT_TRUE(contains(badrev.err, "nosuchrev")) << badrev.describe();
+  CliResult nopath = h.run({"add", "nosuchfile.obj"});
+  EXPECT_EQ(nopath.exit, kExitError);
+  EXPECT_TRUE(contains(nopath.err, "nosuchfile.obj")) << nopath.describe();
+  // Config: a missing key is "no".
+  EXPECT_EQ(h.run({"config", "user.nosuchkey"}).exit, kExitNo);
+  // init DIR makes a repository there.
+  CliResult sub = h.run({"init", "nested/repo"});
+  EXPECT_EQ(sub.exit, 0) << sub.describe();
+  EXPECT_TRUE(fs::is_directory(h.path("nested/repo/.mvcs")));
+}
+
+TEST(CliBasicsTest, QuietSilencesAddCommitStatus) {
+  CliHarness h;
+  CliResult init = h.run({"init", "-q"});
+  EXPECT_EQ(init.exit, 0);
+  EXPECT_EQ(init.out + init.err, "");
+  h.copy_shared("meshes/c3d_suzanne.obj", "a.obj");
+  h.write("notes.txt", "x\n");
+
+  CliResult add = h.run({"add", "-q", "-v", "a.obj", "notes.txt"});
+  EXPECT_EQ(add.exit, 0) << add.describe();
+  EXPECT_EQ(add.out + add.err, "") << add.describe();
+  CliResult status = h.run({"status", "-q"});
+  EXPECT_EQ(status.exit, 0);
+  EXPECT_EQ(status.out + status.err, "") << status.describe();
+  CliResult commit = h.run({"commit", "-q", "-m", "first"});
+  EXPECT_EQ(commit.exit, 0) << commit.describe();
+  EXPECT_EQ(commit.out + commit.err, "") << commit.describe();
+  CliResult nothing = h.run({"commit", "-q", "-m", "again"});
+  EXPECT_EQ(nothing.exit, kExitNo);
+  EXPECT_EQ(nothing.out + nothing.err, "") << nothing.describe();
+  EXPECT_EQ(h.commit_ids().size(), 1u) << "-q must not change what is done";
+  for (std::vector<std::string> args : std::vector<std::vector<std::string>>{
+           {"branch", "-q", "b"}, {"tag", "-q", "t"}, {"fsck", "-q"}, {"log", "-q"}, {"switch", "-q", "b"},
+           {"checkout", "-q", "main"}, {"gc", "-q"}}) {
+    CliResult r = h.run(args);
+    EXPECT_EQ(r.exit, 0) << r.describe();
+    EXPECT_EQ(r.out + r.err, "") << r.describe();
+  }
+  // Errors are still printed.
+  CliResult err = h.run({"add", "-q", "missing.obj"});
+  EXPECT_EQ(err.exit, kExitError);
+  EXPECT_FALSE(err.err.empty());
+
+  // Without -q the same commands talk.
+  h.write("notes.txt", "y\n");
+  CliResult loud = h.run({"add", "-v", "notes.txt"});
+  EXPECT_TRUE(contains(loud.out, "notes.txt")) << loud.describe();
+  CliResult st = h.run({"status"});
+  EXPECT_TRUE(contains(st.out, "On branch main")) << st.describe();
+  CliResult c = h.run({"commit", "-m", "second"});
+  EXPECT_TRUE(contains(c.out, "[main ")) << c.describe();
+  EXPECT_TRUE(contains(c.out, "second")) << c.describe();
+}
+
+void expect_change_shape(const Json& c) {
+  ASSERT_TRUE(c.is_object());
+  EXPECT_TRUE(c["path"].is_string());
+  const std::string status = c["status"].str();
+  EXPECT_TRUE(status == "added" || status == "deleted" || status == "modified") << status;
+  const std::string kind = c["kind"].str();
+  EXPECT_TRUE(kind == "mesh" || kind == "blob") << kind;
+  if (kind == "mesh") {
+    EXPECT_EQ(key_set(c), (std::set<std::string>{"path", "status", "kind", "faces_added", "faces_removed"}));
+    EXPECT_TRUE(c["faces_added"].is_number());
+    EXPECT_TRUE(c["faces_removed"].is_number());
+  } else {
+    EXPECT_EQ(key_set(c), (std::set<std::string>{"path", "status", "kind"}));
+  }
+}
+
+TEST(CliBasicsTest, StatusJsonShape) {
+  CliHarness h;
+  h.init();
+  Json unborn = h.status_json();
+  ASSERT_TRUE(unborn.is_object());
+  EXPECT_EQ(key_set(unborn), (std::set<std::string>{"branch", "head", "staged", "unstaged", "untracked"}));
+  EXPECT_EQ(unborn["branch"].str(), "main");
+  EXPECT_TRUE(unborn["head"].is_null()) << "no commit yet";
+  EXPECT_TRUE(unborn["staged"].is_array());
+  EXPECT_TRUE(unborn["unstaged"].is_array());
+  EXPECT_TRUE(unborn["untracked"].is_array());
+
+  h.copy_shared("meshes/igl_cube.off", "cube.off");
+  h.copy_shared("meshes/igl_2triangles.off", "gone.off");
+  h.write("notes.txt", "a\n");
+  ASSERT_EQ(h.run({"add", "."}).exit, 0);
+  ASSERT_EQ(h.run({"commit", "-q", "-m", "one"}).exit, 0);
+  // One of each: a staged mesh modification, a staged new blob, an unstaged mesh
+  // deletion, an unstaged blob modification, an untracked file.
+  h.copy_shared("meshes/igl_halftunnel.off", "cube.off");
+  ASSERT_EQ(h.run({"add", "cube.off"}).exit, 0);
+  h.write("new.txt", "new\n");
+  ASSERT_EQ(h.run({"add", "new.txt"}).exit, 0);
+  h.remove("gone.off");
+  h.write("notes.txt", "b\n");
+  h.write("untracked.bin", "u");
+  CliResult raw = h.run({"status", "--json"});
+  EXPECT_EQ(split_lines(raw.out).size(), 1u) << "one JSON value on one line";
+  Json s = Json::parse(raw.out);
+  EXPECT_EQ(s["branch"].str(), "main");
+  EXPECT_TRUE(is_hex_id(s["head"].str()));
+  EXPECT_EQ(s["head"].str(), h.commit_ids().front());
+  ASSERT_EQ(s["staged"].size(), 2u) << raw.out;
+  ASSERT_EQ(s["unstaged"].size(), 2u) << raw.out;
+  for (const auto& c : s["staged"].items()) expect_change_shape(c);
+  for (const auto& c : s["unstaged"].items()) expect_change_shape(c);
+  EXPECT_EQ(s["staged"].at(0)["path"].str(), "cube.off");
+  EXPECT_EQ(s["staged"].at(0)["status"].str(), "modified");
+  EXPECT_EQ(s["staged"].at(0)["kind"].str(), "mesh");
+  EXPECT_EQ(s["staged"].at(1)["path"].str(), "new.txt");
+  EXPECT_EQ(s["staged"].at(1)["status"].str(), "added");
+  EXPECT_EQ(s["staged"].at(1)["kind"].str(), "blob");
+  EXPECT_EQ(s["unstaged"].at(0)["path"].str(), "gone.off");
+  EXPECT_EQ(s["unstaged"].at(0)["status"].str(), "deleted");
+  EXPECT_EQ(s["unstaged"].at(0)["faces_removed"].raw_number(), "2");
+  EXPECT_EQ(s["unstaged"].at(0)["faces_added"].raw_number(), "0");
+  EXPECT_EQ(s["unstaged"].at(1)["path"].str(), "notes.txt");
+  EXPECT_EQ(s["unstaged"].at(1)["status"].str(), "modified");
+  ASSERT_EQ(s["untracked"].size(), 1u);
+  EXPECT_EQ(s["untracked"].at(0).str(), "untracked.bin");
+
+  // Detached: branch is null.
+  ASSERT_EQ(h.run({"commit", "-q", "-a", "-m", "two"}).exit, 0);
+  ASSERT_EQ(h.run({"checkout", "-q", "HEAD~1"}).exit, 0);
+  Json d = h.status_json();
+  EXPECT_TRUE(d["branch"].is_null());
+  EXPECT_TRUE(is_hex_id(d["head"].str()));
+}
+
+void expect_signature_shape(const Json& s) {
+  ASSERT_TRUE(s.is_object());
+  EXPECT_EQ(key_set(s), (std::set<std::string>{"name", "email", "time", "tz"}));
+  EXPECT_TRUE(s["name"].is_string());
+  EXPECT_TRUE(s["email"].is_string());
+  EXPECT_TRUE(s["time"].is_number());
+  EXPECT_TRUE(s["tz"].is_number());
+}
+
+void expect_commit_shape(const Json& c) {
+  ASSERT_TRUE(c.is_object());
+  for (const char* k : {"id", "tree", "parents", "author", "committer", "message", "operations", "changes"})
+    EXPECT_TRUE(c.has(k)) << "commit has no '" << k << "'";
+  EXPECT_TRUE(is_hex_id(c["id"].str()));
+  EXPECT_TRUE(is_hex_id(c["tree"].str()));
+  ASSERT_TRUE(c["parents"].is_array());
+  for (const auto& p : c["parents"].items()) EXPECT_TRUE(is_hex_id(p.str()));
+  expect_signature_shape(c["author"]);
+  expect_signature_shape(c["committer"]);
+  EXPECT_TRUE(c["message"].is_string());
+  EXPECT_TRUE(c["operations"].is_array());
+  ASSERT_TRUE(c["changes"].is_array());
+  for (const auto& ch : c["changes"].items()) expect_change_shape(ch);
+}
+
+TEST(CliBasicsTest, LogAndShowJsonShape) {
+  CliHarness h;
+  h.init();
+  EXPECT_EQ(h.run({"log", "--json"}).exit, kExitError) << "no commits yet: like git, an error";
+  h.copy_shared("meshes/igl_cube.off", "cube.off");
+  ASSERT_EQ(h.run({"add", "cube.off"}).exit, 0);
+  ASSERT_EQ(h.run({"commit", "-q", "-m", "one", "-m", "second paragraph"}).exit, 0);
+  h.write("notes.txt", "quote \" backslash \\ tab \t newline\n");
+  ASSERT_EQ(h.run({"add", "notes.txt"}).exit, 0);
+  ASSERT_EQ(h.run({"commit", "-q", "-m", "two: \"quoted\" \\ \t\x01"}).exit, 0);
+  CliResult raw = h.run({"log", "--json"});
+  ASSERT_EQ(raw.exit, 0);
+  EXPECT_EQ(split_lines(raw.out).size(), 1u) << "one JSON value on one line";
+  Json log = Json::parse(raw.out);
+  ASSERT_TRUE(log.is_array());
+  ASSERT_EQ(log.size(), 2u);
+  for (const auto& c : log.items()) expect_commit_shape(c);
+  const Json& top = log.at(0);
+  const Json& root = log.at(1);
+  EXPECT_EQ(top["message"].str(), "two: \"quoted\" \\ \t\x01\n") << "the message survives JSON escaping";
+  EXPECT_EQ(root["message"].str(), "one\n\nsecond paragraph\n");
+  EXPECT_EQ(root["parents"].size(), 0u);
+  ASSERT_EQ(top["parents"].size(), 1u);
+  EXPECT_EQ(top["parents"].at(0).str(), root["id"].str());
+  EXPECT_EQ(top["author"]["name"].str(), kAuthorName);
+  EXPECT_EQ(top["author"]["email"].str(), kAuthorEmail);
+  EXPECT_EQ(top["author"]["time"].raw_number(), "1700000000");
+  EXPECT_EQ(top["author"]["tz"].raw_number(), "0");
+  ASSERT_EQ(top["changes"].size(), 1u);
+  EXPECT_EQ(top["changes"].at(0)["path"].str(), "notes.txt");
+  EXPECT_EQ(top["changes"].at(0)["kind"].str(), "blob");
+  ASSERT_EQ(root["changes"].size(), 1u);
+  EXPECT_EQ(root["changes"].at(0)["faces_added"].raw_number(), "6");
+
+  Json show = h.json_of({"show", "--json"});
+  expect_commit_shape(show);
+  EXPECT_EQ(show["id"].str(), top["id"].str());
+  Json obj = h.json_of({"cat-object", "--json", top["id"].str()});
+  EXPECT_EQ(obj["type"].str(), "commit");
+  EXPECT_EQ(obj["tree"].str(), top["tree"].str());
+  Json tree = h.json_of({"cat-object", "--json", top["tree"].str()});
+  EXPECT_EQ(tree["type"].str(), "tree");
+  ASSERT_EQ(tree["entries"].size(), 2u);
+  EXPECT_EQ(tree["entries"].at(0)["name"].str(), "cube.off");
+  EXPECT_EQ(tree["entries"].at(0)["kind"].str(), "mesh");
+  EXPECT_TRUE(is_hex_id(tree["entries"].at(0)["content"].str()));
+  EXPECT_EQ(tree["entries"].at(1)["kind"].str(), "blob");
+  // The ids are reproducible: the same commits in another repository get the same ids.
+  CliHarness h2;
+  h2.init();
+  h2.copy_shared("meshes/igl_cube.off", "cube.off");
+  ASSERT_EQ(h2.run({"add", "cube.off"}).exit, 0);
+  ASSERT_EQ(h2.run({"commit", "-q", "-m", "one", "-m", "second paragraph"}).exit, 0);
+  EXPECT_EQ(h2.commit_ids().front(), root["id"].str());
+}
+
+TEST(CliBasicsTest, NewerFormatVersionIsRefused) {
+  CliHarness h;
+  h.init();
+  h.write("a.txt", "a\n");
+  ASSERT_EQ(h.run({"add", "a.txt"}).exit, 0);
+  ASSERT_EQ(h.run({"commit", "-q", "-m", "a"}).exit, 0);
+  std::string config = h.read(".mvcs/config");
+  ASSERT_TRUE(contains(config, "formatversion = 1")) << config;
+  config.replace(config.find("formatversion = 1"), 17, "formatversion = 99");
+  h.write(".mvcs/config", config);
+  const std::string store_before = read_whole_file(h.path(".mvcs/store/data.mdb"));
+  h.write("b.txt", "b\n");
+  for (std::vector<std::string> args : std::vector<std::vector<std::string>>{
+           {"status"}, {"log"}, {"add", "b.txt"}, {"commit", "--allow-empty", "-m", "x"}, {"branch", "x"},
+           {"tag", "x"}, {"fsck"}, {"gc"}, {"checkout", "HEAD", "--", "a.txt"}, {"cat-object", "HEAD"},
+           {"config", "user.name", "Z"}}) {
+    CliResult r = h.run(args);
+    EXPECT_EQ(r.exit, kExitError) << r.describe();
+    EXPECT_TRUE(contains(r.err, "99")) << "the message must give the version\n" << r.describe();
+    EXPECT_TRUE(contains(r.err, "version")) << r.describe();
+  }
+  EXPECT_EQ(h.read(".mvcs/config"), config) << "the config of a newer repository was rewritten";
+  EXPECT_TRUE(read_whole_file(h.path(".mvcs/store/data.mdb")) == store_before) << "the store was written";
+  // A garbage version is refused clearly too.
+  std::string garbage = config;
+  garbage.replace(garbage.find("formatversion = 99"), 18, "formatversion = x1");
+  h.write(".mvcs/config", garbage);
+  CliResult g = h.run({"status"});
+  EXPECT_EQ(g.exit, kExitError) << g.describe();
+  EXPECT_TRUE(contains(g.err, "formatversion")) << g.describe();
+  // Back to 1, everything works again.
+  config.replace(config.find("formatversion = 99"), 18, "formatversion = 1");
+  h.write(".mvcs/config", config);
+  EXPECT_EQ(h.run({"fsck", "-q"}).exit, 0);
+  EXPECT_EQ(h.commit_ids().size(), 1u);
+}
+
+TEST(CliBasicsTest, ConfigSetGetUnsetList) {
+  CliHarness h;
+  h.init();
+  EXPECT_EQ(h.run({"config", "user.name", "X"}).exit, 0);
+  CliResult get = h.run({"config", "user.name"});
+  EXPECT_EQ(get.exit, 0) << get.describe();
+  EXPECT_EQ(get.out, "X\n");
+  EXPECT_EQ(h.run({"config", "user.name", "Name With Spaces"}).exit, 0);
+  EXPECT_EQ(h.run({"config", "user.name"}).out, "Name With Spaces\n");
+  EXPECT_EQ(h.run({"config", "user.email", "x@example.com"}).exit, 0);
+  EXPECT_TRUE(contains(h.read(".mvcs/config"), "Name With Spaces"));
+
+  CliResult list = h.run({"config", "-l"});
+  EXPECT_EQ(list.signal, 0) << "config -l crashed\n" << list.describe();
+  EXPECT_EQ(list.exit, 0) << list.describe();
+  EXPECT_TRUE(contains(list.out, "user.name=Name With Spaces")) << list.describe();
+  EXPECT_TRUE(contains(list.out, "user.email=x@example.com")) << list.describe();
+
+  EXPECT_EQ(h.run({"config", "--unset", "user.name"}).exit, 0);
+  EXPECT_EQ(h.run({"config", "user.name"}).exit, kExitNo);
+  EXPECT_EQ(h.run({"config", "--unset", "user.name"}).exit, kExitNo) << "unsetting a missing key is 'no'";
+  CliResult bad = h.run({"config", "nodot", "v"});
+  EXPECT_EQ(bad.exit, kExitError) << bad.describe();
+  CliResult managed = h.run({"config", "core.formatversion", "2"});
+  EXPECT_EQ(managed.exit, kExitError) << managed.describe();
+  EXPECT_TRUE(contains(h.read(".mvcs/config"), "formatversion = 1"));
+  EXPECT_EQ(h.run({"config", "core.formatversion"}).out, "1\n");
+
+  // --global goes to $HOME/.mvcsconfig (HOME is the sandbox's), or $MVCS_CONFIG_GLOBAL.
+  EXPECT_EQ(h.run({"config", "--global", "user.name", "Global"}).exit, 0);
+  EXPECT_TRUE(contains(read_whole_file(h.home() / ".mvcsconfig"), "Global"));
+  EXPECT_EQ(h.run({"config", "user.name"}).out, "Global\n") << "the repository falls back to the global value";
+  EXPECT_EQ(h.run({"config", "user.name", "Local"}).exit, 0);
+  EXPECT_EQ(h.run({"config", "user.name"}).out, "Local\n") << "the repository's value wins";
+  EXPECT_EQ(h.run({"config", "--global", "user.name"}).out, "Global\n");
+  CliResult list2 = h.run({"config", "--list"});
+  EXPECT_EQ(list2.exit, 0) << list2.describe();
+  EXPECT_TRUE(contains(list2.out, "user.name=Global")) << list2.describe();
+  EXPECT_TRUE(contains(list2.out, "user.name=Local")) << list2.describe();
+  CliOptions alt;
+  alt.env.push_back({"MVCS_CONFIG_GLOBAL", (h.root() / "alt-global").string()});
+  EXPECT_EQ(h.run({"config", "--global", "user.email", "alt@example.com"}, alt).exit, 0);
+  EXPECT_TRUE(contains(read_whole_file(h.root() / "alt-global"), "alt@example.com"));
+  EXPECT_FALSE(contains(read_whole_file(h.home() / ".mvcsconfig"), "alt@example.com"));
+  // --global works outside any repository.
+  CliOptions elsewhere;
+  elsewhere.cwd = "..";
+  CliResult outside = h.run({"config", "--global", "user.name"}, elsewhere);
+  EXPECT_EQ(outside.exit, 0) << outside.describe();
+  EXPECT_EQ(outside.out, "Global\n");
+}
+
+TEST(CliBasicsTest, CommitIdentityComesFromConfigWhenEnvironmentIsUnset) {
+  CliHarness h;
+  h.init();
+  CliOptions no_env;
+  no_env.unset_env = {"MVCS_AUTHOR_NAME", "MVCS_AUTHOR_EMAIL"};  // MVCS_AUTHOR_DATE stays
+
+  // No identity anywhere: refused with advice, nothing committed.
+  CliResult none = h.run({"commit", "--allow-empty", "-m", "anon"}, no_env);
+  EXPECT_EQ(none.exit, kExitError) << none.describe();
+  EXPECT_TRUE(contains(none.err, "identity")) << none.describe();
+  EXPECT_TRUE(contains(none.err, "user.name")) << none.describe();
+  EXPECT_EQ(h.run({"log"}).exit, kExitError) << "a refused commit must not create one";
+
+  // Global config only.
+  ASSERT_EQ(h.run({"config", "--global", "user.name", "Global Person"}).exit, 0);
+  ASSERT_EQ(h.run({"config", "--global", "user.email", "global@example.com"}).exit, 0);
+  CliResult g = h.run({"commit", "--allow-empty", "-q", "-m", "global"}, no_env);
+  ASSERT_EQ(g.exit, 0) << g.describe();
+  Json c = h.log_json({"-n", "1"}).at(0);
+  EXPECT_EQ(c["author"]["name"].str(), "Global Person");
+  EXPECT_EQ(c["author"]["email"].str(), "global@example.com");
+  EXPECT_EQ(c["committer"]["name"].str(), "Global Person");
+  EXPECT_EQ(c["author"]["time"].raw_number(), "1700000000") << "MVCS_AUTHOR_DATE still applies";
+
+  // The repository's config overrides the global one, per key.
+  ASSERT_EQ(h.run({"config", "user.name", "Repo Person"}).exit, 0);
+  ASSERT_EQ(h.run({"commit", "--allow-empty", "-q", "-m", "repo"}, no_env).exit, 0);
+  c = h.log_json({"-n", "1"}).at(0);
+  EXPECT_EQ(c["author"]["name"].str(), "Repo Person");
+  EXPECT_EQ(c["author"]["email"].str(), "global@example.com");
+
+  // The environment overrides both.
+  CliOptions env_name;
+  env_name.unset_env = {"MVCS_AUTHOR_EMAIL"};
+  env_name.env = {{"MVCS_AUTHOR_NAME", "Env Person"}};
+  ASSERT_EQ(h.run({"commit", "--allow-empty", "-q", "-m", "env"}, env_name).exit, 0);
+  c = h.log_json({"-n", "1"}).at(0);
+  EXPECT_EQ(c["author"]["name"].str(), "Env Person");
+  EXPECT_EQ(c["author"]["email"].str(), "global@example.com");
+
+  // Without MVCS_AUTHOR_DATE the time is now.
+  CliOptions no_date = no_env;
+  no_date.unset_env.push_back("MVCS_AUTHOR_DATE");
+  long long before = (long long)time(nullptr);
+  ASSERT_EQ(h.run({"commit", "--allow-empty", "-q", "-m", "now"}, no_date).exit, 0);
+  c = h.log_json({"-n", "1"}).at(0);
+  long long t = std::stoll(c["author"]["time"].raw_number());
+  EXPECT_GE(t, before - 5);
+  EXPECT_LE(t, (long long)time(nullptr) + 5);
+  // A bad MVCS_AUTHOR_DATE is an error.
+  CliOptions bad_date;
+  bad_date.env = {{"MVCS_AUTHOR_DATE", "yesterday-ish"}};
+  CliResult bd = h.run({"commit", "--allow-empty", "-q", "-m", "bad date"}, bad_date);
+  EXPECT_EQ(bd.exit, kExitError) << bd.describe();
+  EXPECT_EQ(h.commit_ids().size(), 4u);
+}
+
+}  // namespace
+}  // namespace mvcs::test
