@@ -32,7 +32,7 @@ double seconds_since(std::chrono::steady_clock::time_point t0) {
 
 int main(int argc, char** argv) {
   using namespace mvcs::core;
-  std::string path = argc > 1 ? argv[1] : "../shared/data/meshes/derived_ogre_subdiv1.obj";
+  std::string path = argc > 1 ? argv[1] : MVCS_SHARED_DIR "/data/meshes/derived_ogre_subdiv1.obj";
   int runs = argc > 2 ? std::atoi(argv[2]) : 7;
   if (runs < 1) runs = 1;
   std::ifstream in(path, std::ios::binary);

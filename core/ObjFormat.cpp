@@ -207,46 +207,58 @@ class ObjReader {
              " (expected v, v/vt, v//vn or v/vt/vn)");
   }
 
-  void face(const char* p, const char* e) {
-    const size_t first = m_.corner_vertices.size();
+  // Visits each corner token of an `f` or `l` statement until the line or an inline
+  // comment ends: `corner(start, after_vertex, vertex)` reads the rest of the token and
+  // returns where it ends.
+  template <class Corner>
+  void for_each_corner(const char* p, const char* e, Corner&& corner) {
     for (;;) {
       while (p != e && is_blank(*p)) ++p;
-      if (p == e) break;
+      if (p == e) return;
       if (*p == '#') {
         comment(p, e);
-        break;
+        return;
       }
       const char* s = p;
       int64_t v;
       if (!parse_index(p, e, v)) bad_corner(s, e);
-      uint32_t vi = resolve(v, vertex_count_, vertex_use_, "vertex");
+      p = corner(s, p, resolve(v, vertex_count_, vertex_use_, "vertex"));
+    }
+  }
+
+  // Appends an optional per-corner index. The array exists from the first corner that
+  // has one; the `before` corners ahead of it get kNone.
+  static void push_optional(std::vector<uint32_t>& out, bool& present, size_t before, uint32_t value) {
+    if (value != kNone && !present) {
+      present = true;
+      out.assign(before, kNone);
+    }
+    if (present) out.push_back(value);
+  }
+
+  void face(const char* p, const char* e) {
+    const size_t first = m_.corner_vertices.size();
+    for_each_corner(p, e, [&](const char* s, const char* q, uint32_t vi) {
+      int64_t v;
       uint32_t ti = kNone, ni = kNone;
-      if (p != e && *p == '/') {
-        ++p;
-        if (p == e || *p != '/') {
-          if (!parse_index(p, e, v)) bad_corner(s, e);
+      if (q != e && *q == '/') {
+        ++q;
+        if (q == e || *q != '/') {
+          if (!parse_index(q, e, v)) bad_corner(s, e);
           ti = resolve(v, texcoord_count_, texcoord_use_, "texture coordinate");
         }
-        if (p != e && *p == '/') {
-          ++p;
-          if (!parse_index(p, e, v)) bad_corner(s, e);
+        if (q != e && *q == '/') {
+          ++q;
+          if (!parse_index(q, e, v)) bad_corner(s, e);
           ni = resolve(v, normal_count_, normal_use_, "normal");
         }
       }
-      if (p != e && !is_blank(*p)) bad_corner(s, e);
-      // Corner attributes exist from the first corner that has one; earlier corners get kNone.
-      if (ti != kNone && !has_corner_texcoords_) {
-        has_corner_texcoords_ = true;
-        m_.corner_texcoords.assign(m_.corner_vertices.size(), kNone);
-      }
-      if (ni != kNone && !has_corner_normals_) {
-        has_corner_normals_ = true;
-        m_.corner_normals.assign(m_.corner_vertices.size(), kNone);
-      }
+      if (q != e && !is_blank(*q)) bad_corner(s, e);
+      push_optional(m_.corner_texcoords, has_corner_texcoords_, m_.corner_vertices.size(), ti);
+      push_optional(m_.corner_normals, has_corner_normals_, m_.corner_vertices.size(), ni);
       m_.corner_vertices.push_back(vi);
-      if (has_corner_texcoords_) m_.corner_texcoords.push_back(ti);
-      if (has_corner_normals_) m_.corner_normals.push_back(ni);
-    }
+      return q;
+    });
     if (m_.corner_vertices.size() == first) sc_.fail("a face needs at least one vertex");
     if (m_.corner_vertices.size() > options_.max_elements) sc_.fail("too many face corners");
     m_.face_offsets.push_back(uint32_t(m_.corner_vertices.size()));
@@ -259,31 +271,19 @@ class ObjReader {
   void polyline(const char* p, const char* e) {
     Polyline pl;
     bool has_texcoords = false;
-    for (;;) {
-      while (p != e && is_blank(*p)) ++p;
-      if (p == e) break;
-      if (*p == '#') {
-        comment(p, e);
-        break;
-      }
-      const char* s = p;
-      int64_t v;
-      if (!parse_index(p, e, v)) bad_corner(s, e);
-      uint32_t vi = resolve(v, vertex_count_, vertex_use_, "vertex");
+    for_each_corner(p, e, [&](const char*, const char* q, uint32_t vi) {
       uint32_t ti = kNone;
-      if (p != e && *p == '/') {
-        ++p;
-        if (!parse_index(p, e, v)) sc_.fail("a polyline vertex is v or v/vt");
+      if (q != e && *q == '/') {
+        ++q;
+        int64_t v;
+        if (!parse_index(q, e, v)) sc_.fail("a polyline vertex is v or v/vt");
         ti = resolve(v, texcoord_count_, texcoord_use_, "texture coordinate");
       }
-      if (p != e && !is_blank(*p)) sc_.fail("a polyline vertex is v or v/vt");
-      if (ti != kNone && !has_texcoords) {
-        has_texcoords = true;
-        pl.texcoords.assign(pl.vertices.size(), kNone);
-      }
+      if (q != e && !is_blank(*q)) sc_.fail("a polyline vertex is v or v/vt");
+      push_optional(pl.texcoords, has_texcoords, pl.vertices.size(), ti);
       pl.vertices.push_back(vi);
-      if (has_texcoords) pl.texcoords.push_back(ti);
-    }
+      return q;
+    });
     if (pl.vertices.empty()) sc_.fail("a polyline needs at least one vertex");
     // Raw ids for now: polylines take their place in `names` after all faces (finish()).
     pl.object = object_.raw;
