@@ -48,8 +48,8 @@ AddResult add(Repository& repo, const std::vector<std::string>& specs, Progress*
     if (state == WorkState::Unchanged && !loaded) continue;
     if (!loaded) loaded = read_work_file(repo.work_tree(), path);
     auto h = head.find(path);
+    // An unchanged file that had to be re-read gets fresh stat data and nothing else.
     IndexEntry e = stage_file(t.store, t.chain, *loaded, h == head.end() ? std::nullopt : std::optional(h->second), cur);
-    // An unchanged file re-read only for its stat data gets fresh stat data, nothing else.
     t.index.put(path, e);
     if (state != WorkState::Unchanged) result.staged.push_back(path);
   }

@@ -159,10 +159,10 @@ std::vector<std::string> restore(Repository& repo, const std::vector<std::string
     if (o.worktree) {
       if (src) {
         IndexEntry e = write_entry(repo, t, p, *src);
-        // The index keeps its content, but fresh stat data where it matches the file.
+        // Without --staged the index keeps its content, and takes the fresh stat data only
+        // where the file now holds that very content.
         auto it = index.find(p);
-        if (!o.staged && it != index.end() && it->second.id == e.id) t.index.put(p, e);
-        if (o.staged) t.index.put(p, e);
+        if (o.staged || (it != index.end() && it->second.id == e.id)) t.index.put(p, e);
       } else {
         remove_work_file(repo.work_tree(), p);
         if (o.staged) t.index.remove(p);

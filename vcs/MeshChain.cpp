@@ -49,11 +49,9 @@ void MeshChain::write_keyframe(const ObjectId& delta, const core::Mesh& mesh) {
   store_.transaction().put(Table::Keyframes, delta.raw(), snap.raw());
 }
 
-std::shared_ptr<const core::Mesh> MeshChain::load(const ObjectId& id, bool verify) {
-  return load_counting(id, verify).mesh;
-}
+std::shared_ptr<const core::Mesh> MeshChain::load(const ObjectId& id) { return load_counting(id).mesh; }
 
-MeshChain::Cached MeshChain::load_counting(const ObjectId& id, bool verify) {
+MeshChain::Cached MeshChain::load_counting(const ObjectId& id) {
   if (const Cached* c = cached(id)) return *c;
   // Walk back to a mesh we already have: cached, keyframed, or the empty mesh.
   std::vector<std::pair<ObjectId, objects::MeshDelta>> chain;
@@ -66,12 +64,10 @@ MeshChain::Cached MeshChain::load_counting(const ObjectId& id, bool verify) {
       work = c->work;
       break;
     }
-    if (!verify) {
-      if (auto snap = keyframe(*cur)) {
-        mesh = std::make_shared<const core::Mesh>(
-            objects::decode_snapshot(store_.read(*snap, ObjectType::MeshSnapshot).bytes));
-        break;
-      }
+    if (auto snap = keyframe(*cur)) {
+      mesh = std::make_shared<const core::Mesh>(
+          objects::decode_snapshot(store_.read(*snap, ObjectType::MeshSnapshot).bytes));
+      break;
     }
     objects::MeshDelta d = store_.delta(*cur);
     std::optional<ObjectId> base = d.base;
@@ -82,9 +78,6 @@ MeshChain::Cached MeshChain::load_counting(const ObjectId& id, bool verify) {
   for (auto it = chain.rbegin(); it != chain.rend(); ++it) {
     mesh = std::make_shared<const core::Mesh>(objects::apply_delta(mesh.get(), it->second));
     work += elements(*mesh);
-    if (verify && objects::mesh_content_id(*mesh) != it->second.result)
-      throw objects::CorruptObject("mesh delta " + it->first.hex() + " does not rebuild its content " +
-                                   it->second.result.hex());
   }
   Cached entry{id, mesh, work};
   remember(entry);
@@ -95,7 +88,7 @@ StoredMesh MeshChain::store(const core::Mesh& mesh, const ObjectId& content, con
   std::shared_ptr<const core::Mesh> parent;
   uint64_t depth = 0, work = 0;
   if (base) {
-    Cached c = load_counting(*base, false);
+    Cached c = load_counting(*base);
     parent = c.mesh;
     work = c.work;
     depth = store_.delta_summary(*base).depth;

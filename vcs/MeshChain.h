@@ -36,9 +36,9 @@ class MeshChain {
   MeshChain(ObjectStore& store, const RepositorySettings& settings) : store_(store), settings_(settings) {}
 
   // The mesh a delta produces, shared with the chain's cache (valid as long as the
-  // caller holds it). Raises Error(MissingObject) or CorruptObject; with `verify`, also
-  // CorruptObject when a rebuilt mesh's content id is not the delta's.
-  std::shared_ptr<const core::Mesh> load(const objects::ObjectId& delta, bool verify = false);
+  // caller holds it). Raises Error(MissingObject) or CorruptObject. (fsck checks content
+  // ids while rebuilding every chain, see ObjectGraph.)
+  std::shared_ptr<const core::Mesh> load(const objects::ObjectId& delta);
 
   // Stores `mesh` (whose content id is `content`) as a delta against `base` (a delta id,
   // or nullopt for a first version); writes a keyframe when keyframe_due() says so.
@@ -58,7 +58,7 @@ class MeshChain {
   };
   const Cached* cached(const objects::ObjectId& id) const;
   void remember(Cached entry);
-  Cached load_counting(const objects::ObjectId& id, bool verify);
+  Cached load_counting(const objects::ObjectId& id);
 
   ObjectStore& store_;
   const RepositorySettings& settings_;

@@ -23,8 +23,8 @@ void refresh(Repository& repo, const std::vector<std::pair<std::string, IndexEnt
     bool exec = false;
     if (!stat_file(repo.work_tree() / path, st, exec) || st != old.stat) continue;
     e.staged_ns = now_ns();
-    if (racy(e) || t.index.get(path).has_value() == false) continue;
-    if (encode_index_entry(*t.index.get(path)) != encode_index_entry(old)) continue;
+    auto current = t.index.get(path);
+    if (racy(e) || !current || encode_index_entry(*current) != encode_index_entry(old)) continue;
     t.index.put(path, e);
     any = true;
   }
