@@ -53,7 +53,8 @@ int cmd_status(Args& a) {
     }
     if (quiet) return kOk;
     if (s.branch) std::cout << "On branch " << *s.branch << "\n";
-    else std::cout << "HEAD detached at " << s.head->short_hex() << "\n";
+    else if (s.head) std::cout << "HEAD detached at " << s.head->short_hex() << "\n";
+    else std::cout << "HEAD is missing (run mvcs fsck)\n";
     if (!s.head) std::cout << "\nNo commits yet\n";
     std::cout << "\n";
     print_section("Changes to be committed:", "(use \"mvcs restore --staged <file>...\" to unstage)", s.staged);

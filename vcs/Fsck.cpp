@@ -35,6 +35,8 @@ FsckReport fsck(Repository& repo, Progress* progress) {
     return true;
   });
 
+  if (!t.refs.raw(kHead)) r.problems.push_back("HEAD is missing");
+
   for (const auto& [delta, content] : g.claimed_content) {
     auto it = g.delta_result.find(delta);
     if (it != g.delta_result.end() && it->second != content)
