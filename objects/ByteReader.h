@@ -6,6 +6,7 @@
 #include <string>
 #include <string_view>
 
+#include "objects/DecimalStream.h"
 #include "objects/ObjectId.h"
 
 namespace mvcs::objects {
@@ -27,9 +28,6 @@ class ByteReader {
   float f32();
   double f64_bits();
   double decimal();
-  struct DecimalStream {
-    int64_t exponent = 0, mantissa = 0;
-  };
   double decimal_delta(DecimalStream& s);
   float f32_delta(uint32_t& prev_bits);
   std::string str();

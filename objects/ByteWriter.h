@@ -5,6 +5,7 @@
 #include <string>
 #include <string_view>
 
+#include "objects/DecimalStream.h"
 #include "objects/ObjectId.h"
 
 namespace mvcs::objects {
@@ -23,9 +24,6 @@ class ByteWriter {
   void decimal(double v);
   // The same, delta-coded against the previous value of a stream (docs/format.md,
   // "decimalΔ"): neighbouring coordinates share an exponent and differ in few digits.
-  struct DecimalStream {
-    int64_t exponent = 0, mantissa = 0;
-  };
   void decimal_delta(double v, DecimalStream& s);
   // binary32 bits delta-coded against the previous value of a stream ("f32Δ").
   void f32_delta(float v, uint32_t& prev_bits);

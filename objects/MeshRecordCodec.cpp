@@ -266,7 +266,7 @@ namespace {
 void write_pool(ByteWriter& w, const std::vector<double>& values, size_t dim, bool float32,
                 std::span<const uint32_t> which, size_t all) {
   for (size_t k = 0; k < dim; ++k) {
-    ByteWriter::DecimalStream ds;
+    DecimalStream ds;
     uint32_t bits = 0;
     for_each_index(which, all, [&](uint32_t i) {
       double x = values[size_t(i) * dim + k];
@@ -280,7 +280,7 @@ void read_pool(ByteReader& r, std::vector<double>& values, size_t dim, bool floa
   size_t first = values.size();
   values.resize(first + n * dim);
   for (size_t k = 0; k < dim; ++k) {
-    ByteReader::DecimalStream ds;
+    DecimalStream ds;
     uint32_t bits = 0;
     for (size_t i = 0; i < n; ++i)
       values[first + i * dim + k] = float32 ? core::widen(r.f32_delta(bits)) : r.decimal_delta(ds);

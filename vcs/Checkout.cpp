@@ -27,11 +27,11 @@ std::optional<FileEntry> as_file(const std::optional<IndexEntry>& e) {
   return FileEntry{e->kind, e->executable, e->id, e->content};
 }
 
-// Writes a stored file into the work tree and returns its index entry.
+// Writes a stored file into the work tree and returns its index entry. Callers check
+// every path for symlinked directories before writing the first one.
 IndexEntry write_entry(Repository& repo, RepoTransaction& t, const std::string& path, const FileEntry& f) {
   std::string bytes = f.kind == EntryKind::Mesh ? mesh_file_bytes(*t.chain.load(f.id))
                                                 : t.store.read(f.id, objects::ObjectType::Blob).bytes;
-  check_no_symlink_parents(repo.work_tree(), path);
   std::filesystem::path file = repo.work_tree() / path;
   std::error_code ec;
   if (std::filesystem::is_directory(std::filesystem::symlink_status(file, ec)))

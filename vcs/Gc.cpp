@@ -21,24 +21,9 @@ GcReport gc(Repository& repo, Progress* progress) {
     if (!g.problems.empty())
       throw Error(ErrorCode::Refused, "gc refused: the repository has problems (run mvcs fsck): " + g.problems.front());
 
-    std::vector<std::string> doomed, doomed_keyframes;
-    t.txn->scan(Table::Objects, "", [&](std::string_view key, std::string_view value) {
-      r.bytes_before += value.size();
-      if (!g.reachable.count(ObjectId::from_raw(key))) doomed.emplace_back(key);
-      return true;
-    });
-    t.txn->scan(Table::Keyframes, "", [&](std::string_view key, std::string_view) {
-      if (key.size() != ObjectId::kSize || !g.reachable.count(ObjectId::from_raw(key))) doomed_keyframes.emplace_back(key);
-      return true;
-    });
-    for (const auto& k : doomed) t.txn->erase(Table::Objects, k);
-    for (const auto& k : doomed_keyframes) t.txn->erase(Table::Keyframes, k);
-    r.objects_removed = doomed.size();
-    r.keyframes_removed = doomed_keyframes.size();
-
-    // Keyframes: where keyframe_due() puts them along each chain, and nowhere else.
+    // Keyframes first: where keyframe_due() puts them along each chain, and nowhere else.
     std::vector<std::string> problems;
-    std::map<ObjectId, uint64_t> work;  // rebuild work of each version from its keyframe
+    std::map<ObjectId, uint64_t> work;  // rebuild work of each version since its keyframe
     std::set<ObjectId> wanted;
     for_each_mesh_version(
         t.store, g,
@@ -59,29 +44,30 @@ GcReport gc(Repository& repo, Progress* progress) {
         },
         problems, progress);
     if (!problems.empty()) throw Error(ErrorCode::Refused, "gc refused: " + problems.front());
-    std::vector<std::string> stale;
-    t.txn->scan(Table::Keyframes, "", [&](std::string_view key, std::string_view) {
-      if (!wanted.count(ObjectId::from_raw(key))) stale.emplace_back(key);
+
+    // Then one sweep: keyframes not wanted, and objects neither reachable nor the
+    // snapshot of a kept keyframe.
+    std::set<ObjectId> kept_snapshots;
+    std::vector<std::string> doomed, doomed_keyframes;
+    t.txn->scan(Table::Keyframes, "", [&](std::string_view key, std::string_view value) {
+      if (key.size() == ObjectId::kSize && wanted.count(ObjectId::from_raw(key)) && value.size() == ObjectId::kSize)
+        kept_snapshots.insert(ObjectId::from_raw(value));
+      else
+        doomed_keyframes.emplace_back(key);
       return true;
     });
-    for (const auto& k : stale) t.txn->erase(Table::Keyframes, k);
-    r.keyframes_removed += stale.size();
-    // Snapshots of dropped keyframes are unreachable now; drop them too.
-    {
-      std::set<ObjectId> keep;
-      t.txn->scan(Table::Keyframes, "", [&](std::string_view, std::string_view v) {
-        keep.insert(ObjectId::from_raw(v));
-        return true;
-      });
-      std::vector<std::string> orphans;
-      t.txn->scan(Table::Objects, "", [&](std::string_view key, std::string_view value) {
-        if (value.size() > 1 && uint8_t(value[1]) == uint8_t(ObjectType::MeshSnapshot) && !keep.count(ObjectId::from_raw(key)))
-          orphans.emplace_back(key);
-        return true;
-      });
-      for (const auto& k : orphans) t.txn->erase(Table::Objects, k);
-      r.objects_removed += orphans.size();
-    }
+    t.txn->scan(Table::Objects, "", [&](std::string_view key, std::string_view value) {
+      r.bytes_before += value.size();
+      ObjectId id = ObjectId::from_raw(key);
+      auto it = g.reachable.find(id);
+      bool keep = kept_snapshots.count(id) || (it != g.reachable.end() && it->second != ObjectType::MeshSnapshot);
+      if (!keep) doomed.emplace_back(key);
+      return true;
+    });
+    for (const auto& k : doomed_keyframes) t.txn->erase(Table::Keyframes, k);
+    for (const auto& k : doomed) t.txn->erase(Table::Objects, k);
+    r.objects_removed = doomed.size();
+    r.keyframes_removed = doomed_keyframes.size();
 
     // Recompress everything kept at the gc level.
     ObjectStore dense(*t.txn, repo.settings().gc_level);

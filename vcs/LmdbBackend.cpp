@@ -147,20 +147,19 @@ class LmdbTransaction : public Transaction {
     if (value.size() <= kInline) {
       std::string whole(1, kWhole);
       whole.append(value);
-      return write(std::move(k), std::move(whole));
+      return apply({std::move(k), std::move(whole), false});
     }
     auto pieces = pieces_of(value);
-    for (uint32_t i = 0; i < pieces.size(); ++i) write(piece_key(k, i), std::string(pieces[i]));
+    for (uint32_t i = 0; i < pieces.size(); ++i) apply({piece_key(k, i), std::string(pieces[i]), false});
     std::string head(1, kSplit);
     for (int s = 24; s >= 0; s -= 8) head.push_back(char(uint32_t(pieces.size()) >> s));
-    write(std::move(k), std::move(head));
+    apply({std::move(k), std::move(head), false});
   }
 
   void erase(Table t, std::string_view key) override {
     std::string k = table_key(t, key);
     remove_pieces(k);
-    log_.push_back({std::move(k), {}, true});
-    if (!try_apply(log_.back())) replay();
+    apply({std::move(k), {}, true});
   }
 
   void scan(Table t, std::string_view prefix,
@@ -200,8 +199,9 @@ class LmdbTransaction : public Transaction {
     bool erase;
   };
 
-  void write(std::string key, std::string value) {
-    log_.push_back({std::move(key), std::move(value), false});
+  // Logs a write (for replay after growing the map) and applies it.
+  void apply(Write w) {
+    log_.push_back(std::move(w));
     if (!try_apply(log_.back())) replay();
   }
 
@@ -227,10 +227,7 @@ class LmdbTransaction : public Transaction {
   void remove_pieces(const std::string& key) {
     MDB_val v;
     if (!find(key, v) || view(v).empty() || view(v)[0] != kSplit) return;
-    for (uint32_t i = 0, n = piece_count(view(v)); i < n; ++i) {
-      log_.push_back({piece_key(key, i), {}, true});
-      if (!try_apply(log_.back())) replay();
-    }
+    for (uint32_t i = 0, n = piece_count(view(v)); i < n; ++i) apply({piece_key(key, i), {}, true});
   }
 
   bool find(const std::string& k, MDB_val& v) {

@@ -29,15 +29,11 @@ class LmdbBackend : public Backend {
   // Every open holds a shared lock on DIR/open.lock; compaction needs it exclusively.
   bool compact() override;
 
- private:
-  int rewrite_dense(const std::filesystem::path& target);
-
- public:
-
   struct Env;  // implementation detail, shared with transactions
 
  private:
   explicit LmdbBackend(std::shared_ptr<Env> env) : env_(std::move(env)) {}
+  int rewrite_dense(const std::filesystem::path& target);
   std::shared_ptr<Env> env_;
 };
 

@@ -12,15 +12,12 @@ using objects::ObjectType;
 
 namespace {
 constexpr size_t kCacheSize = 3;
-}
+uint64_t elements(const core::Mesh& m) { return m.face_count() + m.vertex_count(); }
+}  // namespace
 
 bool keyframe_due(uint64_t work, uint64_t elements, const RepositorySettings& settings) {
   return work > uint64_t(settings.keyframe_factor) * elements && work > uint64_t(settings.keyframe_floor);
 }
-
-namespace {
-uint64_t elements(const core::Mesh& m) { return m.face_count() + m.vertex_count(); }
-}  // namespace
 
 const MeshChain::Cached* MeshChain::cached(const ObjectId& id) const {
   for (const auto& c : cache_)
