@@ -14,14 +14,22 @@ pkg_check_modules(LMDB REQUIRED IMPORTED_TARGET lmdb)
 pkg_check_modules(ZSTD REQUIRED IMPORTED_TARGET libzstd)
 pkg_check_modules(CRYPTOPP REQUIRED IMPORTED_TARGET libcrypto++)
 pkg_check_modules(XXHASH REQUIRED IMPORTED_TARGET libxxhash)
+pkg_check_modules(OSMESA REQUIRED IMPORTED_TARGET osmesa)
+pkg_check_modules(NANOFLANN REQUIRED IMPORTED_TARGET nanoflann)
+pkg_check_modules(EIGEN REQUIRED IMPORTED_TARGET eigen3)
 find_package(CLI11 REQUIRED)
 find_package(PNG REQUIRED)
 find_package(GTest REQUIRED)
 
-# Sources are globbed per folder: one folder, one namespace, one library.
-file(GLOB MVCS_CORE_SOURCES CONFIGURE_DEPENDS core/*.cpp)
+find_package(Threads REQUIRED)
+
+# Sources are globbed per folder: one folder, one namespace, one library. The
+# algorithm cores live in subfolders of core/ (core/matching, core/depgraph,
+# core/render), each its own namespace, all in mvcs_core.
+file(GLOB_RECURSE MVCS_CORE_SOURCES CONFIGURE_DEPENDS core/*.cpp)
 add_library(mvcs_core STATIC ${MVCS_CORE_SOURCES})
 target_include_directories(mvcs_core PUBLIC ${CMAKE_SOURCE_DIR})
+target_link_libraries(mvcs_core PUBLIC PkgConfig::NANOFLANN PkgConfig::EIGEN PkgConfig::OSMESA PNG::PNG Threads::Threads)
 
 file(GLOB MVCS_OBJECTS_SOURCES CONFIGURE_DEPENDS objects/*.cpp)
 add_library(mvcs_objects STATIC ${MVCS_OBJECTS_SOURCES})
