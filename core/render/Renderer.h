@@ -1,0 +1,71 @@
+// Offscreen rendering of meshes to RGBA images on the CPU (OSMesa, llvmpipe).
+//
+// The one entry point, render(), draws a row of panels side by side under one camera
+// that frames them all at the same scale, so a reviewer can compare sizes: the two sides
+// of a diff, the three inputs and the result of a merge, or a single mesh. Faces are flat
+// shaded (one normal per face, from its polygon's Newell normal, so quads and n-gons
+// shade as one flat polygon) and their edges are drawn on top.
+//
+// Errors: render() throws RenderError when no OSMesa context can be made or a panel's
+// colour arrays do not match its mesh. It never prints. It is safe to call from several
+// threads; each call makes and destroys its own context.
+#pragma once
+
+#include <cstdint>
+#include <optional>
+#include <stdexcept>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "core/Mesh.h"
+#include "core/render/Image.h"
+
+namespace mvcs::core::render {
+
+struct RenderError : std::runtime_error {
+  using std::runtime_error::runtime_error;
+};
+
+// Camera directions, all with +Y up except top (looking down -Y, with -Z up on screen).
+// front looks along -Z, side along -X, iso from (+1,+1,+1) towards the centre.
+enum class View { front, side, top, iso };
+std::optional<View> parse_view(std::string_view name);  // "front", "side", "top", "iso"
+
+// One mesh in the row. The colour of a face is face_colors[f] when that colour's alpha
+// is non-zero; otherwise it is vertex_colors interpolated across the face (a moved-
+// vertex gradient, a blame of vertices). With both arrays empty every face is neutral
+// gray. Sizes: face_colors is empty or has mesh->face_count() entries; vertex_colors is
+// empty or has mesh->vertex_count() entries.
+struct Panel {
+  const Mesh* mesh = nullptr;  // not owned; must outlive the render() call
+  std::vector<Rgba> face_colors;
+  std::vector<Rgba> vertex_colors;
+  std::string caption;  // drawn centred under the panel; may be empty
+};
+
+struct LegendEntry {
+  Rgba color;
+  std::string label;  // printable ASCII; drawn with a built-in bitmap font
+};
+
+struct RenderOptions {
+  int width = 1024;  // pixels
+  int height = 768;
+  View view = View::iso;
+  bool edges = true;
+  Rgba background{255, 255, 255, 255};
+  Rgba edge_color{40, 40, 40, 255};
+  // Gap between neighbouring panels, as a fraction of the widest panel's width.
+  double gap = 0.15;
+};
+
+inline constexpr Rgba kNeutralGray{190, 190, 190, 255};
+inline constexpr Rgba kUseVertexColors{0, 0, 0, 0};
+
+// Renders the panels left to right, their bounding boxes centred on one line, with the
+// legend boxed in the top-left corner. Panels with empty meshes keep their slot.
+Image render(const std::vector<Panel>& panels, const std::vector<LegendEntry>& legend,
+             const RenderOptions& options);
+
+}  // namespace mvcs::core::render
