@@ -37,6 +37,9 @@ int run_command(CLI::App& app, Args& args, const std::function<int()>& body) {
   }
   try {
     return body();
+  } catch (const CLI::Error& e) {
+    // Option values only the command itself can validate (sizes, views, operand counts).
+    std::cerr << name << ": " << e.what() << "\n" << "Run '" << name << " --help' for usage.\n";
   } catch (const vcs::Error& e) {
     std::cerr << "mvcs: error: " << e.what() << "\n";
   } catch (const core::ParseError& e) {

@@ -1,6 +1,11 @@
 #include "core/MeshFile.h"
 
+#include <fstream>
+#include <sstream>
+
+#include "core/MeshCheck.h"
 #include "core/ObjFormat.h"
+#include "core/ParseError.h"
 #include "core/OffFormat.h"
 #include "core/PlyFormat.h"
 #include "core/StlFormat.h"
@@ -81,6 +86,24 @@ std::string write_mesh(const Mesh& mesh) {
     case MeshFormat::Stl: return write_stl(mesh);
   }
   throw std::invalid_argument("unknown mesh format");
+}
+
+Mesh load_mesh_file(const std::filesystem::path& path, std::optional<MeshFormat> format,
+                    std::string_view name_for_format) {
+  const std::string name = path.string();
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw ParseError(name, 0, "cannot open file");
+  std::ostringstream buffer;
+  buffer << in.rdbuf();
+  if (in.bad()) throw ParseError(name, 0, "cannot read file");
+  std::string bytes = std::move(buffer).str();
+  if (!format && !name_for_format.empty()) format = format_from_path(name_for_format);
+  if (!format) format = format_from_path(name);
+  if (!format) format = sniff_format(bytes);
+  if (!format) throw ParseError(name, 0, "not a mesh file (OBJ, PLY, OFF or STL)");
+  Mesh mesh = read_mesh(bytes, *format, name);
+  if (std::string problem = mesh_problem(mesh); !problem.empty()) throw ParseError(name, 0, problem);
+  return mesh;
 }
 
 }  // namespace mvcs::core

@@ -20,6 +20,7 @@
 // - Pure functions: no file system, no globals; thread-safe.
 #pragma once
 
+#include <filesystem>
 #include <optional>
 #include <string>
 #include <string_view>
@@ -47,5 +48,12 @@ Mesh read_mesh(std::string_view bytes, MeshFormat format, const std::string& nam
                const ReadOptions& options = {});
 
 std::string write_mesh(const Mesh& mesh);
+
+// Reads a mesh file from disk for tools that work without a repository. The format is
+// `format`, else the one `name_for_format` (or the path) names by extension, else the
+// one the bytes look like. Raises ParseError for unreadable files, unknown formats and
+// bad content, with the path in the message.
+Mesh load_mesh_file(const std::filesystem::path& path, std::optional<MeshFormat> format = std::nullopt,
+                    std::string_view name_for_format = {});
 
 }  // namespace mvcs::core

@@ -1,0 +1,32 @@
+#include "commands/ImageOptions.h"
+
+#include <charconv>
+
+namespace mvcs::commands {
+
+void add_image_options(CLI::App& app, ImageOptions& o) {
+  app.add_option("--size", o.size, "Image size in pixels, WxH")->capture_default_str();
+  app.add_option("--view", o.view, "Camera: front, side, top or iso")->capture_default_str();
+}
+
+core::render::RenderOptions render_options(const ImageOptions& o) {
+  core::render::RenderOptions r;
+  auto x = o.size.find('x');
+  int w = 0, h = 0;
+  bool ok = x != std::string::npos;
+  if (ok) {
+    auto [pw, ew] = std::from_chars(o.size.data(), o.size.data() + x, w);
+    auto [ph, eh] = std::from_chars(o.size.data() + x + 1, o.size.data() + o.size.size(), h);
+    ok = ew == std::errc{} && eh == std::errc{} && pw == o.size.data() + x && ph == o.size.data() + o.size.size();
+  }
+  if (!ok || w < 16 || h < 16 || w > 8192 || h > 8192)
+    throw CLI::ValidationError("--size", "'" + o.size + "' is not WxH with each side 16..8192 pixels");
+  r.width = w;
+  r.height = h;
+  auto view = core::render::parse_view(o.view);
+  if (!view) throw CLI::ValidationError("--view", "'" + o.view + "' is not one of front, side, top, iso");
+  r.view = *view;
+  return r;
+}
+
+}  // namespace mvcs::commands

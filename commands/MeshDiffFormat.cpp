@@ -1,0 +1,74 @@
+#include "commands/MeshDiffFormat.h"
+
+#include <cmath>
+#include <cstdio>
+
+namespace mvcs::commands {
+namespace {
+
+std::string plural(size_t n, const char* one, const char* many) {
+  return std::to_string(n) + " " + (n == 1 ? one : many);
+}
+
+std::string short_number(double x) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%.3g", x);
+  return buf;
+}
+
+template <class List>
+void index_array(JsonWriter& w, std::string_view key, const List& list) {
+  w.key(key).begin_array();
+  for (auto i : list) w.value(static_cast<uint64_t>(i));
+  w.end_array();
+}
+
+template <class Pairs>
+void pair_array(JsonWriter& w, std::string_view key, const Pairs& pairs) {
+  w.key(key).begin_array();
+  for (const auto& [x, y] : pairs) w.begin_array().value(uint64_t(x)).value(uint64_t(y)).end_array();
+  w.end_array();
+}
+
+}  // namespace
+
+std::string mesh_diff_summary(const std::string& path, const core::matching::MeshDiff& d) {
+  if (d.unchanged()) return path + ": unchanged";
+  std::string s = path + ": +" + plural(d.faces_added.size(), "face", "faces") + ", -" +
+                  plural(d.faces_deleted.size(), "face", "faces");
+  if (!d.vertices_moved.empty())
+    s += ", " + plural(d.vertices_moved.size(), "vertex", "vertices") + " moved (max " + short_number(d.max_move) + ")";
+  if (!d.vertices_added.empty() || !d.vertices_deleted.empty())
+    s += ", +" + std::to_string(d.vertices_added.size()) + "/-" + std::to_string(d.vertices_deleted.size()) +
+         " vertices";
+  if (!d.faces_attributes_changed.empty())
+    s += ", " + plural(d.faces_attributes_changed.size(), "face", "faces") + " with new uv/normals";
+  s += ", " + plural(d.regions, "region", "regions");
+  return s;
+}
+
+void write_mesh_diff_fields(JsonWriter& w, const core::matching::MeshDiff& d) {
+  w.key("a").begin_object().field("vertices", uint64_t(d.a_vertices)).field("faces", uint64_t(d.a_faces)).end_object();
+  w.key("b").begin_object().field("vertices", uint64_t(d.b_vertices)).field("faces", uint64_t(d.b_faces)).end_object();
+  pair_array(w, "vertex_matches", d.vertex_matches);
+  pair_array(w, "face_matches", d.face_matches);
+  index_array(w, "vertices_added", d.vertices_added);
+  index_array(w, "vertices_deleted", d.vertices_deleted);
+  w.key("vertices_moved").begin_array();
+  for (const auto& m : d.vertices_moved)
+    w.begin_array().value(uint64_t(m.a)).value(uint64_t(m.b)).value(m.distance).end_array();
+  w.end_array();
+  index_array(w, "faces_added", d.faces_added);
+  index_array(w, "faces_deleted", d.faces_deleted);
+  pair_array(w, "faces_attributes_changed", d.faces_attributes_changed);
+  w.field("regions", uint64_t(d.regions));
+  w.key("cost")
+      .begin_object()
+      .field("unmatched", d.cost.unmatched)
+      .field("geometric", d.cost.geometric)
+      .field("adjacency", d.cost.adjacency)
+      .field("total", d.cost.total)
+      .end_object();
+}
+
+}  // namespace mvcs::commands

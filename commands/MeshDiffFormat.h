@@ -1,0 +1,19 @@
+// How `mvcs diff` prints a mesh diff: the one-line summary and the --json form
+// (docs/json.md, "diff").
+#pragma once
+
+#include <string>
+
+#include "commands/JsonWriter.h"
+#include "core/matching/MeshDiff.h"
+
+namespace mvcs::commands {
+
+// "ship.obj: +212 faces, -180 faces, 96 vertices moved (max 0.31), 14 faces with new
+// uv/normals, 3 regions", or "ship.obj: unchanged".
+std::string mesh_diff_summary(const std::string& path, const core::matching::MeshDiff& d);
+
+// The schema's fields (a, b, vertex_matches, ..., cost), written into the open object.
+void write_mesh_diff_fields(JsonWriter& w, const core::matching::MeshDiff& d);
+
+}  // namespace mvcs::commands

@@ -1,0 +1,175 @@
+#include <filesystem>
+#include <iostream>
+
+#include "commands/Commands.h"
+#include "commands/ImageOptions.h"
+#include "commands/JsonWriter.h"
+#include "commands/MeshDiffFormat.h"
+#include "commands/TerminalProgress.h"
+#include "commands/UserPaths.h"
+#include "core/MeshFile.h"
+#include "core/matching/MeshDiff.h"
+#include "core/render/DiffPicture.h"
+#include "vcs/Diff.h"
+
+namespace mvcs::commands {
+namespace {
+
+const char* status_name(vcs::PathChange::Kind k) {
+  switch (k) {
+    case vcs::PathChange::Kind::Added: return "added";
+    case vcs::PathChange::Kind::Deleted: return "deleted";
+    default: return "modified";
+  }
+}
+
+std::string summary_line(const vcs::PathDiff& d) {
+  if (!d.unreadable.empty()) return d.path + ": does not parse: " + d.unreadable;
+  if (d.mesh_diff) {
+    std::string s = mesh_diff_summary(d.path, *d.mesh_diff);
+    if (d.kind == vcs::PathChange::Kind::Added) s += " (new mesh)";
+    if (d.kind == vcs::PathChange::Kind::Deleted) s += " (mesh deleted)";
+    bool kind_changed = d.old_file && d.new_file && d.old_file->mesh != d.new_file->mesh;
+    if (kind_changed) s += d.new_file->mesh ? " (was not a mesh)" : " (no longer a mesh)";
+    return s;
+  }
+  auto bytes = [](const std::optional<vcs::DiffFile>& f) { return f ? std::to_string(f->bytes.size()) : "0"; };
+  return d.path + ": " + status_name(d.kind) + " file (" + bytes(d.old_file) + " -> " + bytes(d.new_file) + " bytes)";
+}
+
+void write_json(const std::vector<vcs::PathDiff>& diffs) {
+  JsonWriter w;
+  w.begin_object().key("files").begin_array();
+  for (const auto& d : diffs) {
+    w.begin_object().field("path", d.path).field("status", status_name(d.kind)).field("mesh", d.mesh_diff.has_value());
+    if (!d.unreadable.empty()) w.field("unreadable", d.unreadable);
+    if (d.mesh_diff) {
+      write_mesh_diff_fields(w, *d.mesh_diff);
+    } else if (d.unreadable.empty()) {
+      w.field("old_bytes", uint64_t(d.old_file ? d.old_file->bytes.size() : 0));
+      w.field("new_bytes", uint64_t(d.new_file ? d.new_file->bytes.size() : 0));
+    }
+    w.end_object();
+  }
+  w.end_array().end_object();
+  std::cout << w.str() << "\n";
+}
+
+void write_image(const std::string& out, const core::Mesh& a, const core::Mesh& b,
+                 const core::matching::MeshDiff& d, const ImageOptions& image) {
+  auto picture = core::render::render_two_way(a, b, d, render_options(image));
+  core::render::write_png(out, picture);
+}
+
+// GIT_EXTERNAL_DIFF: path old-file old-hex old-mode new-file new-hex new-mode. git
+// treats any non-zero exit as a failed driver, so this always exits 0 once it printed.
+int git_driver(const std::vector<std::string>& args) {
+  if (args.size() != 7)
+    throw CLI::ValidationError("--git-driver", "expects git's 7 arguments: path old-file old-hex old-mode new-file "
+                                               "new-hex new-mode (got " + std::to_string(args.size()) + ")");
+  const std::string& path = args[0];
+  auto load = [&](const std::string& file) -> std::optional<core::Mesh> {
+    if (file == "/dev/null") return std::nullopt;
+    return core::load_mesh_file(file, std::nullopt, path);
+  };
+  auto a = load(args[1]), b = load(args[4]);
+  core::Mesh empty;
+  auto d = core::matching::diff_meshes(a ? *a : empty, b ? *b : empty);
+  std::string line = mesh_diff_summary(path, d);
+  if (!a) line += " (new mesh)";
+  if (!b) line += " (mesh deleted)";
+  std::cout << "mvcs diff " << path << "\n" << line << "\n";
+  return kOk;
+}
+
+}  // namespace
+
+int cmd_diff(Args& a) {
+  CLI::App app{"Show what changed between meshes, matched element by element (MeshGit).\n"
+               "  mvcs diff                  work tree vs index\n"
+               "  mvcs diff --cached [REV]   index vs REV (default HEAD)\n"
+               "  mvcs diff REV              work tree vs REV\n"
+               "  mvcs diff A B | A..B       commit A vs commit B\n"
+               "  mvcs diff --no-index F G   any two mesh files, no repository\n"
+               "Exit status: 0 no differences, 1 differences, 2 error.",
+               "diff"};
+  std::vector<std::string> operands;
+  bool json = false, no_index = false, cached = false, quiet = false, driver = false, exit_code = false;
+  std::string image_path;
+  ImageOptions image;
+  app.add_option("operands", operands, "Revisions, or with --no-index the two files");
+  app.add_flag("--cached,--staged", cached, "Compare the index with a commit (default HEAD)");
+  app.add_flag("--no-index", no_index, "Compare two mesh files (any supported format) outside any repository");
+  app.add_flag("--json", json, "Print the machine-readable form (docs/json.md)");
+  app.add_option("--image", image_path, "Render the diff of the (one) mesh to this PNG");
+  add_image_options(app, image);
+  app.add_flag("--git-driver", driver, "Run as git's external diff driver (GIT_EXTERNAL_DIFF's 7 arguments)");
+  app.add_flag("--exit-code", exit_code, "Accepted for git compatibility: the exit status always tells");
+  add_quiet(app, quiet);
+  return run_command(app, a, [&] {
+    if (driver) {
+      std::vector<std::string> args = operands;
+      args.insert(args.end(), a.after_dashdash.begin(), a.after_dashdash.end());
+      return git_driver(args);
+    }
+    if (no_index) {
+      if (operands.size() != 2) throw CLI::ValidationError("--no-index", "needs exactly two files");
+      auto ma = core::load_mesh_file(operands[0]);
+      auto mb = core::load_mesh_file(operands[1]);
+      auto d = core::matching::diff_meshes(ma, mb);
+      if (!image_path.empty()) write_image(image_path, ma, mb, d, image);
+      if (json) {
+        JsonWriter w;
+        w.begin_object();
+        write_mesh_diff_fields(w, d);
+        w.end_object();
+        std::cout << w.str() << "\n";
+      } else if (!quiet) {
+        std::cout << mesh_diff_summary(operands[1], d) << "\n";
+      }
+      return d.unchanged() ? kOk : kNo;
+    }
+
+    auto repo = open_here();
+    vcs::DiffRequest req;
+    using K = vcs::DiffSide::Kind;
+    std::vector<std::string> revs = operands;
+    if (revs.size() == 1 && revs[0].find("..") != std::string::npos) {
+      auto dots = revs[0].find("..");
+      std::string lhs = revs[0].substr(0, dots), rhs = revs[0].substr(dots + 2);
+      revs = {lhs.empty() ? "HEAD" : lhs, rhs.empty() ? "HEAD" : rhs};
+    }
+    if (revs.size() > 2) throw CLI::ValidationError("operands", "at most two revisions (paths go after --)");
+    if (cached) {
+      if (revs.size() > 1) throw CLI::ValidationError("--cached", "takes at most one revision");
+      req.old_side = {K::Commit, revs.empty() ? "HEAD" : revs[0]};
+      req.new_side = {K::Index, {}};
+    } else if (revs.size() == 1) {
+      req.old_side = {K::Commit, revs[0]};
+      req.new_side = {K::WorkTree, {}};
+    } else if (revs.size() == 2) {
+      req.old_side = {K::Commit, revs[0]};
+      req.new_side = {K::Commit, revs[1]};
+    }
+    req.paths = repo_paths(repo, a.after_dashdash);
+    TerminalProgress progress(quiet || json);
+    auto diffs = vcs::diff(repo, req, progress.get());
+    if (!image_path.empty()) {
+      const vcs::PathDiff* one = nullptr;
+      for (const auto& d : diffs)
+        if (d.mesh_diff && d.old_file && d.new_file && d.old_file->mesh && d.new_file->mesh) {
+          if (one) throw CLI::ValidationError("--image", "more than one mesh differs; name one with -- PATH");
+          one = &d;
+        }
+      if (!one) throw CLI::ValidationError("--image", "no mesh differs on both sides");
+      write_image(image_path, *one->old_file->mesh_data, *one->new_file->mesh_data, *one->mesh_diff, image);
+    }
+    if (json)
+      write_json(diffs);
+    else if (!quiet)
+      for (const auto& d : diffs) std::cout << summary_line(d) << "\n";
+    return diffs.empty() ? kOk : kNo;
+  });
+}
+
+}  // namespace mvcs::commands

@@ -1,0 +1,77 @@
+// MeshGit's mesh matching (thesis ch. 4.4-4.5): which vertices and faces of mesh `a`
+// correspond to which of mesh `b`, found by approximately minimizing the mesh edit
+// distance with the iterative greedy algorithm.
+//
+// The pipeline, all deterministic:
+//  1. Fast path. Faces whose corner positions are bit-identical (as a cycle, whatever
+//     the rotation) are matched in linear time, and their corners with them; where
+//     several faces or vertices share positions (seams, coincident vertices, duplicate
+//     faces) the already matched adjacency decides. Remaining vertices with a unique
+//     bit-identical position are matched too. A small edit of a huge mesh costs O(n)
+//     here plus work proportional to the edit below.
+//  2. Greedy step. Faces that moved rigidly (every corner by the same translation) are
+//     seeded first. Candidate face pairs then come from the adjacency of matched
+//     elements (faces around a matched vertex, which include those across a matched
+//     edge) and, when that is exhausted, from the `knn` nearest unmatched faces. The cheapest change of
+//     the edit distance is applied first; candidates grown from matched adjacency always
+//     go before new seeds, so where connectivity is unchanged adjacency carries the match
+//     however far the geometry moved. A face pair is only accepted with its corners
+//     matched in cyclic order, so every matched face keeps its orientation and adjacency.
+//  3. Backtracking. Matched regions (faces joined by adjacencies preserved on both
+//     sides) smaller than `backtrack_ratio` of their connected component are unmatched,
+//     unless they hold fast-path matches. Steps 2-3 run `iterations` times, halving the
+//     ratio and scaling the geometric weight by `geometric_decay` each time.
+//
+// Units: both meshes are scaled by one factor so that the average edge over both has
+// unit length (Matching::scale); options' distances are in those units.
+#pragma once
+
+#include <cstdint>
+#include <vector>
+
+#include "core/Mesh.h"
+#include "core/matching/MeshGraph.h"
+
+namespace mvcs::core::matching {
+
+struct MatchOptions {
+  double init_distance = 0.1;     // vertex nearest-neighbour initialization threshold
+  int iterations = 4;             // greedy + backtracking rounds
+  double backtrack_ratio = 0.08;  // of the component's face count; halved per round
+  double geometric_weight = 1.0;  // multiplies the geometric cost
+  double geometric_decay = 0.75;  // per round
+  int knn = 10;                   // nearest unmatched faces considered as seeds
+  // Faces whose corners all moved by one translation (an extruded cap, a moved part)
+  // are seeded first, nearest translation first; "one translation" allows this much
+  // corner deviation, relative to the face's mean edge.
+  double translation_tolerance = 1e-6;
+  unsigned threads = 2;           // for graph builds and seed costs; results do not depend on it
+};
+
+// The mesh edit distance of a matching (ch. 4.4), unweighted.
+struct EditCost {
+  double unmatched = 0;
+  double geometric = 0;
+  double adjacency = 0;
+  double total = 0;
+};
+
+inline constexpr int32_t kUnmatched = -1;
+
+struct Matching {
+  std::vector<int32_t> vertex_a_to_b, vertex_b_to_a;  // partner index or kUnmatched
+  std::vector<int32_t> face_a_to_b, face_b_to_a;
+  // Fast-path matches (bit-identical positions); the rest came from the greedy step.
+  std::vector<uint8_t> face_exact_a;
+  double scale = 1;  // distances in the cost are input distance * scale
+  EditCost cost;
+};
+
+// Matches two meshes. Corner indices must be valid (core::mesh_problem() is empty).
+Matching match_meshes(const Mesh& a, const Mesh& b, const MatchOptions& options = {});
+Matching match_graphs(const MeshGraph& a, const MeshGraph& b, const MatchOptions& options = {});
+
+// The edit distance of `m` between the graphs, with all weights 1.
+EditCost edit_cost(const MeshGraph& a, const MeshGraph& b, const Matching& m);
+
+}  // namespace mvcs::core::matching

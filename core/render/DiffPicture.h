@@ -1,0 +1,25 @@
+// The picture of a two-way mesh diff (thesis ch. 4.5.2, Figure 4.1 top): the original
+// and the derivative side by side under one camera, deleted faces red in the original,
+// added faces green in the derivative, moved vertices blue with saturation proportional
+// to how far they moved (interpolated across faces), faces whose uv/normals/material
+// changed orange, everything else neutral gray; flat shaded with edges.
+#pragma once
+
+#include <string>
+
+#include "core/Mesh.h"
+#include "core/matching/MeshDiff.h"
+#include "core/render/Renderer.h"
+
+namespace mvcs::core::render {
+
+inline constexpr Rgba kDeletedRed{220, 50, 40, 255};
+inline constexpr Rgba kAddedGreen{50, 180, 70, 255};
+inline constexpr Rgba kMovedBlue{40, 90, 230, 255};
+inline constexpr Rgba kAttributeOrange{240, 150, 30, 255};
+
+// Renders `d` (the diff of a to b). Captions name the sides. Throws RenderError.
+Image render_two_way(const Mesh& a, const Mesh& b, const matching::MeshDiff& d, const RenderOptions& options,
+                     const std::string& caption_a = "original", const std::string& caption_b = "derivative");
+
+}  // namespace mvcs::core::render
