@@ -22,5 +22,6 @@ int cmd_fsck(Args& a);
 int cmd_gc(Args& a);
 int cmd_cat_object(Args& a);
 int cmd_config(Args& a);
+int cmd_render(Args& a);
 
 }  // namespace mvcs::commands

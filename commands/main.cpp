@@ -30,6 +30,7 @@ constexpr CommandInfo kCommands[] = {
     {"gc", mvcs::commands::cmd_gc, "Drop unreachable objects, refresh keyframes, compact"},
     {"cat-object", mvcs::commands::cmd_cat_object, "Print a stored object (plumbing)"},
     {"config", mvcs::commands::cmd_config, "Get and set options"},
+    {"render", mvcs::commands::cmd_render, "Render a mesh (a file or PATH@REV) to a PNG image"},
 };
 
 void usage(FILE* out) {

@@ -58,6 +58,10 @@ struct RenderOptions {
   Rgba edge_color{40, 40, 40, 255};
   // Gap between neighbouring panels, as a fraction of the widest panel's width.
   double gap = 0.15;
+  // Draws at this multiple of the size and box-filters down (1 = off; at most 4, and
+  // less when the drawing buffer would pass 8192 pixels a side). Sizes are at most
+  // 8192x8192; anything else throws RenderError.
+  int supersample = 2;
 };
 
 inline constexpr Rgba kNeutralGray{190, 190, 190, 255};

@@ -1,0 +1,123 @@
+#include <charconv>
+#include <filesystem>
+#include <iostream>
+#include <memory>
+#include <optional>
+
+#include "commands/Commands.h"
+#include "commands/UserPaths.h"
+#include "core/MeshFile.h"
+#include "core/render/Renderer.h"
+#include "vcs/Error.h"
+#include "vcs/ReadMeshAt.h"
+#include "vcs/WorkTree.h"
+
+namespace mvcs::commands {
+
+namespace {
+
+namespace fs = std::filesystem;
+using vcs::Error;
+using vcs::ErrorCode;
+
+constexpr int kMaxSide = 8192;
+
+std::optional<int> parse_side(std::string_view s) {
+  int v = 0;
+  auto [end, ec] = std::from_chars(s.data(), s.data() + s.size(), v);
+  if (ec != std::errc() || end != s.data() + s.size() || s.empty() || v < 1 || v > kMaxSide) return std::nullopt;
+  return v;
+}
+
+void parse_size(const std::string& size, core::render::RenderOptions& o) {
+  size_t x = size.find_first_of("xX");
+  std::optional<int> w, h;
+  if (x != std::string::npos) {
+    w = parse_side(std::string_view(size).substr(0, x));
+    h = parse_side(std::string_view(size).substr(x + 1));
+  }
+  if (!w || !h)
+    throw Error(ErrorCode::BadInput, "bad --size '" + size + "': expected WxH, e.g. 1024x768, with 1 to " +
+                                         std::to_string(kMaxSide) + " pixels a side");
+  o.width = *w;
+  o.height = *h;
+}
+
+// A work-tree (or any) file, parsed by its extension or, without one, by its bytes.
+std::shared_ptr<const core::Mesh> read_mesh_file(const std::string& user_path) {
+  std::optional<core::MeshFormat> format = core::format_from_path(user_path);
+  std::string bytes = vcs::read_file(user_path);
+  if (!format) format = core::sniff_format(bytes);
+  if (!format)
+    throw Error(ErrorCode::BadInput, "'" + user_path + "' is not a mesh file (.obj, .ply, .off or .stl)");
+  return std::make_shared<const core::Mesh>(core::read_mesh(bytes, *format, user_path));
+}
+
+// PATH@REV from a repository. A path may itself hold '@' and a revision may too ("@~1"),
+// so every split is tried from the left and the first whose revision resolves wins.
+std::shared_ptr<const core::Mesh> read_mesh_revision(const std::string& target) {
+  auto repo = open_here();
+  std::optional<Error> last_bad_revision;
+  for (size_t at = target.find('@'); at != std::string::npos; at = target.find('@', at + 1)) {
+    std::string path = target.substr(0, at), rev = target.substr(at + 1);
+    if (path.empty() || rev.empty()) continue;
+    std::string repo_path = vcs::to_repo_path(repo.work_tree(), fs::current_path(), path);
+    try {
+      return vcs::read_mesh_at(repo, std::string_view(rev), repo_path);
+    } catch (const Error& e) {
+      if (e.code() != ErrorCode::BadRevision) throw;
+      last_bad_revision = e;
+    }
+  }
+  if (last_bad_revision) throw *last_bad_revision;
+  throw Error(ErrorCode::BadInput, "'" + target + "' is neither a file nor PATH@REVISION");
+}
+
+}  // namespace
+
+int cmd_render(Args& a) {
+  CLI::App app{"Render a mesh to a PNG image: PATH (a file, in a repository or not) or PATH@REV (the mesh "
+               "stored at PATH in revision REV, e.g. part.obj@HEAD~2).", "render"};
+  std::string target, output, size = "1024x768", view_name = "iso";
+  bool quiet = false, no_edges = false;
+  app.add_option("target", target, "PATH or PATH@REV")->required();
+  app.add_option("-o,--output", output, "The PNG file to write")->required();
+  app.add_option("--size", size, "Image size WxH in pixels (default 1024x768)");
+  app.add_option("--view", view_name, "Camera: front (along -Z), side (along -X), top (down -Y) or iso (default)");
+  app.add_flag("--no-edges", no_edges, "Do not draw polygon edges");
+  add_quiet(app, quiet);
+  return run_command(app, a, [&] {
+    core::render::RenderOptions o;
+    parse_size(size, o);
+    auto view = core::render::parse_view(view_name);
+    if (!view) throw Error(ErrorCode::BadInput, "unknown view '" + view_name + "' (use front, side, top or iso)");
+    o.view = *view;
+    o.edges = !no_edges;
+    fs::path out(output);
+    std::error_code ec;
+    if (out.has_parent_path() && !fs::is_directory(out.parent_path(), ec))
+      throw Error(ErrorCode::NotFound, "cannot write '" + output + "': no directory '" + out.parent_path().string() + "'");
+    if (fs::is_directory(out, ec)) throw Error(ErrorCode::BadInput, "cannot write '" + output + "': it is a directory");
+
+    std::shared_ptr<const core::Mesh> mesh;
+    fs::file_status st = fs::status(target, ec);
+    if (fs::is_regular_file(st)) mesh = read_mesh_file(target);
+    else if (fs::is_directory(st)) throw Error(ErrorCode::BadInput, "'" + target + "' is a directory, not a mesh file");
+    else if (target.find('@') != std::string::npos) mesh = read_mesh_revision(target);
+    else throw Error(ErrorCode::NotFound, "'" + target + "' does not exist (to render a stored version, use PATH@REV)");
+
+    core::render::Panel panel;
+    panel.mesh = mesh.get();
+    panel.caption = target + "  (" + std::to_string(mesh->face_count()) + " faces)";
+    core::render::Image image = core::render::render({panel}, {}, o);
+    try {
+      core::render::write_png(out, image);
+    } catch (const std::runtime_error& e) {
+      throw Error(ErrorCode::Io, e.what());
+    }
+    if (!quiet) std::cout << "wrote " << output << " (" << o.width << "x" << o.height << ")\n";
+    return kOk;
+  });
+}
+
+}  // namespace mvcs::commands

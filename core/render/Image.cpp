@@ -1,0 +1,197 @@
+#include "core/render/Image.h"
+
+#include <png.h>
+
+#include <algorithm>
+#include <cerrno>
+#include <cstdio>
+#include <cstring>
+#include <memory>
+#include <stdexcept>
+#include <string>
+
+#include <sys/stat.h>
+#include <unistd.h>
+
+namespace mvcs::core::render {
+
+Rgba Image::at(int x, int y) const {
+  const std::uint8_t* p = &rgba[(size_t(y) * size_t(width) + size_t(x)) * 4];
+  return Rgba{p[0], p[1], p[2], p[3]};
+}
+
+void Image::set(int x, int y, Rgba c) {
+  std::uint8_t* p = &rgba[(size_t(y) * size_t(width) + size_t(x)) * 4];
+  p[0] = c.r;
+  p[1] = c.g;
+  p[2] = c.b;
+  p[3] = c.a;
+}
+
+namespace {
+
+struct FileCloser {
+  void operator()(std::FILE* f) const {
+    if (f) std::fclose(f);
+  }
+};
+using File = std::unique_ptr<std::FILE, FileCloser>;
+
+// libpng reports errors through a callback that must not return; throwing a C++
+// exception through libpng's C frames is what its own C++ users do (it is built with
+// -fexceptions on Debian), and the message keeps the reason.
+[[noreturn]] void png_error_to_exception(png_structp, png_const_charp message) {
+  throw std::runtime_error(message ? message : "libpng error");
+}
+void png_warning_ignored(png_structp, png_const_charp) {}
+
+void write_png_file(std::FILE* f, const Image& image) {
+  png_structp png = png_create_write_struct(PNG_LIBPNG_VER_STRING, nullptr, png_error_to_exception,
+                                            png_warning_ignored);
+  if (!png) throw std::runtime_error("cannot create a PNG writer");
+  png_infop info = png_create_info_struct(png);
+  struct Guard {
+    png_structp* png;
+    png_infop* info;
+    ~Guard() { png_destroy_write_struct(png, info); }
+  } guard{&png, &info};
+  if (!info) throw std::runtime_error("cannot create a PNG writer");
+  png_init_io(png, f);
+  png_set_IHDR(png, info, png_uint_32(image.width), png_uint_32(image.height), 8, PNG_COLOR_TYPE_RGBA,
+               PNG_INTERLACE_NONE, PNG_COMPRESSION_TYPE_DEFAULT, PNG_FILTER_TYPE_DEFAULT);
+  // Renders are mostly flat colour: a fast level compresses them nearly as well.
+  png_set_compression_level(png, 3);
+  png_write_info(png, info);
+  for (int y = 0; y < image.height; ++y)
+    png_write_row(png, const_cast<png_bytep>(&image.rgba[size_t(y) * size_t(image.width) * 4]));
+  png_write_end(png, nullptr);
+}
+
+}  // namespace
+
+void write_png(const std::filesystem::path& path, const Image& image) {
+  if (image.width <= 0 || image.height <= 0 || image.rgba.size() != size_t(image.width) * size_t(image.height) * 4)
+    throw std::runtime_error(path.string() + ": cannot write an image of " + std::to_string(image.width) + "x" +
+                             std::to_string(image.height) + " pixels with " + std::to_string(image.rgba.size()) +
+                             " bytes");
+  std::filesystem::path dir = path.parent_path();
+  std::string templ = ((dir.empty() ? std::filesystem::path(".") : dir) / ("." + path.filename().string() + ".XXXXXX")).string();
+  std::vector<char> name(templ.begin(), templ.end());
+  name.push_back('\0');
+  int fd = ::mkstemp(name.data());
+  if (fd < 0) throw std::runtime_error(path.string() + ": cannot create a temporary file: " + std::strerror(errno));
+  std::string tmp(name.data());
+  try {
+    File f(::fdopen(fd, "wb"));
+    if (!f) {
+      ::close(fd);
+      throw std::runtime_error(std::strerror(errno));
+    }
+    write_png_file(f.get(), image);
+    if (std::fflush(f.get()) != 0 || ::fsync(::fileno(f.get())) != 0) throw std::runtime_error(std::strerror(errno));
+    std::FILE* raw = f.release();
+    if (std::fclose(raw) != 0) throw std::runtime_error(std::strerror(errno));
+    // mkstemp makes the file 0600; an image is as readable as any file the user writes.
+    mode_t mask = ::umask(0);
+    ::umask(mask);
+    ::chmod(tmp.c_str(), 0666 & ~mask);
+    std::error_code ec;
+    std::filesystem::rename(tmp, path, ec);
+    if (ec) throw std::runtime_error(ec.message());
+  } catch (const std::exception& e) {
+    std::error_code ec;
+    std::filesystem::remove(tmp, ec);
+    throw std::runtime_error(path.string() + ": cannot write PNG: " + e.what());
+  }
+}
+
+Image read_png(const std::filesystem::path& path) {
+  File f(std::fopen(path.c_str(), "rb"));
+  if (!f) throw std::runtime_error(path.string() + ": cannot open: " + std::strerror(errno));
+  png_byte sig[8];
+  if (std::fread(sig, 1, 8, f.get()) != 8 || png_sig_cmp(sig, 0, 8) != 0)
+    throw std::runtime_error(path.string() + ": not a PNG file");
+  png_structp png = png_create_read_struct(PNG_LIBPNG_VER_STRING, nullptr, png_error_to_exception,
+                                           png_warning_ignored);
+  if (!png) throw std::runtime_error("cannot create a PNG reader");
+  png_infop info = png_create_info_struct(png);
+  struct Guard {
+    png_structp* png;
+    png_infop* info;
+    ~Guard() { png_destroy_read_struct(png, info, nullptr); }
+  } guard{&png, &info};
+  try {
+    if (!info) throw std::runtime_error("cannot create a PNG reader");
+    png_init_io(png, f.get());
+    png_set_sig_bytes(png, 8);
+    png_read_info(png, info);
+    int bit_depth = png_get_bit_depth(png, info);
+    int color_type = png_get_color_type(png, info);
+    if (bit_depth != 8 || (color_type != PNG_COLOR_TYPE_RGB && color_type != PNG_COLOR_TYPE_RGBA))
+      throw std::runtime_error("only 8-bit RGB and RGBA PNGs are supported (bit depth " + std::to_string(bit_depth) +
+                               ", colour type " + std::to_string(color_type) + ")");
+    if (png_get_interlace_type(png, info) != PNG_INTERLACE_NONE) throw std::runtime_error("interlaced PNGs are not supported");
+    if (color_type == PNG_COLOR_TYPE_RGB) png_set_filler(png, 0xFF, PNG_FILLER_AFTER);
+    png_read_update_info(png, info);
+    Image image;
+    image.width = int(png_get_image_width(png, info));
+    image.height = int(png_get_image_height(png, info));
+    if (png_get_rowbytes(png, info) != size_t(image.width) * 4) throw std::runtime_error("unexpected row size");
+    image.rgba.resize(size_t(image.width) * size_t(image.height) * 4);
+    for (int y = 0; y < image.height; ++y) png_read_row(png, &image.rgba[size_t(y) * size_t(image.width) * 4], nullptr);
+    png_read_end(png, nullptr);
+    return image;
+  } catch (const std::exception& e) {
+    throw std::runtime_error(path.string() + ": cannot read PNG: " + e.what());
+  }
+}
+
+Image contact_sheet(const std::vector<Image>& images, int columns, int cell_width, int cell_height) {
+  if (columns <= 0 || cell_width <= 0 || cell_height <= 0)
+    throw std::invalid_argument("contact_sheet: columns and cell sizes must be positive");
+  int n = int(images.size());
+  int cols = std::max(1, std::min(columns, n));
+  int rows = std::max(1, (n + cols - 1) / cols);
+  Image sheet;
+  sheet.width = cols * cell_width;
+  sheet.height = rows * cell_height;
+  sheet.rgba.assign(size_t(sheet.width) * size_t(sheet.height) * 4, 255);
+  for (int i = 0; i < n; ++i) {
+    const Image& src = images[size_t(i)];
+    if (src.width <= 0 || src.height <= 0) continue;
+    // Fit keeping aspect; never scale up, so small images stay crisp.
+    double s = std::min({double(cell_width) / src.width, double(cell_height) / src.height, 1.0});
+    int w = std::max(1, int(src.width * s)), h = std::max(1, int(src.height * s));
+    int ox = (i % cols) * cell_width + (cell_width - w) / 2;
+    int oy = (i / cols) * cell_height + (cell_height - h) / 2;
+    // Box filter: each destination pixel averages the source pixels its footprint covers.
+    for (int y = 0; y < h; ++y) {
+      int y0 = int(double(y) * src.height / h), y1 = std::max(y0 + 1, int(double(y + 1) * src.height / h));
+      for (int x = 0; x < w; ++x) {
+        int x0 = int(double(x) * src.width / w), x1 = std::max(x0 + 1, int(double(x + 1) * src.width / w));
+        unsigned sum[4] = {0, 0, 0, 0};
+        for (int sy = y0; sy < y1; ++sy)
+          for (int sx = x0; sx < x1; ++sx) {
+            const std::uint8_t* p = &src.rgba[(size_t(sy) * size_t(src.width) + size_t(sx)) * 4];
+            for (int c = 0; c < 4; ++c) sum[c] += p[c];
+          }
+        unsigned count = unsigned((y1 - y0) * (x1 - x0));
+        // Composite over the white sheet so transparent renders stay readable.
+        unsigned a = (sum[3] + count / 2) / count;
+        Rgba out;
+        auto channel = [&](unsigned s) {
+          unsigned v = (s + count / 2) / count;
+          return std::uint8_t((v * a + 255 * (255 - a) + 127) / 255);
+        };
+        out.r = channel(sum[0]);
+        out.g = channel(sum[1]);
+        out.b = channel(sum[2]);
+        out.a = 255;
+        sheet.set(ox + x, oy + y, out);
+      }
+    }
+  }
+  return sheet;
+}
+
+}  // namespace mvcs::core::render

@@ -1,0 +1,45 @@
+// One panel's mesh as flat triangle and line arrays in view coordinates, ready for
+// glDrawArrays.
+//
+// View coordinates: x along the view's right axis, y along up, z towards the viewer, in
+// mesh units, relative to the panel's reference point (its finite bounding box centre)
+// so that float keeps the precision the doubles had. Faces with fewer than three
+// corners or any non-finite corner are skipped and excluded from the bounds; polylines
+// are ignored. Polygons are fans from their first corner.
+#pragma once
+
+#include <cstdint>
+#include <vector>
+
+#include "core/render/Renderer.h"
+#include "core/render/ViewBasis.h"
+
+namespace mvcs::core::render {
+
+struct ViewBox {
+  double min[3] = {0, 0, 0}, max[3] = {0, 0, 0};
+  bool empty = true;
+  double width() const { return empty ? 0 : max[0] - min[0]; }
+  double height() const { return empty ? 0 : max[1] - min[1]; }
+};
+
+struct PanelGeometry {
+  std::vector<float> triangle_xyz;         // 3 floats per triangle corner
+  std::vector<std::uint8_t> triangle_rgba; // 4 bytes per triangle corner, lit
+  ViewBox box;                             // of the drawn faces' corners
+  double typical_edge = 0;                 // median projected polygon side, mesh units
+  size_t drawn_faces = 0;
+
+  // Per-vertex view coordinates and whether the vertex is finite, for build_edges().
+  std::vector<float> vertex_xyz;
+  std::vector<std::uint8_t> vertex_finite;
+};
+
+// Validates the panel's colour arrays (RenderError on a size mismatch), lights each face
+// with `light` (a unit vector in mesh coordinates, two-sided) and fills the triangles.
+PanelGeometry build_faces(const Panel& panel, const ViewBasis& basis, const std::array<double, 3>& light);
+
+// The distinct sides of the drawn polygons, 2 corners (3 floats each) per line.
+std::vector<float> build_edges(const Mesh& mesh, const PanelGeometry& geometry);
+
+}  // namespace mvcs::core::render
