@@ -23,5 +23,6 @@ int cmd_gc(Args& a);
 int cmd_cat_object(Args& a);
 int cmd_config(Args& a);
 int cmd_diff(Args& a);
+int cmd_render(Args& a);
 
 }  // namespace mvcs::commands

@@ -31,6 +31,7 @@ constexpr CommandInfo kCommands[] = {
     {"cat-object", mvcs::commands::cmd_cat_object, "Print a stored object (plumbing)"},
     {"config", mvcs::commands::cmd_config, "Get and set options"},
     {"diff", mvcs::commands::cmd_diff, "Show changes between meshes, element by element"},
+    {"render", mvcs::commands::cmd_render, "Render a mesh (a file or PATH@REV) to a PNG image"},
 };
 
 void usage(FILE* out) {
