@@ -103,6 +103,9 @@ struct Candidate {
     return rot > o.rot;
   }
 };
+// Priority step per kept edge adjacency; larger than any spread of the thesis's costs.
+constexpr double kSupportTier = 16;
+
 using CandidateHeap = std::priority_queue<Candidate, std::vector<Candidate>, std::greater<Candidate>>;
 
 class Matcher {
@@ -123,6 +126,7 @@ class Matcher {
   Matching run() {
     exact_faces();
     exact_vertices();
+    //match_free_vertices(true);
     components_ = connected_components(a_);
     double wg = o_.geometric_weight, ratio = o_.backtrack_ratio;
     for (int it = 0; it < o_.iterations; ++it) {
@@ -131,7 +135,7 @@ class Matcher {
       wg *= o_.geometric_decay;
       ratio /= 2;
     }
-    near_vertices();
+    match_free_vertices(false);
     Matching m;
     m.vertex_a_to_b = std::move(va_);
     m.vertex_b_to_a = std::move(vb_);
@@ -320,17 +324,25 @@ class Matcher {
       }
     }
     auto nb = b_.neighbors_of_face(fb);
+    int support = 0;
+    double neighbor_turn = 0;
     for (uint32_t ga : a_.neighbors_of_face(fa)) {
       int32_t gb = fa_[ga];
       if (gb == kUnmatched || !sorted_contains(nb, static_cast<uint32_t>(gb))) continue;
+      ++support;
+      neighbor_turn = std::max(neighbor_turn, normal_term(a_.face_normals[ga], b_.face_normals[gb]));
       double da = distance(a_.face_centroids[fa], a_.face_centroids[ga]);
       double db = distance(b_.face_centroids[fb], b_.face_centroids[gb]);
       double w = (da + db > 0 && std::isfinite(da + db)) ? std::abs(da - db) / (da + db) : 0;
       reward += (1 - w) / (fval_a + a_.face_valence(ga)) + (1 - w) / (fval_b + b_.face_valence(gb));
     }
+    if (fresh >= 2 && support > 0 && nt - neighbor_turn > o_.max_turn) return std::nullopt;
     double delta = -2.0 - 2.0 * fresh + wg * (face_geom + corner_geom) - reward;
     if (!(delta < 0)) return std::nullopt;
-    return wg * (face_geom + (fresh ? corner_geom / fresh : 0)) - reward;
+    // Adjacency first: a pair held by more kept edge adjacencies always goes before one
+    // held by fewer, so growth follows the connectivity even where the geometric term
+    // saturates (a sculpt that moved vertices by many edge lengths).
+    return wg * (face_geom + (fresh ? corner_geom / fresh : 0)) - reward - kSupportTier * support;
   }
 
   // The largest move of a corner relative to the face's centroid, over the face's mean
@@ -424,7 +436,10 @@ class Matcher {
         uint32_t fa = free_a[i];
         const uint32_t n = a_.mesh->face_size(fa);
         std::optional<Candidate> best;
-        for (const auto& hit : index.nearest(a_.face_centroids[fa], static_cast<size_t>(o_.knn))) {
+        // A rigid move can carry a face past many nearer faces (the walls of a short
+        // extrusion), so translated seeds look further.
+        const size_t k = static_cast<size_t>(translated ? o_.translated_knn : o_.knn);
+        for (const auto& hit : index.nearest(a_.face_centroids[fa], k)) {
           if (b_.mesh->face_size(hit.id) != n) continue;
           for (uint32_t rot = 0; rot < n; ++rot) {
             auto p = evaluate(fa, hit.id, rot, wg_);
@@ -432,6 +447,8 @@ class Matcher {
             if (translated) {
               if (shape_change(fa, hit.id, rot) > o_.translation_tolerance) continue;
               *p = hit.distance;
+            } else if (normal_term(a_.face_normals[fa], b_.face_normals[hit.id]) > o_.max_seed_normal_term) {
+              continue;
             }
             Candidate c{*p, fa, hit.id, rot};
             if (!best || *best > c) best = c;
@@ -557,9 +574,13 @@ class Matcher {
 
   // ---- leftovers --------------------------------------------------------------------
 
-  // The thesis's initialization for what is left: a vertex matches its nearest unmatched
-  // vertex within init_distance, closest pairs first.
-  void near_vertices() {
+  // Vertices no face match placed, paired by geometry, cheapest pairs first. The
+  // initialization (nearest only, within init_distance) runs before the greedy step and
+  // its pairs constrain it; the leftover pass after it takes the cheapest of the knn
+  // nearest when that saves at least half of the pair's unmatched cost (a vertex whose
+  // faces all changed around it, such as an extruded cap's inner corner, is still the
+  // vertex that moved).
+  void match_free_vertices(bool initialization) {
     std::vector<uint32_t> free_b;
     std::vector<Vec3> points;
     for (uint32_t v = 0; v < b_.vertex_count(); ++v)
@@ -570,22 +591,34 @@ class Matcher {
     if (free_b.empty()) return;
     PointIndex index(std::move(points), free_b);
     struct Pair {
-      double d;
+      double cost;
       uint32_t u, w;
     };
     std::vector<Pair> pairs;
+    const size_t k = initialization ? 1 : static_cast<size_t>(o_.knn);
     for (uint32_t u = 0; u < a_.vertex_count(); ++u) {
       if (va_[u] != kUnmatched) continue;
-      for (const auto& hit : index.nearest(a_.position(u), 1))
-        if (hit.distance * scale_ < o_.init_distance) pairs.push_back({hit.distance, u, hit.id});
+      for (const auto& hit : index.nearest(a_.position(u), k)) {
+        double d = hit.distance * scale_;
+        if (initialization) {
+          if (d < o_.init_distance) pairs.push_back({d, u, hit.id});
+          continue;
+        }
+        // Geometry alone: an edge kept to a matched neighbour is no evidence here, since
+        // every face around the vertex changed (a side wall joins the rim to the new
+        // cap's rim, not to the moved vertex).
+        double cost = wg_ * (position_term(d) + normal_term(a_.vertex_normals[u], b_.vertex_normals[hit.id]));
+        if (cost < 1.0) pairs.push_back({cost, u, hit.id});
+      }
     }
     std::sort(pairs.begin(), pairs.end(), [](auto& x, auto& y) {
-      return x.d != y.d ? x.d < y.d : x.u != y.u ? x.u < y.u : x.w < y.w;
+      return x.cost != y.cost ? x.cost < y.cost : x.u != y.u ? x.u < y.u : x.w < y.w;
     });
     for (auto& p : pairs)
       if (va_[p.u] == kUnmatched && vb_[p.w] == kUnmatched) {
         va_[p.u] = static_cast<int32_t>(p.w);
         vb_[p.w] = static_cast<int32_t>(p.u);
+        if (initialization) vertex_exact_[p.u] = 1;
       }
   }
 

@@ -41,6 +41,14 @@ struct MatchOptions {
   double geometric_weight = 1.0;  // multiplies the geometric cost
   double geometric_decay = 0.75;  // per round
   int knn = 10;                   // nearest unmatched faces considered as seeds
+  int translated_knn = 48;        // ... as rigidly translated seeds
+  // A seed, having no adjacency to vouch for it, must face within 60 degrees of its
+  // partner (1 - n.n' at most this): an extrusion's side wall is not the face it rose from.
+  double max_seed_normal_term = 0.5;
+  // A face grown from its neighbours with two or more new corners may not turn by more
+  // than this (1 - n.n') beyond the turn of those neighbours: a sculpt turns neighbouring
+  // faces together, while a side wall stands at right angles to the face it would replace.
+  double max_turn = 0.5;
   // Faces whose corners all moved by one translation (an extruded cap, a moved part)
   // are seeded first, nearest translation first; "one translation" allows this much
   // corner deviation, relative to the face's mean edge.
