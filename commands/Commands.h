@@ -22,5 +22,12 @@ int cmd_fsck(Args& a);
 int cmd_gc(Args& a);
 int cmd_cat_object(Args& a);
 int cmd_config(Args& a);
+int cmd_clone(Args& a);
+int cmd_remote(Args& a);
+int cmd_fetch(Args& a);
+int cmd_pull(Args& a);
+int cmd_push(Args& a);
+int cmd_serve(Args& a);
+int cmd_daemon(Args& a);
 
 }  // namespace mvcs::commands

@@ -17,6 +17,8 @@ void TerminalProgress::start(std::string_view what, uint64_t total) {
   what_ = what;
   total_ = total;
   done_ = 0;
+  bytes_ = 0;
+  has_bytes_ = false;
   drawn_ = false;
   started_ = last_ = std::chrono::steady_clock::now();
 }
@@ -29,14 +31,25 @@ void TerminalProgress::advance(uint64_t done) {
   draw(false);
 }
 
+void TerminalProgress::bytes(uint64_t moved) {
+  bytes_ = moved;
+  has_bytes_ = true;
+}
+
 void TerminalProgress::finish() {
   if (drawn_) draw(true);
 }
 
 void TerminalProgress::draw(bool final) {
   drawn_ = true;
+  char moved[48] = "";
+  if (has_bytes_) {
+    double b = double(bytes_);
+    const char* unit = b >= 1 << 20 ? "MiB" : "KiB";
+    std::snprintf(moved, sizeof moved, " | %.2f %s", b / (b >= 1 << 20 ? 1 << 20 : 1 << 10), unit);
+  }
   if (total_ == 0) {
-    std::fprintf(stderr, "\r%s: %llu%s", what_.c_str(), (unsigned long long)done_, final ? ", done.\n" : "");
+    std::fprintf(stderr, "\r%s: %llu%s%s", what_.c_str(), (unsigned long long)done_, moved, final ? ", done.\n" : "");
     return;
   }
   constexpr int kWidth = 30;
@@ -44,8 +57,8 @@ void TerminalProgress::draw(bool final) {
   int filled = int(kWidth * shown / total_);
   std::string bar(size_t(filled), '#');
   bar.resize(kWidth, ' ');
-  std::fprintf(stderr, "\r%s: [%s] %3d%% (%llu/%llu)%s", what_.c_str(), bar.c_str(), int(100 * shown / total_),
-               (unsigned long long)shown, (unsigned long long)total_, final ? ", done.\n" : "");
+  std::fprintf(stderr, "\r%s: [%s] %3d%% (%llu/%llu)%s%s", what_.c_str(), bar.c_str(), int(100 * shown / total_),
+               (unsigned long long)shown, (unsigned long long)total_, moved, final ? ", done.\n" : "");
 }
 
 }  // namespace mvcs::commands

@@ -17,12 +17,15 @@ class TerminalProgress : public vcs::Progress {
   void start(std::string_view what, uint64_t total) override;
   void advance(uint64_t done) override;
   void finish() override;
+  void bytes(uint64_t moved) override;
 
  private:
   void draw(bool final);
   bool enabled_;
   std::string what_;
   uint64_t total_ = 0, done_ = 0;
+  uint64_t bytes_ = 0;
+  bool has_bytes_ = false;
   std::chrono::steady_clock::time_point started_, last_;
   bool drawn_ = false;
 };

@@ -5,6 +5,7 @@
 #include <string>
 #include <vector>
 
+#include "vcs/Error.h"
 #include "vcs/Repository.h"
 #include "vcs/WorkTree.h"
 
@@ -16,6 +17,13 @@ inline std::vector<std::string> repo_paths(const vcs::Repository& repo, const st
   return out;
 }
 
-inline vcs::Repository open_here() { return vcs::Repository::open(std::filesystem::current_path()); }
+// The repository here; commands that need a work tree refuse a bare repository.
+inline vcs::Repository open_here() {
+  auto repo = vcs::Repository::open(std::filesystem::current_path());
+  if (repo.bare()) throw vcs::Error(vcs::ErrorCode::Refused, "this operation must be run in a work tree");
+  return repo;
+}
+// The repository here, bare or not, for commands that need no work tree.
+inline vcs::Repository open_here_any() { return vcs::Repository::open(std::filesystem::current_path()); }
 
 }  // namespace mvcs::commands

@@ -128,7 +128,7 @@ int cmd_cat_object(Args& a) {
   app.add_flag("-t", type_only, "Print only the object's type");
   add_quiet(app, quiet);
   return run_command(app, a, [&] {
-    auto repo = open_here();
+    auto repo = open_here_any();
     vcs::NamedObject n = vcs::read_object(repo, name);
     if (type_only) std::cout << type_name(n.object.type) << "\n";
     else if (json) print_json(n);

@@ -19,7 +19,7 @@ int cmd_config(Args& a) {
   add_quiet(app, quiet);
   return run_command(app, a, [&] {
     std::optional<vcs::Repository> repo;
-    if (!global) repo.emplace(open_here());
+    if (!global) repo.emplace(open_here_any());
     vcs::Config config = global ? global_config() : repo->config();
     if (list) {
       if (!global) {

@@ -13,7 +13,7 @@ int cmd_fsck(Args& a) {
   bool quiet = false;
   add_quiet(app, quiet);
   return run_command(app, a, [&] {
-    auto repo = open_here();
+    auto repo = open_here_any();
     TerminalProgress progress(quiet);
     vcs::FsckReport r = vcs::fsck(repo, progress.get());
     for (const auto& p : r.problems) std::cout << "error: " << p << "\n";

@@ -12,7 +12,7 @@ int cmd_gc(Args& a) {
   bool quiet = false;
   add_quiet(app, quiet);
   return run_command(app, a, [&] {
-    auto repo = open_here();
+    auto repo = open_here_any();
     TerminalProgress progress(quiet);
     vcs::GcReport r = vcs::gc(repo, progress.get());
     if (!quiet)

@@ -25,7 +25,7 @@ int cmd_log(Args& a) {
   app.add_flag("--json", json, "Print the machine-readable form (docs/json.md)");
   add_quiet(app, quiet);
   return run_command(app, a, [&] {
-    auto repo = open_here();
+    auto repo = open_here_any();
     o.revision = rev;
     if (a.after_dashdash.size() > 1) throw vcs::Error(vcs::ErrorCode::BadInput, "log takes one path after --");
     if (!a.after_dashdash.empty()) o.path = repo_paths(repo, a.after_dashdash)[0];

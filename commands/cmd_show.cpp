@@ -17,7 +17,7 @@ int cmd_show(Args& a) {
   app.add_flag("--json", json, "Print the machine-readable form (docs/json.md)");
   add_quiet(app, quiet);
   return run_command(app, a, [&] {
-    auto repo = open_here();
+    auto repo = open_here_any();
     vcs::LogOptions o;
     o.revision = rev;
     o.max_count = 1;

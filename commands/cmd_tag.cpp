@@ -17,7 +17,7 @@ int cmd_tag(Args& a) {
   app.add_flag("-d,--delete", del, "Delete the tag");
   add_quiet(app, quiet);
   return run_command(app, a, [&] {
-    auto repo = open_here();
+    auto repo = open_here_any();
     if (del) {
       if (name.empty()) throw CLI::RequiredError("name");
       auto id = vcs::delete_tag(repo, name);

@@ -30,6 +30,13 @@ constexpr CommandInfo kCommands[] = {
     {"gc", mvcs::commands::cmd_gc, "Drop unreachable objects, refresh keyframes, compact"},
     {"cat-object", mvcs::commands::cmd_cat_object, "Print a stored object (plumbing)"},
     {"config", mvcs::commands::cmd_config, "Get and set options"},
+    {"clone", mvcs::commands::cmd_clone, "Clone a repository into a new directory"},
+    {"remote", mvcs::commands::cmd_remote, "Manage the remotes (add, remove, -v)"},
+    {"fetch", mvcs::commands::cmd_fetch, "Download objects and refs from a remote"},
+    {"pull", mvcs::commands::cmd_pull, "Fetch and bring the current branch up to its upstream"},
+    {"push", mvcs::commands::cmd_push, "Send branches and tags to a remote"},
+    {"serve", mvcs::commands::cmd_serve, "Serve one client on stdin/stdout (run by ssh)"},
+    {"daemon", mvcs::commands::cmd_daemon, "Serve repositories over TCP (mvcs://)"},
 };
 
 void usage(FILE* out) {

@@ -48,33 +48,10 @@ IndexEntry write_entry(Repository& repo, RepoTransaction& t, const std::string& 
   return e;
 }
 
-}  // namespace
-
-SwitchResult switch_to(Repository& repo, const std::string& name, bool detach, bool create,
-                       const std::optional<std::string>& start, Progress* progress) {
-  RepoTransaction t(repo, true);
-  SwitchResult r;
-  std::optional<ObjectId> head = t.refs.resolve(kHead);
-  std::string ref = std::string(kBranchPrefix) + name;
-  if (create) {
-    if (!valid_ref_name(name)) throw Error(ErrorCode::BadRevision, "'" + name + "' is not a valid branch name");
-    if (t.refs.raw(ref)) throw Error(ErrorCode::AlreadyExists, "a branch named '" + name + "' already exists");
-    r.commit = resolve_commit(t.store, t.refs, start.value_or("HEAD"));
-    t.refs.update(ref, r.commit, std::nullopt);
-    r.created = true;
-  } else if (detach) {
-    r.commit = resolve_commit(t.store, t.refs, name);
-  } else {
-    auto id = t.refs.resolve(ref);
-    if (!id) {
-      if (t.refs.raw(ref) == std::nullopt && t.refs.head_branch() == ref)
-        throw Error(ErrorCode::NotFound, "branch '" + name + "' has no commits yet");
-      throw Error(ErrorCode::NotFound, "invalid reference: " + name);
-    }
-    r.commit = *id;
-  }
-  if (!detach) r.branch = name;
-
+// Moves the work tree and index from commit `head` to `r.commit` inside `t`, refusing
+// (before writing anything) where local changes are in the way.
+void move_work_tree(Repository& repo, RepoTransaction& t, const std::optional<ObjectId>& head, SwitchResult& r,
+                    Progress* progress) {
   FlatTree from = read_commit_files(t.store, head);
   FlatTree to = read_commit_files(t.store, r.commit);
   auto index = t.index.all();
@@ -120,6 +97,35 @@ SwitchResult switch_to(Repository& repo, const std::string& name, bool detach, b
       ++r.files_removed;
     }
   }
+}
+
+}  // namespace
+
+SwitchResult switch_to(Repository& repo, const std::string& name, bool detach, bool create,
+                       const std::optional<std::string>& start, Progress* progress) {
+  RepoTransaction t(repo, true);
+  SwitchResult r;
+  std::optional<ObjectId> head = t.refs.resolve(kHead);
+  std::string ref = std::string(kBranchPrefix) + name;
+  if (create) {
+    if (!valid_ref_name(name)) throw Error(ErrorCode::BadRevision, "'" + name + "' is not a valid branch name");
+    if (t.refs.raw(ref)) throw Error(ErrorCode::AlreadyExists, "a branch named '" + name + "' already exists");
+    r.commit = resolve_commit(t.store, t.refs, start.value_or("HEAD"));
+    t.refs.update(ref, r.commit, std::nullopt);
+    r.created = true;
+  } else if (detach) {
+    r.commit = resolve_commit(t.store, t.refs, name);
+  } else {
+    auto id = t.refs.resolve(ref);
+    if (!id) {
+      if (t.refs.raw(ref) == std::nullopt && t.refs.head_branch() == ref)
+        throw Error(ErrorCode::NotFound, "branch '" + name + "' has no commits yet");
+      throw Error(ErrorCode::NotFound, "invalid reference: " + name);
+    }
+    r.commit = *id;
+  }
+  if (!detach) r.branch = name;
+  move_work_tree(repo, t, head, r, progress);
   if (detach) t.refs.set_detached(kHead, r.commit);
   else t.refs.set_symbolic(kHead, ref);
   t.commit();
@@ -189,6 +195,20 @@ std::vector<std::string> restore(Repository& repo, const std::vector<std::string
   }
   t.commit();
   return out;
+}
+
+SwitchResult fast_forward(Repository& repo, const ObjectId& target, const std::optional<ObjectId>& expected_head,
+                          Progress* progress) {
+  RepoTransaction t(repo, true);
+  SwitchResult r;
+  std::optional<ObjectId> head = t.refs.resolve(kHead);
+  if (head != expected_head) throw Error(ErrorCode::RefConflict, "HEAD moved meanwhile; nothing was changed");
+  r.commit = target;
+  if (auto b = t.refs.head_branch()) r.branch = b->substr(kBranchPrefix.size());
+  move_work_tree(repo, t, head, r, progress);
+  t.refs.update_head(target, head);
+  t.commit();
+  return r;
 }
 
 }  // namespace mvcs::vcs

@@ -30,6 +30,13 @@ struct SwitchResult {
 SwitchResult switch_to(Repository& repo, const std::string& name, bool detach, bool create,
                        const std::optional<std::string>& start, Progress* progress = nullptr);
 
+// Moves HEAD (its branch, or HEAD itself when detached) from `expected_head` to `target`
+// and the work tree and index with it, in one transaction, refusing like switch_to() when
+// local changes are in the way, and with Error(RefConflict) when HEAD is not
+// `expected_head`. The caller has checked that this is a fast-forward.
+SwitchResult fast_forward(Repository& repo, const objects::ObjectId& target,
+                          const std::optional<objects::ObjectId>& expected_head, Progress* progress = nullptr);
+
 struct RestoreOptions {
   std::optional<std::string> source;  // a revision; default: the index for the work
                                       // tree, HEAD for the index

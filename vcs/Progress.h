@@ -13,6 +13,8 @@ class Progress {
   virtual void start(std::string_view what, uint64_t total) = 0;  // total 0: unknown
   virtual void advance(uint64_t done) = 0;
   virtual void finish() = 0;
+  // Bytes moved so far, for operations that move bytes (transfers); shown beside the count.
+  virtual void bytes(uint64_t moved) {}
 };
 
 // Calls through a nullable Progress*, so operations need no checks of their own.
@@ -26,6 +28,9 @@ class ProgressScope {
   }
   void advance(uint64_t done) {
     if (p_) p_->advance(done);
+  }
+  void bytes(uint64_t moved) {
+    if (p_) p_->bytes(moved);
   }
 
  private:

@@ -56,16 +56,67 @@ Repository Repository::init(const fs::path& dir_in) {
   return Repository(work, dir, std::move(config), std::move(backend));
 }
 
+namespace {
+
+// A bare repository's directory: a config that says so, beside the store.
+bool is_bare_dir(const fs::path& p) {
+  std::error_code ec;
+  if (!fs::is_regular_file(p / "config", ec) || !fs::exists(p / "data.mdb", ec)) return false;
+  try {
+    return Config::load(p / "config").get("core.bare") == "true";
+  } catch (const Error&) {
+    return false;
+  }
+}
+
+}  // namespace
+
+Repository Repository::init_bare(const fs::path& dir_in) {
+  std::error_code ec;
+  fs::create_directories(dir_in, ec);
+  fs::path dir = fs::absolute(dir_in).lexically_normal();
+  if (dir.filename().empty()) dir = dir.parent_path();
+  if (fs::exists(dir / "config") || fs::exists(dir / ".mvcs"))
+    throw Error(ErrorCode::AlreadyExists, "a repository already exists at " + dir.string());
+  if (!fs::is_directory(dir, ec)) throw Error(ErrorCode::Io, dir.string() + ": cannot create the directory");
+  auto backend = LmdbBackend::open(dir, true);
+  {
+    auto txn = backend->begin(true);
+    Refs(*txn).set_symbolic(kHead, std::string(kBranchPrefix) + "main");
+    txn->commit();
+  }
+  Config config = Config::load(dir / "config");
+  config.set("core.formatversion", std::to_string(kFormatVersion));
+  config.set("core.bare", "true");
+  config.save();
+  Repository repo(dir, dir, std::move(config), std::move(backend));
+  repo.bare_ = true;
+  return repo;
+}
+
+Repository Repository::open_at(const fs::path& at) {
+  fs::path p = fs::absolute(at).lexically_normal();
+  if (p.filename().empty()) p = p.parent_path();
+  if (!fs::exists(p / ".mvcs" / "config") && !is_bare_dir(p))
+    throw Error(ErrorCode::NotARepository, "not an mvcs repository: " + p.string());
+  return open(p);
+}
+
 Repository Repository::open(const fs::path& start) {
   fs::path p = fs::absolute(start).lexically_normal();
+  bool bare = false;
   for (;;) {
     if (fs::exists(p / ".mvcs" / "config")) break;
+    if (is_bare_dir(p)) {
+      bare = true;
+      break;
+    }
     if (!p.has_parent_path() || p.parent_path() == p)
       throw Error(ErrorCode::NotARepository, "not an mvcs repository (or any parent up to /): " +
                                                  fs::absolute(start).string());
     p = p.parent_path();
   }
-  fs::path dir = p / ".mvcs";
+  fs::path dir = bare ? p : p / ".mvcs";
   Config config = Config::load(dir / "config");
   auto version = config.get("core.formatversion");
   int v = 0;
@@ -80,7 +131,9 @@ Repository Repository::open(const fs::path& start) {
                 "repository format version " + std::to_string(v) + " is newer than this mvcs supports (" +
                     std::to_string(kFormatVersion) + "); upgrade mvcs to use " + p.string());
   auto backend = LmdbBackend::open(dir, false);
-  return Repository(p, dir, std::move(config), std::move(backend));
+  Repository repo(p, dir, std::move(config), std::move(backend));
+  repo.bare_ = bare;
+  return repo;
 }
 
 Repository Repository::in_memory(const fs::path& work_tree) {

@@ -49,7 +49,7 @@ std::optional<ObjectId> by_name(const ObjectStore& store, const Refs& refs, std:
     return id;
   }
   for (std::string candidate : {std::string(name), std::string(kBranchPrefix) + std::string(name),
-                                std::string(kTagPrefix) + std::string(name)})
+                                std::string(kTagPrefix) + std::string(name), "refs/remotes/" + std::string(name)})
     if (candidate.rfind("refs/", 0) == 0)
       if (auto id = refs.resolve(candidate)) return id;
   return by_short_id(store, name);

@@ -1,6 +1,6 @@
 // git's revision syntax: names, ids and ancestry suffixes.
 //
-//   HEAD, @, branch and tag names, refs/... full names, full or unique short ids (at least
+//   HEAD, @, branch and tag names, tracking branches (origin/main), refs/... full names, full or unique short ids (at least
 //   4 hex digits), each followed by any of ~, ~N, ^, ^N (N-th parent; ^0 the commit itself).
 // Annotated tags peel to the commit they tag.
 #pragma once

@@ -1,0 +1,70 @@
+// A bidirectional byte stream between the two ends of a transfer, and the frames the
+// protocol is made of (docs/protocol.md, "Frames").
+//
+// A frame is a 4-byte big-endian length N, then N payload bytes whose first byte is the
+// frame's kind: 'T' a text line, 'P' a piece of the compressed pack stream, 'E' an error
+// the other side reports (its text is the message). N == 0 is a flush (end of a section).
+// Reading a frame larger than the limit, or a stream that ends mid-frame, raises
+// Error(Refused) ("the remote end hung up unexpectedly"); reading an 'E' frame raises
+// Error(Refused) with "remote: MESSAGE".
+#pragma once
+
+#include <cstdint>
+#include <optional>
+#include <string>
+#include <string_view>
+
+namespace mvcs::vcs {
+
+class Channel {
+ public:
+  virtual ~Channel() = default;
+  // Reads up to n bytes; returns 0 at end of stream. Raises Error(Io) on failure.
+  virtual size_t read_some(char* buf, size_t n) = 0;
+  // Writes all bytes. Raises Error(Io) on failure (a closed peer included).
+  virtual void write_all(std::string_view bytes) = 0;
+  // Tells the peer nothing more will be written (half-close), where the stream can.
+  virtual void close_write() {}
+
+  uint64_t bytes_read() const { return read_; }
+  uint64_t bytes_written() const { return written_; }
+
+ protected:
+  uint64_t read_ = 0, written_ = 0;
+};
+
+// A Channel over file descriptors (a socket, or a pair of pipes). Owns and closes them.
+// Writes never raise SIGPIPE on sockets; on pipes the caller ignores SIGPIPE.
+class FdChannel : public Channel {
+ public:
+  FdChannel(int read_fd, int write_fd) : in_(read_fd), out_(write_fd) {}
+  ~FdChannel() override;
+  FdChannel(const FdChannel&) = delete;
+  FdChannel& operator=(const FdChannel&) = delete;
+  size_t read_some(char* buf, size_t n) override;
+  void write_all(std::string_view bytes) override;
+  void close_write() override;
+
+ private:
+  int in_, out_;
+};
+
+inline constexpr size_t kMaxControlFrame = 64 * 1024;
+inline constexpr size_t kMaxPackFrame = 1024 * 1024;
+
+struct Frame {
+  char kind = 0;        // 'T', 'P' or 0 for a flush ('E' frames raise instead)
+  std::string payload;  // without the kind byte
+  bool flush() const { return kind == 0; }
+};
+
+void write_text(Channel& c, std::string_view line);
+void write_pack_piece(Channel& c, std::string_view bytes);
+void write_error(Channel& c, std::string_view message);
+void write_flush(Channel& c);
+// Raises as described above; `limit` caps the payload.
+Frame read_frame(Channel& c, size_t limit = kMaxPackFrame);
+// A text frame, or nullopt at a flush. Anything else raises Error(Refused).
+std::optional<std::string> read_text(Channel& c);
+
+}  // namespace mvcs::vcs

@@ -1,0 +1,75 @@
+#include "vcs/Pull.h"
+
+#include "vcs/Checkout.h"
+#include "vcs/Error.h"
+#include "vcs/ObjectPack.h"
+#include "vcs/Remotes.h"
+#include "vcs/RepoTransaction.h"
+
+namespace mvcs::vcs {
+using objects::ObjectId;
+
+IntegrateResult integrate_fetched_head(Repository& repo, const ObjectId& fetched, const std::string& what,
+                                       Progress* progress) {
+  IntegrateResult r;
+  r.new_head = fetched;
+  {
+    RepoTransaction t(repo, false);
+    r.old_head = t.refs.resolve(kHead);
+    if (r.old_head && (*r.old_head == fetched || commit_reaches(t.store, *r.old_head, fetched))) {
+      r.new_head = *r.old_head;
+      return r;  // already up to date
+    }
+    if (r.old_head && !commit_reaches(t.store, fetched, *r.old_head))
+      throw Error(ErrorCode::Refused,
+                  "Not possible to fast-forward, aborting.\n"
+                  "hint: your branch and '" + what + "' have diverged; this mvcs pulls by fast-forward only\n"
+                  "hint: until the mesh merge lands. Nothing was changed.");
+  }
+  SwitchResult s = fast_forward(repo, fetched, r.old_head, progress);
+  r.kind = IntegrateResult::Kind::FastForward;
+  r.files_written = s.files_written;
+  r.files_removed = s.files_removed;
+  return r;
+}
+
+PullResult pull(Repository& repo, const std::optional<std::string>& remote_in, const std::optional<std::string>& branch_in,
+                const ConnectOptions& connect, Progress* progress) {
+  if (repo.bare()) throw Error(ErrorCode::Refused, "this operation must be run in a work tree");
+  PullResult r;
+  std::optional<std::string> current;
+  {
+    RepoTransaction t(repo, false);
+    if (auto b = t.refs.head_branch()) current = b->substr(kBranchPrefix.size());
+  }
+  std::optional<Upstream> up = current ? upstream_of(repo, *current) : std::nullopt;
+  if (!remote_in && !up) {
+    if (!current) throw Error(ErrorCode::Refused, "You are not currently on a branch.\n"
+                                                  "Please specify which branch you want to merge with:\n\n"
+                                                  "    mvcs pull <remote> <branch>");
+    throw Error(ErrorCode::Refused,
+                "There is no tracking information for the current branch.\n"
+                "Please specify which branch you want to merge with:\n\n"
+                "    mvcs pull <remote> <branch>\n\n"
+                "If you wish to set tracking information for this branch you can do so with:\n\n"
+                "    mvcs config branch." + *current + ".remote origin\n"
+                "    mvcs config branch." + *current + ".merge refs/heads/" + *current + "\n\n"
+                "or by pushing it once with 'mvcs push -u origin " + *current + "'.");
+  }
+  r.remote = remote_in ? *remote_in : up->remote;
+  if (branch_in) r.merge_ref = branch_in->rfind("refs/", 0) == 0 ? *branch_in : std::string(kBranchPrefix) + *branch_in;
+  else if (up && (!remote_in || *remote_in == up->remote)) r.merge_ref = up->merge_ref;
+  else
+    throw Error(ErrorCode::Refused, "You asked to pull from the remote '" + r.remote +
+                                        "', but did not specify a branch. Because this is not the default\n"
+                                        "configured remote for your current branch, you must specify a branch:\n\n"
+                                        "    mvcs pull " + r.remote + " <branch>");
+  r.fetched = fetch(repo, r.remote, connect, progress);
+  auto id = r.fetched.remote.find(r.merge_ref);
+  if (!id) throw Error(ErrorCode::NotFound, "couldn't find remote ref " + r.merge_ref);
+  std::string what = r.remote + "/" + (r.merge_ref.rfind(kBranchPrefix, 0) == 0 ? r.merge_ref.substr(kBranchPrefix.size()) : r.merge_ref);
+  r.integrated = integrate_fetched_head(repo, *id, what, progress);
+  return r;
+}
+
+}  // namespace mvcs::vcs

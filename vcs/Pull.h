@@ -1,0 +1,43 @@
+// `mvcs pull`: fetch, then integrate the fetched head into the current branch.
+//
+// The two steps are separate: fetch() moves only tracking refs; integrate_fetched_head()
+// moves HEAD's branch and the work tree. Integration fast-forwards only for now; when the
+// branches have diverged it raises Error(Refused) "Not possible to fast-forward" (the mesh
+// merge plugs in there).
+#pragma once
+
+#include <optional>
+#include <string>
+
+#include "objects/ObjectId.h"
+#include "vcs/Connection.h"
+#include "vcs/Fetch.h"
+#include "vcs/Progress.h"
+#include "vcs/Repository.h"
+
+namespace mvcs::vcs {
+
+struct IntegrateResult {
+  enum class Kind { UpToDate, FastForward } kind = Kind::UpToDate;
+  std::optional<objects::ObjectId> old_head;
+  objects::ObjectId new_head;
+  size_t files_written = 0, files_removed = 0;
+};
+
+// Brings HEAD to `fetched` (described as `what` in messages, e.g. "origin/main").
+IntegrateResult integrate_fetched_head(Repository& repo, const objects::ObjectId& fetched, const std::string& what,
+                                       Progress* progress = nullptr);
+
+struct PullResult {
+  FetchResult fetched;
+  std::string remote, merge_ref;
+  IntegrateResult integrated;
+};
+
+// Pulls `branch` (default: the upstream's merge ref) from `remote` (default: the current
+// branch's upstream). With neither given and no upstream configured, raises
+// Error(Refused) with git's advice on how to set one.
+PullResult pull(Repository& repo, const std::optional<std::string>& remote, const std::optional<std::string>& branch,
+                const ConnectOptions& connect, Progress* progress = nullptr);
+
+}  // namespace mvcs::vcs
