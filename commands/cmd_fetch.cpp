@@ -6,6 +6,7 @@
 #include "commands/UserPaths.h"
 #include "vcs/Fetch.h"
 #include "vcs/Remotes.h"
+#include "vcs/RepoTransaction.h"
 
 namespace mvcs::commands {
 
@@ -42,7 +43,12 @@ int cmd_fetch(Args& a) {
   return run_command(app, a, [&] {
     auto repo = open_here_any();
     auto connect = connect_options(token_file);
-    if (remote.empty()) remote = "origin";
+    if (remote.empty()) {
+      remote = "origin";
+      vcs::RepoTransaction t(repo, false);
+      if (auto b = t.refs.head_branch())
+        if (auto up = vcs::upstream_of(repo, b->substr(vcs::kBranchPrefix.size()))) remote = up->remote;
+    }
     std::string url = remote;
     if (auto r = vcs::find_remote(repo, remote)) url = r->url;
     TerminalProgress progress(quiet);
