@@ -338,6 +338,53 @@ TEST_F(Share, MaliciousServerCannotSlipInBadObjects) {
   expect_sound(victim);
 }
 
+TEST_F(Share, MaliciousClientPushIsRejectedWhole) {
+  Repository src = Repository::init(root_ / "src");
+  commit_step(src, 0);
+  ObjectId tip = commit_step(src, 1);
+  std::vector<std::tuple<objects::ObjectType, ObjectId, std::string>> objs;
+  {
+    RepoTransaction t(src, false);
+    for (const auto& id : objects_to_send(t.store, {tip}, {})) {
+      StoredObject o = t.store.read(id);
+      if (o.type == objects::ObjectType::MeshDelta) o.bytes.back() ^= 1;  // a corrupted mesh version
+      objs.emplace_back(o.type, id, o.bytes);
+    }
+  }
+  Repository hub = Repository::init_bare(root_ / "hub");
+  size_t before = stored_objects(hub);
+  int sv[2];
+  ASSERT_EQ(::socketpair(AF_UNIX, SOCK_STREAM, 0, sv), 0);
+  std::thread server([&hub, fd = sv[1]] {
+    FdChannel ch(fd, fd);
+    try {
+      serve(hub, ch, ServeOptions{});
+    } catch (...) {
+    }
+  });
+  {
+    FdChannel c(sv[0], sv[0]);
+    read_advertisement(c);
+    write_text(c, "push");
+    write_text(c, format_update({"refs/heads/main", std::nullopt, tip, false}));
+    write_flush(c);
+    std::string raw = raw_pack(objs), z(ZSTD_compressBound(raw.size()), '\0');
+    z.resize(ZSTD_compress(z.data(), z.size(), raw.data(), raw.size(), 3));
+    write_pack_piece(c, z);
+    write_flush(c);
+    try {
+      read_text(c);
+      ADD_FAILURE() << "the server accepted a corrupted push";
+    } catch (const Error& e) {
+      EXPECT_NE(std::string(e.what()).find("remote: transfer rejected"), std::string::npos) << e.what();
+    }
+  }
+  server.join();
+  EXPECT_EQ(ref(hub, "refs/heads/main"), std::nullopt);
+  EXPECT_EQ(stored_objects(hub), before);
+  expect_sound(hub);
+}
+
 // Runs `hook` once, before the first write (the client's command after the refs were read).
 class HookedChannel : public Channel {
  public:
