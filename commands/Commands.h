@@ -24,5 +24,12 @@ int cmd_cat_object(Args& a);
 int cmd_config(Args& a);
 int cmd_diff(Args& a);
 int cmd_render(Args& a);
+int cmd_clone(Args& a);
+int cmd_remote(Args& a);
+int cmd_fetch(Args& a);
+int cmd_pull(Args& a);
+int cmd_push(Args& a);
+int cmd_serve(Args& a);
+int cmd_daemon(Args& a);
 
 }  // namespace mvcs::commands

@@ -130,7 +130,6 @@ int cmd_diff(Args& a) {
       return d.unchanged() ? kOk : kNo;
     }
 
-    auto repo = open_here();
     vcs::DiffRequest req;
     using K = vcs::DiffSide::Kind;
     std::vector<std::string> revs = operands;
@@ -139,6 +138,8 @@ int cmd_diff(Args& a) {
       std::string lhs = revs[0].substr(0, dots), rhs = revs[0].substr(dots + 2);
       revs = {lhs.empty() ? "HEAD" : lhs, rhs.empty() ? "HEAD" : rhs};
     }
+    // Two commits need no work tree, so they also diff in a bare repository.
+    auto repo = revs.size() == 2 && !cached ? open_here_any() : open_here();
     if (revs.size() > 2) throw CLI::ValidationError("operands", "at most two revisions (paths go after --)");
     if (cached) {
       if (revs.size() > 1) throw CLI::ValidationError("--cached", "takes at most one revision");
