@@ -1,0 +1,188 @@
+// `mvcs diff` end to end: quality against edit_pair.py's known answers, every way of
+// naming the two sides, the picture, git's external-diff protocol and bad input.
+#include <gtest/gtest.h>
+
+#include "core/render/Image.h"
+#include "tests/commands/CliHarness.h"
+
+namespace mvcs::test {
+namespace {
+
+// edit_pair.py's case KIND of MESH, scored by score_diff.py.
+Json scored_case(CliHarness& h, const std::string& mesh, const std::string& kind, int seed, CliResult* diff = nullptr) {
+  fs::path dir = h.io() / (mesh + "-" + kind);
+  CliResult gen = h.run_program({python3(), shared_tool("edit_pair.py").string(), shared_data("meshes/" + mesh).string(),
+                                 dir.string(), kind, std::to_string(seed)});
+  EXPECT_EQ(gen.exit, 0) << gen.describe();
+  CliResult d = h.run({"diff", "--no-index", "--json", (dir / "a.obj").string(), (dir / "b.obj").string()});
+  EXPECT_NE(d.exit, kExitError) << d.describe();
+  write_whole_file(dir / "diff.json", d.out);
+  if (diff) *diff = d;
+  CliResult s = h.run_program({python3(), shared_tool("score_diff.py").string(), (dir / "diff.json").string(),
+                               (dir / "truth.json").string()});
+  EXPECT_EQ(s.exit, 0) << s.describe();
+  return Json::parse(s.out);
+}
+
+TEST(DiffQuality, EditPairsMeetTheTargets) {
+  CliHarness h;
+  for (const std::string mesh : {"c3d_spot.obj", "c3d_beetle.obj", "c3d_fandisk.obj"})
+    for (const std::string kind : {"shuffle", "sculpt", "delete", "poke", "extrude", "sculpt+delete"}) {
+      SCOPED_TRACE(mesh + " " + kind);
+      CliResult d;
+      Json r = scored_case(h, mesh, kind, 1, &d);
+      EXPECT_GE(r["vertex_acc"].num(), 0.99);
+      EXPECT_LE(r["spurious"].num(), 0.01);
+      EXPECT_LE(r["missed"].num(), 0.02);
+      EXPECT_GE(r["moved_recall"].num(), 0.97);
+      if (kind == "shuffle") {
+        EXPECT_EQ(d.exit, kExitOk) << "a shuffle is no change";
+        Json j = Json::parse(d.out);
+        EXPECT_EQ(j["faces_added"].size(), 0u);
+        EXPECT_EQ(j["vertices_moved"].size(), 0u);
+      } else {
+        EXPECT_EQ(d.exit, kExitNo);
+      }
+    }
+}
+
+TEST(DiffJson, HasExactlyTheDocumentedFields) {
+  CliHarness h;
+  CliResult d;
+  scored_case(h, "c3d_suzanne.obj", "delete", 3, &d);
+  Json j = Json::parse(d.out);
+  for (const char* key : {"a", "b", "vertex_matches", "face_matches", "vertices_added", "vertices_deleted",
+                          "vertices_moved", "faces_added", "faces_deleted", "faces_attributes_changed", "cost"})
+    EXPECT_TRUE(j.has(key)) << key;
+  const size_t faces = static_cast<size_t>(j["a"]["faces"].num());
+  EXPECT_EQ(faces, 500u);
+  for (const char* key : {"unmatched", "geometric", "adjacency", "total"}) EXPECT_TRUE(j["cost"].has(key)) << key;
+  EXPECT_NEAR(j["cost"]["total"].num(),
+              j["cost"]["unmatched"].num() + j["cost"]["geometric"].num() + j["cost"]["adjacency"].num(), 1e-6);
+  // Every face of a is matched or deleted, never both, in a delete.
+  EXPECT_EQ(j["face_matches"].size() + j["faces_deleted"].size(), faces);
+}
+
+class DiffRepoTest : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    h.init();
+    h.copy_shared("meshes/c3d_suzanne.obj", "head.obj");
+    write_whole_file(h.path("notes.txt"), "first\n");
+    h.must({"add", "head.obj", "notes.txt"});
+    h.must({"commit", "-q", "-m", "first"});
+    // Move one vertex: the first `v` line's x.
+    std::string text = read_whole_file(h.path("head.obj"));
+    auto v = text.find("\nv ") + 3;
+    auto end = text.find(' ', v);
+    text.replace(v, end - v, "5.0");
+    write_whole_file(h.path("head.obj"), text);
+  }
+  CliHarness h;
+};
+
+TEST_F(DiffRepoTest, EachWayOfNamingTheSides) {
+  CliResult wt = h.run({"diff"});
+  EXPECT_EQ(wt.exit, kExitNo) << wt.describe();
+  EXPECT_TRUE(contains(wt.out, "head.obj: +0 faces, -0 faces, 1 vertex moved")) << wt.out;
+  EXPECT_FALSE(contains(wt.out, "notes.txt"));
+
+  EXPECT_EQ(h.run({"diff", "--cached"}).exit, kExitOk) << "nothing staged yet";
+  EXPECT_EQ(h.run({"diff", "HEAD"}).exit, kExitNo);
+  h.must({"add", "head.obj"});
+  EXPECT_EQ(h.run({"diff"}).exit, kExitOk);
+  CliResult cached = h.run({"diff", "--cached"});
+  EXPECT_EQ(cached.exit, kExitNo);
+  EXPECT_TRUE(contains(cached.out, "1 vertex moved")) << cached.out;
+
+  write_whole_file(h.path("notes.txt"), "second version\n");
+  h.must({"commit", "-q", "-a", "-m", "second"});
+  for (const std::vector<std::string>& args : {std::vector<std::string>{"diff", "HEAD~1", "HEAD"},
+                                               std::vector<std::string>{"diff", "HEAD~1..HEAD"}}) {
+    CliResult r = h.run(args);
+    EXPECT_EQ(r.exit, kExitNo) << r.describe();
+    EXPECT_TRUE(contains(r.out, "head.obj: +0 faces, -0 faces, 1 vertex moved")) << r.out;
+    EXPECT_TRUE(contains(r.out, "notes.txt: modified file (6 -> 15 bytes)")) << r.out;
+  }
+  CliResult limited = h.run({"diff", "HEAD~1", "HEAD", "--", "notes.txt"});
+  EXPECT_FALSE(contains(limited.out, "head.obj")) << limited.out;
+  EXPECT_EQ(h.run({"diff", "HEAD", "HEAD"}).exit, kExitOk);
+
+  CliResult jr = h.run({"diff", "--json", "HEAD~1", "HEAD", "--", "head.obj"});
+  ASSERT_EQ(jr.exit, kExitNo) << jr.describe();
+  Json j = Json::parse(jr.out);
+  ASSERT_EQ(j["files"].size(), 1u);
+  const Json& f = j["files"].at(0);
+  EXPECT_EQ(f["path"].str(), "head.obj");
+  EXPECT_EQ(f["status"].str(), "modified");
+  ASSERT_EQ(f["vertices_moved"].size(), 1u);
+  EXPECT_EQ(f["vertices_moved"].at(0).at(0).num(), 0);
+  EXPECT_EQ(f["faces_added"].size(), 0u);
+}
+
+TEST_F(DiffRepoTest, ImageShowsBothSides) {
+  fs::path png = h.io() / "diff.png";
+  CliResult r = h.run({"diff", "--image", png.string(), "--size", "400x300", "--view", "front"});
+  ASSERT_EQ(r.exit, kExitNo) << r.describe();
+  core::render::Image img = core::render::read_png(png);
+  EXPECT_EQ(img.width, 400);
+  EXPECT_EQ(img.height, 300);
+  // The moved vertex is full blue on both sides: some pixel in each half is bluish.
+  bool left = false, right = false;
+  for (int y = 0; y < img.height; ++y)
+    for (int x = 0; x < img.width; ++x) {
+      auto c = img.at(x, y);
+      if (c.b > c.r + 60 && c.b > c.g + 40) (x < img.width / 2 ? left : right) = true;
+    }
+  EXPECT_TRUE(left);
+  EXPECT_TRUE(right);
+  EXPECT_EQ(h.run({"diff", "--image", png.string(), "--size", "12"}).exit, kExitError);
+  EXPECT_EQ(h.run({"diff", "--image", png.string(), "--view", "below"}).exit, kExitError);
+}
+
+TEST_F(DiffRepoTest, GitExternalDriver) {
+  h.remove(".mvcs");
+  auto git = [&](const std::vector<std::string>& args, const CliOptions& o = {}) {
+    std::vector<std::string> argv{"/usr/bin/git", "-c", "user.name=T", "-c", "user.email=t@example.com"};
+    argv.insert(argv.end(), args.begin(), args.end());
+    return h.run_program(argv, o);
+  };
+  ASSERT_EQ(git({"init", "-q"}).exit, 0);
+  write_whole_file(h.path(".gitattributes"), "*.obj diff=mesh\n");
+  std::string driver = std::string(MVCS_BINARY) + " diff --git-driver";
+  ASSERT_EQ(git({"config", "diff.mesh.command", driver}).exit, 0);
+  h.copy_shared("meshes/c3d_suzanne.obj", "head.obj");
+  ASSERT_EQ(git({"add", "-A"}).exit, 0);
+  ASSERT_EQ(git({"commit", "-q", "-m", "one"}).exit, 0);
+  std::string text = read_whole_file(h.path("head.obj"));
+  text += "f 1 2 3\n";
+  write_whole_file(h.path("head.obj"), text);
+  CliResult d = git({"diff"});
+  EXPECT_EQ(d.exit, 0) << d.describe();
+  EXPECT_TRUE(contains(d.out, "head.obj: +1 face, -0 faces")) << d.out;
+  // GIT_EXTERNAL_DIFF too, where git's temporary files carry no useful extension.
+  CliResult e = git({"diff", "HEAD"}, CliOptions{{{"GIT_EXTERNAL_DIFF", driver}}});
+  EXPECT_EQ(e.exit, 0) << e.describe();
+  EXPECT_TRUE(contains(e.out, "+1 face")) << e.out;
+}
+
+TEST(DiffErrors, BadInputIsAnErrorWithItsPlace) {
+  CliHarness h;
+  write_whole_file(h.path("bad.obj"), "v 0 0 0\nv 1 0 0\nf 1 2 9\n");
+  h.copy_shared("meshes/c3d_suzanne.obj", "good.obj");
+  CliResult r = h.run({"diff", "--no-index", "good.obj", "bad.obj"});
+  EXPECT_EQ(r.exit, kExitError);
+  EXPECT_TRUE(contains(r.err, "bad.obj:3")) << r.err;
+  EXPECT_EQ(h.run({"diff", "--no-index", "good.obj", "missing.obj"}).exit, kExitError);
+  EXPECT_EQ(h.run({"diff", "--no-index", "good.obj"}).exit, kExitError);
+  EXPECT_EQ(h.run({"diff", "--no-index", "good.obj", "good.obj"}).exit, kExitOk);
+  h.init();
+  h.must({"add", "good.obj"});
+  h.must({"commit", "-q", "-m", "x"});
+  EXPECT_EQ(h.run({"diff", "nosuchrev"}).exit, kExitError);
+  EXPECT_EQ(h.run({"diff", "HEAD", "--", "nosuchpath"}).exit, kExitError);
+  EXPECT_EQ(h.run({"fsck"}).exit, kExitOk);
+}
+
+}  // namespace
+}  // namespace mvcs::test

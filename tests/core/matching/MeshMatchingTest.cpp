@@ -1,0 +1,210 @@
+// The matching core on plain arrays: what a diff must report for edits whose answer is
+// known exactly, on shared meshes.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <numeric>
+#include <random>
+
+#include "core/matching/MeshDiff.h"
+#include "core/matching/MeshMatching.h"
+#include "tests/SharedData.h"
+
+namespace mvcs::core::matching {
+namespace {
+
+using test::load_mesh;
+using test::shared_data;
+
+// A copy of `m` with vertices and faces permuted and each face's corners rotated, as
+// edit_pair.py's shuffle does. perm_v[new] = old, perm_f[new] = old.
+struct Shuffled {
+  Mesh mesh;
+  std::vector<uint32_t> vertex_origin, face_origin;
+};
+
+Shuffled shuffle(const Mesh& m, uint32_t seed) {
+  std::mt19937 rng(seed);
+  Shuffled s;
+  s.vertex_origin.resize(m.vertex_count());
+  std::iota(s.vertex_origin.begin(), s.vertex_origin.end(), 0u);
+  std::shuffle(s.vertex_origin.begin(), s.vertex_origin.end(), rng);
+  std::vector<uint32_t> where(m.vertex_count());
+  for (uint32_t i = 0; i < where.size(); ++i) where[s.vertex_origin[i]] = i;
+  s.face_origin.resize(m.face_count());
+  std::iota(s.face_origin.begin(), s.face_origin.end(), 0u);
+  std::shuffle(s.face_origin.begin(), s.face_origin.end(), rng);
+  s.mesh.positions.resize(m.positions.size());
+  for (uint32_t i = 0; i < where.size(); ++i)
+    for (int k = 0; k < 3; ++k) s.mesh.positions[3 * i + k] = m.positions[3 * s.vertex_origin[i] + k];
+  for (uint32_t f : s.face_origin) {
+    uint32_t n = m.face_size(f), r = n ? rng() % n : 0;
+    for (uint32_t k = 0; k < n; ++k) s.mesh.corner_vertices.push_back(where[m.corner_vertices[m.face_offsets[f] + (k + r) % n]]);
+    s.mesh.face_offsets.push_back(static_cast<uint32_t>(s.mesh.corner_vertices.size()));
+  }
+  return s;
+}
+
+// Positions and faces only (attributes are compared separately).
+Mesh bare(const Mesh& m) {
+  Mesh out;
+  out.positions = m.positions;
+  out.face_offsets = m.face_offsets;
+  out.corner_vertices = m.corner_vertices;
+  return out;
+}
+
+double vertex_accuracy(const Matching& m, const std::vector<int32_t>& truth_b_to_a) {
+  size_t ok = 0;
+  for (size_t b = 0; b < truth_b_to_a.size(); ++b) ok += m.vertex_b_to_a[b] == truth_b_to_a[b];
+  return double(ok) / double(truth_b_to_a.size());
+}
+
+TEST(MeshMatching, ShuffleOfEveryKindOfMeshIsNoChange) {
+  for (const char* name : {"meshes/c3d_suzanne.obj", "meshes/c3d_beetle.obj", "meshes/igl_cube_40k.obj",
+                           "meshes/c3d_beast.obj", "meshes/igl_inspired_mesh_quads_Conjugate.off"}) {
+    SCOPED_TRACE(name);
+    Mesh a = bare(load_mesh(shared_data() / name));
+    Shuffled b = shuffle(a, 7);
+    MeshDiff d = diff_meshes(a, b.mesh);
+    EXPECT_TRUE(d.unchanged());
+    EXPECT_EQ(d.face_matches.size(), a.face_count());
+    EXPECT_EQ(d.regions, 0u);
+    for (auto [fa, fb] : d.face_matches) EXPECT_EQ(b.face_origin[fb], fa);
+  }
+}
+
+TEST(MeshMatching, TwinVerticesAtOnePositionKeepTheirOwnFaces) {
+  // Two triangles sharing an edge position but not its vertices (a seam).
+  Mesh a;
+  a.positions = {0, 0, 0, 1, 0, 0, 0, 1, 0, 1, 0, 0, 0, 1, 0, 1, 1, 0};
+  a.corner_vertices = {0, 1, 2, 3, 5, 4};
+  a.face_offsets = {0, 3, 6};
+  Shuffled b = shuffle(a, 3);
+  MeshDiff d = diff_meshes(a, b.mesh);
+  EXPECT_TRUE(d.unchanged());
+  for (auto [va, vb] : d.vertex_matches) EXPECT_EQ(b.vertex_origin[vb], va);
+}
+
+TEST(MeshMatching, OneMovedVertexIsAMoveNotNewFaces) {
+  Mesh a = bare(load_mesh(shared_data() / "meshes/c3d_spot.obj"));
+  Mesh b = a;
+  b.positions[3 * 100 + 1] += 0.05;
+  MeshDiff d = diff_meshes(a, b);
+  ASSERT_EQ(d.vertices_moved.size(), 1u);
+  EXPECT_EQ(d.vertices_moved[0].a, 100u);
+  EXPECT_EQ(d.vertices_moved[0].b, 100u);
+  EXPECT_NEAR(d.vertices_moved[0].distance, 0.05, 1e-12);
+  EXPECT_TRUE(d.faces_added.empty());
+  EXPECT_TRUE(d.faces_deleted.empty());
+  EXPECT_EQ(d.regions, 1u);
+}
+
+TEST(MeshMatching, DeletedFacesAndTheirVerticesAreExactlyTheDeletedOnes) {
+  Mesh a = bare(load_mesh(shared_data() / "meshes/c3d_suzanne.obj"));
+  // Drop the faces whose first corner is below some height, and the vertices nothing uses.
+  std::vector<uint8_t> gone(a.face_count());
+  for (uint32_t f = 0; f < a.face_count(); ++f) gone[f] = a.positions[3 * a.corner_vertices[a.face_offsets[f]] + 1] < -0.3;
+  std::vector<int32_t> new_index(a.vertex_count(), -1);
+  Mesh b;
+  std::vector<uint32_t> kept_faces;
+  for (uint32_t f = 0; f < a.face_count(); ++f) {
+    if (gone[f]) continue;
+    kept_faces.push_back(f);
+    for (uint32_t k = a.face_offsets[f]; k < a.face_offsets[f + 1]; ++k) {
+      uint32_t v = a.corner_vertices[k];
+      if (new_index[v] < 0) {
+        new_index[v] = static_cast<int32_t>(b.vertex_count());
+        for (int c = 0; c < 3; ++c) b.positions.push_back(a.positions[3 * v + c]);
+      }
+      b.corner_vertices.push_back(static_cast<uint32_t>(new_index[v]));
+    }
+    b.face_offsets.push_back(static_cast<uint32_t>(b.corner_vertices.size()));
+  }
+  MeshDiff d = diff_meshes(a, b);
+  std::vector<uint32_t> expected_deleted;
+  for (uint32_t f = 0; f < a.face_count(); ++f)
+    if (gone[f]) expected_deleted.push_back(f);
+  EXPECT_EQ(d.faces_deleted, expected_deleted);
+  EXPECT_TRUE(d.faces_added.empty());
+  EXPECT_TRUE(d.vertices_moved.empty());
+  EXPECT_TRUE(d.vertices_added.empty());
+  size_t unused = static_cast<size_t>(std::count(new_index.begin(), new_index.end(), -1));
+  EXPECT_EQ(d.vertices_deleted.size(), unused);
+}
+
+TEST(MeshMatching, SculptFarBeyondTheGeometricTermIsCarriedByAdjacency) {
+  // A bump of 25 average edges over a radius of 25: the position term saturates,
+  // connectivity is unchanged, and the rest of the cow stays where it was.
+  Mesh a = bare(load_mesh(shared_data() / "meshes/c3d_spot.obj"));
+  MeshGraph g = build_mesh_graph(a);
+  double edge = g.edge_length_sum / double(g.edge_count);
+  Mesh moved = a;
+  Vec3 c = g.position(0);
+  double radius = 25 * edge;
+  for (uint32_t v = 0; v < a.vertex_count(); ++v) {
+    Vec3 p = g.position(v);
+    double d = std::sqrt((p[0] - c[0]) * (p[0] - c[0]) + (p[1] - c[1]) * (p[1] - c[1]) + (p[2] - c[2]) * (p[2] - c[2]));
+    double w = std::pow(std::max(0.0, 1 - (d / radius) * (d / radius)), 2);
+    for (int k = 0; k < 3; ++k) moved.positions[3 * v + k] += 25 * edge * w * g.vertex_normals[v][k];
+  }
+  Shuffled b = shuffle(moved, 11);
+  Matching m = match_meshes(a, b.mesh);
+  std::vector<int32_t> truth(b.vertex_origin.begin(), b.vertex_origin.end());
+  EXPECT_GE(vertex_accuracy(m, truth), 0.99);
+  MeshDiff d = describe_matching(g, build_mesh_graph(b.mesh), m);
+  EXPECT_LE(d.faces_added.size(), a.face_count() / 100);
+}
+
+TEST(MeshMatching, ReversedFaceChangedItsAdjacency) {
+  Mesh a = bare(load_mesh(shared_data() / "meshes/c3d_suzanne.obj"));
+  Mesh b = a;
+  std::reverse(b.corner_vertices.begin() + b.face_offsets[5], b.corner_vertices.begin() + b.face_offsets[6]);
+  MeshDiff d = diff_meshes(a, b);
+  EXPECT_EQ(d.faces_deleted, std::vector<uint32_t>{5});
+  EXPECT_EQ(d.faces_added, std::vector<uint32_t>{5});
+  EXPECT_TRUE(d.vertices_moved.empty());
+}
+
+TEST(MeshMatching, NewUvsAloneAreAChange) {
+  Mesh a = load_mesh(shared_data() / "meshes/c3d_spot.obj");
+  ASSERT_FALSE(a.corner_texcoords.empty());
+  Mesh b = a;
+  uint32_t t = b.corner_texcoords[b.face_offsets[3]];
+  b.texcoords.push_back(b.texcoords[t * b.texcoord_dim] + 0.25);
+  for (size_t k = 1; k < b.texcoord_dim; ++k) b.texcoords.push_back(b.texcoords[t * b.texcoord_dim + k]);
+  b.corner_texcoords[b.face_offsets[3]] = static_cast<uint32_t>(b.texcoord_count() - 1);
+  MeshDiff d = diff_meshes(a, b);
+  ASSERT_EQ(d.faces_attributes_changed.size(), 1u);
+  EXPECT_EQ(d.faces_attributes_changed[0], (std::pair<uint32_t, uint32_t>{3, 3}));
+  EXPECT_FALSE(d.unchanged());
+  EXPECT_TRUE(d.faces_added.empty());
+}
+
+TEST(MeshMatching, IdenticalMeshesCostNothing) {
+  Mesh a = bare(load_mesh(shared_data() / "meshes/c3d_suzanne.obj"));
+  Matching m = match_meshes(a, shuffle(a, 5).mesh);
+  EXPECT_EQ(m.cost.unmatched, 0);
+  EXPECT_NEAR(m.cost.geometric, 0, 1e-9);
+  EXPECT_NEAR(m.cost.adjacency, 0, 1e-9);
+  Mesh empty;
+  Matching none = match_meshes(a, empty);
+  EXPECT_EQ(none.cost.unmatched, double(a.vertex_count() + a.face_count()));
+}
+
+TEST(MeshMatching, ResultDoesNotDependOnThreads) {
+  Mesh a = bare(load_mesh(shared_data() / "meshes/c3d_beetle.obj"));
+  Mesh b = shuffle(a, 2).mesh;
+  for (size_t i = 0; i < b.positions.size(); i += 7) b.positions[i] += 1e-3 * double(i % 5);
+  MatchOptions one;
+  one.threads = 1;
+  MatchOptions two;
+  two.threads = 2;
+  Matching x = match_meshes(a, b, one), y = match_meshes(a, b, two);
+  EXPECT_EQ(x.vertex_a_to_b, y.vertex_a_to_b);
+  EXPECT_EQ(x.face_a_to_b, y.face_a_to_b);
+}
+
+}  // namespace
+}  // namespace mvcs::core::matching
