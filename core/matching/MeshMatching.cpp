@@ -7,6 +7,7 @@
 #include <optional>
 #include <queue>
 #include <thread>
+#include <unordered_map>
 
 #include "core/matching/PointIndex.h"
 
@@ -51,21 +52,20 @@ uint64_t mix(uint64_t h, uint64_t x) {
   return h ^ (h >> 33);
 }
 
-// A face's corner positions as a cycle: the rotation whose position sequence is
-// lexicographically smallest, and a hash of that sequence.
+// A face as a cycle of per-corner triples (positions, or offsets from the centroid): the
+// rotation whose sequence is lexicographically smallest, and a hash of that sequence.
 struct FaceKey {
   uint64_t hash;
   uint32_t face;
   uint32_t start;
 };
 
-FaceKey face_key(const MeshGraph& g, uint32_t f) {
-  auto c = g.corners(f);
-  const size_t n = c.size();
+template <class CornerBits>
+FaceKey cyclic_key(size_t n, uint32_t face, const CornerBits& bits) {
   uint32_t start = 0;
   auto less_from = [&](size_t s, size_t t) {
     for (size_t k = 0; k < n; ++k) {
-      auto ps = position_bits(g, c[(s + k) % n]), pt = position_bits(g, c[(t + k) % n]);
+      auto ps = bits((s + k) % n), pt = bits((t + k) % n);
       if (ps != pt) return ps < pt;
     }
     return false;
@@ -74,10 +74,27 @@ FaceKey face_key(const MeshGraph& g, uint32_t f) {
     if (less_from(s, start)) start = static_cast<uint32_t>(s);
   uint64_t h = mix(0x243f6a8885a308d3ULL, n);
   for (size_t k = 0; k < n; ++k) {
-    auto p = position_bits(g, c[(start + k) % n]);
+    auto p = bits((start + k) % n);
     h = mix(mix(mix(h, p.x), p.y), p.z);
   }
-  return {h, f, start};
+  return {h, face, start};
+}
+
+FaceKey face_key(const MeshGraph& g, uint32_t f) {
+  auto c = g.corners(f);
+  return cyclic_key(c.size(), f, [&](size_t k) { return position_bits(g, c[k]); });
+}
+
+// The face's shape up to translation: corner offsets from the centroid, rounded to
+// `quantum`. Rigidly translated copies share it (but for rounding at a cell border).
+FaceKey shape_key(const MeshGraph& g, uint32_t f, double quantum) {
+  auto c = g.corners(f);
+  const Vec3& o = g.face_centroids[f];
+  auto cell = [&](double x) { return std::bit_cast<uint64_t>(static_cast<int64_t>(std::llround(x / quantum))); };
+  return cyclic_key(c.size(), f, [&](size_t k) {
+    Vec3 p = g.position(c[k]);
+    return PositionBits{cell(p[0] - o[0]), cell(p[1] - o[1]), cell(p[2] - o[2])};
+  });
 }
 
 // Runs fa(), fb() on two threads when allowed; both finish before it returns.
@@ -416,9 +433,8 @@ class Matcher {
   }
 
   // Seeds: for each unmatched face, its best pair among the knn nearest unmatched faces
-  // of the other mesh. Costed in parallel, merged in face order. With `translated`,
-  // only pairs whose corners all moved by one translation, ranked by its length.
-  std::vector<Candidate> seeds(bool translated) const {
+  // of the other mesh. Costed in parallel, merged in face order.
+  std::vector<Candidate> seeds() const {
     std::vector<uint32_t> free_a, free_b;
     for (uint32_t f = 0; f < a_.face_count(); ++f)
       if (fa_[f] == kUnmatched) free_a.push_back(f);
@@ -436,20 +452,12 @@ class Matcher {
         uint32_t fa = free_a[i];
         const uint32_t n = a_.mesh->face_size(fa);
         std::optional<Candidate> best;
-        // A rigid move can carry a face past many nearer faces (the walls of a short
-        // extrusion), so translated seeds look further.
-        const size_t k = static_cast<size_t>(translated ? o_.translated_knn : o_.knn);
-        for (const auto& hit : index.nearest(a_.face_centroids[fa], k)) {
+        for (const auto& hit : index.nearest(a_.face_centroids[fa], static_cast<size_t>(o_.knn))) {
           if (b_.mesh->face_size(hit.id) != n) continue;
+          if (normal_term(a_.face_normals[fa], b_.face_normals[hit.id]) > o_.max_seed_normal_term) continue;
           for (uint32_t rot = 0; rot < n; ++rot) {
             auto p = evaluate(fa, hit.id, rot, wg_);
             if (!p) continue;
-            if (translated) {
-              if (shape_change(fa, hit.id, rot) > o_.translation_tolerance) continue;
-              *p = hit.distance;
-            } else if (normal_term(a_.face_normals[fa], b_.face_normals[hit.id]) > o_.max_seed_normal_term) {
-              continue;
-            }
             Candidate c{*p, fa, hit.id, rot};
             if (!best || *best > c) best = c;
           }
@@ -466,11 +474,55 @@ class Matcher {
     return all;
   }
 
+  // Seeds for rigid moves: pairs of unmatched faces with the same shape up to
+  // translation (found by hashing, not searching), nearest translation first.
+  std::vector<Candidate> translated_seeds() const {
+    const double quantum = o_.translation_tolerance / scale_;
+    std::unordered_map<uint64_t, std::vector<FaceKey>> shapes;
+    for (uint32_t f = 0; f < b_.face_count(); ++f)
+      if (fb_[f] == kUnmatched && b_.mesh->face_size(f) > 0) {
+        FaceKey k = shape_key(b_, f, quantum);
+        shapes[k.hash].push_back(k);
+      }
+    std::vector<Candidate> out;
+    if (shapes.empty()) return out;
+    for (uint32_t fa = 0; fa < a_.face_count(); ++fa) {
+      if (fa_[fa] != kUnmatched || a_.mesh->face_size(fa) == 0) continue;
+      FaceKey ka = shape_key(a_, fa, quantum);
+      auto it = shapes.find(ka.hash);
+      if (it == shapes.end()) continue;
+      const uint32_t n = a_.mesh->face_size(fa);
+      // A regular grid makes many faces congruent: only the nearest are worth costing.
+      std::vector<const FaceKey*> nearest;
+      for (const FaceKey& kb : it->second) nearest.push_back(&kb);
+      auto dist = [&](const FaceKey* k) { return distance(a_.face_centroids[fa], b_.face_centroids[k->face]); };
+      if (nearest.size() > static_cast<size_t>(o_.knn)) {
+        std::partial_sort(nearest.begin(), nearest.begin() + o_.knn, nearest.end(), [&](auto* x, auto* y) {
+          double dx = dist(x), dy = dist(y);
+          return dx != dy ? dx < dy : x->face < y->face;
+        });
+        nearest.resize(static_cast<size_t>(o_.knn));
+      }
+      std::optional<Candidate> best;
+      for (const FaceKey* kb : nearest) {
+        if (b_.mesh->face_size(kb->face) != n) continue;
+        if (normal_term(a_.face_normals[fa], b_.face_normals[kb->face]) > o_.translation_tolerance) continue;
+        uint32_t rot = (kb->start + n - ka.start) % n;
+        if (shape_change(fa, kb->face, rot) > o_.translation_tolerance) continue;
+        if (!evaluate(fa, kb->face, rot, wg_)) continue;
+        Candidate c{dist(kb), fa, kb->face, rot};
+        if (!best || *best > c) best = c;
+      }
+      if (best) out.push_back(*best);
+    }
+    return out;
+  }
+
   void greedy(double wg) {
     wg_ = wg;
     CandidateHeap grow;
     {
-      CandidateHeap moved(std::greater<Candidate>{}, seeds(true));
+      CandidateHeap moved(std::greater<Candidate>{}, translated_seeds());
       drain(moved, grow);
     }
     for (uint32_t f = 0; f < a_.face_count(); ++f)
@@ -479,7 +531,7 @@ class Matcher {
     // New seeds only where adjacency could not reach; each seed's region is grown
     // before the next seed is tried.
     for (int round = 0; round < 4; ++round) {
-      auto s = seeds(false);
+      auto s = seeds();
       if (s.empty()) break;
       CandidateHeap seed_heap(std::greater<Candidate>{}, std::move(s));
       size_t before = matched_faces();

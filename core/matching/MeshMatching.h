@@ -41,7 +41,6 @@ struct MatchOptions {
   double geometric_weight = 1.0;  // multiplies the geometric cost
   double geometric_decay = 0.75;  // per round
   int knn = 10;                   // nearest unmatched faces considered as seeds
-  int translated_knn = 48;        // ... as rigidly translated seeds
   // A seed, having no adjacency to vouch for it, must face within 60 degrees of its
   // partner (1 - n.n' at most this): an extrusion's side wall is not the face it rose from.
   double max_seed_normal_term = 0.5;
