@@ -26,6 +26,10 @@ echo
 echo "\$ mvcs log --oneline"
 "$mvcs" log --oneline
 echo
+echo "\$ mvcs diff HEAD~1 HEAD --image diff.png"
+"$mvcs" diff HEAD~1 HEAD --image diff.png --size 1200x600 || [ $? -eq 1 ]
+echo "(the picture of that diff is in $dir/diff.png)"
+echo
 echo "\$ mvcs fsck"
 "$mvcs" fsck
 echo

@@ -33,7 +33,15 @@ Image render_two_way(const Mesh& a, const Mesh& b, const matching::MeshDiff& d, 
       double t = std::isfinite(m.distance) ? m.distance / d.max_move : 1.0;
       pa.vertex_colors[m.a] = pb.vertex_colors[m.b] = blend(kNeutralGray, kMovedBlue, t);
     }
-  for (const auto& [fa, fb] : d.faces_attributes_changed) pa.face_colors[fa] = pb.face_colors[fb] = kAttributeOrange;
+  // A moved corner changes a face's normals too; the move is the news there, so orange
+  // marks only faces whose attributes changed while their corners stayed put.
+  std::vector<uint8_t> moved_a(a.vertex_count(), 0);
+  for (const auto& m : d.vertices_moved) moved_a[m.a] = 1;
+  for (const auto& [fa, fb] : d.faces_attributes_changed) {
+    bool moved = false;
+    for (uint32_t k = a.face_offsets[fa]; k < a.face_offsets[fa + 1]; ++k) moved |= moved_a[a.corner_vertices[k]] != 0;
+    if (!moved) pa.face_colors[fa] = pb.face_colors[fb] = kAttributeOrange;
+  }
   for (uint32_t f : d.faces_deleted) pa.face_colors[f] = kDeletedRed;
   for (uint32_t f : d.faces_added) pb.face_colors[f] = kAddedGreen;
 

@@ -2,7 +2,8 @@
 // and the derivative side by side under one camera, deleted faces red in the original,
 // added faces green in the derivative, moved vertices blue with saturation proportional
 // to how far they moved (interpolated across faces), faces whose uv/normals/material
-// changed orange, everything else neutral gray; flat shaded with edges.
+// changed while their corners stayed put orange, everything else neutral gray; flat
+// shaded with edges.
 #pragma once
 
 #include <string>
