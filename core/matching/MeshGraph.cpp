@@ -7,16 +7,28 @@
 namespace mvcs::core::matching {
 namespace {
 
-// CSR from (key, value) pairs: sorts, optionally drops repeats.
-void build_csr(std::vector<std::pair<uint32_t, uint32_t>>& pairs, uint32_t keys, bool unique,
+// CSR from (key, value) pairs, each key's values sorted and unique. Keys are dense, so
+// a counting sort places the pairs in linear time; only each key's short list is sorted.
+void build_csr(const std::vector<std::pair<uint32_t, uint32_t>>& pairs, uint32_t keys,
                std::vector<uint32_t>& offsets, std::vector<uint32_t>& values) {
-  std::sort(pairs.begin(), pairs.end());
-  if (unique) pairs.erase(std::unique(pairs.begin(), pairs.end()), pairs.end());
-  offsets.assign(keys + 1, 0);
-  for (auto& [k, v] : pairs) ++offsets[k + 1];
-  for (uint32_t i = 0; i < keys; ++i) offsets[i + 1] += offsets[i];
+  std::vector<uint32_t> start(keys + 1, 0);
+  for (const auto& [k, v] : pairs) ++start[k + 1];
+  for (uint32_t i = 0; i < keys; ++i) start[i + 1] += start[i];
   values.resize(pairs.size());
-  for (size_t i = 0; i < pairs.size(); ++i) values[i] = pairs[i].second;
+  {
+    std::vector<uint32_t> fill(start.begin(), start.end() - 1);
+    for (const auto& [k, v] : pairs) values[fill[k]++] = v;
+  }
+  offsets.assign(keys + 1, 0);
+  uint32_t out = 0;
+  for (uint32_t k = 0; k < keys; ++k) {
+    auto first = values.begin() + start[k], last = values.begin() + start[k + 1];
+    std::sort(first, last);
+    last = std::unique(first, last);
+    out = static_cast<uint32_t>(std::copy(first, last, values.begin() + out) - values.begin());
+    offsets[k + 1] = out;
+  }
+  values.resize(out);
 }
 
 Vec3 normalized(Vec3 v) {
@@ -37,7 +49,7 @@ MeshGraph build_mesh_graph(const Mesh& mesh) {
     vf.reserve(mesh.corner_count());
     for (uint32_t f = 0; f < nf; ++f)
       for (uint32_t v : g.corners(f)) vf.emplace_back(v, f);
-    build_csr(vf, nv, true, g.vertex_face_offsets, g.vertex_faces);
+    build_csr(vf, nv, g.vertex_face_offsets, g.vertex_faces);
   }
 
   // Edges as (min, max, face) triples: sorting groups the faces of each undirected edge.
@@ -79,19 +91,34 @@ MeshGraph build_mesh_graph(const Mesh& mesh) {
     g.face_centroids[f] = centroid;
     g.face_normals[f] = normalized(newell);
   }
-  build_csr(vv, nv, true, g.vertex_neighbor_offsets, g.vertex_neighbors);
+  build_csr(vv, nv, g.vertex_neighbor_offsets, g.vertex_neighbors);
 
-  std::sort(edges.begin(), edges.end());
-  std::vector<std::pair<uint32_t, uint32_t>> ff;
-  for (size_t i = 0; i < edges.size();) {
-    size_t j = i;
-    while (j < edges.size() && edges[j].lo == edges[i].lo && edges[j].hi == edges[i].hi) ++j;
-    for (size_t x = i; x < j; ++x)
-      for (size_t y = i; y < j; ++y)
-        if (edges[x].face != edges[y].face) ff.emplace_back(edges[x].face, edges[y].face);
-    i = j;
+  // Faces of each undirected edge: bucket the edges by their lower vertex (linear), then
+  // sort each short bucket by (upper vertex, face).
+  std::vector<uint32_t> bucket(nv + 1, 0);
+  for (const auto& e : edges) ++bucket[e.lo + 1];
+  for (uint32_t v = 0; v < nv; ++v) bucket[v + 1] += bucket[v];
+  std::vector<EdgeFace> by_lo(edges.size());
+  {
+    std::vector<uint32_t> fill(bucket.begin(), bucket.end() - 1);
+    for (const auto& e : edges) by_lo[fill[e.lo]++] = e;
   }
-  build_csr(ff, nf, true, g.face_neighbor_offsets, g.face_neighbors);
+  edges.clear();
+  edges.shrink_to_fit();
+  std::vector<std::pair<uint32_t, uint32_t>> ff;
+  for (uint32_t v = 0; v < nv; ++v) {
+    auto first = by_lo.begin() + bucket[v], last = by_lo.begin() + bucket[v + 1];
+    std::sort(first, last);
+    for (auto i = first; i != last;) {
+      auto j = i;
+      while (j != last && j->hi == i->hi) ++j;
+      for (auto x = i; x != j; ++x)
+        for (auto y = i; y != j; ++y)
+          if (x->face != y->face) ff.emplace_back(x->face, y->face);
+      i = j;
+    }
+  }
+  build_csr(ff, nf, g.face_neighbor_offsets, g.face_neighbors);
 
   g.vertex_normals.resize(nv);
   for (uint32_t v = 0; v < nv; ++v) {
