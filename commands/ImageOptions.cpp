@@ -6,7 +6,8 @@ namespace mvcs::commands {
 
 void add_image_options(CLI::App& app, ImageOptions& o) {
   app.add_option("--size", o.size, "Image size in pixels, WxH")->capture_default_str();
-  app.add_option("--view", o.view, "Camera: front, side, top or iso")->capture_default_str();
+  app.add_option("--view", o.view, "Camera: front (along -Z), side (along -X), top (down -Y) or iso")
+      ->capture_default_str();
 }
 
 core::render::RenderOptions render_options(const ImageOptions& o) {
@@ -19,12 +20,12 @@ core::render::RenderOptions render_options(const ImageOptions& o) {
     auto [ph, eh] = std::from_chars(o.size.data() + x + 1, o.size.data() + o.size.size(), h);
     ok = ew == std::errc{} && eh == std::errc{} && pw == o.size.data() + x && ph == o.size.data() + o.size.size();
   }
-  if (!ok || w < 16 || h < 16 || w > 8192 || h > 8192)
-    throw CLI::ValidationError("--size", "'" + o.size + "' is not WxH with each side 16..8192 pixels");
+  if (!ok || w < 1 || h < 1 || w > 8192 || h > 8192)
+    throw CLI::ValidationError("--size", "bad --size '" + o.size + "': expected WxH, e.g. 1024x768, with 1 to 8192 pixels a side");
   r.width = w;
   r.height = h;
   auto view = core::render::parse_view(o.view);
-  if (!view) throw CLI::ValidationError("--view", "'" + o.view + "' is not one of front, side, top, iso");
+  if (!view) throw CLI::ValidationError("--view", "unknown view '" + o.view + "' (use front, side, top or iso)");
   r.view = *view;
   return r;
 }

@@ -18,7 +18,7 @@ struct ImageOptions {
 void add_image_options(CLI::App& app, ImageOptions& o);
 
 // The render options they name. Throws CLI::ValidationError for a malformed size
-// (not WxH, or outside 16..8192) or an unknown view.
+// (not WxH, or a side outside 1..8192) or an unknown view.
 core::render::RenderOptions render_options(const ImageOptions& o);
 
 }  // namespace mvcs::commands

@@ -1,10 +1,10 @@
-#include <charconv>
 #include <filesystem>
 #include <iostream>
 #include <memory>
 #include <optional>
 
 #include "commands/Commands.h"
+#include "commands/ImageOptions.h"
 #include "commands/UserPaths.h"
 #include "core/MeshFile.h"
 #include "core/render/Renderer.h"
@@ -20,37 +20,9 @@ namespace fs = std::filesystem;
 using vcs::Error;
 using vcs::ErrorCode;
 
-constexpr int kMaxSide = 8192;
-
-std::optional<int> parse_side(std::string_view s) {
-  int v = 0;
-  auto [end, ec] = std::from_chars(s.data(), s.data() + s.size(), v);
-  if (ec != std::errc() || end != s.data() + s.size() || s.empty() || v < 1 || v > kMaxSide) return std::nullopt;
-  return v;
-}
-
-void parse_size(const std::string& size, core::render::RenderOptions& o) {
-  size_t x = size.find_first_of("xX");
-  std::optional<int> w, h;
-  if (x != std::string::npos) {
-    w = parse_side(std::string_view(size).substr(0, x));
-    h = parse_side(std::string_view(size).substr(x + 1));
-  }
-  if (!w || !h)
-    throw Error(ErrorCode::BadInput, "bad --size '" + size + "': expected WxH, e.g. 1024x768, with 1 to " +
-                                         std::to_string(kMaxSide) + " pixels a side");
-  o.width = *w;
-  o.height = *h;
-}
-
 // A work-tree (or any) file, parsed by its extension or, without one, by its bytes.
 std::shared_ptr<const core::Mesh> read_mesh_file(const std::string& user_path) {
-  std::optional<core::MeshFormat> format = core::format_from_path(user_path);
-  std::string bytes = vcs::read_file(user_path);
-  if (!format) format = core::sniff_format(bytes);
-  if (!format)
-    throw Error(ErrorCode::BadInput, "'" + user_path + "' is not a mesh file (.obj, .ply, .off or .stl)");
-  return std::make_shared<const core::Mesh>(core::read_mesh(bytes, *format, user_path));
+  return std::make_shared<const core::Mesh>(core::load_mesh_file(user_path));
 }
 
 // PATH@REV from a repository. A path may itself hold '@' and a revision may too ("@~1"),
@@ -78,20 +50,16 @@ std::shared_ptr<const core::Mesh> read_mesh_revision(const std::string& target) 
 int cmd_render(Args& a) {
   CLI::App app{"Render a mesh to a PNG image: PATH (a file, in a repository or not) or PATH@REV (the mesh "
                "stored at PATH in revision REV, e.g. part.obj@HEAD~2).", "render"};
-  std::string target, output, size = "1024x768", view_name = "iso";
+  std::string target, output;
+  ImageOptions image;
   bool quiet = false, no_edges = false;
   app.add_option("target", target, "PATH or PATH@REV")->required();
   app.add_option("-o,--output", output, "The PNG file to write")->required();
-  app.add_option("--size", size, "Image size WxH in pixels (default 1024x768)");
-  app.add_option("--view", view_name, "Camera: front (along -Z), side (along -X), top (down -Y) or iso (default)");
+  add_image_options(app, image);
   app.add_flag("--no-edges", no_edges, "Do not draw polygon edges");
   add_quiet(app, quiet);
   return run_command(app, a, [&] {
-    core::render::RenderOptions o;
-    parse_size(size, o);
-    auto view = core::render::parse_view(view_name);
-    if (!view) throw Error(ErrorCode::BadInput, "unknown view '" + view_name + "' (use front, side, top or iso)");
-    o.view = *view;
+    core::render::RenderOptions o = render_options(image);
     o.edges = !no_edges;
     fs::path out(output);
     std::error_code ec;

@@ -100,7 +100,7 @@ Mesh load_mesh_file(const std::filesystem::path& path, std::optional<MeshFormat>
   if (!format && !name_for_format.empty()) format = format_from_path(name_for_format);
   if (!format) format = format_from_path(name);
   if (!format) format = sniff_format(bytes);
-  if (!format) throw ParseError(name, 0, "not a mesh file (OBJ, PLY, OFF or STL)");
+  if (!format) throw ParseError(name, 0, "is not a mesh file (.obj, .ply, .off or .stl)");
   Mesh mesh = read_mesh(bytes, *format, name);
   if (std::string problem = mesh_problem(mesh); !problem.empty()) throw ParseError(name, 0, problem);
   return mesh;
