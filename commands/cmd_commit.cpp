@@ -2,10 +2,12 @@
 
 #include "commands/ChangeFormat.h"
 #include "commands/Commands.h"
+#include "commands/HookEnvironment.h"
 #include "commands/Identity.h"
 #include "commands/TerminalProgress.h"
 #include "commands/UserPaths.h"
 #include "vcs/CreateCommit.h"
+#include "vcs/Error.h"
 #include "vcs/Status.h"
 
 namespace mvcs::commands {
@@ -15,18 +17,32 @@ int cmd_commit(Args& a) {
   std::vector<std::string> messages;
   vcs::CommitOptions o;
   bool quiet = false;
-  app.add_option("-m,--message", messages, "The commit message (several -m make paragraphs)")
-      ->required()
+  bool no_verify = false;
+  app.add_option("-m,--message", messages, "The commit message (several -m make paragraphs); required "
+                                           "unless --amend keeps the old one")
       ->allow_extra_args(false);  // `-m msg path` must not swallow `path`
+  app.add_flag("--amend", o.amend, "Replace the last commit (same parents; its message unless -m)");
+  app.add_flag("--reset-author", o.reset_author, "With --amend: make the committer the author too");
+  app.add_flag("-n,--no-verify", no_verify, "Skip the pre-commit and commit-msg hooks");
   app.add_flag("-a,--all", o.all, "First stage every modified or deleted tracked file");
   app.add_flag("--allow-empty", o.allow_empty, "Commit even when nothing changed");
   add_quiet(app, quiet);
   return run_command(app, a, [&] {
     auto repo = open_here();
+    if (messages.empty() && !o.amend) throw vcs::Error(vcs::ErrorCode::BadInput, "commit needs -m MESSAGE");
+    o.verify = !no_verify;
+    o.hook_env = hook_environment();
     for (size_t i = 0; i < messages.size(); ++i) o.message += (i ? "\n\n" : "") + messages[i];
     o.author = o.committer = current_identity(repo);
     TerminalProgress progress(quiet);
-    vcs::CommitResult r = vcs::create_commit(repo, o, progress.get());
+    vcs::CommitResult r;
+    try {
+      r = vcs::create_commit(repo, o, progress.get());
+    } catch (const vcs::Error& e) {
+      if (e.code() != vcs::ErrorCode::HookFailed) throw;
+      std::cerr << "mvcs: " << e.what() << "\n";
+      return kNo;
+    }
     if (r.nothing_to_commit) {
       if (quiet) return kNo;
       vcs::Status s = vcs::status(repo);
@@ -36,7 +52,7 @@ int cmd_commit(Args& a) {
       return kNo;
     }
     if (quiet) return kOk;
-    std::string first_line = o.message.substr(0, o.message.find('\n'));
+    std::string first_line = r.message.substr(0, r.message.find('\n'));
     std::cout << "[" << (r.branch ? *r.branch : "detached HEAD") << (r.parent ? "" : " (root-commit)") << " "
               << r.id.short_hex(7) << "] " << first_line << "\n";
     std::cout << stat_block(r.changes);

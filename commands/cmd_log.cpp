@@ -22,6 +22,7 @@ int cmd_log(Args& a) {
   app.add_option("-n,--max-count", o.max_count, "Show at most N commits");
   app.add_flag("--stat", stat, "Per path, faces replaced or added and removed (by exact identity)");
   app.add_flag("--first-parent", o.first_parent, "Follow only the first parent of merges");
+  app.add_flag("--follow", o.follow, "With -- PATH: continue past renames of the file");
   app.add_flag("--json", json, "Print the machine-readable form (docs/json.md)");
   add_quiet(app, quiet);
   return run_command(app, a, [&] {
@@ -29,6 +30,7 @@ int cmd_log(Args& a) {
     o.revision = rev;
     if (a.after_dashdash.size() > 1) throw vcs::Error(vcs::ErrorCode::BadInput, "log takes one path after --");
     if (!a.after_dashdash.empty()) o.path = repo_paths(repo, a.after_dashdash)[0];
+    if (o.follow && !o.path) throw vcs::Error(vcs::ErrorCode::BadInput, "--follow requires exactly one path (log --follow -- PATH)");
     o.with_changes = stat || json;
     auto entries = vcs::log(repo, o);
     if (json) {

@@ -30,6 +30,8 @@ constexpr CommandInfo kCommands[] = {
     {"gc", mvcs::commands::cmd_gc, "Drop unreachable objects, refresh keyframes, compact"},
     {"cat-object", mvcs::commands::cmd_cat_object, "Print a stored object (plumbing)"},
     {"config", mvcs::commands::cmd_config, "Get and set options"},
+    {"reset", mvcs::commands::cmd_reset, "Move the branch, and reset the index and work tree"},
+    {"mv", mvcs::commands::cmd_mv, "Rename a tracked file, keeping its history"},
 };
 
 void usage(FILE* out) {

@@ -4,6 +4,7 @@
 
 #include "vcs/Error.h"
 #include "vcs/FlatTree.h"
+#include "vcs/IgnoreRules.h"
 #include "vcs/PathSpec.h"
 #include "vcs/RepoTransaction.h"
 #include "vcs/Staging.h"
@@ -11,18 +12,27 @@
 
 namespace mvcs::vcs {
 
-AddResult add(Repository& repo, const std::vector<std::string>& specs, Progress* progress) {
+AddResult add(Repository& repo, const std::vector<std::string>& specs, Progress* progress, bool force) {
   RepoTransaction t(repo, true);
   FlatTree head = read_commit_files(t.store, t.refs.resolve(kHead));
   auto index = t.index.all();
+  IgnoreRules ignore = force ? IgnoreRules() : IgnoreRules::load(repo.work_tree());
   std::set<std::string> files;
+  std::vector<std::string> named_ignored;
   for (const std::string& spec : specs) {
     size_t before = files.size();
     bool matched = false;
     for (const std::string& f : list_work_files(repo.work_tree(), spec)) {
+      if (!index.count(f) && ignore.ignored(f)) {
+        // Naming an ignored file (or a directory that is ignored) is an error, as in git;
+        // ignored files met below a named directory are just skipped.
+        if (!spec.empty() && (f == spec || ignore.ignored(spec, true))) named_ignored.push_back(spec);
+        continue;
+      }
       files.insert(f);
       matched = true;
     }
+    if (!named_ignored.empty() && named_ignored.back() == spec) continue;
     for (const auto& [path, e] : index)
       if (path_matches(path, spec)) {
         files.insert(path);
@@ -30,6 +40,12 @@ AddResult add(Repository& repo, const std::vector<std::string>& specs, Progress*
       }
     if (!matched && files.size() == before && !spec.empty())
       throw Error(ErrorCode::NotFound, "pathspec '" + spec + "' did not match any files");
+  }
+  if (!named_ignored.empty()) {
+    std::string msg = "the following paths are ignored by one of your .mvcsignore files:\n";
+    for (const auto& p : std::set<std::string>(named_ignored.begin(), named_ignored.end())) msg += p + "\n";
+    msg += "use -f if you really want to add them";
+    throw Error(ErrorCode::Refused, msg);
   }
   AddResult result;
   ProgressScope bar(progress, "Staging", files.size());

@@ -17,6 +17,9 @@ struct AddResult {
 // Stages every file at or below each repo path ("" is the whole work tree), and stages
 // the deletion of tracked files that are gone. One transaction: on any error (a mesh
 // that does not parse, a path that matches nothing) nothing is staged.
-AddResult add(Repository& repo, const std::vector<std::string>& paths, Progress* progress = nullptr);
+// Untracked files that .mvcsignore ignores are skipped (vcs/IgnoreRules.h); naming one
+// raises Error(Refused) unless `force`.
+AddResult add(Repository& repo, const std::vector<std::string>& paths, Progress* progress = nullptr,
+              bool force = false);
 
 }  // namespace mvcs::vcs

@@ -8,6 +8,7 @@
 #include "vcs/RepoTransaction.h"
 #include "vcs/Revision.h"
 #include "vcs/Staging.h"
+#include "vcs/WorkEntry.h"
 #include "vcs/WorkFile.h"
 #include "vcs/WorkTree.h"
 
@@ -27,25 +28,8 @@ std::optional<FileEntry> as_file(const std::optional<IndexEntry>& e) {
   return FileEntry{e->kind, e->executable, e->id, e->content};
 }
 
-// Writes a stored file into the work tree and returns its index entry. Callers check
-// every path for symlinked directories before writing the first one.
 IndexEntry write_entry(Repository& repo, RepoTransaction& t, const std::string& path, const FileEntry& f) {
-  std::string bytes = f.kind == EntryKind::Mesh ? mesh_file_bytes(*t.chain.load(f.id))
-                                                : t.store.read(f.id, objects::ObjectType::Blob).bytes;
-  std::filesystem::path file = repo.work_tree() / path;
-  std::error_code ec;
-  if (std::filesystem::is_directory(std::filesystem::symlink_status(file, ec)))
-    throw Error(ErrorCode::WouldOverwrite, "'" + path + "' is a directory in the work tree");
-  write_file_atomic(file, bytes, f.executable);
-  IndexEntry e;
-  e.kind = f.kind;
-  e.executable = f.executable;
-  e.id = f.id;
-  e.content = f.content;
-  bool exec = false;
-  stat_file(file, e.stat, exec);
-  e.staged_ns = now_ns();
-  return e;
+  return write_work_entry(repo, t.store, t.chain, path, f);
 }
 
 }  // namespace

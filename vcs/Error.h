@@ -19,6 +19,8 @@ enum class ErrorCode {
   RefConflict,        // a ref moved under a compare-and-swap
   Refused,            // an operation git would refuse too (delete the current branch, ...)
   Io,                 // the file system failed
+  HookFailed,         // a pre-* or commit-msg hook said no (commands exit 1, as git)
+  Conflict,           // revert/stash cannot apply cleanly (commands exit 1)
 };
 
 class Error : public std::runtime_error {

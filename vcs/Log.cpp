@@ -5,6 +5,7 @@
 
 #include "vcs/FlatTree.h"
 #include "vcs/PathSpec.h"
+#include "vcs/RenameDetection.h"
 #include "vcs/RepoTransaction.h"
 #include "vcs/Revision.h"
 
@@ -38,6 +39,7 @@ std::vector<LogEntry> log(Repository& repo, const LogOptions& o) {
   uint64_t seq = 0;
   queue.push({t.store.commit(start).committer.time, seq++, start});
   std::vector<LogEntry> out;
+  std::string followed = o.path.value_or("");  // with --follow: the path's older name
   while (!queue.empty()) {
     Item it = queue.top();
     queue.pop();
@@ -48,9 +50,15 @@ std::vector<LogEntry> log(Repository& repo, const LogOptions& o) {
       mine = read_flat_tree(t.store, c.tree);
       if (!c.parents.empty()) parent = read_commit_files(t.store, c.parents[0]);
       if (o.path) {
-        mine = files_under(mine, *o.path);
-        parent = files_under(parent, *o.path);
+        FlatTree all_mine = std::move(mine), all_parent = std::move(parent);
+        mine = files_under(all_mine, followed);
+        parent = files_under(all_parent, followed);
         show = mine != parent;
+        if (o.follow && show && parent.empty() && !c.parents.empty())
+          if (auto from = rename_source(t.chain, all_parent, all_mine, followed)) {
+            parent = files_under(all_parent, *from);
+            followed = *from;
+          }
       }
     }
     size_t parents = o.first_parent ? std::min<size_t>(1, c.parents.size()) : c.parents.size();

@@ -18,6 +18,9 @@ struct LogOptions {
   bool first_parent = false;
   std::optional<std::string> path;  // only commits that change this path (or below it)
   bool with_changes = false;        // fill LogEntry::changes (against the first parent)
+  // With `path` (one file): continue under the file's older name past a commit that
+  // renamed it (vcs/RenameDetection.h); that commit's changes show both names.
+  bool follow = false;
 };
 
 struct LogEntry {

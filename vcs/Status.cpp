@@ -3,6 +3,7 @@
 #include "objects/MeshDelta.h"
 #include "vcs/Error.h"
 #include "vcs/FlatTree.h"
+#include "vcs/IgnoreRules.h"
 #include "vcs/RepoTransaction.h"
 #include "vcs/Staging.h"
 #include "vcs/WorkTree.h"
@@ -90,8 +91,9 @@ Status status(Repository& repo, Progress* progress) {
     }
     s.unstaged.push_back(std::move(c));
   }
+  IgnoreRules ignore = IgnoreRules::load(repo.work_tree());
   for (const std::string& f : list_work_files(repo.work_tree()))
-    if (!index.count(f)) s.untracked.push_back(f);
+    if (!index.count(f) && !ignore.ignored(f)) s.untracked.push_back(f);
   tx.reset();
   try {
     refresh(repo, verified);

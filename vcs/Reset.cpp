@@ -1,0 +1,83 @@
+#include "vcs/Reset.h"
+
+#include <set>
+
+#include "vcs/Checkout.h"
+#include "vcs/Error.h"
+#include "vcs/FlatTree.h"
+#include "vcs/RepoTransaction.h"
+#include "vcs/Revision.h"
+#include "vcs/Staging.h"
+#include "vcs/WorkEntry.h"
+#include "vcs/WorkTree.h"
+
+namespace mvcs::vcs {
+
+ResetResult reset(Repository& repo, const std::string& rev, ResetMode mode, Progress* progress) {
+  RepoTransaction t(repo, true);
+  ResetResult r;
+  r.previous = t.refs.resolve(kHead);
+  r.commit = resolve_commit(t.store, t.refs, rev);
+  if (mode != ResetMode::Soft) {
+    FlatTree target = read_commit_files(t.store, r.commit);
+    auto index = t.index.all();
+    std::set<std::string> paths;
+    for (const auto& [p, e] : index) paths.insert(p);
+    for (const auto& [p, e] : target) paths.insert(p);
+    if (mode == ResetMode::Hard)
+      for (const std::string& p : paths) check_no_symlink_parents(repo.work_tree(), p);
+    ProgressScope bar(progress, "Resetting", paths.size());
+    uint64_t done = 0;
+    for (const std::string& p : paths) {
+      bar.advance(++done);
+      auto it = index.find(p);
+      auto want = target.find(p);
+      std::optional<IndexEntry> cur = it == index.end() ? std::nullopt : std::optional(it->second);
+      if (want == target.end()) {
+        t.index.remove(p);
+        if (mode == ResetMode::Hard && cur) {
+          remove_work_file(repo.work_tree(), p);
+          ++r.files_removed;
+        }
+        continue;
+      }
+      const FileEntry& f = want->second;
+      bool same_content = cur && cur->kind == f.kind && cur->content == f.content && cur->executable == f.executable;
+      if (mode == ResetMode::Mixed) {
+        if (same_content && cur->id == f.id) continue;
+        IndexEntry e = entry_without_stat(f);
+        // The old stat data still vouches for the file only if it described this content.
+        if (same_content) {
+          e.stat = cur->stat;
+          e.staged_ns = cur->staged_ns;
+        }
+        t.index.put(p, e);
+        continue;
+      }
+      if (same_content && compare_work_file(repo.work_tree(), p, *cur) == WorkState::Unchanged) {
+        if (cur->id != f.id) {
+          IndexEntry e = *cur;
+          e.id = f.id;
+          t.index.put(p, e);
+        }
+        continue;
+      }
+      t.index.put(p, write_work_entry(repo, t.store, t.chain, p, f));
+      ++r.files_written;
+    }
+  }
+  t.refs.update_head(r.commit, r.previous);
+  t.commit();
+  return r;
+}
+
+std::vector<std::string> reset_paths(Repository& repo, const std::optional<std::string>& rev,
+                                     const std::vector<std::string>& paths) {
+  RestoreOptions o;
+  o.source = rev;
+  o.staged = true;
+  o.worktree = false;
+  return restore(repo, paths, o);
+}
+
+}  // namespace mvcs::vcs
