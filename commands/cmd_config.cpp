@@ -10,10 +10,12 @@ namespace mvcs::commands {
 int cmd_config(Args& a) {
   CLI::App app{"Get or set an option: `config KEY` prints it, `config KEY VALUE` sets it.", "config"};
   std::string key, value;
-  bool quiet = false, global = false, list = false, unset = false;
+  bool quiet = false, global = false, local = false, list = false, unset = false, get = false;
   app.add_option("key", key, "section.name, e.g. user.name");
   app.add_option("value", value, "New value");
   app.add_flag("--global", global, "Use the global file ($MVCS_CONFIG_GLOBAL or ~/.mvcsconfig)");
+  app.add_flag("--local", local, "Use only the repository's file (.mvcs/config)");
+  app.add_flag("--get", get, "Print the value of KEY (the default with one argument)");
   app.add_flag("-l,--list", list, "List every option");
   app.add_flag("--unset", unset, "Remove the option");
   add_quiet(app, quiet);
@@ -21,8 +23,10 @@ int cmd_config(Args& a) {
     std::optional<vcs::Repository> repo;
     if (!global) repo.emplace(open_here());
     vcs::Config config = global ? global_config() : repo->config();
+    if (global && local) throw vcs::Error(vcs::ErrorCode::BadInput, "choose one of --global and --local");
+    if (get && (unset || app.count("value"))) throw vcs::Error(vcs::ErrorCode::BadInput, "--get takes only a key");
     if (list) {
-      if (!global) {
+      if (!global && !local) {
         vcs::Config outer = global_config();
         for (const auto& [k, v] : outer.entries()) std::cout << k << "=" << v << "\n";
       }
@@ -40,7 +44,7 @@ int cmd_config(Args& a) {
     }
     if (!app.count("value")) {
       auto v = config.get(key);
-      if (!v && !global) v = global_config().get(key);
+      if (!v && !global && !local) v = global_config().get(key);
       if (!v) return kNo;
       std::cout << *v << "\n";
       return kOk;
