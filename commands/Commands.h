@@ -24,5 +24,6 @@ int cmd_cat_object(Args& a);
 int cmd_config(Args& a);
 int cmd_reset(Args& a);
 int cmd_mv(Args& a);
+int cmd_render(Args& a);
 
 }  // namespace mvcs::commands
