@@ -32,6 +32,7 @@ constexpr CommandInfo kCommands[] = {
     {"config", mvcs::commands::cmd_config, "Get and set options"},
     {"reset", mvcs::commands::cmd_reset, "Move the branch, and reset the index and work tree"},
     {"mv", mvcs::commands::cmd_mv, "Rename a tracked file, keeping its history"},
+    {"blame", mvcs::commands::cmd_blame, "Show which commit added each face of a mesh"},
     {"render", mvcs::commands::cmd_render, "Render a mesh (a file or PATH@REV) to a PNG image"},
 };
 
