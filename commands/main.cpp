@@ -33,6 +33,7 @@ constexpr CommandInfo kCommands[] = {
     {"reset", mvcs::commands::cmd_reset, "Move the branch, and reset the index and work tree"},
     {"mv", mvcs::commands::cmd_mv, "Rename a tracked file, keeping its history"},
     {"blame", mvcs::commands::cmd_blame, "Show which commit added each face of a mesh"},
+    {"revert", mvcs::commands::cmd_revert, "Make a commit that undoes an earlier one"},
     {"render", mvcs::commands::cmd_render, "Render a mesh (a file or PATH@REV) to a PNG image"},
 };
 
