@@ -34,6 +34,7 @@ constexpr CommandInfo kCommands[] = {
     {"mv", mvcs::commands::cmd_mv, "Rename a tracked file, keeping its history"},
     {"blame", mvcs::commands::cmd_blame, "Show which commit added each face of a mesh"},
     {"revert", mvcs::commands::cmd_revert, "Make a commit that undoes an earlier one"},
+    {"stash", mvcs::commands::cmd_stash, "Set local changes aside and bring them back"},
     {"render", mvcs::commands::cmd_render, "Render a mesh (a file or PATH@REV) to a PNG image"},
 };
 

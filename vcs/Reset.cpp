@@ -13,13 +13,10 @@
 
 namespace mvcs::vcs {
 
-ResetResult reset(Repository& repo, const std::string& rev, ResetMode mode, Progress* progress) {
-  RepoTransaction t(repo, true);
-  ResetResult r;
-  r.previous = t.refs.resolve(kHead);
-  r.commit = resolve_commit(t.store, t.refs, rev);
-  if (mode != ResetMode::Soft) {
-    FlatTree target = read_commit_files(t.store, r.commit);
+void reset_index_and_work(Repository& repo, RepoTransaction& t, const FlatTree& target, bool hard,
+                          ResetResult& r, Progress* progress) {
+  ResetMode mode = hard ? ResetMode::Hard : ResetMode::Mixed;
+  {
     auto index = t.index.all();
     std::set<std::string> paths;
     for (const auto& [p, e] : index) paths.insert(p);
@@ -66,6 +63,15 @@ ResetResult reset(Repository& repo, const std::string& rev, ResetMode mode, Prog
       ++r.files_written;
     }
   }
+}
+
+ResetResult reset(Repository& repo, const std::string& rev, ResetMode mode, Progress* progress) {
+  RepoTransaction t(repo, true);
+  ResetResult r;
+  r.previous = t.refs.resolve(kHead);
+  r.commit = resolve_commit(t.store, t.refs, rev);
+  if (mode != ResetMode::Soft)
+    reset_index_and_work(repo, t, read_commit_files(t.store, r.commit), mode == ResetMode::Hard, r, progress);
   t.refs.update_head(r.commit, r.previous);
   t.commit();
   return r;

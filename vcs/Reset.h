@@ -14,7 +14,9 @@
 #include <vector>
 
 #include "objects/ObjectId.h"
+#include "vcs/FlatTree.h"
 #include "vcs/Progress.h"
+#include "vcs/RepoTransaction.h"
 #include "vcs/Repository.h"
 
 namespace mvcs::vcs {
@@ -29,6 +31,12 @@ struct ResetResult {
 
 // Raises Error(BadRevision) for a REV that names no commit (an unborn HEAD included).
 ResetResult reset(Repository& repo, const std::string& rev, ResetMode mode, Progress* progress = nullptr);
+
+// Within `t`: makes the index (and with `hard`, the work tree) hold `target`, as the
+// mixed and hard modes do; counts written and removed files into `counts`. HEAD is not
+// touched. For other operations that reset as one step of theirs (stash).
+void reset_index_and_work(Repository& repo, RepoTransaction& t, const FlatTree& target, bool hard,
+                          ResetResult& counts, Progress* progress = nullptr);
 
 // Resets the index entries of `paths` (repo paths: files or directories) to REV's
 // (nullopt: HEAD, which may be unborn: then the paths are unstaged). Returns them.

@@ -1,0 +1,119 @@
+// End-to-end stash on boxship snapshots: push sets staged and unstaged changes aside and
+// leaves HEAD's files; list/apply/pop/drop; refusals leave everything as it was.
+#include <gtest/gtest.h>
+
+#include "tests/commands/CliHarness.h"
+
+namespace mvcs::test {
+namespace {
+
+fs::path snap(int step) {
+  char name[16];
+  std::snprintf(name, sizeof name, "%04d.obj", step);
+  return shared_data("workflows/boxship") / name;
+}
+
+class Stash : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    h.init();
+    h.copy_in(snap(10), "ship.obj");
+    h.copy_in(snap(40), "dock.obj");
+    h.must({"add", "ship.obj", "dock.obj"});
+    h.must({"commit", "-q", "-m", "base"});
+  }
+  void expect_mesh(const std::string& rel, int step) {
+    CliResult eq = h.mesh_equal(snap(step), h.path(rel), true);
+    EXPECT_EQ(eq.exit, 0) << rel << " vs " << step << "\n" << eq.describe();
+  }
+  CliHarness h;
+};
+
+TEST_F(Stash, PushSetsChangesAsideAndPopBringsBackIndexAndWorkTree) {
+  h.copy_in(snap(100), "ship.obj");
+  h.must({"add", "ship.obj"});          // staged
+  h.copy_in(snap(150), "ship.obj");     // and changed again, unstaged
+  h.copy_in(snap(90), "dock.obj");      // unstaged only
+  h.write("new.txt", "new\n");
+  h.must({"add", "new.txt"});           // a new staged file
+  CliResult r = h.must({"stash"});
+  EXPECT_TRUE(contains(r.out, "Saved working directory and index state WIP on main:")) << r.out;
+  EXPECT_TRUE(h.status_clean());
+  expect_mesh("ship.obj", 10);
+  expect_mesh("dock.obj", 40);
+  EXPECT_FALSE(h.exists("new.txt"));
+  auto list = split_lines(h.must({"stash", "list"}).out);
+  ASSERT_EQ(list.size(), 1u);
+  EXPECT_TRUE(contains(list[0], "stash@{0}: WIP on main: ")) << list[0];
+  EXPECT_EQ(h.run({"fsck"}).exit, 0);
+
+  h.must({"stash", "pop"});
+  expect_mesh("ship.obj", 150);
+  expect_mesh("dock.obj", 90);
+  EXPECT_EQ(h.read("new.txt"), "new\n");
+  Json s = h.status_json();
+  // ship.obj staged (100) and modified (150); new.txt staged; dock.obj unstaged.
+  EXPECT_EQ(s["staged"].size(), 2u);
+  EXPECT_EQ(s["unstaged"].size(), 2u);
+  EXPECT_EQ(h.must({"stash", "list"}).out, "");
+  // The staged version is snapshot 100.
+  h.must({"commit", "-q", "-m", "staged part"});
+  h.remove("ship.obj");
+  h.must({"checkout", "HEAD", "--", "ship.obj"});
+  expect_mesh("ship.obj", 100);
+  EXPECT_EQ(h.run({"fsck"}).exit, 0);
+}
+
+TEST_F(Stash, SeveralEntriesListApplyAndDropByIndex) {
+  h.copy_in(snap(100), "ship.obj");
+  h.must({"stash", "push", "-m", "first"});
+  h.copy_in(snap(200), "dock.obj");
+  h.must({"stash", "push", "-m", "second"});
+  auto list = split_lines(h.must({"stash", "list"}).out);
+  ASSERT_EQ(list.size(), 2u);
+  EXPECT_EQ(list[0], "stash@{0}: On main: second");
+  EXPECT_EQ(list[1], "stash@{1}: On main: first");
+  // apply keeps the entry.
+  h.must({"stash", "apply", "stash@{1}"});
+  expect_mesh("ship.obj", 100);
+  EXPECT_EQ(split_lines(h.must({"stash", "list"}).out).size(), 2u);
+  h.must({"reset", "-q", "--hard"});
+  h.must({"stash", "drop", "1"});
+  list = split_lines(h.must({"stash", "list"}).out);
+  ASSERT_EQ(list.size(), 1u);
+  EXPECT_EQ(list[0], "stash@{0}: On main: second");
+  h.must({"stash", "pop"});
+  expect_mesh("dock.obj", 200);
+  // Nothing to stash, no such entry, bad entries.
+  h.must({"reset", "-q", "--hard"});
+  EXPECT_TRUE(contains(h.must({"stash"}).out, "No local changes to save"));
+  EXPECT_EQ(h.run({"stash", "pop"}).exit, kExitError);
+  EXPECT_EQ(h.run({"stash", "drop", "stash@{x}"}).exit, kExitError);
+  EXPECT_EQ(h.run({"stash", "frobnicate"}).exit, kExitError);
+  EXPECT_EQ(h.run({"fsck"}).exit, 0);
+}
+
+TEST_F(Stash, PopRefusesOverLocalChangesAndKeepsTheEntry) {
+  h.copy_in(snap(100), "ship.obj");
+  h.must({"stash"});
+  h.copy_in(snap(120), "ship.obj");  // a local change to the same path
+  CliResult r = h.run({"stash", "pop"});
+  EXPECT_EQ(r.exit, kExitNo) << r.describe();
+  EXPECT_TRUE(contains(r.err, "ship.obj (local changes)")) << r.err;
+  expect_mesh("ship.obj", 120);
+  EXPECT_EQ(split_lines(h.must({"stash", "list"}).out).size(), 1u);
+  // HEAD changed the path since: also refused.
+  h.must({"commit", "-q", "-a", "-m", "moved on"});
+  r = h.run({"stash", "pop"});
+  EXPECT_EQ(r.exit, kExitNo) << r.describe();
+  EXPECT_TRUE(contains(r.err, "changed in HEAD since the stash")) << r.err;
+  EXPECT_TRUE(h.status_clean());
+  // Back on the stash's base it applies.
+  h.must({"reset", "-q", "--hard", "HEAD~1"});
+  h.must({"stash", "pop"});
+  expect_mesh("ship.obj", 100);
+  EXPECT_EQ(h.run({"fsck"}).exit, 0);
+}
+
+}  // namespace
+}  // namespace mvcs::test
