@@ -27,6 +27,7 @@ int cmd_mv(Args& a);
 int cmd_blame(Args& a);
 int cmd_revert(Args& a);
 int cmd_stash(Args& a);
+int cmd_lint(Args& a);
 int cmd_render(Args& a);
 
 }  // namespace mvcs::commands

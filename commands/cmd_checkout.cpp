@@ -1,9 +1,11 @@
 #include "commands/Commands.h"
+#include "commands/HookEnvironment.h"
 #include "commands/SwitchReport.h"
 #include "commands/TerminalProgress.h"
 #include "commands/UserPaths.h"
 #include "vcs/Branches.h"
 #include "vcs/Checkout.h"
+#include "vcs/Hooks.h"
 #include "vcs/Error.h"
 
 namespace mvcs::commands {
@@ -25,6 +27,8 @@ int cmd_checkout(Args& a) {
       o.staged = o.source.has_value();
       o.worktree = true;
       vcs::restore(repo, repo_paths(repo, a.after_dashdash), o, progress.get());
+      auto head = vcs::head_commit(repo);
+      vcs::run_post_checkout(repo, head, head, false, hook_environment());
       return kOk;
     }
     vcs::SwitchResult r;
@@ -37,6 +41,7 @@ int cmd_checkout(Args& a) {
       r = vcs::switch_to(repo, target, !is_branch, false, std::nullopt, progress.get());
     }
     if (!quiet) print_switch(r);
+    vcs::run_post_checkout(repo, r.previous, r.commit, true, hook_environment());
     return kOk;
   });
 }

@@ -1,8 +1,10 @@
 #include "commands/Commands.h"
+#include "commands/HookEnvironment.h"
 #include "commands/SwitchReport.h"
 #include "commands/TerminalProgress.h"
 #include "commands/UserPaths.h"
 #include "vcs/Checkout.h"
+#include "vcs/Hooks.h"
 
 namespace mvcs::commands {
 
@@ -25,6 +27,7 @@ int cmd_switch(Args& a) {
       r = vcs::switch_to(repo, branch, detach, false, std::nullopt, progress.get());
     }
     if (!quiet) print_switch(r);
+    vcs::run_post_checkout(repo, r.previous, r.commit, true, hook_environment());
     return kOk;
   });
 }

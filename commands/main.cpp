@@ -35,6 +35,7 @@ constexpr CommandInfo kCommands[] = {
     {"blame", mvcs::commands::cmd_blame, "Show which commit added each face of a mesh"},
     {"revert", mvcs::commands::cmd_revert, "Make a commit that undoes an earlier one"},
     {"stash", mvcs::commands::cmd_stash, "Set local changes aside and bring them back"},
+    {"lint", mvcs::commands::cmd_lint, "Check meshes for NaN, non-manifold edges, degenerate faces (plumbing)"},
     {"render", mvcs::commands::cmd_render, "Render a mesh (a file or PATH@REV) to a PNG image"},
 };
 

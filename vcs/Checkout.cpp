@@ -39,6 +39,7 @@ SwitchResult switch_to(Repository& repo, const std::string& name, bool detach, b
   RepoTransaction t(repo, true);
   SwitchResult r;
   std::optional<ObjectId> head = t.refs.resolve(kHead);
+  r.previous = head;
   std::string ref = std::string(kBranchPrefix) + name;
   if (create) {
     if (!valid_ref_name(name)) throw Error(ErrorCode::BadRevision, "'" + name + "' is not a valid branch name");

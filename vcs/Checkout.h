@@ -19,6 +19,7 @@ namespace mvcs::vcs {
 
 struct SwitchResult {
   objects::ObjectId commit;
+  std::optional<objects::ObjectId> previous;  // HEAD before (nullopt: unborn)
   std::optional<std::string> branch;  // nullopt: detached
   size_t files_written = 0, files_removed = 0;
   bool created = false;               // a new branch was made (switch -c)

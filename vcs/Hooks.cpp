@@ -12,6 +12,7 @@
 #include <map>
 
 #include "vcs/Error.h"
+#include "vcs/RepoTransaction.h"
 
 extern char** environ;
 
@@ -89,6 +90,21 @@ std::optional<int> run_hook(const Repository& repo, std::string_view name, const
   if (WIFEXITED(status)) return WEXITSTATUS(status);
   if (WIFSIGNALED(status)) return 128 + WTERMSIG(status);
   return 1;
+}
+
+void run_post_checkout(Repository& repo, const std::optional<objects::ObjectId>& previous,
+                       const std::optional<objects::ObjectId>& now, bool branch_switch,
+                       const std::vector<std::pair<std::string, std::string>>& env) {
+  const std::string zeros(64, '0');
+  HookRun run;
+  run.args = {previous ? previous->hex() : zeros, now ? now->hex() : zeros, branch_switch ? "1" : "0"};
+  run.env = env;
+  run_hook(repo, "post-checkout", run);
+}
+
+std::optional<objects::ObjectId> head_commit(Repository& repo) {
+  RepoTransaction t(repo, false);
+  return t.refs.resolve(kHead);
 }
 
 }  // namespace mvcs::vcs

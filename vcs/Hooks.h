@@ -25,6 +25,7 @@
 #include <utility>
 #include <vector>
 
+#include "objects/ObjectId.h"
 #include "vcs/Repository.h"
 
 namespace mvcs::vcs {
@@ -44,5 +45,14 @@ bool hook_present(const Repository& repo, std::string_view name);
 // exit status (128 + N when killed by signal N). Raises Error(Io) when it cannot be
 // started. Never throws for what the hook itself does.
 std::optional<int> run_hook(const Repository& repo, std::string_view name, const HookRun& run = {});
+
+// post-checkout with git's arguments: the previous and new HEAD ids (64 zeros for none)
+// and 1 for a branch switch or 0 for a checkout of paths. Its status is ignored, as git.
+void run_post_checkout(Repository& repo, const std::optional<objects::ObjectId>& previous,
+                       const std::optional<objects::ObjectId>& now, bool branch_switch,
+                       const std::vector<std::pair<std::string, std::string>>& env = {});
+
+// HEAD's commit now (nullopt: unborn), for callers that pass it to a hook.
+std::optional<objects::ObjectId> head_commit(Repository& repo);
 
 }  // namespace mvcs::vcs
