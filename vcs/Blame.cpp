@@ -3,7 +3,10 @@
 #include <limits>
 #include <unordered_map>
 
+#include "objects/MeshDelta.h"
 #include "objects/MeshRecords.h"
+#include "vcs/FlatTree.h"
+#include "vcs/RenameDetection.h"
 #include "vcs/Error.h"
 #include "vcs/MeshHistory.h"
 #include "vcs/RepoTransaction.h"
@@ -22,35 +25,90 @@ struct Presence {
   uint32_t origin = 0;  // history step that last took the key from zero copies
 };
 
+// The presence of each key, and the commits of the walked history, oldest first.
+struct Walk {
+  std::unordered_map<objects::RecordKey, Presence, KeyHash> present;
+  std::vector<objects::ObjectId> commits;  // per history step
+  std::vector<MeshHistoryStep> last_steps;  // the blamed path's own steps
+};
+
+std::vector<objects::RecordKey> keys_of(const core::Mesh& m, const std::vector<uint32_t>& faces) {
+  std::vector<objects::RecordKey> all = objects::face_keys(m), out;
+  for (uint32_t f : faces) out.push_back(all[f]);
+  return out;
+}
+
+void apply(Walk& w, uint32_t step, const std::vector<objects::RecordKey>& deleted,
+           const std::vector<objects::RecordKey>& added, bool fresh) {
+  // A version whose every face is new shares nothing with what came before (this is also
+  // how a path that was deleted and made again starts over).
+  if (fresh) w.present.clear();
+  for (const auto& k : deleted) {
+    auto it = w.present.find(k);
+    if (it != w.present.end() && --it->second.copies == 0) w.present.erase(it);
+  }
+  for (const auto& k : added) {
+    Presence& p = w.present[k];
+    if (p.copies++ == 0) p.origin = step;
+  }
+}
+
+// Walks `path`'s history up to `revision`; when its first version was a rename of
+// another mesh (vcs/RenameDetection.h), that mesh's history first, then the step between
+// the two versions computed from the meshes.
+void walk(Repository& repo, const std::string& path, const std::string& revision, Walk& w, int depth) {
+  std::vector<MeshHistoryStep> steps = mesh_history(repo, path, revision);
+  std::shared_ptr<const core::Mesh> renamed_from;
+  if (depth < 32) {
+    std::optional<std::string> source;
+    std::optional<objects::ObjectId> parent_commit;
+    {
+      RepoTransaction t(repo, false);
+      objects::Commit c = t.store.commit(steps[0].commit);
+      if (!c.parents.empty()) {
+        FlatTree before = read_commit_files(t.store, c.parents[0]);
+        source = rename_source(t.chain, before, read_flat_tree(t.store, c.tree), path);
+        if (source && before.at(*source).kind == objects::EntryKind::Mesh) {
+          parent_commit = c.parents[0];
+          renamed_from = t.chain.load(before.at(*source).id);
+        }
+      }
+    }
+    if (renamed_from) walk(repo, *source, parent_commit->hex(), w, depth + 1);
+  }
+  RepoTransaction t(repo, false);
+  for (size_t s = 0; s < steps.size(); ++s) {
+    const MeshHistoryStep& step = steps[s];
+    uint32_t index = uint32_t(w.commits.size());
+    w.commits.push_back(step.commit);
+    if (s == 0 && renamed_from) {
+      auto mesh = t.chain.load(step.delta);
+      objects::MeshDelta d = objects::compute_delta(renamed_from.get(), *mesh, std::nullopt, 0);
+      apply(w, index, keys_of(*renamed_from, objects::deleted_faces(d)), keys_of(*mesh, objects::added_faces(d)),
+            d.faces_added == mesh->face_count());
+    } else {
+      apply(w, index, step.deleted.keys, step.added.keys, step.added.size() == step.faces);
+    }
+  }
+  w.last_steps = std::move(steps);
+}
+
 }  // namespace
 
 Blame blame(Repository& repo, const std::string& path, const std::string& revision) {
-  std::vector<MeshHistoryStep> steps = mesh_history(repo, path, revision);
-  std::unordered_map<objects::RecordKey, Presence, KeyHash> present;
-  for (size_t s = 0; s < steps.size(); ++s) {
-    const MeshHistoryStep& step = steps[s];
-    // A version whose every face is new shares nothing with what came before (this is
-    // also how a path that was deleted and made again starts over).
-    if (step.added.size() == step.faces) present.clear();
-    for (const auto& k : step.deleted.keys) {
-      auto it = present.find(k);
-      if (it != present.end() && --it->second.copies == 0) present.erase(it);
-    }
-    for (const auto& k : step.added.keys) {
-      Presence& p = present[k];
-      if (p.copies++ == 0) p.origin = uint32_t(s);
-    }
-  }
-
+  Walk w;
+  walk(repo, path, revision, w, 0);
+  const std::vector<MeshHistoryStep>& steps = w.last_steps;
+  auto& present = w.present;
   Blame b;
   b.path = path;
-  b.history_steps = steps.size();
+  b.history_steps = w.commits.size();
   RepoTransaction t(repo, false);
   b.revision = resolve_commit(t.store, t.refs, revision);  // REV itself, which may not change the path
   b.mesh = t.chain.load(steps.back().delta);
   const core::Mesh& m = *b.mesh;
   std::vector<objects::RecordKey> keys = objects::face_keys(m);
-  std::vector<int64_t> commit_of_step(steps.size(), -1);
+  std::vector<int64_t> commit_of_step(w.commits.size(), -1);
   std::vector<uint32_t> owner(keys.size());
   for (size_t f = 0; f < keys.size(); ++f) {
     auto it = present.find(keys[f]);
@@ -60,11 +118,11 @@ Blame blame(Repository& repo, const std::string& path, const std::string& revisi
     owner[f] = it->second.origin;
     commit_of_step[owner[f]] = 0;
   }
-  for (size_t s = 0; s < steps.size(); ++s) {
+  for (size_t s = 0; s < w.commits.size(); ++s) {
     if (commit_of_step[s] < 0) continue;
     commit_of_step[s] = int64_t(b.commits.size());
     BlameCommit c;
-    c.id = steps[s].commit;
+    c.id = w.commits[s];
     c.commit = t.store.commit(c.id);
     c.step = s;
     c.min = {std::numeric_limits<double>::infinity(), std::numeric_limits<double>::infinity(),

@@ -6,7 +6,9 @@
 // along first-parent history (vcs/MeshHistory.h), oldest first, counting each key's
 // copies: a commit that takes a key from zero copies to some becomes its origin; one that
 // removes its last copy forgets it. Nothing is diffed or matched. Identical duplicate
-// faces share one origin. Renames are not followed: history starts where the path did.
+// faces share one origin. Renames are followed (vcs/RenameDetection.h): when the path's
+// first version renamed another mesh, that mesh's history comes first, and the step
+// between the two versions is computed from the two meshes.
 #pragma once
 
 #include <array>
@@ -24,7 +26,7 @@ namespace mvcs::vcs {
 struct BlameCommit {
   objects::ObjectId id;
   objects::Commit commit;
-  size_t step = 0;   // position among the path's changing commits (0: the one that created it)
+  size_t step = 0;   // position among the changing commits walked (0: the oldest)
   size_t faces = 0;  // faces of the blamed version it added
   std::array<double, 3> min{}, max{};  // bounding box of those faces' corners (input units)
 };
@@ -35,7 +37,7 @@ struct Blame {
   std::shared_ptr<const core::Mesh> mesh;     // the mesh at `revision`
   std::vector<uint32_t> face_commit;          // per face of `mesh`: index into `commits`
   std::vector<BlameCommit> commits;           // the commits that own faces, oldest first
-  size_t history_steps = 0;                   // commits that changed the path
+  size_t history_steps = 0;                   // commits that changed the path (or its older names)
 };
 
 // Raises Error(BadRevision) for a bad REV, Error(NotFound) when PATH is no mesh at REV.

@@ -100,6 +100,24 @@ TEST_F(BlameCli, ImageColoursFacesByAgeWithALegend) {
   EXPECT_FALSE(h.exists("x.png"));
 }
 
+TEST_F(BlameCli, FollowsRenames) {
+  std::string before = h.must({"blame", "--json", "ship.obj"}).out;
+  h.must({"mv", "ship.obj", "boat.obj"});
+  h.must({"commit", "-q", "-m", "rename"});
+  // The rename changed no face: every face keeps its commit.
+  EXPECT_EQ(h.must({"blame", "--json", "boat.obj"}).out, before);
+  // Renamed and edited in one go (rm + add): faces carried over keep their commits too.
+  h.must({"rm", "-q", "boat.obj"});
+  h.copy_in(snap(300), "hull.obj");
+  h.must({"add", "hull.obj"});
+  h.must({"commit", "-q", "-m", "hull"});
+  Json hull = h.json_of({"blame", "--json", "hull.obj"});
+  std::set<std::string> owners;
+  for (const auto& f : hull["faces"].items()) owners.insert(f["commit"].str());
+  EXPECT_GT(owners.size(), 1u);
+  EXPECT_TRUE(owners.count(ids[1]) || owners.count(ids[2])) << "older commits still own faces";
+}
+
 TEST_F(BlameCli, ErrorsAreClear) {
   CliResult r = h.run({"blame", "nope.obj"});
   EXPECT_EQ(r.exit, kExitError);
