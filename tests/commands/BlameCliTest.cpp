@@ -100,7 +100,7 @@ TEST_F(BlameCli, ImageColoursFacesByAgeWithALegend) {
   EXPECT_FALSE(h.exists("x.png"));
 }
 
-TEST_F(BlameCli, FollowsRenames) {
+TEST_F(BlameCli, FollowsRenamesAndReportsErrorsClearly) {
   std::string before = h.must({"blame", "--json", "ship.obj"}).out;
   h.must({"mv", "ship.obj", "boat.obj"});
   h.must({"commit", "-q", "-m", "rename"});
@@ -116,14 +116,12 @@ TEST_F(BlameCli, FollowsRenames) {
   for (const auto& f : hull["faces"].items()) owners.insert(f["commit"].str());
   EXPECT_GT(owners.size(), 1u);
   EXPECT_TRUE(owners.count(ids[1]) || owners.count(ids[2])) << "older commits still own faces";
-}
-
-TEST_F(BlameCli, ErrorsAreClear) {
-  CliResult r = h.run({"blame", "nope.obj"});
-  EXPECT_EQ(r.exit, kExitError);
-  EXPECT_TRUE(contains(r.err, "nope.obj")) << r.err;
-  r = h.run({"blame", "ship.obj", "nosuchrev"});
-  EXPECT_EQ(r.exit, kExitError);
+  // Errors are clear.
+  CliResult bad = h.run({"blame", "nope.obj"});
+  EXPECT_EQ(bad.exit, kExitError);
+  EXPECT_TRUE(contains(bad.err, "nope.obj")) << bad.err;
+  bad = h.run({"blame", "ship.obj", "nosuchrev"});
+  EXPECT_EQ(bad.exit, kExitError);
   EXPECT_EQ(h.must({"blame", "--help"}).exit, 0);
 }
 

@@ -65,7 +65,9 @@ std::vector<std::pair<int, objects::ObjectId>>* BoxshipBlame::committed_ = nullp
 
 void BoxshipBlame::RepositoryAdd() { add(*repo_, {"ship.obj"}); }
 
-TEST_F(BoxshipBlame, EachFaceOwnedByTheCommitThatLastAddedItExactly) {
+TEST_F(BoxshipBlame, FacesOlderRevisionsColoursAndErrors) {
+  {
+  SCOPED_TRACE("each face is owned by the commit that last added it exactly");
   ASSERT_GT(committed_->size(), 200u);  // most of the 307 snapshots change the mesh
   Blame b = blame(*repo_, "ship.obj");
   EXPECT_EQ(b.history_steps, committed_->size());
@@ -96,18 +98,18 @@ TEST_F(BoxshipBlame, EachFaceOwnedByTheCommitThatLastAddedItExactly) {
   }
   EXPECT_EQ(total, last.face_count());
   EXPECT_GT(b.commits.size(), 3u) << "a 307-step workflow has faces from many commits";
-}
-
-TEST_F(BoxshipBlame, AnOlderRevisionBlamesItsOwnVersion) {
+  }
+  {
+  SCOPED_TRACE("an older revision blames its own version");
   size_t k = committed_->size() / 2;
   Blame b = blame(*repo_, "ship.obj", (*committed_)[k].second.hex());
   EXPECT_EQ(b.revision, (*committed_)[k].second);
   EXPECT_EQ(b.history_steps, k + 1);
   EXPECT_EQ(*b.mesh, test::load_mesh(test::boxship((*committed_)[k].first)));
   for (const auto& c : b.commits) EXPECT_LE(c.step, k);
-}
-
-TEST_F(BoxshipBlame, ColoursFollowAgeAndTheLegendBinsManyCommits) {
+  }
+  {
+  SCOPED_TRACE("colours follow age, the legend bins many commits");
   Blame b = blame(*repo_, "ship.obj");
   BlameColors few = blame_colors(b, b.commits.size());
   EXPECT_EQ(few.legend.size(), b.commits.size());
@@ -121,9 +123,9 @@ TEST_F(BoxshipBlame, ColoursFollowAgeAndTheLegendBinsManyCommits) {
     ASSERT_TRUE(found);
   }
   EXPECT_FALSE(binned.legend.front().color == binned.legend.back().color);
-}
-
-TEST_F(BoxshipBlame, UnknownPathsAndRevisionsAreErrors) {
+  }
+  {
+  SCOPED_TRACE("unknown paths and revisions are errors");
   try {
     blame(*repo_, "nope.obj");
     FAIL();
@@ -135,6 +137,7 @@ TEST_F(BoxshipBlame, UnknownPathsAndRevisionsAreErrors) {
     FAIL();
   } catch (const Error& e) {
     EXPECT_EQ(e.code(), ErrorCode::BadRevision);
+  }
   }
 }
 
