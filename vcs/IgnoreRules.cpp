@@ -148,9 +148,11 @@ bool IgnoreRules::ignored(std::string_view path, bool is_dir) const {
   return decide(path, is_dir) == 1;
 }
 
-IgnoreRules IgnoreRules::load(const fs::path& work_tree) {
+IgnoreRules IgnoreRules::load(const fs::path& work_tree) { return load(work_tree, list_work_files(work_tree)); }
+
+IgnoreRules IgnoreRules::load(const fs::path& work_tree, const std::vector<std::string>& listing) {
   std::vector<std::string> files;
-  for (const std::string& f : list_work_files(work_tree))
+  for (const std::string& f : listing)
     if (fs::path(f).filename() == kIgnoreFileName) files.push_back(f);
   // Shallower first: a deeper file's patterns win over those above it.
   std::stable_sort(files.begin(), files.end(), [](const std::string& a, const std::string& b) {

@@ -32,6 +32,8 @@ class IgnoreRules {
   // Every .mvcsignore in the work tree (not following symbolic links; none under .mvcs).
   // Unreadable files are skipped.
   static IgnoreRules load(const std::filesystem::path& work_tree);
+  // The same from a listing of the work tree's files already made (list_work_files).
+  static IgnoreRules load(const std::filesystem::path& work_tree, const std::vector<std::string>& files);
 
   // Adds the patterns of the .mvcsignore file in repo directory `base` ("" = the root).
   // Add shallower files before deeper ones.

@@ -91,8 +91,9 @@ Status status(Repository& repo, Progress* progress) {
     }
     s.unstaged.push_back(std::move(c));
   }
-  IgnoreRules ignore = IgnoreRules::load(repo.work_tree());
-  for (const std::string& f : list_work_files(repo.work_tree()))
+  std::vector<std::string> listing = list_work_files(repo.work_tree());
+  IgnoreRules ignore = IgnoreRules::load(repo.work_tree(), listing);
+  for (const std::string& f : listing)
     if (!index.count(f) && !ignore.ignored(f)) s.untracked.push_back(f);
   tx.reset();
   try {
