@@ -25,9 +25,11 @@ int cmd_reset(Args& a) {
     if (int(soft) + int(mixed) + int(hard) > 1) throw vcs::Error(vcs::ErrorCode::BadInput, "choose one of --soft, --mixed, --hard");
     std::vector<std::string> paths = a.after_dashdash;
     std::optional<std::string> rev;
+    // Without "--", a first word that names no commit but a path is a path (git's rule).
+    bool first_is_path = !positional.empty() && a.after_dashdash.empty() && !vcs::names_commit(repo, positional[0]);
     if (!positional.empty()) {
-      rev = positional[0];
-      paths.insert(paths.begin(), positional.begin() + 1, positional.end());
+      if (!first_is_path) rev = positional[0];
+      paths.insert(paths.begin(), positional.begin() + (first_is_path ? 0 : 1), positional.end());
     }
     if (!paths.empty()) {
       if (soft || hard) throw vcs::Error(vcs::ErrorCode::BadInput, "cannot do a soft or hard reset with paths");

@@ -77,6 +77,17 @@ ResetResult reset(Repository& repo, const std::string& rev, ResetMode mode, Prog
   return r;
 }
 
+bool names_commit(Repository& repo, const std::string& rev) {
+  RepoTransaction t(repo, false);
+  try {
+    resolve_commit(t.store, t.refs, rev);
+    return true;
+  } catch (const Error& e) {
+    if (e.code() != ErrorCode::BadRevision) throw;
+    return false;
+  }
+}
+
 std::vector<std::string> reset_paths(Repository& repo, const std::optional<std::string>& rev,
                                      const std::vector<std::string>& paths) {
   RestoreOptions o;

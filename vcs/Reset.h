@@ -38,6 +38,9 @@ ResetResult reset(Repository& repo, const std::string& rev, ResetMode mode, Prog
 void reset_index_and_work(Repository& repo, RepoTransaction& t, const FlatTree& target, bool hard,
                           ResetResult& counts, Progress* progress = nullptr);
 
+// Whether `rev` names a commit (for telling `reset REV` from `reset PATH`, as git does).
+bool names_commit(Repository& repo, const std::string& rev);
+
 // Resets the index entries of `paths` (repo paths: files or directories) to REV's
 // (nullopt: HEAD, which may be unborn: then the paths are unstaged). Returns them.
 // Raises Error(NotFound) for a path that matches nothing in REV or the index.

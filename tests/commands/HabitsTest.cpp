@@ -135,6 +135,10 @@ TEST_F(Habits, ResetPathsUnstagesOrTakesTheRevisionsEntry) {
   EXPECT_EQ(s["unstaged"].size(), 1u);
   EXPECT_EQ(s["untracked"].size(), 1u);
   expect_file_is("ship.obj", 250);
+  // `reset PATH` without "--": the same, as in git.
+  h.must({"add", "ship.obj"});
+  h.must({"reset", "-q", "ship.obj"});
+  EXPECT_EQ(h.status_json()["staged"].size(), 0u);
   // `reset REV -- PATH`: the index takes v1's entry; HEAD stays.
   h.must({"reset", "-q", ids[2], "--", "ship.obj"});
   EXPECT_EQ(h.commit_ids()[0], ids[0]);
