@@ -62,3 +62,7 @@ foreach(src ${MVCS_BENCH_SOURCES})
   target_link_libraries(${name} PRIVATE mvcs_vcs)
   target_compile_definitions(${name} PRIVATE MVCS_SHARED_DIR="${CMAKE_SOURCE_DIR}/../shared")
 endforeach()
+
+# Issue 6: steps.jsonl (import-sequence) is read with nlohmann/json (docs/dependencies.md).
+find_package(nlohmann_json 3 REQUIRED)
+target_link_libraries(mvcs_vcs PUBLIC nlohmann_json::nlohmann_json)

@@ -22,5 +22,7 @@ int cmd_fsck(Args& a);
 int cmd_gc(Args& a);
 int cmd_cat_object(Args& a);
 int cmd_config(Args& a);
+int cmd_summarize(Args& a);
+int cmd_import_sequence(Args& a);
 
 }  // namespace mvcs::commands

@@ -30,6 +30,8 @@ constexpr CommandInfo kCommands[] = {
     {"gc", mvcs::commands::cmd_gc, "Drop unreachable objects, refresh keyframes, compact"},
     {"cat-object", mvcs::commands::cmd_cat_object, "Print a stored object (plumbing)"},
     {"config", mvcs::commands::cmd_config, "Get and set options"},
+    {"summarize", mvcs::commands::cmd_summarize, "Summarize a mesh's history as steps (3DFlow) or its operations (MeshFlow)"},
+    {"import-sequence", mvcs::commands::cmd_import_sequence, "Commit a recorded modelling session (steps.jsonl)"},
 };
 
 void usage(FILE* out) {

@@ -1,0 +1,33 @@
+#include <iostream>
+
+#include "commands/Commands.h"
+#include "commands/Identity.h"
+#include "commands/UserPaths.h"
+#include "vcs/ImportSequence.h"
+
+namespace mvcs::commands {
+
+int cmd_import_sequence(Args& a) {
+  CLI::App app{"Commit a recorded modelling session (DIR/steps.jsonl and its snapshots): one commit per "
+               "step that changes the mesh, carrying the operations since the previous one.",
+               "import-sequence"};
+  std::string dir, path;
+  bool quiet = false;
+  app.add_option("dir", dir, "The session's folder")->required();
+  app.add_option("--path", path, "Repo path of the mesh (default: the folder's name with the snapshots' extension)");
+  add_quiet(app, quiet);
+  return run_command(app, a, [&] {
+    auto repo = open_here();
+    vcs::ImportOptions o;
+    o.dir = dir;
+    if (!path.empty()) o.path = repo_paths(repo, {path})[0];
+    o.author = o.committer = current_identity(repo);
+    auto r = vcs::import_sequence(repo, o);
+    if (!quiet)
+      std::cout << "imported " << r.operations << " operations into " << r.commits.size() << " commits of "
+                << r.path << " (" << r.mesh_commits << " change the mesh)\n";
+    return kOk;
+  });
+}
+
+}  // namespace mvcs::commands
