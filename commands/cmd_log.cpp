@@ -7,6 +7,7 @@
 #include "vcs/Branches.h"
 #include "vcs/Error.h"
 #include "vcs/Log.h"
+#include "commands/SummaryLog.h"
 
 namespace mvcs::commands {
 
@@ -23,12 +24,18 @@ int cmd_log(Args& a) {
   app.add_flag("--stat", stat, "Per path, faces replaced or added and removed (by exact identity)");
   app.add_flag("--first-parent", o.first_parent, "Follow only the first parent of merges");
   app.add_flag("--json", json, "Print the machine-readable form (docs/json.md)");
+  std::string summarize, touching;
+  app.add_option("--summarize", summarize, "Show the path's history as N steps (3DFlow; default 8)")->expected(0, 1);
+  app.add_option("--touching", touching, "Only commits (or steps) changing faces within R of X,Y,Z: X,Y,Z[:R]");
   add_quiet(app, quiet);
   return run_command(app, a, [&] {
     auto repo = open_here();
     o.revision = rev;
     if (a.after_dashdash.size() > 1) throw vcs::Error(vcs::ErrorCode::BadInput, "log takes one path after --");
     if (!a.after_dashdash.empty()) o.path = repo_paths(repo, a.after_dashdash)[0];
+    if (app.count("--summarize") || !touching.empty())
+      return summarized_log(repo, rev, o.path.value_or(""), app.count("--summarize") ? std::optional(summary_steps(summarize)) : std::nullopt,
+                            touching, quiet);
     o.with_changes = stat || json;
     auto entries = vcs::log(repo, o);
     if (json) {

@@ -5,6 +5,7 @@
 // index i of every level refers to commits[i]. The result owns everything it refers to.
 #pragma once
 
+#include <array>
 #include <string>
 #include <vector>
 
@@ -28,7 +29,21 @@ struct PathSummary {
   // The steps of the level with `steps` steps (clamped to 1..commits).
   std::vector<std::vector<uint32_t>> level(size_t steps) const;
   core::depgraph::StepStats stats(const std::vector<uint32_t>& step) const;
+
+  // Spatial filtering (ch. 2.5, 3.5): whether the step adds or deletes a face within
+  // `radius` of `point` (input units; the faces the merged step changes, after cancels).
+  bool touches(const std::vector<uint32_t>& step, const std::array<double, 3>& point, double radius) const;
+  // The radius `--touching X,Y,Z` uses when none is given: 5% of the diagonal of the
+  // bounding box of every face in the history.
+  double default_radius() const;
 };
+
+// The history's deltas and faces without the summary (`summary` stays empty).
+PathSummary path_deltas(Repository& repo, const std::string& path, const std::string& revision = "HEAD");
+
+// The one mesh path of `revision`'s tree, for commands whose path may be left out.
+// Raises Error(BadInput) when there is none or more than one.
+std::string only_mesh_path(Repository& repo, const std::string& revision = "HEAD");
 
 // Raises Error(BadRevision) for a bad revision, Error(NotFound) if the path never was a
 // mesh in that history.

@@ -107,6 +107,16 @@ double point_triangle_distance2(const Point& p, const Triangle& t) {
   return dist2(p, x);
 }
 
+double face_point_distance(const DeltaFaces& faces, size_t f, const Point& p) {
+  uint32_t b = faces.offsets[f], e = faces.offsets[f + 1];
+  if (b == e) return INFINITY;
+  if (e - b < 3) return std::sqrt(point_triangle_distance2(p, {faces.corners[b], faces.corners[e - 1], faces.corners[e - 1]}));
+  double best = INFINITY;
+  for (uint32_t c = b + 1; c + 1 < e; ++c)
+    best = std::min(best, point_triangle_distance2(p, {faces.corners[b], faces.corners[c], faces.corners[c + 1]}));
+  return std::sqrt(best);
+}
+
 double triangle_distance(const Triangle& a, const Triangle& b) {
   for (int i = 0; i < 3; ++i) {
     if (segment_crosses(a[i], a[(i + 1) % 3], b)) return 0;

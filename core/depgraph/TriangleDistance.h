@@ -4,6 +4,9 @@
 #pragma once
 
 #include <array>
+#include <cstddef>
+
+#include "core/depgraph/Delta.h"
 
 namespace mvcs::core::depgraph {
 
@@ -14,5 +17,9 @@ double triangle_distance(const Triangle& a, const Triangle& b);
 
 // Squared distance from p to triangle t.
 double point_triangle_distance2(const Point& p, const Triangle& t);
+
+// Distance from p to face f of a face list (its fan triangles; points and segments for
+// faces of one or two corners), input units.
+double face_point_distance(const DeltaFaces& faces, size_t f, const Point& p);
 
 }  // namespace mvcs::core::depgraph

@@ -1,0 +1,97 @@
+#include "commands/SummaryLog.h"
+
+#include <cmath>
+#include <iostream>
+#include <sstream>
+
+#include "commands/CommandRunner.h"
+#include "commands/SummaryFormat.h"
+#include "vcs/Error.h"
+#include "vcs/PathSummary.h"
+
+namespace mvcs::commands {
+
+namespace {
+
+struct Touch {
+  std::array<double, 3> point{};
+  std::optional<double> radius;
+};
+
+Touch parse_touching(const std::string& text) {
+  Touch t;
+  std::string pt = text, r;
+  if (auto colon = text.find(':'); colon != std::string::npos) {
+    pt = text.substr(0, colon);
+    r = text.substr(colon + 1);
+  }
+  auto bad = [&] { return vcs::Error(vcs::ErrorCode::BadInput, "--touching wants X,Y,Z[:R], not '" + text + "'"); };
+  auto number = [&](const std::string& s) {
+    size_t used = 0;
+    double v;
+    try {
+      v = std::stod(s, &used);
+    } catch (const std::exception&) {
+      throw bad();
+    }
+    if (used != s.size() || !std::isfinite(v)) throw bad();
+    return v;
+  };
+  std::stringstream in(pt);
+  std::string part;
+  int k = 0;
+  while (std::getline(in, part, ',')) {
+    if (k == 3) throw bad();
+    t.point[size_t(k++)] = number(part);
+  }
+  if (k != 3) throw bad();
+  if (!r.empty()) {
+    t.radius = number(r);
+    if (*t.radius < 0) throw bad();
+  }
+  return t;
+}
+
+}  // namespace
+
+size_t summary_steps(const std::string& text) {
+  if (text.empty()) return kDefaultSummarySteps;
+  size_t used = 0;
+  unsigned long long v = 0;
+  try {
+    v = std::stoull(text, &used);
+  } catch (const std::exception&) {
+    used = 0;
+  }
+  if (used != text.size() || v == 0 || text[0] == '-')
+    throw vcs::Error(vcs::ErrorCode::BadInput, "--summarize wants a step count of at least 1, not '" + text + "'");
+  return size_t(v);
+}
+
+int summarized_log(vcs::Repository& repo, const std::string& revision, const std::string& path_in,
+                   std::optional<size_t> steps, const std::string& touching, bool quiet) {
+  std::string path = path_in.empty() ? vcs::only_mesh_path(repo, revision) : path_in;
+  std::optional<Touch> touch;
+  if (!touching.empty()) touch = parse_touching(touching);
+  if (steps && *steps == 0) throw vcs::Error(vcs::ErrorCode::BadInput, "--summarize wants at least 1 step");
+  vcs::PathSummary s = steps ? vcs::summarize_path(repo, path, revision) : vcs::path_deltas(repo, path, revision);
+  double radius = touch ? touch->radius.value_or(s.default_radius()) : 0;
+  std::vector<std::vector<uint32_t>> shown;
+  if (steps) {
+    for (auto& step : s.level(*steps))
+      if (!touch || s.touches(step, touch->point, radius)) shown.push_back(std::move(step));
+  } else {
+    for (uint32_t i = uint32_t(s.commits.size()); i-- > 0;)  // newest first, as log
+      if (s.touches({i}, touch->point, radius)) shown.push_back({i});
+  }
+  if (quiet) return kOk;
+  if (steps) {
+    print_summary(std::cout, s, shown);
+  } else {
+    for (const auto& step : shown)
+      std::cout << s.commits[step[0]].short_hex() << " " << s.subjects[step[0]] << "\n";
+  }
+  return kOk;
+}
+
+}  // namespace mvcs::commands

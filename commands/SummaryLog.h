@@ -1,0 +1,24 @@
+// `mvcs log --summarize[=N]` and `mvcs log --touching X,Y,Z[:R]` (issue 6): the history
+// of one mesh path as 3DFlow steps, or only the commits (or steps) that change faces
+// near a point.
+#pragma once
+
+#include <optional>
+#include <string>
+
+#include "vcs/Repository.h"
+
+namespace mvcs::commands {
+
+inline constexpr size_t kDefaultSummarySteps = 8;
+
+// The N of --summarize[=N]: kDefaultSummarySteps for "", else a count of at least 1
+// (Error(BadInput) otherwise).
+size_t summary_steps(const std::string& text);
+
+// `path` "" means the revision's only mesh. `steps` nullopt: plain log of the touching
+// commits. Returns the exit code.
+int summarized_log(vcs::Repository& repo, const std::string& revision, const std::string& path,
+                   std::optional<size_t> steps, const std::string& touching, bool quiet);
+
+}  // namespace mvcs::commands
