@@ -407,9 +407,12 @@ class Contractor {
     void init() {}
     size_t size() const { return 0; }
     bool full() const { return true; }
-    bool addPoint(double, uint32_t i) {
+    bool addPoint(double d2, uint32_t i) {
       uint32_t g = leaf->faces[i];
       if (self->dead_[g]) return true;
+      // Centroids this far apart bound the faces' distance from below.
+      if (std::sqrt(d2) - self->geo_.radius[f] - self->geo_.radius[g] >= best->d) return true;
+      if (box_distance(self->geo_.box[f], self->geo_.box[g]) >= best->d) return true;
       if (g == f) {
         best->d = 0;
         best->wa = best->wb = f;

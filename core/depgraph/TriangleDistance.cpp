@@ -118,7 +118,14 @@ double face_point_distance(const DeltaFaces& faces, size_t f, const Point& p) {
 }
 
 double triangle_distance(const Triangle& a, const Triangle& b) {
-  for (int i = 0; i < 3; ++i) {
+  // Only triangles whose boxes overlap can cross.
+  bool overlap = true;
+  for (int k = 0; k < 3 && overlap; ++k) {
+    double alo = std::min({a[0][k], a[1][k], a[2][k]}), ahi = std::max({a[0][k], a[1][k], a[2][k]});
+    double blo = std::min({b[0][k], b[1][k], b[2][k]}), bhi = std::max({b[0][k], b[1][k], b[2][k]});
+    overlap = alo <= bhi && blo <= ahi;
+  }
+  for (int i = 0; i < 3 && overlap; ++i) {
     if (segment_crosses(a[i], a[(i + 1) % 3], b)) return 0;
     if (segment_crosses(b[i], b[(i + 1) % 3], a)) return 0;
   }
