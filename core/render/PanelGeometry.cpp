@@ -11,6 +11,8 @@ namespace {
 // Brightness of a face lit by one directional light from either side, over an ambient
 // floor high enough that faces edge-on to the light still show their colour.
 constexpr double kAmbient = 0.32, kDiffuse = 0.68;
+// Float range with room for the view rotation and the centring: |x| <= 1e30 stays finite.
+constexpr double kFar = 1e30;
 
 bool face_drawable(const Mesh& m, size_t f, const std::vector<std::uint8_t>& finite) {
   uint32_t b = m.face_offsets[f], e = m.face_offsets[f + 1];
@@ -38,12 +40,34 @@ PanelGeometry build_faces(const Panel& panel, const ViewBasis& basis, const std:
                       " vertex colours for " + std::to_string(nv) + " vertices");
 
   const double* p = m.positions.data();
+  // Drawing is in floats: a coordinate beyond kFar (NaN and Inf included) could not be
+  // placed, and is skipped with its faces.
   g.vertex_finite.assign(nv, 0);
   for (size_t v = 0; v < nv; ++v)
-    g.vertex_finite[v] = std::isfinite(p[3 * v]) && std::isfinite(p[3 * v + 1]) && std::isfinite(p[3 * v + 2]);
+    g.vertex_finite[v] = std::abs(p[3 * v]) <= kFar && std::abs(p[3 * v + 1]) <= kFar && std::abs(p[3 * v + 2]) <= kFar;
 
   // Bounds in mesh coordinates of the corners of drawable faces, for the reference point.
   double lo[3] = {INFINITY, INFINITY, INFINITY}, hi[3] = {-INFINITY, -INFINITY, -INFINITY};
+  for (size_t f = 0; f < nf; ++f) {
+    if (!face_drawable(m, f, g.vertex_finite)) continue;
+    for (uint32_t c = m.face_offsets[f]; c < m.face_offsets[f + 1]; ++c)
+      for (int k = 0; k < 3; ++k) {
+        lo[k] = std::min(lo[k], p[3 * size_t(m.corner_vertices[c]) + k]);
+        hi[k] = std::max(hi[k], p[3 * size_t(m.corner_vertices[c]) + k]);
+      }
+  }
+  if (!(lo[0] <= hi[0])) return g;  // nothing drawable
+  double centre[3] = {(lo[0] + hi[0]) / 2, (lo[1] + hi[1]) / 2, (lo[2] + hi[2]) / 2};
+
+  g.vertex_xyz.assign(3 * nv, 0.0f);
+  for (size_t v = 0; v < nv; ++v) {
+    if (!g.vertex_finite[v]) continue;
+    double d[3] = {p[3 * v] - centre[0], p[3 * v + 1] - centre[1], p[3 * v + 2] - centre[2]};
+    g.vertex_xyz[3 * v] = float(dot(basis.right, d));
+    g.vertex_xyz[3 * v + 1] = float(dot(basis.up, d));
+    g.vertex_xyz[3 * v + 2] = float(dot(basis.back, d));
+  }
+
   size_t triangles = 0;
   std::vector<std::uint8_t> used(nv, 0);
   for (size_t f = 0; f < nf; ++f) {
@@ -52,33 +76,18 @@ PanelGeometry build_faces(const Panel& panel, const ViewBasis& basis, const std:
     triangles += m.face_size(f) - 2;
     for (uint32_t c = m.face_offsets[f]; c < m.face_offsets[f + 1]; ++c) used[m.corner_vertices[c]] = 1;
   }
-  for (size_t v = 0; v < nv; ++v)
-    if (used[v])
-      for (int k = 0; k < 3; ++k) {
-        lo[k] = std::min(lo[k], p[3 * v + k]);
-        hi[k] = std::max(hi[k], p[3 * v + k]);
-      }
   if (g.drawn_faces == 0) return g;
-  double centre[3] = {(lo[0] + hi[0]) / 2, (lo[1] + hi[1]) / 2, (lo[2] + hi[2]) / 2};
-
-  g.vertex_xyz.assign(3 * nv, 0.0f);
   g.box.empty = false;
   for (int k = 0; k < 3; ++k) {
     g.box.min[k] = INFINITY;
     g.box.max[k] = -INFINITY;
   }
-  for (size_t v = 0; v < nv; ++v) {
-    if (!g.vertex_finite[v]) continue;
-    double d[3] = {p[3 * v] - centre[0], p[3 * v + 1] - centre[1], p[3 * v + 2] - centre[2]};
-    double view[3] = {dot(basis.right, d), dot(basis.up, d), dot(basis.back, d)};
-    for (int k = 0; k < 3; ++k) {
-      g.vertex_xyz[3 * v + k] = float(view[k]);
-      if (used[v]) {
-        g.box.min[k] = std::min(g.box.min[k], view[k]);
-        g.box.max[k] = std::max(g.box.max[k], view[k]);
+  for (size_t v = 0; v < nv; ++v)
+    if (used[v])
+      for (int k = 0; k < 3; ++k) {
+        g.box.min[k] = std::min<double>(g.box.min[k], g.vertex_xyz[3 * v + k]);
+        g.box.max[k] = std::max<double>(g.box.max[k], g.vertex_xyz[3 * v + k]);
       }
-    }
-  }
 
   g.triangle_xyz.resize(triangles * 9);
   g.triangle_rgba.resize(triangles * 12);

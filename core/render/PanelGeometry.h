@@ -4,8 +4,9 @@
 // View coordinates: x along the view's right axis, y along up, z towards the viewer, in
 // mesh units, relative to the panel's reference point (its finite bounding box centre)
 // so that float keeps the precision the doubles had. Faces with fewer than three
-// corners or any non-finite corner are skipped and excluded from the bounds; polylines
-// are ignored. Polygons are fans from their first corner.
+// corners or any corner that is not finite or beyond 1e30 (float range) are skipped and
+// excluded from the bounds; polylines are ignored. Polygons are fans from their first
+// corner.
 #pragma once
 
 #include <cstdint>

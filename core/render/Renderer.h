@@ -6,6 +6,13 @@
 // shaded (one normal per face, from its polygon's Newell normal, so quads and n-gons
 // shade as one flat polygon) and their edges are drawn on top.
 //
+// What is drawn: faces of three or more corners, as fans; back faces lit like front
+// faces (meshes have holes and mixed orientation). Faces with a corner that is NaN, Inf
+// or beyond 1e30 are skipped and left out of the framing; polylines are ignored. Edges
+// fade out where the typical polygon side is only a few pixels on screen (a dense mesh
+// would otherwise turn the colour of its wireframe). Captions and legend labels use a
+// built-in 5x8 bitmap font, doubled unless the image is under 320 pixels.
+//
 // Errors: render() throws RenderError when no OSMesa context can be made or a panel's
 // colour arrays do not match its mesh. It never prints. It is safe to call from several
 // threads; each call makes and destroys its own context.

@@ -373,6 +373,13 @@ TEST(Renderer, DegenerateFacesDoNotBreakTheRender) {
   }
   Image front = render({Panel{&m, {}, {}, ""}}, {}, small_options(View::front));
   EXPECT_FALSE(content_box(front).empty());
+  // Coordinates far beyond what a float can place are skipped like NaN.
+  Mesh huge = make_mesh({-1e308, 0, 0, 1e308, 0, 0, 0, 1e308, 0, 0, 0, 0, 1, 0, 0, 0, 1, 0},
+                        {{0, 1, 2}, {3, 4, 5}});
+  Mesh plain = make_mesh({0, 0, 0, 1, 0, 0, 0, 1, 0}, {{0, 1, 2}});
+  for (View v : {View::front, View::iso})
+    EXPECT_EQ(render({Panel{&huge, {}, {}, ""}}, {}, small_options(v)).rgba,
+              render({Panel{&plain, {}, {}, ""}}, {}, small_options(v)).rgba);
 }
 
 TEST(Renderer, EmptyMeshesKeepTheirSlot) {
