@@ -24,5 +24,6 @@ int cmd_cat_object(Args& a);
 int cmd_config(Args& a);
 int cmd_summarize(Args& a);
 int cmd_import_sequence(Args& a);
+int cmd_render(Args& a);
 
 }  // namespace mvcs::commands

@@ -32,6 +32,7 @@ constexpr CommandInfo kCommands[] = {
     {"config", mvcs::commands::cmd_config, "Get and set options"},
     {"summarize", mvcs::commands::cmd_summarize, "Summarize a mesh's history as steps (3DFlow) or its operations (MeshFlow)"},
     {"import-sequence", mvcs::commands::cmd_import_sequence, "Commit a recorded modelling session (steps.jsonl)"},
+    {"render", mvcs::commands::cmd_render, "Render a mesh (a file or PATH@REV) to a PNG image"},
 };
 
 void usage(FILE* out) {

@@ -6,6 +6,13 @@
 // shaded (one normal per face, from its polygon's Newell normal, so quads and n-gons
 // shade as one flat polygon) and their edges are drawn on top.
 //
+// What is drawn: faces of three or more corners, as fans; back faces lit like front
+// faces (meshes have holes and mixed orientation). Faces with a corner that is NaN, Inf
+// or beyond 1e30 are skipped and left out of the framing; polylines are ignored. Edges
+// fade out where the typical polygon side is only a few pixels on screen (a dense mesh
+// would otherwise turn the colour of its wireframe). Captions and legend labels use a
+// built-in 5x8 bitmap font, doubled unless the image is under 320 pixels.
+//
 // Errors: render() throws RenderError when no OSMesa context can be made or a panel's
 // colour arrays do not match its mesh. It never prints. It is safe to call from several
 // threads; each call makes and destroys its own context.
@@ -58,6 +65,10 @@ struct RenderOptions {
   Rgba edge_color{40, 40, 40, 255};
   // Gap between neighbouring panels, as a fraction of the widest panel's width.
   double gap = 0.15;
+  // Draws at this multiple of the size and box-filters down (1 = off; at most 4, and
+  // less when the drawing buffer would pass 8192 pixels a side). Sizes are at most
+  // 8192x8192; anything else throws RenderError.
+  int supersample = 2;
 };
 
 inline constexpr Rgba kNeutralGray{190, 190, 190, 255};
