@@ -8,6 +8,7 @@ packages=(
   libopenmesh-dev libnanoflann-dev libeigen3-dev
   libcli11-dev libosmesa6-dev libpng-dev libgtest-dev
   git zstd python3 python3-numpy
+  nlohmann-json3-dev
 )
 missing=()
 for p in "${packages[@]}"; do
