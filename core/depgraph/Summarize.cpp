@@ -155,6 +155,9 @@ class Contractor {
   size_t m_ = 0;
   std::vector<uint32_t> stamp_;
   uint32_t stamp_now_ = 0;
+  // A topological order of the alive nodes under spatial edges: paths only go forward,
+  // so a path search from A to B looks only between them.
+  std::vector<uint32_t> seq_, pos_;
 
   const DeltaFaces& faces_of(const FaceInstances::Source& s) const {
     return s.added ? deltas_[s.delta].added : deltas_[s.delta].deleted;
@@ -229,6 +232,8 @@ class Contractor {
   void build_graph() {
     nodes_.resize(2 * n_);
     stamp_.assign(2 * n_, 0);
+    pos_.assign(2 * n_, 0);
+    for (uint32_t d = 0; d < n_; ++d) seq_.push_back(d), pos_[d] = d;
     for (uint32_t d = 0; d < n_; ++d) {
       Node& v = nodes_[d];
       v.alive = true;
@@ -485,11 +490,13 @@ class Contractor {
 
   // Whether a path of spatial edges leads from `from` to `to` other than the direct edge.
   bool other_path(uint32_t from, uint32_t to) {
+    if (pos_[from] >= pos_[to]) return false;
+    uint32_t limit = pos_[to];
     ++stamp_now_;
     std::vector<uint32_t> stack;
     for (const auto& [c, pid] : nodes_[from].adj) {
       const Pair& q = pairs_[pid];
-      if (c != to && q.spatial_edge && dep(q, from, c)) stack.push_back(c);
+      if (c != to && q.spatial_edge && dep(q, from, c) && pos_[c] < limit) stack.push_back(c);
     }
     while (!stack.empty()) {
       uint32_t v = stack.back();
@@ -499,10 +506,38 @@ class Contractor {
       stamp_[v] = stamp_now_;
       for (const auto& [c, pid] : nodes_[v].adj) {
         const Pair& q = pairs_[pid];
-        if (q.spatial_edge && dep(q, v, c) && stamp_[c] != stamp_now_) stack.push_back(c);
+        if (q.spatial_edge && dep(q, v, c) && stamp_[c] != stamp_now_ && pos_[c] <= limit) stack.push_back(c);
       }
     }
     return false;
+  }
+
+  // Places merged node w where u and v were: between them, the ancestors of the later one
+  // go before w, everything else after (valid because no other path joins u and v).
+  void reorder(uint32_t u, uint32_t v, uint32_t w) {
+    uint32_t x = pos_[u] < pos_[v] ? u : v, y = x == u ? v : u;
+    uint32_t lo = pos_[x], hi = pos_[y];
+    ++stamp_now_;
+    std::vector<uint32_t> stack{y};
+    while (!stack.empty()) {
+      uint32_t a = stack.back();
+      stack.pop_back();
+      for (const auto& [c, pid] : nodes_[a].adj) {
+        const Pair& q = pairs_[pid];
+        if (q.spatial_edge && dep(q, c, a) && pos_[c] > lo && pos_[c] < hi && stamp_[c] != stamp_now_) {
+          stamp_[c] = stamp_now_;
+          stack.push_back(c);
+        }
+      }
+    }
+    std::vector<uint32_t> before, after;
+    for (uint32_t i = lo + 1; i < hi; ++i) (stamp_[seq_[i]] == stamp_now_ ? before : after).push_back(seq_[i]);
+    std::vector<uint32_t> seg = std::move(before);
+    seg.push_back(w);
+    seg.insert(seg.end(), after.begin(), after.end());
+    seq_.erase(seq_.begin() + lo, seq_.begin() + hi + 1);
+    seq_.insert(seq_.begin() + lo, seg.begin(), seg.end());
+    for (size_t i = lo; i < seq_.size(); ++i) pos_[seq_[i]] = uint32_t(i);
   }
 
   bool contractible(uint32_t id) {
@@ -519,6 +554,7 @@ class Contractor {
     uint32_t first = u_first ? u : v, second = u_first ? v : u;
     uint32_t w = uint32_t(n_ + s.merges.size());
     s.merges.push_back({first, second, cost});
+    reorder(u, v, w);
 
     for (uint32_t f : p.shared) dead_[f] = 1;
     Node& A = nodes_[u];
