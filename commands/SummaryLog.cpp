@@ -77,8 +77,11 @@ int summarized_log(vcs::Repository& repo, const std::string& revision, const std
   vcs::PathSummary s = steps ? vcs::summarize_path(repo, path, revision) : vcs::path_deltas(repo, path, revision);
   double radius = touch ? touch->radius.value_or(s.default_radius()) : 0;
   std::vector<std::vector<uint32_t>> shown;
+  size_t level_steps = 0;
   if (steps) {
-    for (auto& step : s.level(*steps))
+    auto all = s.level(*steps);
+    level_steps = all.size();
+    for (auto& step : all)
       if (!touch || s.touches(step, touch->point, radius)) shown.push_back(std::move(step));
   } else {
     for (uint32_t i = uint32_t(s.commits.size()); i-- > 0;)  // newest first, as log
@@ -86,6 +89,9 @@ int summarized_log(vcs::Repository& repo, const std::string& revision, const std
   }
   if (quiet) return kOk;
   if (steps) {
+    if (touch)
+      std::cout << "the " << shown.size() << " of " << level_steps << " steps that change faces within " << radius
+                << " of (" << touch->point[0] << ", " << touch->point[1] << ", " << touch->point[2] << "):\n";
     print_summary(std::cout, s, shown);
   } else {
     for (const auto& step : shown)
