@@ -29,6 +29,8 @@ int cmd_blame(Args& a);
 int cmd_revert(Args& a);
 int cmd_stash(Args& a);
 int cmd_lint(Args& a);
+int cmd_summarize(Args& a);
+int cmd_import_sequence(Args& a);
 int cmd_render(Args& a);
 int cmd_clone(Args& a);
 int cmd_remote(Args& a);
