@@ -51,7 +51,7 @@ constexpr CommandInfo kCommands[] = {
 
 void usage(FILE* out) {
   std::fprintf(out, "usage: mvcs <command> [<args>]\n\nVersion control for polygonal meshes.\n\nCommands:\n");
-  for (const auto& c : kCommands) std::fprintf(out, "  %-12s %s\n", c.name, c.summary);
+  for (const auto& c : kCommands) std::fprintf(out, "  %-16s %s\n", c.name, c.summary);
   std::fprintf(out, "\nRun 'mvcs <command> --help' for a command's options.\n");
 }
 

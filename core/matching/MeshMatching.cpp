@@ -417,17 +417,20 @@ class Matcher {
 
   // Pops candidates best first, re-costing each (neighbours matched since it was pushed
   // change its cost) and accepting it when its current cost is still the best.
-  void drain(CandidateHeap& heap, CandidateHeap& grow) {
+  // Rigid-move seeds (`anchors`) keep their own ranking, nearest translation first, and
+  // are as certain as the fast path: backtracking never undoes them.
+  void drain(CandidateHeap& heap, CandidateHeap& grow, bool anchors = false) {
     while (!heap.empty()) {
       Candidate c = heap.top();
       heap.pop();
       auto p = evaluate(c.fa, c.fb, c.rot, wg_);
       if (!p) continue;
-      if (*p > c.priority + 1e-12) {
+      if (!anchors && *p > c.priority + 1e-12) {
         heap.push({*p, c.fa, c.fb, c.rot});
         continue;
       }
       assign(c.fa, c.fb, c.rot, &grow);
+      if (anchors) face_exact_[c.fa] = 1;
       if (&heap != &grow) drain(grow, grow);
     }
   }
@@ -523,7 +526,7 @@ class Matcher {
     CandidateHeap grow;
     {
       CandidateHeap moved(std::greater<Candidate>{}, translated_seeds());
-      drain(moved, grow);
+      drain(moved, grow, true);
     }
     for (uint32_t f = 0; f < a_.face_count(); ++f)
       if (fa_[f] == kUnmatched) push_candidates(f, grow);

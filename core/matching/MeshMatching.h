@@ -19,7 +19,7 @@
 //     matched in cyclic order, so every matched face keeps its orientation and adjacency.
 //  3. Backtracking. Matched regions (faces joined by adjacencies preserved on both
 //     sides) smaller than `backtrack_ratio` of their connected component are unmatched,
-//     unless they hold fast-path matches. Steps 2-3 run `iterations` times, halving the
+//     unless they hold fast-path matches or rigid-move seeds. Steps 2-3 run `iterations` times, halving the
 //     ratio and scaling the geometric weight by `geometric_decay` each time.
 //
 // Units: both meshes are scaled by one factor so that the average edge over both has
@@ -68,7 +68,8 @@ inline constexpr int32_t kUnmatched = -1;
 struct Matching {
   std::vector<int32_t> vertex_a_to_b, vertex_b_to_a;  // partner index or kUnmatched
   std::vector<int32_t> face_a_to_b, face_b_to_a;
-  // Fast-path matches (bit-identical positions); the rest came from the greedy step.
+  // Fast-path matches (bit-identical positions) and rigid-move seeds; the rest came from
+  // the greedy step's growth and geometric seeds.
   std::vector<uint8_t> face_exact_a;
   double scale = 1;  // distances in the cost are input distance * scale
   EditCost cost;
