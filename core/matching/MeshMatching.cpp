@@ -417,7 +417,7 @@ class Matcher {
 
   // Pops candidates best first, re-costing each (neighbours matched since it was pushed
   // change its cost) and accepting it when its current cost is still the best.
-  // Rigid-move seeds (`anchors`) keep their own ranking, nearest translation first, and
+  // Rigid-move seeds (`anchors`) keep their own ranking, most shared translation first, and
   // are as certain as the fast path: backtracking never undoes them.
   void drain(CandidateHeap& heap, CandidateHeap& grow, bool anchors = false) {
     while (!heap.empty()) {
@@ -478,7 +478,7 @@ class Matcher {
   }
 
   // Seeds for rigid moves: pairs of unmatched faces with the same shape up to
-  // translation (found by hashing, not searching), nearest translation first.
+  // translation (found by hashing, not searching), the most shared translation first.
   std::vector<Candidate> translated_seeds() const {
     const double quantum = o_.translation_tolerance / scale_;
     std::unordered_map<uint64_t, std::vector<FaceKey>> shapes;
@@ -487,8 +487,14 @@ class Matcher {
         FaceKey k = shape_key(b_, f, quantum);
         shapes[k.hash].push_back(k);
       }
-    std::vector<Candidate> out;
-    if (shapes.empty()) return out;
+    struct Found {
+      uint32_t fa, fb, rot;
+      double distance;
+      uint64_t translation;
+    };
+    std::vector<Found> found;
+    if (shapes.empty()) return {};
+    const double vote_quantum = 1e-4 / scale_;
     for (uint32_t fa = 0; fa < a_.face_count(); ++fa) {
       if (fa_[fa] != kUnmatched || a_.mesh->face_size(fa) == 0) continue;
       FaceKey ka = shape_key(a_, fa, quantum);
@@ -506,17 +512,35 @@ class Matcher {
         });
         nearest.resize(static_cast<size_t>(o_.knn));
       }
-      std::optional<Candidate> best;
       for (const FaceKey* kb : nearest) {
         if (b_.mesh->face_size(kb->face) != n) continue;
         if (normal_term(a_.face_normals[fa], b_.face_normals[kb->face]) > o_.translation_tolerance) continue;
         uint32_t rot = (kb->start + n - ka.start) % n;
         if (shape_change(fa, kb->face, rot) > o_.translation_tolerance) continue;
         if (!evaluate(fa, kb->face, rot, wg_)) continue;
-        Candidate c{dist(kb), fa, kb->face, rot};
+        const Vec3 &p = a_.face_centroids[fa], &q = b_.face_centroids[kb->face];
+        auto cell = [&](double x) { return static_cast<uint64_t>(std::llround(x / vote_quantum)); };
+        uint64_t t = mix(mix(mix(0, cell(q[0] - p[0])), cell(q[1] - p[1])), cell(q[2] - p[2]));
+        found.push_back({fa, kb->face, rot, dist(kb), t});
+      }
+    }
+    // A part moved as one: its faces share one translation. Congruent neighbours (the
+    // corner triangles of a midpoint subdivision are translates of each other) offer
+    // other translations, each backed by few faces, so the most shared one wins.
+    std::unordered_map<uint64_t, uint32_t> votes;
+    for (const auto& f : found) ++votes[f.translation];
+    std::vector<Candidate> out;
+    for (size_t i = 0; i < found.size();) {
+      size_t j = i;
+      std::optional<Candidate> best;
+      for (; j < found.size() && found[j].fa == found[i].fa; ++j) {
+        // More votes first, then the shorter move; the distance term stays below 1.
+        double priority = -static_cast<double>(votes[found[j].translation]) + position_term(found[j].distance);
+        Candidate c{priority, found[j].fa, found[j].fb, found[j].rot};
         if (!best || *best > c) best = c;
       }
-      if (best) out.push_back(*best);
+      out.push_back(*best);
+      i = j;
     }
     return out;
   }
