@@ -143,7 +143,6 @@ class Matcher {
   Matching run() {
     exact_faces();
     exact_vertices();
-    //match_free_vertices(true);
     components_ = connected_components(a_);
     double wg = o_.geometric_weight, ratio = o_.backtrack_ratio;
     for (int it = 0; it < o_.iterations; ++it) {
@@ -152,7 +151,7 @@ class Matcher {
       wg *= o_.geometric_decay;
       ratio /= 2;
     }
-    match_free_vertices(false);
+    match_leftover_vertices();
     Matching m;
     m.vertex_a_to_b = std::move(va_);
     m.vertex_b_to_a = std::move(vb_);
@@ -653,13 +652,11 @@ class Matcher {
 
   // ---- leftovers --------------------------------------------------------------------
 
-  // Vertices no face match placed, paired by geometry, cheapest pairs first. The
-  // initialization (nearest only, within init_distance) runs before the greedy step and
-  // its pairs constrain it; the leftover pass after it takes the cheapest of the knn
-  // nearest when that saves at least half of the pair's unmatched cost (a vertex whose
-  // faces all changed around it, such as an extruded cap's inner corner, is still the
-  // vertex that moved).
-  void match_free_vertices(bool initialization) {
+  // Vertices no face match placed, paired by geometry after the greedy step: the
+  // cheapest of the knn nearest when that saves at least half of the pair's unmatched
+  // cost (a vertex whose faces all changed around it, such as an extruded cap's inner
+  // corner, is still the vertex that moved). Cheapest pairs first.
+  void match_leftover_vertices() {
     std::vector<uint32_t> free_b;
     std::vector<Vec3> points;
     for (uint32_t v = 0; v < b_.vertex_count(); ++v)
@@ -674,19 +671,14 @@ class Matcher {
       uint32_t u, w;
     };
     std::vector<Pair> pairs;
-    const size_t k = initialization ? 1 : static_cast<size_t>(o_.knn);
     for (uint32_t u = 0; u < a_.vertex_count(); ++u) {
       if (va_[u] != kUnmatched) continue;
-      for (const auto& hit : index.nearest(a_.position(u), k)) {
-        double d = hit.distance * scale_;
-        if (initialization) {
-          if (d < o_.init_distance) pairs.push_back({d, u, hit.id});
-          continue;
-        }
+      for (const auto& hit : index.nearest(a_.position(u), static_cast<size_t>(o_.knn))) {
         // Geometry alone: an edge kept to a matched neighbour is no evidence here, since
         // every face around the vertex changed (a side wall joins the rim to the new
         // cap's rim, not to the moved vertex).
-        double cost = wg_ * (position_term(d) + normal_term(a_.vertex_normals[u], b_.vertex_normals[hit.id]));
+        double cost = wg_ * (position_term(hit.distance * scale_) +
+                             normal_term(a_.vertex_normals[u], b_.vertex_normals[hit.id]));
         if (cost < 1.0) pairs.push_back({cost, u, hit.id});
       }
     }
@@ -697,7 +689,6 @@ class Matcher {
       if (va_[p.u] == kUnmatched && vb_[p.w] == kUnmatched) {
         va_[p.u] = static_cast<int32_t>(p.w);
         vb_[p.w] = static_cast<int32_t>(p.u);
-        if (initialization) vertex_exact_[p.u] = 1;
       }
   }
 

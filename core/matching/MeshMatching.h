@@ -3,24 +3,35 @@
 // distance with the iterative greedy algorithm.
 //
 // The pipeline, all deterministic:
-//  1. Fast path. Faces whose corner positions are bit-identical (as a cycle, whatever
-//     the rotation) are matched in linear time, and their corners with them; where
-//     several faces or vertices share positions (seams, coincident vertices, duplicate
-//     faces) the already matched adjacency decides. Remaining vertices with a unique
-//     bit-identical position are matched too. A small edit of a huge mesh costs O(n)
-//     here plus work proportional to the edit below.
+//  1. Fast path (the thesis's initialization, made exact). Faces whose corner
+//     positions are bit-identical (as a cycle, whatever the rotation) are matched in
+//     linear time, and their corners with them; where several faces or vertices share
+//     positions (seams, coincident vertices, duplicate faces) the already matched
+//     adjacency decides. Remaining vertices with a unique bit-identical position are
+//     matched too. A small edit of a huge mesh costs O(n) here plus work proportional
+//     to the edit below.
 //  2. Greedy step. Faces that moved rigidly (every corner by the same translation) are
-//     seeded first. Candidate face pairs then come from the adjacency of matched
-//     elements (faces around a matched vertex, which include those across a matched
-//     edge) and, when that is exhausted, from the `knn` nearest unmatched faces. The cheapest change of
-//     the edit distance is applied first; candidates grown from matched adjacency always
-//     go before new seeds, so where connectivity is unchanged adjacency carries the match
+//     seeded first, the translation most faces share first. Candidate face pairs then
+//     come from the adjacency of matched elements (faces around a matched vertex,
+//     which include those across a matched edge) and, when that is exhausted, from the
+//     `knn` nearest unmatched faces. The cheapest change of the edit distance is
+//     applied first, and a pair held by more kept adjacencies always goes before one
+//     held by fewer, so where connectivity is unchanged adjacency carries the match
 //     however far the geometry moved. A face pair is only accepted with its corners
 //     matched in cyclic order, so every matched face keeps its orientation and adjacency.
 //  3. Backtracking. Matched regions (faces joined by adjacencies preserved on both
 //     sides) smaller than `backtrack_ratio` of their connected component are unmatched,
-//     unless they hold fast-path matches or rigid-move seeds. Steps 2-3 run `iterations` times, halving the
-//     ratio and scaling the geometric weight by `geometric_decay` each time.
+//     unless they hold fast-path matches or rigid-move seeds. Steps 2-3 run
+//     `iterations` times, halving the ratio and scaling the geometric weight by
+//     `geometric_decay` each time.
+//  4. Leftover vertices (all of whose faces changed) pair with their cheapest nearby
+//     unmatched vertex.
+//
+// Where this departs from the thesis, measured on edit_pair.py cases: the thesis
+// initializes by nearest neighbours within 0.1 (unit-edge units); doing that before the
+// greedy step lowered beast sculpt vertex accuracy from 1.0 to 0.9965 (on meshes of
+// uneven density 0.1 average edges spans several local edges), so the initialization is
+// the bit-identical fast path. Rigid-move seeds and the turn limits are additions.
 //
 // Units: both meshes are scaled by one factor so that the average edge over both has
 // unit length (Matching::scale); options' distances are in those units.
@@ -35,7 +46,6 @@
 namespace mvcs::core::matching {
 
 struct MatchOptions {
-  double init_distance = 0.1;     // vertex nearest-neighbour initialization threshold
   int iterations = 4;             // greedy + backtracking rounds
   double backtrack_ratio = 0.08;  // of the component's face count; halved per round
   double geometric_weight = 1.0;  // multiplies the geometric cost
@@ -49,7 +59,7 @@ struct MatchOptions {
   // faces together, while a side wall stands at right angles to the face it would replace.
   double max_turn = 0.5;
   // Faces whose corners all moved by one translation (an extruded cap, a moved part)
-  // are seeded first, nearest translation first; "one translation" allows this much
+  // are seeded first, the most shared translation first; "one translation" allows this much
   // corner deviation, relative to the face's mean edge.
   double translation_tolerance = 1e-6;
   unsigned threads = 2;           // for graph builds and seed costs; results do not depend on it
