@@ -429,7 +429,10 @@ class Matcher {
         continue;
       }
       assign(c.fa, c.fb, c.rot, &grow);
-      if (anchors) face_exact_[c.fa] = 1;
+      if (anchors) {
+        face_exact_[c.fa] = 1;
+        remember_translation(c.fa, c.fb);
+      }
       if (&heap != &grow) drain(grow, grow);
     }
   }
@@ -666,6 +669,20 @@ class Matcher {
       }
     if (free_b.empty()) return;
     PointIndex index(std::move(points), free_b);
+    // First, vertices that moved with a rigidly moved part although none of their faces
+    // survived (an extruded cap's corner next to the rim): one of the part's
+    // translations takes them exactly onto an unmatched vertex.
+    for (uint32_t u = 0; u < a_.vertex_count(); ++u) {
+      if (va_[u] != kUnmatched) continue;
+      Vec3 p = a_.position(u);
+      for (const Vec3& t : translations_) {
+        auto hit = index.nearest({p[0] + t[0], p[1] + t[1], p[2] + t[2]}, 1);
+        if (hit.empty() || hit[0].distance * scale_ > o_.translation_tolerance || vb_[hit[0].id] != kUnmatched) continue;
+        va_[u] = static_cast<int32_t>(hit[0].id);
+        vb_[hit[0].id] = static_cast<int32_t>(u);
+        break;
+      }
+    }
     struct Pair {
       double cost;
       uint32_t u, w;
@@ -674,6 +691,7 @@ class Matcher {
     for (uint32_t u = 0; u < a_.vertex_count(); ++u) {
       if (va_[u] != kUnmatched) continue;
       for (const auto& hit : index.nearest(a_.position(u), static_cast<size_t>(o_.knn))) {
+        if (vb_[hit.id] != kUnmatched) continue;
         // Geometry alone: an edge kept to a matched neighbour is no evidence here, since
         // every face around the vertex changed (a side wall joins the rim to the new
         // cap's rim, not to the moved vertex).
@@ -692,6 +710,15 @@ class Matcher {
       }
   }
 
+  // The distinct translations of rigid-move seeds (few: one per moved part).
+  void remember_translation(uint32_t fa, uint32_t fb) {
+    const Vec3 &p = a_.face_centroids[fa], &q = b_.face_centroids[fb];
+    Vec3 t{q[0] - p[0], q[1] - p[1], q[2] - p[2]};
+    for (const Vec3& known : translations_)
+      if (distance(known, t) * scale_ <= o_.translation_tolerance) return;
+    if (translations_.size() < 64) translations_.push_back(t);
+  }
+
   const MeshGraph& a_;
   const MeshGraph& b_;
   const MatchOptions& o_;
@@ -700,6 +727,7 @@ class Matcher {
   std::vector<int32_t> va_, vb_, fa_, fb_;
   std::vector<uint8_t> face_exact_, vertex_exact_;
   std::vector<uint32_t> components_;
+  std::vector<Vec3> translations_;
 };
 
 // One side's adjacency term: each adjacent pair costs 1/(v1+v2) when its partners are
