@@ -655,10 +655,9 @@ class Matcher {
 
   // ---- leftovers --------------------------------------------------------------------
 
-  // Vertices no face match placed, paired by geometry after the greedy step: the
-  // cheapest of the knn nearest when that saves at least half of the pair's unmatched
-  // cost (a vertex whose faces all changed around it, such as an extruded cap's inner
-  // corner, is still the vertex that moved). Cheapest pairs first.
+  // Vertices no face match placed, paired after the greedy step: first by a rigidly
+  // moved part's translation, then the cheapest of the knn nearest within one average
+  // edge when that saves at least half of the pair's unmatched cost. Cheapest first.
   void match_leftover_vertices() {
     std::vector<uint32_t> free_b;
     std::vector<Vec3> points;
@@ -695,8 +694,11 @@ class Matcher {
         // Geometry alone: an edge kept to a matched neighbour is no evidence here, since
         // every face around the vertex changed (a side wall joins the rim to the new
         // cap's rim, not to the moved vertex).
-        double cost = wg_ * (position_term(hit.distance * scale_) +
-                             normal_term(a_.vertex_normals[u], b_.vertex_normals[hit.id]));
+        // Within one average edge: further away, a deleted vertex and an added one are
+        // unrelated (a delete here and a poke across the mesh), however alike their normals.
+        double d = hit.distance * scale_;
+        if (!(d <= 1.0)) break;
+        double cost = wg_ * (position_term(d) + normal_term(a_.vertex_normals[u], b_.vertex_normals[hit.id]));
         if (cost < 1.0) pairs.push_back({cost, u, hit.id});
       }
     }

@@ -157,6 +157,38 @@ TEST(MeshMatching, SculptFarBeyondTheGeometricTermIsCarriedByAdjacency) {
   EXPECT_LE(d.faces_added.size(), a.face_count() / 100);
 }
 
+TEST(MeshMatching, ADeleteHereAndAPokeThereAreTwoRegionsWithNothingMoved) {
+  Mesh a = bare(load_mesh(shared_data() / "meshes/c3d_spot.obj"));
+  MeshGraph g = build_mesh_graph(a);
+  // Delete the faces near vertex 0, poke (split at its centre) the face farthest from it.
+  Vec3 c = g.position(0);
+  auto dist = [&](const Vec3& p) { return std::hypot(p[0] - c[0], p[1] - c[1], p[2] - c[2]); };
+  uint32_t far = 0;
+  for (uint32_t f = 0; f < a.face_count(); ++f)
+    if (dist(g.face_centroids[f]) > dist(g.face_centroids[far])) far = f;
+  Mesh b;
+  b.positions = a.positions;
+  for (uint32_t f = 0; f < a.face_count(); ++f) {
+    auto corners = g.corners(f);
+    if (dist(g.face_centroids[f]) < 0.15) continue;
+    if (f == far) {
+      uint32_t centre = static_cast<uint32_t>(b.vertex_count());
+      for (int k = 0; k < 3; ++k) b.positions.push_back(g.face_centroids[f][k]);
+      for (size_t k = 0; k < corners.size(); ++k) {
+        for (uint32_t v : {corners[k], corners[(k + 1) % corners.size()], centre}) b.corner_vertices.push_back(v);
+        b.face_offsets.push_back(static_cast<uint32_t>(b.corner_vertices.size()));
+      }
+      continue;
+    }
+    b.corner_vertices.insert(b.corner_vertices.end(), corners.begin(), corners.end());
+    b.face_offsets.push_back(static_cast<uint32_t>(b.corner_vertices.size()));
+  }
+  MeshDiff d = diff_meshes(a, b);
+  EXPECT_TRUE(d.vertices_moved.empty());
+  EXPECT_EQ(d.regions, 2u);
+  EXPECT_EQ(d.vertices_added.size(), 1u);
+}
+
 TEST(MeshMatching, ReversedFaceChangedItsAdjacency) {
   Mesh a = bare(load_mesh(shared_data() / "meshes/c3d_suzanne.obj"));
   Mesh b = a;
