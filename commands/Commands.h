@@ -31,5 +31,6 @@ int cmd_pull(Args& a);
 int cmd_push(Args& a);
 int cmd_serve(Args& a);
 int cmd_daemon(Args& a);
+int cmd_merge_file(Args& a);
 
 }  // namespace mvcs::commands

@@ -39,6 +39,7 @@ constexpr CommandInfo kCommands[] = {
     {"push", mvcs::commands::cmd_push, "Send branches and tags to a remote"},
     {"serve", mvcs::commands::cmd_serve, "Serve one client on stdin/stdout (run by ssh)"},
     {"daemon", mvcs::commands::cmd_daemon, "Serve repositories over TCP (mvcs://)"},
+    {"merge-file", mvcs::commands::cmd_merge_file, "Three-way merge of mesh files; also a git merge driver"},
 };
 
 void usage(FILE* out) {

@@ -1,0 +1,141 @@
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+#include <sstream>
+
+#include "commands/Commands.h"
+#include "commands/JsonWriter.h"
+#include "core/MeshFile.h"
+#include "core/merge/MeshMerge.h"
+
+namespace mvcs::commands {
+namespace {
+
+namespace fs = std::filesystem;
+
+// Writes beside the target and renames, so a failed write leaves OUT as it was.
+void write_file_atomically(const fs::path& path, const std::string& bytes) {
+  fs::path tmp = path;
+  tmp += ".mvcs-merge-tmp";
+  {
+    std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
+    out.write(bytes.data(), std::streamsize(bytes.size()));
+    out.close();
+    if (!out) {
+      std::error_code ec;
+      fs::remove(tmp, ec);
+      throw std::runtime_error("cannot write " + path.string());
+    }
+  }
+  fs::rename(tmp, path);
+}
+
+std::string box_text(const core::merge::MergeConflict& c) {
+  std::ostringstream s;
+  s.precision(6);
+  s << "(" << c.box_min[0] << ", " << c.box_min[1] << ", " << c.box_min[2] << ") - (" << c.box_max[0] << ", "
+    << c.box_max[1] << ", " << c.box_max[2] << ")";
+  return s.str();
+}
+
+void print_text(const std::string& label, const core::merge::MergeResult& r, bool quiet) {
+  for (const auto& c : r.conflicts)
+    std::cout << "CONFLICT " << c.number << " in " << label << ": base " << c.base_faces << " faces, ours "
+              << c.ours_faces << " faces, theirs " << c.theirs_faces << " faces, box " << box_text(c) << " (took "
+              << (c.taken == core::merge::Side::Ours ? "ours" : "theirs") << ")\n";
+  if (quiet) return;
+  std::cout << label << ": " << (r.clean() ? "merged cleanly" : "merged with conflicts") << ", "
+            << r.mesh.face_count() << " faces, " << r.mesh.vertex_count() << " vertices (" << r.ours_groups
+            << " edit groups in ours, " << r.theirs_groups << " in theirs, " << r.identical_regions
+            << " identical, " << r.conflicts.size() << " conflicts)\n";
+}
+
+void print_json(const std::string& out_path, const core::merge::MergeResult& r) {
+  JsonWriter w;
+  w.begin_object()
+      .field("clean", r.clean())
+      .field("output", out_path)
+      .field("vertices", uint64_t(r.mesh.vertex_count()))
+      .field("faces", uint64_t(r.mesh.face_count()))
+      .field("ours_groups", uint64_t(r.ours_groups))
+      .field("theirs_groups", uint64_t(r.theirs_groups))
+      .field("identical_regions", uint64_t(r.identical_regions))
+      .key("conflicts")
+      .begin_array();
+  for (const auto& c : r.conflicts) {
+    w.begin_object()
+        .field("number", uint64_t(c.number))
+        .field("base_faces", uint64_t(c.base_faces))
+        .field("ours_faces", uint64_t(c.ours_faces))
+        .field("theirs_faces", uint64_t(c.theirs_faces));
+    w.key("box_min").begin_array().value(c.box_min[0]).value(c.box_min[1]).value(c.box_min[2]).end_array();
+    w.key("box_max").begin_array().value(c.box_max[0]).value(c.box_max[1]).value(c.box_max[2]).end_array();
+    w.field("taken", c.taken == core::merge::Side::Ours ? "ours" : "theirs").end_object();
+  }
+  w.end_array().end_object();
+  std::cout << w.str() << "\n";
+}
+
+}  // namespace
+
+int cmd_merge_file(Args& a) {
+  CLI::App app{"Three-way merge of mesh files, element by element (MeshGit), without a repository.\n"
+               "  mvcs merge-file BASE OURS THEIRS -o OUT\n"
+               "  mvcs merge-file --git-driver %O %A %B %P   (git merge driver: result to %A)\n"
+               "Edits of the two sides that touch different parts of BASE are both applied; where\n"
+               "both touched the same part differently, the result has ours and the conflict is\n"
+               "listed. Exit status: 0 clean, 1 conflicts (OUT is still written), 2 error.",
+               "merge-file"};
+  std::vector<std::string> operands;
+  std::string out_path;
+  bool json = false, driver = false, quiet = false, take_theirs = false;
+  app.add_option("operands", operands, "BASE OURS THEIRS, or with --git-driver %O %A %B [%P]");
+  app.add_option("-o,--output", out_path, "Where to write the merged mesh (in BASE's format, or OUT's extension's)");
+  app.add_flag("--json", json, "Print the machine-readable form (docs/json.md)");
+  app.add_flag("--theirs", take_theirs, "Take theirs, not ours, for every conflict (still exit 1)");
+  app.add_flag("--git-driver", driver, "Run as git's merge driver: %O %A %B %P; writes %A");
+  add_quiet(app, quiet);
+  return run_command(app, a, [&] {
+    std::vector<std::string> args = operands;
+    args.insert(args.end(), a.after_dashdash.begin(), a.after_dashdash.end());
+    std::string name_for_format, label;
+    if (driver) {
+      if (args.size() < 3 || args.size() > 4)
+        throw CLI::ValidationError("--git-driver", "expects %O %A %B and optionally %P (got " +
+                                                       std::to_string(args.size()) + " arguments)");
+      if (!out_path.empty()) throw CLI::ValidationError("--git-driver", "writes %A; -o is not allowed");
+      out_path = args[1];
+      if (args.size() == 4) name_for_format = args[3];
+      label = args.size() == 4 ? args[3] : args[1];
+    } else {
+      if (args.size() != 3) throw CLI::ValidationError("operands", "needs BASE OURS THEIRS");
+      if (out_path.empty()) throw CLI::ValidationError("-o", "is required: where to write the merged mesh");
+      label = out_path;
+    }
+    // git's temporary files have no useful extension: %P names the format, else the content.
+    core::Mesh base = core::load_mesh_file(args[0], std::nullopt, name_for_format);
+    core::Mesh ours = core::load_mesh_file(args[1], std::nullopt, name_for_format);
+    core::Mesh theirs = core::load_mesh_file(args[2], std::nullopt, name_for_format);
+    core::merge::MergeOptions options;
+    if (take_theirs) options.conflict_default = core::merge::Side::Theirs;
+    core::merge::MergeResult r = core::merge::merge_meshes(base, ours, theirs, options);
+    if (!driver)
+      if (auto f = core::format_from_path(out_path); f && *f != r.mesh.format) {
+        r.mesh.format = *f;
+        r.mesh.encoding = core::Encoding::Ascii;
+        r.mesh.ply = {};
+      }
+    std::string bytes;
+    try {
+      bytes = core::write_mesh(r.mesh);
+    } catch (const std::invalid_argument& e) {
+      throw std::runtime_error(out_path + ": cannot write the merged mesh in this format: " + e.what());
+    }
+    write_file_atomically(out_path, bytes);
+    if (json) print_json(out_path, r);
+    else print_text(label, r, quiet);
+    return r.clean() ? kOk : kNo;
+  });
+}
+
+}  // namespace mvcs::commands

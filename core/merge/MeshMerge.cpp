@@ -1,0 +1,568 @@
+#include "core/merge/MeshMerge.h"
+
+#include <algorithm>
+#include <bit>
+#include <cstring>
+#include <limits>
+#include <numeric>
+#include <string>
+#include <unordered_map>
+
+#include "core/matching/MeshGraph.h"
+
+namespace mvcs::core::merge {
+namespace {
+
+using matching::kUnmatched;
+using matching::Matching;
+
+struct UnionFind {
+  std::vector<uint32_t> parent;
+  explicit UnionFind(size_t n) : parent(n) { std::iota(parent.begin(), parent.end(), 0u); }
+  uint32_t find(uint32_t x) {
+    while (parent[x] != x) x = parent[x] = parent[parent[x]];
+    return x;
+  }
+  // The smaller index becomes the root, so roots do not depend on union order.
+  void unite(uint32_t a, uint32_t b) {
+    a = find(a), b = find(b);
+    if (a == b) return;
+    if (a < b) std::swap(a, b);
+    parent[a] = b;
+  }
+};
+
+using Point = std::array<double, 3>;
+
+Point point(const Mesh& m, uint32_t v) { return {m.positions[3 * v], m.positions[3 * v + 1], m.positions[3 * v + 2]}; }
+
+bool same_bits(double a, double b) { return std::bit_cast<uint64_t>(a) == std::bit_cast<uint64_t>(b); }
+bool same_point(const Mesh& a, uint32_t va, const Mesh& b, uint32_t vb) {
+  for (int k = 0; k < 3; ++k)
+    if (!same_bits(a.positions[3 * va + k], b.positions[3 * vb + k])) return false;
+  return true;
+}
+
+uint32_t state(const std::vector<uint32_t>& v, size_t f) { return v.empty() ? kNone : v[f]; }
+const std::string* name_of(const Mesh& m, const std::vector<uint32_t>& v, size_t f) {
+  uint32_t i = state(v, f);
+  return i == kNone ? nullptr : &m.names[i];
+}
+bool same_name(const std::string* a, const std::string* b) { return (!a && !b) || (a && b && *a == *b); }
+
+// Per-corner attribute values compared by value (pools differ between files).
+bool same_pool_value(const std::vector<uint32_t>& ca, const std::vector<double>& pa, size_t dim_a, size_t corner_a,
+                     const std::vector<uint32_t>& cb, const std::vector<double>& pb, size_t dim_b, size_t corner_b) {
+  uint32_t ia = ca.empty() ? kNone : ca[corner_a], ib = cb.empty() ? kNone : cb[corner_b];
+  if (ia == kNone || ib == kNone) return ia == ib;
+  if (dim_a != dim_b) return false;
+  for (size_t k = 0; k < dim_a; ++k)
+    if (!same_bits(pa[ia * dim_a + k], pb[ib * dim_b + k])) return false;
+  return true;
+}
+
+// One side's edits of base, grouped.
+struct SideEdits {
+  const Mesh* side = nullptr;
+  const Matching* match = nullptr;
+  std::vector<uint8_t> face_deleted;   // per base face
+  std::vector<uint8_t> face_edited;    // per base face: deleted or with a moved corner
+  std::vector<uint8_t> face_added;     // per side face
+  std::vector<int32_t> vertex_group;   // per base vertex: the group touching it, or -1
+  std::vector<int32_t> base_face_group;  // per edited base face
+  std::vector<int32_t> side_face_group;  // per added side face
+  std::vector<int32_t> side_vertex_group;  // per unmatched side vertex
+  size_t groups = 0;
+};
+
+// Whether base face f's matched partner keeps its corners in cyclic order, with the same
+// attributes: then the face is unchanged by this side (up to vertex moves).
+bool face_kept(const Mesh& base, const Mesh& side, const Matching& m, uint32_t f) {
+  int32_t g = m.face_a_to_b[f];
+  if (g == kUnmatched) return false;
+  const uint32_t n = base.face_size(f);
+  if (side.face_size(g) != n) return false;
+  const uint32_t bo = base.face_offsets[f], so = side.face_offsets[g];
+  for (uint32_t r = 0; r < n; ++r) {
+    bool ok = true;
+    for (uint32_t k = 0; k < n && ok; ++k)
+      ok = m.vertex_b_to_a[side.corner_vertices[so + (k + r) % n]] == int32_t(base.corner_vertices[bo + k]);
+    if (!ok) continue;
+    for (uint32_t k = 0; k < n && ok; ++k) {
+      size_t cb = bo + k, cs = so + (k + r) % n;
+      ok = same_pool_value(base.corner_texcoords, base.texcoords, base.texcoord_dim, cb, side.corner_texcoords,
+                           side.texcoords, side.texcoord_dim, cs) &&
+           same_pool_value(base.corner_normals, base.normals, 3, cb, side.corner_normals, side.normals, 3, cs);
+    }
+    if (!ok) continue;
+    return same_name(name_of(base, base.face_objects, f), name_of(side, side.face_objects, g)) &&
+           same_name(name_of(base, base.face_groups, f), name_of(side, side.face_groups, g)) &&
+           same_name(name_of(base, base.face_materials, f), name_of(side, side.face_materials, g)) &&
+           state(base.face_smoothing, f) == state(side.face_smoothing, g);
+  }
+  return false;
+}
+
+SideEdits find_edits(const Mesh& base, const Mesh& side, const Matching& m) {
+  SideEdits e;
+  e.side = &side;
+  e.match = &m;
+  const uint32_t nbv = uint32_t(base.vertex_count()), nbf = uint32_t(base.face_count());
+  const uint32_t nsv = uint32_t(side.vertex_count()), nsf = uint32_t(side.face_count());
+  std::vector<uint8_t> moved(nbv, 0), vdeleted(nbv, 0);
+  for (uint32_t v = 0; v < nbv; ++v) {
+    int32_t w = m.vertex_a_to_b[v];
+    if (w == kUnmatched) vdeleted[v] = 1;
+    else if (!same_point(base, v, side, uint32_t(w))) moved[v] = 1;
+  }
+  // Union-find nodes: base vertices, then side vertices (only unmatched ones are used).
+  auto node_of_side = [&](uint32_t w) -> uint32_t {
+    int32_t v = m.vertex_b_to_a[w];
+    return v == kUnmatched ? nbv + w : uint32_t(v);
+  };
+  UnionFind uf(size_t(nbv) + nsv);
+  std::vector<uint8_t> touched(size_t(nbv) + nsv, 0);
+  e.face_deleted.assign(nbf, 0);
+  e.face_edited.assign(nbf, 0);
+  e.face_added.assign(nsf, 0);
+  for (uint32_t f = 0; f < nbf; ++f) {
+    const uint32_t b = base.face_offsets[f], end = base.face_offsets[f + 1];
+    bool edited = !face_kept(base, side, m, f);
+    e.face_deleted[f] = edited;
+    for (uint32_t c = b; c < end && !edited; ++c) edited = moved[base.corner_vertices[c]];
+    if (!edited) continue;
+    e.face_edited[f] = 1;
+    for (uint32_t c = b; c < end; ++c) {
+      touched[base.corner_vertices[c]] = 1;
+      uf.unite(base.corner_vertices[b], base.corner_vertices[c]);
+    }
+  }
+  for (uint32_t g = 0; g < nsf; ++g) {
+    int32_t f = m.face_b_to_a[g];
+    if (f != kUnmatched && !e.face_deleted[f]) continue;
+    e.face_added[g] = 1;
+    const uint32_t b = side.face_offsets[g], end = side.face_offsets[g + 1];
+    for (uint32_t c = b; c < end; ++c) {
+      uint32_t node = node_of_side(side.corner_vertices[c]);
+      touched[node] = 1;
+      uf.unite(node_of_side(side.corner_vertices[b]), node);
+    }
+  }
+  for (uint32_t v = 0; v < nbv; ++v)
+    if (moved[v] || vdeleted[v]) touched[v] = 1;
+  std::vector<int32_t> group_of_root(touched.size(), -1);
+  std::vector<int32_t> node_group(touched.size(), -1);
+  for (uint32_t n = 0; n < touched.size(); ++n) {
+    if (!touched[n]) continue;
+    uint32_t r = uf.find(n);
+    if (group_of_root[r] < 0) group_of_root[r] = int32_t(e.groups++);
+    node_group[n] = group_of_root[r];
+  }
+  e.vertex_group.assign(node_group.begin(), node_group.begin() + nbv);
+  e.side_vertex_group.assign(node_group.begin() + nbv, node_group.end());
+  e.base_face_group.assign(nbf, -1);
+  for (uint32_t f = 0; f < nbf; ++f)
+    if (e.face_edited[f]) e.base_face_group[f] = node_group[base.corner_vertices[base.face_offsets[f]]];
+  e.side_face_group.assign(nsf, -1);
+  for (uint32_t g = 0; g < nsf; ++g)
+    if (e.face_added[g] && side.face_size(g) > 0)
+      e.side_face_group[g] = node_group[node_of_side(side.corner_vertices[side.face_offsets[g]])];
+  return e;
+}
+
+// A face as the cycle of its corner positions, rotated to start at the smallest.
+using Cycle = std::vector<Point>;
+Cycle cycle_of(const Mesh& m, uint32_t f) {
+  Cycle c;
+  for (uint32_t k = m.face_offsets[f]; k < m.face_offsets[f + 1]; ++k) c.push_back(point(m, m.corner_vertices[k]));
+  if (!c.empty()) std::rotate(c.begin(), std::min_element(c.begin(), c.end()), c.end());
+  return c;
+}
+
+// Appends column values of element `i` of `src` (found by name) to `dst`, else a zero.
+void append_column_value(Column& dst, const std::vector<Column>* src_columns, size_t i) {
+  const Column* src = nullptr;
+  if (src_columns)
+    for (const Column& c : *src_columns)
+      if (c.name == dst.name && c.is_list == dst.is_list) src = &c;
+  if (dst.is_list) {
+    if (src) dst.values.insert(dst.values.end(), src->values.begin() + src->offsets[i], src->values.begin() + src->offsets[i + 1]);
+    dst.offsets.push_back(uint32_t(dst.values.size()));
+  } else {
+    dst.values.push_back(src ? src->values[i] : 0.0);
+  }
+}
+
+Column empty_like(const Column& c) {
+  Column out;
+  out.name = c.name;
+  out.type = c.type;
+  out.is_list = c.is_list;
+  out.count_type = c.count_type;
+  if (c.is_list) out.offsets.push_back(0);
+  return out;
+}
+
+}  // namespace
+
+MergeResult merge_meshes(const Mesh& base, const Mesh& ours, const Mesh& theirs, const MergeOptions& options) {
+  MergeResult result;
+  const uint32_t nbv = uint32_t(base.vertex_count()), nbf = uint32_t(base.face_count());
+
+  // 1. Matchings, sharing base's graph.
+  matching::MeshGraph gb = matching::build_mesh_graph(base);
+  auto [go, gt] = matching::build_mesh_graphs(ours, theirs, options.match.threads);
+  Matching mo = matching::match_graphs(gb, go, options.match);
+  Matching mt = matching::match_graphs(gb, gt, options.match);
+
+  // 2-3. Edits and groups per side.
+  SideEdits edits[2] = {find_edits(base, ours, mo), find_edits(base, theirs, mt)};
+  result.ours_groups = edits[0].groups;
+  result.theirs_groups = edits[1].groups;
+
+  // 4. Regions: groups of both sides sharing a base vertex.
+  const uint32_t n_o = uint32_t(edits[0].groups), n_t = uint32_t(edits[1].groups);
+  UnionFind regions(size_t(n_o) + n_t);
+  for (uint32_t v = 0; v < nbv; ++v)
+    if (edits[0].vertex_group[v] >= 0 && edits[1].vertex_group[v] >= 0)
+      regions.unite(uint32_t(edits[0].vertex_group[v]), n_o + uint32_t(edits[1].vertex_group[v]));
+  auto region_of = [&](int side, int32_t group) -> uint32_t {
+    return regions.find(side == 0 ? uint32_t(group) : n_o + uint32_t(group));
+  };
+  const size_t n_nodes = size_t(n_o) + n_t;
+  std::vector<uint8_t> has_side[2] = {std::vector<uint8_t>(n_nodes, 0), std::vector<uint8_t>(n_nodes, 0)};
+  for (uint32_t g = 0; g < n_o; ++g) has_side[0][region_of(0, int32_t(g))] = 1;
+  for (uint32_t g = 0; g < n_t; ++g) has_side[1][region_of(1, int32_t(g))] = 1;
+  auto mixed = [&](uint32_t r) { return has_side[0][r] && has_side[1][r]; };
+
+  // Identical outcomes in mixed regions: faces by corner positions, vertex states.
+  std::vector<std::vector<Cycle>> outcome[2] = {std::vector<std::vector<Cycle>>(n_nodes),
+                                                std::vector<std::vector<Cycle>>(n_nodes)};
+  std::vector<uint8_t> differs(n_nodes, 0);
+  std::vector<uint32_t> first_vertex(n_nodes, std::numeric_limits<uint32_t>::max());
+  auto base_face_region = [&](uint32_t f) -> int64_t {
+    for (int s = 0; s < 2; ++s)
+      if (edits[s].base_face_group[f] >= 0) return region_of(s, edits[s].base_face_group[f]);
+    return -1;
+  };
+  for (uint32_t v = 0; v < nbv; ++v) {
+    int64_t r = -1;
+    for (int s = 0; s < 2 && r < 0; ++s)
+      if (edits[s].vertex_group[v] >= 0) r = region_of(s, edits[s].vertex_group[v]);
+    if (r < 0) continue;
+    first_vertex[r] = std::min(first_vertex[r], v);
+    if (!mixed(uint32_t(r))) continue;
+    int32_t wo = mo.vertex_a_to_b[v], wt = mt.vertex_a_to_b[v];
+    bool same = (wo == kUnmatched && wt == kUnmatched) ||
+                (wo != kUnmatched && wt != kUnmatched && same_point(ours, uint32_t(wo), theirs, uint32_t(wt)));
+    if (!same) differs[r] = 1;
+  }
+  for (int s = 0; s < 2; ++s) {
+    const Mesh& side = *edits[s].side;
+    const Matching& m = *edits[s].match;
+    for (uint32_t f = 0; f < nbf; ++f) {
+      if (edits[s].face_deleted[f]) continue;
+      int64_t r = base_face_region(f);
+      if (r < 0 || !mixed(uint32_t(r)) || differs[r]) continue;
+      outcome[s][r].push_back(cycle_of(side, uint32_t(m.face_a_to_b[f])));
+    }
+    for (uint32_t g = 0; g < side.face_count(); ++g) {
+      if (!edits[s].face_added[g] || edits[s].side_face_group[g] < 0) continue;
+      uint32_t r = region_of(s, edits[s].side_face_group[g]);
+      if (mixed(r) && !differs[r]) outcome[s][r].push_back(cycle_of(side, g));
+    }
+  }
+
+  // Which side each region takes; conflicts numbered by their first base vertex.
+  std::vector<int8_t> region_side(n_nodes, -1);
+  std::vector<uint32_t> roots;
+  for (uint32_t r = 0; r < n_nodes; ++r)
+    if (regions.find(r) == r) roots.push_back(r);
+  std::stable_sort(roots.begin(), roots.end(), [&](uint32_t a, uint32_t b) { return first_vertex[a] < first_vertex[b]; });
+  std::vector<int32_t> conflict_of(n_nodes, -1);
+  for (uint32_t r : roots) {
+    if (!mixed(r)) {
+      region_side[r] = has_side[0][r] ? 0 : 1;
+      continue;
+    }
+    if (!differs[r]) {
+      for (auto& o : outcome) std::sort(o[r].begin(), o[r].end());
+      if (outcome[0][r] == outcome[1][r]) {
+        region_side[r] = 0;
+        ++result.identical_regions;
+        continue;
+      }
+    }
+    MergeConflict c;
+    c.number = uint32_t(result.conflicts.size() + 1);
+    Side choice = c.number <= options.conflict_choices.size() ? options.conflict_choices[c.number - 1]
+                                                              : options.conflict_default;
+    c.taken = choice;
+    region_side[r] = choice == Side::Ours ? 0 : 1;
+    c.box_min = {std::numeric_limits<double>::infinity(), std::numeric_limits<double>::infinity(),
+                 std::numeric_limits<double>::infinity()};
+    c.box_max = {-c.box_min[0], -c.box_min[1], -c.box_min[2]};
+    conflict_of[r] = int32_t(result.conflicts.size());
+    result.conflicts.push_back(c);
+  }
+  auto applied = [&](int s, int32_t group) { return group >= 0 && region_side[region_of(s, group)] == s; };
+
+  // Conflict figures.
+  auto grow = [](MergeConflict& c, const Point& p) {
+    for (int k = 0; k < 3; ++k) {
+      if (p[k] < c.box_min[k]) c.box_min[k] = p[k];  // NaN compares false: skipped
+      if (p[k] > c.box_max[k]) c.box_max[k] = p[k];
+    }
+  };
+  if (!result.conflicts.empty()) {
+    for (uint32_t f = 0; f < nbf; ++f) {
+      int64_t r = base_face_region(f);
+      if (r < 0 || conflict_of[r] < 0) continue;
+      MergeConflict& c = result.conflicts[conflict_of[r]];
+      ++c.base_faces;
+      for (uint32_t k = base.face_offsets[f]; k < base.face_offsets[f + 1]; ++k) grow(c, point(base, base.corner_vertices[k]));
+      if (!edits[0].face_deleted[f]) ++c.ours_faces;
+      if (!edits[1].face_deleted[f]) ++c.theirs_faces;
+    }
+    for (int s = 0; s < 2; ++s) {
+      const Mesh& side = *edits[s].side;
+      for (uint32_t g = 0; g < side.face_count(); ++g) {
+        if (edits[s].side_face_group[g] < 0) continue;
+        uint32_t r = region_of(s, edits[s].side_face_group[g]);
+        if (conflict_of[r] < 0) continue;
+        MergeConflict& c = result.conflicts[conflict_of[r]];
+        ++(s == 0 ? c.ours_faces : c.theirs_faces);
+        for (uint32_t k = side.face_offsets[g]; k < side.face_offsets[g + 1]; ++k)
+          grow(c, point(side, side.corner_vertices[k]));
+      }
+    }
+  }
+
+  // 5. The merged mesh. Vertex ids below nbv are base vertices; new ones follow.
+  Mesh& out = result.mesh;
+  out.format = base.format;
+  out.encoding = base.encoding;
+  out.positions_are_float32 = base.positions_are_float32;
+  out.comments = base.comments;
+  out.header = base.header;
+  out.off_keyword = base.off_keyword;
+  out.ply = base.ply;
+  out.material_libraries = base.material_libraries;
+  for (const Mesh* side : {&ours, &theirs})
+    for (const std::string& lib : side->material_libraries)
+      if (std::find(out.material_libraries.begin(), out.material_libraries.end(), lib) == out.material_libraries.end())
+        out.material_libraries.push_back(lib);
+
+  // Base vertex positions after applied moves; deletions by applied groups.
+  std::vector<double> positions(base.positions);
+  std::vector<uint8_t> deleted_by_merge(nbv, 0);
+  for (uint32_t v = 0; v < nbv; ++v)
+    for (int s = 0; s < 2; ++s) {
+      if (!applied(s, edits[s].vertex_group[v])) continue;
+      int32_t w = edits[s].match->vertex_a_to_b[v];
+      if (w == kUnmatched) {
+        deleted_by_merge[v] = 1;
+      } else {
+        for (int k = 0; k < 3; ++k) positions[3 * v + k] = edits[s].side->positions[3 * size_t(w) + k];
+      }
+      break;
+    }
+
+  // Faces, with their sources: (mesh, face index in it).
+  struct Source {
+    const Mesh* mesh;
+    uint32_t face;
+    int side;  // -1 base
+  };
+  std::vector<Source> faces;
+  std::vector<uint32_t> corner_vertices;  // tentative ids
+  std::vector<uint32_t> face_offsets{0};
+  std::vector<Point> new_positions;
+  std::vector<std::pair<int, uint32_t>> new_sources;  // (side, side vertex)
+  for (uint32_t f = 0; f < nbf; ++f) {
+    bool gone = false;
+    for (int s = 0; s < 2; ++s) gone = gone || (edits[s].face_deleted[f] && applied(s, edits[s].base_face_group[f]));
+    if (gone) continue;
+    faces.push_back({&base, f, -1});
+    for (uint32_t k = base.face_offsets[f]; k < base.face_offsets[f + 1]; ++k) corner_vertices.push_back(base.corner_vertices[k]);
+    face_offsets.push_back(uint32_t(corner_vertices.size()));
+  }
+  for (int s = 0; s < 2; ++s) {
+    const Mesh& side = *edits[s].side;
+    const Matching& m = *edits[s].match;
+    std::vector<uint32_t> new_id(side.vertex_count(), kNone);
+    for (uint32_t g = 0; g < side.face_count(); ++g) {
+      if (!edits[s].face_added[g] || !applied(s, edits[s].side_face_group[g])) continue;
+      faces.push_back({&side, g, s});
+      for (uint32_t k = side.face_offsets[g]; k < side.face_offsets[g + 1]; ++k) {
+        uint32_t w = side.corner_vertices[k];
+        int32_t v = m.vertex_b_to_a[w];
+        if (v != kUnmatched) {
+          corner_vertices.push_back(uint32_t(v));
+          continue;
+        }
+        if (new_id[w] == kNone) {
+          new_id[w] = nbv + uint32_t(new_positions.size());
+          new_positions.push_back(point(side, w));
+          new_sources.push_back({s, w});
+        }
+        corner_vertices.push_back(new_id[w]);
+      }
+      face_offsets.push_back(uint32_t(corner_vertices.size()));
+    }
+  }
+
+  // Which base vertices survive: used by an output face or polyline, or never used by a
+  // base face and not deleted by the merge. A used vertex is never dropped, so no face
+  // can point at a missing vertex even if the two sides disagree about it.
+  std::vector<uint8_t> used(nbv, 0), used_in_base(nbv, 0);
+  for (uint32_t v : corner_vertices)
+    if (v < nbv) used[v] = 1;
+  for (const Polyline& p : base.polylines)
+    for (uint32_t v : p.vertices) used[v] = 1;
+  for (uint32_t v : base.corner_vertices) used_in_base[v] = 1;
+  std::vector<uint32_t> final_id(size_t(nbv) + new_positions.size(), kNone);
+  uint32_t next = 0;
+  for (uint32_t v = 0; v < nbv; ++v)
+    if (used[v] || (!used_in_base[v] && !deleted_by_merge[v])) final_id[v] = next++;
+  std::vector<uint32_t> new_order;  // new vertices in order of first use
+  for (uint32_t& v : corner_vertices) {
+    if (v >= nbv && final_id[v] == kNone) {
+      final_id[v] = next++;
+      new_order.push_back(v - nbv);
+    }
+    v = final_id[v];
+  }
+  out.positions.reserve(size_t(next) * 3);
+  for (uint32_t v = 0; v < nbv; ++v)
+    if (final_id[v] != kNone) out.positions.insert(out.positions.end(), positions.begin() + 3 * v, positions.begin() + 3 * v + 3);
+  for (uint32_t i : new_order) out.positions.insert(out.positions.end(), new_positions[i].begin(), new_positions[i].end());
+  out.corner_vertices = std::move(corner_vertices);
+  out.face_offsets = std::move(face_offsets);
+
+  // Vertex columns: base's, with values for new vertices from their side (by name).
+  for (const Column& c : base.vertex_columns) {
+    Column col = empty_like(c);
+    for (uint32_t v = 0; v < nbv; ++v)
+      if (final_id[v] != kNone) append_column_value(col, &base.vertex_columns, v);
+    for (uint32_t i : new_order) {
+      auto [s, w] = new_sources[i];
+      append_column_value(col, &edits[s].side->vertex_columns, w);
+    }
+    out.vertex_columns.push_back(std::move(col));
+  }
+
+  // Face columns likewise.
+  for (const Column& c : base.face_columns) {
+    Column col = empty_like(c);
+    for (const Source& src : faces) append_column_value(col, &src.mesh->face_columns, src.face);
+    out.face_columns.push_back(std::move(col));
+  }
+
+  // Per-corner texcoords and normals: base's pools kept, added faces' values appended.
+  out.texcoords = base.texcoords;
+  out.normals = base.normals;
+  out.texcoord_dim = base.texcoord_dim;
+  if (base.texcoords.empty())
+    for (const Mesh* side : {&ours, &theirs})
+      if (!side->texcoords.empty()) {
+        out.texcoord_dim = side->texcoord_dim;
+        break;
+      }
+  bool any_t = !base.corner_texcoords.empty(), any_n = !base.corner_normals.empty();
+  for (const Source& src : faces) {
+    any_t = any_t || !src.mesh->corner_texcoords.empty();
+    any_n = any_n || !src.mesh->corner_normals.empty();
+  }
+  std::unordered_map<uint64_t, uint32_t> t_memo, n_memo;  // (side, index) -> out index
+  auto pooled = [&](const Source& src, const std::vector<uint32_t>& corners, const std::vector<double>& pool,
+                    size_t dim, std::vector<double>& out_pool, size_t out_dim,
+                    std::unordered_map<uint64_t, uint32_t>& memo, uint32_t corner) -> uint32_t {
+    uint32_t i = corners.empty() ? kNone : corners[corner];
+    if (i == kNone || src.side < 0) return i;
+    uint64_t key = (uint64_t(src.side) << 32) | i;
+    auto [it, fresh] = memo.try_emplace(key, uint32_t(out_dim ? out_pool.size() / out_dim : 0));
+    if (fresh)
+      for (size_t k = 0; k < out_dim; ++k) out_pool.push_back(k < dim ? pool[i * dim + k] : 0.0);
+    return it->second;
+  };
+  if (any_t || any_n) {
+    for (const Source& src : faces) {
+      const Mesh& m = *src.mesh;
+      for (uint32_t k = m.face_offsets[src.face]; k < m.face_offsets[src.face + 1]; ++k) {
+        if (any_t)
+          out.corner_texcoords.push_back(pooled(src, m.corner_texcoords, m.texcoords, m.texcoord_dim, out.texcoords,
+                                                out.texcoord_dim, t_memo, k));
+        if (any_n) out.corner_normals.push_back(pooled(src, m.corner_normals, m.normals, 3, out.normals, 3, n_memo, k));
+      }
+    }
+    if (std::all_of(out.corner_texcoords.begin(), out.corner_texcoords.end(), [](uint32_t i) { return i == kNone; }))
+      out.corner_texcoords.clear();
+    if (std::all_of(out.corner_normals.begin(), out.corner_normals.end(), [](uint32_t i) { return i == kNone; }))
+      out.corner_normals.clear();
+  }
+
+  // Grouping state: names by value, then put into the form a reader returns (a state,
+  // once set, stays set; names in order of first use by faces, then polylines).
+  auto has_state = [&](std::vector<uint32_t> Mesh::*member) {
+    if (!(base.*member).empty()) return true;
+    for (const Source& src : faces)
+      if (!(src.mesh->*member).empty()) return true;
+    return false;
+  };
+  std::vector<std::string> raw_names;
+  std::unordered_map<std::string, uint32_t> raw_ids;
+  auto intern = [&](const std::string* name) -> uint32_t {
+    if (!name) return kNone;
+    auto [it, fresh] = raw_ids.try_emplace(*name, uint32_t(raw_names.size()));
+    if (fresh) raw_names.push_back(*name);
+    return it->second;
+  };
+  std::vector<uint32_t> Mesh::*name_members[3] = {&Mesh::face_objects, &Mesh::face_groups, &Mesh::face_materials};
+  for (auto member : name_members) {
+    if (!has_state(member)) continue;
+    std::vector<uint32_t>& dst = out.*member;
+    uint32_t last = kNone;
+    for (const Source& src : faces) {
+      uint32_t id = intern(name_of(*src.mesh, src.mesh->*member, src.face));
+      if (id == kNone) id = last;
+      dst.push_back(last = id);
+    }
+  }
+  if (has_state(&Mesh::face_smoothing)) {
+    uint32_t last = kNone;
+    for (const Source& src : faces) {
+      uint32_t value = state(src.mesh->face_smoothing, src.face);
+      if (value == kNone) value = last;
+      out.face_smoothing.push_back(last = value);
+    }
+  }
+  for (const Polyline& p : base.polylines) {
+    Polyline q = p;
+    for (uint32_t& v : q.vertices) v = final_id[v];
+    q.object = intern(p.object == kNone ? nullptr : &base.names[p.object]);
+    q.group = intern(p.group == kNone ? nullptr : &base.names[p.group]);
+    q.material = intern(p.material == kNone ? nullptr : &base.names[p.material]);
+    out.polylines.push_back(std::move(q));
+  }
+  std::vector<uint32_t> name_id(raw_names.size(), kNone);
+  auto use = [&](uint32_t& raw) {
+    if (raw == kNone) return;
+    if (name_id[raw] == kNone) {
+      name_id[raw] = uint32_t(out.names.size());
+      out.names.push_back(raw_names[raw]);
+    }
+    raw = name_id[raw];
+  };
+  for (size_t f = 0; f < faces.size(); ++f)
+    for (auto member : name_members)
+      if (!(out.*member).empty()) use((out.*member)[f]);
+  for (Polyline& p : out.polylines) {
+    use(p.object);
+    use(p.group);
+    use(p.material);
+  }
+  return result;
+}
+
+}  // namespace mvcs::core::merge

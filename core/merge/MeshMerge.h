@@ -1,0 +1,71 @@
+// MeshGit's three-way mesh merge (thesis ch. 4.6): the edits that take `base` to `ours`
+// and to `theirs`, found with the matching core, applied together to `base`.
+//
+// The pipeline, all deterministic:
+//  1. Match base->ours and base->theirs (core/matching/MeshMatching.h).
+//  2. Each side's edits, in base terms: base faces deleted (unmatched, matched with
+//     corners out of cyclic order, or with changed attributes), side faces added (the
+//     same, seen from the side), base vertices deleted (unmatched) and moved (matched,
+//     position not bit-identical). A base face with a moved corner is edited too.
+//  3. Groups: the edited elements of one side joined through shared vertices (a side
+//     vertex matched to a base vertex counts as that vertex). A group's footprint is the
+//     base vertices its elements touch.
+//  4. Regions: groups of both sides joined when their footprints share a base vertex.
+//     A region with groups of one side only is applied. A region with groups of both
+//     sides is applied from ours without conflict when both sides have the identical
+//     outcome there (the same faces by corner positions, each base vertex deleted by
+//     both or at the same place on both); otherwise it is a conflict, applied from the
+//     side `MergeOptions` chooses for it (ours by default) and reported.
+//  5. Output: base's kept faces in base order (positions updated by applied moves),
+//     then the faces added by applied groups, ours' first, each side's in its own order.
+//     Vertices: base vertices in base order that some output face or polyline uses (or
+//     that no base face used and no applied group deleted), then the new vertices in
+//     order of first use. Nothing is welded by position: a side's distinct vertices stay
+//     distinct (seams, split normals). Added faces carry their side's per-corner
+//     texcoord and normal values, group, material, object, smoothing and face columns.
+//     File-level fields (format, encoding, header, comments, PLY layout) are base's.
+//
+// Guarantees: no face points at a missing vertex; no vertex is orphaned by the merge;
+// no face is added twice (identical regions are applied once).
+#pragma once
+
+#include <array>
+#include <cstdint>
+#include <vector>
+
+#include "core/Mesh.h"
+#include "core/matching/MeshMatching.h"
+
+namespace mvcs::core::merge {
+
+enum class Side : uint8_t { Ours = 0, Theirs = 1 };
+
+struct MergeOptions {
+  matching::MatchOptions match;  // for both matchings
+  Side conflict_default = Side::Ours;  // which side a conflict takes
+  // Per conflict (index = number - 1), overriding conflict_default; may be shorter.
+  std::vector<Side> conflict_choices;
+};
+
+struct MergeConflict {
+  uint32_t number = 0;      // 1-based, in order of the region's first base vertex
+  size_t base_faces = 0;    // base faces either side edited in the region
+  size_t ours_faces = 0;    // faces of ours in the region (added or kept edited)
+  size_t theirs_faces = 0;  // the same for theirs
+  // Axis-aligned box over the region's vertices on all three meshes, input units.
+  std::array<double, 3> box_min{}, box_max{};
+  Side taken = Side::Ours;  // which side the merged mesh has here
+};
+
+struct MergeResult {
+  Mesh mesh;
+  std::vector<MergeConflict> conflicts;  // by number
+  size_t ours_groups = 0, theirs_groups = 0;  // edit groups found on each side
+  size_t identical_regions = 0;               // regions both sides edited identically
+  bool clean() const { return conflicts.empty(); }
+};
+
+// Merges. Corner indices of all three must be valid (core::mesh_problem() is empty).
+MergeResult merge_meshes(const Mesh& base, const Mesh& ours, const Mesh& theirs, const MergeOptions& options = {});
+
+}  // namespace mvcs::core::merge

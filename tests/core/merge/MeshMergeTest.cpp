@@ -1,0 +1,423 @@
+// The three-way merge core on shared meshes, with edits whose merged answer is known:
+// apart edits merge, identical edits do not conflict, overlapping edits conflict, seams
+// stay distinct and attributes travel with their faces.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <map>
+#include <set>
+
+#include "core/MeshCheck.h"
+#include "core/MeshFile.h"
+#include "core/merge/MeshMerge.h"
+#include "tests/SharedData.h"
+
+namespace mvcs::core::merge {
+namespace {
+
+using test::load_mesh;
+using P = std::array<double, 3>;
+
+P pos(const Mesh& m, uint32_t v) { return {m.positions[3 * v], m.positions[3 * v + 1], m.positions[3 * v + 2]}; }
+double dist(const P& a, const P& b) { return std::hypot(a[0] - b[0], a[1] - b[1], a[2] - b[2]); }
+P centroid(const Mesh& m, uint32_t f) {
+  P c{0, 0, 0};
+  for (uint32_t k = m.face_offsets[f]; k < m.face_offsets[f + 1]; ++k)
+    for (int i = 0; i < 3; ++i) c[i] += m.positions[3 * m.corner_vertices[k] + i];
+  for (double& x : c) x /= m.face_size(f);
+  return c;
+}
+double diagonal(const Mesh& m) {
+  P lo = pos(m, 0), hi = lo;
+  for (uint32_t v = 0; v < m.vertex_count(); ++v)
+    for (int i = 0; i < 3; ++i) lo[i] = std::min(lo[i], m.positions[3 * v + i]), hi[i] = std::max(hi[i], m.positions[3 * v + i]);
+  return dist(lo, hi);
+}
+
+// Vertices within r of c pushed outwards from c (positions only).
+Mesh sculpt(Mesh m, const P& c, double r) {
+  for (uint32_t v = 0; v < m.vertex_count(); ++v) {
+    double d = dist(pos(m, v), c);
+    if (d >= r) continue;
+    for (int i = 0; i < 3; ++i) m.positions[3 * v + i] += 0.1 * (r - d) * (i == 2 ? 1.0 : 0.5);
+  }
+  return m;
+}
+
+// Per-face states (o, g, usemtl, s) for faces made from `from` (an old face per new one).
+void carry_face_states(const Mesh& m, Mesh& out, const std::vector<uint32_t>& from) {
+  for (auto member : {&Mesh::face_objects, &Mesh::face_groups, &Mesh::face_materials, &Mesh::face_smoothing}) {
+    (out.*member).clear();
+    if ((m.*member).empty()) continue;
+    for (uint32_t f : from) (out.*member).push_back((m.*member)[f]);
+  }
+  ASSERT_TRUE(m.face_columns.empty());
+}
+
+// Faces with their centroid within r of c removed, with the vertices only they used.
+// Corner attributes of the remaining faces are kept.
+Mesh delete_faces(const Mesh& m, const P& c, double r) {
+  Mesh out = m;
+  out.face_offsets = {0};
+  out.corner_vertices.clear();
+  out.corner_texcoords.clear();
+  out.corner_normals.clear();
+  std::vector<uint32_t> keep;
+  for (uint32_t f = 0; f < m.face_count(); ++f)
+    if (dist(centroid(m, f), c) >= r) keep.push_back(f);
+  std::vector<uint32_t> id(m.vertex_count(), kNone);
+  for (uint32_t f : keep)
+    for (uint32_t k = m.face_offsets[f]; k < m.face_offsets[f + 1]; ++k) id[m.corner_vertices[k]] = 0;
+  out.positions.clear();
+  uint32_t n = 0;
+  for (uint32_t v = 0; v < m.vertex_count(); ++v)
+    if (id[v] == 0) {
+      id[v] = n++;
+      out.positions.insert(out.positions.end(), m.positions.begin() + 3 * v, m.positions.begin() + 3 * v + 3);
+    }
+  for (uint32_t f : keep) {
+    for (uint32_t k = m.face_offsets[f]; k < m.face_offsets[f + 1]; ++k) {
+      out.corner_vertices.push_back(id[m.corner_vertices[k]]);
+      if (!m.corner_texcoords.empty()) out.corner_texcoords.push_back(m.corner_texcoords[k]);
+      if (!m.corner_normals.empty()) out.corner_normals.push_back(m.corner_normals[k]);
+    }
+    out.face_offsets.push_back(uint32_t(out.corner_vertices.size()));
+  }
+  carry_face_states(m, out, keep);
+  return out;
+}
+
+// Faces with their centroid within r of c split into a fan around a new centre vertex;
+// the centre gets a new texcoord, the mean of the face's (when it has them).
+Mesh poke(const Mesh& m, const P& c, double r) {
+  Mesh out = m;
+  out.face_offsets = {0};
+  out.corner_vertices.clear();
+  out.corner_texcoords.clear();
+  out.corner_normals.clear();
+  std::vector<uint32_t> from;
+  const bool tex = !m.corner_texcoords.empty(), nor = !m.corner_normals.empty();
+  for (uint32_t f = 0; f < m.face_count(); ++f) {
+    const uint32_t b = m.face_offsets[f], n = m.face_size(f);
+    if (dist(centroid(m, f), c) >= r) {
+      for (uint32_t k = b; k < b + n; ++k) {
+        out.corner_vertices.push_back(m.corner_vertices[k]);
+        if (tex) out.corner_texcoords.push_back(m.corner_texcoords[k]);
+        if (nor) out.corner_normals.push_back(m.corner_normals[k]);
+      }
+      out.face_offsets.push_back(uint32_t(out.corner_vertices.size()));
+      from.push_back(f);
+      continue;
+    }
+    P ce = centroid(m, f);
+    uint32_t centre = uint32_t(out.vertex_count());
+    out.positions.insert(out.positions.end(), ce.begin(), ce.end());
+    uint32_t tc = kNone;
+    if (tex) {
+      tc = uint32_t(out.texcoord_count());
+      for (int i = 0; i < out.texcoord_dim; ++i) {
+        double s = 0;
+        for (uint32_t k = b; k < b + n; ++k) s += m.texcoords[m.corner_texcoords[k] * m.texcoord_dim + i];
+        out.texcoords.push_back(s / n);
+      }
+    }
+    for (uint32_t k = 0; k < n; ++k) {
+      uint32_t c0 = b + k, c1 = b + (k + 1) % n;
+      out.corner_vertices.insert(out.corner_vertices.end(), {m.corner_vertices[c0], m.corner_vertices[c1], centre});
+      if (tex) out.corner_texcoords.insert(out.corner_texcoords.end(), {m.corner_texcoords[c0], m.corner_texcoords[c1], tc});
+      if (nor) out.corner_normals.insert(out.corner_normals.end(), {m.corner_normals[c0], m.corner_normals[c1], m.corner_normals[c0]});
+      out.face_offsets.push_back(uint32_t(out.corner_vertices.size()));
+      from.push_back(f);
+    }
+  }
+  carry_face_states(m, out, from);
+  return out;
+}
+
+// A face as the cycle of (position, texcoord value) of its corners, rotated to its least.
+using Corner = std::array<double, 6>;
+using FaceKey = std::vector<Corner>;
+FaceKey face_key(const Mesh& m, uint32_t f) {
+  FaceKey key;
+  for (uint32_t k = m.face_offsets[f]; k < m.face_offsets[f + 1]; ++k) {
+    P p = pos(m, m.corner_vertices[k]);
+    Corner c{p[0], p[1], p[2], -1, -1, -1};
+    if (!m.corner_texcoords.empty() && m.corner_texcoords[k] != kNone)
+      for (int i = 0; i < m.texcoord_dim; ++i) c[3 + i] = m.texcoords[m.corner_texcoords[k] * m.texcoord_dim + i];
+    key.push_back(c);
+  }
+  std::rotate(key.begin(), std::min_element(key.begin(), key.end()), key.end());
+  return key;
+}
+
+// The same mesh whatever the order: faces (with texcoords), vertex positions and each
+// vertex's own faces, so twins at one position must keep their own faces.
+::testing::AssertionResult same_mesh(const Mesh& a, const Mesh& b) {
+  auto faces = [](const Mesh& m) {
+    std::multiset<FaceKey> s;
+    for (uint32_t f = 0; f < m.face_count(); ++f) s.insert(face_key(m, f));
+    return s;
+  };
+  auto stars = [](const Mesh& m) {
+    std::vector<std::vector<FaceKey>> around(m.vertex_count());
+    for (uint32_t f = 0; f < m.face_count(); ++f) {
+      std::set<uint32_t> vs(m.corner_vertices.begin() + m.face_offsets[f], m.corner_vertices.begin() + m.face_offsets[f + 1]);
+      for (uint32_t v : vs) around[v].push_back(face_key(m, f));
+    }
+    std::multiset<std::pair<P, std::vector<FaceKey>>> s;
+    for (uint32_t v = 0; v < m.vertex_count(); ++v) {
+      std::sort(around[v].begin(), around[v].end());
+      s.insert({pos(m, v), around[v]});
+    }
+    return s;
+  };
+  if (a.vertex_count() != b.vertex_count() || a.face_count() != b.face_count())
+    return ::testing::AssertionFailure() << a.vertex_count() << " v " << a.face_count() << " f vs " << b.vertex_count()
+                                         << " v " << b.face_count() << " f";
+  if (faces(a) != faces(b)) return ::testing::AssertionFailure() << "faces differ";
+  if (stars(a) != stars(b)) return ::testing::AssertionFailure() << "vertex stars differ";
+  return ::testing::AssertionSuccess();
+}
+
+// What every merge output must be: valid indices, no orphaned vertex, no face twice.
+void expect_well_formed(const Mesh& m) {
+  EXPECT_EQ(mesh_problem(m), "");
+  std::vector<uint8_t> used(m.vertex_count(), 0);
+  for (uint32_t v : m.corner_vertices) used[v] = 1;
+  EXPECT_EQ(std::count(used.begin(), used.end(), 0), 0) << "orphaned vertices";
+  std::set<std::vector<uint32_t>> seen;
+  for (uint32_t f = 0; f < m.face_count(); ++f) {
+    std::vector<uint32_t> c(m.corner_vertices.begin() + m.face_offsets[f], m.corner_vertices.begin() + m.face_offsets[f + 1]);
+    std::rotate(c.begin(), std::min_element(c.begin(), c.end()), c.end());
+    EXPECT_TRUE(seen.insert(c).second) << "face " << f << " twice";
+  }
+  EXPECT_NO_THROW(read_mesh(write_mesh(m), m.format, "merged"));
+}
+
+// Two centres far apart on the mesh, and one near the first.
+struct Spots {
+  P a, b, near_a;
+  double r;
+};
+Spots spots(const Mesh& m) {
+  Spots s;
+  s.r = 0.1 * diagonal(m);
+  s.a = pos(m, 0);
+  double best = 0;
+  for (uint32_t v = 0; v < m.vertex_count(); ++v)
+    if (double d = dist(pos(m, v), s.a); d > best) best = d, s.b = pos(m, v);
+  double gap = 1e300;
+  for (uint32_t v = 0; v < m.vertex_count(); ++v)
+    if (double d = std::abs(dist(pos(m, v), s.a) - s.r); d < gap) gap = d, s.near_a = pos(m, v);
+  return s;
+}
+
+TEST(MeshMerge, ApartEditsBothApply) {
+  Mesh base = load_mesh("meshes/c3d_spot.obj");
+  Spots s = spots(base);
+  struct Case {
+    const char* name;
+    Mesh ours, theirs, expected;
+  };
+  std::vector<Case> cases;
+  cases.push_back({"sculpt+delete", sculpt(base, s.a, s.r), delete_faces(base, s.b, s.r),
+                   delete_faces(sculpt(base, s.a, s.r), s.b, s.r)});
+  cases.push_back({"poke+sculpt", poke(base, s.a, s.r), sculpt(base, s.b, s.r), sculpt(poke(base, s.a, s.r), s.b, s.r)});
+  cases.push_back({"delete+poke", delete_faces(base, s.a, s.r), poke(base, s.b, s.r),
+                   poke(delete_faces(base, s.a, s.r), s.b, s.r)});
+  for (const Case& c : cases) {
+    SCOPED_TRACE(c.name);
+    MergeResult r = merge_meshes(base, c.ours, c.theirs);
+    EXPECT_TRUE(r.clean()) << r.conflicts.size() << " conflicts";
+    EXPECT_GE(r.ours_groups, 1u);
+    EXPECT_GE(r.theirs_groups, 1u);
+    EXPECT_TRUE(same_mesh(r.mesh, c.expected));
+    expect_well_formed(r.mesh);
+    // Symmetric: swapping the sides gives the same mesh.
+    EXPECT_TRUE(same_mesh(merge_meshes(base, c.theirs, c.ours).mesh, c.expected));
+  }
+}
+
+TEST(MeshMerge, UnchangedSidesGiveTheOtherSide) {
+  Mesh base = load_mesh("meshes/c3d_beetle.obj");
+  Spots s = spots(base);
+  Mesh ours = poke(base, s.a, s.r);
+  MergeResult r = merge_meshes(base, ours, base);
+  EXPECT_TRUE(r.clean());
+  EXPECT_EQ(r.theirs_groups, 0u);
+  EXPECT_TRUE(same_mesh(r.mesh, ours));
+  EXPECT_TRUE(same_mesh(merge_meshes(base, base, ours).mesh, ours));
+  EXPECT_TRUE(same_mesh(merge_meshes(base, base, base).mesh, base));
+}
+
+TEST(MeshMerge, IdenticalEditsDoNotConflict) {
+  Mesh base = load_mesh("meshes/c3d_spot.obj");
+  Spots s = spots(base);
+  for (const Mesh& edit : {sculpt(base, s.a, s.r), delete_faces(base, s.a, s.r), poke(base, s.a, s.r)}) {
+    MergeResult r = merge_meshes(base, edit, edit);
+    EXPECT_TRUE(r.clean()) << r.conflicts.size() << " conflicts";
+    EXPECT_GE(r.identical_regions, 1u);
+    EXPECT_TRUE(same_mesh(r.mesh, edit));
+    expect_well_formed(r.mesh);
+  }
+  // The same edit plus a different one elsewhere: both, once.
+  Mesh ours = poke(base, s.a, s.r), theirs = delete_faces(poke(base, s.a, s.r), s.b, s.r);
+  MergeResult r = merge_meshes(base, ours, theirs);
+  EXPECT_TRUE(r.clean());
+  EXPECT_TRUE(same_mesh(r.mesh, theirs));
+}
+
+TEST(MeshMerge, OverlappingEditsConflictAndTakeTheChosenSide) {
+  Mesh base = load_mesh("meshes/c3d_spot.obj");
+  Spots s = spots(base);
+  struct Case {
+    const char* name;
+    Mesh ours, theirs;
+  };
+  std::vector<Case> cases;
+  cases.push_back({"sculpt/delete", sculpt(base, s.a, s.r), delete_faces(base, s.near_a, s.r)});
+  cases.push_back({"poke/sculpt", poke(base, s.a, s.r), sculpt(base, s.near_a, s.r)});
+  cases.push_back({"delete/poke", delete_faces(base, s.a, s.r), poke(base, s.near_a, s.r)});
+  cases.push_back({"sculpt/sculpt", sculpt(base, s.a, s.r), sculpt(base, s.near_a, s.r)});
+  for (const Case& c : cases) {
+    SCOPED_TRACE(c.name);
+    MergeResult r = merge_meshes(base, c.ours, c.theirs);
+    ASSERT_EQ(r.conflicts.size(), 1u);
+    const MergeConflict& k = r.conflicts[0];
+    EXPECT_EQ(k.number, 1u);
+    EXPECT_EQ(k.taken, Side::Ours);
+    EXPECT_GT(k.base_faces, 0u);
+    for (int i = 0; i < 3; ++i) {
+      EXPECT_LE(k.box_min[i], s.a[i] + 1e-9);
+      EXPECT_GE(k.box_max[i], s.a[i] - 1e-9);
+    }
+    // Nothing else changed, so taking ours gives ours and taking theirs gives theirs.
+    EXPECT_TRUE(same_mesh(r.mesh, c.ours));
+    expect_well_formed(r.mesh);
+    MergeOptions take_theirs;
+    take_theirs.conflict_choices = {Side::Theirs};
+    MergeResult t = merge_meshes(base, c.ours, c.theirs, take_theirs);
+    ASSERT_EQ(t.conflicts.size(), 1u);
+    EXPECT_EQ(t.conflicts[0].taken, Side::Theirs);
+    EXPECT_TRUE(same_mesh(t.mesh, c.theirs));
+    expect_well_formed(t.mesh);
+  }
+  // A conflict next to a clean edit elsewhere: the clean one is applied either way.
+  Mesh ours = sculpt(base, s.a, s.r), theirs = poke(delete_faces(base, s.near_a, s.r), s.b, s.r);
+  MergeResult r = merge_meshes(base, ours, theirs);
+  ASSERT_EQ(r.conflicts.size(), 1u);
+  EXPECT_TRUE(same_mesh(r.mesh, poke(ours, s.b, s.r)));
+}
+
+// Cuts `m` into two islands by the plane x = centre: vertices on the cut get a twin at
+// the same position for the faces on the +x side (as PLY/STL/glTF seams are stored).
+Mesh with_seam(const Mesh& m) {
+  double cx = 0;
+  for (uint32_t v = 0; v < m.vertex_count(); ++v) cx += m.positions[3 * v];
+  cx /= double(m.vertex_count());
+  Mesh out = m;
+  std::vector<uint8_t> below(m.vertex_count(), 0);
+  for (uint32_t f = 0; f < m.face_count(); ++f)
+    if (centroid(m, f)[0] < cx)
+      for (uint32_t k = m.face_offsets[f]; k < m.face_offsets[f + 1]; ++k) below[m.corner_vertices[k]] = 1;
+  std::vector<uint32_t> twin(m.vertex_count(), kNone);
+  for (uint32_t f = 0; f < m.face_count(); ++f) {
+    if (centroid(m, f)[0] < cx) continue;
+    for (uint32_t k = m.face_offsets[f]; k < m.face_offsets[f + 1]; ++k) {
+      uint32_t v = m.corner_vertices[k];
+      if (!below[v]) continue;
+      if (twin[v] == kNone) {
+        twin[v] = uint32_t(out.vertex_count());
+        out.positions.insert(out.positions.end(), m.positions.begin() + 3 * v, m.positions.begin() + 3 * v + 3);
+      }
+      out.corner_vertices[k] = twin[v];
+    }
+  }
+  return out;
+}
+
+size_t shared_positions(const Mesh& m) {
+  std::map<P, int> count;
+  for (uint32_t v = 0; v < m.vertex_count(); ++v) ++count[pos(m, v)];
+  size_t n = 0;
+  for (auto& [p, c] : count) n += c > 1 ? c : 0;
+  return n;
+}
+
+TEST(MeshMerge, SeamsStayDistinct) {
+  Mesh base = with_seam(load_mesh("meshes/c3d_suzanne.obj"));
+  size_t twins = shared_positions(base);
+  ASSERT_GT(twins, 10u);
+  // Edits on the seam itself: a sculpt moves both twins, a delete removes faces on both
+  // sides of it; elsewhere the other side pokes.
+  double cx = 0;
+  for (uint32_t v = 0; v < base.vertex_count(); ++v) cx += base.positions[3 * v];
+  cx /= double(base.vertex_count());
+  P on_seam{};
+  double best = 1e300;
+  for (uint32_t v = 0; v < base.vertex_count(); ++v)
+    if (double d = std::abs(base.positions[3 * v] - cx) + std::abs(base.positions[3 * v + 2]); d < best) best = d, on_seam = pos(base, v);
+  double r = 0.1 * diagonal(base);
+  P far = on_seam;
+  double fd = 0;
+  for (uint32_t v = 0; v < base.vertex_count(); ++v)
+    if (double d = dist(pos(base, v), on_seam); d > fd) fd = d, far = pos(base, v);
+  for (bool sculpting : {true, false}) {
+    SCOPED_TRACE(sculpting ? "sculpt on the seam" : "delete on the seam");
+    Mesh ours = sculpting ? sculpt(base, on_seam, r) : delete_faces(base, on_seam, r);
+    Mesh theirs = poke(base, far, r);
+    Mesh expected = poke(ours, far, r);
+    MergeResult m = merge_meshes(base, ours, theirs);
+    EXPECT_TRUE(m.clean());
+    EXPECT_TRUE(same_mesh(m.mesh, expected));
+    EXPECT_EQ(shared_positions(m.mesh), shared_positions(expected));
+    expect_well_formed(m.mesh);
+  }
+}
+
+TEST(MeshMerge, AttributesTravelWithTheirFaces) {
+  // Spot has per-corner texcoords with UV seams: vertices of one position carry several.
+  Mesh base = load_mesh("meshes/c3d_spot.obj");
+  ASSERT_FALSE(base.corner_texcoords.empty());
+  Spots s = spots(base);
+  Mesh ours = delete_faces(base, s.a, s.r);
+  Mesh theirs = poke(base, s.b, s.r);  // new faces with new and old texcoords
+  Mesh expected = poke(ours, s.b, s.r);
+  MergeResult r = merge_meshes(base, ours, theirs);
+  EXPECT_TRUE(r.clean());
+  EXPECT_TRUE(same_mesh(r.mesh, expected)) << "face keys include each corner's texcoord value";
+  expect_well_formed(r.mesh);
+  EXPECT_EQ(r.mesh.corner_texcoords.size(), r.mesh.corner_count());
+
+  // A face whose texcoords alone changed on one side is that side's edit.
+  uint32_t far_face = 0;
+  for (uint32_t f = 0; f < base.face_count(); ++f)
+    if (dist(centroid(base, f), s.a) > dist(centroid(base, far_face), s.a)) far_face = f;
+  Mesh retex = base;
+  retex.texcoords.insert(retex.texcoords.end(), {0.25, 0.75});
+  retex.corner_texcoords[base.face_offsets[far_face]] = uint32_t(retex.texcoord_count() - 1);
+  MergeResult t = merge_meshes(base, ours, retex);
+  EXPECT_TRUE(t.clean());
+  FaceKey want = face_key(retex, far_face);
+  size_t found = 0;
+  for (uint32_t f = 0; f < t.mesh.face_count(); ++f) found += face_key(t.mesh, f) == want;
+  EXPECT_EQ(found, 1u);
+  EXPECT_EQ(t.mesh.face_count(), ours.face_count());
+  expect_well_formed(t.mesh);
+
+  // Groups and materials travel too.
+  Mesh named = load_mesh("meshes/igl_cylinder.obj");
+  ASSERT_FALSE(named.names.empty());
+  Spots n = spots(named);
+  Mesh nours = poke(named, n.a, n.r), ntheirs = delete_faces(named, n.b, n.r);
+  MergeResult g = merge_meshes(named, nours, ntheirs);
+  expect_well_formed(g.mesh);
+  EXPECT_TRUE(same_mesh(g.mesh, delete_faces(nours, n.b, n.r)));
+  EXPECT_EQ(g.mesh.names, named.names);
+  EXPECT_EQ(g.mesh.face_materials.size(), g.mesh.face_count());
+}
+
+}  // namespace
+}  // namespace mvcs::core::merge
