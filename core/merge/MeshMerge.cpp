@@ -64,7 +64,7 @@ bool same_pool_value(const std::vector<uint32_t>& ca, const std::vector<double>&
 // One side's edits of base, grouped.
 struct SideEdits {
   const Mesh* side = nullptr;
-  const Matching* match = nullptr;
+  Matching match;  // the matching as the merge uses it (see find_edits)
   std::vector<uint8_t> face_deleted;   // per base face
   std::vector<uint8_t> face_edited;    // per base face: deleted or with a moved corner
   std::vector<uint8_t> face_added;     // per side face
@@ -103,12 +103,41 @@ bool face_kept(const Mesh& base, const Mesh& side, const Matching& m, uint32_t f
   return false;
 }
 
-SideEdits find_edits(const Mesh& base, const Mesh& side, const Matching& m) {
+SideEdits find_edits(const Mesh& base, const Mesh& side, Matching matching) {
   SideEdits e;
   e.side = &side;
-  e.match = &m;
+  e.match = std::move(matching);
+  Matching& m = e.match;
   const uint32_t nbv = uint32_t(base.vertex_count()), nbf = uint32_t(base.face_count());
   const uint32_t nsv = uint32_t(side.vertex_count()), nsf = uint32_t(side.face_count());
+  std::vector<uint8_t> kept(nbf, 0);
+  for (uint32_t f = 0; f < nbf; ++f) kept[f] = face_kept(base, side, m, f);
+  // A vertex match that no kept face carries (every base face of the vertex deleted,
+  // every side face of its partner added) says nothing about identity, only about
+  // position: the matcher may pair leftovers far apart. Such a vertex is deleted and its
+  // partner added, so an edit here and one elsewhere stay apart.
+  {
+    std::vector<uint8_t> base_has_kept(nbv, 0), side_has_kept(nsv, 0), base_has_face(nbv, 0), side_has_face(nsv, 0);
+    for (uint32_t f = 0; f < nbf; ++f)
+      for (uint32_t k = base.face_offsets[f]; k < base.face_offsets[f + 1]; ++k) {
+        base_has_face[base.corner_vertices[k]] = 1;
+        if (kept[f]) base_has_kept[base.corner_vertices[k]] = 1;
+      }
+    for (uint32_t g = 0; g < nsf; ++g) {
+      int32_t f = m.face_b_to_a[g];
+      bool k_g = f != kUnmatched && kept[f] && m.face_a_to_b[f] == int32_t(g);
+      for (uint32_t k = side.face_offsets[g]; k < side.face_offsets[g + 1]; ++k) {
+        side_has_face[side.corner_vertices[k]] = 1;
+        if (k_g) side_has_kept[side.corner_vertices[k]] = 1;
+      }
+    }
+    for (uint32_t v = 0; v < nbv; ++v) {
+      int32_t w = m.vertex_a_to_b[v];
+      if (w == kUnmatched || base_has_kept[v] || side_has_kept[w] || !base_has_face[v] || !side_has_face[w]) continue;
+      m.vertex_a_to_b[v] = kUnmatched;
+      m.vertex_b_to_a[w] = kUnmatched;
+    }
+  }
   std::vector<uint8_t> moved(nbv, 0), vdeleted(nbv, 0);
   for (uint32_t v = 0; v < nbv; ++v) {
     int32_t w = m.vertex_a_to_b[v];
@@ -127,7 +156,7 @@ SideEdits find_edits(const Mesh& base, const Mesh& side, const Matching& m) {
   e.face_added.assign(nsf, 0);
   for (uint32_t f = 0; f < nbf; ++f) {
     const uint32_t b = base.face_offsets[f], end = base.face_offsets[f + 1];
-    bool edited = !face_kept(base, side, m, f);
+    bool edited = !kept[f];
     e.face_deleted[f] = edited;
     for (uint32_t c = b; c < end && !edited; ++c) edited = moved[base.corner_vertices[c]];
     if (!edited) continue;
@@ -179,12 +208,14 @@ Cycle cycle_of(const Mesh& m, uint32_t f) {
   return c;
 }
 
-// Appends column values of element `i` of `src` (found by name) to `dst`, else a zero.
-void append_column_value(Column& dst, const std::vector<Column>* src_columns, size_t i) {
-  const Column* src = nullptr;
-  if (src_columns)
-    for (const Column& c : *src_columns)
-      if (c.name == dst.name && c.is_list == dst.is_list) src = &c;
+const Column* find_column(const Column& like, const std::vector<Column>& columns) {
+  for (const Column& c : columns)
+    if (c.name == like.name && c.is_list == like.is_list) return &c;
+  return nullptr;
+}
+
+// Appends the value of element `i` of `src` (nullptr: a zero, or an empty list) to `dst`.
+void append_column_value(Column& dst, const Column* src, size_t i) {
   if (dst.is_list) {
     if (src) dst.values.insert(dst.values.end(), src->values.begin() + src->offsets[i], src->values.begin() + src->offsets[i + 1]);
     dst.offsets.push_back(uint32_t(dst.values.size()));
@@ -216,7 +247,7 @@ MergeResult merge_meshes(const Mesh& base, const Mesh& ours, const Mesh& theirs,
   Matching mt = matching::match_graphs(gb, gt, options.match);
 
   // 2-3. Edits and groups per side.
-  SideEdits edits[2] = {find_edits(base, ours, mo), find_edits(base, theirs, mt)};
+  SideEdits edits[2] = {find_edits(base, ours, std::move(mo)), find_edits(base, theirs, std::move(mt))};
   result.ours_groups = edits[0].groups;
   result.theirs_groups = edits[1].groups;
 
@@ -252,14 +283,14 @@ MergeResult merge_meshes(const Mesh& base, const Mesh& ours, const Mesh& theirs,
     if (r < 0) continue;
     first_vertex[r] = std::min(first_vertex[r], v);
     if (!mixed(uint32_t(r))) continue;
-    int32_t wo = mo.vertex_a_to_b[v], wt = mt.vertex_a_to_b[v];
+    int32_t wo = edits[0].match.vertex_a_to_b[v], wt = edits[1].match.vertex_a_to_b[v];
     bool same = (wo == kUnmatched && wt == kUnmatched) ||
                 (wo != kUnmatched && wt != kUnmatched && same_point(ours, uint32_t(wo), theirs, uint32_t(wt)));
     if (!same) differs[r] = 1;
   }
   for (int s = 0; s < 2; ++s) {
     const Mesh& side = *edits[s].side;
-    const Matching& m = *edits[s].match;
+    const Matching& m = edits[s].match;
     for (uint32_t f = 0; f < nbf; ++f) {
       if (edits[s].face_deleted[f]) continue;
       int64_t r = base_face_region(f);
@@ -356,14 +387,16 @@ MergeResult merge_meshes(const Mesh& base, const Mesh& ours, const Mesh& theirs,
   // Base vertex positions after applied moves; deletions by applied groups.
   std::vector<double> positions(base.positions);
   std::vector<uint8_t> deleted_by_merge(nbv, 0);
+  std::vector<std::pair<int8_t, int32_t>> vertex_source(nbv, {-1, 0});  // (side, its vertex) in applied edits
   for (uint32_t v = 0; v < nbv; ++v)
     for (int s = 0; s < 2; ++s) {
       if (!applied(s, edits[s].vertex_group[v])) continue;
-      int32_t w = edits[s].match->vertex_a_to_b[v];
+      int32_t w = edits[s].match.vertex_a_to_b[v];
       if (w == kUnmatched) {
         deleted_by_merge[v] = 1;
       } else {
         for (int k = 0; k < 3; ++k) positions[3 * v + k] = edits[s].side->positions[3 * size_t(w) + k];
+        vertex_source[v] = {int8_t(s), w};
       }
       break;
     }
@@ -389,7 +422,7 @@ MergeResult merge_meshes(const Mesh& base, const Mesh& ours, const Mesh& theirs,
   }
   for (int s = 0; s < 2; ++s) {
     const Mesh& side = *edits[s].side;
-    const Matching& m = *edits[s].match;
+    const Matching& m = edits[s].match;
     std::vector<uint32_t> new_id(side.vertex_count(), kNone);
     for (uint32_t g = 0; g < side.face_count(); ++g) {
       if (!edits[s].face_added[g] || !applied(s, edits[s].side_face_group[g])) continue;
@@ -443,11 +476,17 @@ MergeResult merge_meshes(const Mesh& base, const Mesh& ours, const Mesh& theirs,
   // Vertex columns: base's, with values for new vertices from their side (by name).
   for (const Column& c : base.vertex_columns) {
     Column col = empty_like(c);
-    for (uint32_t v = 0; v < nbv; ++v)
-      if (final_id[v] != kNone) append_column_value(col, &base.vertex_columns, v);
+    // A vertex in an applied edit has that side's values (a moved vertex's normal).
+    const Column* side_col[2] = {find_column(c, ours.vertex_columns), find_column(c, theirs.vertex_columns)};
+    for (uint32_t v = 0; v < nbv; ++v) {
+      if (final_id[v] == kNone) continue;
+      auto [s, w] = vertex_source[v];
+      if (s < 0 || !side_col[s]) append_column_value(col, &c, v);
+      else append_column_value(col, side_col[s], uint32_t(w));
+    }
     for (uint32_t i : new_order) {
       auto [s, w] = new_sources[i];
-      append_column_value(col, &edits[s].side->vertex_columns, w);
+      append_column_value(col, side_col[s], w);
     }
     out.vertex_columns.push_back(std::move(col));
   }
@@ -455,7 +494,8 @@ MergeResult merge_meshes(const Mesh& base, const Mesh& ours, const Mesh& theirs,
   // Face columns likewise.
   for (const Column& c : base.face_columns) {
     Column col = empty_like(c);
-    for (const Source& src : faces) append_column_value(col, &src.mesh->face_columns, src.face);
+    const Column* side_col[2] = {find_column(c, ours.face_columns), find_column(c, theirs.face_columns)};
+    for (const Source& src : faces) append_column_value(col, src.side < 0 ? &c : side_col[src.side], src.face);
     out.face_columns.push_back(std::move(col));
   }
 

@@ -23,6 +23,7 @@
 //     order of first use. Nothing is welded by position: a side's distinct vertices stay
 //     distinct (seams, split normals). Added faces carry their side's per-corner
 //     texcoord and normal values, group, material, object, smoothing and face columns.
+//     Vertices in applied edits take their side's vertex columns (colours, normals).
 //     File-level fields (format, encoding, header, comments, PLY layout) are base's.
 //
 // Guarantees: no face points at a missing vertex; no vertex is orphaned by the merge;

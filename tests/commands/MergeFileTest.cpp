@@ -103,7 +103,11 @@ TEST(MergeFile, ConflictsAreListedAndOutIsWritten) {
   h.copy_shared("meshes/igl_cube.off", "cube.off");
   CliResult same = h.run({"merge-file", "cube.off", "cube.off", "cube.off", "-o", "merged.off"});
   EXPECT_EQ(same.exit, kExitOk) << same.describe();
-  EXPECT_EQ(read_whole_file(h.path("merged.off")), read_whole_file(h.path("cube.off")));
+  // Unchanged sides give base back, in base's element order.
+  eq = h.run_program({python3(), shared_tool("mesh_equal.py").string(), h.path("merged.off").string(),
+                      h.path("cube.off").string(), "--exact-order"});
+  EXPECT_EQ(eq.exit, 0) << eq.out;
+  EXPECT_TRUE(read_whole_file(h.path("merged.off")).starts_with("OFF\n"));
 }
 
 TEST(MergeFile, ErrorsExitTwo) {

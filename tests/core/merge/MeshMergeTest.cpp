@@ -421,3 +421,33 @@ TEST(MeshMerge, AttributesTravelWithTheirFaces) {
 
 }  // namespace
 }  // namespace mvcs::core::merge
+
+namespace mvcs::core::merge {
+namespace {
+
+// Real histories of 3D-printed parts (OBJ and binary STL exports of one CAD model):
+// merging any two later versions against an earlier one finishes with a valid mesh.
+TEST(MeshMerge, RealPartHistoriesMergeToValidMeshes) {
+  for (const char* part : {"prusa-i3_x-carriage", "mendel90_sturdy_x_carriage"})
+    for (const char* ext : {"obj", "stl"})
+      for (auto [b, o, t] : {std::array<int, 3>{1, 2, 3}, {3, 5, 4}, {2, 6, 9}}) {
+        auto path = [&](int i) {
+          char name[64];
+          std::snprintf(name, sizeof name, "histories/%s/%04d.%s", part, i, ext);
+          return std::string(name);
+        };
+        SCOPED_TRACE(path(b) + " " + path(o) + " " + path(t));
+        Mesh base = load_mesh(path(b)), ours = load_mesh(path(o)), theirs = load_mesh(path(t));
+        MergeResult r = merge_meshes(base, ours, theirs);
+        expect_well_formed(r.mesh);
+        EXPECT_EQ(r.mesh.format, base.format);
+        for (const MergeConflict& c : r.conflicts) EXPECT_GT(c.base_faces + c.ours_faces + c.theirs_faces, 0u);
+        // Taking theirs for every conflict is valid too.
+        MergeOptions theirs_side;
+        theirs_side.conflict_default = Side::Theirs;
+        expect_well_formed(merge_meshes(base, ours, theirs, theirs_side).mesh);
+      }
+}
+
+}  // namespace
+}  // namespace mvcs::core::merge
