@@ -310,10 +310,39 @@ MergeResult merge_meshes(const Mesh& base, const Mesh& ours, const Mesh& theirs,
   for (uint32_t r = 0; r < n_nodes; ++r)
     if (regions.find(r) == r) roots.push_back(r);
   std::stable_sort(roots.begin(), roots.end(), [&](uint32_t a, uint32_t b) { return first_vertex[a] < first_vertex[b]; });
+  // Parts both sides added apart from base (touching no base vertex) are compared whole:
+  // the same part, by corner positions, is added once.
+  std::vector<std::vector<Cycle>> detached[2] = {std::vector<std::vector<Cycle>>(n_nodes),
+                                                 std::vector<std::vector<Cycle>>(n_nodes)};
+  for (int s = 0; s < 2; ++s) {
+    const Mesh& side = *edits[s].side;
+    for (uint32_t g = 0; g < side.face_count(); ++g) {
+      if (!edits[s].face_added[g] || edits[s].side_face_group[g] < 0) continue;
+      uint32_t r = region_of(s, edits[s].side_face_group[g]);
+      if (first_vertex[r] == std::numeric_limits<uint32_t>::max()) detached[s][r].push_back(cycle_of(side, g));
+    }
+  }
+  std::vector<std::vector<Cycle>*> ours_detached;
+  for (uint32_t r : roots)
+    if (has_side[0][r] && !detached[0][r].empty()) {
+      std::sort(detached[0][r].begin(), detached[0][r].end());
+      ours_detached.push_back(&detached[0][r]);
+    }
+  std::vector<uint8_t> ours_detached_used(ours_detached.size(), 0);
   std::vector<int32_t> conflict_of(n_nodes, -1);
   for (uint32_t r : roots) {
     if (!mixed(r)) {
       region_side[r] = has_side[0][r] ? 0 : 1;
+      if (region_side[r] == 1 && !detached[1][r].empty()) {
+        std::sort(detached[1][r].begin(), detached[1][r].end());
+        for (size_t i = 0; i < ours_detached.size(); ++i)
+          if (!ours_detached_used[i] && *ours_detached[i] == detached[1][r]) {
+            ours_detached_used[i] = 1;
+            region_side[r] = 0;  // ours' copy is the one added
+            ++result.identical_regions;
+            break;
+          }
+      }
       continue;
     }
     if (!differs[r]) {

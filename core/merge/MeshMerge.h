@@ -15,13 +15,17 @@
 //     sides is applied from ours without conflict when both sides have the identical
 //     outcome there (the same faces by corner positions, each base vertex deleted by
 //     both or at the same place on both); otherwise it is a conflict, applied from the
-//     side `MergeOptions` chooses for it (ours by default) and reported.
+//     side `MergeOptions` chooses for it (ours by default) and reported. A part that
+//     both sides added apart from base (touching no base vertex) with the same faces by
+//     corner positions is added once.
 //  5. Output: base's kept faces in base order (positions updated by applied moves),
 //     then the faces added by applied groups, ours' first, each side's in its own order.
 //     Vertices: base vertices in base order that some output face or polyline uses (or
 //     that no base face used and no applied group deleted), then the new vertices in
 //     order of first use. Nothing is welded by position: a side's distinct vertices stay
-//     distinct (seams, split normals). Added faces carry their side's per-corner
+//     distinct (seams, split normals). A vertex match that no kept face carries (all of
+//     the vertex's base faces deleted, all its partner's faces added) is taken as a
+//     deletion and an addition. Added faces carry their side's per-corner
 //     texcoord and normal values, group, material, object, smoothing and face columns.
 //     Vertices in applied edits take their side's vertex columns (colours, normals).
 //     File-level fields (format, encoding, header, comments, PLY layout) are base's.

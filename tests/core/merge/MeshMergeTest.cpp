@@ -451,3 +451,51 @@ TEST(MeshMerge, RealPartHistoriesMergeToValidMeshes) {
 
 }  // namespace
 }  // namespace mvcs::core::merge
+
+namespace mvcs::core::merge {
+namespace {
+
+// `m` with `part` appended, moved by `dx` along x (positions and faces only).
+Mesh with_part(Mesh m, const Mesh& part, double dx) {
+  uint32_t base = uint32_t(m.vertex_count());
+  for (uint32_t v = 0; v < part.vertex_count(); ++v)
+    m.positions.insert(m.positions.end(), {part.positions[3 * v] + dx, part.positions[3 * v + 1], part.positions[3 * v + 2]});
+  for (uint32_t f = 0; f < part.face_count(); ++f) {
+    for (uint32_t k = part.face_offsets[f]; k < part.face_offsets[f + 1]; ++k) {
+      m.corner_vertices.push_back(base + part.corner_vertices[k]);
+      if (!m.corner_texcoords.empty()) m.corner_texcoords.push_back(kNone);
+      if (!m.corner_normals.empty()) m.corner_normals.push_back(kNone);
+    }
+    m.face_offsets.push_back(uint32_t(m.corner_vertices.size()));
+  }
+  return m;
+}
+
+Mesh bare(const Mesh& m) {
+  Mesh b;
+  b.positions = m.positions;
+  b.face_offsets = m.face_offsets;
+  b.corner_vertices = m.corner_vertices;
+  return b;
+}
+
+TEST(MeshMerge, PartsAddedApartFromBaseAreAddedOnce) {
+  Mesh base = bare(load_mesh("meshes/c3d_beetle.obj"));
+  Mesh part = bare(load_mesh("meshes/c3d_suzanne.obj"));
+  Mesh both = with_part(base, part, 10);
+  MergeResult same = merge_meshes(base, both, both);
+  EXPECT_TRUE(same.clean());
+  EXPECT_TRUE(same_mesh(same.mesh, both));
+  expect_well_formed(same.mesh);
+  // Different parts are both added.
+  MergeResult two = merge_meshes(base, both, with_part(base, part, -10));
+  EXPECT_TRUE(two.clean());
+  EXPECT_TRUE(same_mesh(two.mesh, with_part(both, part, -10)));
+  // From nothing: both sides made the same mesh.
+  MergeResult from_empty = merge_meshes(Mesh{}, part, part);
+  EXPECT_TRUE(from_empty.clean());
+  EXPECT_TRUE(same_mesh(from_empty.mesh, part));
+}
+
+}  // namespace
+}  // namespace mvcs::core::merge
