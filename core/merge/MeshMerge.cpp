@@ -37,9 +37,12 @@ using Point = std::array<double, 3>;
 Point point(const Mesh& m, uint32_t v) { return {m.positions[3 * v], m.positions[3 * v + 1], m.positions[3 * v + 2]}; }
 
 bool same_bits(double a, double b) { return std::bit_cast<uint64_t>(a) == std::bit_cast<uint64_t>(b); }
+// Equal values (0 and -0 alike: files write either for a vertex on a plane), or the same
+// non-finite bits.
+bool same_value(double a, double b) { return a == b || same_bits(a, b); }
 bool same_point(const Mesh& a, uint32_t va, const Mesh& b, uint32_t vb) {
   for (int k = 0; k < 3; ++k)
-    if (!same_bits(a.positions[3 * va + k], b.positions[3 * vb + k])) return false;
+    if (!same_value(a.positions[3 * va + k], b.positions[3 * vb + k])) return false;
   return true;
 }
 
@@ -57,7 +60,7 @@ bool same_pool_value(const std::vector<uint32_t>& ca, const std::vector<double>&
   if (ia == kNone || ib == kNone) return ia == ib;
   if (dim_a != dim_b) return false;
   for (size_t k = 0; k < dim_a; ++k)
-    if (!same_bits(pa[ia * dim_a + k], pb[ib * dim_b + k])) return false;
+    if (!same_value(pa[ia * dim_a + k], pb[ib * dim_b + k])) return false;
   return true;
 }
 
@@ -68,7 +71,8 @@ struct SideEdits {
   std::vector<uint8_t> face_deleted;   // per base face
   std::vector<uint8_t> face_edited;    // per base face: deleted or with a moved corner
   std::vector<uint8_t> face_added;     // per side face
-  std::vector<int32_t> vertex_group;   // per base vertex: the group touching it, or -1
+  std::vector<int32_t> vertex_group;   // per base vertex: the group using it, or -1
+  std::vector<uint8_t> vertex_changed; // per base vertex: moved or deleted
   std::vector<int32_t> base_face_group;  // per edited base face
   std::vector<int32_t> side_face_group;  // per added side face
   std::vector<int32_t> side_vertex_group;  // per unmatched side vertex
@@ -177,8 +181,9 @@ SideEdits find_edits(const Mesh& base, const Mesh& side, Matching matching) {
       uf.unite(node_of_side(side.corner_vertices[b]), node);
     }
   }
+  e.vertex_changed.assign(nbv, 0);
   for (uint32_t v = 0; v < nbv; ++v)
-    if (moved[v] || vdeleted[v]) touched[v] = 1;
+    if (moved[v] || vdeleted[v]) touched[v] = e.vertex_changed[v] = 1;
   std::vector<int32_t> group_of_root(touched.size(), -1);
   std::vector<int32_t> node_group(touched.size(), -1);
   for (uint32_t n = 0; n < touched.size(); ++n) {
@@ -203,7 +208,11 @@ SideEdits find_edits(const Mesh& base, const Mesh& side, Matching matching) {
 using Cycle = std::vector<Point>;
 Cycle cycle_of(const Mesh& m, uint32_t f) {
   Cycle c;
-  for (uint32_t k = m.face_offsets[f]; k < m.face_offsets[f + 1]; ++k) c.push_back(point(m, m.corner_vertices[k]));
+  for (uint32_t k = m.face_offsets[f]; k < m.face_offsets[f + 1]; ++k) {
+    Point p = point(m, m.corner_vertices[k]);
+    for (double& x : p) x += 0.0;  // -0 becomes 0, so ties rotate alike
+    c.push_back(p);
+  }
   if (!c.empty()) std::rotate(c.begin(), std::min_element(c.begin(), c.end()), c.end());
   return c;
 }
@@ -251,12 +260,18 @@ MergeResult merge_meshes(const Mesh& base, const Mesh& ours, const Mesh& theirs,
   result.ours_groups = edits[0].groups;
   result.theirs_groups = edits[1].groups;
 
-  // 4. Regions: groups of both sides sharing a base vertex.
+  // 4. Regions: groups of both sides that edit the same base face, or where one side
+  // moves or deletes a vertex the other uses. Merely sharing an unchanged vertex (a pole
+  // both edits' faces reach) is no conflict: both edits keep it where it is.
   const uint32_t n_o = uint32_t(edits[0].groups), n_t = uint32_t(edits[1].groups);
   UnionFind regions(size_t(n_o) + n_t);
   for (uint32_t v = 0; v < nbv; ++v)
-    if (edits[0].vertex_group[v] >= 0 && edits[1].vertex_group[v] >= 0)
+    if (edits[0].vertex_group[v] >= 0 && edits[1].vertex_group[v] >= 0 &&
+        (edits[0].vertex_changed[v] || edits[1].vertex_changed[v]))
       regions.unite(uint32_t(edits[0].vertex_group[v]), n_o + uint32_t(edits[1].vertex_group[v]));
+  for (uint32_t f = 0; f < nbf; ++f)
+    if (edits[0].base_face_group[f] >= 0 && edits[1].base_face_group[f] >= 0)
+      regions.unite(uint32_t(edits[0].base_face_group[f]), n_o + uint32_t(edits[1].base_face_group[f]));
   auto region_of = [&](int side, int32_t group) -> uint32_t {
     return regions.find(side == 0 ? uint32_t(group) : n_o + uint32_t(group));
   };
@@ -277,16 +292,15 @@ MergeResult merge_meshes(const Mesh& base, const Mesh& ours, const Mesh& theirs,
     return -1;
   };
   for (uint32_t v = 0; v < nbv; ++v) {
-    int64_t r = -1;
-    for (int s = 0; s < 2 && r < 0; ++s)
-      if (edits[s].vertex_group[v] >= 0) r = region_of(s, edits[s].vertex_group[v]);
-    if (r < 0) continue;
-    first_vertex[r] = std::min(first_vertex[r], v);
-    if (!mixed(uint32_t(r))) continue;
     int32_t wo = edits[0].match.vertex_a_to_b[v], wt = edits[1].match.vertex_a_to_b[v];
     bool same = (wo == kUnmatched && wt == kUnmatched) ||
                 (wo != kUnmatched && wt != kUnmatched && same_point(ours, uint32_t(wo), theirs, uint32_t(wt)));
-    if (!same) differs[r] = 1;
+    for (int s = 0; s < 2; ++s) {
+      if (edits[s].vertex_group[v] < 0) continue;
+      uint32_t r = region_of(s, edits[s].vertex_group[v]);
+      first_vertex[r] = std::min(first_vertex[r], v);
+      if (mixed(r) && !same) differs[r] = 1;
+    }
   }
   for (int s = 0; s < 2; ++s) {
     const Mesh& side = *edits[s].side;
