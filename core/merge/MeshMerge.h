@@ -6,11 +6,13 @@
 //  2. Each side's edits, in base terms: base faces deleted (unmatched, matched with
 //     corners out of cyclic order, or with changed attributes), side faces added (the
 //     same, seen from the side), base vertices deleted (unmatched) and moved (matched,
-//     position not bit-identical). A base face with a moved corner is edited too.
+//     position not equal, 0 and -0 alike). A base face with a moved corner is edited.
 //  3. Groups: the edited elements of one side joined through shared vertices (a side
-//     vertex matched to a base vertex counts as that vertex). A group's footprint is the
-//     base vertices its elements touch.
-//  4. Regions: groups of both sides joined when their footprints share a base vertex.
+//     vertex matched to a base vertex counts as that vertex). A group uses the base
+//     vertices of its elements and changes the ones it moves or deletes.
+//  4. Regions: groups of both sides joined when they edit the same base face or one
+//     changes a base vertex the other uses (sharing an unchanged vertex, such as a pole
+//     both edits' faces reach, is no overlap: both keep it where it is).
 //     A region with groups of one side only is applied. A region with groups of both
 //     sides is applied from ours without conflict when both sides have the identical
 //     outcome there (the same faces by corner positions, each base vertex deleted by

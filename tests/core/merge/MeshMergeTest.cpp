@@ -499,3 +499,46 @@ TEST(MeshMerge, PartsAddedApartFromBaseAreAddedOnce) {
 
 }  // namespace
 }  // namespace mvcs::core::merge
+
+namespace mvcs::core::merge {
+namespace {
+
+// A cone: a pole over a ring of n vertices, and a second ring below joined by quads,
+// like the poles of the Utah teapot where every fan triangle reaches one vertex.
+Mesh cone(uint32_t n) {
+  Mesh m;
+  m.positions = {0, 0, 1};
+  for (int ring = 0; ring < 2; ++ring)
+    for (uint32_t i = 0; i < n; ++i) {
+      double a = 2 * M_PI * i / n;
+      m.positions.insert(m.positions.end(), {std::cos(a), std::sin(a), -double(ring)});
+    }
+  for (uint32_t i = 0; i < n; ++i) {
+    uint32_t a = 1 + i, b = 1 + (i + 1) % n;
+    m.corner_vertices.insert(m.corner_vertices.end(), {0, a, b});
+    m.face_offsets.push_back(uint32_t(m.corner_vertices.size()));
+    m.corner_vertices.insert(m.corner_vertices.end(), {a, a + n, b + n, b});
+    m.face_offsets.push_back(uint32_t(m.corner_vertices.size()));
+  }
+  return m;
+}
+
+TEST(MeshMerge, EditsMeetingOnlyAtAnUnchangedPoleMerge) {
+  Mesh base = cone(32);
+  P west{-1, 0, 0};
+  // Ours deletes fan triangles in the east, theirs moves ring vertices in the west.
+  Mesh ours = delete_faces(base, {1, 0, 0.5}, 0.6), theirs = sculpt(base, west, 0.5);
+  ASSERT_LT(ours.face_count(), base.face_count());
+  MergeResult r = merge_meshes(base, ours, theirs);
+  EXPECT_TRUE(r.clean());
+  EXPECT_TRUE(same_mesh(r.mesh, delete_faces(sculpt(base, west, 0.5), {1, 0, 0.5}, 0.6)));
+  expect_well_formed(r.mesh);
+  // Moving the pole itself is an overlap with every fan edit.
+  Mesh lifted = base;
+  lifted.positions[2] = 1.5;
+  MergeResult c = merge_meshes(base, ours, lifted);
+  EXPECT_EQ(c.conflicts.size(), 1u);
+}
+
+}  // namespace
+}  // namespace mvcs::core::merge
