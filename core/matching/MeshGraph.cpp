@@ -137,9 +137,10 @@ std::pair<MeshGraph, MeshGraph> build_mesh_graphs(const Mesh& a, const Mesh& b, 
     graphs.second = build_mesh_graph(b);
     return graphs;
   }
-  std::thread other([&] { graphs.second = build_mesh_graph(b); });
-  graphs.first = build_mesh_graph(a);
-  other.join();
+  {
+    std::jthread other([&] { graphs.second = build_mesh_graph(b); });  // joins on any exit
+    graphs.first = build_mesh_graph(a);
+  }
   return graphs;
 }
 

@@ -105,9 +105,8 @@ void run_pair(unsigned threads, A&& fa, B&& fb) {
     fb();
     return;
   }
-  std::thread t(std::forward<B>(fb));
+  std::jthread t(std::forward<B>(fb));  // joins even when fa() throws
   fa();
-  t.join();
 }
 
 struct Candidate {
@@ -470,10 +469,11 @@ class Matcher {
         if (best) parts[t].push_back(*best);
       }
     };
-    std::vector<std::thread> pool;
-    for (unsigned t = 1; t < threads; ++t) pool.emplace_back(work, t);
-    work(0);
-    for (auto& th : pool) th.join();
+    {
+      std::vector<std::jthread> pool;  // joined on scope exit, also when work(0) throws
+      for (unsigned t = 1; t < threads; ++t) pool.emplace_back(work, t);
+      work(0);
+    }
     std::vector<Candidate> all;
     for (auto& p : parts) all.insert(all.end(), p.begin(), p.end());
     return all;
