@@ -122,6 +122,9 @@ struct Candidate {
 // Priority step per kept edge adjacency; larger than any spread of the thesis's costs.
 constexpr double kSupportTier = 16;
 
+// How far (in average edges) a vertex whose faces all changed may have moved.
+constexpr double kLeftoverReach = 3;
+
 using CandidateHeap = std::priority_queue<Candidate, std::vector<Candidate>, std::greater<Candidate>>;
 
 class Matcher {
@@ -656,8 +659,8 @@ class Matcher {
   // ---- leftovers --------------------------------------------------------------------
 
   // Vertices no face match placed, paired after the greedy step: first by a rigidly
-  // moved part's translation, then the cheapest of the knn nearest within one average
-  // edge when that saves at least half of the pair's unmatched cost. Cheapest first.
+  // moved part's translation, then the cheapest of the knn nearest within
+  // kLeftoverReach when that saves at least half of the pair's unmatched cost.
   void match_leftover_vertices() {
     std::vector<uint32_t> free_b;
     std::vector<Vec3> points;
@@ -694,10 +697,11 @@ class Matcher {
         // Geometry alone: an edge kept to a matched neighbour is no evidence here, since
         // every face around the vertex changed (a side wall joins the rim to the new
         // cap's rim, not to the moved vertex).
-        // Within one average edge: further away, a deleted vertex and an added one are
-        // unrelated (a delete here and a poke across the mesh), however alike their normals.
+        // Within a few average edges (an extrusion's height): further away, a deleted
+        // vertex and an added one are unrelated (a delete here and a poke across the
+        // mesh), however alike their normals.
         double d = hit.distance * scale_;
-        if (!(d <= 1.0)) break;
+        if (!(d <= kLeftoverReach)) break;
         double cost = wg_ * (position_term(d) + normal_term(a_.vertex_normals[u], b_.vertex_normals[hit.id]));
         if (cost < 1.0) pairs.push_back({cost, u, hit.id});
       }
