@@ -5,23 +5,18 @@
 #include <set>
 
 #include "core/render/Image.h"
+#include "tests/SharedData.h"
 #include "tests/commands/CliHarness.h"
 
 namespace mvcs::test {
 namespace {
-
-fs::path snap(int step) {
-  char name[16];
-  std::snprintf(name, sizeof name, "%04d.obj", step);
-  return shared_data("workflows/boxship") / name;
-}
 
 class BlameCli : public ::testing::Test {
  protected:
   void SetUp() override {
     h.init();
     for (int step : {20, 80, 140, 200, 306}) {
-      h.copy_in(snap(step), "ship.obj");
+      h.copy_in(boxship(step), "ship.obj");
       h.must({"add", "ship.obj"});
       h.must({"commit", "-q", "-m", "step " + std::to_string(step)});
     }
@@ -108,7 +103,7 @@ TEST_F(BlameCli, FollowsRenamesAndReportsErrorsClearly) {
   EXPECT_EQ(h.must({"blame", "--json", "boat.obj"}).out, before);
   // Renamed and edited in one go (rm + add): faces carried over keep their commits too.
   h.must({"rm", "-q", "boat.obj"});
-  h.copy_in(snap(300), "hull.obj");
+  h.copy_in(boxship(300), "hull.obj");
   h.must({"add", "hull.obj"});
   h.must({"commit", "-q", "-m", "hull"});
   Json hull = h.json_of({"blame", "--json", "hull.obj"});

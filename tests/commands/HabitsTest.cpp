@@ -5,16 +5,11 @@
 
 #include <set>
 
+#include "tests/SharedData.h"
 #include "tests/commands/CliHarness.h"
 
 namespace mvcs::test {
 namespace {
-
-fs::path snapshot(int step) {
-  char name[16];
-  std::snprintf(name, sizeof name, "%04d.obj", step);
-  return shared_data("workflows/boxship") / name;
-}
 
 class Habits : public ::testing::Test {
  protected:
@@ -23,7 +18,7 @@ class Habits : public ::testing::Test {
     h.init();
     int v = 0;
     for (int step : {10, 60, 120}) {
-      h.copy_in(snapshot(step), "ship.obj");
+      h.copy_in(boxship(step), "ship.obj");
       h.must({"add", "ship.obj"});
       h.must({"commit", "-q", "-m", "v" + std::to_string(++v)});
     }
@@ -31,7 +26,7 @@ class Habits : public ::testing::Test {
     ASSERT_EQ(ids.size(), 3u);
   }
   void expect_file_is(const std::string& rel, int step) {
-    CliResult eq = h.mesh_equal(snapshot(step), h.path(rel), true);
+    CliResult eq = h.mesh_equal(boxship(step), h.path(rel), true);
     EXPECT_EQ(eq.exit, 0) << rel << " vs snapshot " << step << "\n" << eq.describe();
   }
   void expect_fsck() {
@@ -47,7 +42,7 @@ class Habits : public ::testing::Test {
 TEST_F(Habits, AmendReplacesTheLastCommitKeepingParentAndAuthor) {
   commit_three();
   // A change staged, then amended in with a new message by someone else.
-  h.copy_in(snapshot(200), "ship.obj");
+  h.copy_in(boxship(200), "ship.obj");
   h.must({"add", "ship.obj"});
   CliOptions other;
   other.env = {{"MVCS_AUTHOR_NAME", "Other Artist"}, {"MVCS_AUTHOR_DATE", "@1700001000 +0000"}};
@@ -76,7 +71,7 @@ TEST_F(Habits, AmendReplacesTheLastCommitKeepingParentAndAuthor) {
 
 TEST_F(Habits, AmendNeedsACommitAndCommitNeedsAMessage) {
   h.init();
-  h.copy_in(snapshot(10), "ship.obj");
+  h.copy_in(boxship(10), "ship.obj");
   h.must({"add", "ship.obj"});
   CliResult r = h.run({"commit", "--amend", "-m", "x"});
   EXPECT_EQ(r.exit, kExitError) << r.describe();
@@ -124,7 +119,7 @@ TEST_F(Habits, ResetSoftMixedHard) {
 
 TEST_F(Habits, ResetPathsUnstagesOrTakesTheRevisionsEntry) {
   commit_three();
-  h.copy_in(snapshot(250), "ship.obj");
+  h.copy_in(boxship(250), "ship.obj");
   h.must({"add", "ship.obj"});
   h.write("new.txt", "n\n");
   h.must({"add", "new.txt"});
@@ -166,7 +161,7 @@ TEST_F(Habits, MvKeepsTheObjectAndLogFollowCrossesTheRename) {
   EXPECT_EQ(s["staged"].size(), 2u);
   h.must({"commit", "-q", "-m", "move"});
   // Same content after the move, one more commit.
-  h.copy_in(snapshot(180), "models/boxship.obj");
+  h.copy_in(boxship(180), "models/boxship.obj");
   h.must({"commit", "-q", "-a", "-m", "v4"});
   auto plain = split_lines(h.must({"log", "--oneline", "--", "models/boxship.obj"}).out);
   EXPECT_EQ(plain.size(), 2u);
@@ -190,7 +185,7 @@ TEST_F(Habits, FollowDetectsARenameWithEditsByFaceIdentity) {
   // Renamed and edited in one commit (no mv): most faces are shared, so it is a rename.
   h.must({"rm", "-q", "--cached", "ship.obj"});
   h.remove("ship.obj");
-  h.copy_in(snapshot(125), "hull.obj");
+  h.copy_in(boxship(125), "hull.obj");
   h.must({"add", "hull.obj"});
   h.must({"commit", "-q", "-m", "renamed and edited"});
   auto follow = split_lines(h.must({"log", "--oneline", "--follow", "--", "hull.obj"}).out);
@@ -208,7 +203,7 @@ TEST_F(Habits, IgnoreFilesHideUntrackedPathsFromStatusAndAdd) {
   h.init();
   h.write(".mvcsignore", "# renders and caches\n*.png\n/build/\n!keep.png\ncache/\n");
   h.write("parts/.mvcsignore", "*.bak\n!hero.png\n");
-  h.copy_in(snapshot(10), "ship.obj");
+  h.copy_in(boxship(10), "ship.obj");
   h.write("a.png", "x");
   h.write("keep.png", "x");
   h.write("build/out.obj", "x");
@@ -262,7 +257,7 @@ TEST_F(Habits, ConfigGetSetListUnsetAndGlobal) {
   EXPECT_EQ(h.run({"config", "not-a-key"}).exit, kExitError);
   // The identity comes from config when the environment does not set it.
   h.must({"config", "user.name", "Ada Artist"});
-  h.copy_in(snapshot(10), "ship.obj");
+  h.copy_in(boxship(10), "ship.obj");
   h.must({"add", "ship.obj"});
   CliOptions no_env;
   no_env.unset_env = {"MVCS_AUTHOR_NAME", "MVCS_AUTHOR_EMAIL"};

@@ -6,22 +6,17 @@
 #include <sys/stat.h>
 
 #include "core/render/Image.h"
+#include "tests/SharedData.h"
 #include "tests/commands/CliHarness.h"
 
 namespace mvcs::test {
 namespace {
 
-fs::path snap(int step) {
-  char name[16];
-  std::snprintf(name, sizeof name, "%04d.obj", step);
-  return shared_data("workflows/boxship") / name;
-}
-
 class HooksCli : public ::testing::Test {
  protected:
   void SetUp() override {
     h.init();
-    h.copy_in(snap(10), "ship.obj");
+    h.copy_in(boxship(10), "ship.obj");
     h.must({"add", "ship.obj"});
     h.must({"commit", "-q", "-m", "base"});
   }
@@ -39,7 +34,7 @@ class HooksCli : public ::testing::Test {
 TEST_F(HooksCli, FailingPreCommitAbortsWithNothingChangedEvenWithAll) {
   hook("pre-commit", "#!/bin/sh\necho 'lint says no' >&2\nexit 1\n");
   std::string head = h.commit_ids()[0];
-  h.copy_in(snap(60), "ship.obj");
+  h.copy_in(boxship(60), "ship.obj");
   std::string before = h.run({"status", "--json"}).out;
   CliResult r = h.run({"commit", "-a", "-m", "nope"});
   EXPECT_EQ(r.exit, kExitNo) << r.describe();
@@ -57,7 +52,7 @@ TEST_F(HooksCli, CommitMsgGetsTheMessageFileMayEditItOrRefuse) {
   hook("commit-msg", "#!/bin/sh\n"
                      "grep -q 'WIP' \"$1\" && { echo 'no WIP commits' >&2; exit 1; }\n"
                      "printf '[ship] %s\\n\\nReviewed-by: hook\\n' \"$(cat \"$1\")\" > \"$1\"\n");
-  h.copy_in(snap(60), "ship.obj");
+  h.copy_in(boxship(60), "ship.obj");
   h.must({"add", "ship.obj"});
   CliResult r = h.run({"commit", "-m", "WIP hull"});
   EXPECT_EQ(r.exit, kExitNo) << r.describe();
@@ -67,7 +62,7 @@ TEST_F(HooksCli, CommitMsgGetsTheMessageFileMayEditItOrRefuse) {
   EXPECT_TRUE(contains(r.out, "[ship] hull")) << r.out;
   EXPECT_EQ(h.log_json({"-n", "1"}).at(0)["message"].str(), "[ship] hull\n\nReviewed-by: hook\n");
   // --no-verify skips commit-msg too.
-  h.copy_in(snap(90), "ship.obj");
+  h.copy_in(boxship(90), "ship.obj");
   h.must({"commit", "-q", "-a", "--no-verify", "-m", "WIP ok"});
   EXPECT_EQ(h.log_json({"-n", "1"}).at(0)["message"].str(), "WIP ok\n");
 }
@@ -77,7 +72,7 @@ TEST_F(HooksCli, PostCommitAndPostCheckoutGetGitsArguments) {
   hook("post-checkout", "#!/bin/sh\necho \"post-checkout $1 $2 $3\" >> ../io/hooks.log\n");
   std::string base = h.commit_ids()[0];
   h.must({"switch", "-q", "-c", "side"});
-  h.copy_in(snap(60), "ship.obj");
+  h.copy_in(boxship(60), "ship.obj");
   h.must({"commit", "-q", "-a", "-m", "side work"});
   std::string side = h.commit_ids()[0];
   h.must({"switch", "-q", "main"});
@@ -90,7 +85,7 @@ TEST_F(HooksCli, PostCommitAndPostCheckoutGetGitsArguments) {
   EXPECT_EQ(lines[3], "post-checkout " + base + " " + base + " 0");
   // A failing post-commit changes nothing about the commit.
   hook("post-commit", "#!/bin/sh\nexit 7\n");
-  h.copy_in(snap(90), "ship.obj");
+  h.copy_in(boxship(90), "ship.obj");
   h.must({"commit", "-q", "-a", "-m", "still committed"});
   EXPECT_EQ(h.log_json({"-n", "1"}).at(0)["message"].str(), "still committed\n");
 }
@@ -98,7 +93,7 @@ TEST_F(HooksCli, PostCommitAndPostCheckoutGetGitsArguments) {
 TEST_F(HooksCli, SampleMeshLintRefusesNaNAndWarnsOnTheRest) {
   install_sample("pre-commit-mesh-lint", "pre-commit");
   // Boxship passes (with warnings if any), the commit is made.
-  h.copy_in(snap(120), "ship.obj");
+  h.copy_in(boxship(120), "ship.obj");
   h.must({"add", "ship.obj"});
   CliResult r = h.must({"commit", "-m", "clean"});
   // A mesh with a NaN vertex, an unreferenced vertex, a degenerate and non-manifold fan.
@@ -126,8 +121,8 @@ TEST_F(HooksCli, SampleMeshLintRefusesNaNAndWarnsOnTheRest) {
 
 TEST_F(HooksCli, SampleThumbnailRendersChangedMeshes) {
   install_sample("post-commit-thumbnail", "post-commit");
-  h.copy_in(snap(200), "ship.obj");
-  h.copy_in(snap(50), "parts/dock.obj");
+  h.copy_in(boxship(200), "ship.obj");
+  h.copy_in(boxship(50), "parts/dock.obj");
   h.write("notes.txt", "not a mesh\n");
   h.must({"add", "ship.obj", "parts/dock.obj", "notes.txt"});
   h.must({"commit", "-q", "-m", "two meshes"});

@@ -7,16 +7,11 @@
 
 #include "core/MeshFile.h"
 #include "objects/MeshRecords.h"
+#include "tests/SharedData.h"
 #include "tests/commands/CliHarness.h"
 
 namespace mvcs::test {
 namespace {
-
-fs::path snap(int step) {
-  char name[16];
-  std::snprintf(name, sizeof name, "%04d.obj", step);
-  return shared_data("workflows/boxship") / name;
-}
 
 core::Mesh parse(const fs::path& p) {
   return core::read_mesh(read_whole_file(p), core::MeshFormat::Obj, p.string());
@@ -65,14 +60,14 @@ class Revert : public ::testing::Test {
 TEST_F(Revert, NothingChangedSinceRestoresTheParentExactly) {
   h.init();
   for (int step : {10, 60, 120}) {
-    h.copy_in(snap(step), "ship.obj");
+    h.copy_in(boxship(step), "ship.obj");
     h.must({"add", "ship.obj"});
     h.must({"commit", "-q", "-m", "step " + std::to_string(step)});
   }
   auto ids = h.commit_ids();
   CliResult r = h.must({"revert", "HEAD"});
   EXPECT_TRUE(contains(r.out, "Revert \"step 120\"")) << r.out;
-  CliResult eq = h.mesh_equal(snap(60), h.path("ship.obj"), true);
+  CliResult eq = h.mesh_equal(boxship(60), h.path("ship.obj"), true);
   EXPECT_EQ(eq.exit, 0) << eq.describe();
   Json c = h.log_json({"-n", "1"}).at(0);
   EXPECT_EQ(c["message"].str(), "Revert \"step 120\"\n\nThis reverts commit " + ids[0] + ".\n");
@@ -80,7 +75,7 @@ TEST_F(Revert, NothingChangedSinceRestoresTheParentExactly) {
   EXPECT_TRUE(h.status_clean());
   // Reverting the revert gives step 120 back, exactly.
   h.must({"revert", "-q", "HEAD"});
-  eq = h.mesh_equal(snap(120), h.path("ship.obj"), true);
+  eq = h.mesh_equal(boxship(120), h.path("ship.obj"), true);
   EXPECT_EQ(eq.exit, 0) << eq.describe();
   // A commit that created a file: its revert deletes it.
   h.write("notes.txt", "hello\n");

@@ -2,38 +2,33 @@
 // leaves HEAD's files; list/apply/pop/drop; refusals leave everything as it was.
 #include <gtest/gtest.h>
 
+#include "tests/SharedData.h"
 #include "tests/commands/CliHarness.h"
 
 namespace mvcs::test {
 namespace {
 
-fs::path snap(int step) {
-  char name[16];
-  std::snprintf(name, sizeof name, "%04d.obj", step);
-  return shared_data("workflows/boxship") / name;
-}
-
 class Stash : public ::testing::Test {
  protected:
   void SetUp() override {
     h.init();
-    h.copy_in(snap(10), "ship.obj");
-    h.copy_in(snap(40), "dock.obj");
+    h.copy_in(boxship(10), "ship.obj");
+    h.copy_in(boxship(40), "dock.obj");
     h.must({"add", "ship.obj", "dock.obj"});
     h.must({"commit", "-q", "-m", "base"});
   }
   void expect_mesh(const std::string& rel, int step) {
-    CliResult eq = h.mesh_equal(snap(step), h.path(rel), true);
+    CliResult eq = h.mesh_equal(boxship(step), h.path(rel), true);
     EXPECT_EQ(eq.exit, 0) << rel << " vs " << step << "\n" << eq.describe();
   }
   CliHarness h;
 };
 
 TEST_F(Stash, PushSetsChangesAsideAndPopBringsBackIndexAndWorkTree) {
-  h.copy_in(snap(100), "ship.obj");
+  h.copy_in(boxship(100), "ship.obj");
   h.must({"add", "ship.obj"});          // staged
-  h.copy_in(snap(150), "ship.obj");     // and changed again, unstaged
-  h.copy_in(snap(90), "dock.obj");      // unstaged only
+  h.copy_in(boxship(150), "ship.obj");     // and changed again, unstaged
+  h.copy_in(boxship(90), "dock.obj");      // unstaged only
   h.write("new.txt", "new\n");
   h.must({"add", "new.txt"});           // a new staged file
   CliResult r = h.must({"stash"});
@@ -65,9 +60,9 @@ TEST_F(Stash, PushSetsChangesAsideAndPopBringsBackIndexAndWorkTree) {
 }
 
 TEST_F(Stash, SeveralEntriesListApplyAndDropByIndex) {
-  h.copy_in(snap(100), "ship.obj");
+  h.copy_in(boxship(100), "ship.obj");
   h.must({"stash", "push", "-m", "first"});
-  h.copy_in(snap(200), "dock.obj");
+  h.copy_in(boxship(200), "dock.obj");
   h.must({"stash", "push", "-m", "second"});
   auto list = split_lines(h.must({"stash", "list"}).out);
   ASSERT_EQ(list.size(), 2u);
@@ -94,9 +89,9 @@ TEST_F(Stash, SeveralEntriesListApplyAndDropByIndex) {
 }
 
 TEST_F(Stash, PopRefusesOverLocalChangesAndKeepsTheEntry) {
-  h.copy_in(snap(100), "ship.obj");
+  h.copy_in(boxship(100), "ship.obj");
   h.must({"stash"});
-  h.copy_in(snap(120), "ship.obj");  // a local change to the same path
+  h.copy_in(boxship(120), "ship.obj");  // a local change to the same path
   CliResult r = h.run({"stash", "pop"});
   EXPECT_EQ(r.exit, kExitNo) << r.describe();
   EXPECT_TRUE(contains(r.err, "ship.obj (local changes)")) << r.err;
