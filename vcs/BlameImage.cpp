@@ -60,10 +60,10 @@ BlameColors blame_colors(const Blame& b, size_t max_legend) {
     std::string label;
     if (hi - lo == 1) {
       label = a.id.short_hex(7) + " " + date_of(a.commit.author) + " " + printable(a.commit.message, 28) + " (" +
-              std::to_string(faces) + " faces)";
+              std::to_string(faces) + (faces == 1 ? " face)" : " faces)");
     } else {
       label = a.id.short_hex(7) + ".." + b.commits[hi - 1].id.short_hex(7) + " (" + std::to_string(hi - lo) +
-              " commits, " + std::to_string(faces) + " faces)";
+              " commits, " + std::to_string(faces) + (faces == 1 ? " face)" : " faces)");
     }
     out.legend.push_back({c, label});
   }
