@@ -26,6 +26,8 @@ int cmd_diff(Args& a);
 int cmd_reset(Args& a);
 int cmd_mv(Args& a);
 int cmd_blame(Args& a);
+int cmd_merge(Args& a);
+int cmd_resolve(Args& a);
 int cmd_revert(Args& a);
 int cmd_stash(Args& a);
 int cmd_lint(Args& a);

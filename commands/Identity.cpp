@@ -79,6 +79,15 @@ objects::Signature current_identity(vcs::Repository& repo) {
   return s;
 }
 
+objects::Signature identity_if_known(vcs::Repository& repo) {
+  try {
+    return current_identity(repo);
+  } catch (const vcs::Error& e) {
+    if (e.code() != vcs::ErrorCode::BadInput) throw;
+    return {};
+  }
+}
+
 std::string format_date(const objects::Signature& s) {
   time_t shifted = time_t(s.time + int64_t(s.tz_minutes) * 60);
   std::tm tm{};

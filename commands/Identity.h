@@ -17,6 +17,9 @@ vcs::Config global_config();
 
 // Raises vcs::Error(BadInput) when no name or email is configured, or the date is bad.
 objects::Signature current_identity(vcs::Repository& repo);
+// current_identity(), or an empty signature when none is configured: for operations that
+// need one only sometimes (a merge that fast-forwards makes no commit).
+objects::Signature identity_if_known(vcs::Repository& repo);
 
 // "@1700000000 +0100", "1700000000", or ISO 8601 "2026-12-12T05:34:46Z" / "...+01:00".
 objects::Signature with_date(objects::Signature s, const std::string& date);

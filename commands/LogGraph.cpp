@@ -48,8 +48,9 @@ GraphRow LogGraph::next(const ObjectId& id, const std::vector<ObjectId>& parents
   }
   row.continuation = cont;
   if (opened) {
-    std::string s;
-    for (size_t i = 0; i < lanes_.size(); ++i) s += (i > *col && i <= *col + opened) ? "\\ " : lanes_[i] ? "| " : "  ";
+    // git draws the opening edge between the two columns, not in the new one.
+    std::string s = cont;
+    for (size_t i = *col + 1; i <= *col + opened; ++i) s[2 * i - 1] = '\\';
     row.after.push_back(s);
   }
   while (!lanes_.empty() && !lanes_.back()) lanes_.pop_back();

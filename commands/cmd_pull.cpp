@@ -1,9 +1,13 @@
 #include <iostream>
 
 #include "commands/Commands.h"
+#include "commands/HookEnvironment.h"
+#include "commands/Identity.h"
+#include "commands/MergeReport.h"
 #include "commands/RemoteOptions.h"
 #include "commands/TerminalProgress.h"
 #include "commands/UserPaths.h"
+#include "vcs/Error.h"
 #include "vcs/Pull.h"
 #include "vcs/Remotes.h"
 
@@ -12,7 +16,7 @@ namespace mvcs::commands {
 void print_fetch(const std::string& url, const vcs::FetchResult& r);
 
 int cmd_pull(Args& a) {
-  CLI::App app{"Fetch from a remote and bring the current branch up to it (fast-forward only for now).", "pull"};
+  CLI::App app{"Fetch from a remote and merge its branch into the current one, as 'mvcs merge' does: a fast-forward when possible, else a three-way merge that commits or stops on conflicts (exit 1).", "pull"};
   std::string remote, branch, token_file;
   bool quiet = false;
   app.add_option("remote", remote, "A remote name or URL (default: the current branch's upstream)");
@@ -23,21 +27,24 @@ int cmd_pull(Args& a) {
     auto repo = open_here();
     auto connect = connect_options(token_file);
     TerminalProgress progress(quiet);
-    vcs::PullResult r = vcs::pull(repo, remote.empty() ? std::nullopt : std::optional(remote),
-                                  branch.empty() ? std::nullopt : std::optional(branch), connect, progress.get());
-    if (quiet) return kOk;
-    std::string url = r.remote;
-    if (auto rm = vcs::find_remote(repo, r.remote)) url = rm->url;
-    print_fetch(url, r.fetched);
-    const auto& i = r.integrated;
-    if (i.kind == vcs::IntegrateResult::Kind::UpToDate) {
-      std::cout << "Already up to date.\n";
-    } else {
-      std::cout << "Updating " << (i.old_head ? i.old_head->short_hex(7) : std::string("(unborn)")) << ".."
-                << i.new_head.short_hex(7) << "\nFast-forward\n " << i.files_written << " files written, "
-                << i.files_removed << " removed\n";
+    vcs::MergeOptions merge;
+    merge.author = merge.committer = identity_if_known(repo);
+    merge.hook_env = hook_environment();
+    vcs::PullResult r;
+    try {
+      r = vcs::pull(repo, remote.empty() ? std::nullopt : std::optional(remote),
+                    branch.empty() ? std::nullopt : std::optional(branch), connect, merge, progress.get());
+    } catch (const vcs::Error& e) {
+      if (e.code() != vcs::ErrorCode::HookFailed) throw;
+      std::cerr << "mvcs: " << e.what() << "\n";
+      return kNo;
     }
-    return kOk;
+    if (!quiet) {
+      std::string url = r.remote;
+      if (auto rm = vcs::find_remote(repo, r.remote)) url = rm->url;
+      print_fetch(url, r.fetched);
+    }
+    return print_merge(r.integrated, quiet);
   });
 }
 

@@ -3,6 +3,7 @@
 #include "commands/ChangeFormat.h"
 #include "commands/Commands.h"
 #include "commands/JsonWriter.h"
+#include "commands/MergeReport.h"
 #include "commands/TerminalProgress.h"
 #include "commands/UserPaths.h"
 #include "vcs/Status.h"
@@ -47,7 +48,15 @@ int cmd_status(Args& a) {
       for (const auto& c : s.unstaged) write_change(w, c);
       w.end_array().key("untracked").begin_array();
       for (const auto& p : s.untracked) w.value(p);
-      w.end_array().end_object();
+      w.end_array().key("merge");
+      if (s.merge) {
+        w.begin_object().field("theirs", s.merge->theirs.hex()).field("label", s.merge->label).key("unmerged").begin_array();
+        for (const auto& u : s.merge->unmerged) write_unmerged(w, u);
+        w.end_array().end_object();
+      } else {
+        w.null();
+      }
+      w.end_object();
       std::cout << w.str() << "\n";
       return kOk;
     }
@@ -57,6 +66,7 @@ int cmd_status(Args& a) {
     else std::cout << "HEAD is missing (run mvcs fsck)\n";
     if (!s.head) std::cout << "\nNo commits yet\n";
     std::cout << "\n";
+    if (s.merge) print_unmerged(*s.merge);
     print_section("Changes to be committed:", "(use \"mvcs restore --staged <file>...\" to unstage)", s.staged);
     print_section("Changes not staged for commit:",
                   "(use \"mvcs add <file>...\" to stage, \"mvcs restore <file>...\" to discard)", s.unstaged);
@@ -66,6 +76,7 @@ int cmd_status(Args& a) {
       std::cout << "\n";
     }
     if (any_mesh(s.staged) || any_mesh(s.unstaged)) std::cout << kExactIdentityNote << "\n";
+    if (s.merge) return kOk;  // the merge block above says what is left
     if (s.clean()) std::cout << "nothing to commit, working tree clean\n";
     else if (s.staged.empty()) std::cout << "no changes added to commit\n";
     return kOk;

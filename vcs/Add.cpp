@@ -5,6 +5,7 @@
 #include "vcs/Error.h"
 #include "vcs/FlatTree.h"
 #include "vcs/IgnoreRules.h"
+#include "vcs/MergeState.h"
 #include "vcs/PathSpec.h"
 #include "vcs/RepoTransaction.h"
 #include "vcs/Staging.h"
@@ -19,10 +20,12 @@ AddResult add(Repository& repo, const std::vector<std::string>& specs, Progress*
   IgnoreRules ignore = force ? IgnoreRules() : IgnoreRules::load(repo.work_tree());
   std::set<std::string> files;
   std::vector<std::string> named_ignored;
+  std::set<std::string> merge_side_files = theirs_files(*t.txn);
   for (const std::string& spec : specs) {
     size_t before = files.size();
     bool matched = false;
     for (const std::string& f : list_work_files(repo.work_tree(), spec)) {
+      if (merge_side_files.count(f) && f != spec) continue;  // merge's PATH.theirs, unless named
       if (!index.count(f) && ignore.ignored(f)) {
         // Naming an ignored file (or a directory that is ignored) is an error, as in git;
         // ignored files met below a named directory are just skipped.
@@ -69,6 +72,7 @@ AddResult add(Repository& repo, const std::vector<std::string>& specs, Progress*
     t.index.put(path, e);
     if (state != WorkState::Unchanged) result.staged.push_back(path);
   }
+  result.resolved = settle_unmerged(*t.txn, repo.work_tree(), files);
   t.commit();
   return result;
 }

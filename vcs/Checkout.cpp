@@ -5,6 +5,7 @@
 #include "vcs/Error.h"
 #include "vcs/FlatTree.h"
 #include "vcs/PathSpec.h"
+#include "vcs/MergeState.h"
 #include "vcs/RepoTransaction.h"
 #include "vcs/Revision.h"
 #include "vcs/Staging.h"
@@ -88,6 +89,7 @@ void move_work_tree(Repository& repo, RepoTransaction& t, const std::optional<Ob
 SwitchResult switch_to(Repository& repo, const std::string& name, bool detach, bool create,
                        const std::optional<std::string>& start, Progress* progress) {
   RepoTransaction t(repo, true);
+  refuse_during_merge(*t.txn, "switch branches");
   SwitchResult r;
   std::optional<ObjectId> head = t.refs.resolve(kHead);
   r.previous = head;

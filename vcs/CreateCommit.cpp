@@ -6,6 +6,7 @@
 #include "vcs/Error.h"
 #include "vcs/FlatTree.h"
 #include "vcs/Hooks.h"
+#include "vcs/MergeState.h"
 #include "vcs/RepoTransaction.h"
 #include "vcs/Staging.h"
 #include "vcs/WorkTree.h"
@@ -104,6 +105,10 @@ CommitResult create_commit(Repository& repo, const CommitOptions& o, Progress* p
   bool blank = o.message.find_first_not_of(" \t\n") == std::string::npos;
   if (blank && !(o.amend && o.message.empty()))
     throw Error(ErrorCode::BadInput, "aborting commit due to empty commit message");
+  {
+    RepoTransaction t(repo, false);
+    refuse_during_merge(*t.txn, "commit");
+  }
   std::string message = o.message;
   bool hooks = o.run_hooks && o.verify && (hook_present(repo, "pre-commit") || hook_present(repo, "commit-msg"));
   std::optional<IndexMap> saved;  // the index before -a, when the hooks made us write it early

@@ -1,41 +1,25 @@
 #include "vcs/Pull.h"
 
-#include "vcs/Checkout.h"
 #include "vcs/Error.h"
-#include "vcs/ObjectPack.h"
+#include "vcs/MergeState.h"
 #include "vcs/Remotes.h"
 #include "vcs/RepoTransaction.h"
 
 namespace mvcs::vcs {
 using objects::ObjectId;
 
-IntegrateResult integrate_fetched_head(Repository& repo, const ObjectId& fetched, const std::string& what,
-                                       Progress* progress) {
-  IntegrateResult r;
-  r.new_head = fetched;
-  {
-    RepoTransaction t(repo, false);
-    r.old_head = t.refs.resolve(kHead);
-    if (r.old_head && (*r.old_head == fetched || commit_reaches(t.store, *r.old_head, fetched))) {
-      r.new_head = *r.old_head;
-      return r;  // already up to date
-    }
-    if (r.old_head && !commit_reaches(t.store, fetched, *r.old_head))
-      throw Error(ErrorCode::Refused,
-                  "Not possible to fast-forward, aborting.\n"
-                  "hint: your branch and '" + what + "' have diverged; this mvcs pulls by fast-forward only\n"
-                  "hint: until the mesh merge lands. Nothing was changed.");
-  }
-  SwitchResult s = fast_forward(repo, fetched, r.old_head, progress);
-  r.kind = IntegrateResult::Kind::FastForward;
-  r.files_written = s.files_written;
-  r.files_removed = s.files_removed;
-  return r;
+MergeResult integrate_fetched_head(Repository& repo, const ObjectId& fetched, const std::string& what,
+                                   const MergeOptions& merge_options, Progress* progress) {
+  return merge(repo, fetched, "remote-tracking branch '" + what + "'", merge_options, progress);
 }
 
 PullResult pull(Repository& repo, const std::optional<std::string>& remote_in, const std::optional<std::string>& branch_in,
-                const ConnectOptions& connect, Progress* progress) {
+                const ConnectOptions& connect, const MergeOptions& merge_options, Progress* progress) {
   if (repo.bare()) throw Error(ErrorCode::Refused, "this operation must be run in a work tree");
+  {
+    RepoTransaction t(repo, false);
+    refuse_during_merge(*t.txn, "pull");
+  }
   PullResult r;
   std::optional<std::string> current;
   {
@@ -68,7 +52,7 @@ PullResult pull(Repository& repo, const std::optional<std::string>& remote_in, c
   auto id = r.fetched.remote.find(r.merge_ref);
   if (!id) throw Error(ErrorCode::NotFound, "couldn't find remote ref " + r.merge_ref);
   std::string what = r.remote + "/" + (r.merge_ref.rfind(kBranchPrefix, 0) == 0 ? r.merge_ref.substr(kBranchPrefix.size()) : r.merge_ref);
-  r.integrated = integrate_fetched_head(repo, *id, what, progress);
+  r.integrated = integrate_fetched_head(repo, *id, what, merge_options, progress);
   return r;
 }
 

@@ -1,9 +1,8 @@
 // `mvcs pull`: fetch, then integrate the fetched head into the current branch.
 //
 // The two steps are separate: fetch() moves only tracking refs; integrate_fetched_head()
-// moves HEAD's branch and the work tree. Integration fast-forwards only for now; when the
-// branches have diverged it raises Error(Refused) "Not possible to fast-forward" (the mesh
-// merge plugs in there).
+// moves HEAD's branch and the work tree by vcs::merge (vcs/Merge.h): a fast-forward when
+// it can, else a three-way merge that commits or stops on conflicts as `mvcs merge` does.
 #pragma once
 
 #include <optional>
@@ -12,6 +11,7 @@
 #include "objects/ObjectId.h"
 #include "vcs/Connection.h"
 #include "vcs/Fetch.h"
+#include "vcs/Merge.h"
 #include "vcs/Progress.h"
 #include "vcs/Repository.h"
 
@@ -31,13 +31,13 @@ IntegrateResult integrate_fetched_head(Repository& repo, const objects::ObjectId
 struct PullResult {
   FetchResult fetched;
   std::string remote, merge_ref;
-  IntegrateResult integrated;
+  MergeResult integrated;
 };
 
 // Pulls `branch` (default: the upstream's merge ref) from `remote` (default: the current
 // branch's upstream). With neither given and no upstream configured, raises
 // Error(Refused) with git's advice on how to set one.
 PullResult pull(Repository& repo, const std::optional<std::string>& remote, const std::optional<std::string>& branch,
-                const ConnectOptions& connect, Progress* progress = nullptr);
+                const ConnectOptions& connect, const MergeOptions& merge, Progress* progress = nullptr);
 
 }  // namespace mvcs::vcs

@@ -1,7 +1,10 @@
 #include "vcs/Remove.h"
 
+#include <set>
+
 #include "vcs/Error.h"
 #include "vcs/FlatTree.h"
+#include "vcs/MergeState.h"
 #include "vcs/PathSpec.h"
 #include "vcs/RepoTransaction.h"
 #include "vcs/Staging.h"
@@ -14,12 +17,22 @@ std::vector<std::string> remove(Repository& repo, const std::vector<std::string>
   FlatTree head = read_commit_files(t.store, t.refs.resolve(kHead));
   auto index = t.index.all();
   std::vector<std::string> removed;
+  // An unmerged path's work file is the merge's, not local changes; one ours deleted is
+  // not in the index at all.
+  std::set<std::string> unmerged;
+  if (auto state = read_merge_state(*t.txn))
+    for (const auto& u : state->unmerged) unmerged.insert(u.path);
   for (const std::string& spec : specs) {
     bool matched = false;
+    for (const std::string& path : unmerged)
+      if (!index.count(path) && path_matches(path, spec)) {
+        matched = true;
+        removed.push_back(path);
+      }
     for (const auto& [path, e] : index) {
       if (!path_matches(path, spec)) continue;
       matched = true;
-      if (!o.force) {
+      if (!o.force && !unmerged.count(path)) {
         auto h = head.find(path);
         bool staged = h == head.end() || h->second.id != e.id;
         WorkState w = compare_work_file(repo.work_tree(), path, e);
@@ -33,9 +46,14 @@ std::vector<std::string> remove(Repository& repo, const std::vector<std::string>
     }
     if (!matched) throw Error(ErrorCode::NotFound, "pathspec '" + spec + "' did not match any tracked files");
   }
+  settle_unmerged(*t.txn, repo.work_tree(), std::set<std::string>(removed.begin(), removed.end()));
   t.commit();
   if (!o.cached)
-    for (const std::string& path : removed) remove_work_file(repo.work_tree(), path);
+    for (const std::string& path : removed) {
+      std::error_code ec;
+      if (std::filesystem::exists(std::filesystem::symlink_status(repo.work_tree() / path, ec)))
+        remove_work_file(repo.work_tree(), path);
+    }
   return removed;
 }
 

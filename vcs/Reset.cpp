@@ -5,6 +5,7 @@
 #include "vcs/Checkout.h"
 #include "vcs/Error.h"
 #include "vcs/FlatTree.h"
+#include "vcs/MergeState.h"
 #include "vcs/RepoTransaction.h"
 #include "vcs/Revision.h"
 #include "vcs/Staging.h"
@@ -73,6 +74,7 @@ ResetResult reset(Repository& repo, const std::string& rev, ResetMode mode, Prog
   if (mode != ResetMode::Soft)
     reset_index_and_work(repo, t, read_commit_files(t.store, r.commit), mode == ResetMode::Hard, r, progress);
   t.refs.update_head(r.commit, r.previous);
+  clear_merge_state(*t.txn);  // as git: a reset ends a merge in progress
   t.commit();
   return r;
 }

@@ -7,6 +7,7 @@
 #include "vcs/Error.h"
 #include "vcs/FlatTree.h"
 #include "vcs/InvertChange.h"
+#include "vcs/MergeState.h"
 #include "vcs/RepoTransaction.h"
 #include "vcs/Revision.h"
 #include "vcs/Staging.h"
@@ -27,6 +28,7 @@ std::optional<FileEntry> find(const FlatTree& t, const std::string& p) {
 
 RevertResult revert(Repository& repo, const std::string& rev, const RevertOptions& o) {
   RepoTransaction t(repo, true);
+  refuse_during_merge(*t.txn, "revert");
   RevertResult r;
   std::optional<objects::ObjectId> head = t.refs.resolve(kHead);
   if (!head) throw Error(ErrorCode::BadRevision, "HEAD does not point to a commit yet (nothing to revert on)");

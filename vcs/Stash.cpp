@@ -4,6 +4,7 @@
 
 #include "vcs/Error.h"
 #include "vcs/FlatTree.h"
+#include "vcs/MergeState.h"
 #include "vcs/RepoTransaction.h"
 #include "vcs/Reset.h"
 #include "vcs/Staging.h"
@@ -59,6 +60,7 @@ void drop_in(RepoTransaction& t, const std::vector<StashEntry>& list, size_t n) 
 
 StashPushResult stash_push(Repository& repo, const std::optional<std::string>& message, const objects::Signature& who) {
   RepoTransaction t(repo, true);
+  refuse_during_merge(*t.txn, "stash");
   StashPushResult r;
   std::optional<ObjectId> head = t.refs.resolve(kHead);
   if (!head) throw Error(ErrorCode::BadRevision, "you do not have the initial commit yet");
@@ -114,6 +116,7 @@ std::vector<StashEntry> stash_list(Repository& repo) {
 
 StashEntry stash_apply(Repository& repo, size_t n, bool drop) {
   RepoTransaction t(repo, true);
+  refuse_during_merge(*t.txn, "apply a stash");
   auto list = list_in(t);
   StashEntry e = entry_at(list, n);
   objects::Commit wc = t.store.commit(e.id);

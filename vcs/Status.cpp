@@ -1,9 +1,12 @@
 #include "vcs/Status.h"
 
+#include <set>
+
 #include "objects/MeshDelta.h"
 #include "vcs/Error.h"
 #include "vcs/FlatTree.h"
 #include "vcs/IgnoreRules.h"
+#include "vcs/MergeState.h"
 #include "vcs/RepoTransaction.h"
 #include "vcs/Staging.h"
 #include "vcs/WorkTree.h"
@@ -45,12 +48,20 @@ Status status(Repository& repo, Progress* progress) {
   FlatTree staged;
   for (const auto& [path, e] : index) staged[path] = FileEntry{e.kind, e.executable, e.id, e.content};
   s.staged = compare_trees(t.chain, head, staged);
+  s.merge = read_merge_state(*t.txn);
+  std::set<std::string> unmerged, side_files;
+  if (s.merge)
+    for (const auto& u : s.merge->unmerged) {
+      unmerged.insert(u.path);
+      if (!u.theirs_file.empty()) side_files.insert(u.theirs_file);
+    }
 
   ProgressScope bar(progress, "Checking work tree", index.size());
   uint64_t done = 0;
   std::vector<std::pair<std::string, IndexEntry>> verified;  // racy entries found unchanged
   for (const auto& [path, e] : index) {
     bar.advance(++done);
+    if (unmerged.count(path)) continue;  // listed as unmerged, not as a local change
     std::optional<WorkFile> loaded;
     WorkState w = compare_work_file(repo.work_tree(), path, e, &loaded);
     if (w == WorkState::Unchanged) {
@@ -94,7 +105,7 @@ Status status(Repository& repo, Progress* progress) {
   std::vector<std::string> listing = list_work_files(repo.work_tree());
   IgnoreRules ignore = IgnoreRules::load(repo.work_tree(), listing);
   for (const std::string& f : listing)
-    if (!index.count(f) && !ignore.ignored(f)) s.untracked.push_back(f);
+    if (!index.count(f) && !ignore.ignored(f) && !unmerged.count(f) && !side_files.count(f)) s.untracked.push_back(f);
   tx.reset();
   try {
     refresh(repo, verified);

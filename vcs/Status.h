@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "objects/ObjectId.h"
+#include "vcs/MergeState.h"
 #include "vcs/PathChange.h"
 #include "vcs/Progress.h"
 #include "vcs/Repository.h"
@@ -19,7 +20,10 @@ struct Status {
   std::vector<PathChange> unstaged;          // index -> work tree (new_entry holds the
                                              // work file's kind and content id)
   std::vector<std::string> untracked;
-  bool clean() const { return staged.empty() && unstaged.empty() && untracked.empty(); }
+  // A merge in progress (vcs/Merge.h): its unmerged paths are listed here rather than as
+  // unstaged changes, and their PATH.theirs files rather than as untracked.
+  std::optional<MergeState> merge;
+  bool clean() const { return staged.empty() && unstaged.empty() && untracked.empty() && !merge; }
 };
 
 // Changes nothing the user sees. Like git status, it refreshes the stat data of entries

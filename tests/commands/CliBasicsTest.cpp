@@ -236,7 +236,7 @@ TEST(CliBasicsTest, StatusJsonShape) {
   h.init();
   Json unborn = h.status_json();
   ASSERT_TRUE(unborn.is_object());
-  EXPECT_EQ(key_set(unborn), (std::set<std::string>{"branch", "head", "staged", "unstaged", "untracked"}));
+  EXPECT_EQ(key_set(unborn), (std::set<std::string>{"branch", "head", "merge", "staged", "unstaged", "untracked"}));
   EXPECT_EQ(unborn["branch"].str(), "main");
   EXPECT_TRUE(unborn["head"].is_null()) << "no commit yet";
   EXPECT_TRUE(unborn["staged"].is_array());

@@ -104,17 +104,21 @@ TEST_F(ShareCli, TwoWorkstationsShareThroughABareHubOverSsh) {
   EXPECT_TRUE(contains(must_in("alice", {"pull"}).out, "Already up to date."));
   EXPECT_EQ(must_in("alice", {"log", "--oneline"}).out, must_in("bob", {"log", "--oneline"}).out);
 
-  // Diverged: push refused (non-fast-forward), pull refuses to do anything but fast-forward.
+  // Diverged: push refused (non-fast-forward); pull merges, here stopping on a conflict
+  // (both edited one part of the ship), and `merge --abort` puts everything back.
   commit_steps("alice", 10, 11);
   commit_steps("bob", 20, 21);
   must_in("bob", {"push"});
   CliResult rej = in("alice", {"push"});
   EXPECT_EQ(rej.exit, kExitError) << rej.describe();
   EXPECT_TRUE(contains(rej.err, "[rejected]")) << rej.err;
-  CliResult nff = in("alice", {"pull"});
-  EXPECT_EQ(nff.exit, kExitError) << nff.describe();
-  EXPECT_TRUE(contains(nff.err, "Not possible to fast-forward")) << nff.err;
-  EXPECT_TRUE(contains(must_in("alice", {"status"}).out, "nothing to commit")) << "a refused pull changed the work tree";
+  CliResult merged = in("alice", {"pull"});
+  EXPECT_EQ(merged.exit, 1) << merged.describe();
+  EXPECT_TRUE(contains(merged.out, "CONFLICT (mesh)")) << merged.out;
+  EXPECT_TRUE(contains(must_in("alice", {"status"}).out, "You are merging remote-tracking branch 'origin/main'"));
+  must_in("alice", {"merge", "--abort"});
+  EXPECT_TRUE(contains(must_in("alice", {"status"}).out, "nothing to commit")) << "abort left changes";
+  EXPECT_TRUE(mesh_equal_files(h_.path("alice/ship.obj"), shared_data(boxship_rel(10))));
   // Pushing to the checked-out branch of a non-bare repository is refused.
   CliResult co = in("alice", {"push", h_.path("bob").string(), "main", "--force"});
   EXPECT_EQ(co.exit, kExitError);

@@ -20,9 +20,11 @@
 #include "vcs/Error.h"
 #include "vcs/Fetch.h"
 #include "vcs/Fsck.h"
+#include "vcs/Merge.h"
 #include "vcs/Protocol.h"
 #include "vcs/Pull.h"
 #include "vcs/Push.h"
+#include "vcs/Reset.h"
 #include "vcs/Remotes.h"
 #include "vcs/RemoteUrl.h"
 #include "vcs/RepoTransaction.h"
@@ -106,12 +108,12 @@ TEST_F(Share, ThreeRepositoriesExchangeBranchesThroughABareHub) {
 
   // A pulls (with the upstream `push -u` would set): a fast-forward that rewrites its work file.
   set_upstream(a, "main", {"origin", "refs/heads/main"});
-  PullResult pa = pull(a, std::nullopt, std::nullopt, connect_);
-  EXPECT_EQ(pa.integrated.kind, IntegrateResult::Kind::FastForward);
+  PullResult pa = pull(a, std::nullopt, std::nullopt, connect_, {});
+  EXPECT_EQ(pa.integrated.kind, MergeResult::Kind::FastForward);
   EXPECT_EQ(ref(a, "HEAD"), b1);
   EXPECT_EQ(content_of_file(root_ / "a/ship.obj"), content_of_file(boxship(40)));
   // ... and again: nothing to do.
-  EXPECT_EQ(pull(a, std::nullopt, std::nullopt, connect_).integrated.kind, IntegrateResult::Kind::UpToDate);
+  EXPECT_EQ(pull(a, std::nullopt, std::nullopt, connect_, {}).integrated.kind, MergeResult::Kind::UpToDate);
 
   // A third repository sees B's main, and after a fetch A's side branch.
   {
@@ -132,7 +134,7 @@ TEST_F(Share, ThreeRepositoriesExchangeBranchesThroughABareHub) {
 
 TEST_F(Share, PushRefusesNonFastForwardUnlessForcedAndTheCheckedOutBranch) {
   Repository a = Repository::init(root_ / "a");
-  commit_step(a, 0);
+  ObjectId base = commit_step(a, 0);
   Repository::init_bare(root_ / "hub");
   add_remote(a, "origin", (root_ / "hub").string());
   push(a, "origin", {{"refs/heads/main", "refs/heads/main", false}}, false, connect_);
@@ -155,12 +157,19 @@ TEST_F(Share, PushRefusesNonFastForwardUnlessForcedAndTheCheckedOutBranch) {
   } catch (const Error& e) {
     EXPECT_NE(std::string(e.what()).find("non-fast-forward"), std::string::npos) << e.what();
   }
-  // Pull cannot fast-forward a diverged branch and says so, changing nothing.
-  try {
-    pull(a, std::string("origin"), std::string("main"), connect_);
-    FAIL();
-  } catch (const Error& e) {
-    EXPECT_NE(std::string(e.what()).find("Not possible to fast-forward"), std::string::npos) << e.what();
+  // Pull merges a diverged branch: a merge commit, or a merge in progress on conflicts,
+  // which abort_merge undoes.
+  MergeOptions merge;
+  merge.author = merge.committer = objects::Signature{"A", "a@example.com", 1700000000, 0};
+  MergeResult pulled = pull(a, std::string("origin"), std::string("main"), connect_, merge).integrated;
+  ASSERT_TRUE(pulled.kind == MergeResult::Kind::Merged || pulled.kind == MergeResult::Kind::Conflicted);
+  EXPECT_EQ(pulled.base, base);
+  if (pulled.kind == MergeResult::Kind::Merged) {
+    RepoTransaction t(a, false);
+    EXPECT_EQ(t.store.commit(*pulled.commit).parents, (std::vector<ObjectId>{mine, theirs}));
+    reset(a, mine.hex(), ResetMode::Hard);
+  } else {
+    abort_merge(a);
   }
   EXPECT_EQ(ref(a, "HEAD"), mine);
   Repository hub = Repository::open_at(root_ / "hub");
@@ -185,7 +194,7 @@ TEST_F(Share, PullWithoutUpstreamSaysHowToSetOne) {
   Repository a = Repository::init(root_ / "a");
   commit_step(a, 0);
   try {
-    pull(a, std::nullopt, std::nullopt, connect_);
+    pull(a, std::nullopt, std::nullopt, connect_, {});
     FAIL();
   } catch (const Error& e) {
     std::string m = e.what();

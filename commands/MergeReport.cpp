@@ -1,0 +1,143 @@
+#include "commands/MergeReport.h"
+
+#include <iostream>
+#include <sstream>
+
+#include "commands/ChangeFormat.h"
+#include "commands/CommandRunner.h"
+
+namespace mvcs::commands {
+using vcs::UnmergedPath;
+
+namespace {
+
+const char* side_name(core::merge::Side s) { return s == core::merge::Side::Ours ? "ours" : "theirs"; }
+
+void print_conflicts(const UnmergedPath& u, const char* indent) {
+  for (const auto& c : u.conflicts) std::cout << indent << conflict_line(c) << "\n";
+}
+
+}  // namespace
+
+std::string box_text(const std::array<double, 3>& lo, const std::array<double, 3>& hi) {
+  std::ostringstream s;
+  s.precision(6);
+  s << "(" << lo[0] << ", " << lo[1] << ", " << lo[2] << ") - (" << hi[0] << ", " << hi[1] << ", " << hi[2] << ")";
+  return s.str();
+}
+
+std::string conflict_line(const vcs::ConflictRecord& c) {
+  std::string s = "conflict " + std::to_string(c.number) + ": base " + std::to_string(c.base_faces) + " faces, ours " +
+                  std::to_string(c.ours_faces) + ", theirs " + std::to_string(c.theirs_faces) + ", box " +
+                  box_text(c.box_min, c.box_max);
+  if (c.choice) s += std::string(" (resolved: ") + side_name(*c.choice) + ")";
+  return s;
+}
+
+int print_merge(const vcs::MergeResult& r, bool quiet) {
+  using Kind = vcs::MergeResult::Kind;
+  if (r.kind == Kind::UpToDate) {
+    if (!quiet) std::cout << "Already up to date.\n";
+    return kOk;
+  }
+  if (r.kind == Kind::FastForward) {
+    if (quiet) return kOk;
+    std::cout << "Updating " << (r.old_head ? r.old_head->short_hex(7) : std::string("(unborn)")) << ".."
+              << r.theirs.short_hex(7) << "\nFast-forward\n"
+              << stat_block(r.changes);
+    return kOk;
+  }
+  for (const auto& p : r.paths) {
+    if (p.renamed_from && !quiet) std::cout << "Following rename " << *p.renamed_from << " -> " << p.path << "\n";
+    if (p.how == vcs::PathMerge::How::MeshMerged && !quiet) {
+      std::cout << "Auto-merging " << p.path << " (mesh regions";
+      if (p.identical_regions) std::cout << "; " << p.identical_regions << " edited alike on both sides";
+      if (p.conflicts_favoured) std::cout << "; " << p.conflicts_favoured << " conflicts settled by -X";
+      std::cout << ")\n";
+    }
+    if (p.how == vcs::PathMerge::How::Favoured && !quiet)
+      std::cout << "Auto-merging " << p.path << " (both changed it; -X chose one side's file)\n";
+  }
+  for (const UnmergedPath& u : r.unmerged) {
+    switch (u.kind) {
+      case UnmergedPath::Kind::Mesh:
+        std::cout << "CONFLICT (mesh): " << u.conflicts.size() << " region conflict" << (u.conflicts.size() == 1 ? "" : "s")
+                  << " in " << u.path << "; every other change is merged, and each conflict is ours for now:\n";
+        print_conflicts(u, "  ");
+        break;
+      case UnmergedPath::Kind::Content:
+        std::cout << "CONFLICT (content): both sides changed " << u.path << "; ours is in the work tree, theirs in "
+                  << u.theirs_file << "\n";
+        break;
+      case UnmergedPath::Kind::DeletedByThem:
+        std::cout << "CONFLICT (modify/delete): " << u.path << " deleted in theirs and modified in ours; ours left in tree\n";
+        break;
+      case UnmergedPath::Kind::DeletedByUs:
+        std::cout << "CONFLICT (modify/delete): " << u.path << " deleted in ours and modified in theirs; theirs left in tree\n";
+        break;
+    }
+  }
+  if (r.kind == Kind::Conflicted) {
+    std::cout << "Automatic merge failed; settle each path with 'mvcs resolve PATH --ours|--theirs|--conflict N=ours|theirs'\n"
+                 "(or edit it and 'mvcs add PATH'), then 'mvcs merge --continue'; 'mvcs merge --abort' undoes the merge.\n";
+    return kNo;
+  }
+  if (r.kind == Kind::HookRefused) {
+    std::cout << "The pre-merge-commit hook refused the merge commit. The merge is staged and still in progress:\n"
+                 "'mvcs merge --continue' commits it, 'mvcs merge --abort' undoes it.\n";
+    return kNo;
+  }
+  if (!quiet) {
+    std::cout << "[" << (r.branch ? *r.branch : "detached HEAD") << " " << r.commit->short_hex(7) << "] "
+              << r.message.substr(0, r.message.find('\n')) << "\n"
+              << stat_block(r.changes);
+  }
+  return kOk;
+}
+
+void write_unmerged(JsonWriter& w, const UnmergedPath& u) {
+  w.begin_object().field("path", u.path).field("kind", vcs::kind_name(u.kind));
+  w.key("theirs_file");
+  u.theirs_file.empty() ? w.null() : w.value(u.theirs_file);
+  w.key("conflicts").begin_array();
+  for (const auto& c : u.conflicts) {
+    w.begin_object()
+        .field("number", uint64_t(c.number))
+        .field("base_faces", uint64_t(c.base_faces))
+        .field("ours_faces", uint64_t(c.ours_faces))
+        .field("theirs_faces", uint64_t(c.theirs_faces));
+    w.key("box_min").begin_array().value(c.box_min[0]).value(c.box_min[1]).value(c.box_min[2]).end_array();
+    w.key("box_max").begin_array().value(c.box_max[0]).value(c.box_max[1]).value(c.box_max[2]).end_array();
+    w.key("choice");
+    c.choice ? w.value(side_name(*c.choice)) : w.null();
+    w.end_object();
+  }
+  w.end_array().end_object();
+}
+
+void print_unmerged(const vcs::MergeState& s) {
+  std::cout << "You are merging " << s.label << " (" << s.theirs.short_hex(7) << ").\n";
+  if (s.unmerged.empty()) {
+    std::cout << "  All conflicts settled: run \"mvcs merge --continue\" to commit the merge\n\n";
+    return;
+  }
+  std::cout << "  (settle conflicts, then run \"mvcs merge --continue\"; \"mvcs merge --abort\" undoes the merge)\n\n"
+               "Unmerged paths:\n"
+               "  (use \"mvcs resolve <file> --ours|--theirs|--conflict N=ours|theirs\", or edit and \"mvcs add <file>\")\n";
+  for (const UnmergedPath& u : s.unmerged) {
+    std::string word;
+    switch (u.kind) {
+      case UnmergedPath::Kind::Mesh:
+        word = "both modified (mesh, " + std::to_string(u.conflicts.size()) + (u.conflicts.size() == 1 ? " conflict)" : " conflicts)");
+        break;
+      case UnmergedPath::Kind::Content: word = "both modified (theirs in " + u.theirs_file + ")"; break;
+      case UnmergedPath::Kind::DeletedByThem: word = "deleted by them"; break;
+      case UnmergedPath::Kind::DeletedByUs: word = "deleted by us"; break;
+    }
+    std::cout << "\t" << word << ":   " << u.path << "\n";
+    print_conflicts(u, "\t    ");
+  }
+  std::cout << "\n";
+}
+
+}  // namespace mvcs::commands

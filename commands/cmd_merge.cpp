@@ -1,0 +1,61 @@
+#include <iostream>
+
+#include "commands/Commands.h"
+#include "commands/HookEnvironment.h"
+#include "commands/Identity.h"
+#include "commands/MergeReport.h"
+#include "commands/TerminalProgress.h"
+#include "commands/UserPaths.h"
+#include "vcs/Error.h"
+#include "vcs/Merge.h"
+
+namespace mvcs::commands {
+
+int cmd_merge(Args& a) {
+  CLI::App app{"Join another branch's history into the current branch. Fast-forwards when it can; "
+               "otherwise merges each path three-way against the merge base, meshes region by region, "
+               "and commits with two parents. Stops on conflicts (exit 1) with the merge in progress: "
+               "'mvcs status' lists them, 'mvcs resolve' and 'mvcs add' settle them, "
+               "'--continue' commits and '--abort' undoes.", "merge"};
+  std::string rev, message, strategy_option;
+  bool no_ff = false, cont = false, abort = false, no_verify = false, quiet = false;
+  app.add_option("revision", rev, "The branch or commit to merge");
+  app.add_option("-m,--message", message, "The merge commit's message (default: \"Merge branch 'REV'\")");
+  app.add_flag("--no-ff", no_ff, "Make a merge commit even when a fast-forward is possible");
+  app.add_option("-X,--strategy-option", strategy_option, "ours|theirs: settle mesh and file conflicts with that side")
+      ->check(CLI::IsMember({"ours", "theirs"}));
+  app.add_flag("--continue", cont, "Commit the merge in progress once every path is settled");
+  app.add_flag("--abort", abort, "Undo the merge in progress: HEAD, index and work files as before it");
+  app.add_flag("-n,--no-verify", no_verify, "Skip the pre-merge-commit hook");
+  add_quiet(app, quiet);
+  return run_command(app, a, [&] {
+    if (int(cont) + int(abort) + int(!rev.empty()) != 1)
+      throw CLI::ValidationError("give exactly one of REV, --continue and --abort");
+    auto repo = open_here();
+    if (abort) {
+      vcs::abort_merge(repo);
+      if (!quiet) std::cout << "Merge aborted; HEAD, the index and the merged files are as before it.\n";
+      return kOk;
+    }
+    vcs::MergeOptions o;
+    if (!message.empty()) o.message = message;
+    o.no_ff = no_ff;
+    if (!strategy_option.empty())
+      o.favour = strategy_option == "ours" ? core::merge::Side::Ours : core::merge::Side::Theirs;
+    o.author = o.committer = identity_if_known(repo);
+    o.verify = !no_verify;
+    o.hook_env = hook_environment();
+    TerminalProgress progress(quiet);
+    vcs::MergeResult r;
+    try {
+      r = cont ? vcs::continue_merge(repo, o) : vcs::merge(repo, rev, o, progress.get());
+    } catch (const vcs::Error& e) {
+      if (e.code() != vcs::ErrorCode::Conflict && e.code() != vcs::ErrorCode::HookFailed) throw;
+      std::cerr << "mvcs: " << e.what() << "\n";
+      return kNo;
+    }
+    return print_merge(r, quiet);
+  });
+}
+
+}  // namespace mvcs::commands
