@@ -1,10 +1,10 @@
 #include <filesystem>
 #include <fstream>
 #include <iostream>
-#include <sstream>
 
 #include "commands/Commands.h"
 #include "commands/JsonWriter.h"
+#include "commands/MergeReport.h"
 #include "core/MeshFile.h"
 #include "core/merge/MeshMerge.h"
 
@@ -30,18 +30,10 @@ void write_file_atomically(const fs::path& path, const std::string& bytes) {
   fs::rename(tmp, path);
 }
 
-std::string box_text(const core::merge::MergeConflict& c) {
-  std::ostringstream s;
-  s.precision(6);
-  s << "(" << c.box_min[0] << ", " << c.box_min[1] << ", " << c.box_min[2] << ") - (" << c.box_max[0] << ", "
-    << c.box_max[1] << ", " << c.box_max[2] << ")";
-  return s.str();
-}
-
 void print_text(const std::string& label, const core::merge::MergeResult& r, bool quiet) {
   for (const auto& c : r.conflicts)
     std::cout << "CONFLICT " << c.number << " in " << label << ": base " << c.base_faces << " faces, ours "
-              << c.ours_faces << " faces, theirs " << c.theirs_faces << " faces, box " << box_text(c) << " (took "
+              << c.ours_faces << " faces, theirs " << c.theirs_faces << " faces, box " << box_text(c.box_min, c.box_max) << " (took "
               << (c.taken == core::merge::Side::Ours ? "ours" : "theirs") << ")\n";
   if (quiet) return;
   std::cout << label << ": " << (r.clean() ? "merged cleanly" : "merged with conflicts") << ", "
