@@ -2,6 +2,8 @@
 # Speed of `mvcs merge-file` on c3d_nefertiti.obj (100k faces) against the two diffs it
 # implies (`mvcs diff --no-index BASE OURS` + `BASE THEIRS`), median of RUNS runs each,
 # end to end (parse, match, write). The issue's target: merge <= 2x the two diffs.
+# Then `mvcs merge other` in a repository holding the three versions (read from the
+# store, merge, store the result, write the work file, commit), undone between runs.
 #   bench/bench_merge_speed.sh [BUILD_DIR] [RUNS] [EDIT_OURS EDIT_THEIRS]
 set -euo pipefail
 here=$(cd "$(dirname "$0")/.." && pwd)
@@ -26,5 +28,25 @@ for _ in range(runs):
 m, dd = statistics.median(merge), statistics.median(diffs)
 print(f"nefertiti {e1}/{e2}: merge-file median {m:.3f} s (exit {rc}), two diffs median {dd:.3f} s, ratio {m / dd:.2f} (target <= 2)")
 print(f"  {summary[:160]}")
+import os, tempfile
+repo = tempfile.mkdtemp(dir=os.path.dirname(d))
+env = dict(os.environ, MVCS_AUTHOR_NAME="bench", MVCS_AUTHOR_EMAIL="bench@example.com")
+def run(*args):
+    subprocess.run([mvcs, *args], cwd=repo, env=env, check=True, stdout=subprocess.DEVNULL)
+def put(name):
+    with open(f"{d}/{name}.obj", "rb") as src, open(f"{repo}/head.obj", "wb") as dst:
+        dst.write(src.read())
+run("init", "-q"); put("base"); run("add", "head.obj"); run("commit", "-q", "-m", "base")
+run("branch", "other"); put("ours"); run("commit", "-q", "-a", "-m", "ours")
+run("switch", "-q", "other"); put("theirs"); run("commit", "-q", "-a", "-m", "theirs"); run("switch", "-q", "main")
+repo_merge = []
+for _ in range(runs):
+    t0 = time.perf_counter()
+    p = subprocess.run([mvcs, "merge", "-q", "other"], cwd=repo, env=env)
+    repo_merge.append(time.perf_counter() - t0)
+    if p.returncode != 0: sys.exit(f"mvcs merge exited {p.returncode}")
+    run("reset", "-q", "--hard", "HEAD~1")
+rm = statistics.median(repo_merge)
+print(f"nefertiti {e1}/{e2}: mvcs merge (repository, commits) median {rm:.3f} s, ratio to two diffs {rm / dd:.2f}")
 PY
 /usr/bin/python3 "$shared/tools/mesh_equal.py" "$work/c/out.obj" "$work/c/expected.obj"
