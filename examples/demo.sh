@@ -30,6 +30,23 @@ echo "\$ mvcs diff HEAD~1 HEAD --image diff.png"
 "$mvcs" diff HEAD~1 HEAD --image diff.png --size 1200x600 || [ $? -eq 1 ]
 echo "(the picture of that diff is in $dir/diff.png)"
 echo
+# Two artists branch from v1.0: one stretches the right wing (x > 1.5), the other lowers
+# the left pod (x < -2). The merge applies both, region by region.
+"$mvcs" switch -q -c right-wing
+awk '/^v /{ if ($2 > 1.5) { printf "v %.6f %s %s\n", 1.5 + ($2 - 1.5) * 1.6, $3, $4; next } } {print}' \
+  "$here/boxship/0306.obj" > ship.obj
+"$mvcs" commit -q -a -m "Stretch the right wing"
+"$mvcs" switch -q main
+awk '/^v /{ if ($2 < -2.0) { printf "v %s %.6f %s\n", $2, $3 - 0.6, $4; next } } {print}' \
+  "$here/boxship/0306.obj" > ship.obj
+"$mvcs" commit -q -a -m "Lower the left pod"
+echo
+echo "\$ mvcs merge right-wing"
+"$mvcs" merge right-wing
+echo
+echo "\$ mvcs log --oneline --graph -n 4"
+"$mvcs" log --oneline --graph -n 4
+echo
 echo "\$ mvcs fsck"
 "$mvcs" fsck
 echo

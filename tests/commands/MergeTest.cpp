@@ -100,6 +100,7 @@ TEST(MergeCli, ConflictStatusResolveContinue) {
   EXPECT_TRUE(contains(st.out, "Unmerged paths:")) << st.out;
   EXPECT_TRUE(contains(st.out, "conflict 1: base ")) << st.out;
   EXPECT_FALSE(contains(st.out, "Untracked files")) << "notes.txt.theirs is the merge's\n" << st.out;
+  EXPECT_EQ(h.run({"fsck", "-q"}).exit, 0) << "a merge in progress is a sound repository";
 
   CliResult commit = h.run({"commit", "-m", "too early"});
   EXPECT_EQ(commit.exit, kExitError);
