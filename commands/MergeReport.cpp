@@ -101,13 +101,8 @@ void write_unmerged(JsonWriter& w, const UnmergedPath& u) {
   u.theirs_file.empty() ? w.null() : w.value(u.theirs_file);
   w.key("conflicts").begin_array();
   for (const auto& c : u.conflicts) {
-    w.begin_object()
-        .field("number", uint64_t(c.number))
-        .field("base_faces", uint64_t(c.base_faces))
-        .field("ours_faces", uint64_t(c.ours_faces))
-        .field("theirs_faces", uint64_t(c.theirs_faces));
-    w.key("box_min").begin_array().value(c.box_min[0]).value(c.box_min[1]).value(c.box_min[2]).end_array();
-    w.key("box_max").begin_array().value(c.box_max[0]).value(c.box_max[1]).value(c.box_max[2]).end_array();
+    w.begin_object();
+    write_conflict_fields(w, c);
     w.key("choice");
     c.choice ? w.value(side_name(*c.choice)) : w.null();
     w.end_object();

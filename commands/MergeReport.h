@@ -20,6 +20,19 @@ std::string conflict_line(const vcs::ConflictRecord& c);
 // kOk when the merge is done (or nothing was to do), kNo when it stopped.
 int print_merge(const vcs::MergeResult& r, bool quiet);
 
+// The fields every JSON form of a conflict has, written into an open object:
+// "number","base_faces","ours_faces","theirs_faces","box_min","box_max". For
+// core::merge::MergeConflict (merge-file) and vcs::ConflictRecord (status) alike.
+template <class Conflict>
+void write_conflict_fields(JsonWriter& w, const Conflict& c) {
+  w.field("number", uint64_t(c.number))
+      .field("base_faces", uint64_t(c.base_faces))
+      .field("ours_faces", uint64_t(c.ours_faces))
+      .field("theirs_faces", uint64_t(c.theirs_faces));
+  w.key("box_min").begin_array().value(c.box_min[0]).value(c.box_min[1]).value(c.box_min[2]).end_array();
+  w.key("box_max").begin_array().value(c.box_max[0]).value(c.box_max[1]).value(c.box_max[2]).end_array();
+}
+
 // {"path":..,"kind":"mesh|content|deleted by them|deleted by us","theirs_file":..,
 //  "conflicts":[{"number","base_faces","ours_faces","theirs_faces","box_min","box_max","choice"}]}
 void write_unmerged(JsonWriter& w, const vcs::UnmergedPath& u);

@@ -55,13 +55,8 @@ void print_json(const std::string& out_path, const core::merge::MergeResult& r) 
       .key("conflicts")
       .begin_array();
   for (const auto& c : r.conflicts) {
-    w.begin_object()
-        .field("number", uint64_t(c.number))
-        .field("base_faces", uint64_t(c.base_faces))
-        .field("ours_faces", uint64_t(c.ours_faces))
-        .field("theirs_faces", uint64_t(c.theirs_faces));
-    w.key("box_min").begin_array().value(c.box_min[0]).value(c.box_min[1]).value(c.box_min[2]).end_array();
-    w.key("box_max").begin_array().value(c.box_max[0]).value(c.box_max[1]).value(c.box_max[2]).end_array();
+    w.begin_object();
+    write_conflict_fields(w, c);
     w.field("taken", c.taken == core::merge::Side::Ours ? "ours" : "theirs").end_object();
   }
   w.end_array().end_object();

@@ -103,6 +103,13 @@ struct WorkTarget {
   std::optional<core::Mesh> mesh;  // or this unstored mesh (an unmerged mesh's file)
 };
 
+bool same_files(const FlatTree& a, const FlatTree& b) {
+  if (a.size() != b.size()) return false;
+  for (auto i = a.begin(), j = b.begin(); i != a.end(); ++i, ++j)
+    if (i->first != j->first || !same(i->second, j->second)) return false;
+  return true;
+}
+
 std::string label_for(const Refs& refs, const std::string& rev) {
   if (refs.raw(std::string(kBranchPrefix) + rev)) return "branch '" + rev + "'";
   if (refs.raw(std::string(kTagPrefix) + rev)) return "tag '" + rev + "'";
@@ -233,7 +240,7 @@ MergeResult merge(Repository& repo, const ObjectId& theirs, const std::string& l
   FlatTree ours_files = read_commit_files(t.store, head);
   FlatTree theirs_files = read_commit_files(t.store, theirs);
   auto index = t.index.all();
-  if (index_files(t.index) != ours_files)
+  if (!same_files(index_files(t.index), ours_files))
     throw Error(ErrorCode::WouldOverwrite, "your index has staged changes; commit or stash them before you merge");
 
   MergeState state;

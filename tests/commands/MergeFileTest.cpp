@@ -4,11 +4,10 @@
 #include <gtest/gtest.h>
 
 #include "tests/commands/CliHarness.h"
+#include "tests/commands/MergeCase.h"
 
 namespace mvcs::test {
 namespace {
-
-enum class Mode { Apart, Same, Overlap };
 
 struct CaseResult {
   CliResult merge;
@@ -17,15 +16,7 @@ struct CaseResult {
 
 CaseResult merge_case(CliHarness& h, const std::string& mesh, const std::string& e1, const std::string& e2, int seed,
                       Mode mode, bool seams) {
-  std::string tag = mesh + "-" + e1 + "-" + e2 + "-" + std::to_string(int(mode)) + (seams ? "-seams" : "");
-  fs::path dir = h.io() / tag;
-  std::vector<std::string> gen{python3(), shared_tool("merge_case.py").string(), shared_data("meshes/" + mesh).string(),
-                               dir.string(), e1, e2, std::to_string(seed)};
-  if (mode == Mode::Same) gen.push_back("--same");
-  if (mode == Mode::Overlap) gen.push_back("--overlap");
-  if (seams) gen.push_back("--seams");
-  CliResult g = h.run_program(gen);
-  EXPECT_EQ(g.exit, 0) << g.describe();
+  fs::path dir = make_merge_case(h, mesh, e1, e2, seed, mode, seams);
   CaseResult r;
   r.merge = h.run({"merge-file", (dir / "base.obj").string(), (dir / "ours.obj").string(),
                    (dir / "theirs.obj").string(), "-o", (dir / "out.obj").string()});
@@ -33,7 +24,7 @@ CaseResult merge_case(CliHarness& h, const std::string& mesh, const std::string&
     CliResult eq = h.run_program({python3(), shared_tool("mesh_equal.py").string(), (dir / "out.obj").string(),
                                   (dir / "expected.obj").string()});
     r.equal = eq.exit == 0;
-    if (!r.equal) ADD_FAILURE() << tag << ": " << eq.out;
+    if (!r.equal) ADD_FAILURE() << dir.filename().string() << ": " << eq.out;
   }
   return r;
 }

@@ -5,27 +5,11 @@
 #include <gtest/gtest.h>
 
 #include "tests/commands/CliHarness.h"
+#include "tests/commands/MergeCase.h"
 #include "tests/commands/MiniJson.h"
 
 namespace mvcs::test {
 namespace {
-
-enum class Mode { Apart, Same, Overlap };
-
-// Generates a merge_case.py triple into io/TAG.
-fs::path make_triple(CliHarness& h, const std::string& mesh, const std::string& e1, const std::string& e2, int seed,
-                     Mode mode, bool seams) {
-  std::string tag = mesh + "-" + e1 + "-" + e2 + "-" + std::to_string(int(mode)) + (seams ? "-seams" : "");
-  fs::path dir = h.io() / tag;
-  std::vector<std::string> gen{python3(), shared_tool("merge_case.py").string(), shared_data("meshes/" + mesh).string(),
-                               dir.string(), e1, e2, std::to_string(seed)};
-  if (mode == Mode::Same) gen.push_back("--same");
-  if (mode == Mode::Overlap) gen.push_back("--overlap");
-  if (seams) gen.push_back("--seams");
-  CliResult g = h.run_program(gen);
-  EXPECT_EQ(g.exit, 0) << g.describe();
-  return dir;
-}
 
 // Commits base on main, then ours on main and theirs on branch `other`, each with
 // notes.txt set to the given text (unchanged when empty).
@@ -56,7 +40,7 @@ TEST(MergeCli, MergeCasesThroughTheRepository) {
         SCOPED_TRACE(mesh + " " + e1 + "/" + e2 + " mode " + std::to_string(int(mode)) + (seams ? " seams" : ""));
         CliHarness h;
         h.init();
-        fs::path dir = make_triple(h, mesh, e1, mode == Mode::Same ? e1 : e2, seed, mode, seams);
+        fs::path dir = make_merge_case(h, mesh, e1, mode == Mode::Same ? e1 : e2, seed, mode, seams);
         commit_triple(h, dir, "part.obj");
         CliResult m = h.run({"merge", "other"});
         if (mode != Mode::Overlap) {
@@ -86,7 +70,7 @@ TEST(MergeCli, MergeCasesThroughTheRepository) {
 TEST(MergeCli, ConflictStatusResolveContinue) {
   CliHarness h;
   h.init();
-  fs::path dir = make_triple(h, "c3d_spot.obj", "sculpt", "delete", 3, Mode::Overlap, false);
+  fs::path dir = make_merge_case(h, "c3d_spot.obj", "sculpt", "delete", 3, Mode::Overlap, false);
   commit_triple(h, dir, "spot.obj", "ours\n", "theirs\n");  // and a blob both change differently
 
   CliResult m = h.run({"merge", "other"});
@@ -140,7 +124,7 @@ TEST(MergeCli, UsageAndRefusals) {
   EXPECT_EQ(h.run({"merge", "x", "--abort"}).exit, kExitError);
   EXPECT_EQ(h.run({"merge", "--abort"}).exit, kExitError);  // nothing in progress
   EXPECT_EQ(h.run({"merge", "-X", "mine", "x"}).exit, kExitError);
-  commit_triple(h, make_triple(h, "c3d_spot.obj", "sculpt", "poke", 4, Mode::Apart, false), "part.obj");
+  commit_triple(h, make_merge_case(h, "c3d_spot.obj", "sculpt", "poke", 4, Mode::Apart, false), "part.obj");
   EXPECT_EQ(h.run({"merge", "nosuch"}).exit, kExitError);
   h.write("part.obj", "v 0 0 0\nf 1 1 9\n");  // a local change in the way
   CliResult refused = h.run({"merge", "other"});
