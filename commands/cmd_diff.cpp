@@ -1,5 +1,6 @@
 #include <filesystem>
 #include <iostream>
+#include <sstream>
 
 #include "commands/Commands.h"
 #include "commands/ImageOptions.h"
@@ -9,7 +10,9 @@
 #include "commands/UserPaths.h"
 #include "core/MeshFile.h"
 #include "core/matching/MeshDiff.h"
+#include "core/merge/MeshMerge.h"
 #include "core/render/DiffPicture.h"
+#include "core/render/ThreeWayPicture.h"
 #include "vcs/Diff.h"
 
 namespace mvcs::commands {
@@ -82,6 +85,35 @@ int git_driver(const std::vector<std::string>& args) {
   return kOk;
 }
 
+// --three-way BASE OURS THEIRS: the merge's groups, identical regions and conflicts,
+// and with --image its picture. Exit 0 clean, 1 conflicts.
+int three_way(const std::vector<std::string>& files, const std::string& image_path, const ImageOptions& image,
+              bool quiet) {
+  if (files.size() != 3) throw CLI::ValidationError("--three-way", "needs exactly three files: BASE OURS THEIRS");
+  core::Mesh base = core::load_mesh_file(files[0]);
+  core::Mesh ours = core::load_mesh_file(files[1]);
+  core::Mesh theirs = core::load_mesh_file(files[2]);
+  auto r = core::merge::merge_meshes(base, ours, theirs);
+  if (!image_path.empty()) {
+    auto picture = core::render::render_three_way(base, ours, theirs, r, render_options(image));
+    core::render::write_png(image_path, picture);
+  }
+  for (const auto& c : r.conflicts) {
+    std::ostringstream box;
+    box.precision(6);
+    box << "(" << c.box_min[0] << ", " << c.box_min[1] << ", " << c.box_min[2] << ") - (" << c.box_max[0] << ", "
+        << c.box_max[1] << ", " << c.box_max[2] << ")";
+    std::cout << "CONFLICT " << c.number << ": base " << c.base_faces << " faces, ours " << c.ours_faces
+              << " faces, theirs " << c.theirs_faces << " faces, box " << box.str() << "\n";
+  }
+  if (!quiet)
+    std::cout << files[0] << " -> " << files[1] << " | " << files[2] << ": " << r.ours_groups
+              << " edit groups in ours, " << r.theirs_groups << " in theirs, " << r.identical_regions
+              << " identical, " << (r.clean() ? "no conflicts (merges cleanly)" : std::to_string(r.conflicts.size()) + " conflicts")
+              << "; merged " << r.mesh.face_count() << " faces, " << r.mesh.vertex_count() << " vertices\n";
+  return r.clean() ? kOk : kNo;
+}
+
 }  // namespace
 
 int cmd_diff(Args& a) {
@@ -91,22 +123,34 @@ int cmd_diff(Args& a) {
                "  mvcs diff REV              work tree vs REV\n"
                "  mvcs diff A B | A..B       commit A vs commit B\n"
                "  mvcs diff --no-index F G   any two mesh files, no repository\n"
-               "Exit status: 0 no differences, 1 differences, 2 error.",
+               "  mvcs diff --three-way BASE OURS THEIRS [--image out.png]\n"
+               "                             three mesh files, no repository: what a merge of\n"
+               "                             OURS and THEIRS into BASE does; exit 1 on conflicts\n"
+               "Exit status: 0 no differences (no conflicts), 1 differences (conflicts), 2 error.",
                "diff"};
   std::vector<std::string> operands;
-  bool json = false, no_index = false, cached = false, quiet = false, driver = false, exit_code = false;
+  bool json = false, no_index = false, three_way_files = false, cached = false, quiet = false, driver = false, exit_code = false;
   std::string image_path;
   ImageOptions image;
-  app.add_option("operands", operands, "Revisions, or with --no-index the two files");
+  app.add_option("operands", operands, "Revisions, or with --no-index the two files, or with --three-way the three");
   app.add_flag("--cached,--staged", cached, "Compare the index with a commit (default HEAD)");
   app.add_flag("--no-index", no_index, "Compare two mesh files (any supported format) outside any repository");
+  app.add_flag("--three-way", three_way_files,
+               "Three-way diff of BASE OURS THEIRS (any supported formats), no repository: edit groups per "
+               "side, identical regions and conflicts; with --image, the picture (ours light, theirs dark, "
+               "conflicts yellow, merged result beside)");
   app.add_flag("--json", json, "Print the machine-readable form (docs/json.md)");
-  app.add_option("--image", image_path, "Render the diff of the (one) mesh to this PNG");
+  app.add_option("--image", image_path, "Render the diff of the (one) mesh, or the three-way diff, to this PNG");
   add_image_options(app, image);
   app.add_flag("--git-driver", driver, "Run as git's external diff driver (GIT_EXTERNAL_DIFF's 7 arguments)");
   app.add_flag("--exit-code", exit_code, "Accepted for git compatibility: the exit status always tells");
   add_quiet(app, quiet);
   return run_command(app, a, [&] {
+    if (three_way_files) {
+      if (no_index || cached || json || driver || !a.after_dashdash.empty())
+        throw CLI::ValidationError("--three-way", "takes three files and only --image, --size, --view, -q");
+      return three_way(operands, image_path, image, quiet);
+    }
     if (driver) {
       std::vector<std::string> args = operands;
       args.insert(args.end(), a.after_dashdash.begin(), a.after_dashdash.end());

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <bit>
+#include <cmath>
 #include <cstring>
 #include <limits>
 #include <numeric>
@@ -644,6 +645,90 @@ MergeResult merge_meshes(const Mesh& base, const Mesh& ours, const Mesh& theirs,
     use(p.object);
     use(p.group);
     use(p.material);
+  }
+
+  // Labels for pictures, from the edits, regions and sources above.
+  MergeLabels& labels = result.labels;
+  const uint8_t edited_bit[2] = {kFaceEditedByOurs, kFaceEditedByTheirs};
+  const uint8_t moved_bit[2] = {kFaceMovedByOurs, kFaceMovedByTheirs};
+  auto conflicted = [&](int64_t r) { return r >= 0 && conflict_of[r] >= 0; };
+  labels.base_faces.assign(nbf, 0);
+  for (uint32_t f = 0; f < nbf; ++f) {
+    uint8_t bits = 0;
+    for (int s = 0; s < 2; ++s)
+      if (edits[s].face_deleted[f]) bits |= edited_bit[s];
+      else if (edits[s].face_edited[f]) bits |= moved_bit[s];
+    if (conflicted(base_face_region(f))) bits |= kFaceInConflict;
+    labels.base_faces[f] = bits;
+  }
+  std::vector<uint8_t>* side_faces[2] = {&labels.ours_faces, &labels.theirs_faces};
+  for (int s = 0; s < 2; ++s) {
+    const Mesh& side = *edits[s].side;
+    const Matching& m = edits[s].match;
+    std::vector<uint8_t>& bits = *side_faces[s];
+    bits.assign(side.face_count(), 0);
+    for (uint32_t g = 0; g < side.face_count(); ++g) {
+      if (edits[s].face_added[g]) {
+        bits[g] = edited_bit[s];
+        int32_t group = edits[s].side_face_group[g];
+        if (group >= 0 && conflicted(region_of(s, group))) bits[g] |= kFaceInConflict;
+        continue;
+      }
+      int32_t f = m.face_b_to_a[g];  // matched and kept, since not added
+      if (edits[s].face_edited[f]) bits[g] |= moved_bit[s];
+      if (labels.base_faces[f] & kFaceInConflict) bits[g] |= kFaceInConflict;
+    }
+  }
+  auto distance = [](const Mesh& a, uint32_t va, const Mesh& b, uint32_t vb) {
+    const double* p = &a.positions[3 * size_t(va)];
+    const double* q = &b.positions[3 * size_t(vb)];
+    return std::hypot(p[0] - q[0], p[1] - q[1], p[2] - q[2]);
+  };
+  labels.base_vertices.assign(nbv, {});
+  labels.ours_vertices.assign(ours.vertex_count(), {});
+  labels.theirs_vertices.assign(theirs.vertex_count(), {});
+  std::vector<VertexMove>* side_vertices[2] = {&labels.ours_vertices, &labels.theirs_vertices};
+  double VertexMove::*move_of[2] = {&VertexMove::ours, &VertexMove::theirs};
+  for (uint32_t v = 0; v < nbv; ++v)
+    for (int s = 0; s < 2; ++s) {
+      int32_t w = edits[s].match.vertex_a_to_b[v];
+      if (w == kUnmatched || !edits[s].vertex_changed[v]) continue;  // changed and matched: moved
+      double d = distance(base, v, *edits[s].side, uint32_t(w));
+      labels.base_vertices[v].*move_of[s] = d;
+      (*side_vertices[s])[w].*move_of[s] = d;
+    }
+  labels.merged_faces.assign(faces.size(), 0);
+  labels.merged_origins.assign(faces.size(), FaceOrigin::Base);
+  for (size_t i = 0; i < faces.size(); ++i) {
+    const Source& src = faces[i];
+    uint8_t bits = 0;
+    int64_t r;
+    int from = -1;  // the side whose applied edit made or moved the face
+    if (src.side < 0) {
+      for (int s = 0; s < 2; ++s)
+        if (edits[s].face_edited[src.face] && applied(s, edits[s].base_face_group[src.face])) {
+          bits |= moved_bit[s];
+          from = s;
+        }
+      r = base_face_region(src.face);
+    } else {
+      from = src.side;
+      bits = edited_bit[from];
+      r = region_of(from, edits[from].side_face_group[src.face]);
+    }
+    FaceOrigin origin = from < 0 ? FaceOrigin::Base : from == 0 ? FaceOrigin::Ours : FaceOrigin::Theirs;
+    if (conflicted(r)) {
+      bits |= kFaceInConflict;
+      origin = region_side[r] == 0 ? FaceOrigin::ConflictOurs : FaceOrigin::ConflictTheirs;
+    }
+    labels.merged_faces[i] = bits;
+    labels.merged_origins[i] = origin;
+  }
+  labels.merged_vertices.assign(out.vertex_count(), {});
+  for (uint32_t v = 0; v < nbv; ++v) {
+    auto [s, w] = vertex_source[v];
+    if (final_id[v] == kNone || s < 0 || !edits[s].vertex_changed[v]) continue;
+    labels.merged_vertices[final_id[v]].*move_of[s] = distance(base, v, *edits[s].side, uint32_t(w));
   }
   return result;
 }

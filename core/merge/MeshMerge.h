@@ -64,11 +64,57 @@ struct MergeConflict {
   Side taken = Side::Ours;  // which side the merged mesh has here
 };
 
+// Per-face label bits (MergeLabels), for pictures of the merge (core/render/ThreeWayPicture.h).
+// "Edited" means, on a base face: deleted or replaced by that side (unmatched, corners out
+// of cyclic order, or changed attributes); on a face of ours or theirs: added by that side
+// (the same, seen from the side); on a face of the merged mesh: an added face taken from
+// that side. "Moved" means the face itself is kept but a corner of it moved (by that
+// side; on the merged mesh, by that side's applied edit).
+inline constexpr uint8_t kFaceEditedByOurs = 1;
+inline constexpr uint8_t kFaceMovedByOurs = 2;
+inline constexpr uint8_t kFaceEditedByTheirs = 4;
+inline constexpr uint8_t kFaceMovedByTheirs = 8;
+// In a conflict's region: on base, a base face either side edited there (the faces
+// MergeConflict::base_faces counts); on ours or theirs, that side's faces in the region
+// (added there, or kept partners of the region's base faces: MergeConflict::ours_faces /
+// theirs_faces); on the merged mesh, the region's faces as taken.
+inline constexpr uint8_t kFaceInConflict = 16;
+
+// Where a merged-mesh face comes from.
+enum class FaceOrigin : uint8_t {
+  Base,            // a base face no applied edit touched (corners where base has them)
+  Ours,            // outside conflicts: added by ours, or a base face with a corner ours moved
+  Theirs,          // the same for theirs
+  ConflictOurs,    // in a conflict taken from ours: ours' added face, or a base face as ours has it
+  ConflictTheirs,  // the same for theirs
+};
+
+// How far a vertex moved from its base position (input units; 0 = not moved, or new),
+// by each side. On base: by that side's edit, taken or not. On ours (theirs): ours'
+// (theirs') move of it, the other side's entry 0. On the merged mesh: by the applied
+// edit (one side at most; an identical region counts as ours). NaN or infinite when a
+// coordinate involved is not finite.
+struct VertexMove {
+  double ours = 0, theirs = 0;
+};
+
+// Labels of every element of the four meshes, computed from the merge's own matchings
+// and regions (no second matching). Sizes: one entry per face (vertex) of base, ours,
+// theirs and MergeResult::mesh. Regions both sides edited identically are labelled as
+// edits of both sides on base, of each side on its own mesh, and of ours on the merged
+// mesh; they carry no kFaceInConflict.
+struct MergeLabels {
+  std::vector<uint8_t> base_faces, ours_faces, theirs_faces, merged_faces;  // kFace* bits
+  std::vector<FaceOrigin> merged_origins;                                   // per merged face
+  std::vector<VertexMove> base_vertices, ours_vertices, theirs_vertices, merged_vertices;
+};
+
 struct MergeResult {
   Mesh mesh;
   std::vector<MergeConflict> conflicts;  // by number
   size_t ours_groups = 0, theirs_groups = 0;  // edit groups found on each side
   size_t identical_regions = 0;               // regions both sides edited identically
+  MergeLabels labels;                         // always filled by merge_meshes
   bool clean() const { return conflicts.empty(); }
 };
 

@@ -1,0 +1,41 @@
+// The picture of a three-way mesh diff and merge (thesis ch. 4.6, Figures 4.1 bottom and
+// 4.8): base, ours, theirs and the merged mesh side by side under one camera. The colours
+// follow the two-way picture (core/render/DiffPicture.h), with brightness telling the
+// side: ours' edits in light tints, theirs' in dark tints.
+//  - base: faces ours deleted (or replaced) light red, theirs' dark red; vertices moved
+//    light / dark blue.
+//  - ours: faces ours added light green; vertices it moved light blue. theirs: the same
+//    in dark green and dark blue.
+//  - merged: added faces green of the side they came from; moved vertices blue of the
+//    side whose move was applied.
+//  - conflicts: the faces of every conflict's region yellow, on all four panels.
+//  - everything else neutral gray; flat shaded with edges, as render() draws.
+// Blue saturation grows with the move, one scale for both sides (the largest move is
+// full tint), and starts at kThreeWayMoveFloor so that a small move on a big mesh still
+// shows. A region both sides edited identically is shown as ours' on base and merged.
+// The legend counts each side's edits and the conflicts; captions are "base", "ours",
+// "theirs" and "merged (N conflicts)" or "merged (clean)".
+#pragma once
+
+#include "core/Mesh.h"
+#include "core/merge/MeshMerge.h"
+#include "core/render/Renderer.h"
+
+namespace mvcs::core::render {
+
+inline constexpr Rgba kOursAddedGreen{150, 230, 140, 255};
+inline constexpr Rgba kTheirsAddedGreen{15, 115, 40, 255};
+inline constexpr Rgba kOursDeletedRed{255, 150, 140, 255};
+inline constexpr Rgba kTheirsDeletedRed{150, 15, 20, 255};
+inline constexpr Rgba kOursMovedBlue{120, 175, 255, 255};
+inline constexpr Rgba kTheirsMovedBlue{20, 35, 165, 255};
+inline constexpr Rgba kConflictYellow{250, 215, 20, 255};
+// The least tint of a moved vertex (0 gray .. 1 full blue).
+inline constexpr double kThreeWayMoveFloor = 0.45;
+
+// Renders `result` (merge_meshes(base, ours, theirs), whose labels it reads). Throws
+// RenderError when the labels do not match the meshes' sizes, or as render() does.
+Image render_three_way(const Mesh& base, const Mesh& ours, const Mesh& theirs, const merge::MergeResult& result,
+                       const RenderOptions& options);
+
+}  // namespace mvcs::core::render
