@@ -5,6 +5,8 @@
 #include <cstdio>
 #include <string>
 
+#include "core/render/CloseUps.h"
+
 namespace mvcs::core::render {
 namespace {
 
@@ -116,7 +118,7 @@ Image render_three_way(const Mesh& base, const Mesh& ours, const Mesh& theirs, c
     legend.push_back({kConflictYellow, std::to_string(result.conflicts.size()) +
                                            (result.conflicts.size() == 1 ? " conflict: " : " conflicts: ") +
                                            faces(conflict_faces) + " of base"});
-  return render(panels, legend, options);
+  return render_with_close_ups(panels, legend, options);
 }
 
 }  // namespace mvcs::core::render

@@ -1,0 +1,267 @@
+#include "core/render/CloseUps.h"
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <numeric>
+#include <string>
+#include <unordered_map>
+
+#include "core/render/BitmapFont.h"
+#include "core/render/ViewBasis.h"
+
+namespace mvcs::core::render {
+namespace {
+
+using Vec = std::array<double, 3>;
+
+Vec sub(const Vec& a, const Vec& b) { return {a[0] - b[0], a[1] - b[1], a[2] - b[2]}; }
+double dot3(const Vec& a, const Vec& b) { return a[0] * b[0] + a[1] * b[1] + a[2] * b[2]; }
+Vec cross(const Vec& a, const Vec& b) {
+  return {a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0]};
+}
+double norm(const Vec& a) { return std::sqrt(dot3(a, a)); }
+
+// Coordinates the renderer draws (it skips the rest).
+bool drawable(const Mesh& m, uint32_t v) {
+  for (int k = 0; k < 3; ++k)
+    if (!(std::abs(m.positions[3 * size_t(v) + k]) <= 1e30)) return false;
+  return true;
+}
+
+struct Box {
+  Vec lo{HUGE_VAL, HUGE_VAL, HUGE_VAL}, hi{-HUGE_VAL, -HUGE_VAL, -HUGE_VAL};
+  void grow(const double* p) {
+    for (int k = 0; k < 3; ++k) lo[k] = std::min(lo[k], p[k]), hi[k] = std::max(hi[k], p[k]);
+  }
+  void grow(const Box& b) {
+    grow(b.lo.data());
+    grow(b.hi.data());
+  }
+  bool empty() const { return lo[0] > hi[0]; }
+  double diagonal() const { return empty() ? 0 : norm(sub(hi, lo)); }
+  Vec centre() const { return {(lo[0] + hi[0]) / 2, (lo[1] + hi[1]) / 2, (lo[2] + hi[2]) / 2}; }
+};
+
+struct ChangedFace {
+  size_t panel;
+  uint32_t face;
+  Vec centroid;
+  Vec normal;  // Newell normal, length twice the area
+};
+
+bool changed(const Panel& p, uint32_t f) {
+  if (!p.face_colors.empty() && p.face_colors[f].a != 0) return !(p.face_colors[f] == kNeutralGray);
+  if (p.vertex_colors.empty()) return false;
+  const Mesh& m = *p.mesh;
+  for (uint32_t k = m.face_offsets[f]; k < m.face_offsets[f + 1]; ++k)
+    if (!(p.vertex_colors[m.corner_vertices[k]] == kNeutralGray)) return true;
+  return false;
+}
+
+bool face_geometry(const Mesh& m, uint32_t f, Vec& centroid, Vec& normal) {
+  const uint32_t b = m.face_offsets[f], n = m.face_size(f);
+  if (n < 3) return false;
+  centroid = {0, 0, 0};
+  normal = {0, 0, 0};
+  for (uint32_t k = 0; k < n; ++k) {
+    uint32_t v = m.corner_vertices[b + k], w = m.corner_vertices[b + (k + 1) % n];
+    if (!drawable(m, v)) return false;
+    const double *p = &m.positions[3 * size_t(v)], *q = &m.positions[3 * size_t(w)];
+    for (int i = 0; i < 3; ++i) centroid[i] += p[i] / n;
+    normal[0] += (p[1] - q[1]) * (p[2] + q[2]);
+    normal[1] += (p[2] - q[2]) * (p[0] + q[0]);
+    normal[2] += (p[0] - q[0]) * (p[1] + q[1]);
+  }
+  return true;
+}
+
+struct Spot {
+  Box box;
+  size_t faces = 0;
+  Vec outward{0, 0, 0};     // sum of the faces' normals (orientation still unknown)
+  double normal_length = 0;  // sum of their lengths
+};
+
+// Changed faces clustered on a grid of `cell`-sized cells, neighbouring cells joined.
+std::vector<Spot> find_spots(const std::vector<ChangedFace>& faces, double cell, const Vec& centre) {
+  // Cells are counted from the centre so that keys stay small.
+  auto key_of = [](int64_t x, int64_t y, int64_t z) {
+    return (uint64_t(x & 0x1FFFFF) << 42) | (uint64_t(y & 0x1FFFFF) << 21) | uint64_t(z & 0x1FFFFF);
+  };
+  std::unordered_map<uint64_t, uint32_t> cell_id;
+  std::vector<std::array<int64_t, 3>> cells;
+  std::vector<uint32_t> face_cell(faces.size());
+  for (size_t i = 0; i < faces.size(); ++i) {
+    std::array<int64_t, 3> c;
+    for (int k = 0; k < 3; ++k) c[k] = int64_t(std::floor((faces[i].centroid[k] - centre[k]) / cell));
+    auto [it, fresh] = cell_id.try_emplace(key_of(c[0], c[1], c[2]), uint32_t(cells.size()));
+    if (fresh) cells.push_back(c);
+    face_cell[i] = it->second;
+  }
+  std::vector<uint32_t> parent(cells.size());
+  std::iota(parent.begin(), parent.end(), 0u);
+  auto find = [&](uint32_t x) {
+    while (parent[x] != x) x = parent[x] = parent[parent[x]];
+    return x;
+  };
+  for (uint32_t i = 0; i < cells.size(); ++i)
+    for (int dx = -1; dx <= 1; ++dx)
+      for (int dy = -1; dy <= 1; ++dy)
+        for (int dz = -1; dz <= 1; ++dz) {
+          auto it = cell_id.find(key_of(cells[i][0] + dx, cells[i][1] + dy, cells[i][2] + dz));
+          if (it == cell_id.end()) continue;
+          uint32_t a = find(i), b = find(it->second);
+          if (a != b) parent[std::max(a, b)] = std::min(a, b);
+        }
+  std::vector<int32_t> spot_of(cells.size(), -1);
+  std::vector<Spot> spots;
+  for (size_t i = 0; i < faces.size(); ++i) {
+    uint32_t r = find(face_cell[i]);
+    if (spot_of[r] < 0) {
+      spot_of[r] = int32_t(spots.size());
+      spots.emplace_back();
+    }
+    Spot& s = spots[spot_of[r]];
+    s.box.grow(faces[i].centroid.data());
+    ++s.faces;
+    for (int k = 0; k < 3; ++k) s.outward[k] += faces[i].normal[k];
+    s.normal_length += norm(faces[i].normal);
+  }
+  return spots;
+}
+
+// Rodrigues: the rotation taking unit `from` onto unit `to`, as a 3x3 row-major matrix.
+std::array<double, 9> rotation(const Vec& from, const Vec& to, const Vec& fallback_axis) {
+  Vec axis = cross(from, to);
+  double s = norm(axis), c = dot3(from, to);
+  if (s < 1e-9) {
+    if (c > 0) return {1, 0, 0, 0, 1, 0, 0, 0, 1};
+    axis = fallback_axis, s = 0, c = -1;  // half a turn
+  } else {
+    for (double& x : axis) x /= s;
+  }
+  const double x = axis[0], y = axis[1], z = axis[2], t = 1 - c;
+  return {t * x * x + c,     t * x * y - s * z, t * x * z + s * y,  //
+          t * x * y + s * z, t * y * y + c,     t * y * z - s * x,  //
+          t * x * z - s * y, t * y * z + s * x, t * z * z + c};
+}
+
+// Panel `p` cut to the faces whose centroid is within `radius` of `centre`, turned by `r`
+// about `centre`; its mesh goes to `out`.
+Panel cut(const Panel& p, const Vec& centre, double radius, const std::array<double, 9>& r, Mesh& out) {
+  const Mesh& m = *p.mesh;
+  Panel q;
+  q.caption = p.caption;
+  std::vector<uint32_t> id(m.vertex_count(), kNone);
+  out = Mesh{};
+  for (uint32_t f = 0; f < m.face_count(); ++f) {
+    Vec c, n;
+    if (!face_geometry(m, f, c, n) || norm(sub(c, centre)) > radius) continue;
+    for (uint32_t k = m.face_offsets[f]; k < m.face_offsets[f + 1]; ++k) {
+      uint32_t v = m.corner_vertices[k];
+      if (id[v] == kNone) {
+        id[v] = uint32_t(out.vertex_count());
+        Vec d = sub({m.positions[3 * size_t(v)], m.positions[3 * size_t(v) + 1], m.positions[3 * size_t(v) + 2]}, centre);
+        for (int i = 0; i < 3; ++i)
+          out.positions.push_back(centre[i] + r[3 * i] * d[0] + r[3 * i + 1] * d[1] + r[3 * i + 2] * d[2]);
+        if (!p.vertex_colors.empty()) q.vertex_colors.push_back(p.vertex_colors[v]);
+      }
+      out.corner_vertices.push_back(id[v]);
+    }
+    out.face_offsets.push_back(uint32_t(out.corner_vertices.size()));
+    if (!p.face_colors.empty()) q.face_colors.push_back(p.face_colors[f]);
+  }
+  q.mesh = &out;
+  return q;
+}
+
+void paste(Image& dst, const Image& src, int y0) {
+  for (int y = 0; y < src.height && y0 + y < dst.height; ++y)
+    std::copy_n(&src.rgba[size_t(y) * size_t(src.width) * 4], size_t(std::min(src.width, dst.width)) * 4,
+                &dst.rgba[(size_t(y0 + y) * size_t(dst.width)) * 4]);
+}
+
+}  // namespace
+
+Image render_with_close_ups(const std::vector<Panel>& panels, const std::vector<LegendEntry>& legend,
+                            const RenderOptions& options) {
+  if (options.width < 320 || options.height < 300) return render(panels, legend, options);
+  for (const Panel& p : panels)  // render() names the mismatch; close-ups must not index past it
+    if (!p.mesh || (!p.face_colors.empty() && p.face_colors.size() != p.mesh->face_count()) ||
+        (!p.vertex_colors.empty() && p.vertex_colors.size() != p.mesh->vertex_count()))
+      return render(panels, legend, options);
+
+  Box whole;
+  std::vector<ChangedFace> faces;
+  for (size_t i = 0; i < panels.size(); ++i) {
+    const Mesh& m = *panels[i].mesh;
+    for (uint32_t v = 0; v < m.vertex_count(); ++v)
+      if (drawable(m, v)) whole.grow(&m.positions[3 * size_t(v)]);
+    for (uint32_t f = 0; f < m.face_count(); ++f) {
+      ChangedFace c{i, f, {}, {}};
+      if (changed(panels[i], f) && face_geometry(m, f, c.centroid, c.normal)) faces.push_back(c);
+    }
+  }
+  const double diag = whole.diagonal();
+  std::vector<Spot> spots;
+  if (diag > 0 && !faces.empty()) spots = find_spots(faces, 0.04 * diag, whole.centre());
+  std::erase_if(spots, [&](const Spot& s) { return s.box.diagonal() >= kCloseUpSpot * diag; });
+  std::stable_sort(spots.begin(), spots.end(), [](const Spot& a, const Spot& b) { return a.faces > b.faces; });
+  if (spots.size() > size_t(kMaxCloseUps)) spots.resize(kMaxCloseUps);
+  if (spots.empty()) return render(panels, legend, options);
+
+  const int rows = int(spots.size());
+  const int close_h = int(options.height * (rows == 1 ? 0.4 : 0.3));
+  RenderOptions main_o = options, close_o = options;
+  main_o.height = options.height - rows * close_h;
+  close_o.height = close_h;
+  Image out;
+  out.width = options.width;
+  out.height = options.height;
+  out.rgba.assign(size_t(out.width) * size_t(out.height) * 4, 0);
+  paste(out, render(panels, legend, main_o), 0);
+
+  const ViewBasis basis = view_basis(options.view);
+  const Rgba ink = 0.299 * options.background.r + 0.587 * options.background.g + 0.114 * options.background.b > 128
+                       ? Rgba{20, 20, 20, 255}
+                       : Rgba{235, 235, 235, 255};
+  for (int s = 0; s < rows; ++s) {
+    const Spot& spot = spots[s];
+    Vec centre = spot.box.centre();
+    // Room around the spot to see where it is, at least a few percent of the whole.
+    double radius = std::max(1.5 * spot.box.diagonal(), 0.05 * diag);
+    std::array<double, 9> r{1, 0, 0, 0, 1, 0, 0, 0, 1};
+    double n = norm(spot.outward);
+    // A spot that is not roughly one patch facing one way (a ring around a limb) is left
+    // as the camera sees it.
+    if (n > 0.3 * spot.normal_length) {
+      Vec out_dir{spot.outward[0] / n, spot.outward[1] / n, spot.outward[2] / n};
+      // Which way is out: the side of the spot's plane with less of the surrounding
+      // surface (the body lies behind a patch), whatever the faces' orientation.
+      long balance = 0;
+      for (const Panel& p : panels)
+        for (uint32_t v = 0; v < p.mesh->vertex_count(); ++v) {
+          if (!drawable(*p.mesh, v)) continue;
+          Vec d = sub({p.mesh->positions[3 * size_t(v)], p.mesh->positions[3 * size_t(v) + 1],
+                       p.mesh->positions[3 * size_t(v) + 2]}, centre);
+          if (norm(d) <= radius) balance += dot3(d, out_dir) > 0 ? 1 : -1;
+        }
+      if (balance > 0)
+        for (double& x : out_dir) x = -x;
+      Vec back{basis.back[0], basis.back[1], basis.back[2]};
+      if (dot3(out_dir, back) < 0.5) r = rotation(out_dir, back, {basis.up[0], basis.up[1], basis.up[2]});
+    }
+    std::vector<Mesh> meshes(panels.size());
+    std::vector<Panel> cut_panels;
+    for (size_t i = 0; i < panels.size(); ++i) cut_panels.push_back(cut(panels[i], centre, radius, r, meshes[i]));
+    int y0 = main_o.height + s * close_h;
+    paste(out, render(cut_panels, {}, close_o), y0);
+    for (int x = 0; x < out.width; ++x) out.set(x, y0, Rgba{200, 200, 200, 255});
+    int scale = std::min(options.width, close_h) < 320 ? 1 : 2;
+    draw_text(out, 6, y0 + 6, "close-up " + std::to_string(s + 1), ink, scale);
+  }
+  return out;
+}
+
+}  // namespace mvcs::core::render
