@@ -90,12 +90,13 @@ int git_driver(const std::vector<std::string>& args) {
 int three_way(const std::vector<std::string>& files, const std::string& image_path, const ImageOptions& image,
               bool quiet) {
   if (files.size() != 3) throw CLI::ValidationError("--three-way", "needs exactly three files: BASE OURS THEIRS");
+  auto render = image_path.empty() ? core::render::RenderOptions{} : render_options(image);  // bad --size: before the work
   core::Mesh base = core::load_mesh_file(files[0]);
   core::Mesh ours = core::load_mesh_file(files[1]);
   core::Mesh theirs = core::load_mesh_file(files[2]);
   auto r = core::merge::merge_meshes(base, ours, theirs);
   if (!image_path.empty()) {
-    auto picture = core::render::render_three_way(base, ours, theirs, r, render_options(image));
+    auto picture = core::render::render_three_way(base, ours, theirs, r, render);
     core::render::write_png(image_path, picture);
   }
   for (const auto& c : r.conflicts) {

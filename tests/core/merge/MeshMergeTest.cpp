@@ -540,5 +540,156 @@ TEST(MeshMerge, EditsMeetingOnlyAtAnUnchangedPoleMerge) {
   EXPECT_EQ(c.conflicts.size(), 1u);
 }
 
+// ---- Labels for the three-way picture (MergeResult::labels) ----
+
+size_t count_bits(const std::vector<uint8_t>& labels, uint8_t bit) {
+  return size_t(std::count_if(labels.begin(), labels.end(), [&](uint8_t b) { return (b & bit) != 0; }));
+}
+size_t count_moved(const std::vector<VertexMove>& moves, double VertexMove::*side) {
+  return size_t(std::count_if(moves.begin(), moves.end(), [&](const VertexMove& m) { return m.*side != 0; }));
+}
+size_t count_origin(const MergeResult& r, FaceOrigin o) {
+  return size_t(std::count(r.labels.merged_origins.begin(), r.labels.merged_origins.end(), o));
+}
+
+// Sizes, and each side's face identity: its faces are its added ones plus partners of
+// the base faces it kept.
+void expect_consistent_labels(const Mesh& base, const Mesh& ours, const Mesh& theirs, const MergeResult& r) {
+  const MergeLabels& l = r.labels;
+  ASSERT_EQ(l.base_faces.size(), base.face_count());
+  ASSERT_EQ(l.ours_faces.size(), ours.face_count());
+  ASSERT_EQ(l.theirs_faces.size(), theirs.face_count());
+  ASSERT_EQ(l.merged_faces.size(), r.mesh.face_count());
+  ASSERT_EQ(l.merged_origins.size(), r.mesh.face_count());
+  ASSERT_EQ(l.base_vertices.size(), base.vertex_count());
+  ASSERT_EQ(l.ours_vertices.size(), ours.vertex_count());
+  ASSERT_EQ(l.theirs_vertices.size(), theirs.vertex_count());
+  ASSERT_EQ(l.merged_vertices.size(), r.mesh.vertex_count());
+  EXPECT_EQ(ours.face_count() - count_bits(l.ours_faces, kFaceEditedByOurs),
+            base.face_count() - count_bits(l.base_faces, kFaceEditedByOurs));
+  EXPECT_EQ(theirs.face_count() - count_bits(l.theirs_faces, kFaceEditedByTheirs),
+            base.face_count() - count_bits(l.base_faces, kFaceEditedByTheirs));
+  // A side's own mesh carries only its own bits and moves.
+  EXPECT_EQ(count_bits(l.ours_faces, kFaceEditedByTheirs | kFaceMovedByTheirs), 0u);
+  EXPECT_EQ(count_bits(l.theirs_faces, kFaceEditedByOurs | kFaceMovedByOurs), 0u);
+  EXPECT_EQ(count_moved(l.ours_vertices, &VertexMove::theirs), 0u);
+  EXPECT_EQ(count_moved(l.theirs_vertices, &VertexMove::ours), 0u);
+  EXPECT_EQ(count_moved(l.ours_vertices, &VertexMove::ours), count_moved(l.base_vertices, &VertexMove::ours));
+  EXPECT_EQ(count_moved(l.theirs_vertices, &VertexMove::theirs), count_moved(l.base_vertices, &VertexMove::theirs));
+  // No groups on a side, no labels of it.
+  if (r.ours_groups == 0) {
+    EXPECT_EQ(count_bits(l.base_faces, kFaceEditedByOurs | kFaceMovedByOurs) + count_moved(l.base_vertices, &VertexMove::ours), 0u);
+  }
+  if (r.theirs_groups == 0) {
+    EXPECT_EQ(count_bits(l.base_faces, kFaceEditedByTheirs | kFaceMovedByTheirs) +
+                  count_moved(l.base_vertices, &VertexMove::theirs), 0u);
+  }
+  // Conflict faces are the faces the conflicts count; merged conflict faces are the taken side's.
+  size_t base_in = 0, ours_in = 0, theirs_in = 0, merged_in = 0;
+  for (const MergeConflict& c : r.conflicts) {
+    base_in += c.base_faces;
+    ours_in += c.ours_faces;
+    theirs_in += c.theirs_faces;
+    merged_in += c.taken == Side::Ours ? c.ours_faces : c.theirs_faces;
+  }
+  EXPECT_EQ(count_bits(l.base_faces, kFaceInConflict), base_in);
+  EXPECT_EQ(count_bits(l.ours_faces, kFaceInConflict), ours_in);
+  EXPECT_EQ(count_bits(l.theirs_faces, kFaceInConflict), theirs_in);
+  EXPECT_EQ(count_bits(l.merged_faces, kFaceInConflict), merged_in);
+  EXPECT_EQ(count_origin(r, FaceOrigin::ConflictOurs) + count_origin(r, FaceOrigin::ConflictTheirs), merged_in);
+  for (size_t f = 0; f < l.merged_faces.size(); ++f) {
+    bool in = (l.merged_faces[f] & kFaceInConflict) != 0;
+    bool conflict_origin = l.merged_origins[f] == FaceOrigin::ConflictOurs || l.merged_origins[f] == FaceOrigin::ConflictTheirs;
+    EXPECT_EQ(in, conflict_origin) << "merged face " << f;
+  }
+}
+
+TEST(MeshMergeLabels, ApartEditsAreLabelledBySide) {
+  Mesh base = load_mesh("meshes/c3d_spot.obj");
+  Spots s = spots(base);
+  Mesh poked = poke(base, s.a, s.r), deleted = delete_faces(base, s.b, s.r), sculpted = sculpt(base, s.b, s.r);
+  {
+    MergeResult r = merge_meshes(base, poked, deleted);
+    ASSERT_TRUE(r.clean());
+    expect_consistent_labels(base, poked, deleted, r);
+    const MergeLabels& l = r.labels;
+    size_t poked_faces = count_bits(l.base_faces, kFaceEditedByOurs);
+    EXPECT_GT(poked_faces, 0u);
+    EXPECT_EQ(count_bits(l.ours_faces, kFaceEditedByOurs), poked.face_count() - base.face_count() + poked_faces);
+    EXPECT_EQ(count_bits(l.base_faces, kFaceEditedByTheirs), base.face_count() - deleted.face_count());
+    EXPECT_EQ(count_bits(l.theirs_faces, kFaceEditedByTheirs), 0u);  // a deletion adds nothing
+    EXPECT_EQ(count_bits(l.base_faces, kFaceMovedByOurs | kFaceMovedByTheirs), 0u);  // nothing moved
+    EXPECT_EQ(count_bits(l.base_faces, kFaceInConflict), 0u);
+    // The merged mesh: ours' added faces, base's other faces, theirs' deletion.
+    EXPECT_EQ(count_bits(l.merged_faces, kFaceEditedByOurs), count_bits(l.ours_faces, kFaceEditedByOurs));
+    EXPECT_EQ(count_origin(r, FaceOrigin::Ours), count_bits(l.ours_faces, kFaceEditedByOurs));
+    EXPECT_EQ(count_origin(r, FaceOrigin::Base), r.mesh.face_count() - count_origin(r, FaceOrigin::Ours));
+    EXPECT_EQ(count_origin(r, FaceOrigin::Theirs), 0u);
+  }
+  {
+    MergeResult r = merge_meshes(base, poked, sculpted);
+    ASSERT_TRUE(r.clean());
+    expect_consistent_labels(base, poked, sculpted, r);
+    const MergeLabels& l = r.labels;
+    size_t moved = count_moved(l.base_vertices, &VertexMove::theirs);
+    size_t expected_moved = 0;
+    double largest = 0;
+    for (uint32_t v = 0; v < base.vertex_count(); ++v)
+      if (double d = dist(pos(base, v), pos(sculpted, v)); d > 0) ++expected_moved, largest = std::max(largest, d);
+    EXPECT_EQ(moved, expected_moved);
+    double labelled_largest = 0;
+    for (const VertexMove& m : l.base_vertices) labelled_largest = std::max(labelled_largest, m.theirs);
+    EXPECT_NEAR(labelled_largest, largest, 1e-12);
+    EXPECT_EQ(count_bits(l.base_faces, kFaceEditedByTheirs), 0u);  // moves keep faces
+    EXPECT_GT(count_bits(l.base_faces, kFaceMovedByTheirs), 0u);
+    EXPECT_GT(count_bits(l.theirs_faces, kFaceMovedByTheirs), 0u);
+    // Applied: the merged mesh has theirs' moves and faces moved by theirs.
+    EXPECT_EQ(count_moved(l.merged_vertices, &VertexMove::theirs), moved);
+    EXPECT_EQ(count_bits(l.merged_faces, kFaceMovedByTheirs), count_bits(l.base_faces, kFaceMovedByTheirs));
+    EXPECT_EQ(count_origin(r, FaceOrigin::Theirs), count_bits(l.base_faces, kFaceMovedByTheirs));
+  }
+  // One side unchanged: no labels of it.
+  MergeResult r = merge_meshes(base, poked, base);
+  expect_consistent_labels(base, poked, base, r);
+  EXPECT_EQ(count_bits(r.labels.theirs_faces, 0xFF), 0u);
+}
+
+TEST(MeshMergeLabels, ConflictFacesAreTheConflictsFaces) {
+  Mesh base = load_mesh("meshes/c3d_spot.obj");
+  Spots s = spots(base);
+  std::vector<std::pair<Mesh, Mesh>> cases;
+  cases.push_back({sculpt(base, s.a, s.r), delete_faces(base, s.near_a, s.r)});
+  cases.push_back({poke(base, s.a, s.r), sculpt(base, s.near_a, s.r)});
+  cases.push_back({delete_faces(base, s.a, s.r), poke(base, s.near_a, s.r)});
+  for (const auto& [ours, theirs] : cases) {
+    for (Side side : {Side::Ours, Side::Theirs}) {
+      MergeOptions o;
+      o.conflict_default = side;
+      MergeResult r = merge_meshes(base, ours, theirs, o);
+      ASSERT_EQ(r.conflicts.size(), 1u);
+      expect_consistent_labels(base, ours, theirs, r);
+      EXPECT_GT(count_bits(r.labels.base_faces, kFaceInConflict), 0u);
+      EXPECT_EQ(count_origin(r, side == Side::Ours ? FaceOrigin::ConflictTheirs : FaceOrigin::ConflictOurs), 0u);
+      // Nothing else changed: every edit of the taken side is in the conflict.
+      EXPECT_EQ(count_origin(r, FaceOrigin::Ours) + count_origin(r, FaceOrigin::Theirs), 0u);
+    }
+  }
+}
+
+TEST(MeshMergeLabels, IdenticalEditsAreBothSidesAndNoConflict) {
+  Mesh base = load_mesh("meshes/c3d_spot.obj");
+  Spots s = spots(base);
+  Mesh edit = poke(base, s.a, s.r);
+  MergeResult r = merge_meshes(base, edit, edit);
+  ASSERT_TRUE(r.clean());
+  expect_consistent_labels(base, edit, edit, r);
+  const MergeLabels& l = r.labels;
+  EXPECT_GT(count_bits(l.base_faces, kFaceEditedByOurs), 0u);
+  EXPECT_EQ(count_bits(l.base_faces, kFaceEditedByOurs), count_bits(l.base_faces, kFaceEditedByTheirs));
+  EXPECT_EQ(count_bits(l.base_faces, kFaceInConflict), 0u);
+  EXPECT_EQ(count_origin(r, FaceOrigin::Ours), count_bits(l.ours_faces, kFaceEditedByOurs));  // applied once, as ours
+  EXPECT_EQ(count_origin(r, FaceOrigin::Theirs), 0u);
+}
+
 }  // namespace
 }  // namespace mvcs::core::merge
