@@ -4,6 +4,7 @@
 #include <array>
 #include <cmath>
 #include <numeric>
+#include <optional>
 #include <string>
 #include <unordered_map>
 
@@ -81,7 +82,88 @@ struct Spot {
   size_t faces = 0;
   Vec outward{0, 0, 0};     // sum of the faces' normals (orientation still unknown)
   double normal_length = 0;  // sum of their lengths
+  double radius = 0;         // of the ball a close-up shows
+  bool hidden = false;       // most of it is behind other faces from the camera
+  std::optional<Vec> facing;  // the way the spot faces, when it is one patch
+  std::vector<uint32_t> members;  // its changed faces (indices into the list of them)
 };
+
+// A coarse depth map of each panel as the camera sees it: per cell of a grid over the
+// view plane, the nearest vertex's or face centroid's depth. A changed face is seen
+// when nothing in its cell is nearer by more than two cells.
+class Visibility {
+ public:
+  Visibility(const std::vector<Panel>& panels, const ViewBasis& basis, double diag) : basis_(basis) {
+    // Cells a few faces wide, so that the splatted points of a surface leave no gaps.
+    std::vector<double> sizes;
+    for (const Panel& p : panels)
+      for (uint32_t f = 0; f < p.mesh->face_count(); f += 1 + uint32_t(p.mesh->face_count() / 2000)) {
+        Vec c, n;
+        if (face_geometry(*p.mesh, f, c, n)) sizes.push_back(std::sqrt(norm(n) / 2));
+      }
+    double typical = 0;
+    if (!sizes.empty()) {
+      std::nth_element(sizes.begin(), sizes.begin() + sizes.size() / 2, sizes.end());
+      typical = sizes[sizes.size() / 2];
+    }
+    cell_ = std::max(diag / kCells, 2 * typical);
+    if (!(cell_ > 0)) cell_ = 1;
+    for (const Panel& p : panels) {
+      std::unordered_map<uint64_t, double> nearest;
+      const Mesh& m = *p.mesh;
+      auto splat = [&](const Vec& q) {
+        auto [it, fresh] = nearest.try_emplace(key(q), depth(q));
+        if (!fresh) it->second = std::max(it->second, depth(q));
+      };
+      for (uint32_t f = 0; f < m.face_count(); ++f) {
+        Vec c, n;
+        if (face_geometry(m, f, c, n)) splat(c);
+      }
+      for (uint32_t v = 0; v < m.vertex_count(); ++v)
+        if (drawable(m, v)) splat({m.positions[3 * size_t(v)], m.positions[3 * size_t(v) + 1], m.positions[3 * size_t(v) + 2]});
+      maps_.push_back(std::move(nearest));
+    }
+  }
+  bool seen(size_t panel, const Vec& centroid) const {
+    auto it = maps_[panel].find(key(centroid));
+    return it == maps_[panel].end() || depth(centroid) >= it->second - 2 * cell_;
+  }
+
+ private:
+  static constexpr double kCells = 160;
+  double depth(const Vec& p) const { return dot(basis_.back, p.data()); }
+  uint64_t key(const Vec& p) const {
+    int64_t x = int64_t(std::floor(dot(basis_.right, p.data()) / cell_)), y = int64_t(std::floor(dot(basis_.up, p.data()) / cell_));
+    return (uint64_t(x & 0xFFFFFFFF) << 32) | uint64_t(y & 0xFFFFFFFF);
+  }
+  ViewBasis basis_;
+  double cell_ = 1;
+  std::vector<std::unordered_map<uint64_t, double>> maps_;
+};
+
+constexpr size_t kSpotsLooked = 16;  // the largest spots, the ones worth a close-up
+
+// The way a spot faces: its faces' summed normal, turned to the side of the spot's plane
+// with less of the surrounding surface (a patch has the body behind it), whatever the
+// faces' orientation. None for a spot that is not roughly one patch facing one way (a
+// ring around a limb).
+std::optional<Vec> facing(const Spot& spot, const std::vector<Panel>& panels) {
+  double n = norm(spot.outward);
+  if (!(n > 0.3 * spot.normal_length)) return std::nullopt;
+  Vec dir{spot.outward[0] / n, spot.outward[1] / n, spot.outward[2] / n};
+  Vec centre = spot.box.centre();
+  long balance = 0;
+  for (const Panel& p : panels)
+    for (uint32_t v = 0; v < p.mesh->vertex_count(); ++v) {
+      if (!drawable(*p.mesh, v)) continue;
+      const double* q = &p.mesh->positions[3 * size_t(v)];
+      Vec d = sub({q[0], q[1], q[2]}, centre);
+      if (norm(d) <= spot.radius) balance += dot3(d, dir) > 0 ? 1 : -1;
+    }
+  if (balance > 0)
+    for (double& x : dir) x = -x;
+  return dir;
+}
 
 // Changed faces clustered on a grid of `cell`-sized cells, neighbouring cells joined.
 std::vector<Spot> find_spots(const std::vector<ChangedFace>& faces, double cell, const Vec& centre) {
@@ -125,6 +207,7 @@ std::vector<Spot> find_spots(const std::vector<ChangedFace>& faces, double cell,
     Spot& s = spots[spot_of[r]];
     s.box.grow(faces[i].centroid.data());
     ++s.faces;
+    s.members.push_back(uint32_t(i));
     for (int k = 0; k < 3; ++k) s.outward[k] += faces[i].normal[k];
     s.normal_length += norm(faces[i].normal);
   }
@@ -206,8 +289,20 @@ Image render_with_close_ups(const std::vector<Panel>& panels, const std::vector<
   const double diag = whole.diagonal();
   std::vector<Spot> spots;
   if (diag > 0 && !faces.empty()) spots = find_spots(faces, 0.04 * diag, whole.centre());
-  std::erase_if(spots, [&](const Spot& s) { return s.box.diagonal() >= kCloseUpSpot * diag; });
   std::stable_sort(spots.begin(), spots.end(), [](const Spot& a, const Spot& b) { return a.faces > b.faces; });
+  if (spots.size() > kSpotsLooked) spots.resize(kSpotsLooked);
+  const ViewBasis basis = view_basis(options.view);
+  const Vec back{basis.back[0], basis.back[1], basis.back[2]};
+  const Visibility visibility(panels, basis, diag);
+  for (Spot& s : spots) {
+    // Room around the spot to see where it is, at least a few percent of the whole.
+    s.radius = std::max(1.5 * s.box.diagonal(), 0.05 * diag);
+    s.facing = facing(s, panels);
+    size_t seen = 0;
+    for (uint32_t i : s.members) seen += visibility.seen(faces[i].panel, faces[i].centroid);
+    s.hidden = seen < s.members.size() / 2;
+  }
+  std::erase_if(spots, [&](const Spot& s) { return !s.hidden && s.box.diagonal() >= kCloseUpSpot * diag; });
   if (spots.size() > size_t(kMaxCloseUps)) spots.resize(kMaxCloseUps);
   if (spots.empty()) return render(panels, legend, options);
 
@@ -222,35 +317,22 @@ Image render_with_close_ups(const std::vector<Panel>& panels, const std::vector<
   out.rgba.assign(size_t(out.width) * size_t(out.height) * 4, 0);
   paste(out, render(panels, legend, main_o), 0);
 
-  const ViewBasis basis = view_basis(options.view);
   const Rgba ink = 0.299 * options.background.r + 0.587 * options.background.g + 0.114 * options.background.b > 128
                        ? Rgba{20, 20, 20, 255}
                        : Rgba{235, 235, 235, 255};
   for (int s = 0; s < rows; ++s) {
     const Spot& spot = spots[s];
     Vec centre = spot.box.centre();
-    // Room around the spot to see where it is, at least a few percent of the whole.
-    double radius = std::max(1.5 * spot.box.diagonal(), 0.05 * diag);
+    const double radius = spot.radius;
     std::array<double, 9> r{1, 0, 0, 0, 1, 0, 0, 0, 1};
-    double n = norm(spot.outward);
-    // A spot that is not roughly one patch facing one way (a ring around a limb) is left
-    // as the camera sees it.
-    if (n > 0.3 * spot.normal_length) {
-      Vec out_dir{spot.outward[0] / n, spot.outward[1] / n, spot.outward[2] / n};
-      // Which way is out: the side of the spot's plane with less of the surrounding
-      // surface (the body lies behind a patch), whatever the faces' orientation.
-      long balance = 0;
-      for (const Panel& p : panels)
-        for (uint32_t v = 0; v < p.mesh->vertex_count(); ++v) {
-          if (!drawable(*p.mesh, v)) continue;
-          Vec d = sub({p.mesh->positions[3 * size_t(v)], p.mesh->positions[3 * size_t(v) + 1],
-                       p.mesh->positions[3 * size_t(v) + 2]}, centre);
-          if (norm(d) <= radius) balance += dot3(d, out_dir) > 0 ? 1 : -1;
-        }
-      if (balance > 0)
-        for (double& x : out_dir) x = -x;
-      Vec back{basis.back[0], basis.back[1], basis.back[2]};
-      if (dot3(out_dir, back) < 0.5) r = rotation(out_dir, back, {basis.up[0], basis.up[1], basis.up[2]});
+    bool turned = false;
+    Vec up{basis.up[0], basis.up[1], basis.up[2]};
+    if (spot.facing && dot3(*spot.facing, back) < 0.5) {
+      r = rotation(*spot.facing, back, up);
+      turned = true;
+    } else if (!spot.facing && spot.hidden) {
+      r = rotation(back, {-back[0], -back[1], -back[2]}, up);  // seen from behind
+      turned = true;
     }
     std::vector<Mesh> meshes(panels.size());
     std::vector<Panel> cut_panels;
@@ -259,7 +341,7 @@ Image render_with_close_ups(const std::vector<Panel>& panels, const std::vector<
     paste(out, render(cut_panels, {}, close_o), y0);
     for (int x = 0; x < out.width; ++x) out.set(x, y0, Rgba{200, 200, 200, 255});
     int scale = std::min(options.width, close_h) < 320 ? 1 : 2;
-    draw_text(out, 6, y0 + 6, "close-up " + std::to_string(s + 1), ink, scale);
+    draw_text(out, 6, y0 + 6, "close-up " + std::to_string(s + 1) + (turned ? ", turned to face you" : ""), ink, scale);
   }
   return out;
 }

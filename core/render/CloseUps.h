@@ -1,18 +1,22 @@
-// A row of panels with close-ups of its small changed spots below it, as the thesis's
-// figures inset the small edits (Figure 4.1): on a big mesh a change of a few faces is a
-// few pixels at the scale that frames the whole mesh, or is on the far side.
+// A row of panels with close-ups of its small or hidden changed spots below it, as the
+// thesis's figures inset the small edits (Figure 4.1): on a big mesh a change of a few
+// faces is a few pixels at the scale that frames the whole mesh, and a change on the far
+// side is not seen at all.
 //
 // A face counts as changed when its face colour is set and is not neutral gray, or when
 // it takes vertex colours and one of its corners is not neutral gray. The changed faces
 // of all panels (the panels share one coordinate frame, as a diff's or merge's meshes do)
-// are clustered in space; a cluster whose box is under kCloseUpSpot of the panels' box
-// diagonal is a small spot. Up to kMaxCloseUps spots, those with the most changed faces,
-// each get a row below the main one: every panel cut to a ball around the spot (faces
-// whose centroid lies inside), framed by its own camera, all panels of the row turned by
-// one rotation about the spot's centre when the spot faces away from the viewer, so that
-// it faces the viewer. Each close-up row is labelled "close-up N" top left; the main row
-// keeps the legend and gets the larger share of the height. Images under 320x300 pixels
-// get no close-ups.
+// are clustered in space. A cluster gets a close-up when its box is under kCloseUpSpot of
+// the panels' box diagonal, or when most of its faces are behind other faces from the
+// camera (a coarse depth map per panel). Up to kMaxCloseUps of them, those with the most
+// changed faces, each get a row below the main one: every panel cut to a ball around the
+// spot (faces whose centroid lies inside), framed by its own camera. When the spot faces
+// away from the viewer (its summed normal, pointing to the side of its plane with less of
+// the surrounding surface, whatever the faces' orientation), all panels of the row are
+// turned by one rotation about the spot's centre so that it faces the viewer; a hidden
+// spot with no one facing is seen from behind. Rows are labelled "close-up N" (", turned
+// to face you" when turned) top left; the main row keeps the legend and the larger share
+// of the height. Images under 320x300 pixels get no close-ups.
 //
 // Errors as render(): RenderError. The panels' meshes are only read.
 #pragma once

@@ -143,6 +143,16 @@ Mesh delete_near(const Mesh& m, uint32_t v, double radius) {
   return out;
 }
 
+// The close-up rows are below light gray rules across the whole width: the first, or -1.
+int first_rule(const Image& img) {
+  for (int y = 0; y < img.height; ++y) {
+    bool all = true;
+    for (int x = 0; x < img.width && all; ++x) all = img.at(x, y) == Rgba{200, 200, 200, 255};
+    if (all) return y;
+  }
+  return -1;
+}
+
 TEST(ThreeWayPicture, SmallEditsOnABigMeshGetACloseUp) {
   // Positions and faces only, as the edit has them (changed uv would be an edit too).
   Mesh base = delete_near(test::load_mesh("meshes/c3d_beast.obj"), 0, 0.0);
@@ -157,14 +167,8 @@ TEST(ThreeWayPicture, SmallEditsOnABigMeshGetACloseUp) {
   merge::MergeResult r = merge::merge_meshes(base, ours, base);
   ASSERT_TRUE(r.clean());
   Image img = render_three_way(base, ours, base, r, RenderOptions{});
-  // The close-up row is below a light gray rule across the whole width.
-  int rule = -1;
-  for (int y = img.height / 3; y < img.height && rule < 0; ++y) {
-    bool all = true;
-    for (int x = 0; x < img.width && all; ++x) all = img.at(x, y) == Rgba{200, 200, 200, 255};
-    if (all) rule = y;
-  }
-  ASSERT_GT(rule, 0) << "no close-up row";
+  int rule = first_rule(img);
+  ASSERT_GT(rule, img.height / 3) << "no close-up row";
   size_t above = count_tints(img, 0, rule)[Tint::LightRed], below = count_tints(img, rule)[Tint::LightRed];
   EXPECT_GT(below, 1000u) << "the deletion is seen in the close-up";
   EXPECT_GT(below, 10 * above) << "and is much larger there than in the whole view";
@@ -172,12 +176,21 @@ TEST(ThreeWayPicture, SmallEditsOnABigMeshGetACloseUp) {
   CliHarness h;
   Triple t = merge_case(h, "c3d_spot.obj", "poke", "delete", 3);
   Image whole = render_three_way(t.base, t.ours, t.theirs, merge::merge_meshes(t.base, t.ours, t.theirs), RenderOptions{});
-  for (int y = 0; y < whole.height; ++y) {
-    bool all = true;
-    for (int x = 0; x < whole.width && all; ++x) all = whole.at(x, y) == Rgba{200, 200, 200, 255};
-    EXPECT_FALSE(all) << "row " << y;
-    if (all) break;
-  }
+  EXPECT_EQ(first_rule(whole), -1);
+}
+
+TEST(ThreeWayPicture, EditsOnTheFarSideGetATurnedCloseUp) {
+  // Seed 5 puts ours' deletion on spot's far side from the iso camera.
+  CliHarness h;
+  Triple t = merge_case(h, "c3d_spot.obj", "delete", "sculpt", 5);
+  merge::MergeResult r = merge::merge_meshes(t.base, t.ours, t.theirs);
+  ASSERT_TRUE(r.clean());
+  Image img = render_three_way(t.base, t.ours, t.theirs, r, RenderOptions{});
+  int rule = first_rule(img);
+  ASSERT_GT(rule, img.height / 3) << "no close-up row";
+  size_t above = count_tints(img, 0, rule)[Tint::LightRed], below = count_tints(img, rule)[Tint::LightRed];
+  EXPECT_GT(below, 1000u);
+  EXPECT_GT(below, 10 * above + 100);
 }
 
 TEST(ThreeWayPicture, LabelsOfOtherMeshesAreRefused) {
