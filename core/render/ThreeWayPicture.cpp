@@ -105,15 +105,21 @@ Image render_three_way(const Mesh& base, const Mesh& ours, const Mesh& theirs, c
   if (l.merged_origins.size() != result.mesh.face_count())
     throw RenderError("three-way picture: the merge labels do not match the merged mesh");
 
+  // Only what is there, so that the legend leaves the panels room on small images.
   std::vector<LegendEntry> legend;
-  auto largest = [](size_t n, double d) { return n ? " (max " + short_number(d) + ")" : std::string(); };
-  legend.push_back({kOursAddedGreen, "ours added: " + faces(added[0])});
-  legend.push_back({kOursDeletedRed, "ours deleted: " + faces(deleted[0])});
-  legend.push_back({kOursMovedBlue, "ours moved: " + std::to_string(moves.ours) + " vertices" + largest(moves.ours, moves.ours_max)});
-  legend.push_back({kTheirsAddedGreen, "theirs added: " + faces(added[1])});
-  legend.push_back({kTheirsDeletedRed, "theirs deleted: " + faces(deleted[1])});
-  legend.push_back({kTheirsMovedBlue, "theirs moved: " + std::to_string(moves.theirs) + " vertices" +
-                                          largest(moves.theirs, moves.theirs_max)});
+  auto add = [&](size_t n, Rgba color, std::string label) {
+    if (n) legend.push_back({color, std::move(label)});
+  };
+  auto vertices = [](size_t n, double largest) {
+    return std::to_string(n) + (n == 1 ? " vertex" : " vertices") + " (max " + short_number(largest) + ")";
+  };
+  add(added[0], kOursAddedGreen, "ours added: " + faces(added[0]));
+  add(deleted[0], kOursDeletedRed, "ours deleted: " + faces(deleted[0]));
+  add(moves.ours, kOursMovedBlue, "ours moved: " + vertices(moves.ours, moves.ours_max));
+  add(added[1], kTheirsAddedGreen, "theirs added: " + faces(added[1]));
+  add(deleted[1], kTheirsDeletedRed, "theirs deleted: " + faces(deleted[1]));
+  add(moves.theirs, kTheirsMovedBlue, "theirs moved: " + vertices(moves.theirs, moves.theirs_max));
+  if (legend.empty()) legend.push_back({kNeutralGray, "no edits on either side"});
   if (!result.clean())
     legend.push_back({kConflictYellow, std::to_string(result.conflicts.size()) +
                                            (result.conflicts.size() == 1 ? " conflict: " : " conflicts: ") +

@@ -13,7 +13,8 @@
 // Blue saturation grows with the move, one scale for both sides (the largest move is
 // full tint), and starts at kThreeWayMoveFloor so that a small move on a big mesh still
 // shows. A region both sides edited identically is shown as ours' on base and merged.
-// The legend counts each side's edits and the conflicts; captions are "base", "ours",
+// The legend counts each side's edits and the conflicts, listing only the kinds present
+// ("no edits on either side" when there are none); captions are "base", "ours",
 // "theirs" and "merged (N conflicts)" or "merged (clean)". Small changed spots on a big
 // mesh get close-up rows below the main one (core/render/CloseUps.h).
 #pragma once
