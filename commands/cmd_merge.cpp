@@ -2,12 +2,15 @@
 
 #include "commands/Commands.h"
 #include "commands/HookEnvironment.h"
+#include "commands/ImageOptions.h"
 #include "commands/Identity.h"
 #include "commands/MergeReport.h"
 #include "commands/TerminalProgress.h"
 #include "commands/UserPaths.h"
 #include "vcs/Error.h"
 #include "vcs/Merge.h"
+#include "vcs/MergeImage.h"
+#include "core/render/Image.h"
 
 namespace mvcs::commands {
 
@@ -17,7 +20,8 @@ int cmd_merge(Args& a) {
                "and commits with two parents. Stops on conflicts (exit 1) with the merge in progress: "
                "'mvcs status' lists them, 'mvcs resolve' and 'mvcs add' settle them, "
                "'--continue' commits and '--abort' undoes.", "merge"};
-  std::string rev, message, strategy_option;
+  std::string rev, message, strategy_option, image_path, image_mesh;
+  ImageOptions image;
   bool no_ff = false, cont = false, abort = false, no_verify = false, quiet = false;
   app.add_option("revision", rev, "The branch or commit to merge");
   app.add_option("-m,--message", message, "The merge commit's message (default: \"Merge branch 'REV'\")");
@@ -27,8 +31,15 @@ int cmd_merge(Args& a) {
   app.add_flag("--continue", cont, "Commit the merge in progress once every path is settled");
   app.add_flag("--abort", abort, "Undo the merge in progress: HEAD, index and work files as before it");
   app.add_flag("-n,--no-verify", no_verify, "Skip the pre-merge-commit hook");
+  app.add_option("--image", image_path,
+                 "Also draw the three-way picture of a mesh both sides changed to this PNG: base, ours (light "
+                 "tints), theirs (dark tints), merged; conflicts yellow");
+  app.add_option("--image-path", image_mesh, "With --image: which mesh to draw (default: the first merged)");
+  add_image_options(app, image);
   add_quiet(app, quiet);
   return run_command(app, a, [&] {
+    if (!image_path.empty() && rev.empty()) throw CLI::ValidationError("--image", "needs REV (a merge to draw)");
+    auto render = image_path.empty() ? core::render::RenderOptions{} : render_options(image);  // bad --size: before merging
     if (int(cont) + int(abort) + int(!rev.empty()) != 1)
       throw CLI::ValidationError("give exactly one of REV, --continue and --abort");
     auto repo = open_here();
@@ -54,7 +65,21 @@ int cmd_merge(Args& a) {
       std::cerr << "mvcs: " << e.what() << "\n";
       return kNo;
     }
-    return print_merge(r, quiet);
+    int code = print_merge(r, quiet);
+    if (!image_path.empty()) {
+      if (r.kind != vcs::MergeResult::Kind::Merged && r.kind != vcs::MergeResult::Kind::Conflicted &&
+          r.kind != vcs::MergeResult::Kind::HookRefused) {
+        std::cerr << "mvcs: --image: nothing was merged three-way, so no picture was drawn\n";
+        return code;
+      }
+      vcs::MergeImage picture = vcs::merge_image(repo, r, image_mesh.empty() ? std::nullopt : std::optional(image_mesh), o, render);
+      core::render::write_png(image_path, picture.image);
+      if (!quiet) {
+        std::cout << "wrote " << image_path << " (" << picture.path << ")\n";
+        for (const auto& p : picture.others) std::cout << "  (also merged on both sides: " << p << "; --image-path draws it)\n";
+      }
+    }
+    return code;
   });
 }
 

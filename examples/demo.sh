@@ -41,8 +41,9 @@ awk '/^v /{ if ($2 < -2.0) { printf "v %s %.6f %s\n", $2, $3 - 0.6, $4; next } }
   "$here/boxship/0306.obj" > ship.obj
 "$mvcs" commit -q -a -m "Lower the left pod"
 echo
-echo "\$ mvcs merge right-wing"
-"$mvcs" merge right-wing
+echo "\$ mvcs merge right-wing --image merge.png"
+"$mvcs" merge right-wing --image merge.png --size 1200x900
+echo "(the three-way picture: ours light, theirs dark, conflicts yellow, merged result last)"
 echo
 echo "\$ mvcs log --oneline --graph -n 4"
 "$mvcs" log --oneline --graph -n 4

@@ -7,6 +7,7 @@
 #include "tests/commands/CliHarness.h"
 #include "tests/commands/MergeCase.h"
 #include "tests/commands/MiniJson.h"
+#include "core/render/Image.h"
 
 namespace mvcs::test {
 namespace {
@@ -109,6 +110,28 @@ TEST(MergeCli, ConflictStatusResolveContinue) {
   EXPECT_TRUE(contains(graph.out, "|\\")) << graph.out;
   EXPECT_TRUE(contains(graph.out, "|/")) << graph.out;
   EXPECT_EQ(h.run({"fsck", "-q"}).exit, 0);
+}
+
+// The three-way picture of a merge, clean or stopped; a bad --size refuses before merging.
+TEST(MergeCli, ImageOfTheMerge) {
+  CliHarness h;
+  h.init();
+  commit_triple(h, make_merge_case(h, "c3d_spot.obj", "sculpt", "delete", 3, Mode::Overlap, false), "spot.obj");
+  CliResult bad = h.run({"merge", "other", "--image", (h.io() / "x.png").string(), "--size", "0x0"});
+  EXPECT_EQ(bad.exit, kExitError) << bad.describe();
+  EXPECT_FALSE(h.status_json()["merge"].is_object()) << "a refused --size must not start the merge";
+  CliResult m = h.run({"merge", "other", "--image", (h.io() / "conflict.png").string(), "--size", "800x600"});
+  EXPECT_EQ(m.exit, kExitNo) << m.describe();
+  EXPECT_TRUE(contains(m.out, "wrote ")) << m.out;
+  core::render::Image img = core::render::read_png(h.io() / "conflict.png");
+  EXPECT_EQ(img.width, 800);
+  EXPECT_EQ(img.height, 600);
+  size_t yellow = 0;
+  for (size_t i = 0; i + 3 < img.rgba.size(); i += 4)
+    yellow += img.rgba[i] > 200 && img.rgba[i + 1] > 170 && img.rgba[i + 2] < 90;
+  EXPECT_GT(yellow, 1000u) << "the conflict is drawn in yellow";
+  h.must({"merge", "--abort"});
+  EXPECT_EQ(h.run({"merge", "--continue", "--image", "x.png"}).exit, kExitError);
 }
 
 TEST(MergeCli, UsageAndRefusals) {
