@@ -252,8 +252,7 @@ MergeResult merge(Repository& repo, const ObjectId& theirs, const std::string& l
 
   FlatTree result_index = ours_files;  // what the index becomes
   std::map<std::string, WorkTarget> work;  // work files to write or remove
-  std::vector<std::string> theirs_blobs;   // PATH.theirs files to write (from theirs entries)
-  std::map<std::string, FileEntry> theirs_blob_entry;
+  std::map<std::string, FileEntry> theirs_blob_entry;  // PATH.theirs files to write
 
   std::vector<Triple> triples = pair_files(t.chain, base_files, ours_files, theirs_files);
   ProgressScope bar(progress, "Merging", triples.size());
@@ -267,17 +266,15 @@ MergeResult merge(Repository& repo, const ObjectId& theirs, const std::string& l
     bool clean = true;
     UnmergedPath u;
     u.path = x.path;
-    u.base = x.base, u.ours = x.ours, u.theirs = x.theirs;
+    u.base = x.base;
+    u.ours = x.ours;
+    u.theirs = x.theirs;
     std::optional<core::Mesh> unmerged_mesh;
 
-    if (same(x.ours, x.theirs)) {
+    if (same(x.ours, x.theirs) || same(x.base, x.theirs)) {
       result = x.ours;
-      pm.how = PathMerge::How::Theirs;
     } else if (same(x.base, x.ours)) {
       result = x.theirs;
-      pm.how = PathMerge::How::Theirs;
-    } else if (same(x.base, x.theirs)) {
-      result = x.ours;
     } else if (x.ours && x.theirs) {
       bool meshes = x.ours->kind == EntryKind::Mesh && x.theirs->kind == EntryKind::Mesh && x.base &&
                     x.base->kind == EntryKind::Mesh;

@@ -59,11 +59,11 @@ struct MergeOptions {
 struct PathMerge {
   std::string path;
   enum class How {
-    Theirs,        // took theirs' version (or deletion)
+    OneSide,       // took the one side's change (or the change both made), renames too
     MeshMerged,    // both changed the mesh; merged cleanly (or by `favour`)
     Favoured,      // a content conflict settled by `favour`
     Unmerged,      // left for the user
-  } how = How::Theirs;
+  } how = How::OneSide;
   std::optional<std::string> renamed_from;  // the base path, when a side renamed it
   size_t identical_regions = 0;              // MeshMerged: regions both sides edited alike
   size_t conflicts_favoured = 0;             // MeshMerged with favour: conflicts settled
