@@ -271,7 +271,11 @@ MergeResult merge(Repository& repo, const ObjectId& theirs, const std::string& l
     u.theirs = x.theirs;
     std::optional<core::Mesh> unmerged_mesh;
 
-    if (same(x.ours, x.theirs) || same(x.base, x.theirs)) {
+    if (x.base && x.renamed_from && (!x.ours || !x.theirs)) {
+      // One side renamed it, the other deleted it: git's rename/delete conflict.
+      clean = false;
+      u.kind = x.ours ? UnmergedPath::Kind::DeletedByThem : UnmergedPath::Kind::DeletedByUs;
+    } else if (same(x.ours, x.theirs) || same(x.base, x.theirs)) {
       result = x.ours;
     } else if (same(x.base, x.ours)) {
       result = x.theirs;

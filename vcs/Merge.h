@@ -13,7 +13,8 @@
 //    unmerged, its work file holding every other change with each conflict from ours.
 //  - Both changed a blob differently, or added different files at one path: the work tree
 //    keeps ours and theirs is written beside it as PATH.theirs.
-//  - One changed it, the other deleted it: the changed version stays in the work tree.
+//  - One changed (or renamed) it, the other deleted it: the changed version stays in the
+//    work tree.
 //  With `favour` (-X ours|theirs), mesh and content conflicts take that side and do not
 //  stop the merge; changed/deleted conflicts still do, as in git.
 // A clean merge commits "Merge branch 'REV'" (or the given message) with parents HEAD and

@@ -388,6 +388,31 @@ TEST_P(MergeFlow, ModifyDeleteAndFavour) {
   expect_sound();
 }
 
+TEST_P(MergeFlow, RenameAgainstDeleteConflicts) {
+  write("grid.obj", grid_obj(8));
+  commit_all("base");
+  branch("other");
+  move(*repo_, "grid.obj", "hull.obj", false);
+  commit_all("ours renames");
+  to("other");
+  remove(*repo_, {"grid.obj"}, {});
+  commit_all("theirs deletes");
+  to("main");
+  MergeResult r = merge(*repo_, "other", options());
+  ASSERT_EQ(r.kind, MergeResult::Kind::Conflicted);
+  ASSERT_EQ(r.unmerged.size(), 1u);
+  EXPECT_EQ(r.unmerged[0].path, "hull.obj");
+  EXPECT_EQ(r.unmerged[0].kind, UnmergedPath::Kind::DeletedByThem);
+  EXPECT_TRUE(fs::exists(work_ / "hull.obj"));
+  ResolveResult rr = resolve(*repo_, "hull.obj", ResolveChoice{Side::Ours, {}});
+  EXPECT_TRUE(rr.resolved);
+  ASSERT_EQ(continue_merge(*repo_, options()).kind, MergeResult::Kind::Merged);
+  EXPECT_TRUE(fs::exists(work_ / "hull.obj"));
+  EXPECT_FALSE(fs::exists(work_ / "grid.obj"));
+  EXPECT_TRUE(status(*repo_).clean());
+  expect_sound();
+}
+
 TEST_P(MergeFlow, FavourSettlesMeshConflicts) {
   diverge({{{1, 1}, 0.5}}, {{{1, 1}, -0.5}, {{6, 6}, 0.25}});
   MergeOptions o = options();
