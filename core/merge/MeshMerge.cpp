@@ -47,6 +47,32 @@ bool same_point(const Mesh& a, uint32_t va, const Mesh& b, uint32_t vb) {
   return true;
 }
 
+// The vertex columns (colours, PLY normals, ...) two meshes both have, by name and shape.
+using ColumnPairs = std::vector<std::pair<const Column*, const Column*>>;
+ColumnPairs shared_vertex_columns(const Mesh& a, const Mesh& b) {
+  ColumnPairs out;
+  for (const Column& ca : a.vertex_columns)
+    for (const Column& cb : b.vertex_columns)
+      if (ca.name == cb.name && ca.is_list == cb.is_list) out.emplace_back(&ca, &cb);
+  return out;
+}
+bool same_column_value(const Column& a, size_t i, const Column& b, size_t j) {
+  if (!a.is_list) return same_value(a.values[i], b.values[j]);
+  size_t na = a.offsets[i + 1] - a.offsets[i], nb = b.offsets[j + 1] - b.offsets[j];
+  if (na != nb) return false;
+  for (size_t k = 0; k < na; ++k)
+    if (!same_value(a.values[a.offsets[i] + k], b.values[b.offsets[j] + k])) return false;
+  return true;
+}
+// The same position and the same values in every vertex column both meshes have: a
+// vertex whose colour alone changed is edited too.
+bool same_vertex(const Mesh& a, uint32_t va, const Mesh& b, uint32_t vb, const ColumnPairs& columns) {
+  if (!same_point(a, va, b, vb)) return false;
+  for (const auto& [ca, cb] : columns)
+    if (!same_column_value(*ca, va, *cb, vb)) return false;
+  return true;
+}
+
 uint32_t state(const std::vector<uint32_t>& v, size_t f) { return v.empty() ? kNone : v[f]; }
 const std::string* name_of(const Mesh& m, const std::vector<uint32_t>& v, size_t f) {
   uint32_t i = state(v, f);
@@ -143,11 +169,12 @@ SideEdits find_edits(const Mesh& base, const Mesh& side, Matching matching) {
       m.vertex_b_to_a[w] = kUnmatched;
     }
   }
-  std::vector<uint8_t> moved(nbv, 0), vdeleted(nbv, 0);
+  std::vector<uint8_t> moved(nbv, 0), vdeleted(nbv, 0);  // moved: position or vertex values
+  const ColumnPairs columns = shared_vertex_columns(base, side);
   for (uint32_t v = 0; v < nbv; ++v) {
     int32_t w = m.vertex_a_to_b[v];
     if (w == kUnmatched) vdeleted[v] = 1;
-    else if (!same_point(base, v, side, uint32_t(w))) moved[v] = 1;
+    else if (!same_vertex(base, v, side, uint32_t(w), columns)) moved[v] = 1;
   }
   // Union-find nodes: base vertices, then side vertices (only unmatched ones are used).
   auto node_of_side = [&](uint32_t w) -> uint32_t {
@@ -292,10 +319,11 @@ MergeResult merge_meshes(const Mesh& base, const Mesh& ours, const Mesh& theirs,
       if (edits[s].base_face_group[f] >= 0) return region_of(s, edits[s].base_face_group[f]);
     return -1;
   };
+  const ColumnPairs sides_columns = shared_vertex_columns(ours, theirs);
   for (uint32_t v = 0; v < nbv; ++v) {
     int32_t wo = edits[0].match.vertex_a_to_b[v], wt = edits[1].match.vertex_a_to_b[v];
     bool same = (wo == kUnmatched && wt == kUnmatched) ||
-                (wo != kUnmatched && wt != kUnmatched && same_point(ours, uint32_t(wo), theirs, uint32_t(wt)));
+                (wo != kUnmatched && wt != kUnmatched && same_vertex(ours, uint32_t(wo), theirs, uint32_t(wt), sides_columns));
     for (int s = 0; s < 2; ++s) {
       if (edits[s].vertex_group[v] < 0) continue;
       uint32_t r = region_of(s, edits[s].vertex_group[v]);

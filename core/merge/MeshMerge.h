@@ -6,7 +6,8 @@
 //  2. Each side's edits, in base terms: base faces deleted (unmatched, matched with
 //     corners out of cyclic order, or with changed attributes), side faces added (the
 //     same, seen from the side), base vertices deleted (unmatched) and moved (matched,
-//     position not equal, 0 and -0 alike). A base face with a moved corner is edited.
+//     position not equal, 0 and -0 alike, or a value of a vertex column both have, such
+//     as a colour, not equal). A base face with a moved corner is edited.
 //  3. Groups: the edited elements of one side joined through shared vertices (a side
 //     vertex matched to a base vertex counts as that vertex). A group uses the base
 //     vertices of its elements and changes the ones it moves or deletes.
@@ -16,7 +17,7 @@
 //     A region with groups of one side only is applied. A region with groups of both
 //     sides is applied from ours without conflict when both sides have the identical
 //     outcome there (the same faces by corner positions, each base vertex deleted by
-//     both or at the same place on both); otherwise it is a conflict, applied from the
+//     both or at the same place, with the same vertex values, on both); otherwise it is a conflict, applied from the
 //     side `MergeOptions` chooses for it (ours by default) and reported. A part that
 //     both sides added apart from base (touching no base vertex) with the same faces by
 //     corner positions is added once.

@@ -240,6 +240,36 @@ TEST(MeshMerge, ApartEditsBothApply) {
   }
 }
 
+// A colour edit alone is an edit: it merges with an edit elsewhere, conflicts with a
+// different colour on the same vertices, and is no conflict when both chose the same.
+TEST(MeshMerge, VertexColourEditsAreEdits) {
+  Mesh base = load_mesh("meshes/c3d_spot.obj");
+  Column red;
+  red.name = "red";
+  red.type = ScalarType::UInt8;
+  red.values.assign(base.vertex_count(), 100);
+  base.vertex_columns.push_back(red);
+  Spots s = spots(base);
+  auto painted = [&](Mesh m, double value) {
+    for (uint32_t v = 0; v < m.vertex_count(); ++v)
+      if (dist(pos(m, v), s.a) < s.r) m.vertex_columns[0].values[v] = value;
+    return m;
+  };
+  Mesh ours = painted(base, 200), theirs = sculpt(base, s.b, s.r);
+  MergeResult r = merge_meshes(base, ours, theirs);
+  EXPECT_TRUE(r.clean());
+  EXPECT_GE(r.ours_groups, 1u);
+  Mesh expected = painted(theirs, 200);
+  ASSERT_EQ(r.mesh.vertex_columns.size(), 1u);
+  EXPECT_EQ(r.mesh.vertex_columns[0].values, expected.vertex_columns[0].values);
+  EXPECT_EQ(r.mesh.positions, expected.positions);
+  MergeResult both = merge_meshes(base, ours, painted(base, 50));
+  EXPECT_EQ(both.conflicts.size(), 1u) << "two colours for one vertex must conflict";
+  MergeResult same = merge_meshes(base, ours, painted(base, 200));
+  EXPECT_TRUE(same.clean());
+  EXPECT_EQ(same.mesh.vertex_columns[0].values, ours.vertex_columns[0].values);
+}
+
 TEST(MeshMerge, UnchangedSidesGiveTheOtherSide) {
   Mesh base = load_mesh("meshes/c3d_beetle.obj");
   Spots s = spots(base);
