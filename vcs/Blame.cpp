@@ -53,6 +53,41 @@ void apply(Walk& w, uint32_t step, const std::vector<objects::RecordKey>& delete
   }
 }
 
+void walk(Repository& repo, const std::string& path, const std::string& revision, Walk& w, int depth);
+
+// A merge commit's stored delta is against its first parent, so the faces it brings from
+// the other parents look new. Those a later parent's version of the path has keep the
+// origin that parent's own history gives them (the commit that made them there).
+void credit_other_parents(Repository& repo, const std::string& path, const MeshHistoryStep& step, uint32_t index,
+                          Walk& w, int depth) {
+  std::vector<objects::ObjectId> parents;
+  {
+    RepoTransaction t(repo, false);
+    parents = t.store.commit(step.commit).parents;
+  }
+  for (size_t p = 1; p < parents.size(); ++p) {
+    {
+      RepoTransaction t(repo, false);
+      FlatTree files = read_commit_files(t.store, parents[p]);
+      auto it = files.find(path);
+      if (it == files.end() || it->second.kind != objects::EntryKind::Mesh) continue;
+    }
+    Walk side;
+    walk(repo, path, parents[p].hex(), side, depth + 1);
+    std::unordered_map<objects::ObjectId, uint32_t, objects::ObjectIdHash> known;
+    for (uint32_t i = 0; i < w.commits.size(); ++i) known.emplace(w.commits[i], i);
+    for (const auto& k : step.added.keys) {
+      auto mine = w.present.find(k);
+      auto theirs = side.present.find(k);
+      if (mine == w.present.end() || mine->second.origin != index || theirs == side.present.end()) continue;
+      const objects::ObjectId& origin = side.commits[theirs->second.origin];
+      auto [it, fresh] = known.emplace(origin, uint32_t(w.commits.size()));
+      if (fresh) w.commits.push_back(origin);
+      mine->second.origin = it->second;
+    }
+  }
+}
+
 // Walks `path`'s history up to `revision`; when its first version was a rename of
 // another mesh (vcs/RenameDetection.h), that mesh's history first, then the step between
 // the two versions computed from the meshes.
@@ -88,6 +123,7 @@ void walk(Repository& repo, const std::string& path, const std::string& revision
             d.faces_added == mesh->face_count());
     } else {
       apply(w, index, step.deleted.keys, step.added.keys, step.added.size() == step.faces);
+      if (depth < 32) credit_other_parents(repo, path, step, index, w, depth);
     }
   }
   w.last_steps = std::move(steps);

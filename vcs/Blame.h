@@ -5,7 +5,10 @@
 // version in which it was absent. It is computed by walking the path's stored deltas
 // along first-parent history (vcs/MeshHistory.h), oldest first, counting each key's
 // copies: a commit that takes a key from zero copies to some becomes its origin; one that
-// removes its last copy forgets it. Nothing is diffed or matched. Identical duplicate
+// removes its last copy forgets it. A merge's delta is against its first parent; the
+// faces it brings from another parent that that parent's version has keep the origin
+// that parent's history gives them (so a merged branch's work is blamed on the commits
+// that made it, not on the merge). Nothing is diffed or matched. Identical duplicate
 // faces share one origin. Renames are followed (vcs/RenameDetection.h): when the path's
 // first version renamed another mesh, that mesh's history comes first, and the step
 // between the two versions is computed from the two meshes.

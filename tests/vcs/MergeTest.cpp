@@ -14,6 +14,7 @@
 #include "core/MeshCheck.h"
 #include "core/MeshFile.h"
 #include "vcs/Add.h"
+#include "vcs/Blame.h"
 #include "vcs/Branches.h"
 #include "vcs/Checkout.h"
 #include "vcs/CreateCommit.h"
@@ -189,6 +190,14 @@ TEST_P(MergeFlow, MeshEditsApartMergeIntoOneMeshWithTwoParents) {
   EXPECT_EQ(got.corner_vertices, want.corner_vertices);
   EXPECT_EQ(read("notes.txt"), "base\n");
   EXPECT_TRUE(status(*repo_).clean());
+  // Blame credits each side's faces to the commit that made them, none to the merge.
+  Blame b = blame(*repo_, "grid.obj");
+  std::map<std::string, size_t> faces_by_subject;
+  for (const auto& c : b.commits) faces_by_subject[c.commit.message] = c.faces;
+  EXPECT_EQ(faces_by_subject["ours\n"], 4u);
+  EXPECT_EQ(faces_by_subject["theirs\n"], 4u);
+  EXPECT_EQ(faces_by_subject["base\n"], 64u - 8u);
+  EXPECT_EQ(faces_by_subject.count("Merge branch 'other'\n"), 0u);
   expect_sound();
 }
 
