@@ -48,6 +48,8 @@ GraphRow LogGraph::next(const ObjectId& id, const std::vector<ObjectId>& parents
   }
   row.continuation = cont;
   if (opened) {
+    // As git: the merge's row is as wide as the one that opens its lanes ("*   ").
+    row.prefix.insert(2 * *col + 2, std::string(2 * opened, ' '));
     // git draws the opening edge between the two columns, not in the new one.
     std::string s = cont;
     for (size_t i = *col + 1; i <= *col + opened; ++i) s[2 * i - 1] = '\\';

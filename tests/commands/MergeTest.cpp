@@ -107,8 +107,12 @@ TEST(MergeCli, ConflictStatusResolveContinue) {
   EXPECT_TRUE(contains(c.out, "Merge branch 'other'")) << c.out;
   EXPECT_TRUE(h.status_clean());
   CliResult graph = h.must({"log", "--oneline", "--graph"});
-  EXPECT_TRUE(contains(graph.out, "|\\")) << graph.out;
-  EXPECT_TRUE(contains(graph.out, "|/")) << graph.out;
+  // git's drawing: the merge row padded to the width of the row that opens its lane.
+  std::vector<std::string> rows = split_lines(graph.out);
+  ASSERT_GE(rows.size(), 5u) << graph.out;
+  EXPECT_EQ(rows[0].substr(0, 4), "*   ") << graph.out;
+  EXPECT_EQ(rows[1], "|\\  ") << graph.out;
+  EXPECT_TRUE(contains(graph.out, "\n|/  \n")) << graph.out;
   EXPECT_EQ(h.run({"fsck", "-q"}).exit, 0);
 }
 
