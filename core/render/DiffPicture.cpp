@@ -2,24 +2,8 @@
 
 #include <algorithm>
 #include <cmath>
-#include <cstdio>
 
 namespace mvcs::core::render {
-namespace {
-
-Rgba blend(Rgba from, Rgba to, double t) {
-  t = std::clamp(t, 0.0, 1.0);
-  auto mixc = [&](uint8_t x, uint8_t y) { return static_cast<uint8_t>(std::lround(x + (y - x) * t)); };
-  return {mixc(from.r, to.r), mixc(from.g, to.g), mixc(from.b, to.b), 255};
-}
-
-std::string short_number(double x) {
-  char buf[32];
-  std::snprintf(buf, sizeof buf, "%.3g", x);
-  return buf;
-}
-
-}  // namespace
 
 Image render_two_way(const Mesh& a, const Mesh& b, const matching::MeshDiff& d, const RenderOptions& options,
                      const std::string& caption_a, const std::string& caption_b) {
@@ -49,7 +33,7 @@ Image render_two_way(const Mesh& a, const Mesh& b, const matching::MeshDiff& d, 
   legend.push_back({kDeletedRed, "deleted: " + std::to_string(d.faces_deleted.size()) + " faces"});
   legend.push_back({kAddedGreen, "added: " + std::to_string(d.faces_added.size()) + " faces"});
   legend.push_back({kMovedBlue, "moved: " + std::to_string(d.vertices_moved.size()) + " vertices (max " +
-                                    short_number(d.max_move) + ")"});
+                                    legend_number(d.max_move) + ")"});
   if (!d.faces_attributes_changed.empty())
     legend.push_back({kAttributeOrange, "uv/normals: " + std::to_string(d.faces_attributes_changed.size()) + " faces"});
   return render({pa, pb}, legend, options);

@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cerrno>
+#include <cmath>
 #include <cstdio>
 #include <cstring>
 #include <memory>
@@ -14,6 +15,12 @@
 #include <unistd.h>
 
 namespace mvcs::core::render {
+
+Rgba blend(Rgba from, Rgba to, double t) {
+  t = std::clamp(t, 0.0, 1.0);
+  auto mixc = [&](uint8_t x, uint8_t y) { return static_cast<uint8_t>(std::lround(x + (y - x) * t)); };
+  return {mixc(from.r, to.r), mixc(from.g, to.g), mixc(from.b, to.b), 255};
+}
 
 Rgba Image::at(int x, int y) const {
   const std::uint8_t* p = &rgba[(size_t(y) * size_t(width) + size_t(x)) * 4];

@@ -12,6 +12,9 @@ struct Rgba {
   friend bool operator==(const Rgba&, const Rgba&) = default;
 };
 
+// `from` moved towards `to` by t (clamped to 0..1), per channel; opaque.
+Rgba blend(Rgba from, Rgba to, double t);
+
 // Row 0 is the top row; pixels are row-major, 4 bytes each.
 struct Image {
   int width = 0;

@@ -1,5 +1,7 @@
 #include "core/render/Renderer.h"
 
+#include <cstdio>
+
 #include <GL/gl.h>
 
 #include <algorithm>
@@ -12,6 +14,13 @@
 #include "core/render/ViewBasis.h"
 
 namespace mvcs::core::render {
+
+std::string legend_number(double x) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%.3g", x);
+  return buf;
+}
+
 
 std::optional<View> parse_view(std::string_view name) {
   if (name == "front") return View::front;

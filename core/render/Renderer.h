@@ -56,6 +56,9 @@ struct LegendEntry {
   std::string label;  // printable ASCII; drawn with a built-in bitmap font
 };
 
+// A number as legends print it: three significant digits ("0.606", "7.8", "1.2e+03").
+std::string legend_number(double x);
+
 struct RenderOptions {
   int width = 1024;  // pixels
   int height = 768;

@@ -12,18 +12,6 @@ namespace {
 
 using merge::VertexMove;
 
-Rgba blend(Rgba from, Rgba to, double t) {
-  t = std::clamp(t, 0.0, 1.0);
-  auto mixc = [&](uint8_t x, uint8_t y) { return static_cast<uint8_t>(std::lround(x + (y - x) * t)); };
-  return {mixc(from.r, to.r), mixc(from.g, to.g), mixc(from.b, to.b), 255};
-}
-
-std::string short_number(double x) {
-  char buf[32];
-  std::snprintf(buf, sizeof buf, "%.3g", x);
-  return buf;
-}
-
 std::string faces(size_t n) { return std::to_string(n) + (n == 1 ? " face" : " faces"); }
 
 struct Moves {
@@ -111,7 +99,7 @@ Image render_three_way(const Mesh& base, const Mesh& ours, const Mesh& theirs, c
     if (n) legend.push_back({color, std::move(label)});
   };
   auto vertices = [](size_t n, double largest) {
-    return std::to_string(n) + (n == 1 ? " vertex" : " vertices") + " (max " + short_number(largest) + ")";
+    return std::to_string(n) + (n == 1 ? " vertex" : " vertices") + " (max " + legend_number(largest) + ")";
   };
   add(added[0], kOursAddedGreen, "ours added: " + faces(added[0]));
   add(deleted[0], kOursDeletedRed, "ours deleted: " + faces(deleted[0]));
