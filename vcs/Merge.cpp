@@ -175,11 +175,11 @@ void commit_merge(RepoTransaction& t, const MergeState& state, const MergeOption
   clear_merge_state(*t.txn);
 }
 
-void remove_if_present(Repository& repo, const std::string& path) {
-  if (path.empty()) return;
+bool remove_if_present(Repository& repo, const std::string& path) {
   std::error_code ec;
-  if (std::filesystem::exists(std::filesystem::symlink_status(repo.work_tree() / path, ec)))
-    remove_work_file(repo.work_tree(), path);
+  if (path.empty() || !std::filesystem::exists(std::filesystem::symlink_status(repo.work_tree() / path, ec))) return false;
+  remove_work_file(repo.work_tree(), path);
+  return true;
 }
 
 }  // namespace
@@ -371,8 +371,7 @@ MergeResult merge(Repository& repo, const ObjectId& theirs, const std::string& l
       ++r.files_written;
       if (same(find(result_index, p), w.entry)) t.index.put(p, written);
     } else {
-      remove_if_present(repo, p);
-      ++r.files_removed;
+      if (remove_if_present(repo, p)) ++r.files_removed;
     }
   }
   for (const auto& [p, e] : theirs_blob_entry) {
