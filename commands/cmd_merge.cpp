@@ -10,6 +10,7 @@
 #include "vcs/Error.h"
 #include "vcs/Merge.h"
 #include "vcs/MergeImage.h"
+#include "vcs/WorkTree.h"
 #include "core/render/Image.h"
 
 namespace mvcs::commands {
@@ -72,7 +73,9 @@ int cmd_merge(Args& a) {
         std::cerr << "mvcs: --image: nothing was merged three-way, so no picture was drawn\n";
         return code;
       }
-      vcs::MergeImage picture = vcs::merge_image(repo, r, image_mesh.empty() ? std::nullopt : std::optional(image_mesh), o, render);
+      std::optional<std::string> which;
+      if (!image_mesh.empty()) which = vcs::to_repo_path(repo.work_tree(), std::filesystem::current_path(), image_mesh);
+      vcs::MergeImage picture = vcs::merge_image(repo, r, which, o, render);
       core::render::write_png(image_path, picture.image);
       if (!quiet) {
         std::cout << "wrote " << image_path << " (" << picture.path << ")\n";
