@@ -2,16 +2,16 @@
 
 #include "commands/Commands.h"
 #include "commands/HookEnvironment.h"
-#include "commands/ImageOptions.h"
 #include "commands/Identity.h"
+#include "commands/ImageOptions.h"
 #include "commands/MergeReport.h"
 #include "commands/TerminalProgress.h"
 #include "commands/UserPaths.h"
+#include "core/render/Image.h"
 #include "vcs/Error.h"
 #include "vcs/Merge.h"
 #include "vcs/MergeImage.h"
 #include "vcs/WorkTree.h"
-#include "core/render/Image.h"
 
 namespace mvcs::commands {
 
