@@ -16,24 +16,14 @@
 #include "vcs/Stash.h"
 #include "vcs/Status.h"
 #include "tests/SharedData.h"
+#include "tests/vcs/StoreTest.h"
 
 namespace mvcs::vcs {
 namespace {
 namespace fs = std::filesystem;
 
-class HabitsFlow : public ::testing::TestWithParam<bool> {
+class HabitsFlow : public StoreTest {
  protected:
-  void SetUp() override {
-    work_ = fs::temp_directory_path() / ("mvcs-habits-" + std::to_string(::getpid()) + "-" + std::to_string(GetParam()) +
-                                         "-" + ::testing::UnitTest::GetInstance()->current_test_info()->name());
-    fs::remove_all(work_);
-    fs::create_directories(work_);
-    repo_.emplace(GetParam() ? Repository::init(work_) : Repository::in_memory(work_));
-  }
-  void TearDown() override {
-    repo_.reset();
-    fs::remove_all(work_);
-  }
   objects::Signature who() { return {"Tester", "t@example.com", 1700000000, 0}; }
   objects::ObjectId commit_step(int step, const std::string& path = "ship.obj") {
     put(path, step);
@@ -52,8 +42,6 @@ class HabitsFlow : public ::testing::TestWithParam<bool> {
     FsckReport r = fsck(*repo_);
     EXPECT_TRUE(r.problems.empty()) << (r.problems.empty() ? "" : r.problems[0]);
   }
-  fs::path work_;
-  std::optional<Repository> repo_;
 };
 
 TEST_P(HabitsFlow, ResetModesAndPaths) {

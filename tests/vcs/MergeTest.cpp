@@ -30,6 +30,7 @@
 #include "vcs/Reset.h"
 #include "vcs/Status.h"
 #include "tests/SharedData.h"
+#include "tests/vcs/StoreTest.h"
 
 namespace mvcs::vcs {
 namespace {
@@ -51,19 +52,8 @@ std::string grid_obj(int n, const std::map<std::pair<int, int>, double>& lift = 
   return s.str();
 }
 
-class MergeFlow : public ::testing::TestWithParam<bool> {
+class MergeFlow : public StoreTest {
  protected:
-  void SetUp() override {
-    work_ = fs::temp_directory_path() / ("mvcs-merge-" + std::to_string(::getpid()) + "-" + std::to_string(GetParam()) +
-                                         "-" + ::testing::UnitTest::GetInstance()->current_test_info()->name());
-    fs::remove_all(work_);
-    fs::create_directories(work_);
-    repo_.emplace(GetParam() ? Repository::init(work_) : Repository::in_memory(work_));
-  }
-  void TearDown() override {
-    repo_.reset();
-    fs::remove_all(work_);
-  }
   objects::Signature who() { return {"Tester", "t@example.com", 1700000000 + ++clock_, 0}; }
   MergeOptions options() {
     MergeOptions o;
@@ -127,8 +117,6 @@ class MergeFlow : public ::testing::TestWithParam<bool> {
     to("main");
   }
 
-  fs::path work_;
-  std::optional<Repository> repo_;
   int64_t clock_ = 0;
 };
 

@@ -19,6 +19,7 @@
 #include "vcs/Repository.h"
 #include "vcs/Status.h"
 #include "tests/SharedData.h"
+#include "tests/vcs/StoreTest.h"
 
 namespace mvcs::vcs {
 namespace {
@@ -28,19 +29,8 @@ using test::boxship;
 using test::load_mesh;
 using test::read_file;
 
-class RepositoryFlow : public ::testing::TestWithParam<bool> {
+class RepositoryFlow : public StoreTest {
  protected:
-  void SetUp() override {
-    work_ = fs::temp_directory_path() / ("mvcs-flow-" + std::to_string(::getpid()) + "-" + std::to_string(GetParam()) +
-                                         "-" + ::testing::UnitTest::GetInstance()->current_test_info()->name());
-    fs::remove_all(work_);
-    fs::create_directories(work_);
-    repo_.emplace(GetParam() ? Repository::init(work_) : Repository::in_memory(work_));
-  }
-  void TearDown() override {
-    repo_.reset();
-    fs::remove_all(work_);
-  }
   objects::ObjectId commit(const std::string& msg) {
     CommitOptions o;
     o.message = msg;
@@ -52,8 +42,6 @@ class RepositoryFlow : public ::testing::TestWithParam<bool> {
   core::Mesh mesh_at(const std::string& path) { return load_mesh(work_ / path); }
   core::Mesh mesh_of(const fs::path& p) { return load_mesh(p); }
 
-  fs::path work_;
-  std::optional<Repository> repo_;
 };
 
 TEST_P(RepositoryFlow, CommitsCountFacesByIdentityAndLogShowsThem) {
