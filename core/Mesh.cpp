@@ -33,4 +33,14 @@ bool Mesh::operator==(const Mesh& o) const {
          ply == o.ply;
 }
 
+void Mesh::take_file_fields(const Mesh& from) {
+  format = from.format;
+  encoding = from.encoding;
+  positions_are_float32 = from.positions_are_float32;
+  comments = from.comments;
+  header = from.header;
+  off_keyword = from.off_keyword;
+  ply = from.ply;
+}
+
 }  // namespace mvcs::core

@@ -124,6 +124,11 @@ struct Mesh {
   uint32_t face_size(size_t f) const { return face_offsets[f + 1] - face_offsets[f]; }
 
   bool operator==(const Mesh& o) const;
+
+  // Takes `from`'s format, encoding, float32 flag and file-level fields (comments,
+  // header, OFF keyword, PLY layout; material libraries are merged separately by callers
+  // that need it), leaving every table of this mesh alone: for meshes built from others.
+  void take_file_fields(const Mesh& from);
 };
 
 }  // namespace mvcs::core

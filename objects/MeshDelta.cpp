@@ -21,9 +21,7 @@ constexpr uint32_t kUnmatched = UINT32_MAX;
 // Everything of `m` but its tables, with empty tables of the same schema.
 Mesh header_of(const Mesh& m) {
   Mesh h;
-  h.format = m.format;
-  h.encoding = m.encoding;
-  h.positions_are_float32 = m.positions_are_float32;
+  h.take_file_fields(m);
   h.texcoord_dim = m.texcoord_dim;
   for (const auto* src : {&m.vertex_columns, &m.face_columns}) {
     auto& dst = src == &m.vertex_columns ? h.vertex_columns : h.face_columns;
@@ -40,10 +38,6 @@ Mesh header_of(const Mesh& m) {
   h.names = m.names;
   h.polylines = m.polylines;
   h.material_libraries = m.material_libraries;
-  h.comments = m.comments;
-  h.header = m.header;
-  h.off_keyword = m.off_keyword;
-  h.ply = m.ply;
   return h;
 }
 

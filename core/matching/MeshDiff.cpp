@@ -2,9 +2,10 @@
 
 #include <cmath>
 #include <cstring>
-#include <numeric>
 #include <optional>
 #include <string_view>
+
+#include "core/UnionFind.h"
 
 namespace mvcs::core::matching {
 namespace {
@@ -65,20 +66,6 @@ bool same_position(const MeshGraph& a, uint32_t u, const MeshGraph& b, uint32_t 
   return std::memcmp(&a.mesh->positions[3 * u], &b.mesh->positions[3 * w], 3 * sizeof(double)) == 0 ||
          a.position(u) == b.position(w);
 }
-
-struct UnionFind {
-  std::vector<uint32_t> parent;
-  explicit UnionFind(size_t n) : parent(n) { std::iota(parent.begin(), parent.end(), 0u); }
-  uint32_t find(uint32_t x) {
-    while (parent[x] != x) x = parent[x] = parent[parent[x]];
-    return x;
-  }
-  void join(uint32_t x, uint32_t y) {
-    x = find(x);
-    y = find(y);
-    if (x != y) parent[std::max(x, y)] = std::min(x, y);
-  }
-};
 
 }  // namespace
 
@@ -145,7 +132,7 @@ MeshDiff describe_matching(const MeshGraph& a, const MeshGraph& b, const Matchin
     if (ids.empty()) return;
     for (uint32_t x : ids) {
       touched[x] = 1;
-      uf.join(ids[0], x);
+      uf.unite(ids[0], x);
     }
   };
   std::vector<uint32_t> ids;

@@ -5,10 +5,10 @@
 #include <cmath>
 #include <cstring>
 #include <limits>
-#include <numeric>
 #include <string>
 #include <unordered_map>
 
+#include "core/UnionFind.h"
 #include "core/matching/MeshGraph.h"
 
 namespace mvcs::core::merge {
@@ -16,22 +16,6 @@ namespace {
 
 using matching::kUnmatched;
 using matching::Matching;
-
-struct UnionFind {
-  std::vector<uint32_t> parent;
-  explicit UnionFind(size_t n) : parent(n) { std::iota(parent.begin(), parent.end(), 0u); }
-  uint32_t find(uint32_t x) {
-    while (parent[x] != x) x = parent[x] = parent[parent[x]];
-    return x;
-  }
-  // The smaller index becomes the root, so roots do not depend on union order.
-  void unite(uint32_t a, uint32_t b) {
-    a = find(a), b = find(b);
-    if (a == b) return;
-    if (a < b) std::swap(a, b);
-    parent[a] = b;
-  }
-};
 
 using Point = std::array<double, 3>;
 
@@ -443,13 +427,7 @@ MergeResult merge_meshes(const Mesh& base, const Mesh& ours, const Mesh& theirs,
 
   // 5. The merged mesh. Vertex ids below nbv are base vertices; new ones follow.
   Mesh& out = result.mesh;
-  out.format = base.format;
-  out.encoding = base.encoding;
-  out.positions_are_float32 = base.positions_are_float32;
-  out.comments = base.comments;
-  out.header = base.header;
-  out.off_keyword = base.off_keyword;
-  out.ply = base.ply;
+  out.take_file_fields(base);
   out.material_libraries = base.material_libraries;
   for (const Mesh* side : {&ours, &theirs})
     for (const std::string& lib : side->material_libraries)

@@ -7,6 +7,7 @@
 
 #include "core/MeshFile.h"
 #include "objects/MeshRecords.h"
+#include "tests/ObjText.h"
 #include "tests/SharedData.h"
 #include "tests/commands/CliHarness.h"
 
@@ -20,19 +21,7 @@ core::Mesh parse(const fs::path& p) {
 // Suzanne's vertices and the faces not in `drop`, plus `extra` OBJ lines.
 std::string suzanne_without(const std::set<size_t>& drop, const std::string& extra = "") {
   static core::Mesh m = parse(shared_data("meshes/c3d_suzanne.obj"));
-  std::string text;
-  char buf[128];
-  for (size_t v = 0; v < m.vertex_count(); ++v) {
-    std::snprintf(buf, sizeof buf, "v %.17g %.17g %.17g\n", m.positions[3 * v], m.positions[3 * v + 1], m.positions[3 * v + 2]);
-    text += buf;
-  }
-  for (size_t f = 0; f < m.face_count(); ++f) {
-    if (drop.count(f)) continue;
-    text += "f";
-    for (uint32_t k = m.face_offsets[f]; k < m.face_offsets[f + 1]; ++k) text += " " + std::to_string(m.corner_vertices[k] + 1);
-    text += "\n";
-  }
-  return text + extra;
+  return obj_text(m, drop) + extra;
 }
 
 std::multiset<std::pair<uint64_t, uint64_t>> face_keys_of(const std::string& obj_text) {

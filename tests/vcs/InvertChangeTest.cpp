@@ -7,6 +7,7 @@
 #include "core/MeshFile.h"
 #include "objects/MeshRecords.h"
 #include "vcs/InvertChange.h"
+#include "tests/ObjText.h"
 #include "tests/SharedData.h"
 
 namespace mvcs::vcs {
@@ -14,19 +15,7 @@ namespace {
 
 // The mesh's vertices (all of them) and the faces not in `drop`, as an OBJ, parsed.
 core::Mesh obj_without(const core::Mesh& m, const std::set<size_t>& drop, const std::string& extra = "") {
-  std::string text;
-  char buf[128];
-  for (size_t v = 0; v < m.vertex_count(); ++v) {
-    std::snprintf(buf, sizeof buf, "v %.17g %.17g %.17g\n", m.positions[3 * v], m.positions[3 * v + 1], m.positions[3 * v + 2]);
-    text += buf;
-  }
-  for (size_t f = 0; f < m.face_count(); ++f) {
-    if (drop.count(f)) continue;
-    text += "f";
-    for (uint32_t k = m.face_offsets[f]; k < m.face_offsets[f + 1]; ++k) text += " " + std::to_string(m.corner_vertices[k] + 1);
-    text += "\n";
-  }
-  return core::read_mesh(text + extra, core::MeshFormat::Obj, "t.obj");
+  return core::read_mesh(test::obj_text(m, drop) + extra, core::MeshFormat::Obj, "t.obj");
 }
 
 std::multiset<std::pair<uint64_t, uint64_t>> keys(const core::Mesh& m) {

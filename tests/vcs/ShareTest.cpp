@@ -47,6 +47,21 @@ class Share : public ::testing::Test {
   }
   void TearDown() override { fs::remove_all(root_); }
 
+  // Serves `hub` (vcs::serve) on one end of a socket pair in `server`; returns the other
+  // end for the test to play the client on. The caller joins `server`.
+  static int serve_in_thread(Repository& hub, std::thread& server) {
+    int sv[2];
+    EXPECT_EQ(::socketpair(AF_UNIX, SOCK_STREAM, 0, sv), 0);
+    server = std::thread([&hub, fd = sv[1]] {
+      FdChannel ch(fd, fd);
+      try {
+        serve(hub, ch, ServeOptions{});
+      } catch (...) {
+      }
+    });
+    return sv[0];
+  }
+
   static ObjectId commit(Repository& repo, const std::string& msg) {
     CommitOptions o;
     o.message = msg;
@@ -362,17 +377,10 @@ TEST_F(Share, MaliciousClientPushIsRejectedWhole) {
   }
   Repository hub = Repository::init_bare(root_ / "hub");
   size_t before = stored_objects(hub);
-  int sv[2];
-  ASSERT_EQ(::socketpair(AF_UNIX, SOCK_STREAM, 0, sv), 0);
-  std::thread server([&hub, fd = sv[1]] {
-    FdChannel ch(fd, fd);
-    try {
-      serve(hub, ch, ServeOptions{});
-    } catch (...) {
-    }
-  });
+  std::thread server;
+  int fd = serve_in_thread(hub, server);
   {
-    FdChannel c(sv[0], sv[0]);
+    FdChannel c(fd, fd);
     read_advertisement(c);
     write_text(c, "push");
     write_text(c, format_update({"refs/heads/main", std::nullopt, tip, false}));
@@ -429,17 +437,10 @@ TEST_F(Share, PushToARefThatMovedMeanwhileIsRefused) {
   ObjectId c2 = commit_step(a, 1);
 
   Repository hub = Repository::open_at(root_ / "hub");
-  int sv[2];
-  ASSERT_EQ(::socketpair(AF_UNIX, SOCK_STREAM, 0, sv), 0);
-  std::thread server([&hub, fd = sv[1]] {
-    FdChannel ch(fd, fd);
-    try {
-      serve(hub, ch, ServeOptions{});
-    } catch (...) {
-    }
-  });
+  std::thread server;
+  int fd = serve_in_thread(hub, server);
   {
-    FdChannel client(sv[0], sv[0]);
+    FdChannel client(fd, fd);
     HookedChannel hooked(client, [&] {
       RepoTransaction t(hub, true);  // the server is waiting for the command meanwhile
       t.refs.update("refs/heads/main", other, c1);
