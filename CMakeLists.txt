@@ -35,7 +35,7 @@ file(GLOB MVCS_OBJECTS_SOURCES CONFIGURE_DEPENDS objects/*.cpp)
 add_library(mvcs_objects STATIC ${MVCS_OBJECTS_SOURCES})
 target_link_libraries(mvcs_objects PUBLIC mvcs_core PkgConfig::CRYPTOPP PkgConfig::ZSTD PkgConfig::XXHASH)
 
-file(GLOB MVCS_VCS_SOURCES CONFIGURE_DEPENDS vcs/*.cpp)
+file(GLOB_RECURSE MVCS_VCS_SOURCES CONFIGURE_DEPENDS vcs/*.cpp)
 add_library(mvcs_vcs STATIC ${MVCS_VCS_SOURCES})
 target_link_libraries(mvcs_vcs PUBLIC mvcs_objects PkgConfig::LMDB)
 

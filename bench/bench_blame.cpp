@@ -18,10 +18,10 @@
 #include "bench/bench_util.h"
 #include "core/MeshFile.h"
 #include "objects/MeshRecords.h"
-#include "vcs/Add.h"
-#include "vcs/Blame.h"
-#include "vcs/CreateCommit.h"
-#include "vcs/Repository.h"
+#include "vcs/ops/Add.h"
+#include "vcs/history/Blame.h"
+#include "vcs/ops/CreateCommit.h"
+#include "vcs/repo/Repository.h"
 
 namespace {
 

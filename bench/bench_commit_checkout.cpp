@@ -38,13 +38,13 @@
 #include "core/MeshFile.h"
 #include "objects/MeshDelta.h"
 #include "objects/MeshSnapshot.h"
-#include "vcs/Add.h"
-#include "vcs/CreateCommit.h"
-#include "vcs/MeshChain.h"
-#include "vcs/RepoTransaction.h"
-#include "vcs/Repository.h"
-#include "vcs/WorkFile.h"
-#include "vcs/WorkTree.h"
+#include "vcs/ops/Add.h"
+#include "vcs/ops/CreateCommit.h"
+#include "vcs/store/MeshChain.h"
+#include "vcs/repo/RepoTransaction.h"
+#include "vcs/repo/Repository.h"
+#include "vcs/worktree/WorkFile.h"
+#include "vcs/worktree/WorkTree.h"
 
 namespace {
 

@@ -26,7 +26,7 @@
 #include "bench/bench_util.h"
 #include "core/MeshFile.h"
 #include "objects/ObjectType.h"
-#include "vcs/Repository.h"
+#include "vcs/repo/Repository.h"
 
 namespace {
 

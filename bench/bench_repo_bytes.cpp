@@ -16,7 +16,7 @@
 #include <string>
 
 #include "objects/ObjectType.h"
-#include "vcs/Repository.h"
+#include "vcs/repo/Repository.h"
 
 int main(int argc, char** argv) {
   using namespace mvcs;

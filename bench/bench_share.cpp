@@ -29,11 +29,11 @@
 
 #include "bench/bench_util.h"
 #include "core/MeshFile.h"
-#include "vcs/Add.h"
-#include "vcs/Clone.h"
-#include "vcs/CreateCommit.h"
-#include "vcs/Push.h"
-#include "vcs/Remotes.h"
+#include "vcs/ops/Add.h"
+#include "vcs/remote/Clone.h"
+#include "vcs/ops/CreateCommit.h"
+#include "vcs/remote/Push.h"
+#include "vcs/remote/Remotes.h"
 
 namespace {
 

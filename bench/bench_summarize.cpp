@@ -24,9 +24,9 @@
 #include "core/depgraph/Levels.h"
 #include "core/depgraph/Summarize.h"
 #include "core/meshflow/Clusters.h"
-#include "vcs/ImportSequence.h"
-#include "vcs/OperationHistory.h"
-#include "vcs/PathSummary.h"
+#include "vcs/ops/ImportSequence.h"
+#include "vcs/history/OperationHistory.h"
+#include "vcs/history/PathSummary.h"
 
 namespace dg = mvcs::core::depgraph;
 namespace fs = std::filesystem;

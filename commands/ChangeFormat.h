@@ -5,7 +5,7 @@
 #include <vector>
 
 #include "commands/JsonWriter.h"
-#include "vcs/PathChange.h"
+#include "vcs/history/PathChange.h"
 
 namespace mvcs::commands {
 

@@ -5,8 +5,8 @@
 
 #include "core/ParseError.h"
 #include "objects/CorruptObject.h"
-#include "vcs/Backend.h"
-#include "vcs/Error.h"
+#include "vcs/store/Backend.h"
+#include "vcs/base/Error.h"
 
 namespace mvcs::commands {
 

@@ -7,7 +7,7 @@
 #include <vector>
 
 #include "commands/JsonWriter.h"
-#include "vcs/Log.h"
+#include "vcs/history/Log.h"
 
 namespace mvcs::commands {
 

@@ -3,7 +3,7 @@
 #include <cstdlib>
 #include <ctime>
 
-#include "vcs/Error.h"
+#include "vcs/base/Error.h"
 
 namespace mvcs::commands {
 

@@ -7,8 +7,8 @@
 #include <string>
 
 #include "objects/Signature.h"
-#include "vcs/Config.h"
-#include "vcs/Repository.h"
+#include "vcs/repo/Config.h"
+#include "vcs/repo/Repository.h"
 
 namespace mvcs::commands {
 

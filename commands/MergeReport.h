@@ -6,7 +6,7 @@
 #include <string>
 
 #include "commands/JsonWriter.h"
-#include "vcs/Merge.h"
+#include "vcs/ops/Merge.h"
 
 namespace mvcs::commands {
 

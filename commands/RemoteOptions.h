@@ -10,8 +10,8 @@
 #include <sstream>
 #include <string>
 
-#include "vcs/Connection.h"
-#include "vcs/Error.h"
+#include "vcs/remote/Connection.h"
+#include "vcs/base/Error.h"
 
 namespace mvcs::commands {
 

@@ -6,7 +6,7 @@
 #include <vector>
 
 #include "commands/JsonWriter.h"
-#include "vcs/PathSummary.h"
+#include "vcs/history/PathSummary.h"
 
 namespace mvcs::commands {
 

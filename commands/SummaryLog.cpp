@@ -6,8 +6,8 @@
 
 #include "commands/CommandRunner.h"
 #include "commands/SummaryFormat.h"
-#include "vcs/Error.h"
-#include "vcs/PathSummary.h"
+#include "vcs/base/Error.h"
+#include "vcs/history/PathSummary.h"
 
 namespace mvcs::commands {
 

@@ -6,7 +6,7 @@
 #include <optional>
 #include <string>
 
-#include "vcs/Repository.h"
+#include "vcs/repo/Repository.h"
 
 namespace mvcs::commands {
 

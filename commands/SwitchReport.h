@@ -3,7 +3,7 @@
 
 #include <iostream>
 
-#include "vcs/Checkout.h"
+#include "vcs/ops/Checkout.h"
 
 namespace mvcs::commands {
 

@@ -4,7 +4,7 @@
 #include <chrono>
 #include <string>
 
-#include "vcs/Progress.h"
+#include "vcs/base/Progress.h"
 
 namespace mvcs::commands {
 

@@ -5,9 +5,9 @@
 #include <string>
 #include <vector>
 
-#include "vcs/Error.h"
-#include "vcs/Repository.h"
-#include "vcs/WorkTree.h"
+#include "vcs/base/Error.h"
+#include "vcs/repo/Repository.h"
+#include "vcs/worktree/WorkTree.h"
 
 namespace mvcs::commands {
 

@@ -3,8 +3,8 @@
 #include "commands/Commands.h"
 #include "commands/TerminalProgress.h"
 #include "commands/UserPaths.h"
-#include "vcs/Add.h"
-#include "vcs/Error.h"
+#include "vcs/ops/Add.h"
+#include "vcs/base/Error.h"
 
 namespace mvcs::commands {
 

@@ -7,9 +7,9 @@
 #include "commands/Identity.h"
 #include "commands/JsonWriter.h"
 #include "commands/UserPaths.h"
-#include "vcs/Blame.h"
-#include "vcs/BlameImage.h"
-#include "vcs/Error.h"
+#include "vcs/history/Blame.h"
+#include "vcs/pictures/BlameImage.h"
+#include "vcs/base/Error.h"
 
 namespace mvcs::commands {
 namespace {

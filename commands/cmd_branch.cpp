@@ -2,8 +2,8 @@
 
 #include "commands/Commands.h"
 #include "commands/UserPaths.h"
-#include "vcs/Branches.h"
-#include "vcs/Remotes.h"
+#include "vcs/ops/Branches.h"
+#include "vcs/remote/Remotes.h"
 
 namespace mvcs::commands {
 

@@ -6,7 +6,7 @@
 #include "commands/UserPaths.h"
 #include "objects/MeshDelta.h"
 #include "objects/MeshSnapshot.h"
-#include "vcs/ReadObject.h"
+#include "vcs/history/ReadObject.h"
 
 namespace mvcs::commands {
 namespace {

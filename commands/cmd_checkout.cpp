@@ -3,10 +3,10 @@
 #include "commands/SwitchReport.h"
 #include "commands/TerminalProgress.h"
 #include "commands/UserPaths.h"
-#include "vcs/Branches.h"
-#include "vcs/Checkout.h"
-#include "vcs/Hooks.h"
-#include "vcs/Error.h"
+#include "vcs/ops/Branches.h"
+#include "vcs/ops/Checkout.h"
+#include "vcs/repo/Hooks.h"
+#include "vcs/base/Error.h"
 
 namespace mvcs::commands {
 

@@ -3,7 +3,7 @@
 #include "commands/Commands.h"
 #include "commands/RemoteOptions.h"
 #include "commands/TerminalProgress.h"
-#include "vcs/Clone.h"
+#include "vcs/remote/Clone.h"
 
 namespace mvcs::commands {
 

@@ -6,9 +6,9 @@
 #include "commands/Identity.h"
 #include "commands/TerminalProgress.h"
 #include "commands/UserPaths.h"
-#include "vcs/CreateCommit.h"
-#include "vcs/Error.h"
-#include "vcs/Status.h"
+#include "vcs/ops/CreateCommit.h"
+#include "vcs/base/Error.h"
+#include "vcs/ops/Status.h"
 
 namespace mvcs::commands {
 

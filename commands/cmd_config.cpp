@@ -3,7 +3,7 @@
 #include "commands/Commands.h"
 #include "commands/Identity.h"
 #include "commands/UserPaths.h"
-#include "vcs/Error.h"
+#include "vcs/base/Error.h"
 
 namespace mvcs::commands {
 

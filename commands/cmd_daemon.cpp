@@ -9,8 +9,8 @@
 
 #include "commands/Commands.h"
 #include "commands/RemoteOptions.h"
-#include "vcs/Daemon.h"
-#include "vcs/Error.h"
+#include "vcs/remote/Daemon.h"
+#include "vcs/base/Error.h"
 
 namespace mvcs::commands {
 

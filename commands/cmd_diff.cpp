@@ -13,7 +13,7 @@
 #include "core/merge/MeshMerge.h"
 #include "core/render/DiffPicture.h"
 #include "core/render/ThreeWayPicture.h"
-#include "vcs/Diff.h"
+#include "vcs/history/Diff.h"
 
 namespace mvcs::commands {
 namespace {

@@ -4,9 +4,9 @@
 #include "commands/RemoteOptions.h"
 #include "commands/TerminalProgress.h"
 #include "commands/UserPaths.h"
-#include "vcs/Fetch.h"
-#include "vcs/Remotes.h"
-#include "vcs/RepoTransaction.h"
+#include "vcs/remote/Fetch.h"
+#include "vcs/remote/Remotes.h"
+#include "vcs/repo/RepoTransaction.h"
 
 namespace mvcs::commands {
 

@@ -3,7 +3,7 @@
 #include "commands/Commands.h"
 #include "commands/TerminalProgress.h"
 #include "commands/UserPaths.h"
-#include "vcs/Fsck.h"
+#include "vcs/ops/Fsck.h"
 
 namespace mvcs::commands {
 

@@ -3,7 +3,7 @@
 #include "commands/Commands.h"
 #include "commands/TerminalProgress.h"
 #include "commands/UserPaths.h"
-#include "vcs/Gc.h"
+#include "vcs/ops/Gc.h"
 
 namespace mvcs::commands {
 

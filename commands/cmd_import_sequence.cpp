@@ -3,7 +3,7 @@
 #include "commands/Commands.h"
 #include "commands/Identity.h"
 #include "commands/UserPaths.h"
-#include "vcs/ImportSequence.h"
+#include "vcs/ops/ImportSequence.h"
 
 namespace mvcs::commands {
 

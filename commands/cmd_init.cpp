@@ -1,7 +1,7 @@
 #include <iostream>
 
 #include "commands/Commands.h"
-#include "vcs/Repository.h"
+#include "vcs/repo/Repository.h"
 
 namespace mvcs::commands {
 

@@ -2,8 +2,8 @@
 
 #include "commands/Commands.h"
 #include "commands/UserPaths.h"
-#include "vcs/Error.h"
-#include "vcs/Lint.h"
+#include "vcs/base/Error.h"
+#include "vcs/ops/Lint.h"
 
 namespace mvcs::commands {
 namespace {

@@ -4,9 +4,9 @@
 #include "commands/Commands.h"
 #include "commands/LogGraph.h"
 #include "commands/UserPaths.h"
-#include "vcs/Branches.h"
-#include "vcs/Error.h"
-#include "vcs/Log.h"
+#include "vcs/ops/Branches.h"
+#include "vcs/base/Error.h"
+#include "vcs/history/Log.h"
 #include "commands/SummaryLog.h"
 
 namespace mvcs::commands {

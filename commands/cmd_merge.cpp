@@ -8,10 +8,10 @@
 #include "commands/TerminalProgress.h"
 #include "commands/UserPaths.h"
 #include "core/render/Image.h"
-#include "vcs/Error.h"
-#include "vcs/Merge.h"
-#include "vcs/MergeImage.h"
-#include "vcs/WorkTree.h"
+#include "vcs/base/Error.h"
+#include "vcs/ops/Merge.h"
+#include "vcs/pictures/MergeImage.h"
+#include "vcs/worktree/WorkTree.h"
 
 namespace mvcs::commands {
 

@@ -2,8 +2,8 @@
 
 #include "commands/Commands.h"
 #include "commands/UserPaths.h"
-#include "vcs/Error.h"
-#include "vcs/Move.h"
+#include "vcs/base/Error.h"
+#include "vcs/ops/Move.h"
 
 namespace mvcs::commands {
 

@@ -7,9 +7,9 @@
 #include "commands/RemoteOptions.h"
 #include "commands/TerminalProgress.h"
 #include "commands/UserPaths.h"
-#include "vcs/Error.h"
-#include "vcs/Pull.h"
-#include "vcs/Remotes.h"
+#include "vcs/base/Error.h"
+#include "vcs/remote/Pull.h"
+#include "vcs/remote/Remotes.h"
 
 namespace mvcs::commands {
 

@@ -4,9 +4,9 @@
 #include "commands/RemoteOptions.h"
 #include "commands/TerminalProgress.h"
 #include "commands/UserPaths.h"
-#include "vcs/Push.h"
-#include "vcs/Remotes.h"
-#include "vcs/RepoTransaction.h"
+#include "vcs/remote/Push.h"
+#include "vcs/remote/Remotes.h"
+#include "vcs/repo/RepoTransaction.h"
 
 namespace mvcs::commands {
 

@@ -2,8 +2,8 @@
 
 #include "commands/Commands.h"
 #include "commands/UserPaths.h"
-#include "vcs/RemoteUrl.h"
-#include "vcs/Remotes.h"
+#include "vcs/remote/RemoteUrl.h"
+#include "vcs/remote/Remotes.h"
 
 namespace mvcs::commands {
 

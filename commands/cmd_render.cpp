@@ -8,9 +8,9 @@
 #include "commands/UserPaths.h"
 #include "core/MeshFile.h"
 #include "core/render/Renderer.h"
-#include "vcs/Error.h"
-#include "vcs/ReadMeshAt.h"
-#include "vcs/WorkTree.h"
+#include "vcs/base/Error.h"
+#include "vcs/history/ReadMeshAt.h"
+#include "vcs/worktree/WorkTree.h"
 
 namespace mvcs::commands {
 

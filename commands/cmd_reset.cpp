@@ -3,9 +3,9 @@
 #include "commands/Commands.h"
 #include "commands/TerminalProgress.h"
 #include "commands/UserPaths.h"
-#include "vcs/Error.h"
-#include "vcs/Reset.h"
-#include "vcs/Status.h"
+#include "vcs/base/Error.h"
+#include "vcs/ops/Reset.h"
+#include "vcs/ops/Status.h"
 
 namespace mvcs::commands {
 

@@ -2,8 +2,8 @@
 
 #include "commands/Commands.h"
 #include "commands/UserPaths.h"
-#include "vcs/Merge.h"
-#include "vcs/WorkTree.h"
+#include "vcs/ops/Merge.h"
+#include "vcs/worktree/WorkTree.h"
 
 namespace mvcs::commands {
 

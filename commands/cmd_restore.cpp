@@ -3,8 +3,8 @@
 #include "commands/Commands.h"
 #include "commands/TerminalProgress.h"
 #include "commands/UserPaths.h"
-#include "vcs/Checkout.h"
-#include "vcs/Error.h"
+#include "vcs/ops/Checkout.h"
+#include "vcs/base/Error.h"
 
 namespace mvcs::commands {
 

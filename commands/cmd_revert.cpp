@@ -4,8 +4,8 @@
 #include "commands/Commands.h"
 #include "commands/Identity.h"
 #include "commands/UserPaths.h"
-#include "vcs/Error.h"
-#include "vcs/Revert.h"
+#include "vcs/base/Error.h"
+#include "vcs/ops/Revert.h"
 
 namespace mvcs::commands {
 

@@ -2,8 +2,8 @@
 
 #include "commands/Commands.h"
 #include "commands/UserPaths.h"
-#include "vcs/Error.h"
-#include "vcs/Remove.h"
+#include "vcs/base/Error.h"
+#include "vcs/ops/Remove.h"
 
 namespace mvcs::commands {
 

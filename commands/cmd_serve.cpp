@@ -5,7 +5,7 @@
 #include <iostream>
 
 #include "commands/Commands.h"
-#include "vcs/Serve.h"
+#include "vcs/remote/Serve.h"
 
 namespace mvcs::commands {
 

@@ -4,8 +4,8 @@
 #include "commands/Commands.h"
 #include "commands/Identity.h"
 #include "commands/UserPaths.h"
-#include "vcs/Branches.h"
-#include "vcs/Log.h"
+#include "vcs/ops/Branches.h"
+#include "vcs/history/Log.h"
 
 namespace mvcs::commands {
 

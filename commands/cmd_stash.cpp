@@ -3,8 +3,8 @@
 #include "commands/Commands.h"
 #include "commands/Identity.h"
 #include "commands/UserPaths.h"
-#include "vcs/Error.h"
-#include "vcs/Stash.h"
+#include "vcs/base/Error.h"
+#include "vcs/ops/Stash.h"
 
 namespace mvcs::commands {
 namespace {

@@ -6,7 +6,7 @@
 #include "commands/MergeReport.h"
 #include "commands/TerminalProgress.h"
 #include "commands/UserPaths.h"
-#include "vcs/Status.h"
+#include "vcs/ops/Status.h"
 
 namespace mvcs::commands {
 namespace {

@@ -3,13 +3,13 @@
 #include "commands/Commands.h"
 #include "commands/JsonWriter.h"
 #include "commands/SummaryFormat.h"
-#include "commands/SummaryImages.h"
+#include "vcs/pictures/SummaryImages.h"
 #include "commands/UserPaths.h"
 #include "core/depgraph/Levels.h"
 #include "core/meshflow/Clusters.h"
-#include "vcs/Error.h"
-#include "vcs/OperationHistory.h"
-#include "vcs/PathSummary.h"
+#include "vcs/base/Error.h"
+#include "vcs/history/OperationHistory.h"
+#include "vcs/history/PathSummary.h"
 
 namespace mvcs::commands {
 namespace {

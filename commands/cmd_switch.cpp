@@ -3,8 +3,8 @@
 #include "commands/SwitchReport.h"
 #include "commands/TerminalProgress.h"
 #include "commands/UserPaths.h"
-#include "vcs/Checkout.h"
-#include "vcs/Hooks.h"
+#include "vcs/ops/Checkout.h"
+#include "vcs/repo/Hooks.h"
 
 namespace mvcs::commands {
 

@@ -3,7 +3,7 @@
 #include "commands/Commands.h"
 #include "commands/Identity.h"
 #include "commands/UserPaths.h"
-#include "vcs/Branches.h"
+#include "vcs/ops/Branches.h"
 
 namespace mvcs::commands {
 

@@ -7,8 +7,8 @@
 #include "objects/Commit.h"
 #include "objects/Tree.h"
 #include "tests/commands/CliHarness.h"
-#include "vcs/RepoTransaction.h"
-#include "vcs/Repository.h"
+#include "vcs/repo/RepoTransaction.h"
+#include "vcs/repo/Repository.h"
 
 namespace mvcs::test {
 namespace {

@@ -10,7 +10,7 @@
 #include <optional>
 #include <string>
 
-#include "vcs/Repository.h"
+#include "vcs/repo/Repository.h"
 
 namespace mvcs::vcs {
 

@@ -1,0 +1,181 @@
+#include "vcs/history/Diff.h"
+
+#include "vcs/base/Error.h"
+#include "vcs/store/FlatTree.h"
+#include "vcs/repo/RepoTransaction.h"
+#include "vcs/repo/Revision.h"
+#include "vcs/worktree/Staging.h"
+#include "vcs/worktree/WorkFile.h"
+
+namespace mvcs::vcs {
+namespace {
+
+bool selected(const std::vector<std::string>& paths, const std::string& path) {
+  if (paths.empty()) return true;
+  for (const auto& p : paths) {
+    if (p.empty() || p == "." || p == path) return true;
+    if (path.size() > p.size() && path.compare(0, p.size(), p) == 0 && (p.back() == '/' || path[p.size()] == '/'))
+      return true;
+  }
+  return false;
+}
+
+// A side as path -> (entry, and for work files the parsed file when it had to be read).
+struct SideFiles {
+  FlatTree entries;
+  std::map<std::string, WorkFile> work;      // work files that differ from their entry
+  std::map<std::string, std::string> broken;  // work meshes that do not parse
+};
+
+FlatTree index_files(RepoTransaction& t) {
+  FlatTree out;
+  for (const auto& [path, e] : t.index.all()) out[path] = FileEntry{e.kind, e.executable, e.id, e.content};
+  return out;
+}
+
+SideFiles stored_side(RepoTransaction& t, const DiffSide& side) {
+  SideFiles s;
+  if (side.kind == DiffSide::Kind::Index)
+    s.entries = index_files(t);
+  else
+    s.entries = read_commit_files(t.store, resolve_commit(t.store, t.refs, side.revision));
+  return s;
+}
+
+// The work tree over the tracked paths: a file whose stat data vouches for its index
+// entry keeps that entry; anything else is read.
+SideFiles work_side(Repository& repo, RepoTransaction& t, const std::vector<std::string>& paths, Progress* progress) {
+  SideFiles s;
+  auto index = t.index.all();
+  ProgressScope bar(progress, "Reading work tree", index.size());
+  uint64_t done = 0;
+  for (const auto& [path, e] : index) {
+    bar.advance(++done);
+    if (!selected(paths, path)) continue;
+    std::optional<WorkFile> loaded;
+    WorkState w = compare_work_file(repo.work_tree(), path, e, &loaded);
+    if (w == WorkState::Deleted) continue;
+    if (w == WorkState::Unchanged) {
+      s.entries[path] = FileEntry{e.kind, e.executable, e.id, e.content};
+      continue;
+    }
+    if (!loaded) {
+      try {
+        loaded = read_work_file(repo.work_tree(), path);
+      } catch (const Error& err) {
+        if (err.code() != ErrorCode::BadInput) throw;
+        s.broken[path] = err.what();
+        s.entries[path] = FileEntry{e.kind, e.executable, objects::ObjectId{}, objects::ObjectId{}};
+        continue;
+      }
+    }
+    s.entries[path] = FileEntry{loaded->kind, loaded->executable, loaded->content, loaded->content};
+    s.work.emplace(path, std::move(*loaded));
+  }
+  return s;
+}
+
+DiffFile load_file(RepoTransaction& t, const SideFiles& side, const std::string& path) {
+  DiffFile f;
+  const FileEntry& e = side.entries.at(path);
+  f.content = e.content;
+  if (auto w = side.work.find(path); w != side.work.end()) {
+    f.mesh = w->second.mesh.has_value();
+    if (f.mesh)
+      f.mesh_data = std::make_shared<const core::Mesh>(*w->second.mesh);
+    else
+      f.bytes = w->second.bytes;
+    return f;
+  }
+  f.mesh = e.kind == objects::EntryKind::Mesh;
+  if (f.mesh) {
+    f.mesh_data = t.chain.load(e.id);
+  } else {
+    auto obj = t.store.get(e.id);
+    if (!obj) throw Error(ErrorCode::MissingObject, "missing blob " + e.id.hex() + " for " + path);
+    f.bytes = std::move(obj->bytes);
+  }
+  return f;
+}
+
+// All faces added (or deleted) when only one side is a mesh.
+core::matching::MeshDiff one_sided(const core::Mesh* a, const core::Mesh* b) {
+  core::matching::MeshDiff d;
+  if (a) {
+    d.a_vertices = a->vertex_count();
+    d.a_faces = a->face_count();
+    for (uint32_t v = 0; v < d.a_vertices; ++v) d.vertices_deleted.push_back(v);
+    for (uint32_t f = 0; f < d.a_faces; ++f) d.faces_deleted.push_back(f);
+  }
+  if (b) {
+    d.b_vertices = b->vertex_count();
+    d.b_faces = b->face_count();
+    for (uint32_t v = 0; v < d.b_vertices; ++v) d.vertices_added.push_back(v);
+    for (uint32_t f = 0; f < d.b_faces; ++f) d.faces_added.push_back(f);
+  }
+  d.regions = (d.a_faces || d.b_faces) ? 1 : 0;
+  d.cost.unmatched = d.cost.total = double(d.a_vertices + d.a_faces + d.b_vertices + d.b_faces);
+  return d;
+}
+
+}  // namespace
+
+std::vector<PathDiff> diff(Repository& repo, const DiffRequest& request, Progress* progress) {
+  std::vector<PathDiff> out;
+  {
+    RepoTransaction t(repo, false);
+    auto side = [&](const DiffSide& s) {
+      return s.kind == DiffSide::Kind::WorkTree ? work_side(repo, t, request.paths, progress) : stored_side(t, s);
+    };
+    SideFiles old_side = side(request.old_side), new_side = side(request.new_side);
+    if (!request.paths.empty()) {
+      for (const auto& p : request.paths) {
+        bool found = false;
+        for (const auto* s : {&old_side.entries, &new_side.entries})
+          for (const auto& [path, e] : *s) found |= selected({p}, path);
+        if (!found) throw Error(ErrorCode::NotFound, "pathspec '" + p + "' did not match any tracked file");
+      }
+    }
+    std::map<std::string, int> paths;
+    for (const auto& [p, e] : old_side.entries) paths[p] |= 1;
+    for (const auto& [p, e] : new_side.entries) paths[p] |= 2;
+    for (const auto& [path, sides] : paths) {
+      if (!selected(request.paths, path)) continue;
+      PathDiff d;
+      d.path = path;
+      if (sides == 3) {
+        const FileEntry &a = old_side.entries.at(path), &b = new_side.entries.at(path);
+        bool broken = old_side.broken.count(path) || new_side.broken.count(path);
+        if (!broken && a.kind == b.kind && a.content == b.content) continue;
+        d.kind = PathChange::Kind::Modified;
+      } else {
+        d.kind = sides == 1 ? PathChange::Kind::Deleted : PathChange::Kind::Added;
+      }
+      if (auto it = new_side.broken.find(path); it != new_side.broken.end()) {
+        d.unreadable = it->second;
+        if (sides & 1) d.old_file = load_file(t, old_side, path);
+        out.push_back(std::move(d));
+        continue;
+      }
+      if (sides & 1) d.old_file = load_file(t, old_side, path);
+      if (sides & 2) d.new_file = load_file(t, new_side, path);
+      out.push_back(std::move(d));
+    }
+  }
+  // Matching runs after the read transaction is closed: it needs only the meshes.
+  ProgressScope bar(progress, "Matching meshes", out.size());
+  uint64_t done = 0;
+  for (PathDiff& d : out) {
+    bar.advance(++done);
+    if (!d.unreadable.empty()) continue;
+    const core::Mesh* a = d.old_file && d.old_file->mesh ? d.old_file->mesh_data.get() : nullptr;
+    const core::Mesh* b = d.new_file && d.new_file->mesh ? d.new_file->mesh_data.get() : nullptr;
+    if (a && b)
+      d.mesh_diff = core::matching::diff_meshes(*a, *b, request.matching);
+    else if (a || b)
+      d.mesh_diff = one_sided(a, b);
+  }
+  return out;
+}
+
+}  // namespace mvcs::vcs

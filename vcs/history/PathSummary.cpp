@@ -1,0 +1,112 @@
+#include "vcs/history/PathSummary.h"
+
+#include "core/depgraph/Levels.h"
+#include <algorithm>
+#include <cmath>
+
+#include "core/depgraph/TriangleDistance.h"
+#include "vcs/base/Error.h"
+#include "vcs/store/FlatTree.h"
+#include "vcs/history/MeshHistory.h"
+#include "vcs/repo/Revision.h"
+#include "vcs/repo/RepoTransaction.h"
+
+namespace mvcs::vcs {
+
+namespace {
+
+core::depgraph::DeltaFaces delta_faces(FaceSet&& s) {
+  core::depgraph::DeltaFaces d;
+  d.keys.reserve(s.keys.size());
+  for (const auto& k : s.keys) d.keys.push_back({k.low, k.high});
+  d.offsets = std::move(s.offsets);
+  d.corners = std::move(s.corners);
+  return d;
+}
+
+}  // namespace
+
+std::vector<std::vector<uint32_t>> PathSummary::level(size_t steps) const {
+  return core::depgraph::level(summary, steps);
+}
+
+core::depgraph::StepStats PathSummary::stats(const std::vector<uint32_t>& step) const {
+  return core::depgraph::step_stats(deltas, faces, step);
+}
+
+PathSummary path_deltas(Repository& repo, const std::string& path, const std::string& revision) {
+  PathSummary out;
+  out.path = path;
+  auto steps = mesh_history(repo, path, revision);
+  {
+    RepoTransaction t(repo, false);
+    for (const auto& s : steps) {
+      std::string msg = t.store.commit(s.commit).message;
+      out.subjects.push_back(msg.substr(0, msg.find('\n')));
+    }
+  }
+  for (auto& s : steps) {
+    out.commits.push_back(s.commit);
+    core::depgraph::Delta d;
+    d.added = delta_faces(std::move(s.added));
+    d.deleted = delta_faces(std::move(s.deleted));
+    out.deltas.push_back(std::move(d));
+  }
+  out.faces = core::depgraph::resolve_faces(out.deltas);
+  out.summary.deltas = out.deltas.size();
+  return out;
+}
+
+PathSummary summarize_path(Repository& repo, const std::string& path, const std::string& revision,
+                           const core::depgraph::SummaryOptions& options) {
+  PathSummary out = path_deltas(repo, path, revision);
+  out.summary = core::depgraph::summarize(out.deltas, out.faces, options);
+  return out;
+}
+
+bool PathSummary::touches(const std::vector<uint32_t>& step, const std::array<double, 3>& point, double radius) const {
+  auto st = stats(step);
+  if (st.empty) return false;
+  // Cheap reject: the point is farther than `radius` from the step's box.
+  double d2 = 0;
+  for (int k = 0; k < 3; ++k) {
+    double d = std::max({0.0, st.lo[k] - point[k], point[k] - st.hi[k]});
+    d2 += d * d;
+  }
+  if (d2 > radius * radius) return false;
+  for (const auto* list : {&st.added, &st.deleted})
+    for (uint32_t f : *list) {
+      const auto& src = faces.source[f];
+      const auto& fs = src.added ? deltas[src.delta].added : deltas[src.delta].deleted;
+      if (core::depgraph::face_point_distance(fs, src.face, point) <= radius) return true;
+    }
+  return false;
+}
+
+double PathSummary::default_radius() const {
+  std::array<double, 3> lo{0, 0, 0}, hi{0, 0, 0};
+  bool any = false;
+  for (const auto& d : deltas)
+    for (const auto* fs : {&d.added, &d.deleted})
+      for (const auto& c : fs->corners) {
+        if (!any) lo = hi = c, any = true;
+        for (int k = 0; k < 3; ++k) lo[k] = std::min(lo[k], c[k]), hi[k] = std::max(hi[k], c[k]);
+      }
+  return 0.05 * std::sqrt((hi[0] - lo[0]) * (hi[0] - lo[0]) + (hi[1] - lo[1]) * (hi[1] - lo[1]) +
+                          (hi[2] - lo[2]) * (hi[2] - lo[2]));
+}
+
+std::string only_mesh_path(Repository& repo, const std::string& revision) {
+  RepoTransaction t(repo, false);
+  FlatTree files = read_flat_tree(t.store, t.store.commit(resolve_commit(t.store, t.refs, revision)).tree);
+  std::vector<std::string> meshes;
+  for (const auto& [p, e] : files)
+    if (e.kind == objects::EntryKind::Mesh) meshes.push_back(p);
+  if (meshes.size() != 1)
+    throw Error(ErrorCode::BadInput, meshes.empty() ? "no mesh in " + revision + " to summarize"
+                                                    : "name the mesh to summarize after -- (" +
+                                                          std::to_string(meshes.size()) + " meshes in " + revision + ")");
+  return meshes.front();
+}
+
+}  // namespace mvcs::vcs

@@ -1,0 +1,201 @@
+#include "vcs/ops/Checkout.h"
+
+#include <set>
+
+#include "vcs/base/Error.h"
+#include "vcs/store/FlatTree.h"
+#include "vcs/worktree/PathSpec.h"
+#include "vcs/store/MergeState.h"
+#include "vcs/repo/RepoTransaction.h"
+#include "vcs/repo/Revision.h"
+#include "vcs/worktree/Staging.h"
+#include "vcs/worktree/WorkEntry.h"
+#include "vcs/worktree/WorkFile.h"
+#include "vcs/worktree/WorkTree.h"
+
+namespace mvcs::vcs {
+using objects::EntryKind;
+using objects::ObjectId;
+
+namespace {
+
+std::optional<FileEntry> find(const FlatTree& t, const std::string& p) {
+  auto it = t.find(p);
+  return it == t.end() ? std::nullopt : std::optional(it->second);
+}
+
+std::optional<FileEntry> as_file(const std::optional<IndexEntry>& e) {
+  if (!e) return std::nullopt;
+  return FileEntry{e->kind, e->executable, e->id, e->content};
+}
+
+IndexEntry write_entry(Repository& repo, RepoTransaction& t, const std::string& path, const FileEntry& f) {
+  return write_work_entry(repo, t.store, t.chain, path, f);
+}
+
+// Moves the work tree and index from commit `head` to `r.commit` inside `t`, refusing
+// (before writing anything) where local changes are in the way.
+void move_work_tree(Repository& repo, RepoTransaction& t, const std::optional<ObjectId>& head, SwitchResult& r,
+                    Progress* progress) {
+  FlatTree from = read_commit_files(t.store, head);
+  FlatTree to = read_commit_files(t.store, r.commit);
+  auto index = t.index.all();
+  std::set<std::string> paths;
+  for (const auto& [p, e] : from) paths.insert(p);
+  for (const auto& [p, e] : to) paths.insert(p);
+
+  std::vector<std::string> blocked, changing;
+  for (const std::string& p : paths) {
+    auto a = find(from, p), b = find(to, p);
+    if (a == b) continue;
+    changing.push_back(p);
+    auto it = index.find(p);
+    std::optional<IndexEntry> idx = it == index.end() ? std::nullopt : std::optional(it->second);
+    if (as_file(idx) != a) { blocked.push_back(p); continue; }
+    if (idx) {
+      if (compare_work_file(repo.work_tree(), p, *idx) != WorkState::Unchanged) blocked.push_back(p);
+    } else {
+      FileStat st;
+      bool exec;
+      if (stat_file(repo.work_tree() / p, st, exec)) blocked.push_back(p);
+    }
+  }
+  if (!blocked.empty()) {
+    std::string msg = "your local changes to the following files would be overwritten by checkout:\n";
+    for (const auto& p : blocked) msg += "\t" + p + "\n";
+    msg += "commit your changes or stash them before you switch branches";
+    throw Error(ErrorCode::WouldOverwrite, msg);
+  }
+
+  // Refuse before anything is written, not halfway through.
+  for (const std::string& p : changing) check_no_symlink_parents(repo.work_tree(), p);
+  ProgressScope bar(progress, "Checking out", changing.size());
+  uint64_t done = 0;
+  for (const std::string& p : changing) {
+    bar.advance(++done);
+    if (auto b = find(to, p)) {
+      t.index.put(p, write_entry(repo, t, p, *b));
+      ++r.files_written;
+    } else {
+      t.index.remove(p);
+      remove_work_file(repo.work_tree(), p);
+      ++r.files_removed;
+    }
+  }
+}
+
+}  // namespace
+
+SwitchResult switch_to(Repository& repo, const std::string& name, bool detach, bool create,
+                       const std::optional<std::string>& start, Progress* progress) {
+  RepoTransaction t(repo, true);
+  refuse_during_merge(*t.txn, "switch branches");
+  SwitchResult r;
+  std::optional<ObjectId> head = t.refs.resolve(kHead);
+  r.previous = head;
+  std::string ref = std::string(kBranchPrefix) + name;
+  if (create) {
+    if (!valid_ref_name(name)) throw Error(ErrorCode::BadRevision, "'" + name + "' is not a valid branch name");
+    if (t.refs.raw(ref)) throw Error(ErrorCode::AlreadyExists, "a branch named '" + name + "' already exists");
+    r.commit = resolve_commit(t.store, t.refs, start.value_or("HEAD"));
+    t.refs.update(ref, r.commit, std::nullopt);
+    r.created = true;
+  } else if (detach) {
+    r.commit = resolve_commit(t.store, t.refs, name);
+  } else {
+    auto id = t.refs.resolve(ref);
+    if (!id) {
+      if (t.refs.raw(ref) == std::nullopt && t.refs.head_branch() == ref)
+        throw Error(ErrorCode::NotFound, "branch '" + name + "' has no commits yet");
+      throw Error(ErrorCode::NotFound, "invalid reference: " + name);
+    }
+    r.commit = *id;
+  }
+  if (!detach) r.branch = name;
+  move_work_tree(repo, t, head, r, progress);
+  if (detach) t.refs.set_detached(kHead, r.commit);
+  else t.refs.set_symbolic(kHead, ref);
+  t.commit();
+  return r;
+}
+
+std::vector<std::string> restore(Repository& repo, const std::vector<std::string>& specs, const RestoreOptions& o,
+                                 Progress* progress) {
+  RepoTransaction t(repo, true);
+  auto index = t.index.all();
+  FlatTree staged;
+  for (const auto& [p, e] : index) staged[p] = FileEntry{e.kind, e.executable, e.id, e.content};
+  // The source: a named revision, else HEAD for the index and the index for the work tree.
+  FlatTree source;
+  if (o.source) source = read_commit_files(t.store, resolve_commit(t.store, t.refs, *o.source));
+  else if (o.staged) source = read_commit_files(t.store, t.refs.resolve(kHead));
+  else source = staged;
+
+  std::set<std::string> paths;
+  for (const std::string& spec : specs) {
+    bool matched = false;
+    for (const auto& [p, e] : source)
+      if (path_matches(p, spec)) { paths.insert(p); matched = true; }
+    // Paths absent from the source are removed from what is restored.
+    for (const auto& [p, e] : staged)
+      if (path_matches(p, spec) && (o.staged || o.source)) { paths.insert(p); matched = true; }
+    if (!matched) throw Error(ErrorCode::NotFound, "pathspec '" + spec + "' did not match any file(s) known to mvcs");
+  }
+  if (o.worktree)
+    for (const std::string& p : paths) check_no_symlink_parents(repo.work_tree(), p);
+  ProgressScope bar(progress, "Restoring", paths.size());
+  uint64_t done = 0;
+  std::vector<std::string> out;
+  for (const std::string& p : paths) {
+    bar.advance(++done);
+    auto src = find(source, p);
+    if (o.worktree) {
+      if (src) {
+        IndexEntry e = write_entry(repo, t, p, *src);
+        // Without --staged the index keeps its content, and takes the fresh stat data only
+        // where the file now holds that very content.
+        auto it = index.find(p);
+        if (o.staged || (it != index.end() && it->second.id == e.id)) t.index.put(p, e);
+      } else {
+        remove_work_file(repo.work_tree(), p);
+        if (o.staged) t.index.remove(p);
+      }
+    } else if (o.staged) {
+      if (!src) {
+        t.index.remove(p);
+      } else {
+        IndexEntry e;
+        auto it = index.find(p);
+        e.kind = src->kind;
+        e.executable = src->executable;
+        e.id = src->id;
+        e.content = src->content;
+        // Keep the old stat data only if it described this very content.
+        if (it != index.end() && it->second.content == src->content) {
+          e.stat = it->second.stat;
+          e.staged_ns = it->second.staged_ns;
+        }
+        t.index.put(p, e);
+      }
+    }
+    out.push_back(p);
+  }
+  t.commit();
+  return out;
+}
+
+SwitchResult fast_forward(Repository& repo, const ObjectId& target, const std::optional<ObjectId>& expected_head,
+                          Progress* progress) {
+  RepoTransaction t(repo, true);
+  SwitchResult r;
+  std::optional<ObjectId> head = t.refs.resolve(kHead);
+  if (head != expected_head) throw Error(ErrorCode::RefConflict, "HEAD moved meanwhile; nothing was changed");
+  r.commit = target;
+  if (auto b = t.refs.head_branch()) r.branch = b->substr(kBranchPrefix.size());
+  move_work_tree(repo, t, head, r, progress);
+  t.refs.update_head(target, head);
+  t.commit();
+  return r;
+}
+
+}  // namespace mvcs::vcs

@@ -1,0 +1,71 @@
+#include "vcs/ops/Fsck.h"
+
+#include "objects/MeshSnapshot.h"
+#include "vcs/store/ObjectGraph.h"
+#include "vcs/repo/RepoTransaction.h"
+
+namespace mvcs::vcs {
+using objects::ObjectId;
+using objects::ObjectType;
+
+FsckReport fsck(Repository& repo, Progress* progress) {
+  RepoTransaction t(repo, false);
+  FsckReport r;
+  ObjectGraph g = walk_objects(t.store, true, progress);
+  r.problems = g.problems;
+  r.objects = g.reachable.size();
+
+  // Refs must name objects of the right kind; HEAD may be symbolic to an unborn branch.
+  t.txn->scan(Table::Refs, "", [&](std::string_view name, std::string_view value) {
+    ++r.refs;
+    std::string n(name);
+    if (value.rfind("ref: ", 0) == 0) {
+      if (n != "HEAD") r.problems.push_back("ref " + n + ": only HEAD may be symbolic");
+      return true;
+    }
+    auto id = ObjectId::from_hex(value);
+    if (!id) return true;  // reported by the walk
+    auto it = g.reachable.find(*id);
+    if (it == g.reachable.end()) return true;
+    bool branch = n.rfind("refs/heads/", 0) == 0 || n == "HEAD";
+    if (branch && it->second != ObjectType::Commit)
+      r.problems.push_back("ref " + n + " points to a " + std::string(type_name(it->second)) + ", not a commit");
+    if (n.rfind("refs/tags/", 0) == 0 && it->second != ObjectType::Commit && it->second != ObjectType::Tag)
+      r.problems.push_back("ref " + n + " points to a " + std::string(type_name(it->second)));
+    return true;
+  });
+
+  if (!t.refs.raw(kHead)) r.problems.push_back("HEAD is missing");
+
+  for (const auto& [delta, content] : g.claimed_content) {
+    auto it = g.delta_result.find(delta);
+    if (it != g.delta_result.end() && it->second != content)
+      r.problems.push_back("mesh delta " + delta.hex() + " produces " + it->second.hex() +
+                           " but an entry claims content " + content.hex());
+  }
+  for_each_mesh_version(
+      t.store, g,
+      [&](const ObjectId& id, const core::Mesh& mesh) {
+        ++r.mesh_versions;
+        ObjectId content = objects::mesh_content_id(mesh);
+        if (content != g.delta_result.at(id))
+          r.problems.push_back("mesh delta " + id.hex() + " rebuilds content " + content.hex() +
+                               ", not the " + g.delta_result.at(id).hex() + " it records");
+        if (auto snap = t.chain.keyframe(id)) {
+          ++r.keyframes;
+          if (*snap != content) r.problems.push_back("keyframe of " + id.hex() + " is not the mesh it caches");
+        }
+        return true;
+      },
+      r.problems, progress);
+
+  size_t stored = 0;
+  t.txn->scan(Table::Objects, "", [&](std::string_view, std::string_view) {
+    ++stored;
+    return true;
+  });
+  r.dangling = stored > r.objects ? stored - r.objects : 0;
+  return r;
+}
+
+}  // namespace mvcs::vcs

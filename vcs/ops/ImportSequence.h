@@ -1,0 +1,43 @@
+// `mvcs import-sequence DIR`: ingest a recorded modelling session (issue 6) in the form
+// of ../shared/data/workflows/*/steps.jsonl: one JSON object per line with "op", "tag",
+// "snapshot" (a mesh file in DIR), "camera" ([x,y,z]) and "selection" ([indices]).
+//
+// A step changes the mesh when its snapshot's content (the parsed mesh, not the file
+// name) differs from the previous step's. Each such step becomes a commit of the mesh at
+// `path` carrying every operation since the previous commit, its own included. The
+// operations after the last change go into a final commit that changes no file. No
+// operation is lost: the commits' operation lists, in order, are exactly the lines.
+//
+// One transaction: the commits, HEAD's move and the index entry for `path` go in together
+// or not at all. The last snapshot's bytes are written to the work tree at `path` first
+// (left there if the transaction then fails). Refuses (Error(Refused)) when `path`
+// exists in the work tree or the index. Bad input raises Error(BadInput) naming the
+// file and line.
+#pragma once
+
+#include <filesystem>
+#include <string>
+#include <vector>
+
+#include "objects/ObjectId.h"
+#include "objects/Signature.h"
+#include "vcs/repo/Repository.h"
+
+namespace mvcs::vcs {
+
+struct ImportOptions {
+  std::filesystem::path dir;  // holds steps.jsonl and the snapshots
+  std::string path;           // repo path of the mesh; "" = DIR's name + the snapshots' extension
+  objects::Signature author, committer;
+};
+
+struct ImportResult {
+  std::string path;
+  size_t operations = 0;
+  std::vector<objects::ObjectId> commits;  // oldest first
+  size_t mesh_commits = 0;                 // commits that change the mesh
+};
+
+ImportResult import_sequence(Repository& repo, const ImportOptions& options);
+
+}  // namespace mvcs::vcs

@@ -1,0 +1,30 @@
+// `mvcs lint [--cached] [PATHS]`: core/MeshLint.h over a repository's meshes.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "core/MeshLint.h"
+#include "vcs/repo/Repository.h"
+
+namespace mvcs::vcs {
+
+struct LintOptions {
+  bool cached = false;        // the staged versions (the index), not the work files
+  bool changed_only = false;  // with cached: only paths whose staged entry differs from HEAD's
+  core::LintOptions mesh;
+};
+
+struct FileLint {
+  std::string path;
+  size_t faces = 0, vertices = 0;
+  core::LintReport report;
+  std::string unreadable;  // a work file that does not parse: why (no report then)
+};
+
+// Lints the meshes at or below each repo path ("" or none: every tracked mesh; with
+// cached, every staged mesh). Work-tree paths may be untracked. Raises Error(NotFound)
+// for a path that names no mesh.
+std::vector<FileLint> lint(Repository& repo, const std::vector<std::string>& paths, const LintOptions& options);
+
+}  // namespace mvcs::vcs

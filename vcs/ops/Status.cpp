@@ -1,0 +1,118 @@
+#include "vcs/ops/Status.h"
+
+#include <set>
+
+#include "objects/MeshDelta.h"
+#include "vcs/base/Error.h"
+#include "vcs/store/FlatTree.h"
+#include "vcs/worktree/IgnoreRules.h"
+#include "vcs/store/MergeState.h"
+#include "vcs/repo/RepoTransaction.h"
+#include "vcs/worktree/Staging.h"
+#include "vcs/worktree/WorkTree.h"
+
+namespace mvcs::vcs {
+
+namespace {
+
+// Re-stamps entries whose content was just verified, if their stat data then stops being
+// racy and nobody changed them meanwhile (compare-and-swap on the stored entry).
+void refresh(Repository& repo, const std::vector<std::pair<std::string, IndexEntry>>& verified) {
+  if (verified.empty()) return;
+  RepoTransaction t(repo, true);
+  bool any = false;
+  for (const auto& [path, old] : verified) {
+    IndexEntry e = old;
+    FileStat st;
+    bool exec = false;
+    if (!stat_file(repo.work_tree() / path, st, exec) || st != old.stat) continue;
+    e.staged_ns = now_ns();
+    auto current = t.index.get(path);
+    if (racy(e) || !current || encode_index_entry(*current) != encode_index_entry(old)) continue;
+    t.index.put(path, e);
+    any = true;
+  }
+  if (any) t.commit();
+}
+
+}  // namespace
+
+Status status(Repository& repo, Progress* progress) {
+  std::optional<RepoTransaction> tx(std::in_place, repo, false);
+  RepoTransaction& t = *tx;
+  Status s;
+  if (auto b = t.refs.head_branch()) s.branch = b->substr(kBranchPrefix.size());
+  s.head = t.refs.resolve(kHead);
+  FlatTree head = read_commit_files(t.store, s.head);
+  auto index = t.index.all();
+  FlatTree staged;
+  for (const auto& [path, e] : index) staged[path] = FileEntry{e.kind, e.executable, e.id, e.content};
+  s.staged = compare_trees(t.chain, head, staged);
+  s.merge = read_merge_state(*t.txn);
+  std::set<std::string> unmerged, side_files;
+  if (s.merge)
+    for (const auto& u : s.merge->unmerged) {
+      unmerged.insert(u.path);
+      if (!u.theirs_file.empty()) side_files.insert(u.theirs_file);
+    }
+
+  ProgressScope bar(progress, "Checking work tree", index.size());
+  uint64_t done = 0;
+  std::vector<std::pair<std::string, IndexEntry>> verified;  // racy entries found unchanged
+  for (const auto& [path, e] : index) {
+    bar.advance(++done);
+    if (unmerged.count(path)) continue;  // listed as unmerged, not as a local change
+    std::optional<WorkFile> loaded;
+    WorkState w = compare_work_file(repo.work_tree(), path, e, &loaded);
+    if (w == WorkState::Unchanged) {
+      if (loaded && racy(e)) verified.emplace_back(path, e);
+      continue;
+    }
+    PathChange c;
+    c.path = path;
+    c.old_entry = FileEntry{e.kind, e.executable, e.id, e.content};
+    c.mesh = e.kind == objects::EntryKind::Mesh;
+    if (w == WorkState::Deleted) {
+      c.kind = PathChange::Kind::Deleted;
+      if (c.mesh) c.faces_deleted = stored_face_count(t.store, e.id);
+    } else {
+      c.kind = PathChange::Kind::Modified;
+      if (!loaded) {
+        try {
+          loaded = read_work_file(repo.work_tree(), path);
+        } catch (const Error& err) {
+          if (err.code() != ErrorCode::BadInput) throw;
+          c.unreadable = err.what();
+          s.unstaged.push_back(std::move(c));
+          continue;
+        }
+      }
+      c.new_entry = FileEntry{loaded->kind, loaded->executable, loaded->content, loaded->content};
+      if (loaded->mesh) {
+        c.mesh = true;
+        if (e.kind == objects::EntryKind::Mesh) {
+          auto staged_mesh = t.chain.load(e.id);
+          auto d = objects::compute_delta(staged_mesh.get(), *loaded->mesh, std::nullopt, 0);
+          c.faces_added = d.faces_added;
+          c.faces_deleted = d.faces_deleted;
+        } else {
+          c.faces_added = loaded->mesh->face_count();
+        }
+      }
+    }
+    s.unstaged.push_back(std::move(c));
+  }
+  std::vector<std::string> listing = list_work_files(repo.work_tree());
+  IgnoreRules ignore = IgnoreRules::load(repo.work_tree(), listing);
+  for (const std::string& f : listing)
+    if (!index.count(f) && !ignore.ignored(f) && !unmerged.count(f) && !side_files.count(f)) s.untracked.push_back(f);
+  tx.reset();
+  try {
+    refresh(repo, verified);
+  } catch (const StorageError&) {
+    // Only an optimisation: a read-only store simply stays racy.
+  }
+  return s;
+}
+
+}  // namespace mvcs::vcs

@@ -1,0 +1,84 @@
+#include "vcs/pictures/BlameImage.h"
+
+#include <algorithm>
+#include <cmath>
+#include <ctime>
+
+namespace mvcs::vcs {
+using core::render::Rgba;
+
+namespace {
+
+// A blue-teal-yellow-red ramp over t in [0, 1].
+Rgba ramp(double t) {
+  static const double stops[][3] = {{30, 60, 160}, {30, 160, 170}, {240, 210, 60}, {210, 40, 40}};
+  t = std::clamp(t, 0.0, 1.0) * 3;
+  int i = std::min(2, int(t));
+  double f = t - i;
+  auto mix = [&](int c) { return uint8_t(std::lround(stops[i][c] + (stops[i + 1][c] - stops[i][c]) * f)); };
+  return Rgba{mix(0), mix(1), mix(2), 255};
+}
+
+std::string date_of(const objects::Signature& s) {
+  std::time_t t = std::time_t(s.time + int64_t(s.tz_minutes) * 60);
+  std::tm tm{};
+  gmtime_r(&t, &tm);
+  char buf[16];
+  std::strftime(buf, sizeof buf, "%Y-%m-%d", &tm);
+  return buf;
+}
+
+std::string printable(std::string s, size_t max) {
+  s = s.substr(0, s.find('\n'));
+  for (char& c : s)
+    if (c < 32 || c > 126) c = '?';
+  return s.size() > max ? s.substr(0, max - 3) + "..." : s;
+}
+
+}  // namespace
+
+BlameColors blame_colors(const Blame& b, size_t max_legend) {
+  BlameColors out;
+  size_t n = b.commits.size();
+  if (n == 0) return out;
+  size_t bins = std::max<size_t>(1, std::min(n, max_legend));
+  // Bin k holds commits [first[k], first[k+1]).
+  std::vector<size_t> first(bins + 1), bin_of(n);
+  for (size_t k = 0; k <= bins; ++k) first[k] = k * n / bins;
+  std::vector<Rgba> color(n);
+  double last_step = double(std::max<size_t>(1, b.history_steps - 1));
+  for (size_t k = 0; k < bins; ++k) {
+    size_t lo = first[k], hi = first[k + 1];
+    double mid = (double(b.commits[lo].step) + double(b.commits[hi - 1].step)) / 2;
+    Rgba c = ramp(b.history_steps > 1 ? mid / last_step : 0.0);
+    size_t faces = 0;
+    for (size_t i = lo; i < hi; ++i) {
+      color[i] = c;
+      faces += b.commits[i].faces;
+    }
+    const BlameCommit& a = b.commits[lo];
+    std::string label;
+    if (hi - lo == 1) {
+      label = a.id.short_hex(7) + " " + date_of(a.commit.author) + " " + printable(a.commit.message, 28) + " (" +
+              std::to_string(faces) + (faces == 1 ? " face)" : " faces)");
+    } else {
+      label = a.id.short_hex(7) + ".." + b.commits[hi - 1].id.short_hex(7) + " (" + std::to_string(hi - lo) +
+              " commits, " + std::to_string(faces) + (faces == 1 ? " face)" : " faces)");
+    }
+    out.legend.push_back({c, label});
+  }
+  out.face_colors.reserve(b.face_commit.size());
+  for (uint32_t ci : b.face_commit) out.face_colors.push_back(color[ci]);
+  return out;
+}
+
+core::render::Image render_blame(const Blame& b, const BlameImageOptions& o) {
+  BlameColors colors = blame_colors(b, o.max_legend);
+  core::render::Panel panel;
+  panel.mesh = b.mesh.get();
+  panel.face_colors = std::move(colors.face_colors);
+  panel.caption = b.path + " at " + b.revision.short_hex(7);
+  return core::render::render({panel}, colors.legend, o.render);
+}
+
+}  // namespace mvcs::vcs

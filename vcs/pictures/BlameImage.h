@@ -1,0 +1,32 @@
+// `mvcs blame --image`: the blamed mesh with each face coloured by its commit's age.
+//
+// Colours run from dark blue (the oldest commit owning faces) through teal and yellow to
+// red (the newest), evenly by position in the path's history. The legend has one entry
+// per commit ("short-id date subject (N faces)"), or, with more commits than
+// `max_legend`, that many bins of consecutive commits, each drawn in its middle's colour
+// ("first..last (K commits, N faces)"), and faces take their bin's colour so the legend
+// reads true.
+#pragma once
+
+#include "core/render/Image.h"
+#include "core/render/Renderer.h"
+#include "vcs/history/Blame.h"
+
+namespace mvcs::vcs {
+
+struct BlameImageOptions {
+  core::render::RenderOptions render;  // size, view, edges
+  size_t max_legend = 10;
+};
+
+// Per face colours and the legend, without rendering (for tests and other renderers).
+struct BlameColors {
+  std::vector<core::render::Rgba> face_colors;
+  std::vector<core::render::LegendEntry> legend;
+};
+BlameColors blame_colors(const Blame& blame, size_t max_legend);
+
+// Throws core::render::RenderError when no OSMesa context can be made.
+core::render::Image render_blame(const Blame& blame, const BlameImageOptions& options);
+
+}  // namespace mvcs::vcs

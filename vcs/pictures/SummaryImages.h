@@ -1,0 +1,20 @@
+// `mvcs summarize --images DIR`: one render per step (DIR/step_NN.png, NN from 01) of the
+// mesh after the step, the faces it added in green shading to gold by the strength of
+// the change (a vertex's distance to the surface the step deleted, ch. 3.5), and a
+// contact sheet of them all (DIR/summary.png). Throws render::RenderError or
+// std::runtime_error (with the path) when rendering or writing fails.
+#pragma once
+
+#include <filesystem>
+#include <vector>
+
+#include "vcs/history/PathSummary.h"
+
+namespace mvcs::commands {
+
+// Returns the files written.
+std::vector<std::filesystem::path> write_summary_images(const vcs::PathSummary& s,
+                                                        const std::vector<std::vector<uint32_t>>& steps,
+                                                        const std::filesystem::path& dir);
+
+}  // namespace mvcs::commands

@@ -1,0 +1,71 @@
+// A repository: its work tree, its .mvcs directory, its configuration and its store.
+//
+// Layout: WORK/.mvcs/config (format version, settings) and the LMDB store beside it
+// (WORK/.mvcs/data.mdb, lock.mdb, open.lock). A bare repository is that directory alone,
+// marked by core.bare = true in its config.
+// A repository is opened once per command and passed explicitly (no global state).
+// Every mutating operation runs in one write transaction from begin(true).
+#pragma once
+
+#include <filesystem>
+#include <memory>
+#include <optional>
+
+#include "vcs/store/Backend.h"
+#include "vcs/repo/Config.h"
+
+namespace mvcs::vcs {
+
+inline constexpr int kFormatVersion = 1;
+
+struct RepositorySettings {
+  // A version gets a keyframe when rebuilding it from the last one would copy more than
+  // keyframe_factor times its own elements (faces + vertices), and more than
+  // keyframe_floor elements in all: about one snapshot's decoding work, never less than a
+  // few milliseconds' (tiny meshes need no keyframes at all).
+  int keyframe_factor = 12;
+  int64_t keyframe_floor = int64_t(1) << 22;
+  int compression_level = 3;   // zstd level for new objects (gc uses gc_level)
+  int gc_level = 19;
+};
+
+class Repository {
+ public:
+  // Creates DIR/.mvcs with branch `main` unborn. Raises Error(AlreadyExists).
+  static Repository init(const std::filesystem::path& dir);
+  // Finds the repository containing `start` (searching upward). Raises
+  // Error(NotARepository), or Error(UnsupportedFormat) for a newer format version.
+  static Repository open(const std::filesystem::path& start);
+  // A bare repository: DIR itself holds config (core.bare = true) and the store, and
+  // there is no work tree (work_tree() is DIR; commands that need one refuse).
+  static Repository init_bare(const std::filesystem::path& dir);
+  // The repository at exactly `dir` (its work tree, or a bare repository's directory),
+  // without searching upward: what a server opens for a path it was given.
+  static Repository open_at(const std::filesystem::path& dir);
+  // A repository whose store lives in memory (MemoryBackend) over `work_tree`; the same
+  // operations work on it, for tests. Its config is not persisted.
+  static Repository in_memory(const std::filesystem::path& work_tree);
+
+  const std::filesystem::path& work_tree() const { return work_tree_; }
+  const std::filesystem::path& dir() const { return dir_; }
+  bool bare() const { return bare_; }
+  Config& config() { return config_; }
+  const RepositorySettings& settings() const { return settings_; }
+  // Re-reads the settings from config() after it was changed in memory.
+  void apply_config() { read_settings(); }
+  Backend& backend() { return *backend_; }
+  std::unique_ptr<Transaction> begin(bool write) { return backend_->begin(write); }
+
+ private:
+  Repository(std::filesystem::path work_tree, std::filesystem::path dir, Config config,
+             std::unique_ptr<Backend> backend);
+  void read_settings();
+
+  std::filesystem::path work_tree_, dir_;
+  Config config_;
+  std::unique_ptr<Backend> backend_;
+  RepositorySettings settings_;
+  bool bare_ = false;
+};
+
+}  // namespace mvcs::vcs

@@ -1,0 +1,30 @@
+// A commit's whole tree as one map from repo path to file entry, and back.
+#pragma once
+
+#include <map>
+#include <string>
+
+#include "objects/ObjectId.h"
+#include "objects/Tree.h"
+#include "vcs/store/ObjectStore.h"
+
+namespace mvcs::vcs {
+
+struct FileEntry {
+  objects::EntryKind kind = objects::EntryKind::Blob;  // Blob or Mesh, never Tree
+  bool executable = false;
+  objects::ObjectId id;
+  objects::ObjectId content;
+  bool operator==(const FileEntry&) const = default;
+};
+
+using FlatTree = std::map<std::string, FileEntry>;
+
+// Reads a tree and all its subtrees. Raises Error(MissingObject) / CorruptObject.
+FlatTree read_flat_tree(const ObjectStore& store, const objects::ObjectId& tree);
+// The files of a commit (empty for nullopt, an unborn branch).
+FlatTree read_commit_files(const ObjectStore& store, const std::optional<objects::ObjectId>& commit);
+// Writes the nested trees for `files` and returns the root tree's id.
+objects::ObjectId write_flat_tree(ObjectStore& store, const FlatTree& files);
+
+}  // namespace mvcs::vcs

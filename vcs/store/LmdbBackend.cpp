@@ -1,0 +1,359 @@
+#include "vcs/store/LmdbBackend.h"
+
+#include <fcntl.h>
+#include <lmdb.h>
+#include <sys/file.h>
+#include <unistd.h>
+
+#include <algorithm>
+#include <vector>
+
+namespace mvcs::vcs {
+namespace {
+
+// Enough for every process and daemon connection that reads at once; each slot costs
+// 64 bytes of lock.mdb.
+constexpr unsigned kMaxReaders = 64;
+
+[[noreturn]] void fail(const char* what, int rc) {
+  throw StorageError(std::string("object store: ") + what + ": " + mdb_strerror(rc));
+}
+
+// All tables live in LMDB's main database, each key prefixed by its table's byte: one
+// B-tree packs small stores into far fewer pages than one database per table would.
+std::string table_key(Table t, std::string_view key) {
+  std::string k(1, char(t));
+  k.append(key);
+  return k;
+}
+
+// Large values are split so that LMDB wastes no partial pages on them: pieces of exactly
+// one overflow page's payload, and a remainder in pieces small enough to sit inside leaf
+// pages beside other keys. The pieces live under a hidden table byte (0x80 | table), so
+// scans of the table never see them; the main key keeps a one-byte header.
+constexpr size_t kPagePayload = 4096 - 16;  // an overflow page's bytes after its header
+constexpr size_t kInline = 1900;            // fits a leaf node with its key
+constexpr char kWhole = 'V', kSplit = 'C';
+
+std::string piece_key(std::string_view main_key, uint32_t i) {
+  std::string k(main_key);
+  k[0] = char(uint8_t(k[0]) | 0x80);
+  for (int s = 24; s >= 0; s -= 8) k.push_back(char(i >> s));
+  return k;
+}
+
+// The pieces of a value: full pages, then inline-sized remainders.
+std::vector<std::string_view> pieces_of(std::string_view v) {
+  std::vector<std::string_view> out;
+  while (v.size() >= kPagePayload) {
+    out.push_back(v.substr(0, kPagePayload));
+    v.remove_prefix(kPagePayload);
+  }
+  while (!v.empty()) {
+    out.push_back(v.substr(0, kInline));
+    v.remove_prefix(std::min(v.size(), kInline));
+  }
+  return out;
+}
+
+MDB_val val(std::string_view s) { return MDB_val{s.size(), const_cast<char*>(s.data())}; }
+std::string_view view(const MDB_val& v) { return {static_cast<const char*>(v.mv_data), v.mv_size}; }
+
+}  // namespace
+
+struct LmdbBackend::Env {
+  MDB_env* env = nullptr;
+  MDB_dbi dbi = 0;
+  std::filesystem::path dir;
+  size_t initial_map = 0;
+  int lock_fd = -1;
+
+  ~Env() {
+    if (env) mdb_env_close(env);
+    if (lock_fd >= 0) ::close(lock_fd);
+  }
+
+  void open_env() {
+    if (int rc = mdb_env_create(&env)) fail("creating the environment", rc);
+    mdb_env_set_maxreaders(env, kMaxReaders);
+    size_t map = initial_map;
+    std::error_code ec;
+    auto size = std::filesystem::file_size(dir / "data.mdb", ec);
+    if (!ec && size * 2 > map) map = size * 2;
+    mdb_env_set_mapsize(env, map);
+    // NOTLS: read transactions are not tied to threads, so one thread may hold a reader
+    // while it writes (as a command that reads history before committing does).
+    if (int rc = mdb_env_open(env, dir.c_str(), MDB_NOTLS, 0644)) {
+      mdb_env_close(env);
+      env = nullptr;
+      fail(("opening " + dir.string()).c_str(), rc);
+    }
+    int dead = 0;
+    mdb_reader_check(env, &dead);
+    MDB_txn* txn = begin_txn(false);
+    int rc = mdb_dbi_open(txn, nullptr, 0, &dbi);
+    if (rc) {
+      mdb_txn_abort(txn);
+      fail("opening the database", rc);
+    }
+    if ((rc = mdb_txn_commit(txn))) fail("opening the database", rc);
+  }
+
+  void grow() {
+    MDB_envinfo info;
+    mdb_env_info(env, &info);
+    if (int rc = mdb_env_set_mapsize(env, info.me_mapsize * 2)) fail("growing the map", rc);
+  }
+
+  MDB_txn* begin_txn(bool write) {
+    for (;;) {
+      MDB_txn* txn = nullptr;
+      int rc = mdb_txn_begin(env, nullptr, write ? 0 : MDB_RDONLY, &txn);
+      if (rc == MDB_MAP_RESIZED) {  // another process grew the map
+        if ((rc = mdb_env_set_mapsize(env, 0))) fail("adopting the map size", rc);
+        continue;
+      }
+      if (rc) fail("beginning a transaction", rc);
+      return txn;
+    }
+  }
+};
+
+namespace {
+
+class LmdbTransaction : public Transaction {
+ public:
+  LmdbTransaction(std::shared_ptr<LmdbBackend::Env> env, bool write)
+      : env_(std::move(env)), write_(write), txn_(env_->begin_txn(write)) {}
+  ~LmdbTransaction() override {
+    if (txn_) mdb_txn_abort(txn_);
+  }
+
+  std::optional<std::string> get(Table t, std::string_view key) override {
+    MDB_val v;
+    std::string k = table_key(t, key);
+    if (!find(k, v)) return std::nullopt;
+    return assemble(k, view(v));
+  }
+
+  bool contains(Table t, std::string_view key) override {
+    MDB_val v;
+    return find(table_key(t, key), v);
+  }
+
+  void put(Table t, std::string_view key, std::string_view value) override {
+    std::string k = table_key(t, key);
+    remove_pieces(k);
+    if (value.size() <= kInline) {
+      std::string whole(1, kWhole);
+      whole.append(value);
+      return apply({std::move(k), std::move(whole), false});
+    }
+    auto pieces = pieces_of(value);
+    for (uint32_t i = 0; i < pieces.size(); ++i) apply({piece_key(k, i), std::string(pieces[i]), false});
+    std::string head(1, kSplit);
+    for (int s = 24; s >= 0; s -= 8) head.push_back(char(uint32_t(pieces.size()) >> s));
+    apply({std::move(k), std::move(head), false});
+  }
+
+  void erase(Table t, std::string_view key) override {
+    std::string k = table_key(t, key);
+    remove_pieces(k);
+    apply({std::move(k), {}, true});
+  }
+
+  void scan(Table t, std::string_view prefix,
+            const std::function<bool(std::string_view, std::string_view)>& visit) override {
+    MDB_cursor* cur = nullptr;
+    if (int rc = mdb_cursor_open(txn_, env_->dbi, &cur)) fail("opening a cursor", rc);
+    struct Close {
+      MDB_cursor* c;
+      ~Close() { mdb_cursor_close(c); }
+    } close{cur};
+    std::string start = table_key(t, prefix);
+    MDB_val k = val(start), v;
+    int rc = mdb_cursor_get(cur, &k, &v, MDB_SET_RANGE);
+    while (rc == 0) {
+      std::string_view key = view(k);
+      if (key.substr(0, start.size()) != start) break;
+      std::string value = assemble(std::string(key), view(v));
+      if (!visit(key.substr(1), value)) break;
+      rc = mdb_cursor_get(cur, &k, &v, MDB_NEXT);
+    }
+    if (rc && rc != MDB_NOTFOUND) fail("scanning", rc);
+  }
+
+  void commit() override {
+    for (;;) {
+      int rc = mdb_txn_commit(txn_);
+      txn_ = nullptr;  // LMDB frees the transaction whether or not the commit succeeded
+      if (rc == 0) return;
+      if (rc != MDB_MAP_FULL || !write_) fail("committing", rc);
+      replay();
+    }
+  }
+
+ private:
+  struct Write {
+    std::string key, value;
+    bool erase;
+  };
+
+  // Logs a write (for replay after growing the map) and applies it.
+  void apply(Write w) {
+    log_.push_back(std::move(w));
+    if (!try_apply(log_.back())) replay();
+  }
+
+  uint32_t piece_count(std::string_view head) const {
+    uint32_t n = 0;
+    for (size_t i = 1; i < 5 && i < head.size(); ++i) n = (n << 8) | uint8_t(head[i]);
+    return n;
+  }
+
+  std::string assemble(const std::string& key, std::string_view stored) {
+    if (stored.empty()) throw StorageError("object store: empty value under a key");
+    if (stored[0] == kWhole) return std::string(stored.substr(1));
+    if (stored[0] != kSplit || stored.size() != 5) throw StorageError("object store: malformed value header");
+    std::string out;
+    for (uint32_t i = 0, n = piece_count(stored); i < n; ++i) {
+      MDB_val v;
+      if (!find(piece_key(key, i), v)) throw StorageError("object store: a piece of a value is missing");
+      out.append(view(v));
+    }
+    return out;
+  }
+
+  void remove_pieces(const std::string& key) {
+    MDB_val v;
+    if (!find(key, v) || view(v).empty() || view(v)[0] != kSplit) return;
+    for (uint32_t i = 0, n = piece_count(view(v)); i < n; ++i) apply({piece_key(key, i), {}, true});
+  }
+
+  bool find(const std::string& k, MDB_val& v) {
+    MDB_val mk = val(k);
+    int rc = mdb_get(txn_, env_->dbi, &mk, &v);
+    if (rc == MDB_NOTFOUND) return false;
+    if (rc) fail("reading", rc);
+    return true;
+  }
+
+  // False when the map is full; any other failure raises.
+  bool try_apply(const Write& w) {
+    if (!write_) throw StorageError("object store: write in a read-only transaction");
+    MDB_val k = val(w.key), v = val(w.value);
+    int rc = w.erase ? mdb_del(txn_, env_->dbi, &k, nullptr) : mdb_put(txn_, env_->dbi, &k, &v, 0);
+    if (rc == MDB_MAP_FULL) return false;
+    if (rc && !(w.erase && rc == MDB_NOTFOUND)) fail(w.erase ? "deleting" : "writing", rc);
+    return true;
+  }
+
+  // A full map cannot grow under a live transaction: drop it, double the map, and redo
+  // every write of this transaction in a fresh one.
+  void replay() {
+    for (;;) {
+      if (txn_) mdb_txn_abort(txn_);
+      txn_ = nullptr;
+      env_->grow();
+      txn_ = env_->begin_txn(true);
+      bool done = true;
+      for (const Write& w : log_)
+        if (!try_apply(w)) {
+          done = false;
+          break;
+        }
+      if (done) return;
+    }
+  }
+
+  std::shared_ptr<LmdbBackend::Env> env_;
+  bool write_;
+  MDB_txn* txn_;
+  std::vector<Write> log_;
+};
+
+}  // namespace
+
+std::unique_ptr<LmdbBackend> LmdbBackend::open(const std::filesystem::path& dir, bool create, size_t initial_map) {
+  std::error_code ec;
+  if (create) std::filesystem::create_directories(dir, ec);
+  if (!std::filesystem::is_directory(dir)) throw StorageError("object store: no directory " + dir.string());
+  auto env = std::make_shared<Env>();
+  env->dir = dir;
+  env->initial_map = initial_map;
+  env->lock_fd = ::open((dir / "open.lock").c_str(), O_RDWR | O_CREAT | O_CLOEXEC, 0644);
+  if (env->lock_fd < 0 || ::flock(env->lock_fd, LOCK_SH) != 0)
+    throw StorageError("object store: cannot lock " + (dir / "open.lock").string());
+  env->open_env();
+  return std::unique_ptr<LmdbBackend>(new LmdbBackend(std::move(env)));
+}
+
+LmdbBackend::~LmdbBackend() = default;
+
+std::unique_ptr<Transaction> LmdbBackend::begin(bool write) { return std::make_unique<LmdbTransaction>(env_, write); }
+
+// Copies the database into a fresh environment in key order with MDB_APPEND, which fills
+// each page: LMDB's own compacting copy keeps the half-full pages that random keys
+// (object ids) leave behind.
+int LmdbBackend::rewrite_dense(const std::filesystem::path& target) {
+  MDB_env* out = nullptr;
+  int rc = mdb_env_create(&out);
+  if (rc) return rc;
+  mdb_env_set_maxreaders(out, kMaxReaders);
+  std::error_code ec;
+  auto size = std::filesystem::file_size(env_->dir / "data.mdb", ec);
+  mdb_env_set_mapsize(out, std::max<size_t>(env_->initial_map, ec ? 0 : size * 2));
+  // No sync per page while copying; the one sync below makes the copy durable before it
+  // replaces the original.
+  if ((rc = mdb_env_open(out, target.c_str(), MDB_NOTLS | MDB_NOSYNC, 0644))) {
+    mdb_env_close(out);
+    return rc;
+  }
+  MDB_txn* src = env_->begin_txn(false);
+  MDB_txn* dst = nullptr;
+  if ((rc = mdb_txn_begin(out, nullptr, 0, &dst)) == 0) {
+    MDB_dbi d = 0;
+    MDB_cursor* cur = nullptr;
+    if ((rc = mdb_dbi_open(dst, nullptr, 0, &d)) == 0 && (rc = mdb_cursor_open(src, env_->dbi, &cur)) == 0) {
+      MDB_val k, v;
+      int c = mdb_cursor_get(cur, &k, &v, MDB_FIRST);
+      while (c == 0 && rc == 0) {
+        rc = mdb_put(dst, d, &k, &v, MDB_APPEND);
+        c = mdb_cursor_get(cur, &k, &v, MDB_NEXT);
+      }
+      mdb_cursor_close(cur);
+      if (rc == 0 && c != MDB_NOTFOUND) rc = c;
+    }
+    if (rc) mdb_txn_abort(dst);
+    else rc = mdb_txn_commit(dst);
+  }
+  mdb_txn_abort(src);
+  if (rc == 0) rc = mdb_env_sync(out, 1);
+  mdb_env_close(out);
+  return rc;
+}
+
+bool LmdbBackend::compact() {
+  // Only when this is the sole process with the store open: another one would go on
+  // writing to the file this replaces.
+  if (env_.use_count() > 1 || ::flock(env_->lock_fd, LOCK_EX | LOCK_NB) != 0) return false;
+  namespace fs = std::filesystem;
+  fs::path tmp = env_->dir / "compact.tmp";
+  std::error_code ec;
+  fs::remove_all(tmp, ec);
+  fs::create_directories(tmp, ec);
+  int rc = rewrite_dense(tmp);
+  if (rc == 0) {
+    mdb_env_close(env_->env);
+    env_->env = nullptr;
+    fs::rename(tmp / "data.mdb", env_->dir / "data.mdb", ec);
+    env_->open_env();
+  }
+  fs::remove_all(tmp, ec);
+  ::flock(env_->lock_fd, LOCK_SH);
+  if (rc) fail("compacting", rc);
+  if (ec) throw StorageError("object store: compacting: " + ec.message());
+  return true;
+}
+
+}  // namespace mvcs::vcs

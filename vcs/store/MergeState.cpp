@@ -1,0 +1,182 @@
+#include "vcs/store/MergeState.h"
+
+#include <nlohmann/json.hpp>
+
+#include "objects/CorruptObject.h"
+#include "vcs/base/Error.h"
+#include "vcs/worktree/WorkTree.h"
+
+namespace mvcs::vcs {
+using nlohmann::json;
+using objects::ObjectId;
+
+namespace {
+
+constexpr std::string_view kMergeHead = "MERGE_HEAD", kOrigHead = "ORIG_HEAD", kMergeState = "MERGE_STATE";
+
+const UnmergedPath::Kind kKinds[] = {UnmergedPath::Kind::Mesh, UnmergedPath::Kind::Content,
+                                     UnmergedPath::Kind::DeletedByThem, UnmergedPath::Kind::DeletedByUs};
+
+ObjectId id_of(const json& j) {
+  auto id = ObjectId::from_hex(j.get<std::string>());
+  if (!id) throw objects::CorruptObject("MERGE_STATE: not an object id: " + j.get<std::string>());
+  return *id;
+}
+
+json entry_json(const std::optional<FileEntry>& e) {
+  if (!e) return nullptr;
+  return {{"kind", e->kind == objects::EntryKind::Mesh ? "mesh" : "blob"},
+          {"executable", e->executable},
+          {"id", e->id.hex()},
+          {"content", e->content.hex()}};
+}
+
+std::optional<FileEntry> entry_of(const json& j) {
+  if (j.is_null()) return std::nullopt;
+  FileEntry e;
+  e.kind = j.at("kind") == "mesh" ? objects::EntryKind::Mesh : objects::EntryKind::Blob;
+  e.executable = j.at("executable").get<bool>();
+  e.id = id_of(j.at("id"));
+  e.content = id_of(j.at("content"));
+  return e;
+}
+
+}  // namespace
+
+std::string kind_name(UnmergedPath::Kind kind) {
+  switch (kind) {
+    case UnmergedPath::Kind::Mesh: return "mesh";
+    case UnmergedPath::Kind::Content: return "content";
+    case UnmergedPath::Kind::DeletedByThem: return "deleted by them";
+    case UnmergedPath::Kind::DeletedByUs: return "deleted by us";
+  }
+  return "?";
+}
+
+bool merge_in_progress(Transaction& txn) { return txn.contains(Table::State, kMergeHead); }
+
+std::optional<MergeState> read_merge_state(Transaction& txn) {
+  auto head = txn.get(Table::State, kMergeHead);
+  if (!head) return std::nullopt;
+  auto orig = txn.get(Table::State, kOrigHead);
+  auto record = txn.get(Table::State, kMergeState);
+  if (!orig || !record) throw objects::CorruptObject("MERGE_HEAD without ORIG_HEAD and MERGE_STATE");
+  try {
+    MergeState s;
+    s.theirs = id_of(*head);
+    s.orig_head = id_of(*orig);
+    json j = json::parse(*record);
+    if (!j.at("base").is_null()) s.base = id_of(j.at("base"));
+    s.label = j.at("label").get<std::string>();
+    s.message = j.at("message").get<std::string>();
+    for (const json& t : j.at("touched")) s.touched.push_back(t.get<std::string>());
+    for (const json& u : j.at("unmerged")) {
+      UnmergedPath p;
+      p.path = u.at("path").get<std::string>();
+      std::string kind = u.at("kind").get<std::string>();
+      bool known = false;
+      for (auto k : kKinds)
+        if (kind_name(k) == kind) p.kind = k, known = true;
+      if (!known) throw objects::CorruptObject("MERGE_STATE: unknown kind " + kind);
+      p.base = entry_of(u.at("base"));
+      p.ours = entry_of(u.at("ours"));
+      p.theirs = entry_of(u.at("theirs"));
+      p.theirs_file = u.at("theirs_file").get<std::string>();
+      for (const json& c : u.at("conflicts")) {
+        ConflictRecord r;
+        r.number = c.at("number").get<uint32_t>();
+        r.base_faces = c.at("base_faces").get<size_t>();
+        r.ours_faces = c.at("ours_faces").get<size_t>();
+        r.theirs_faces = c.at("theirs_faces").get<size_t>();
+        for (int i = 0; i < 3; ++i) {
+          r.box_min[i] = c.at("box_min").at(i).get<double>();
+          r.box_max[i] = c.at("box_max").at(i).get<double>();
+        }
+        if (!c.at("choice").is_null()) r.choice = c.at("choice") == "theirs" ? core::merge::Side::Theirs : core::merge::Side::Ours;
+        p.conflicts.push_back(r);
+      }
+      s.unmerged.push_back(std::move(p));
+    }
+    return s;
+  } catch (const json::exception& e) {
+    throw objects::CorruptObject(std::string("MERGE_STATE does not decode: ") + e.what());
+  }
+}
+
+void write_merge_state(Transaction& txn, const MergeState& s) {
+  json unmerged = json::array();
+  for (const UnmergedPath& p : s.unmerged) {
+    json conflicts = json::array();
+    for (const ConflictRecord& c : p.conflicts) {
+      json choice = nullptr;
+      if (c.choice) choice = *c.choice == core::merge::Side::Theirs ? "theirs" : "ours";
+      conflicts.push_back({{"number", c.number},
+                           {"base_faces", c.base_faces},
+                           {"ours_faces", c.ours_faces},
+                           {"theirs_faces", c.theirs_faces},
+                           {"box_min", c.box_min},
+                           {"box_max", c.box_max},
+                           {"choice", choice}});
+    }
+    unmerged.push_back({{"path", p.path},
+                        {"kind", kind_name(p.kind)},
+                        {"base", entry_json(p.base)},
+                        {"ours", entry_json(p.ours)},
+                        {"theirs", entry_json(p.theirs)},
+                        {"theirs_file", p.theirs_file},
+                        {"conflicts", conflicts}});
+  }
+  json j = {{"base", s.base ? json(s.base->hex()) : json(nullptr)},
+            {"label", s.label},
+            {"message", s.message},
+            {"touched", s.touched},
+            {"unmerged", unmerged}};
+  txn.put(Table::State, kMergeHead, s.theirs.hex());
+  txn.put(Table::State, kOrigHead, s.orig_head.hex());
+  txn.put(Table::State, kMergeState, j.dump());
+}
+
+void clear_merge_state(Transaction& txn) {
+  txn.erase(Table::State, kMergeHead);
+  txn.erase(Table::State, kMergeState);
+  // ORIG_HEAD stays, as git keeps it, until the next operation that sets it.
+}
+
+void refuse_during_merge(Transaction& txn, const std::string& what) {
+  if (merge_in_progress(txn))
+    throw Error(ErrorCode::Refused, "cannot " + what + " while a merge is in progress.\n"
+                                    "hint: settle the conflicts ('mvcs status' lists them), then 'mvcs merge --continue'\n"
+                                    "hint: commits the merge; 'mvcs merge --abort' undoes it");
+}
+
+std::vector<std::string> settle_unmerged(Transaction& txn, const std::filesystem::path& work_tree,
+                                         const std::set<std::string>& paths) {
+  auto state = read_merge_state(txn);
+  std::vector<std::string> settled;
+  if (!state) return settled;
+  std::vector<UnmergedPath> left;
+  for (UnmergedPath& u : state->unmerged) {
+    if (!paths.count(u.path)) {
+      left.push_back(std::move(u));
+      continue;
+    }
+    settled.push_back(u.path);
+    std::error_code ec;
+    if (!u.theirs_file.empty() && std::filesystem::exists(std::filesystem::symlink_status(work_tree / u.theirs_file, ec)))
+      remove_work_file(work_tree, u.theirs_file);
+  }
+  if (settled.empty()) return settled;
+  state->unmerged = std::move(left);
+  write_merge_state(txn, *state);
+  return settled;
+}
+
+std::set<std::string> theirs_files(Transaction& txn) {
+  std::set<std::string> out;
+  if (auto state = read_merge_state(txn))
+    for (const auto& u : state->unmerged)
+      if (!u.theirs_file.empty()) out.insert(u.theirs_file);
+  return out;
+}
+
+}  // namespace mvcs::vcs

@@ -1,0 +1,77 @@
+// A merge in progress: what `mvcs merge` leaves when it stops on conflicts, until
+// `merge --continue` commits it or `merge --abort` undoes it.
+//
+// Kept in the store's State table, so it moves in the same transaction as the index and
+// refs: MERGE_HEAD (the commit being merged), ORIG_HEAD (HEAD before the merge; both are
+// object ids and so roots for gc and fsck) and MERGE_STATE (this record, as JSON).
+// The entries a record names belong to the merge base, ORIG_HEAD and MERGE_HEAD, which
+// those roots keep reachable.
+#pragma once
+
+#include <array>
+#include <filesystem>
+#include <set>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "core/merge/MeshMerge.h"
+#include "objects/ObjectId.h"
+#include "vcs/store/Backend.h"
+#include "vcs/store/FlatTree.h"
+
+namespace mvcs::vcs {
+
+// One region conflict of a mesh, as core::merge reported it, and the user's choice.
+struct ConflictRecord {
+  uint32_t number = 0;  // 1-based, per path
+  size_t base_faces = 0, ours_faces = 0, theirs_faces = 0;
+  std::array<double, 3> box_min{}, box_max{};
+  std::optional<core::merge::Side> choice;  // set by `mvcs resolve`
+};
+
+struct UnmergedPath {
+  enum class Kind {
+    Mesh,           // region conflicts; the work file has every other change applied
+    Content,        // both changed a blob (or both added a file) differently: whole file
+    DeletedByThem,  // ours changed it, theirs deleted it
+    DeletedByUs,    // theirs changed it, ours deleted it
+  };
+  std::string path;  // where the result goes (ours' name after a rename)
+  Kind kind = Kind::Mesh;
+  std::optional<FileEntry> base, ours, theirs;  // the three versions (any may be absent)
+  std::vector<ConflictRecord> conflicts;        // Mesh only, by number
+  std::string theirs_file;                      // "PATH.theirs" when merge wrote one
+};
+
+struct MergeState {
+  objects::ObjectId theirs;      // MERGE_HEAD
+  objects::ObjectId orig_head;   // ORIG_HEAD
+  std::optional<objects::ObjectId> base;
+  std::string label;             // what was merged, e.g. "branch 'feature'"
+  std::string message;           // the merge commit's message
+  std::vector<UnmergedPath> unmerged;  // by path
+  std::vector<std::string> touched;    // paths whose work file the merge wrote or removed
+};
+
+std::string kind_name(UnmergedPath::Kind kind);  // "mesh", "content", "deleted by them", ...
+
+bool merge_in_progress(Transaction& txn);
+// nullopt when no merge is in progress. Raises objects::CorruptObject for a damaged record.
+std::optional<MergeState> read_merge_state(Transaction& txn);
+void write_merge_state(Transaction& txn, const MergeState& state);
+void clear_merge_state(Transaction& txn);
+// Raises Error(Refused) naming `what` when a merge is in progress: operations that would
+// lose it (commit, switch, stash, revert, another merge) ask the user to finish it first.
+void refuse_during_merge(Transaction& txn, const std::string& what);
+
+// The user settled `paths` by staging them (`add`, `rm`): their unmerged records go and
+// the PATH.theirs files merge wrote for them are removed from `work_tree`. Returns the
+// paths that were unmerged. Does nothing when no merge is in progress.
+std::vector<std::string> settle_unmerged(Transaction& txn, const std::filesystem::path& work_tree,
+                                         const std::set<std::string>& paths);
+// The PATH.theirs files of the merge in progress (none when there is none): `add` of a
+// directory skips them, `status` lists them with their paths rather than as untracked.
+std::set<std::string> theirs_files(Transaction& txn);
+
+}  // namespace mvcs::vcs

@@ -1,0 +1,100 @@
+#include "vcs/store/MeshChain.h"
+
+#include <vector>
+
+#include "objects/CorruptObject.h"
+#include "objects/MeshDelta.h"
+#include "objects/MeshSnapshot.h"
+
+namespace mvcs::vcs {
+using objects::ObjectId;
+using objects::ObjectType;
+
+namespace {
+constexpr size_t kCacheSize = 3;
+uint64_t elements(const core::Mesh& m) { return m.face_count() + m.vertex_count(); }
+}  // namespace
+
+bool keyframe_due(uint64_t work, uint64_t elements, const RepositorySettings& settings) {
+  return work > uint64_t(settings.keyframe_factor) * elements && work > uint64_t(settings.keyframe_floor);
+}
+
+const MeshChain::Cached* MeshChain::cached(const ObjectId& id) const {
+  for (const auto& c : cache_)
+    if (c.id == id) return &c;
+  return nullptr;
+}
+
+void MeshChain::remember(Cached entry) {
+  for (auto it = cache_.begin(); it != cache_.end(); ++it)
+    if (it->id == entry.id) {
+      cache_.erase(it);
+      break;
+    }
+  cache_.push_front(std::move(entry));
+  if (cache_.size() > kCacheSize) cache_.pop_back();
+}
+
+std::optional<ObjectId> MeshChain::keyframe(const ObjectId& delta) const {
+  auto v = store_.transaction().get(Table::Keyframes, delta.raw());
+  if (!v || v->size() != ObjectId::kSize) return std::nullopt;
+  return ObjectId::from_raw(*v);
+}
+
+void MeshChain::write_keyframe(const ObjectId& delta, const core::Mesh& mesh) {
+  ObjectId snap = store_.put(ObjectType::MeshSnapshot, objects::encode_snapshot(mesh));
+  store_.transaction().put(Table::Keyframes, delta.raw(), snap.raw());
+}
+
+std::shared_ptr<const core::Mesh> MeshChain::load(const ObjectId& id) { return load_counting(id).mesh; }
+
+MeshChain::Cached MeshChain::load_counting(const ObjectId& id) {
+  if (const Cached* c = cached(id)) return *c;
+  // Walk back to a mesh we already have: cached, keyframed, or the empty mesh.
+  std::vector<std::pair<ObjectId, objects::MeshDelta>> chain;
+  std::shared_ptr<const core::Mesh> mesh;
+  uint64_t work = 0;
+  std::optional<ObjectId> cur = id;
+  while (cur) {
+    if (const Cached* c = cached(*cur)) {
+      mesh = c->mesh;
+      work = c->work;
+      break;
+    }
+    if (auto snap = keyframe(*cur)) {
+      mesh = std::make_shared<const core::Mesh>(
+          objects::decode_snapshot(store_.read(*snap, ObjectType::MeshSnapshot).bytes));
+      break;
+    }
+    objects::MeshDelta d = store_.delta(*cur);
+    std::optional<ObjectId> base = d.base;
+    chain.emplace_back(*cur, std::move(d));
+    if (chain.size() > (1u << 24)) throw objects::CorruptObject("mesh delta chain does not end");
+    cur = base;
+  }
+  for (auto it = chain.rbegin(); it != chain.rend(); ++it) {
+    mesh = std::make_shared<const core::Mesh>(objects::apply_delta(mesh.get(), it->second));
+    work += elements(*mesh);
+  }
+  Cached entry{id, mesh, work};
+  remember(entry);
+  return entry;
+}
+
+StoredMesh MeshChain::store(const core::Mesh& mesh, const ObjectId& content, const std::optional<ObjectId>& base) {
+  std::shared_ptr<const core::Mesh> parent;
+  uint64_t depth = 0, work = 0;
+  if (base) {
+    Cached c = load_counting(*base);
+    parent = c.mesh;
+    work = c.work;
+    depth = store_.delta_summary(*base).depth;
+  }
+  objects::MeshDelta d = objects::compute_delta(parent.get(), mesh, base, depth);
+  d.result = content;
+  ObjectId id = store_.put(ObjectType::MeshDelta, objects::encode_delta(d));
+  if (keyframe_due(work + elements(mesh), elements(mesh), settings_) && !keyframe(id)) write_keyframe(id, mesh);
+  return {id, content, d.faces_added, d.faces_deleted};
+}
+
+}  // namespace mvcs::vcs

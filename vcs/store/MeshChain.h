@@ -1,0 +1,68 @@
+// Meshes as chains of deltas, with keyframes (docs/format.md, "Keyframes").
+//
+// Every stored version of a mesh is a delta object against its base version. load()
+// rebuilds a version from the nearest keyframe (a snapshot cached for a delta id in the
+// Keyframes table) or from the chain's start, and keeps the last few meshes it built so
+// that walking a history in order applies each delta once. Applying a delta copies the
+// whole mesh, so a version gets a keyframe when its rebuild work would pass the budget of
+// keyframe_due(); keyframes are a cache that gc may rebuild, never the only copy of a
+// version.
+#pragma once
+
+#include <list>
+#include <memory>
+#include <optional>
+#include <utility>
+
+#include "core/Mesh.h"
+#include "objects/ObjectId.h"
+#include "vcs/store/ObjectStore.h"
+#include "vcs/repo/Repository.h"
+
+namespace mvcs::vcs {
+
+// Whether a version of `elements` faces + vertices, whose rebuild from the last keyframe
+// copies `work` elements, should get a keyframe.
+bool keyframe_due(uint64_t work, uint64_t elements, const RepositorySettings& settings);
+
+struct StoredMesh {
+  objects::ObjectId delta;    // the delta object
+  objects::ObjectId content;  // the mesh's content id
+  uint64_t faces_added = 0, faces_deleted = 0;
+};
+
+class MeshChain {
+ public:
+  MeshChain(ObjectStore& store, const RepositorySettings& settings) : store_(store), settings_(settings) {}
+
+  // The mesh a delta produces, shared with the chain's cache (valid as long as the
+  // caller holds it). Raises Error(MissingObject) or CorruptObject. (fsck checks content
+  // ids while rebuilding every chain, see ObjectGraph.)
+  std::shared_ptr<const core::Mesh> load(const objects::ObjectId& delta);
+
+  // Stores `mesh` (whose content id is `content`) as a delta against `base` (a delta id,
+  // or nullopt for a first version); writes a keyframe when keyframe_due() says so.
+  StoredMesh store(const core::Mesh& mesh, const objects::ObjectId& content,
+                   const std::optional<objects::ObjectId>& base);
+
+  // Snapshot id of a delta's keyframe, if one is cached.
+  std::optional<objects::ObjectId> keyframe(const objects::ObjectId& delta) const;
+  ObjectStore& store() const { return store_; }
+  void write_keyframe(const objects::ObjectId& delta, const core::Mesh& mesh);
+
+ private:
+  struct Cached {
+    objects::ObjectId id;
+    std::shared_ptr<const core::Mesh> mesh;
+    uint64_t work;  // elements copied to rebuild it from its last keyframe
+  };
+  const Cached* cached(const objects::ObjectId& id) const;
+  void remember(Cached entry);
+  Cached load_counting(const objects::ObjectId& id);
+
+  ObjectStore& store_;
+  const RepositorySettings& settings_;
+  std::list<Cached> cache_;  // most recent first
+};
+
+}  // namespace mvcs::vcs

@@ -1,0 +1,144 @@
+#include "vcs/store/ObjectGraph.h"
+
+#include <functional>
+
+#include "objects/ContentHash.h"
+#include "objects/CorruptObject.h"
+#include "objects/MeshDelta.h"
+#include "vcs/base/Error.h"
+#include "vcs/store/Index.h"
+#include "vcs/store/Refs.h"
+
+namespace mvcs::vcs {
+using objects::ObjectId;
+using objects::ObjectType;
+
+ObjectGraph walk_objects(const ObjectStore& store, bool verify, Progress* progress) {
+  ObjectGraph g;
+  Transaction& txn = store.transaction();
+  std::vector<std::pair<ObjectId, std::string>> stack;  // id, who referenced it
+  txn.scan(Table::Refs, "", [&](std::string_view name, std::string_view value) {
+    if (value.rfind("ref: ", 0) == 0) return true;
+    if (auto id = ObjectId::from_hex(value)) stack.emplace_back(*id, "ref " + std::string(name));
+    else g.problems.push_back("ref " + std::string(name) + ": not an object id: " + std::string(value));
+    return true;
+  });
+  txn.scan(Table::State, "", [&](std::string_view name, std::string_view value) {
+    if (auto id = ObjectId::from_hex(value)) stack.emplace_back(*id, "state " + std::string(name));
+    return true;
+  });
+  txn.scan(Table::Index, "", [&](std::string_view path, std::string_view value) {
+    try {
+      IndexEntry e = decode_index_entry(value);
+      stack.emplace_back(e.id, "index entry " + std::string(path));
+      if (e.kind == objects::EntryKind::Mesh) g.claimed_content.emplace(e.id, e.content);
+    } catch (const objects::CorruptObject& err) {
+      g.problems.push_back("index entry " + std::string(path) + ": " + err.what());
+    }
+    return true;
+  });
+
+  ProgressScope bar(progress, "Walking objects", 0);
+  while (!stack.empty()) {
+    auto [id, from] = stack.back();
+    stack.pop_back();
+    if (g.reachable.count(id)) continue;
+    std::optional<StoredObject> o;
+    try {
+      o = store.get(id);
+      if (!o) {
+        g.problems.push_back("missing object " + id.hex() + " (referenced by " + from + ")");
+        continue;
+      }
+      if (verify && objects::hash_object(o->type, o->bytes) != id) {
+        g.problems.push_back("object " + id.hex() + ": bytes do not match its id");
+        continue;
+      }
+      g.reachable.emplace(id, o->type);
+      bar.advance(g.reachable.size());
+      switch (o->type) {
+        case ObjectType::Commit: {
+          auto c = objects::decode_commit(o->bytes);
+          stack.emplace_back(c.tree, "commit " + id.short_hex());
+          for (const auto& p : c.parents) stack.emplace_back(p, "commit " + id.short_hex());
+          break;
+        }
+        case ObjectType::Tree:
+          for (const auto& e : objects::decode_tree(o->bytes).entries) {
+            stack.emplace_back(e.id, "tree " + id.short_hex() + " entry " + e.name);
+            if (e.kind == objects::EntryKind::Mesh) g.claimed_content.emplace(e.id, e.content);
+          }
+          break;
+        case ObjectType::Tag:
+          stack.emplace_back(objects::decode_tag(o->bytes).object, "tag " + id.short_hex());
+          break;
+        case ObjectType::MeshDelta: {
+          // fsck must decode the whole delta; reachability only needs its prefix.
+          if (verify) objects::decode_delta(o->bytes);
+          auto s = objects::read_delta_summary(o->bytes);
+          g.delta_base[id] = s.base;
+          g.delta_result[id] = s.result;
+          if (s.base) stack.emplace_back(*s.base, "delta " + id.short_hex());
+          break;
+        }
+        case ObjectType::Blob:
+        case ObjectType::MeshSnapshot:
+          break;
+      }
+    } catch (const std::exception& e) {
+      g.problems.push_back("object " + id.hex() + ": " + e.what());
+    }
+  }
+  // Keyframes of reachable deltas are kept with them.
+  txn.scan(Table::Keyframes, "", [&](std::string_view key, std::string_view value) {
+    if (key.size() != ObjectId::kSize || value.size() != ObjectId::kSize) {
+      g.problems.push_back("keyframe entry with a malformed key or value");
+      return true;
+    }
+    ObjectId delta = ObjectId::from_raw(key), snap = ObjectId::from_raw(value);
+    if (g.reachable.count(delta)) g.reachable.emplace(snap, ObjectType::MeshSnapshot);
+    return true;
+  });
+  return g;
+}
+
+void for_each_mesh_version(const ObjectStore& store, const ObjectGraph& g,
+                           const std::function<bool(const ObjectId&, const core::Mesh&)>& visit,
+                           std::vector<std::string>& problems, Progress* progress) {
+  std::map<ObjectId, std::vector<ObjectId>> children;
+  std::vector<ObjectId> roots;
+  for (const auto& [id, base] : g.delta_base) {
+    if (!base) roots.push_back(id);
+    else if (g.delta_base.count(*base)) children[*base].push_back(id);
+  }
+  ProgressScope bar(progress, "Rebuilding meshes", g.delta_base.size());
+  uint64_t done = 0;
+  // Depth-first with an explicit stack: a chain's mesh moves from version to version and
+  // is copied only where two versions share a base.
+  struct Frame {
+    ObjectId id;
+    std::shared_ptr<const core::Mesh> base;
+  };
+  std::vector<Frame> stack;
+  for (const auto& r : roots) stack.push_back({r, nullptr});
+  while (!stack.empty()) {
+    Frame f = std::move(stack.back());
+    stack.pop_back();
+    bar.advance(++done);
+    std::shared_ptr<core::Mesh> mesh;
+    try {
+      objects::MeshDelta d = store.delta(f.id);
+      mesh = std::make_shared<core::Mesh>(objects::apply_delta(f.base.get(), d));
+    } catch (const std::exception& e) {
+      problems.push_back("mesh delta " + f.id.hex() + ": " + e.what());
+      continue;
+    }
+    f.base.reset();
+    if (!visit(f.id, *mesh)) return;
+    auto it = children.find(f.id);
+    if (it == children.end()) continue;
+    for (const auto& c : it->second) stack.push_back({c, mesh});
+  }
+}
+
+}  // namespace mvcs::vcs

@@ -1,0 +1,130 @@
+#include "vcs/store/ObjectStore.h"
+
+#include <zstd.h>
+
+#include "objects/ContentHash.h"
+#include "objects/CorruptObject.h"
+#include "vcs/base/Error.h"
+
+namespace mvcs::vcs {
+using objects::CorruptObject;
+using objects::ObjectId;
+using objects::ObjectType;
+
+namespace {
+
+constexpr uint8_t kValueFormat = 1;
+// Refuse frames claiming more than this: a corrupt size must not size an allocation.
+constexpr unsigned long long kMaxObject = 1ull << 34;
+
+std::string compress(ObjectType type, std::string_view bytes, int level) {
+  std::string out(2 + ZSTD_compressBound(bytes.size()), '\0');
+  out[0] = char(kValueFormat);
+  out[1] = char(type);
+  size_t n = ZSTD_compress(out.data() + 2, out.size() - 2, bytes.data(), bytes.size(), level);
+  if (ZSTD_isError(n)) throw StorageError(std::string("zstd: ") + ZSTD_getErrorName(n));
+  out.resize(2 + n);
+  return out;
+}
+
+StoredObject decompress(const ObjectId& id, std::string_view value) {
+  if (value.size() < 2 || uint8_t(value[0]) != kValueFormat)
+    throw CorruptObject("object " + id.hex() + ": unknown storage format");
+  auto type = objects::type_from_byte(uint8_t(value[1]));
+  if (!type) throw CorruptObject("object " + id.hex() + ": unknown type");
+  std::string_view frame = value.substr(2);
+  unsigned long long size = ZSTD_getFrameContentSize(frame.data(), frame.size());
+  if (size == ZSTD_CONTENTSIZE_ERROR || size == ZSTD_CONTENTSIZE_UNKNOWN || size > kMaxObject)
+    throw CorruptObject("object " + id.hex() + ": bad compressed frame");
+  StoredObject o{*type, std::string(size, '\0')};
+  size_t n = ZSTD_decompress(o.bytes.data(), o.bytes.size(), frame.data(), frame.size());
+  if (ZSTD_isError(n) || n != size) throw CorruptObject("object " + id.hex() + ": does not decompress");
+  return o;
+}
+
+}  // namespace
+
+ObjectId ObjectStore::put(ObjectType type, std::string_view bytes) {
+  ObjectId id = objects::hash_object(type, bytes);
+  if (!has(id)) txn_.put(Table::Objects, id.raw(), compress(type, bytes, level_));
+  return id;
+}
+
+void ObjectStore::put_with_id(const ObjectId& id, ObjectType type, std::string_view bytes) {
+  txn_.put(Table::Objects, id.raw(), compress(type, bytes, level_));
+}
+
+std::optional<ObjectType> ObjectStore::type_of(const ObjectId& id) const {
+  auto v = txn_.get(Table::Objects, id.raw());
+  if (!v || v->size() < 2) return std::nullopt;
+  return objects::type_from_byte(uint8_t((*v)[1]));
+}
+
+std::optional<StoredObject> ObjectStore::get(const ObjectId& id) const {
+  auto v = txn_.get(Table::Objects, id.raw());
+  if (!v) return std::nullopt;
+  return decompress(id, *v);
+}
+
+StoredObject ObjectStore::read(const ObjectId& id, bool verify) const {
+  auto o = get(id);
+  if (!o) throw Error(ErrorCode::MissingObject, "missing object " + id.hex());
+  if (verify && objects::hash_object(o->type, o->bytes) != id)
+    throw CorruptObject("object " + id.hex() + ": bytes do not match its id");
+  return std::move(*o);
+}
+
+StoredObject ObjectStore::read(const ObjectId& id, ObjectType expected, bool verify) const {
+  StoredObject o = read(id, verify);
+  if (o.type != expected)
+    throw CorruptObject("object " + id.hex() + " is a " + std::string(type_name(o.type)) +
+                        ", expected a " + std::string(type_name(expected)));
+  return o;
+}
+
+size_t ObjectStore::stored_size(const ObjectId& id) const {
+  auto v = txn_.get(Table::Objects, id.raw());
+  return v ? v->size() : 0;
+}
+
+std::string ObjectStore::read_prefix(const ObjectId& id, size_t n) const {
+  auto v = txn_.get(Table::Objects, id.raw());
+  if (!v) throw Error(ErrorCode::MissingObject, "missing object " + id.hex());
+  if (v->size() < 2 || uint8_t((*v)[0]) != kValueFormat) throw CorruptObject("object " + id.hex() + ": unknown storage format");
+  std::string out(n, '\0');
+  ZSTD_DCtx* ctx = ZSTD_createDCtx();
+  ZSTD_inBuffer in{v->data() + 2, v->size() - 2, 0};
+  ZSTD_outBuffer o{out.data(), out.size(), 0};
+  // Stop as soon as the output buffer is full or the frame ends.
+  while (o.pos < o.size) {
+    size_t rc = ZSTD_decompressStream(ctx, &o, &in);
+    if (ZSTD_isError(rc)) {
+      ZSTD_freeDCtx(ctx);
+      throw CorruptObject("object " + id.hex() + ": does not decompress");
+    }
+    if (rc == 0 || (in.pos == in.size && o.pos < o.size)) break;
+  }
+  ZSTD_freeDCtx(ctx);
+  out.resize(o.pos);
+  return out;
+}
+
+objects::Commit ObjectStore::commit(const ObjectId& id) const {
+  return objects::decode_commit(read(id, ObjectType::Commit).bytes);
+}
+objects::Tree ObjectStore::tree(const ObjectId& id) const {
+  return objects::decode_tree(read(id, ObjectType::Tree).bytes);
+}
+objects::Tag ObjectStore::tag(const ObjectId& id) const {
+  return objects::decode_tag(read(id, ObjectType::Tag).bytes);
+}
+objects::MeshDelta ObjectStore::delta(const ObjectId& id) const {
+  return objects::decode_delta(read(id, ObjectType::MeshDelta).bytes);
+}
+objects::DeltaSummary ObjectStore::delta_summary(const ObjectId& id) const {
+  if (type_of(id) != ObjectType::MeshDelta) read(id, ObjectType::MeshDelta);  // raises the right error
+  // The prefix is at most 1 + 32 + 32 + 7 varints; no need to inflate a whole mesh.
+  return objects::read_delta_summary(read_prefix(id, 160));
+}
+
+}  // namespace mvcs::vcs

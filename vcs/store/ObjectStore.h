@@ -1,0 +1,61 @@
+// Content-addressed objects on a Transaction: hashing, deduplication, zstd compression.
+//
+// The stored value of an object is: format byte (1), type byte, zstd frame of the bytes.
+// put() of bytes already present writes nothing. Readers decompress and, where asked,
+// re-hash (fsck and received objects always do). The store is a view on one transaction
+// and lives no longer than it.
+#pragma once
+
+#include <optional>
+#include <string>
+#include <string_view>
+
+#include "objects/Commit.h"
+#include "objects/MeshDelta.h"
+#include "objects/ObjectId.h"
+#include "objects/ObjectType.h"
+#include "objects/Tag.h"
+#include "objects/Tree.h"
+#include "vcs/store/Backend.h"
+
+namespace mvcs::vcs {
+
+struct StoredObject {
+  objects::ObjectType type;
+  std::string bytes;
+};
+
+class ObjectStore {
+ public:
+  // zstd level for new objects: fast by default; gc recompresses at a high level.
+  explicit ObjectStore(Transaction& txn, int level = 3) : txn_(txn), level_(level) {}
+
+  objects::ObjectId put(objects::ObjectType type, std::string_view bytes);
+  // Stores with a known id (received objects, recompression). The caller vouches for it.
+  void put_with_id(const objects::ObjectId& id, objects::ObjectType type, std::string_view bytes);
+
+  bool has(const objects::ObjectId& id) const { return txn_.contains(Table::Objects, id.raw()); }
+  std::optional<objects::ObjectType> type_of(const objects::ObjectId& id) const;
+  std::optional<StoredObject> get(const objects::ObjectId& id) const;
+  // Throws Error(MissingObject) when absent, CorruptObject when undecodable or (with
+  // verify) when the bytes do not hash to `id`.
+  StoredObject read(const objects::ObjectId& id, bool verify = false) const;
+  StoredObject read(const objects::ObjectId& id, objects::ObjectType expected, bool verify = false) const;
+  size_t stored_size(const objects::ObjectId& id) const;  // bytes kept, 0 if absent
+  // The first `n` bytes of an object (fewer if it is shorter), decompressing no more.
+  std::string read_prefix(const objects::ObjectId& id, size_t n) const;
+
+  objects::Commit commit(const objects::ObjectId& id) const;
+  objects::Tree tree(const objects::ObjectId& id) const;
+  objects::Tag tag(const objects::ObjectId& id) const;
+  objects::MeshDelta delta(const objects::ObjectId& id) const;
+  objects::DeltaSummary delta_summary(const objects::ObjectId& id) const;
+
+  Transaction& transaction() const { return txn_; }
+
+ private:
+  Transaction& txn_;
+  int level_;
+};
+
+}  // namespace mvcs::vcs

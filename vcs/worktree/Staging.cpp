@@ -1,0 +1,59 @@
+#include "vcs/worktree/Staging.h"
+
+#include "vcs/base/Error.h"
+#include "vcs/worktree/WorkTree.h"
+
+namespace mvcs::vcs {
+using objects::EntryKind;
+
+namespace {
+// Timestamps coarser than this (some file systems keep seconds) could hide a change made
+// right after staging, so such files are always re-read.
+constexpr int64_t kRacyWindowNs = 2'000'000'000;
+}
+
+bool racy(const IndexEntry& e) { return e.stat.mtime_ns + kRacyWindowNs >= e.staged_ns; }
+
+WorkState compare_work_file(const std::filesystem::path& work_tree, const std::string& path,
+                            const IndexEntry& entry, std::optional<WorkFile>* loaded) {
+  FileStat st;
+  bool exec = false;
+  if (!stat_file(work_tree / path, st, exec)) return WorkState::Deleted;
+  if (st == entry.stat && exec == entry.executable && !racy(entry)) return WorkState::Unchanged;
+  if (entry.kind == EntryKind::Blob && st.size != entry.stat.size && entry.stat.size != 0)
+    return WorkState::Modified;
+  WorkFile f;
+  try {
+    f = read_work_file(work_tree, path);
+  } catch (const Error& e) {
+    if (e.code() == ErrorCode::BadInput) return WorkState::Modified;
+    throw;
+  }
+  bool same = f.kind == entry.kind && f.content == entry.content && f.executable == entry.executable;
+  if (loaded) *loaded = std::move(f);
+  return same ? WorkState::Unchanged : WorkState::Modified;
+}
+
+IndexEntry stage_file(ObjectStore& store, MeshChain& chain, const WorkFile& file,
+                      const std::optional<FileEntry>& head, const std::optional<IndexEntry>& current) {
+  IndexEntry e;
+  e.kind = file.kind;
+  e.executable = file.executable;
+  e.content = file.content;
+  e.stat = file.stat;
+  e.staged_ns = now_ns();
+  if (current && current->kind == file.kind && current->content == file.content) {
+    e.id = current->id;
+  } else if (head && head->kind == file.kind && head->content == file.content) {
+    e.id = head->id;
+  } else if (file.kind == EntryKind::Blob) {
+    e.id = store.put(objects::ObjectType::Blob, file.bytes);
+  } else {
+    std::optional<objects::ObjectId> base;
+    if (head && head->kind == EntryKind::Mesh) base = head->id;
+    e.id = chain.store(*file.mesh, file.content, base).delta;
+  }
+  return e;
+}
+
+}  // namespace mvcs::vcs

@@ -1,0 +1,36 @@
+// Between the work tree and the index: whether a work file still matches its entry, and
+// the entry (with its stored objects) for a file's current content.
+#pragma once
+
+#include <filesystem>
+#include <optional>
+#include <string>
+
+#include "vcs/store/FlatTree.h"
+#include "vcs/store/Index.h"
+#include "vcs/store/MeshChain.h"
+#include "vcs/store/ObjectStore.h"
+#include "vcs/worktree/WorkFile.h"
+
+namespace mvcs::vcs {
+
+enum class WorkState { Unchanged, Modified, Deleted };
+
+// Whether a staged entry's stat data can no longer vouch for the file: it was staged
+// within the timestamp granularity of the file's last modification.
+bool racy(const IndexEntry& entry);
+
+// Compares the work file at `path` with `entry`, trusting unchanged stat data unless the
+// file may have changed within the timestamp's granularity of staging (racy). When the
+// file had to be read, `*loaded` receives it. A mesh that no longer parses is Modified
+// (and `*loaded` stays empty): only staging it is an error.
+WorkState compare_work_file(const std::filesystem::path& work_tree, const std::string& path,
+                            const IndexEntry& entry, std::optional<WorkFile>* loaded = nullptr);
+
+// The index entry for `file`, storing its blob or mesh delta. A mesh is stored as a delta
+// against `head` (the path's entry in HEAD) when that is a mesh, and not stored again
+// when its content equals `head`'s or `current`'s.
+IndexEntry stage_file(ObjectStore& store, MeshChain& chain, const WorkFile& file,
+                      const std::optional<FileEntry>& head, const std::optional<IndexEntry>& current);
+
+}  // namespace mvcs::vcs

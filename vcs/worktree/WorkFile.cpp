@@ -1,0 +1,55 @@
+#include "vcs/worktree/WorkFile.h"
+
+#include "core/MeshFile.h"
+#include "objects/ContentHash.h"
+#include "objects/MeshSnapshot.h"
+#include "vcs/base/Error.h"
+#include "vcs/worktree/WorkTree.h"
+
+namespace mvcs::vcs {
+namespace fs = std::filesystem;
+
+bool is_mesh_path(const std::string& repo_path) { return core::format_from_path(repo_path).has_value(); }
+
+namespace {
+
+// An mtllib is resolved against the OBJ's directory; it must stay inside the work tree so
+// that no committed file makes a tool reach outside it.
+void check_material_libraries(const core::Mesh& m, const std::string& repo_path) {
+  fs::path dir = fs::path(repo_path).parent_path();
+  for (const std::string& lib : m.material_libraries) {
+    fs::path p(lib);
+    std::string norm = (dir / p).lexically_normal().generic_string();
+    if (p.is_absolute() || norm == ".." || norm.rfind("../", 0) == 0 || norm.rfind(".mvcs", 0) == 0)
+      throw Error(ErrorCode::BadInput, repo_path + ": mtllib '" + lib + "' points outside the work tree");
+  }
+}
+
+}  // namespace
+
+WorkFile read_work_file(const fs::path& work_tree, const std::string& repo_path) {
+  WorkFile f;
+  check_no_symlink_parents(work_tree, repo_path);
+  fs::path file = work_tree / repo_path;
+  if (!stat_file(file, f.stat, f.executable)) throw Error(ErrorCode::Io, repo_path + ": not a regular file");
+  f.bytes = read_file(file);
+  f.stat.size = f.bytes.size();
+  auto format = core::format_from_path(repo_path);
+  if (!format) {
+    f.content = objects::hash_object(objects::ObjectType::Blob, f.bytes);
+    return f;
+  }
+  f.kind = objects::EntryKind::Mesh;
+  try {
+    f.mesh = core::read_mesh(f.bytes, *format, repo_path);
+  } catch (const core::ParseError& e) {
+    throw Error(ErrorCode::BadInput, e.what());
+  }
+  check_material_libraries(*f.mesh, repo_path);
+  f.content = objects::mesh_content_id(*f.mesh);
+  return f;
+}
+
+std::string mesh_file_bytes(const core::Mesh& mesh) { return core::write_mesh(mesh); }
+
+}  // namespace mvcs::vcs

@@ -1,0 +1,161 @@
+#include "vcs/worktree/WorkTree.h"
+
+#include <fcntl.h>
+#include <sys/stat.h>
+#include <unistd.h>
+
+#include <chrono>
+#include <algorithm>
+#include <cstring>
+#include <random>
+
+#include "objects/Tree.h"
+#include "vcs/base/Error.h"
+
+namespace mvcs::vcs {
+namespace fs = std::filesystem;
+
+bool valid_repo_path(std::string_view path) {
+  if (path.empty()) return false;
+  size_t start = 0;
+  for (;;) {
+    size_t end = path.find('/', start);
+    if (!objects::valid_entry_name(path.substr(start, end == path.npos ? path.npos : end - start))) return false;
+    if (end == path.npos) return true;
+    start = end + 1;
+  }
+}
+
+std::string to_repo_path(const fs::path& work_tree, const fs::path& cwd, const fs::path& user_path) {
+  fs::path abs = (user_path.is_absolute() ? user_path : cwd / user_path).lexically_normal();
+  fs::path root = work_tree.lexically_normal();
+  fs::path rel = abs.lexically_relative(root);
+  std::string s = rel.generic_string();
+  if (s == ".") return "";
+  while (!s.empty() && s.back() == '/') s.pop_back();
+  if (rel.empty() || s.rfind("..", 0) == 0)
+    throw Error(ErrorCode::BadPath, "'" + user_path.string() + "' is outside the repository at " + root.string());
+  if (s == ".mvcs" || s.rfind(".mvcs/", 0) == 0)
+    throw Error(ErrorCode::BadPath, "'" + user_path.string() + "' is inside the repository's .mvcs directory");
+  if (!valid_repo_path(s)) throw Error(ErrorCode::BadPath, "'" + user_path.string() + "' is not a valid path");
+  return s;
+}
+
+std::vector<std::string> list_work_files(const fs::path& work_tree, const std::string& under) {
+  std::vector<std::string> out;
+  if (!under.empty()) check_no_symlink_parents(work_tree, under + "/x");
+  fs::path start = under.empty() ? work_tree : work_tree / under;
+  std::error_code ec;
+  if (fs::is_regular_file(fs::symlink_status(start, ec))) return {under};
+  if (!fs::is_directory(fs::symlink_status(start, ec))) return out;
+  for (auto it = fs::recursive_directory_iterator(start, fs::directory_options::skip_permission_denied, ec);
+       it != fs::recursive_directory_iterator(); it.increment(ec)) {
+    if (ec) break;
+    const fs::path& p = it->path();
+    if (p.filename() == ".mvcs") {
+      it.disable_recursion_pending();
+      continue;
+    }
+    if (!it->is_regular_file(ec) || it->is_symlink(ec)) continue;
+    std::string rel = p.lexically_relative(work_tree).generic_string();
+    if (valid_repo_path(rel)) out.push_back(rel);
+  }
+  std::sort(out.begin(), out.end());
+  return out;
+}
+
+void check_no_symlink_parents(const fs::path& work_tree, const std::string& repo_path) {
+  fs::path p = work_tree;
+  fs::path rel(repo_path);
+  for (auto it = rel.begin(); it != rel.end(); ++it) {
+    if (std::next(it) == rel.end()) break;
+    p /= *it;
+    std::error_code ec;
+    if (fs::is_symlink(fs::symlink_status(p, ec)))
+      throw Error(ErrorCode::BadPath, "'" + repo_path + "' lies beyond a symbolic link (" +
+                                          p.lexically_relative(work_tree).generic_string() + ")");
+  }
+}
+
+std::string read_file(const fs::path& file) {
+  int fd = ::open(file.c_str(), O_RDONLY | O_CLOEXEC);
+  if (fd < 0) throw Error(ErrorCode::Io, file.string() + ": " + std::strerror(errno));
+  struct stat st;
+  if (fstat(fd, &st) != 0) {
+    ::close(fd);
+    throw Error(ErrorCode::Io, file.string() + ": " + std::strerror(errno));
+  }
+  std::string data(size_t(st.st_size), '\0');
+  size_t got = 0;
+  while (got < data.size()) {
+    ssize_t n = ::read(fd, data.data() + got, data.size() - got);
+    if (n < 0 && errno == EINTR) continue;
+    if (n <= 0) {
+      ::close(fd);
+      throw Error(ErrorCode::Io, file.string() + ": read failed");
+    }
+    got += size_t(n);
+  }
+  ::close(fd);
+  return data;
+}
+
+bool stat_file(const fs::path& file, FileStat& out, bool& executable) {
+  struct stat st;
+  if (lstat(file.c_str(), &st) != 0 || !S_ISREG(st.st_mode)) return false;
+  out.size = uint64_t(st.st_size);
+  out.mtime_ns = int64_t(st.st_mtim.tv_sec) * 1000000000 + st.st_mtim.tv_nsec;
+  out.inode = uint64_t(st.st_ino);
+  executable = (st.st_mode & S_IXUSR) != 0;
+  return true;
+}
+
+void write_file_atomic(const fs::path& file, std::string_view bytes, bool executable) {
+  std::error_code ec;
+  if (file.has_parent_path()) fs::create_directories(file.parent_path(), ec);
+  std::random_device rd;
+  fs::path tmp = file;
+  tmp += ".mvcs-tmp-" + std::to_string(rd());
+  int fd = ::open(tmp.c_str(), O_WRONLY | O_CREAT | O_EXCL | O_CLOEXEC, executable ? 0777 : 0666);
+  if (fd < 0) throw Error(ErrorCode::Io, tmp.string() + ": " + std::strerror(errno));
+  size_t done = 0;
+  while (done < bytes.size()) {
+    ssize_t n = ::write(fd, bytes.data() + done, bytes.size() - done);
+    if (n < 0 && errno == EINTR) continue;
+    if (n <= 0) {
+      int e = errno;
+      ::close(fd);
+      ::unlink(tmp.c_str());
+      throw Error(ErrorCode::Io, file.string() + ": " + std::strerror(e));
+    }
+    done += size_t(n);
+  }
+  if (::fsync(fd) != 0 || ::close(fd) != 0) {
+    ::unlink(tmp.c_str());
+    throw Error(ErrorCode::Io, file.string() + ": " + std::strerror(errno));
+  }
+  if (::rename(tmp.c_str(), file.c_str()) != 0) {
+    int e = errno;
+    ::unlink(tmp.c_str());
+    throw Error(ErrorCode::Io, file.string() + ": " + std::strerror(e));
+  }
+}
+
+void remove_work_file(const fs::path& work_tree, const std::string& repo_path) {
+  check_no_symlink_parents(work_tree, repo_path);
+  std::error_code ec;
+  fs::path p = work_tree / repo_path;
+  fs::remove(p, ec);
+  for (p = p.parent_path(); p != work_tree && p.lexically_relative(work_tree).generic_string() != ".";
+       p = p.parent_path()) {
+    if (!fs::is_empty(p, ec) || ec) break;
+    fs::remove(p, ec);
+  }
+}
+
+int64_t now_ns() {
+  return std::chrono::duration_cast<std::chrono::nanoseconds>(
+             std::chrono::system_clock::now().time_since_epoch()).count();
+}
+
+}  // namespace mvcs::vcs

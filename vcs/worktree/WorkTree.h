@@ -1,0 +1,41 @@
+// The work tree on disk: safe path handling, listing, reading and atomic writing.
+//
+// Repository paths ("repo paths") are relative, '/'-separated, and each component is a
+// valid tree entry name (objects::valid_entry_name): no "..", no absolute paths, nothing
+// inside .mvcs. Every write goes to a temporary file in the target's directory and is
+// renamed into place, so a reader or a crash sees the old file or the new one, never half.
+#pragma once
+
+#include <filesystem>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "vcs/store/Index.h"
+
+namespace mvcs::vcs {
+
+bool valid_repo_path(std::string_view path);
+
+// `user_path` (relative to `cwd`, or absolute) as a repo path of `work_tree`; "" for the
+// work tree itself. Raises Error(BadPath) when it lies outside or inside .mvcs.
+std::string to_repo_path(const std::filesystem::path& work_tree, const std::filesystem::path& cwd,
+                         const std::filesystem::path& user_path);
+
+// Every regular file below `work_tree` (or below `under`, a repo path), as sorted repo
+// paths, skipping .mvcs. Symbolic links are not followed.
+std::vector<std::string> list_work_files(const std::filesystem::path& work_tree, const std::string& under = "");
+
+// Raises Error(BadPath) when a directory on the way to `repo_path` is a symbolic link,
+// through which a write or delete could leave the work tree.
+void check_no_symlink_parents(const std::filesystem::path& work_tree, const std::string& repo_path);
+
+std::string read_file(const std::filesystem::path& file);  // Error(Io) on failure
+bool stat_file(const std::filesystem::path& file, FileStat& out, bool& executable);
+void write_file_atomic(const std::filesystem::path& file, std::string_view bytes, bool executable);
+// Removes a work file and then any directories it leaves empty, up to `work_tree`.
+void remove_work_file(const std::filesystem::path& work_tree, const std::string& repo_path);
+
+int64_t now_ns();
+
+}  // namespace mvcs::vcs
