@@ -19,34 +19,97 @@ pkg_check_modules(NANOFLANN REQUIRED IMPORTED_TARGET nanoflann)
 pkg_check_modules(EIGEN REQUIRED IMPORTED_TARGET eigen3)
 find_package(CLI11 REQUIRED)
 find_package(PNG REQUIRED)
-find_package(GTest REQUIRED)
-
 find_package(Threads REQUIRED)
+find_package(nlohmann_json 3 REQUIRED)
 
-# Sources are globbed per folder: one folder, one namespace, one library. The
-# algorithm cores live in subfolders of core/ (core/matching, core/depgraph,
-# core/render), each its own namespace, all in mvcs_core.
-file(GLOB_RECURSE MVCS_CORE_SOURCES CONFIGURE_DEPENDS core/*.cpp)
-add_library(mvcs_core STATIC ${MVCS_CORE_SOURCES})
-target_include_directories(mvcs_core PUBLIC ${CMAKE_SOURCE_DIR})
-target_link_libraries(mvcs_core PUBLIC PkgConfig::NANOFLANN PkgConfig::EIGEN PkgConfig::OSMESA PNG::PNG Threads::Threads)
+# ---------------------------------------------------------------------------------
+# Layers. Each folder below is one static library, and it sees only the headers of the
+# folders it may include: its compiler gets an include view (a directory of symbolic
+# links in the build tree) holding exactly those folders' headers, not the source root.
+# An include that goes up a layer is "No such file or directory" at compile time, and a
+# call that goes up is an undefined symbol at link time, since a library links only the
+# layers below it. docs/architecture.md draws the layers.
+#
+# Namespaces: core/ and each of its subfolders is a namespace (mvcs::core,
+# mvcs::core::matching, ...); objects/ is mvcs::objects; commands/ is mvcs::commands.
+# The vcs/ layer folders share one namespace, mvcs::vcs: a layer is a dependency
+# boundary the build enforces, not a naming scope, so a function keeps its name if it
+# moves between layers.
+# ---------------------------------------------------------------------------------
 
-file(GLOB MVCS_OBJECTS_SOURCES CONFIGURE_DEPENDS objects/*.cpp)
-add_library(mvcs_objects STATIC ${MVCS_OBJECTS_SOURCES})
-target_link_libraries(mvcs_objects PUBLIC mvcs_core PkgConfig::CRYPTOPP PkgConfig::ZSTD PkgConfig::XXHASH)
+# mvcs_layer(NAME DIRS folder... MAY_INCLUDE folder... LINKS target...)
+# Builds NAME from the .cpp files of DIRS; its sources may include the headers of DIRS
+# and of MAY_INCLUDE (each folder's own files, not its subfolders).
+function(mvcs_layer name)
+  cmake_parse_arguments(L "" "" "DIRS;MAY_INCLUDE;LINKS" ${ARGN})
+  set(sources "")
+  foreach(dir ${L_DIRS})
+    file(GLOB dir_sources CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/${dir}/*.cpp)
+    list(APPEND sources ${dir_sources})
+  endforeach()
+  add_library(${name} STATIC ${sources})
+  set(view ${CMAKE_BINARY_DIR}/include-views/${name})
+  file(REMOVE_RECURSE ${view})
+  foreach(dir ${L_DIRS} ${L_MAY_INCLUDE})
+    file(GLOB headers LIST_DIRECTORIES false CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/${dir}/*.h)
+    file(MAKE_DIRECTORY ${view}/${dir})
+    foreach(h ${headers})
+      get_filename_component(base ${h} NAME)
+      file(CREATE_LINK ${h} ${view}/${dir}/${base} SYMBOLIC)
+    endforeach()
+  endforeach()
+  target_include_directories(${name} PRIVATE ${view})
+  target_link_libraries(${name} PUBLIC ${L_LINKS})
+endfunction()
 
-file(GLOB_RECURSE MVCS_VCS_SOURCES CONFIGURE_DEPENDS vcs/*.cpp)
-add_library(mvcs_vcs STATIC ${MVCS_VCS_SOURCES})
-target_link_libraries(mvcs_vcs PUBLIC mvcs_objects PkgConfig::LMDB)
+set(CORE_DIRS core core/geometry core/spatial core/distance core/matching core/merge core/depgraph core/meshflow)
 
+# Mesh I/O, geometry and the algorithm cores: pure functions over plain data.
+mvcs_layer(mvcs_core DIRS ${CORE_DIRS}
+  LINKS PkgConfig::NANOFLANN PkgConfig::EIGEN Threads::Threads)
+# Offscreen pictures (OSMesa, libpng): only what draws links it.
+mvcs_layer(mvcs_render DIRS core/render MAY_INCLUDE ${CORE_DIRS}
+  LINKS mvcs_core PkgConfig::OSMESA PNG::PNG)
+# Object kinds, encodings and hashes.
+mvcs_layer(mvcs_objects DIRS objects MAY_INCLUDE ${CORE_DIRS}
+  LINKS mvcs_core PkgConfig::CRYPTOPP PkgConfig::ZSTD PkgConfig::XXHASH)
+
+set(VCS_BELOW ${CORE_DIRS} objects)
+mvcs_layer(mvcs_vcs_base DIRS vcs/base MAY_INCLUDE ${VCS_BELOW}
+  LINKS mvcs_objects)
+mvcs_layer(mvcs_vcs_store DIRS vcs/store MAY_INCLUDE ${VCS_BELOW} vcs/base
+  LINKS mvcs_vcs_base PkgConfig::LMDB nlohmann_json::nlohmann_json)
+mvcs_layer(mvcs_vcs_repo DIRS vcs/repo MAY_INCLUDE ${VCS_BELOW} vcs/base vcs/store
+  LINKS mvcs_vcs_store)
+mvcs_layer(mvcs_vcs_worktree DIRS vcs/worktree MAY_INCLUDE ${VCS_BELOW} vcs/base vcs/store vcs/repo
+  LINKS mvcs_vcs_repo)
+mvcs_layer(mvcs_vcs_history DIRS vcs/history
+  MAY_INCLUDE ${VCS_BELOW} vcs/base vcs/store vcs/repo vcs/worktree
+  LINKS mvcs_vcs_worktree)
+mvcs_layer(mvcs_vcs_ops DIRS vcs/ops
+  MAY_INCLUDE ${VCS_BELOW} vcs/base vcs/store vcs/repo vcs/worktree vcs/history
+  LINKS mvcs_vcs_history nlohmann_json::nlohmann_json)
+mvcs_layer(mvcs_vcs_remote DIRS vcs/remote
+  MAY_INCLUDE ${VCS_BELOW} vcs/base vcs/store vcs/repo vcs/worktree vcs/history vcs/ops
+  LINKS mvcs_vcs_ops)
+# The composed pictures of the history and merge layers (blame, merge, summary sheets).
+mvcs_layer(mvcs_vcs_pictures DIRS vcs/pictures
+  MAY_INCLUDE ${VCS_BELOW} core/render vcs/base vcs/store vcs/repo vcs/worktree vcs/history vcs/ops
+  LINKS mvcs_vcs_ops mvcs_render)
+
+# The command-line tool: one file per command, on top of every layer.
 file(GLOB MVCS_COMMAND_SOURCES CONFIGURE_DEPENDS commands/*.cpp)
 add_executable(mvcs ${MVCS_COMMAND_SOURCES})
-target_link_libraries(mvcs PRIVATE mvcs_vcs CLI11::CLI11)
+target_include_directories(mvcs PRIVATE ${CMAKE_SOURCE_DIR})
+target_link_libraries(mvcs PRIVATE mvcs_vcs_remote mvcs_vcs_pictures CLI11::CLI11)
+set(MVCS_ALL_LAYERS mvcs_vcs_remote mvcs_vcs_pictures)
 
 enable_testing()
+find_package(GTest REQUIRED)
 file(GLOB_RECURSE MVCS_TEST_SOURCES CONFIGURE_DEPENDS tests/*.cpp)
 add_executable(mvcs_tests ${MVCS_TEST_SOURCES})
-target_link_libraries(mvcs_tests PRIVATE mvcs_vcs GTest::gtest GTest::gtest_main)
+target_include_directories(mvcs_tests PRIVATE ${CMAKE_SOURCE_DIR})
+target_link_libraries(mvcs_tests PRIVATE ${MVCS_ALL_LAYERS} GTest::gtest GTest::gtest_main)
 target_compile_definitions(mvcs_tests PRIVATE
   MVCS_SHARED_DIR="${CMAKE_SOURCE_DIR}/../shared"
   MVCS_BINARY="$<TARGET_FILE:mvcs>"
@@ -59,10 +122,7 @@ file(GLOB MVCS_BENCH_SOURCES CONFIGURE_DEPENDS bench/*.cpp)
 foreach(src ${MVCS_BENCH_SOURCES})
   get_filename_component(name ${src} NAME_WE)
   add_executable(${name} ${src})
-  target_link_libraries(${name} PRIVATE mvcs_vcs)
+  target_include_directories(${name} PRIVATE ${CMAKE_SOURCE_DIR})
+  target_link_libraries(${name} PRIVATE ${MVCS_ALL_LAYERS})
   target_compile_definitions(${name} PRIVATE MVCS_SHARED_DIR="${CMAKE_SOURCE_DIR}/../shared")
 endforeach()
-
-# Issue 6: steps.jsonl (import-sequence) is read with nlohmann/json (docs/dependencies.md).
-find_package(nlohmann_json 3 REQUIRED)
-target_link_libraries(mvcs_vcs PUBLIC nlohmann_json::nlohmann_json)

@@ -142,7 +142,7 @@ int main(int argc, char** argv) {
   for (double g : growth) mean += g;
   mean /= double(growth.size());
   std::printf("mean %.0f B per edit (keyframe snapshots included; a keyframe when rebuilding would copy %d meshes)\n",
-              mean, vcs::RepositorySettings{}.keyframe_factor);
+              mean, vcs::StoreSettings{}.keyframe_factor);
 
   // For information: what gc makes of it (recompression at zstd-19, keyframes by rebuild work).
   Stored pre_gc = measure(dir);

@@ -7,28 +7,12 @@
 #include "commands/MergeReport.h"
 #include "core/MeshFile.h"
 #include "core/merge/MeshMerge.h"
+#include "vcs/base/AtomicFile.h"
 
 namespace mvcs::commands {
 namespace {
 
 namespace fs = std::filesystem;
-
-// Writes beside the target and renames, so a failed write leaves OUT as it was.
-void write_file_atomically(const fs::path& path, const std::string& bytes) {
-  fs::path tmp = path;
-  tmp += ".mvcs-merge-tmp";
-  {
-    std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
-    out.write(bytes.data(), std::streamsize(bytes.size()));
-    out.close();
-    if (!out) {
-      std::error_code ec;
-      fs::remove(tmp, ec);
-      throw std::runtime_error("cannot write " + path.string());
-    }
-  }
-  fs::rename(tmp, path);
-}
 
 void print_text(const std::string& label, const core::merge::MergeResult& r, bool quiet) {
   for (const auto& c : r.conflicts)
@@ -118,7 +102,7 @@ int cmd_merge_file(Args& a) {
     } catch (const std::invalid_argument& e) {
       throw std::runtime_error(out_path + ": cannot write the merged mesh in this format: " + e.what());
     }
-    write_file_atomically(out_path, bytes);
+    vcs::write_file_atomic(out_path, bytes);
     if (json) print_json(out_path, r);
     else print_text(label, r, quiet);
     return r.clean() ? kOk : kNo;

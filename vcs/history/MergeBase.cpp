@@ -1,26 +1,13 @@
 #include "vcs/history/MergeBase.h"
 
+#include "vcs/history/CommitWalk.h"
+
 #include <set>
 #include <vector>
 
 namespace mvcs::vcs {
 using objects::ObjectId;
 
-namespace {
-
-std::set<ObjectId> ancestors(const ObjectStore& store, const ObjectId& from) {
-  std::set<ObjectId> seen{from};
-  std::vector<ObjectId> stack{from};
-  while (!stack.empty()) {
-    ObjectId id = stack.back();
-    stack.pop_back();
-    for (const auto& p : store.commit(id).parents)
-      if (seen.insert(p).second) stack.push_back(p);
-  }
-  return seen;
-}
-
-}  // namespace
 
 std::optional<ObjectId> merge_base(const ObjectStore& store, const ObjectId& a, const ObjectId& b) {
   std::set<ObjectId> of_a = ancestors(store, a);

@@ -6,6 +6,7 @@
 #include "vcs/store/FlatTree.h"
 #include "vcs/worktree/IgnoreRules.h"
 #include "vcs/store/MergeState.h"
+#include "vcs/worktree/MergeSideFiles.h"
 #include "vcs/worktree/PathSpec.h"
 #include "vcs/repo/RepoTransaction.h"
 #include "vcs/worktree/Staging.h"

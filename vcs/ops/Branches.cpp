@@ -6,30 +6,15 @@
 #include "vcs/base/Error.h"
 #include "vcs/repo/RepoTransaction.h"
 #include "vcs/repo/Revision.h"
+#include "vcs/history/CommitWalk.h"
 
 namespace mvcs::vcs {
 using objects::ObjectId;
 
-namespace {
-
-bool reachable(const ObjectStore& store, const ObjectId& ancestor, const ObjectId& from) {
-  std::vector<ObjectId> stack{from};
-  std::set<ObjectId> seen{from};
-  while (!stack.empty()) {
-    ObjectId id = stack.back();
-    stack.pop_back();
-    if (id == ancestor) return true;
-    for (const auto& p : store.commit(id).parents)
-      if (seen.insert(p).second) stack.push_back(p);
-  }
-  return false;
-}
-
-}  // namespace
 
 bool is_ancestor(Repository& repo, const ObjectId& ancestor, const ObjectId& descendant) {
   RepoTransaction t(repo, false);
-  return reachable(t.store, ancestor, descendant);
+  return reaches(t.store, descendant, ancestor);
 }
 
 std::vector<BranchInfo> list_branches(Repository& repo) {
@@ -67,7 +52,7 @@ ObjectId delete_branch(Repository& repo, const std::string& name, bool force) {
     throw Error(ErrorCode::Refused, "cannot delete branch '" + name + "': it is the current branch");
   if (!force) {
     auto head = t.refs.resolve(kHead);
-    if (!head || !reachable(t.store, *id, *head))
+    if (!head || !reaches(t.store, *head, *id))
       throw Error(ErrorCode::Refused, "the branch '" + name + "' is not fully merged; use -D to delete it anyway");
   }
   t.refs.remove(ref, id);

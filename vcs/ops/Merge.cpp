@@ -1,3 +1,4 @@
+#include "vcs/history/CommitWalk.h"
 #include "vcs/ops/Merge.h"
 
 #include <set>
@@ -8,8 +9,6 @@
 #include "vcs/store/FlatTree.h"
 #include "vcs/repo/Hooks.h"
 #include "vcs/history/MergeBase.h"
-#include "vcs/remote/ObjectPack.h"
-#include "vcs/remote/Remotes.h"
 #include "vcs/history/RenameDetection.h"
 #include "vcs/repo/RepoTransaction.h"
 #include "vcs/ops/Reset.h"
@@ -207,7 +206,7 @@ MergeResult merge(Repository& repo, const ObjectId& theirs, const std::string& l
     head = t.refs.resolve(kHead);
     if (auto b = t.refs.head_branch()) r.branch = b->substr(kBranchPrefix.size());
     r.old_head = head;
-    if (head && commit_reaches(t.store, *head, theirs)) {
+    if (head && reaches(t.store, *head, theirs)) {
       r.commit = head;
       return r;  // already up to date
     }

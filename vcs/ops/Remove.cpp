@@ -5,6 +5,7 @@
 #include "vcs/base/Error.h"
 #include "vcs/store/FlatTree.h"
 #include "vcs/store/MergeState.h"
+#include "vcs/worktree/MergeSideFiles.h"
 #include "vcs/worktree/PathSpec.h"
 #include "vcs/repo/RepoTransaction.h"
 #include "vcs/worktree/Staging.h"

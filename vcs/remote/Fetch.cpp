@@ -1,3 +1,4 @@
+#include "vcs/history/CommitWalk.h"
 #include "vcs/remote/Fetch.h"
 
 #include <set>
@@ -63,7 +64,7 @@ FetchResult fetch_over(Repository& repo, Channel& c, const FetchSpec& spec, Prog
     if (!tag && !repo.bare() && head_branch == local_ref)
       throw Error(ErrorCode::Refused, "refusing to fetch into the checked-out branch " + local_ref);
     RefChange ch{remote_ref, local_ref, old, id, false};
-    if (old && !commit_reaches(t.store, id, *old)) ch.forced = true;
+    if (old && !reaches(t.store, id, *old)) ch.forced = true;
     t.refs.update(local_ref, id, old);
     r.updated.push_back(ch);
   }

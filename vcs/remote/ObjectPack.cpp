@@ -296,21 +296,7 @@ ReceivedPack receive_pack(Channel& channel, const PackLimits& limits, Progress* 
   return pack;
 }
 
-bool commit_reaches(const ObjectStore& store, const ObjectId& descendant, const ObjectId& ancestor) {
-  IdSet seen;
-  std::deque<ObjectId> queue{descendant};
-  while (!queue.empty()) {
-    ObjectId id = queue.front();
-    queue.pop_front();
-    if (id == ancestor) return true;
-    if (!seen.insert(id).second) continue;
-    if (store.type_of(id) != ObjectType::Commit) continue;
-    for (const auto& p : store.commit(id).parents) queue.push_back(p);
-  }
-  return false;
-}
-
-StoredPack check_and_store_pack(RepoTransaction& t, const RepositorySettings& settings, const ReceivedPack& pack,
+StoredPack check_and_store_pack(RepoTransaction& t, const StoreSettings& settings, const ReceivedPack& pack,
                                 const std::vector<ObjectId>& tips, Progress* progress) {
   auto reject = [](const std::string& why) { return Error(ErrorCode::Refused, "transfer rejected: " + why); };
   StoredPack r;

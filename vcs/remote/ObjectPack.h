@@ -73,10 +73,8 @@ ReceivedPack receive_pack(Channel& channel, const PackLimits& limits, Progress* 
 struct StoredPack {
   size_t new_objects = 0, keyframes = 0;
 };
-StoredPack check_and_store_pack(RepoTransaction& t, const RepositorySettings& settings, const ReceivedPack& pack,
+StoredPack check_and_store_pack(RepoTransaction& t, const StoreSettings& settings, const ReceivedPack& pack,
                                 const std::vector<objects::ObjectId>& tips, Progress* progress = nullptr);
 
-// Whether `ancestor` is `descendant` or one of its ancestors, over the commits in store.
-bool commit_reaches(const ObjectStore& store, const objects::ObjectId& descendant, const objects::ObjectId& ancestor);
 
 }  // namespace mvcs::vcs

@@ -1,3 +1,4 @@
+#include "vcs/history/CommitWalk.h"
 #include "vcs/remote/Push.h"
 
 #include <set>
@@ -44,7 +45,7 @@ PushResult push_over(Repository& repo, Channel& c, const std::vector<PushSpec>& 
     }
     bool branch = s.remote_ref.rfind(kBranchPrefix, 0) == 0;
     if (p.old_id) {
-      bool ff = branch && t.store.has(*p.old_id) && commit_reaches(t.store, *id, *p.old_id);
+      bool ff = branch && t.store.has(*p.old_id) && reaches(t.store, *id, *p.old_id);
       if (!ff) {
         if (!s.force) {
           if (!branch)

@@ -15,7 +15,6 @@
 
 namespace mvcs::vcs {
 
-inline constexpr std::string_view kRemotePrefix = "refs/remotes/";
 
 struct Remote {
   std::string name, url;

@@ -1,3 +1,4 @@
+#include "vcs/history/CommitWalk.h"
 #include "vcs/remote/Serve.h"
 
 #include "objects/CorruptObject.h"
@@ -74,7 +75,7 @@ void serve_push(Repository& repo, Channel& c, const ServeOptions& o, ServeResult
     if (current && !u.force) {
       if (!branch)
         throw Error(ErrorCode::Refused, "! [rejected] " + name + " (tag already exists; use --force to replace it)");
-      if (!commit_reaches(t.store, u.new_id, *current))
+      if (!reaches(t.store, u.new_id, *current))
         throw Error(ErrorCode::Refused, "! [rejected] " + name + " (non-fast-forward)");
     }
     t.refs.update(u.name, u.new_id, current);

@@ -4,7 +4,7 @@
 #include <sstream>
 
 #include "vcs/base/Error.h"
-#include "vcs/worktree/WorkTree.h"
+#include "vcs/base/AtomicFile.h"
 
 namespace mvcs::vcs {
 namespace {

@@ -13,21 +13,11 @@
 
 #include "vcs/store/Backend.h"
 #include "vcs/repo/Config.h"
+#include "vcs/store/StoreSettings.h"
 
 namespace mvcs::vcs {
 
 inline constexpr int kFormatVersion = 1;
-
-struct RepositorySettings {
-  // A version gets a keyframe when rebuilding it from the last one would copy more than
-  // keyframe_factor times its own elements (faces + vertices), and more than
-  // keyframe_floor elements in all: about one snapshot's decoding work, never less than a
-  // few milliseconds' (tiny meshes need no keyframes at all).
-  int keyframe_factor = 12;
-  int64_t keyframe_floor = int64_t(1) << 22;
-  int compression_level = 3;   // zstd level for new objects (gc uses gc_level)
-  int gc_level = 19;
-};
 
 class Repository {
  public:
@@ -50,7 +40,7 @@ class Repository {
   const std::filesystem::path& dir() const { return dir_; }
   bool bare() const { return bare_; }
   Config& config() { return config_; }
-  const RepositorySettings& settings() const { return settings_; }
+  const StoreSettings& settings() const { return settings_; }
   // Re-reads the settings from config() after it was changed in memory.
   void apply_config() { read_settings(); }
   Backend& backend() { return *backend_; }
@@ -64,7 +54,7 @@ class Repository {
   std::filesystem::path work_tree_, dir_;
   Config config_;
   std::unique_ptr<Backend> backend_;
-  RepositorySettings settings_;
+  StoreSettings settings_;
   bool bare_ = false;
 };
 

@@ -4,7 +4,6 @@
 
 #include "objects/CorruptObject.h"
 #include "vcs/base/Error.h"
-#include "vcs/worktree/WorkTree.h"
 
 namespace mvcs::vcs {
 using nlohmann::json;
@@ -149,26 +148,16 @@ void refuse_during_merge(Transaction& txn, const std::string& what) {
                                     "hint: commits the merge; 'mvcs merge --abort' undoes it");
 }
 
-std::vector<std::string> settle_unmerged(Transaction& txn, const std::filesystem::path& work_tree,
-                                         const std::set<std::string>& paths) {
+std::vector<UnmergedPath> drop_unmerged(Transaction& txn, const std::set<std::string>& paths) {
   auto state = read_merge_state(txn);
-  std::vector<std::string> settled;
-  if (!state) return settled;
+  std::vector<UnmergedPath> dropped;
+  if (!state) return dropped;
   std::vector<UnmergedPath> left;
-  for (UnmergedPath& u : state->unmerged) {
-    if (!paths.count(u.path)) {
-      left.push_back(std::move(u));
-      continue;
-    }
-    settled.push_back(u.path);
-    std::error_code ec;
-    if (!u.theirs_file.empty() && std::filesystem::exists(std::filesystem::symlink_status(work_tree / u.theirs_file, ec)))
-      remove_work_file(work_tree, u.theirs_file);
-  }
-  if (settled.empty()) return settled;
+  for (UnmergedPath& u : state->unmerged) (paths.count(u.path) ? dropped : left).push_back(std::move(u));
+  if (dropped.empty()) return dropped;
   state->unmerged = std::move(left);
   write_merge_state(txn, *state);
-  return settled;
+  return dropped;
 }
 
 std::set<std::string> theirs_files(Transaction& txn) {

@@ -65,11 +65,10 @@ void clear_merge_state(Transaction& txn);
 // lose it (commit, switch, stash, revert, another merge) ask the user to finish it first.
 void refuse_during_merge(Transaction& txn, const std::string& what);
 
-// The user settled `paths` by staging them (`add`, `rm`): their unmerged records go and
-// the PATH.theirs files merge wrote for them are removed from `work_tree`. Returns the
-// paths that were unmerged. Does nothing when no merge is in progress.
-std::vector<std::string> settle_unmerged(Transaction& txn, const std::filesystem::path& work_tree,
-                                         const std::set<std::string>& paths);
+// The user settled `paths`: their unmerged records go. Returns the records removed, so
+// the caller can remove the side files merge wrote for them (vcs/worktree/MergeSideFiles.h).
+// Does nothing when no merge is in progress.
+std::vector<UnmergedPath> drop_unmerged(Transaction& txn, const std::set<std::string>& paths);
 // The PATH.theirs files of the merge in progress (none when there is none): `add` of a
 // directory skips them, `status` lists them with their paths rather than as untracked.
 std::set<std::string> theirs_files(Transaction& txn);

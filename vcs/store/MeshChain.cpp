@@ -15,7 +15,7 @@ constexpr size_t kCacheSize = 3;
 uint64_t elements(const core::Mesh& m) { return m.face_count() + m.vertex_count(); }
 }  // namespace
 
-bool keyframe_due(uint64_t work, uint64_t elements, const RepositorySettings& settings) {
+bool keyframe_due(uint64_t work, uint64_t elements, const StoreSettings& settings) {
   return work > uint64_t(settings.keyframe_factor) * elements && work > uint64_t(settings.keyframe_floor);
 }
 

@@ -17,13 +17,13 @@
 #include "core/Mesh.h"
 #include "objects/ObjectId.h"
 #include "vcs/store/ObjectStore.h"
-#include "vcs/repo/Repository.h"
+#include "vcs/store/StoreSettings.h"
 
 namespace mvcs::vcs {
 
 // Whether a version of `elements` faces + vertices, whose rebuild from the last keyframe
 // copies `work` elements, should get a keyframe.
-bool keyframe_due(uint64_t work, uint64_t elements, const RepositorySettings& settings);
+bool keyframe_due(uint64_t work, uint64_t elements, const StoreSettings& settings);
 
 struct StoredMesh {
   objects::ObjectId delta;    // the delta object
@@ -33,7 +33,7 @@ struct StoredMesh {
 
 class MeshChain {
  public:
-  MeshChain(ObjectStore& store, const RepositorySettings& settings) : store_(store), settings_(settings) {}
+  MeshChain(ObjectStore& store, const StoreSettings& settings) : store_(store), settings_(settings) {}
 
   // The mesh a delta produces, shared with the chain's cache (valid as long as the
   // caller holds it). Raises Error(MissingObject) or CorruptObject. (fsck checks content
@@ -61,7 +61,7 @@ class MeshChain {
   Cached load_counting(const objects::ObjectId& id);
 
   ObjectStore& store_;
-  const RepositorySettings& settings_;
+  const StoreSettings& settings_;
   std::list<Cached> cache_;  // most recent first
 };
 

@@ -19,6 +19,7 @@ namespace mvcs::vcs {
 inline constexpr std::string_view kHead = "HEAD";
 inline constexpr std::string_view kBranchPrefix = "refs/heads/";
 inline constexpr std::string_view kTagPrefix = "refs/tags/";
+inline constexpr std::string_view kRemotePrefix = "refs/remotes/";  // refs/remotes/NAME/BRANCH
 
 // git check-ref-format's rules for one branch or tag name (without refs/heads/).
 bool valid_ref_name(std::string_view name);

@@ -7,7 +7,6 @@
 #include <chrono>
 #include <algorithm>
 #include <cstring>
-#include <random>
 
 #include "objects/Tree.h"
 #include "vcs/base/Error.h"
@@ -77,29 +76,6 @@ void check_no_symlink_parents(const fs::path& work_tree, const std::string& repo
   }
 }
 
-std::string read_file(const fs::path& file) {
-  int fd = ::open(file.c_str(), O_RDONLY | O_CLOEXEC);
-  if (fd < 0) throw Error(ErrorCode::Io, file.string() + ": " + std::strerror(errno));
-  struct stat st;
-  if (fstat(fd, &st) != 0) {
-    ::close(fd);
-    throw Error(ErrorCode::Io, file.string() + ": " + std::strerror(errno));
-  }
-  std::string data(size_t(st.st_size), '\0');
-  size_t got = 0;
-  while (got < data.size()) {
-    ssize_t n = ::read(fd, data.data() + got, data.size() - got);
-    if (n < 0 && errno == EINTR) continue;
-    if (n <= 0) {
-      ::close(fd);
-      throw Error(ErrorCode::Io, file.string() + ": read failed");
-    }
-    got += size_t(n);
-  }
-  ::close(fd);
-  return data;
-}
-
 bool stat_file(const fs::path& file, FileStat& out, bool& executable) {
   struct stat st;
   if (lstat(file.c_str(), &st) != 0 || !S_ISREG(st.st_mode)) return false;
@@ -108,37 +84,6 @@ bool stat_file(const fs::path& file, FileStat& out, bool& executable) {
   out.inode = uint64_t(st.st_ino);
   executable = (st.st_mode & S_IXUSR) != 0;
   return true;
-}
-
-void write_file_atomic(const fs::path& file, std::string_view bytes, bool executable) {
-  std::error_code ec;
-  if (file.has_parent_path()) fs::create_directories(file.parent_path(), ec);
-  std::random_device rd;
-  fs::path tmp = file;
-  tmp += ".mvcs-tmp-" + std::to_string(rd());
-  int fd = ::open(tmp.c_str(), O_WRONLY | O_CREAT | O_EXCL | O_CLOEXEC, executable ? 0777 : 0666);
-  if (fd < 0) throw Error(ErrorCode::Io, tmp.string() + ": " + std::strerror(errno));
-  size_t done = 0;
-  while (done < bytes.size()) {
-    ssize_t n = ::write(fd, bytes.data() + done, bytes.size() - done);
-    if (n < 0 && errno == EINTR) continue;
-    if (n <= 0) {
-      int e = errno;
-      ::close(fd);
-      ::unlink(tmp.c_str());
-      throw Error(ErrorCode::Io, file.string() + ": " + std::strerror(e));
-    }
-    done += size_t(n);
-  }
-  if (::fsync(fd) != 0 || ::close(fd) != 0) {
-    ::unlink(tmp.c_str());
-    throw Error(ErrorCode::Io, file.string() + ": " + std::strerror(errno));
-  }
-  if (::rename(tmp.c_str(), file.c_str()) != 0) {
-    int e = errno;
-    ::unlink(tmp.c_str());
-    throw Error(ErrorCode::Io, file.string() + ": " + std::strerror(e));
-  }
 }
 
 void remove_work_file(const fs::path& work_tree, const std::string& repo_path) {

@@ -3,7 +3,7 @@
 // Repository paths ("repo paths") are relative, '/'-separated, and each component is a
 // valid tree entry name (objects::valid_entry_name): no "..", no absolute paths, nothing
 // inside .mvcs. Every write goes to a temporary file in the target's directory and is
-// renamed into place, so a reader or a crash sees the old file or the new one, never half.
+// renamed into place (vcs/base/AtomicFile.h).
 #pragma once
 
 #include <filesystem>
@@ -11,6 +11,7 @@
 #include <string_view>
 #include <vector>
 
+#include "vcs/base/AtomicFile.h"
 #include "vcs/store/Index.h"
 
 namespace mvcs::vcs {
@@ -30,9 +31,7 @@ std::vector<std::string> list_work_files(const std::filesystem::path& work_tree,
 // through which a write or delete could leave the work tree.
 void check_no_symlink_parents(const std::filesystem::path& work_tree, const std::string& repo_path);
 
-std::string read_file(const std::filesystem::path& file);  // Error(Io) on failure
 bool stat_file(const std::filesystem::path& file, FileStat& out, bool& executable);
-void write_file_atomic(const std::filesystem::path& file, std::string_view bytes, bool executable);
 // Removes a work file and then any directories it leaves empty, up to `work_tree`.
 void remove_work_file(const std::filesystem::path& work_tree, const std::string& repo_path);
 
