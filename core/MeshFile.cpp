@@ -10,6 +10,10 @@
 #include "core/PlyFormat.h"
 #include "core/StlFormat.h"
 #include "core/TextScanner.h"
+#include "core/layout/ObjLayout.h"
+#include "core/layout/OffLayout.h"
+#include "core/layout/PlyLayout.h"
+#include "core/layout/StlLayout.h"
 
 namespace mvcs::core {
 namespace {
@@ -84,6 +88,68 @@ std::string write_mesh(const Mesh& mesh) {
     case MeshFormat::Ply: return write_ply(mesh);
     case MeshFormat::Off: return write_off(mesh);
     case MeshFormat::Stl: return write_stl(mesh);
+  }
+  throw std::invalid_argument("unknown mesh format");
+}
+
+namespace {
+
+layout::FileLayout extract_with(std::string_view bytes, const Mesh& mesh, const std::vector<layout::NumberStyle>* s) {
+  switch (mesh.format) {
+    case MeshFormat::Obj: return layout::extract_obj_layout(bytes, mesh, s);
+    case MeshFormat::Ply: return layout::extract_ply_layout(bytes, mesh, s);
+    case MeshFormat::Off: return layout::extract_off_layout(bytes, mesh, s);
+    case MeshFormat::Stl: return layout::extract_stl_layout(bytes, mesh, s);
+  }
+  return {};
+}
+
+// Styles a writer may have used for one stream that the first rows did not show:
+// printf's %g and %e with MSVC's three exponent digits ("1e-008"), which only tiny or
+// huge values reveal.
+std::vector<layout::NumberStyle> alternatives(const layout::NumberStyle& s) {
+  using K = layout::NumberStyle::Kind;
+  if (s.kind == K::Shortest) return {{K::General, 6, 3}, {K::General, 6, 2}};
+  if (s.kind == K::Fixed) return {};
+  layout::NumberStyle t = s;
+  t.exponent_digits = s.exponent_digits == 3 ? 2 : 3;
+  return {t};
+}
+
+}  // namespace
+
+layout::FileLayout extract_layout(std::string_view bytes, const Mesh& mesh) {
+  layout::FileLayout l;
+  try {
+    l = extract_with(bytes, mesh, nullptr);
+    for (size_t i = 0; i < l.styles.size() && !l.exceptions.empty(); ++i) {
+      for (const layout::NumberStyle& s : alternatives(l.styles[i])) {
+        std::vector<layout::NumberStyle> styles = l.styles;
+        styles[i] = s;
+        layout::FileLayout alt = extract_with(bytes, mesh, &styles);
+        if (alt.exceptions.size() < l.exceptions.size()) l = std::move(alt);
+      }
+    }
+    if (write_mesh(mesh, l) == bytes) return l;
+    if (!l.empty() && write_mesh(mesh) == bytes) return {};
+  } catch (const std::invalid_argument&) {
+    // A mesh the writer refuses is still kept exactly, as the file's own bytes.
+  }
+  layout::FileLayout verbatim;
+  verbatim.verbatim = true;
+  verbatim.items.push_back({layout::Item::Kind::Literal, 0, 0});
+  verbatim.literals.emplace_back(bytes);
+  return verbatim;
+}
+
+std::string write_mesh(const Mesh& mesh, const layout::FileLayout& l) {
+  if (l.verbatim) return l.literals.empty() ? std::string() : l.literals.front();
+  if (l.empty()) return write_mesh(mesh);
+  switch (mesh.format) {
+    case MeshFormat::Obj: return layout::write_obj(mesh, l);
+    case MeshFormat::Ply: return layout::write_ply(mesh, l);
+    case MeshFormat::Off: return layout::write_off(mesh, l);
+    case MeshFormat::Stl: return layout::write_stl(mesh, l);
   }
   throw std::invalid_argument("unknown mesh format");
 }

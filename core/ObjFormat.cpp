@@ -3,6 +3,7 @@
 #include <stdexcept>
 #include <unordered_map>
 
+#include "core/ObjRecords.h"
 #include "core/OutputBuffer.h"
 #include "core/TextScanner.h"
 
@@ -292,18 +293,12 @@ class ObjReader {
     m_.polylines.push_back(std::move(pl));
   }
 
-  // The rest of a statement as one name: trimmed, up to an inline comment.
+  // The rest of a statement as one name (obj_statement_argument), its inline comment kept.
   std::string_view rest_as_name(const char* p, const char* e) {
-    while (p != e && is_blank(*p)) ++p;
-    for (const char* q = p; q != e; ++q) {
-      if (*q == '#' && (q == p || is_blank(q[-1]))) {
-        comment(q, e);
-        e = q;
-        break;
-      }
-    }
-    while (e != p && is_blank(e[-1])) --e;
-    return std::string_view(p, size_t(e - p));
+    std::string_view rest(p, size_t(e - p)), comment;
+    std::string_view name = obj_statement_argument(rest, &comment);
+    if (!comment.empty()) m_.comments.emplace_back(comment.substr(1));
+    return name;
   }
 
   void name_statement(NameState& state, std::vector<uint32_t>& per_face, const char* p, const char* e) {
@@ -402,7 +397,9 @@ class ObjReader {
 
 [[noreturn]] void unwritable(const std::string& what) { throw std::invalid_argument("cannot write as OBJ: " + what); }
 
-void check_writable(const Mesh& m) {
+}  // namespace
+
+void check_obj_writable(const Mesh& m) {
   const size_t nv = m.vertex_count(), nc = m.corner_count(), nf = m.face_count();
   if (m.positions.size() % 3 || m.normals.size() % 3) unwritable("positions or normals are not triples");
   if (!m.face_columns.empty()) unwritable("OBJ has no per-face columns ('" + m.face_columns[0].name + "')");
@@ -449,6 +446,8 @@ void check_writable(const Mesh& m) {
   }
 }
 
+namespace {
+
 // A name as the rest of a statement line. A trailing backslash would read back as a line
 // continuation, so it gets a blank after it (trailing blanks are trimmed on reading).
 void put_name_line(OutputBuffer& out, std::string_view key, std::string_view name) {
@@ -477,6 +476,20 @@ struct NameWriter {
 
 }  // namespace
 
+std::string_view obj_statement_argument(std::string_view rest, std::string_view* comment) {
+  size_t b = 0, e = rest.size();
+  while (b != e && is_blank(rest[b])) ++b;
+  for (size_t q = b; q != e; ++q) {
+    if (rest[q] == '#' && (q == b || is_blank(rest[q - 1]))) {
+      if (comment) *comment = rest.substr(q);
+      e = q;
+      break;
+    }
+  }
+  while (e != b && is_blank(rest[e - 1])) --e;
+  return rest.substr(b, e - b);
+}
+
 const char* obj_only_data(const Mesh& m) {
   if (!m.texcoords.empty()) return "texcoords";
   if (!m.normals.empty()) return "normals";
@@ -497,7 +510,7 @@ Mesh read_obj(std::string_view bytes, const std::string& name, const ReadOptions
 }
 
 std::string write_obj(const Mesh& m) {
-  check_writable(m);
+  check_obj_writable(m);
   const size_t nv = m.vertex_count(), nf = m.face_count();
   OutputBuffer out(m.positions.size() * 10 + m.corner_count() * 8 + m.texcoords.size() * 10 + m.normals.size() * 10 +
                    1024);
@@ -508,43 +521,14 @@ std::string write_obj(const Mesh& m) {
   }
   for (const std::string& lib : m.material_libraries) put_name_line(out, "mtllib", lib);
 
-  const double* pos = m.positions.data();
-  for (size_t v = 0; v < nv; ++v) {
-    out.put("v ");
-    out.put_double(pos[3 * v]);
-    out.put(' ');
-    out.put_double(pos[3 * v + 1]);
-    out.put(' ');
-    out.put_double(pos[3 * v + 2]);
-    for (const Column& c : m.vertex_columns) {
-      out.put(' ');
-      out.put_double(c.values[v]);
-    }
-    out.put('\n');
-  }
-  const size_t dim = m.texcoord_dim;
-  for (size_t t = 0; t < m.texcoord_count(); ++t) {
-    out.put("vt");
-    for (size_t k = 0; k < dim; ++k) {
-      out.put(' ');
-      out.put_double(m.texcoords[t * dim + k]);
-    }
-    out.put('\n');
-  }
-  for (size_t n = 0; n < m.normal_count(); ++n) {
-    out.put("vn ");
-    out.put_double(m.normals[3 * n]);
-    out.put(' ');
-    out.put_double(m.normals[3 * n + 1]);
-    out.put(' ');
-    out.put_double(m.normals[3 * n + 2]);
-    out.put('\n');
-  }
+  const ObjStyles styles;
+  for (size_t v = 0; v < nv; ++v) put_obj_vertex(out, m, v, styles);
+  for (size_t t = 0; t < m.texcoord_count(); ++t) put_obj_texcoord(out, m, t, styles);
+  for (size_t n = 0; n < m.normal_count(); ++n) put_obj_normal(out, m, n, styles);
 
   NameWriter object{"o"}, group{"g"}, material{"usemtl"};
   uint32_t smoothing = 0;
   bool smoothing_written = false;
-  const bool has_t = !m.corner_texcoords.empty(), has_n = !m.corner_normals.empty();
   auto state = [](const std::vector<uint32_t>& v, size_t f) { return v.empty() ? kNone : v[f]; };
   auto write_face = [&](size_t f) {
     object.update(out, m, state(m.face_objects, f));
@@ -557,37 +541,13 @@ std::string write_obj(const Mesh& m) {
       out.put_uint(smoothing);
       out.put('\n');
     }
-    out.put('f');
-    for (uint32_t c = m.face_offsets[f]; c < m.face_offsets[f + 1]; ++c) {
-      out.put(' ');
-      out.put_uint(uint64_t(m.corner_vertices[c]) + 1);
-      uint32_t t = has_t ? m.corner_texcoords[c] : kNone;
-      uint32_t n = has_n ? m.corner_normals[c] : kNone;
-      if (t != kNone) {
-        out.put('/');
-        out.put_uint(uint64_t(t) + 1);
-      }
-      if (n != kNone) {
-        out.put(t != kNone ? "/" : "//");
-        out.put_uint(uint64_t(n) + 1);
-      }
-    }
-    out.put('\n');
+    put_obj_face(out, m, f, styles);
   };
   auto write_polyline = [&](const Polyline& pl) {
     object.update(out, m, pl.object);
     group.update(out, m, pl.group);
     material.update(out, m, pl.material);
-    out.put('l');
-    for (size_t i = 0; i < pl.vertices.size(); ++i) {
-      out.put(' ');
-      out.put_uint(uint64_t(pl.vertices[i]) + 1);
-      if (!pl.texcoords.empty() && pl.texcoords[i] != kNone) {
-        out.put('/');
-        out.put_uint(uint64_t(pl.texcoords[i]) + 1);
-      }
-    }
-    out.put('\n');
+    put_obj_polyline(out, m, pl, styles);
   };
   // Which of o/g/usemtl an element has a name for. Once set, a state stays set while
   // reading, so elements are written in an order where these sets only grow: faces and

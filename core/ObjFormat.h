@@ -31,6 +31,13 @@ namespace mvcs::core {
 
 Mesh read_obj(std::string_view bytes, const std::string& name, const ReadOptions& options = {});
 std::string write_obj(const Mesh& mesh);
+// Throws what write_obj() throws for a mesh OBJ cannot hold.
+void check_obj_writable(const Mesh& mesh);
+
+// The argument of an o, g, usemtl or s statement: `rest` (what follows the keyword),
+// trimmed of blanks and cut at an inline comment ('#' at its start or after a blank),
+// which is returned in `comment` ('#' included) when asked for.
+std::string_view obj_statement_argument(std::string_view rest, std::string_view* comment = nullptr);
 
 // The name of the first member that only OBJ can store (texcoords, normals, corner
 // attributes, o/g/usemtl/s state, polylines, mtllib) if it holds data, else nullptr:

@@ -181,7 +181,38 @@ Mesh read_off(std::string_view bytes, const std::string& name, const ReadOptions
   return OffReader(bytes, name, options).run();
 }
 
-std::string write_off(const Mesh& m) {
+void put_off_vertex(OutputBuffer& out, const Mesh& m, size_t v, const OffStyles& s) {
+  const double* p = m.positions.data() + 3 * v;
+  out.put_number(p[0], s.positions);
+  out.put(' ');
+  out.put_number(p[1], s.positions);
+  out.put(' ');
+  out.put_number(p[2], s.positions);
+  for (const Column& c : m.vertex_columns) {
+    out.put(' ');
+    out.put_number(c.values[v], s.columns);
+  }
+  out.put(s.vertex_suffix);
+  out.put(s.eol);
+}
+
+void put_off_face(OutputBuffer& out, const Mesh& m, size_t f, const Column* color, const OffStyles& s) {
+  out.put_uint(m.face_size(f));
+  for (uint32_t c = m.face_offsets[f]; c < m.face_offsets[f + 1]; ++c) {
+    out.put(' ');
+    out.put_uint(m.corner_vertices[c]);
+  }
+  if (color) {
+    for (uint32_t i = color->offsets[f]; i < color->offsets[f + 1]; ++i) {
+      out.put(' ');
+      out.put_number(color->values[i], s.colors);
+    }
+  }
+  out.put(s.face_suffix);
+  out.put(s.eol);
+}
+
+const Column* check_off_writable(const Mesh& m) {
   OffLayout k;
   if (!parse_keyword(m.off_keyword, k)) unwritable("bad keyword '" + m.off_keyword + "'");
   if (const char* what = obj_only_data(m)) unwritable(std::string("OFF cannot store ") + what);
@@ -208,6 +239,12 @@ std::string write_off(const Mesh& m) {
   for (uint32_t v : m.corner_vertices)
     if (v >= nv) unwritable("corner vertex out of range");
 
+  return color;
+}
+
+std::string write_off(const Mesh& m) {
+  const Column* color = check_off_writable(m);
+  const size_t nv = m.vertex_count(), nf = m.face_count();
   OutputBuffer out(m.positions.size() * 10 + m.corner_count() * 8 + 1024);
   out.put(m.off_keyword);
   out.put('\n');
@@ -223,32 +260,9 @@ std::string write_off(const Mesh& m) {
   bool numeric_header = !m.header.empty() && m.header.find_first_not_of("0123456789") == std::string::npos;
   out.put(numeric_header ? std::string_view(m.header) : std::string_view("0"));
   out.put('\n');
-  for (size_t v = 0; v < nv; ++v) {
-    out.put_double(m.positions[3 * v]);
-    out.put(' ');
-    out.put_double(m.positions[3 * v + 1]);
-    out.put(' ');
-    out.put_double(m.positions[3 * v + 2]);
-    for (const Column& c : m.vertex_columns) {
-      out.put(' ');
-      out.put_double(c.values[v]);
-    }
-    out.put('\n');
-  }
-  for (size_t f = 0; f < nf; ++f) {
-    out.put_uint(m.face_size(f));
-    for (uint32_t c = m.face_offsets[f]; c < m.face_offsets[f + 1]; ++c) {
-      out.put(' ');
-      out.put_uint(m.corner_vertices[c]);
-    }
-    if (color) {
-      for (uint32_t i = color->offsets[f]; i < color->offsets[f + 1]; ++i) {
-        out.put(' ');
-        out.put_double(color->values[i]);
-      }
-    }
-    out.put('\n');
-  }
+  const OffStyles styles;
+  for (size_t v = 0; v < nv; ++v) put_off_vertex(out, m, v, styles);
+  for (size_t f = 0; f < nf; ++f) put_off_face(out, m, f, color, styles);
   return out.take();
 }
 

@@ -23,6 +23,8 @@
 #include <string_view>
 
 #include "core/MeshFile.h"
+#include "core/OutputBuffer.h"
+#include "core/layout/NumberStyle.h"
 
 namespace mvcs::core {
 
@@ -31,5 +33,17 @@ bool is_off_keyword(std::string_view word);
 
 Mesh read_off(std::string_view bytes, const std::string& name, const ReadOptions& options = {});
 std::string write_off(const Mesh& mesh);
+
+// The regular form of an OFF vertex or face line (shared with core/layout/OffLayout.h):
+// values separated by one blank, then the suffix (trailing blanks) and `eol`. `color` is
+// the mesh's face column "color", or nullptr.
+struct OffStyles {
+  layout::NumberStyle positions, columns, colors;
+  std::string_view vertex_suffix, face_suffix, eol = "\n";
+};
+// Throws what write_off() throws for a mesh OFF cannot hold; returns its "color" column.
+const Column* check_off_writable(const Mesh& m);
+void put_off_vertex(OutputBuffer& out, const Mesh& m, size_t v, const OffStyles& s);
+void put_off_face(OutputBuffer& out, const Mesh& m, size_t f, const Column* color, const OffStyles& s);
 
 }  // namespace mvcs::core

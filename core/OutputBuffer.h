@@ -16,6 +16,7 @@
 #include <string_view>
 
 #include "core/ByteOrder.h"
+#include "core/layout/NumberStyle.h"
 
 namespace mvcs::core {
 
@@ -43,6 +44,12 @@ class OutputBuffer {
     char* b = buf_.data() + size_;
     size_ = std::to_chars(b, b + 32, v).ptr - buf_.data();
   }
+  // `v` spelled in `style` (core/layout/NumberStyle.h).
+  void put_number(double v, const layout::NumberStyle& style) {
+    if (style.kind == layout::NumberStyle::Kind::Shortest) return put_double(v);
+    room(400);
+    size_ += layout::format(v, style, buf_.data() + size_);
+  }
   void put_uint(uint64_t v) {
     room(24);
     char* b = buf_.data() + size_;
@@ -66,6 +73,9 @@ class OutputBuffer {
   }
 
   size_t size() const { return size_; }
+  // The bytes written so far, valid until the next append; clear() forgets them.
+  std::string_view view() const { return {buf_.data(), size_}; }
+  void clear() { size_ = 0; }
 
   std::string take() {
     buf_.resize(size_);

@@ -7,55 +7,13 @@
 #include "core/ByteOrder.h"
 #include "core/FloatBits.h"
 #include "core/ObjFormat.h"
-#include "core/OutputBuffer.h"
+#include "core/PlyTypes.h"
+#include "core/PlyWriter.h"
 #include "core/TextScanner.h"
 
 namespace mvcs::core {
 namespace {
-
-struct TypeName {
-  std::string_view name;
-  ScalarType type;
-};
-// The first spelling of each type is the one written.
-constexpr TypeName kTypeNames[] = {
-    {"char", ScalarType::Int8},      {"uchar", ScalarType::UInt8},    {"short", ScalarType::Int16},
-    {"ushort", ScalarType::UInt16},  {"int", ScalarType::Int32},      {"uint", ScalarType::UInt32},
-    {"float", ScalarType::Float32},  {"double", ScalarType::Float64}, {"int8", ScalarType::Int8},
-    {"uint8", ScalarType::UInt8},    {"int16", ScalarType::Int16},    {"uint16", ScalarType::UInt16},
-    {"int32", ScalarType::Int32},    {"uint32", ScalarType::UInt32},  {"float32", ScalarType::Float32},
-    {"float64", ScalarType::Float64}};
-
-bool parse_type(std::string_view s, ScalarType& t) {
-  for (const TypeName& n : kTypeNames)
-    if (n.name == s) return t = n.type, true;
-  return false;
-}
-
-std::string_view type_name(ScalarType t) {
-  for (const TypeName& n : kTypeNames)
-    if (n.type == t) return n.name;
-  return "?";
-}
-
-size_t type_size(ScalarType t) {
-  static constexpr size_t kSize[] = {1, 1, 2, 2, 4, 4, 4, 8};
-  return kSize[size_t(t)];
-}
-
-bool is_integer(ScalarType t) { return t != ScalarType::Float32 && t != ScalarType::Float64; }
-
-double type_min(ScalarType t) {
-  static constexpr double kMin[] = {-128.0, 0.0, -32768.0, 0.0, -2147483648.0, 0.0, 0.0, 0.0};
-  return kMin[size_t(t)];
-}
-
-double type_max(ScalarType t) {
-  static constexpr double kMax[] = {127.0, 255.0, 32767.0, 65535.0, 2147483647.0, 4294967295.0, 0.0, 0.0};
-  return kMax[size_t(t)];
-}
-
-enum class Role : uint8_t { X, Y, Z, Indices, Column };
+using namespace ply;
 
 // Room for `extra` more elements, growing geometrically so that many small requests
 // stay linear overall.
@@ -432,12 +390,18 @@ class PlyReader {
       }
       strip.clear();
     };
+    if (strips) {
+      strips->count_type = p.count_type;
+      strips->index_type = p.type;
+    }
     for (uint64_t s = 0; s < el.count; ++s) {
       int64_t n = list_count(src, p);  // bounded by the bytes left, so safe to reserve for
+      if (strips) strips->row_lengths.push_back(uint64_t(n));
       reserve_more(m_.corner_vertices, 3 * size_t(n));
       reserve_more(m_.face_offsets, size_t(n));
       for (int64_t i = 0; i < n; ++i) {
         int64_t v = src.integer(p.type, "vertex index");
+        if (strips) strips->values.push_back(v);
         if (v == -1 || (p.type == ScalarType::UInt32 && v == 0xFFFFFFFF)) {
           flush();
           continue;
@@ -450,6 +414,11 @@ class PlyReader {
     }
   }
 
+
+ public:
+  ply::Strips* strips = nullptr;  // when set, receives the tristrips as the file has them
+
+ private:
   std::string_view bytes_;
   const std::string& name_;
   TextScanner sc_;
@@ -459,226 +428,14 @@ class PlyReader {
   uint64_t nv_ = 0;
 };
 
-// --- writing --------------------------------------------------------------------------
-
-[[noreturn]] void unwritable(const std::string& what) { throw std::invalid_argument("cannot write as PLY: " + what); }
-
-// One property as written: where its values come from.
-struct Field {
-  PlyProperty decl;
-  Role role;
-  const Column* column = nullptr;
-};
-
-// The layout's properties, if they name exactly the given columns in order (with x, y,
-// z or the index list in between); empty otherwise.
-std::vector<Field> fields_from_layout(const std::vector<PlyProperty>& props, const std::vector<Column>& cols,
-                                      bool vertex) {
-  std::vector<Field> fields;
-  size_t next = 0;
-  int special = 0;
-  for (const PlyProperty& p : props) {
-    Field f{p, Role::Column};
-    if (vertex && (p.name == "x" || p.name == "y" || p.name == "z") && !p.is_list) {
-      f.role = Role(p.name[0] - 'x');
-      ++special;
-    } else if (!vertex && (p.name == "vertex_indices" || p.name == "vertex_index") && p.is_list && is_integer(p.type)) {
-      f.role = Role::Indices;
-      ++special;
-    } else {
-      if (next == cols.size() || cols[next].name != p.name || cols[next].is_list != p.is_list) return {};
-      f.column = &cols[next++];
-      f.decl.type = f.column->type;
-      f.decl.count_type = f.column->count_type;
-    }
-    fields.push_back(std::move(f));
-  }
-  if (next != cols.size() || special != (vertex ? 3 : 1)) return {};
-  return fields;
-}
-
-std::vector<Field> default_fields(const Mesh& m, bool vertex) {
-  std::vector<Field> fields;
-  if (vertex) {
-    ScalarType t = m.positions_are_float32 ? ScalarType::Float32 : ScalarType::Float64;
-    for (const char* n : {"x", "y", "z"})
-      fields.push_back({PlyProperty{n, t, false, ScalarType::UInt8}, Role(n[0] - 'x')});
-  } else {
-    uint32_t longest = 0;
-    for (size_t f = 0; f < m.face_count(); ++f) longest = std::max(longest, m.face_size(f));
-    ScalarType count = longest <= 255 ? ScalarType::UInt8 : longest <= 65535 ? ScalarType::UInt16 : ScalarType::UInt32;
-    ScalarType index = m.vertex_count() <= 2147483647u ? ScalarType::Int32 : ScalarType::UInt32;
-    fields.push_back({PlyProperty{"vertex_indices", index, true, count}, Role::Indices});
-  }
-  for (const Column& c : vertex ? m.vertex_columns : m.face_columns)
-    fields.push_back({PlyProperty{c.name, c.type, c.is_list, c.count_type}, Role::Column, &c});
-  return fields;
-}
-
-// A value converted to an integer type: rounded toward zero and clamped, NaN as 0.
-int64_t to_integer(double v, ScalarType t) {
-  if (!(v == v)) return 0;
-  return int64_t(std::clamp(v, type_min(t), type_max(t)));
-}
-
-class PlyWriter {
- public:
-  explicit PlyWriter(const Mesh& m)
-      : m_(m),
-        out_(m.positions.size() * 6 + m.corner_count() * 6 + 1024),
-        ascii_(m.encoding == Encoding::Ascii),
-        big_(m.encoding == Encoding::BinaryBigEndian) {}
-
-  std::string run() {
-    if (const char* what = obj_only_data(m_)) unwritable(std::string("PLY cannot store ") + what);
-    if (m_.positions.size() % 3) unwritable("positions are not triples");
-    if (m_.face_offsets.empty() || m_.face_offsets[0] != 0 || m_.face_offsets.back() != m_.corner_count())
-      unwritable("face_offsets do not match the corners");
-    for (uint32_t v : m_.corner_vertices)
-      if (v >= m_.vertex_count()) unwritable("corner vertex out of range");
-    check_columns(m_.vertex_columns, m_.vertex_count());
-    check_columns(m_.face_columns, m_.face_count());
-
-    bool has_vertex = !m_.ply.vertex_properties.empty() || m_.vertex_count() || !m_.vertex_columns.empty();
-    bool has_face = !m_.ply.face_properties.empty() || m_.face_count() || !m_.face_columns.empty();
-    std::vector<Field> vf, ff;
-    if (has_vertex) {
-      vf = fields_from_layout(m_.ply.vertex_properties, m_.vertex_columns, true);
-      if (vf.empty()) vf = default_fields(m_, true);
-    }
-    if (has_face) {
-      ff = fields_from_layout(m_.ply.face_properties, m_.face_columns, false);
-      if (ff.empty()) ff = default_fields(m_, false);
-    }
-
-    out_.put("ply\nformat ");
-    out_.put(ascii_ ? "ascii" : big_ ? "binary_big_endian" : "binary_little_endian");
-    out_.put(" 1.0\n");
-    for (const std::string& c : m_.comments) {
-      bool obj_info = c.starts_with("obj_info") && (c.size() == 8 || TextScanner::is_blank(c[8]));
-      out_.put(obj_info ? "" : "comment ");
-      out_.put(c);
-      out_.put('\n');
-    }
-    bool vertex_first = m_.ply.vertex_first || !has_vertex || !has_face;
-    for (int pass = 0; pass < 2; ++pass) {
-      bool vertex = (pass == 0) == vertex_first;
-      if (vertex ? has_vertex : has_face)
-        declare(vertex ? "vertex" : "face", vertex ? m_.vertex_count() : m_.face_count(), vertex ? vf : ff);
-    }
-    out_.put("end_header\n");
-    for (int pass = 0; pass < 2; ++pass) {
-      bool vertex = (pass == 0) == vertex_first;
-      if (vertex && has_vertex) {
-        for (size_t v = 0; v < m_.vertex_count(); ++v) row(vf, v);
-      } else if (!vertex && has_face) {
-        for (size_t f = 0; f < m_.face_count(); ++f) row(ff, f);
-      }
-    }
-    return out_.take();
-  }
-
- private:
-  static void check_columns(const std::vector<Column>& cols, size_t count) {
-    for (const Column& c : cols) {
-      bool ok = c.is_list ? c.offsets.size() == count + 1 && c.offsets[0] == 0 && c.offsets.back() == c.values.size()
-                          : c.values.size() == count;
-      if (!ok) unwritable("column '" + c.name + "' does not have one entry per element");
-    }
-  }
-
-  void declare(std::string_view element, size_t count, const std::vector<Field>& fields) {
-    out_.put("element ");
-    out_.put(element);
-    out_.put(' ');
-    out_.put_uint(count);
-    out_.put('\n');
-    for (const Field& f : fields) {
-      out_.put("property ");
-      if (f.decl.is_list) {
-        out_.put("list ");
-        out_.put(type_name(f.decl.count_type));
-        out_.put(' ');
-      }
-      out_.put(type_name(f.decl.type));
-      out_.put(' ');
-      out_.put(f.decl.name);
-      out_.put('\n');
-    }
-  }
-
-  void value(ScalarType t, double v) {
-    if (ascii_) {
-      if (is_integer(t)) out_.put_int(to_integer(v, t));
-      else if (t == ScalarType::Float32) out_.put_float(narrow(v));
-      else out_.put_double(v);
-      return;
-    }
-    switch (t) {
-      case ScalarType::Int8: return out_.put_scalar(int8_t(to_integer(v, t)), big_);
-      case ScalarType::UInt8: return out_.put_scalar(uint8_t(to_integer(v, t)), big_);
-      case ScalarType::Int16: return out_.put_scalar(int16_t(to_integer(v, t)), big_);
-      case ScalarType::UInt16: return out_.put_scalar(uint16_t(to_integer(v, t)), big_);
-      case ScalarType::Int32: return out_.put_scalar(int32_t(to_integer(v, t)), big_);
-      case ScalarType::UInt32: return out_.put_scalar(uint32_t(to_integer(v, t)), big_);
-      case ScalarType::Float32: return out_.put_scalar(narrow(v), big_);
-      case ScalarType::Float64: return out_.put_scalar(v, big_);
-    }
-  }
-
-  void count(ScalarType t, size_t n, const std::string& what) {
-    if (double(n) > type_max(t)) unwritable("a list in '" + what + "' is longer than its count type allows");
-    value(t, double(n));
-  }
-
-  void row(const std::vector<Field>& fields, size_t i) {
-    bool first = true;
-    for (const Field& f : fields) {
-      if (ascii_ && !first) out_.put(' ');
-      first = false;
-      switch (f.role) {
-        case Role::X:
-        case Role::Y:
-        case Role::Z: value(f.decl.type, m_.positions[3 * i + size_t(f.role)]); break;
-        case Role::Indices: {
-          uint32_t b = m_.face_offsets[i], e = m_.face_offsets[i + 1];
-          count(f.decl.count_type, e - b, f.decl.name);
-          for (uint32_t c = b; c < e; ++c) {
-            if (ascii_) out_.put(' ');
-            value(f.decl.type, m_.corner_vertices[c]);
-          }
-          break;
-        }
-        case Role::Column: {
-          const Column& c = *f.column;
-          if (!c.is_list) {
-            value(c.type, c.values[i]);
-            break;
-          }
-          uint32_t b = c.offsets[i], e = c.offsets[i + 1];
-          count(c.count_type, e - b, c.name);
-          for (uint32_t k = b; k < e; ++k) {
-            if (ascii_) out_.put(' ');
-            value(c.type, c.values[k]);
-          }
-          break;
-        }
-      }
-    }
-    if (ascii_) out_.put('\n');
-  }
-
-  const Mesh& m_;
-  OutputBuffer out_;
-  bool ascii_, big_;
-};
-
 }  // namespace
 
-Mesh read_ply(std::string_view bytes, const std::string& name, const ReadOptions& options) {
-  return PlyReader(bytes, name, options).run();
+Mesh read_ply(std::string_view bytes, const std::string& name, const ReadOptions& options, ply::Strips* strips) {
+  PlyReader r(bytes, name, options);
+  r.strips = strips;
+  return r.run();
 }
 
-std::string write_ply(const Mesh& mesh) { return PlyWriter(mesh).run(); }
+std::string write_ply(const Mesh& mesh) { return ply::PlyWriter(mesh).write(); }
 
 }  // namespace mvcs::core

@@ -37,8 +37,13 @@
 #include "core/MeshFile.h"
 
 namespace mvcs::core {
+namespace ply {
+struct Strips;
+}
 
-Mesh read_ply(std::string_view bytes, const std::string& name, const ReadOptions& options = {});
+// With `strips`, also the file's tristrips as they are (core/PlyWriter.h), for layouts.
+Mesh read_ply(std::string_view bytes, const std::string& name, const ReadOptions& options = {},
+              ply::Strips* strips = nullptr);
 std::string write_ply(const Mesh& mesh);
 
 }  // namespace mvcs::core

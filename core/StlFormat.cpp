@@ -192,7 +192,46 @@ Mesh read_stl(std::string_view bytes, const std::string& name, const ReadOptions
   }
 }
 
-std::string write_stl(const Mesh& m) {
+void put_stl_facet(OutputBuffer& out, const Mesh& m, size_t f, const StlNormals& n, const StlStyles& s) {
+  out.put(s.indents[0]);
+  out.put("facet normal ");
+  for (int k = 0; k < 3; ++k) {
+    if (k) out.put(' ');
+    out.put_number(n.column[k] ? n.column[k]->values[f] : 0.0, s.normals);
+  }
+  out.put(s.eol);
+  out.put(s.indents[1]);
+  out.put("outer loop");
+  out.put(s.eol);
+  for (uint32_t c = m.face_offsets[f]; c < m.face_offsets[f + 1]; ++c) {
+    const double* p = m.positions.data() + 3 * size_t(m.corner_vertices[c]);
+    out.put(s.indents[2]);
+    out.put("vertex ");
+    out.put_number(p[0], s.positions);
+    out.put(' ');
+    out.put_number(p[1], s.positions);
+    out.put(' ');
+    out.put_number(p[2], s.positions);
+    out.put(s.eol);
+  }
+  out.put(s.indents[3]);
+  out.put("endloop");
+  out.put(s.eol);
+  out.put(s.indents[4]);
+  out.put("endfacet");
+  out.put(s.eol);
+}
+
+StlNormals stl_normals(const Mesh& m) {
+  StlNormals n;
+  for (const Column& c : m.face_columns) {
+    int k = c.name == "nx" ? 0 : c.name == "ny" ? 1 : c.name == "nz" ? 2 : -1;
+    if (k >= 0 && !c.is_list && c.values.size() == m.face_count()) n.column[k] = &c;
+  }
+  return n;
+}
+
+void check_stl_writable(const Mesh& m) {
   if (const char* what = obj_only_data(m)) unwritable(std::string("STL cannot store ") + what);
   if (!m.vertex_columns.empty()) unwritable("STL has no vertex columns ('" + m.vertex_columns[0].name + "')");
   if (m.positions.size() % 3) unwritable("positions are not triples");
@@ -202,13 +241,26 @@ std::string write_stl(const Mesh& m) {
   for (uint32_t v : m.corner_vertices)
     if (v >= nv) unwritable("corner vertex out of range");
   const bool binary = m.encoding != Encoding::Ascii;
+  for (const Column& c : m.face_columns) {
+    int k = c.name == "nx" ? 0 : c.name == "ny" ? 1 : c.name == "nz" ? 2 : c.name == "attribute" && binary ? 3 : -1;
+    if (k < 0 || c.is_list || c.values.size() != m.face_count()) unwritable("STL cannot store face column '" + c.name + "'");
+  }
+  if (!binary)
+    for (size_t f = 0; f < m.face_count(); ++f)
+      if (m.face_size(f) < 3) unwritable("an STL facet needs at least 3 vertices");
+}
+
+std::string write_stl(const Mesh& m) {
+  check_stl_writable(m);
+  const size_t nf = m.face_count();
+  const bool binary = m.encoding != Encoding::Ascii;
   const Column* col[4] = {nullptr, nullptr, nullptr, nullptr};  // nx ny nz attribute
   for (const Column& c : m.face_columns) {
     int k = c.name == "nx" ? 0 : c.name == "ny" ? 1 : c.name == "nz" ? 2 : c.name == "attribute" && binary ? 3 : -1;
-    if (k < 0 || c.is_list || c.values.size() != nf) unwritable("STL cannot store face column '" + c.name + "'");
-    col[k] = &c;
+    if (k >= 0) col[k] = &c;
   }
   auto value = [&](int k, size_t f) { return col[k] ? col[k]->values[f] : 0.0; };
+  const StlNormals normals{col[0], col[1], col[2]};
   const double* pos = m.positions.data();
 
   if (binary) {
@@ -232,8 +284,6 @@ std::string write_stl(const Mesh& m) {
     return out.take();
   }
 
-  for (size_t f = 0; f < nf; ++f)
-    if (m.face_size(f) < 3) unwritable("an STL facet needs at least 3 vertices");
   // The name is the rest of one line.
   std::string_view name(m.header);
   name = name.substr(0, std::min(name.find('\n'), name.find('\0')));
@@ -242,25 +292,8 @@ std::string write_stl(const Mesh& m) {
   out.put("solid ");
   out.put(name);
   out.put('\n');
-  for (size_t f = 0; f < nf; ++f) {
-    out.put("  facet normal ");
-    for (int k = 0; k < 3; ++k) {
-      if (k) out.put(' ');
-      out.put_double(value(k, f));
-    }
-    out.put("\n    outer loop\n");
-    for (uint32_t c = m.face_offsets[f]; c < m.face_offsets[f + 1]; ++c) {
-      const double* p = pos + 3 * size_t(m.corner_vertices[c]);
-      out.put("      vertex ");
-      out.put_double(p[0]);
-      out.put(' ');
-      out.put_double(p[1]);
-      out.put(' ');
-      out.put_double(p[2]);
-      out.put('\n');
-    }
-    out.put("    endloop\n  endfacet\n");
-  }
+  const StlStyles styles;
+  for (size_t f = 0; f < nf; ++f) put_stl_facet(out, m, f, normals, styles);
   out.put("endsolid ");
   out.put(name);
   out.put('\n');

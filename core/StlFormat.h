@@ -22,6 +22,8 @@
 #include <string_view>
 
 #include "core/MeshFile.h"
+#include "core/OutputBuffer.h"
+#include "core/layout/NumberStyle.h"
 
 namespace mvcs::core {
 
@@ -31,5 +33,22 @@ bool is_binary_stl_size(std::string_view bytes);
 
 Mesh read_stl(std::string_view bytes, const std::string& name, const ReadOptions& options = {});
 std::string write_stl(const Mesh& mesh);
+
+// The regular form of an ASCII STL facet (shared with core/layout/StlLayout.h): the
+// lines "facet normal nx ny nz", "outer loop", "vertex x y z" per corner, "endloop" and
+// "endfacet", each after its indentation and ended by `eol`.
+struct StlStyles {
+  layout::NumberStyle normals, positions;
+  std::string_view indents[5] = {"  ", "    ", "      ", "    ", "  "};
+  std::string_view eol = "\n";
+};
+struct StlNormals {
+  const Column* column[3] = {nullptr, nullptr, nullptr};  // nx, ny, nz; absent reads as 0
+};
+// Throws what write_stl() throws for a mesh STL cannot hold.
+void check_stl_writable(const Mesh& m);
+void put_stl_facet(OutputBuffer& out, const Mesh& m, size_t f, const StlNormals& n, const StlStyles& s);
+// The face columns nx, ny, nz of `m` (a mesh read from ASCII STL).
+StlNormals stl_normals(const Mesh& m);
 
 }  // namespace mvcs::core

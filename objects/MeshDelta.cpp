@@ -1,12 +1,14 @@
 #include "objects/MeshDelta.h"
 
 #include <algorithm>
+#include <tuple>
 #include <unordered_map>
 
 #include "core/MeshCheck.h"
 #include "objects/ByteReader.h"
 #include "objects/ByteWriter.h"
 #include "objects/CorruptObject.h"
+#include "objects/LayoutCodec.h"
 #include "objects/MeshRecords.h"
 
 namespace mvcs::objects {
@@ -250,8 +252,10 @@ std::vector<Run> read_runs(ByteReader& r, uint64_t child_count) {
   return runs;
 }
 
+constexpr uint8_t kHasBase = 1, kHasLayout = 2;
+
 void write_prefix(ByteWriter& w, const MeshDelta& d) {
-  w.u8(d.base ? 1 : 0);
+  w.u8((d.base ? kHasBase : 0) | (d.layout_ref != LayoutRef::Canonical ? kHasLayout : 0));
   if (d.base) w.id(*d.base);
   w.id(d.result);
   w.varint(d.depth);
@@ -261,13 +265,20 @@ void write_prefix(ByteWriter& w, const MeshDelta& d) {
   w.varint(d.parent.texcoords);
   w.varint(d.parent.normals);
   w.varint(d.parent.faces);
+  if (d.layout_ref == LayoutRef::Canonical) return;
+  // Length-prefixed, so readers of the prefix skip it without decoding it.
+  ByteWriter l;
+  l.u8(uint8_t(d.layout_ref));
+  if (d.layout_ref == LayoutRef::Explicit) encode_layout(l, d.layout);
+  w.str(l.bytes());
 }
 
-DeltaSummary read_prefix(ByteReader& r) {
+// Reads the prefix; the layout section's bytes go to `layout` (empty: canonical).
+DeltaSummary read_prefix(ByteReader& r, std::string_view* layout = nullptr) {
   DeltaSummary s;
   uint8_t flags = r.u8();
-  if (flags > 1) r.fail("bad delta flags");
-  if (flags & 1) s.base = r.id();
+  if (flags & ~(kHasBase | kHasLayout)) r.fail("bad delta flags");
+  if (flags & kHasBase) s.base = r.id();
   s.result = r.id();
   s.depth = r.varint();
   s.faces_added = r.varint();
@@ -279,7 +290,25 @@ DeltaSummary read_prefix(ByteReader& r) {
   if (!s.base && (s.parent.vertices || s.parent.faces || s.parent.texcoords || s.parent.normals))
     r.fail("a delta without base copies records");
   if (s.depth == 0) r.fail("delta depth 0");
+  // Summaries are read from a prefix of the object (ObjectStore::delta_summary), which
+  // may end inside the layout section: only readers that want it read it.
+  if ((flags & kHasLayout) && layout) {
+    std::string_view bytes = r.view(r.count(r.remaining()));
+    if (bytes.empty()) r.fail("empty layout section");
+    if (layout) *layout = bytes;
+  }
   return s;
+}
+
+std::pair<LayoutRef, core::layout::FileLayout> decode_layout_section(std::string_view bytes) {
+  if (bytes.empty()) return {LayoutRef::Canonical, {}};
+  ByteReader r(bytes, "mesh delta layout");
+  uint8_t ref = r.u8();
+  if (ref != uint8_t(LayoutRef::SameAsBase) && ref != uint8_t(LayoutRef::Explicit)) r.fail("bad layout reference");
+  std::pair<LayoutRef, core::layout::FileLayout> out{LayoutRef(ref), {}};
+  if (out.first == LayoutRef::Explicit) out.second = decode_layout(r);
+  r.expect_done();
+  return out;
 }
 
 }  // namespace
@@ -446,7 +475,10 @@ std::string encode_delta(const MeshDelta& d) {
 MeshDelta decode_delta(std::string_view bytes) {
   ByteReader r(bytes, "mesh delta");
   MeshDelta d;
-  DeltaSummary s = read_prefix(r);
+  std::string_view layout = {};
+  DeltaSummary s = read_prefix(r, &layout);
+  std::tie(d.layout_ref, d.layout) = decode_layout_section(layout);
+  if (d.layout_ref == LayoutRef::SameAsBase && !s.base) r.fail("a first version cannot take its base's layout");
   d.base = s.base;
   d.result = s.result;
   d.depth = s.depth;
@@ -487,6 +519,13 @@ MeshDelta decode_delta(std::string_view bytes) {
 DeltaSummary read_delta_summary(std::string_view bytes) {
   ByteReader r(bytes, "mesh delta");
   return read_prefix(r);
+}
+
+std::pair<LayoutRef, core::layout::FileLayout> read_delta_layout(std::string_view bytes) {
+  ByteReader r(bytes, "mesh delta");
+  std::string_view layout;
+  read_prefix(r, &layout);
+  return decode_layout_section(layout);
 }
 
 std::vector<uint32_t> added_faces(const MeshDelta& d) {

@@ -11,11 +11,13 @@
 
 #include <cstdint>
 #include <optional>
+#include <utility>
 #include <string>
 #include <string_view>
 #include <vector>
 
 #include "core/Mesh.h"
+#include "core/layout/FileLayout.h"
 #include "objects/MeshRecordCodec.h"
 #include "objects/ObjectId.h"
 
@@ -29,6 +31,11 @@ struct Run {
   uint32_t parent_start = 0;
   bool operator==(const Run&) const = default;
 };
+
+// How a delta gives the file's layout (core/layout/FileLayout.h): the canonical writer's
+// (a delta written before layouts existed, or a file the canonical writer reproduces),
+// the base version's (resolved along the chain), or its own.
+enum class LayoutRef : uint8_t { Canonical = 0, SameAsBase = 1, Explicit = 2 };
 
 struct MeshDelta {
   std::optional<ObjectId> base;  // the base version's delta object; none for a first version
@@ -44,6 +51,8 @@ struct MeshDelta {
   core::Mesh added;
   std::vector<Run> vertex_runs, texcoord_runs, normal_runs, face_runs;
   std::vector<uint32_t> override_faces;  // child face indices, increasing
+  LayoutRef layout_ref = LayoutRef::Canonical;
+  core::layout::FileLayout layout;       // for LayoutRef::Explicit
 };
 
 // The delta from `parent` (nullptr: the empty mesh) to `child`.
@@ -64,6 +73,10 @@ struct DeltaSummary {
   TableCounts parent;
 };
 DeltaSummary read_delta_summary(std::string_view bytes);  // throws CorruptObject
+
+// The delta's layout reference and, for LayoutRef::Explicit, its layout, read without
+// decoding its records. Throws CorruptObject.
+std::pair<LayoutRef, core::layout::FileLayout> read_delta_layout(std::string_view bytes);
 
 // The thesis's view: child faces added and parent faces deleted, as increasing indices.
 std::vector<uint32_t> added_faces(const MeshDelta& delta);

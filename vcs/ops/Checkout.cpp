@@ -6,6 +6,7 @@
 #include "vcs/store/FlatTree.h"
 #include "vcs/worktree/PathSpec.h"
 #include "vcs/store/MergeState.h"
+#include "vcs/store/SameFile.h"
 #include "vcs/repo/RepoTransaction.h"
 #include "vcs/repo/Revision.h"
 #include "vcs/worktree/Staging.h"
@@ -171,7 +172,8 @@ std::vector<std::string> restore(Repository& repo, const std::vector<std::string
         e.id = src->id;
         e.content = src->content;
         // Keep the old stat data only if it described this very content.
-        if (it != index.end() && it->second.content == src->content) {
+        if (it != index.end() && same_file(t.chain, it->second, *src)) {
+          e.file = it->second.file;
           e.stat = it->second.stat;
           e.staged_ns = it->second.staged_ns;
         }

@@ -6,6 +6,7 @@
 #include "vcs/base/Error.h"
 #include "vcs/store/FlatTree.h"
 #include "vcs/store/MergeState.h"
+#include "vcs/store/SameFile.h"
 #include "vcs/repo/RepoTransaction.h"
 #include "vcs/repo/Revision.h"
 #include "vcs/worktree/Staging.h"
@@ -40,7 +41,7 @@ void reset_index_and_work(Repository& repo, RepoTransaction& t, const FlatTree& 
         continue;
       }
       const FileEntry& f = want->second;
-      bool same_content = cur && cur->kind == f.kind && cur->content == f.content && cur->executable == f.executable;
+      bool same_content = cur && same_file(t.chain, *cur, f);
       if (mode == ResetMode::Mixed) {
         if (same_content && cur->id == f.id) continue;
         IndexEntry e = entry_without_stat(f);

@@ -17,7 +17,7 @@
 
 namespace mvcs::vcs {
 
-inline constexpr int kFormatVersion = 1;
+inline constexpr int kFormatVersion = 2;
 
 class Repository {
  public:

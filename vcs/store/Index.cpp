@@ -7,7 +7,7 @@ namespace mvcs::vcs {
 
 std::string encode_index_entry(const IndexEntry& e) {
   objects::ByteWriter w;
-  w.u8(1);
+  w.u8(2);
   w.u8(uint8_t(e.kind));
   w.u8(e.executable);
   w.id(e.id);
@@ -16,12 +16,15 @@ std::string encode_index_entry(const IndexEntry& e) {
   w.svarint(e.stat.mtime_ns);
   w.varint(e.stat.inode);
   w.svarint(e.staged_ns);
+  w.u8(e.file ? 1 : 0);
+  if (e.file) w.id(*e.file);
   return w.take();
 }
 
 IndexEntry decode_index_entry(std::string_view bytes) {
   objects::ByteReader r(bytes, "index entry");
-  if (r.u8() != 1) r.fail("unknown index entry version");
+  const uint8_t version = r.u8();
+  if (version != 1 && version != 2) r.fail("unknown index entry version");
   IndexEntry e;
   uint8_t kind = r.u8();
   if (kind != 1 && kind != 2) r.fail("bad index entry kind");
@@ -33,6 +36,11 @@ IndexEntry decode_index_entry(std::string_view bytes) {
   e.stat.mtime_ns = r.svarint();
   e.stat.inode = r.varint();
   e.staged_ns = r.svarint();
+  if (version >= 2) {
+    uint8_t has_file = r.u8();
+    if (has_file > 1) r.fail("bad index entry file flag");
+    if (has_file) e.file = r.id();
+  }
   r.expect_done();
   return e;
 }

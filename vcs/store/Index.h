@@ -29,6 +29,9 @@ struct IndexEntry {
   bool executable = false;
   objects::ObjectId id;       // blob or mesh delta
   objects::ObjectId content;  // mesh content id; == id for blobs
+  // The blob id of the file's bytes when they were staged or written (nullopt: unknown,
+  // as in entries of format 1), so that a racy file is re-hashed, not re-parsed.
+  std::optional<objects::ObjectId> file;
   FileStat stat;              // zero when unknown (forces a re-read)
   int64_t staged_ns = 0;      // when the entry was written, for the racy-clean rule
 };

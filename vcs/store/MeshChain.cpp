@@ -2,6 +2,7 @@
 
 #include <vector>
 
+#include "core/MeshFile.h"
 #include "objects/CorruptObject.h"
 #include "objects/MeshDelta.h"
 #include "objects/MeshSnapshot.h"
@@ -81,7 +82,36 @@ MeshChain::Cached MeshChain::load_counting(const ObjectId& id) {
   return entry;
 }
 
-StoredMesh MeshChain::store(const core::Mesh& mesh, const ObjectId& content, const std::optional<ObjectId>& base) {
+core::layout::FileLayout MeshChain::layout(const ObjectId& id) {
+  if (layout_cache_ && layout_cache_->first == id) return layout_cache_->second;
+  std::optional<ObjectId> cur = id;
+  for (uint64_t steps = 0; cur; ++steps) {
+    if (steps > (1u << 24)) throw objects::CorruptObject("mesh delta chain does not end");
+    if (layout_cache_ && layout_cache_->first == *cur) return layout_cache_->second;
+    std::string bytes = store_.read(*cur, ObjectType::MeshDelta).bytes;
+    auto [ref, l] = objects::read_delta_layout(bytes);
+    if (ref != objects::LayoutRef::SameAsBase) {
+      layout_cache_.emplace(id, ref == objects::LayoutRef::Explicit ? std::move(l) : core::layout::FileLayout{});
+      return layout_cache_->second;
+    }
+    cur = objects::read_delta_summary(bytes).base;
+  }
+  throw objects::CorruptObject("mesh delta takes its layout from a base it does not have");
+}
+
+std::string MeshChain::file_bytes(const ObjectId& delta) {
+  std::shared_ptr<const core::Mesh> mesh = load(delta);
+  return core::write_mesh(*mesh, layout(delta));
+}
+
+bool MeshChain::same_bytes(const ObjectId& a, const ObjectId& b) {
+  if (a == b) return true;
+  if (store_.delta_summary(a).result != store_.delta_summary(b).result) return false;
+  return layout(a) == layout(b);
+}
+
+StoredMesh MeshChain::store(const core::Mesh& mesh, const ObjectId& content, const std::optional<ObjectId>& base,
+                            const core::layout::FileLayout& layout) {
   std::shared_ptr<const core::Mesh> parent;
   uint64_t depth = 0, work = 0;
   if (base) {
@@ -92,6 +122,11 @@ StoredMesh MeshChain::store(const core::Mesh& mesh, const ObjectId& content, con
   }
   objects::MeshDelta d = objects::compute_delta(parent.get(), mesh, base, depth);
   d.result = content;
+  if (!layout.empty()) {
+    bool same = base && this->layout(*base) == layout;
+    d.layout_ref = same ? objects::LayoutRef::SameAsBase : objects::LayoutRef::Explicit;
+    if (!same) d.layout = layout;
+  }
   ObjectId id = store_.put(ObjectType::MeshDelta, objects::encode_delta(d));
   if (keyframe_due(work + elements(mesh), elements(mesh), settings_) && !keyframe(id)) write_keyframe(id, mesh);
   return {id, content, d.faces_added, d.faces_deleted};

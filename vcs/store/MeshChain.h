@@ -15,6 +15,7 @@
 #include <utility>
 
 #include "core/Mesh.h"
+#include "core/layout/FileLayout.h"
 #include "objects/ObjectId.h"
 #include "vcs/store/ObjectStore.h"
 #include "vcs/store/StoreSettings.h"
@@ -40,10 +41,24 @@ class MeshChain {
   // ids while rebuilding every chain, see ObjectGraph.)
   std::shared_ptr<const core::Mesh> load(const objects::ObjectId& delta);
 
-  // Stores `mesh` (whose content id is `content`) as a delta against `base` (a delta id,
-  // or nullopt for a first version); writes a keyframe when keyframe_due() says so.
+  // The layout of the file a delta stands for (the empty layout for the canonical
+  // writer's), resolved along the chain for deltas that take their base's. Raises
+  // Error(MissingObject) or CorruptObject.
+  core::layout::FileLayout layout(const objects::ObjectId& delta);
+
+  // The file's bytes: the mesh written as its layout says.
+  std::string file_bytes(const objects::ObjectId& delta);
+
+  // Whether two stored versions are the same file bytes: the same delta, or the same
+  // mesh (content id) written with the same layout. The one rule for "this stored file
+  // is that one" (versions of different chains may have different delta ids).
+  bool same_bytes(const objects::ObjectId& a, const objects::ObjectId& b);
+
+  // Stores `mesh` (whose content id is `content`) with the layout of its file as a delta
+  // against `base` (a delta id, or nullopt for a first version); writes a keyframe when
+  // keyframe_due() says so.
   StoredMesh store(const core::Mesh& mesh, const objects::ObjectId& content,
-                   const std::optional<objects::ObjectId>& base);
+                   const std::optional<objects::ObjectId>& base, const core::layout::FileLayout& layout = {});
 
   // Snapshot id of a delta's keyframe, if one is cached.
   std::optional<objects::ObjectId> keyframe(const objects::ObjectId& delta) const;
@@ -63,6 +78,7 @@ class MeshChain {
   ObjectStore& store_;
   const StoreSettings& settings_;
   std::list<Cached> cache_;  // most recent first
+  std::optional<std::pair<objects::ObjectId, core::layout::FileLayout>> layout_cache_;
 };
 
 }  // namespace mvcs::vcs

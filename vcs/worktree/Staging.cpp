@@ -24,11 +24,22 @@ WorkState compare_work_file(const std::filesystem::path& work_tree, const std::s
     return WorkState::Modified;
   WorkFile f;
   try {
-    f = read_work_file(work_tree, path);
+    f = read_work_bytes(work_tree, path);
+    // Format 2 entries know the file's bytes: a racy file is re-hashed, never re-parsed.
+    if (entry.file) {
+      if (f.file == *entry.file && f.kind == entry.kind && f.executable == entry.executable) return WorkState::Unchanged;
+      if (loaded) {
+        parse_work_file(f, path);
+        *loaded = std::move(f);
+      }
+      return WorkState::Modified;
+    }
+    parse_work_file(f, path);
   } catch (const Error& e) {
     if (e.code() == ErrorCode::BadInput) return WorkState::Modified;
     throw;
   }
+  // Format 1 entries knew only the mesh: the same mesh is taken as the same file, as then.
   bool same = f.kind == entry.kind && f.content == entry.content && f.executable == entry.executable;
   if (loaded) *loaded = std::move(f);
   return same ? WorkState::Unchanged : WorkState::Modified;
@@ -40,18 +51,26 @@ IndexEntry stage_file(ObjectStore& store, MeshChain& chain, const WorkFile& file
   e.kind = file.kind;
   e.executable = file.executable;
   e.content = file.content;
+  e.file = file.file;
   e.stat = file.stat;
   e.staged_ns = now_ns();
-  if (current && current->kind == file.kind && current->content == file.content) {
+  // A stored version is reused only for the very same bytes: the same mesh with another
+  // layout (a re-export, other line endings) is a new version of the file.
+  auto same = [&](EntryKind kind, const objects::ObjectId& id, const objects::ObjectId& content) {
+    if (kind != file.kind || content != file.content) return false;
+    return kind == EntryKind::Blob || chain.layout(id) == file.layout;
+  };
+  if (current && current->file ? *current->file == file.file && current->kind == file.kind
+                               : current && same(current->kind, current->id, current->content)) {
     e.id = current->id;
-  } else if (head && head->kind == file.kind && head->content == file.content) {
+  } else if (head && same(head->kind, head->id, head->content)) {
     e.id = head->id;
   } else if (file.kind == EntryKind::Blob) {
     e.id = store.put(objects::ObjectType::Blob, file.bytes);
   } else {
     std::optional<objects::ObjectId> base;
     if (head && head->kind == EntryKind::Mesh) base = head->id;
-    e.id = chain.store(*file.mesh, file.content, base).delta;
+    e.id = chain.store(*file.mesh, file.content, base, file.layout).delta;
   }
   return e;
 }

@@ -8,7 +8,7 @@ namespace mvcs::vcs {
 
 IndexEntry write_work_entry(Repository& repo, ObjectStore& store, MeshChain& chain, const std::string& path,
                             const FileEntry& f) {
-  std::string bytes = f.kind == objects::EntryKind::Mesh ? mesh_file_bytes(*chain.load(f.id))
+  std::string bytes = f.kind == objects::EntryKind::Mesh ? chain.file_bytes(f.id)
                                                          : store.read(f.id, objects::ObjectType::Blob).bytes;
   std::filesystem::path file = repo.work_tree() / path;
   std::error_code ec;
@@ -16,6 +16,7 @@ IndexEntry write_work_entry(Repository& repo, ObjectStore& store, MeshChain& cha
     throw Error(ErrorCode::WouldOverwrite, "'" + path + "' is a directory in the work tree");
   write_file_atomic(file, bytes, f.executable);
   IndexEntry e = entry_without_stat(f);
+  e.file = f.kind == objects::EntryKind::Blob ? f.id : file_id(bytes);
   bool exec = false;
   stat_file(file, e.stat, exec);
   e.staged_ns = now_ns();

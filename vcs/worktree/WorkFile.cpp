@@ -27,29 +27,40 @@ void check_material_libraries(const core::Mesh& m, const std::string& repo_path)
 
 }  // namespace
 
-WorkFile read_work_file(const fs::path& work_tree, const std::string& repo_path) {
+WorkFile read_work_bytes(const fs::path& work_tree, const std::string& repo_path) {
   WorkFile f;
   check_no_symlink_parents(work_tree, repo_path);
   fs::path file = work_tree / repo_path;
   if (!stat_file(file, f.stat, f.executable)) throw Error(ErrorCode::Io, repo_path + ": not a regular file");
   f.bytes = read_file(file);
   f.stat.size = f.bytes.size();
-  auto format = core::format_from_path(repo_path);
-  if (!format) {
-    f.content = objects::hash_object(objects::ObjectType::Blob, f.bytes);
-    return f;
-  }
-  f.kind = objects::EntryKind::Mesh;
+  f.file = file_id(f.bytes);
+  f.content = f.file;
+  if (is_mesh_path(repo_path)) f.kind = objects::EntryKind::Mesh;
+  return f;
+}
+
+void parse_work_file(WorkFile& f, const std::string& repo_path) {
+  if (f.kind != objects::EntryKind::Mesh || f.mesh) return;
   try {
-    f.mesh = core::read_mesh(f.bytes, *format, repo_path);
+    f.mesh = core::read_mesh(f.bytes, *core::format_from_path(repo_path), repo_path);
   } catch (const core::ParseError& e) {
     throw Error(ErrorCode::BadInput, e.what());
   }
   check_material_libraries(*f.mesh, repo_path);
   f.content = objects::mesh_content_id(*f.mesh);
+  f.layout = core::extract_layout(f.bytes, *f.mesh);
+}
+
+WorkFile read_work_file(const fs::path& work_tree, const std::string& repo_path) {
+  WorkFile f = read_work_bytes(work_tree, repo_path);
+  parse_work_file(f, repo_path);
   return f;
 }
 
 std::string mesh_file_bytes(const core::Mesh& mesh) { return core::write_mesh(mesh); }
+
+objects::ObjectId file_id(std::string_view bytes) { return objects::hash_object(objects::ObjectType::Blob, bytes); }
+
 
 }  // namespace mvcs::vcs

@@ -8,6 +8,7 @@
 #include <string>
 
 #include "core/Mesh.h"
+#include "core/layout/FileLayout.h"
 #include "objects/ObjectId.h"
 #include "objects/Tree.h"
 #include "vcs/store/Index.h"
@@ -18,7 +19,9 @@ struct WorkFile {
   objects::EntryKind kind = objects::EntryKind::Blob;
   std::string bytes;                 // the file as read
   std::optional<core::Mesh> mesh;    // for meshes
+  core::layout::FileLayout layout;   // for meshes: what gives back `bytes` from `mesh`
   objects::ObjectId content;         // mesh content id, or blob id
+  objects::ObjectId file;            // the blob id of `bytes` (== content for blobs)
   FileStat stat;
   bool executable = false;
 };
@@ -30,7 +33,15 @@ bool is_mesh_path(const std::string& repo_path);
 // or whose mtllib points outside the work tree, Error(Io) if it cannot be read.
 WorkFile read_work_file(const std::filesystem::path& work_tree, const std::string& repo_path);
 
-// The bytes a checkout writes for a mesh.
+// The first half of read_work_file(): the bytes, stat data and file id, not parsed.
+WorkFile read_work_bytes(const std::filesystem::path& work_tree, const std::string& repo_path);
+// The second half: parses a mesh's bytes (nothing to do for a blob).
+void parse_work_file(WorkFile& f, const std::string& repo_path);
+
+// The bytes a merge writes for a mesh it built (the canonical writer's).
 std::string mesh_file_bytes(const core::Mesh& mesh);
+
+// The blob id of a file's bytes.
+objects::ObjectId file_id(std::string_view bytes);
 
 }  // namespace mvcs::vcs
