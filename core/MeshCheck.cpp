@@ -33,7 +33,7 @@ std::string mesh_problem(const Mesh& m) {
   if (m.normals.size() % 3) return "normals not a multiple of 3";
   if (m.face_offsets.empty() || m.face_offsets[0] != 0) return "face offsets must start at 0";
   for (size_t f = 0; f + 1 < m.face_offsets.size(); ++f)
-    if (m.face_offsets[f] >= m.face_offsets[f + 1]) return "face with no corners";
+    if (m.face_offsets[f] > m.face_offsets[f + 1]) return "face offsets decrease";
   if (m.face_offsets.back() != m.corner_vertices.size()) return "face offsets do not match corners";
   size_t corners = m.corner_count(), faces = m.face_count(), verts = m.vertex_count();
   if (!m.corner_texcoords.empty() && m.corner_texcoords.size() != corners)

@@ -10,6 +10,7 @@
 
 #include <algorithm>
 #include <charconv>
+#include <cmath>
 #include <cstdint>
 #include <cstring>
 #include <string>
@@ -44,11 +45,26 @@ class OutputBuffer {
     char* b = buf_.data() + size_;
     size_ = std::to_chars(b, b + 32, v).ptr - buf_.data();
   }
-  // `v` spelled in `style` (core/layout/NumberStyle.h).
-  void put_number(double v, const layout::NumberStyle& style) {
-    if (style.kind == layout::NumberStyle::Kind::Shortest) return put_double(v);
+  // `v` spelled in `style` (core/layout/NumberStyle.h) when that reads back to `v` (to
+  // the float `v` holds, for `float32`), else in the shortest round-trip form: a style
+  // never costs a value its bits.
+  void put_number(double v, const layout::NumberStyle& style, bool float32 = false) {
+    if (style.kind == layout::NumberStyle::Kind::Shortest) return float32 ? put_float(float(v)) : put_double(v);
     room(400);
-    size_ += layout::format(v, style, buf_.data() + size_);
+    char* b = buf_.data() + size_;
+    size_t n = layout::format(v, style, b);
+    bool exact;
+    if (float32) {
+      float back = 0;
+      exact = std::from_chars(b, b + n, back).ec == std::errc() && (back == float(v) || (back != back && v != v)) &&
+              std::signbit(back) == std::signbit(v);
+    } else {
+      double back = 0;
+      exact = std::from_chars(b, b + n, back).ec == std::errc() && (back == v || (back != back && v != v)) &&
+              std::signbit(back) == std::signbit(v);
+    }
+    if (!exact) return float32 ? put_float(float(v)) : put_double(v);
+    size_ += n;
   }
   void put_uint(uint64_t v) {
     room(24);

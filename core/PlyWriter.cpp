@@ -171,7 +171,8 @@ void PlyWriter::declare(OutputBuffer& out, std::string_view element, size_t coun
 void PlyWriter::value(OutputBuffer& out, ScalarType t, double v, const layout::NumberStyle* style) const {
   if (ascii_) {
     if (is_integer(t)) out.put_int(to_integer(v, t));
-    else if (style && style->kind != layout::NumberStyle::Kind::Shortest) out.put_number(v, *style);
+    else if (style && style->kind != layout::NumberStyle::Kind::Shortest)
+      out.put_number(v, *style, t == ScalarType::Float32);
     else if (t == ScalarType::Float32) out.put_float(narrow(v));
     else out.put_double(v);
     return;

@@ -321,7 +321,7 @@ MeshDelta compute_delta(const Mesh* parent, const Mesh& child, std::optional<Obj
   d.base = base;
   d.result = ObjectId{};
   d.depth = base_depth + 1;
-  d.parent = {p.vertex_count(), p.texcoord_count(), p.normal_count(), p.face_count(), p.corner_count(), 0};
+  d.parent = {p.vertex_count(), p.texcoord_count(), p.normal_count(), p.face_count(), 0, 0};  // as encoded
   d.child_fields = MeshRecordCodec::fields_of(child);
   d.added = header_of(child);
 

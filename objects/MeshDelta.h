@@ -53,6 +53,8 @@ struct MeshDelta {
   std::vector<uint32_t> override_faces;  // child face indices, increasing
   LayoutRef layout_ref = LayoutRef::Canonical;
   core::layout::FileLayout layout;       // for LayoutRef::Explicit
+
+  bool operator==(const MeshDelta&) const = default;
 };
 
 // The delta from `parent` (nullptr: the empty mesh) to `child`.

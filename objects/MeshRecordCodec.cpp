@@ -360,7 +360,7 @@ void MeshRecordCodec::read_faces(ByteReader& r, Mesh& m, size_t n, const TableCo
   m.face_offsets.reserve(m.face_offsets.size() + n);
   for (size_t i = 0; i < n; ++i) {
     uint64_t size = r.varint();
-    if (size == 0 || size > layout.corners || m.face_offsets.back() + size > layout.corners)
+    if (size > layout.corners || m.face_offsets.back() + size > layout.corners)
       r.fail("face corner count exceeds the header's corner count");
     m.face_offsets.push_back(uint32_t(m.face_offsets.back() + size));
   }

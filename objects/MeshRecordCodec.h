@@ -27,6 +27,7 @@ namespace mvcs::objects {
 struct TableCounts {
   uint64_t vertices = 0, texcoords = 0, normals = 0, faces = 0, corners = 0;
   uint8_t flags = 0;
+  bool operator==(const TableCounts&) const = default;
 };
 
 class MeshRecordCodec {

@@ -374,10 +374,16 @@ TEST_F(BadInputTest, CrlfLineEndingsAccepted) {
   std::string restored = commit_and_restore("crlf.obj");
   EXPECT_FALSE(restored.empty());
   EXPECT_EQ(h.mesh_equal(shared_data("meshes/c3d_suzanne.obj"), h.path("crlf.obj")).exit, 0);
-  // CRLF and LF files are the same mesh to mvcs.
+  EXPECT_EQ(h.read("crlf.obj"), crlf) << "the CRLF file comes back with its line endings";
+  // CRLF and LF files are the same mesh, but not the same file: an LF copy is a change
+  // of the file that changes no face.
   h.write("crlf.obj", lf);
   std::string why;
-  EXPECT_TRUE(h.status_clean(&why)) << "an LF copy of the CRLF file is a change: " << why;
+  EXPECT_FALSE(h.status_clean(&why));
+  Json st = h.status_json();
+  ASSERT_EQ(st["unstaged"].size(), 1u) << why;
+  EXPECT_EQ(st["unstaged"].at(0)["faces_added"].num(), 0);
+  EXPECT_EQ(st["unstaged"].at(0)["faces_removed"].num(), 0);
   h.write("crlf.obj", crlf);
   EXPECT_TRUE(h.status_clean(&why)) << why;
   // Errors in CRLF files still name the right line.

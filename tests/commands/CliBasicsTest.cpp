@@ -371,6 +371,29 @@ TEST(CliBasicsTest, LogAndShowJsonShape) {
   EXPECT_EQ(h2.commit_ids().front(), root["id"].str());
 }
 
+// A repository of format 1 (before file layouts) is read as it is; the first command that
+// writes records format 2, and files committed since come back byte for byte.
+TEST(CliBasicsTest, FormatOneRepositoriesKeepWorking) {
+  CliHarness h;
+  h.init();
+  h.copy_shared("meshes/c3d_suzanne.obj", "a.obj");
+  ASSERT_EQ(h.run({"add", "a.obj"}).exit, 0);
+  ASSERT_EQ(h.run({"commit", "-q", "-m", "a"}).exit, 0);
+  std::string config = h.read(".mvcs/config");
+  config.replace(config.find("formatversion = 2"), 17, "formatversion = 1");
+  h.write(".mvcs/config", config);
+  EXPECT_EQ(h.run({"log", "--oneline"}).exit, 0);
+  EXPECT_TRUE(contains(h.read(".mvcs/config"), "formatversion = 1")) << "reading rewrote the config";
+  h.copy_shared("exports/spot_blender.obj", "b.obj");
+  ASSERT_EQ(h.run({"add", "b.obj"}).exit, 0);
+  EXPECT_TRUE(contains(h.read(".mvcs/config"), "formatversion = 2")) << h.read(".mvcs/config");
+  ASSERT_EQ(h.run({"commit", "-q", "-m", "b"}).exit, 0);
+  fs::remove(h.path("b.obj"));
+  ASSERT_EQ(h.run({"restore", "b.obj"}).exit, 0);
+  EXPECT_EQ(h.read("b.obj"), read_whole_file(shared_data("exports/spot_blender.obj")));
+  EXPECT_EQ(h.run({"fsck"}).exit, 0);
+}
+
 TEST(CliBasicsTest, NewerFormatVersionIsRefused) {
   CliHarness h;
   h.init();
@@ -378,8 +401,8 @@ TEST(CliBasicsTest, NewerFormatVersionIsRefused) {
   ASSERT_EQ(h.run({"add", "a.txt"}).exit, 0);
   ASSERT_EQ(h.run({"commit", "-q", "-m", "a"}).exit, 0);
   std::string config = h.read(".mvcs/config");
-  ASSERT_TRUE(contains(config, "formatversion = 1")) << config;
-  config.replace(config.find("formatversion = 1"), 17, "formatversion = 99");
+  ASSERT_TRUE(contains(config, "formatversion = 2")) << config;
+  config.replace(config.find("formatversion = 2"), 17, "formatversion = 99");
   h.write(".mvcs/config", config);
   const std::string store_before = read_whole_file(h.path(".mvcs/store/data.mdb"));
   h.write("b.txt", "b\n");
@@ -431,10 +454,10 @@ TEST(CliBasicsTest, ConfigSetGetUnsetList) {
   EXPECT_EQ(h.run({"config", "--unset", "user.name"}).exit, kExitNo) << "unsetting a missing key is 'no'";
   CliResult bad = h.run({"config", "nodot", "v"});
   EXPECT_EQ(bad.exit, kExitError) << bad.describe();
-  CliResult managed = h.run({"config", "core.formatversion", "2"});
+  CliResult managed = h.run({"config", "core.formatversion", "1"});
   EXPECT_EQ(managed.exit, kExitError) << managed.describe();
-  EXPECT_TRUE(contains(h.read(".mvcs/config"), "formatversion = 1"));
-  EXPECT_EQ(h.run({"config", "core.formatversion"}).out, "1\n");
+  EXPECT_TRUE(contains(h.read(".mvcs/config"), "formatversion = 2"));
+  EXPECT_EQ(h.run({"config", "core.formatversion"}).out, "2\n");
 
   // --global goes to $HOME/.mvcsconfig (HOME is the sandbox's), or $MVCS_CONFIG_GLOBAL.
   EXPECT_EQ(h.run({"config", "--global", "user.name", "Global"}).exit, 0);

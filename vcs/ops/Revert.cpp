@@ -78,7 +78,10 @@ RevertResult revert(Repository& repo, const std::string& rev, const RevertOption
         result.erase(p);
       } else {
         objects::ObjectId content = objects::mesh_content_id(*inv.mesh);
-        StoredMesh s = t.chain.store(*inv.mesh, content, he->id);
+        // Undoing the last change of a file gives back the file as it was committed.
+        core::layout::FileLayout layout;
+        if (pe && content == pe->content) layout = t.chain.layout(pe->id);
+        StoredMesh s = t.chain.store(*inv.mesh, content, he->id, layout);
         result[p] = FileEntry{EntryKind::Mesh, he->executable, s.delta, content};
       }
     } else {

@@ -14,14 +14,22 @@ namespace mvcs::vcs {
 struct RepoTransaction {
   RepoTransaction(Repository& repo, bool write)
       : txn(repo.begin(write)), store(*txn, repo.settings().compression_level), refs(*txn), index(*txn),
-        chain(store, repo.settings()) {}
-  void commit() { txn->commit(); }
+        chain(store, repo.settings()), repo_(repo) {}
+  // Commits; a repository of an older format first records the current one, since what
+  // this transaction wrote may use it.
+  void commit() {
+    repo_.record_format_version();
+    txn->commit();
+  }
 
   std::unique_ptr<Transaction> txn;
   ObjectStore store;
   Refs refs;
   Index index;
   MeshChain chain;
+
+ private:
+  Repository& repo_;
 };
 
 }  // namespace mvcs::vcs

@@ -133,7 +133,15 @@ Repository Repository::open(const fs::path& start) {
   auto backend = LmdbBackend::open(dir, false);
   Repository repo(p, dir, std::move(config), std::move(backend));
   repo.bare_ = bare;
+  repo.format_version_ = v;
   return repo;
+}
+
+void Repository::record_format_version() {
+  if (format_version_ >= kFormatVersion) return;
+  config_.set("core.formatversion", std::to_string(kFormatVersion));
+  config_.save();
+  format_version_ = kFormatVersion;
 }
 
 Repository Repository::in_memory(const fs::path& work_tree) {

@@ -41,6 +41,11 @@ class Repository {
   bool bare() const { return bare_; }
   Config& config() { return config_; }
   const StoreSettings& settings() const { return settings_; }
+  // The format version the repository's config states (kFormatVersion for new ones).
+  int format_version() const { return format_version_; }
+  // Records kFormatVersion in the config of an older repository before anything of the
+  // newer format is written to it (docs/format.md). Raises Error(Io).
+  void record_format_version();
   // Re-reads the settings from config() after it was changed in memory.
   void apply_config() { read_settings(); }
   Backend& backend() { return *backend_; }
@@ -56,6 +61,7 @@ class Repository {
   std::unique_ptr<Backend> backend_;
   StoreSettings settings_;
   bool bare_ = false;
+  int format_version_ = kFormatVersion;
 };
 
 }  // namespace mvcs::vcs

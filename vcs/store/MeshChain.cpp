@@ -4,6 +4,7 @@
 
 #include "core/MeshFile.h"
 #include "objects/CorruptObject.h"
+#include "vcs/base/Error.h"
 #include "objects/MeshDelta.h"
 #include "objects/MeshSnapshot.h"
 
@@ -127,7 +128,17 @@ StoredMesh MeshChain::store(const core::Mesh& mesh, const ObjectId& content, con
     d.layout_ref = same ? objects::LayoutRef::SameAsBase : objects::LayoutRef::Explicit;
     if (!same) d.layout = layout;
   }
-  ObjectId id = store_.put(ObjectType::MeshDelta, objects::encode_delta(d));
+  std::string bytes = objects::encode_delta(d);
+  // Nothing is stored that cannot be read back: the bytes must decode to this delta.
+  bool reads_back = false;
+  try {
+    reads_back = objects::decode_delta(bytes) == d;
+  } catch (const objects::CorruptObject&) {
+  }
+  if (!reads_back)
+    throw Error(ErrorCode::BadInput, "this mesh cannot be stored exactly (its encoding does not read back, a bug in "
+                                     "mvcs to report); nothing was stored");
+  ObjectId id = store_.put(ObjectType::MeshDelta, bytes);
   if (keyframe_due(work + elements(mesh), elements(mesh), settings_) && !keyframe(id)) write_keyframe(id, mesh);
   return {id, content, d.faces_added, d.faces_deleted};
 }

@@ -7,12 +7,19 @@ namespace mvcs::vcs {
 using objects::EntryKind;
 
 namespace {
-// Timestamps coarser than this (some file systems keep seconds) could hide a change made
-// right after staging, so such files are always re-read.
-constexpr int64_t kRacyWindowNs = 2'000'000'000;
-}
+// A change made right after staging can keep the file's size and, within the timestamp's
+// granularity, its mtime. File systems that keep whole seconds (or 2 s, FAT) need a wide
+// window; nanosecond ones lag the clock the entry's time comes from only by the kernel's
+// coarse tick (a few ms), so a file staged more than this after its last change is
+// trusted by its stat data.
+constexpr int64_t kCoarseWindowNs = 2'000'000'000;
+constexpr int64_t kFineWindowNs = 50'000'000;
+}  // namespace
 
-bool racy(const IndexEntry& e) { return e.stat.mtime_ns + kRacyWindowNs >= e.staged_ns; }
+bool racy(const IndexEntry& e) {
+  const bool whole_seconds = e.stat.mtime_ns % 1'000'000'000 == 0;
+  return e.stat.mtime_ns + (whole_seconds ? kCoarseWindowNs : kFineWindowNs) >= e.staged_ns;
+}
 
 WorkState compare_work_file(const std::filesystem::path& work_tree, const std::string& path,
                             const IndexEntry& entry, std::optional<WorkFile>* loaded) {

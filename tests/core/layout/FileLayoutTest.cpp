@@ -83,11 +83,12 @@ std::string to_crlf(const std::string& s) {
   return out;
 }
 
-// Comments, blank lines and odd spacing dropped in at random lines.
+// Comments, blank lines and odd spacing dropped in at random lines (of a PLY's body: its
+// header has no room for them).
 std::string with_noise(const std::string& s, unsigned seed, bool comments) {
   std::mt19937 rng(seed);
-  std::string out;
-  size_t start = 0;
+  size_t start = s.starts_with("ply") ? s.find("end_header\n") + 11 : 0;
+  std::string out = s.substr(0, start);
   while (start < s.size()) {
     size_t nl = s.find('\n', start);
     size_t end = nl == std::string::npos ? s.size() : nl + 1;
