@@ -1,9 +1,7 @@
 #include "vcs/remote/Connection.h"
 
-#include <fcntl.h>
 #include <netdb.h>
 #include <sys/socket.h>
-#include <sys/wait.h>
 #include <unistd.h>
 
 #include <cstring>
@@ -73,33 +71,13 @@ std::unique_ptr<Connection> Connection::open(const std::string& text, const Conn
       }
       args.push_back(u.user.empty() ? u.host : u.user + "@" + u.host);
       args.push_back(o.remote_program + " serve --stdio " + shell_quote(u.path));
-      std::vector<char*> argv;
-      for (auto& a : args) argv.push_back(a.data());
-      argv.push_back(nullptr);
-      int to_child[2], from_child[2];
-      if (::pipe2(to_child, O_CLOEXEC) != 0) throw Error(ErrorCode::Io, "pipe failed");
-      if (::pipe2(from_child, O_CLOEXEC) != 0) {
-        ::close(to_child[0]);
-        ::close(to_child[1]);
-        throw Error(ErrorCode::Io, "pipe failed");
-      }
-      pid_t pid = ::fork();
-      if (pid < 0) {
-        for (int fd : {to_child[0], to_child[1], from_child[0], from_child[1]}) ::close(fd);
-        throw Error(ErrorCode::Io, "fork failed");
-      }
-      if (pid == 0) {
-        ::dup2(to_child[0], 0);
-        ::dup2(from_child[1], 1);
-        ::execvp(argv[0], argv.data());
-        const char msg[] = "mvcs: cannot run the ssh program\n";
-        (void)!::write(2, msg, sizeof msg - 1);
-        ::_exit(127);
-      }
-      ::close(to_child[0]);
-      ::close(from_child[1]);
-      c->child_ = pid;
-      c->channel_ = std::make_unique<FdChannel>(from_child[0], to_child[1]);
+      SpawnOptions so;
+      so.argv = std::move(args);
+      so.in = so.out = ChildStream::Pipe;
+      so.what = "the ssh program '" + o.ssh_program + "'";
+      c->child_.emplace(so);
+      int to_child = c->child_->take_stdin();
+      c->channel_ = std::make_unique<FdChannel>(c->child_->take_stdout(), to_child);
       break;
     }
     case RemoteUrl::Kind::Daemon: {
@@ -116,11 +94,7 @@ std::unique_ptr<Connection> Connection::open(const std::string& text, const Conn
 Connection::~Connection() {
   channel_.reset();  // EOF for the other side
   if (server_.joinable()) server_.join();
-  if (child_ > 0) {
-    int status;
-    while (::waitpid(child_, &status, 0) < 0 && errno == EINTR) {
-    }
-  }
+  child_.reset();  // waits for it
 }
 
 }  // namespace mvcs::vcs

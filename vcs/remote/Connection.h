@@ -5,17 +5,18 @@
 // - Ssh: runs `SSH [-p PORT] [USER@]HOST 'mvcs serve --stdio PATH'` (the remote command
 //   one argument, PATH shell-quoted) with its stdin/stdout as the channel; its stderr is
 //   ours. SSH is ConnectOptions::ssh_program (commands pass $MVCS_SSH; default "ssh").
-//   It is executed directly, never through a shell.
+//   It is executed directly, never through a shell (vcs/base/Subprocess.h); when it
+//   cannot be started, open() raises Error(Io).
 // - Daemon: a TCP connection; the client names PATH and (for pushes) its token first.
 // The refusals of parse_remote_url() happen before any of this starts.
 #pragma once
 
-#include <sys/types.h>
-
 #include <memory>
+#include <optional>
 #include <string>
 #include <thread>
 
+#include "vcs/base/Subprocess.h"
 #include "vcs/remote/Channel.h"
 #include "vcs/remote/RemoteUrl.h"
 
@@ -44,7 +45,7 @@ class Connection {
   Connection() = default;
   RemoteUrl url_;
   std::unique_ptr<Channel> channel_;
-  pid_t child_ = -1;
+  std::optional<Subprocess> child_;
   std::thread server_;
 };
 

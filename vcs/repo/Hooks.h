@@ -13,7 +13,7 @@
 // A hook runs with the work tree as its current directory, the caller's environment plus
 // MVCS_DIR (the .mvcs directory), MVCS_WORK_TREE and whatever HookRun::env adds, its
 // standard output and error going where the caller's go. It is spawned directly
-// (posix_spawn, no shell): arguments reach it as they are. A hook file that is not
+// (vcs/base/Subprocess.h, no shell): arguments reach it as they are. A hook file that is not
 // executable is not run (as git). Hooks are local configuration: nothing a clone or fetch
 // receives ever creates or changes one (they live outside the object store).
 #pragma once
