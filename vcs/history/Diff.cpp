@@ -4,21 +4,12 @@
 #include "vcs/store/FlatTree.h"
 #include "vcs/repo/RepoTransaction.h"
 #include "vcs/repo/Revision.h"
+#include "vcs/worktree/PathSpec.h"
 #include "vcs/worktree/Staging.h"
 #include "vcs/worktree/WorkFile.h"
 
 namespace mvcs::vcs {
 namespace {
-
-bool selected(const std::vector<std::string>& paths, const std::string& path) {
-  if (paths.empty()) return true;
-  for (const auto& p : paths) {
-    if (p.empty() || p == "." || p == path) return true;
-    if (path.size() > p.size() && path.compare(0, p.size(), p) == 0 && (p.back() == '/' || path[p.size()] == '/'))
-      return true;
-  }
-  return false;
-}
 
 // A side as path -> (entry, and for work files the parsed file when it had to be read).
 struct SideFiles {
@@ -51,7 +42,7 @@ SideFiles work_side(Repository& repo, RepoTransaction& t, const std::vector<std:
   uint64_t done = 0;
   for (const auto& [path, e] : index) {
     bar.advance(++done);
-    if (!selected(paths, path)) continue;
+    if (!path_matches_any(path, paths)) continue;
     std::optional<WorkFile> loaded;
     WorkState w = compare_work_file(repo.work_tree(), path, e, &loaded);
     if (w == WorkState::Deleted) continue;
@@ -132,7 +123,7 @@ std::vector<PathDiff> diff(Repository& repo, const DiffRequest& request, Progres
       for (const auto& p : request.paths) {
         bool found = false;
         for (const auto* s : {&old_side.entries, &new_side.entries})
-          for (const auto& [path, e] : *s) found |= selected({p}, path);
+          for (const auto& [path, e] : *s) found |= path_matches(path, p);
         if (!found) throw Error(ErrorCode::NotFound, "pathspec '" + p + "' did not match any tracked file");
       }
     }
@@ -140,7 +131,7 @@ std::vector<PathDiff> diff(Repository& repo, const DiffRequest& request, Progres
     for (const auto& [p, e] : old_side.entries) paths[p] |= 1;
     for (const auto& [p, e] : new_side.entries) paths[p] |= 2;
     for (const auto& [path, sides] : paths) {
-      if (!selected(request.paths, path)) continue;
+      if (!path_matches_any(path, request.paths)) continue;
       PathDiff d;
       d.path = path;
       if (sides == 3) {

@@ -32,7 +32,7 @@ struct DiffSide {
 struct DiffRequest {
   DiffSide old_side{DiffSide::Kind::Index, {}};
   DiffSide new_side{DiffSide::Kind::WorkTree, {}};
-  std::vector<std::string> paths;  // repo paths (files or directories); empty: all
+  std::vector<std::string> paths;  // specs as vcs/worktree/PathSpec.h matches them; empty: all
   core::matching::MatchOptions matching;
 };
 

@@ -4,6 +4,7 @@
 #include "vcs/store/FlatTree.h"
 #include "vcs/repo/RepoTransaction.h"
 #include "vcs/repo/Revision.h"
+#include "vcs/worktree/PathSpec.h"
 
 namespace mvcs::vcs {
 
@@ -15,9 +16,8 @@ std::shared_ptr<const core::Mesh> load(RepoTransaction& t, const objects::Object
   auto it = files.find(path);
   if (it == files.end()) {
     // A directory is a common slip: say so rather than "does not exist".
-    std::string dir = path.empty() ? path : path + "/";
-    auto below = dir.empty() ? files.end() : files.lower_bound(dir);
-    if (below != files.end() && below->first.compare(0, dir.size(), dir) == 0)
+    auto below = path.empty() ? files.end() : files.lower_bound(path + "/");
+    if (below != files.end() && path_below(below->first, path))
       throw Error(ErrorCode::BadInput, "'" + path + "' is a directory in " + what + ", not a mesh");
     throw Error(ErrorCode::NotFound, "path '" + path + "' does not exist in " + what);
   }

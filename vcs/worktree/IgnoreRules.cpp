@@ -5,6 +5,7 @@
 #include <iterator>
 #include <sstream>
 
+#include "vcs/worktree/PathSpec.h"
 #include "vcs/worktree/WorkTree.h"
 
 namespace mvcs::vcs {
@@ -125,8 +126,7 @@ int IgnoreRules::decide(std::string_view path, bool is_dir) const {
     if (r.dir_only && !is_dir) continue;
     std::string_view rel = path;
     if (!r.base.empty()) {
-      if (path.size() <= r.base.size() || path.substr(0, r.base.size()) != r.base || path[r.base.size()] != '/')
-        continue;
+      if (!path_below(path, r.base)) continue;
       rel = path.substr(r.base.size() + 1);
     }
     bool m;

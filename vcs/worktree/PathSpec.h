@@ -1,15 +1,36 @@
 // Matching repo paths against what a user named: a file, or a directory and all below.
+// The one rule every command's PATH arguments follow (add, rm, mv, status, diff, log,
+// restore, reset, lint, ...) and the ignore rules' base directories.
+//
+// A spec is a repo path as to_repo_path() (vcs/worktree/WorkTree.h) makes it: relative to
+// the work tree's root, '/'-separated, no "." or ".." components, no trailing '/'; ""
+// names the whole tree. Matching is by whole components: "a" matches "a" and "a/b.obj",
+// never "ab.obj".
 #pragma once
 
 #include <string>
 #include <string_view>
+#include <vector>
 
 namespace mvcs::vcs {
 
+// Whether `path` lies strictly below directory `dir` ("" is the root: every path but "").
+inline bool path_below(std::string_view path, std::string_view dir) {
+  if (dir.empty()) return !path.empty();
+  return path.size() > dir.size() && path.substr(0, dir.size()) == dir && path[dir.size()] == '/';
+}
+
 // Whether `path` is `spec` or lies below it; "" matches everything.
 inline bool path_matches(std::string_view path, std::string_view spec) {
-  if (spec.empty() || path == spec) return true;
-  return path.size() > spec.size() && path.substr(0, spec.size()) == spec && path[spec.size()] == '/';
+  return spec.empty() || path == spec || path_below(path, spec);
+}
+
+// Whether `path` matches one of `specs`; no specs at all match everything.
+inline bool path_matches_any(std::string_view path, const std::vector<std::string>& specs) {
+  if (specs.empty()) return true;
+  for (const auto& s : specs)
+    if (path_matches(path, s)) return true;
+  return false;
 }
 
 }  // namespace mvcs::vcs
