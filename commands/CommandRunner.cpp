@@ -6,7 +6,6 @@
 #include "core/ParseError.h"
 #include "objects/CorruptObject.h"
 #include "vcs/store/Backend.h"
-#include "vcs/base/Error.h"
 
 namespace mvcs::commands {
 
@@ -19,6 +18,10 @@ Args split_args(int argc, char** argv) {
       break;
     }
   return a;
+}
+
+int exit_code_for(vcs::ErrorCode code) {
+  return code == vcs::ErrorCode::HookFailed || code == vcs::ErrorCode::Conflict ? kNo : kError;
 }
 
 void add_quiet(CLI::App& app, bool& quiet) { app.add_flag("-q,--quiet", quiet, "Print nothing but errors"); }
@@ -41,7 +44,10 @@ int run_command(CLI::App& app, Args& args, const std::function<int()>& body) {
     // Option values only the command itself can validate (sizes, views, operand counts).
     std::cerr << name << ": " << e.what() << "\n" << "Run '" << name << " --help' for usage.\n";
   } catch (const vcs::Error& e) {
-    std::cerr << "mvcs: error: " << e.what() << "\n";
+    int code = exit_code_for(e.code());
+    // An answer is not an error: "mvcs: the pre-commit hook failed ...".
+    std::cerr << (code == kNo ? "mvcs: " : "mvcs: error: ") << e.what() << "\n";
+    return code;
   } catch (const core::ParseError& e) {
     std::cerr << "mvcs: error: " << e.what() << "\n";
   } catch (const objects::CorruptObject& e) {

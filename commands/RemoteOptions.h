@@ -7,7 +7,6 @@
 
 #include <cstdlib>
 #include <fstream>
-#include <sstream>
 #include <string>
 
 #include "vcs/remote/Connection.h"
@@ -34,20 +33,6 @@ inline vcs::ConnectOptions connect_options(const std::string& token_file = "") {
   if (!token_file.empty()) o.token = read_token_file(token_file);
   else if (const char* t = std::getenv("MVCS_TOKEN"); t && *t) o.token = t;
   return o;
-}
-
-// "1.23 MiB" for a byte count.
-inline std::string human_bytes(uint64_t n) {
-  std::ostringstream s;
-  s.setf(std::ios::fixed);
-  s.precision(2);
-  if (n >= (uint64_t(1) << 20)) s << double(n) / double(1 << 20) << " MiB";
-  else if (n >= 1024) s << double(n) / 1024.0 << " KiB";
-  else {
-    s.precision(0);
-    s << n << " bytes";
-  }
-  return s.str();
 }
 
 }  // namespace mvcs::commands

@@ -3,6 +3,7 @@
 #include "commands/Commands.h"
 #include "commands/RemoteOptions.h"
 #include "commands/TerminalProgress.h"
+#include "commands/TransferReport.h"
 #include "vcs/remote/Clone.h"
 
 namespace mvcs::commands {
@@ -23,8 +24,7 @@ int cmd_clone(Args& a) {
     TerminalProgress progress(quiet);
     vcs::CloneResult r = vcs::clone(src, dir, bare, connect, progress.get());
     if (!quiet) {
-      std::cerr << "Received " << r.fetched.pack.objects << " objects, " << human_bytes(r.fetched.bytes_in)
-                << " on the wire.\n";
+      print_received(r.fetched);
       if (r.fetched.remote.refs.empty()) std::cerr << "warning: You appear to have cloned an empty repository.\n";
     }
     return kOk;

@@ -35,14 +35,7 @@ int cmd_commit(Args& a) {
     for (size_t i = 0; i < messages.size(); ++i) o.message += (i ? "\n\n" : "") + messages[i];
     o.author = o.committer = current_identity(repo);
     TerminalProgress progress(quiet);
-    vcs::CommitResult r;
-    try {
-      r = vcs::create_commit(repo, o, progress.get());
-    } catch (const vcs::Error& e) {
-      if (e.code() != vcs::ErrorCode::HookFailed) throw;
-      std::cerr << "mvcs: " << e.what() << "\n";
-      return kNo;
-    }
+    vcs::CommitResult r = vcs::create_commit(repo, o, progress.get());
     if (r.nothing_to_commit) {
       if (quiet) return kNo;
       vcs::Status s = vcs::status(repo);

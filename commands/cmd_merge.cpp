@@ -8,7 +8,6 @@
 #include "commands/TerminalProgress.h"
 #include "commands/UserPaths.h"
 #include "core/render/Image.h"
-#include "vcs/base/Error.h"
 #include "vcs/ops/Merge.h"
 #include "vcs/pictures/MergeImage.h"
 #include "vcs/worktree/WorkTree.h"
@@ -58,14 +57,7 @@ int cmd_merge(Args& a) {
     o.verify = !no_verify;
     o.hook_env = hook_environment();
     TerminalProgress progress(quiet);
-    vcs::MergeResult r;
-    try {
-      r = cont ? vcs::continue_merge(repo, o) : vcs::merge(repo, rev, o, progress.get());
-    } catch (const vcs::Error& e) {
-      if (e.code() != vcs::ErrorCode::Conflict && e.code() != vcs::ErrorCode::HookFailed) throw;
-      std::cerr << "mvcs: " << e.what() << "\n";
-      return kNo;
-    }
+    vcs::MergeResult r = cont ? vcs::continue_merge(repo, o) : vcs::merge(repo, rev, o, progress.get());
     int code = print_merge(r, quiet);
     if (!image_path.empty()) {
       if (r.kind != vcs::MergeResult::Kind::Merged && r.kind != vcs::MergeResult::Kind::Conflicted &&

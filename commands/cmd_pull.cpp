@@ -1,19 +1,14 @@
-#include <iostream>
-
 #include "commands/Commands.h"
 #include "commands/HookEnvironment.h"
 #include "commands/Identity.h"
 #include "commands/MergeReport.h"
 #include "commands/RemoteOptions.h"
 #include "commands/TerminalProgress.h"
+#include "commands/TransferReport.h"
 #include "commands/UserPaths.h"
-#include "vcs/base/Error.h"
 #include "vcs/remote/Pull.h"
-#include "vcs/remote/Remotes.h"
 
 namespace mvcs::commands {
-
-void print_fetch(const std::string& url, const vcs::FetchResult& r);
 
 int cmd_pull(Args& a) {
   CLI::App app{"Fetch from a remote and merge its branch into the current one, as 'mvcs merge' does: a fast-forward when possible, else a three-way merge that commits or stops on conflicts (exit 1).", "pull"};
@@ -30,20 +25,10 @@ int cmd_pull(Args& a) {
     vcs::MergeOptions merge;
     merge.author = merge.committer = identity_if_known(repo);
     merge.hook_env = hook_environment();
-    vcs::PullResult r;
-    try {
-      r = vcs::pull(repo, remote.empty() ? std::nullopt : std::optional(remote),
-                    branch.empty() ? std::nullopt : std::optional(branch), connect, merge, progress.get());
-    } catch (const vcs::Error& e) {
-      if (e.code() != vcs::ErrorCode::HookFailed) throw;
-      std::cerr << "mvcs: " << e.what() << "\n";
-      return kNo;
-    }
-    if (!quiet) {
-      std::string url = r.remote;
-      if (auto rm = vcs::find_remote(repo, r.remote)) url = rm->url;
-      print_fetch(url, r.fetched);
-    }
+    vcs::PullResult r = vcs::pull(repo, remote.empty() ? std::nullopt : std::optional(remote),
+                                  branch.empty() ? std::nullopt : std::optional(branch), connect, merge,
+                                  progress.get());
+    if (!quiet) print_fetch(r.fetched);
     return print_merge(r.integrated, quiet);
   });
 }

@@ -4,7 +4,6 @@
 #include "commands/Commands.h"
 #include "commands/Identity.h"
 #include "commands/UserPaths.h"
-#include "vcs/base/Error.h"
 #include "vcs/ops/Revert.h"
 
 namespace mvcs::commands {
@@ -21,14 +20,7 @@ int cmd_revert(Args& a) {
     auto repo = open_here();
     vcs::RevertOptions o;
     o.author = o.committer = current_identity(repo);
-    vcs::RevertResult r;
-    try {
-      r = vcs::revert(repo, rev, o);
-    } catch (const vcs::Error& e) {
-      if (e.code() != vcs::ErrorCode::Conflict) throw;
-      std::cerr << "mvcs: error: " << e.what() << "\n";
-      return kNo;
-    }
+    vcs::RevertResult r = vcs::revert(repo, rev, o);
     if (r.commit.nothing_to_commit) {
       if (!quiet) std::cout << "nothing to commit: HEAD already lacks the changes of " << r.reverted.short_hex(7) << "\n";
       return kNo;

@@ -46,14 +46,8 @@ int cmd_stash(Args& a) {
       return kOk;
     }
     if (action == "pop" || action == "apply") {
-      try {
-        auto e = vcs::stash_apply(repo, n, action == "pop");
-        if (!quiet && action == "pop") std::cout << "Dropped stash@{" << n << "} (" << e.id.short_hex(7) << ")\n";
-      } catch (const vcs::Error& e) {
-        if (e.code() != vcs::ErrorCode::Conflict) throw;
-        std::cerr << "mvcs: error: " << e.what() << "\n";
-        return kNo;
-      }
+      auto e = vcs::stash_apply(repo, n, action == "pop");
+      if (!quiet && action == "pop") std::cout << "Dropped stash@{" << n << "} (" << e.id.short_hex(7) << ")\n";
       return kOk;
     }
     if (action == "drop") {

@@ -1,4 +1,5 @@
-// The typed errors of the vcs library. Commands map them to messages and exit code 2.
+// The typed errors of the vcs library. Commands map them to messages and exit codes in one
+// place (commands/CommandRunner.h): HookFailed and Conflict exit 1, every other code 2.
 #pragma once
 
 #include <stdexcept>

@@ -31,7 +31,7 @@ CloneResult clone(const std::string& url, const fs::path& dir, bool bare, const 
   try {
     Repository repo = bare ? Repository::init_bare(dir) : Repository::init(dir);
     r.dir = bare ? repo.dir() : repo.work_tree();
-    Remote remote = add_remote(repo, "origin", absolute_local_url(url));
+    Remote remote = add_remote(repo, std::string(kDefaultRemote), absolute_local_url(url));
     FetchSpec spec;
     spec.src_prefix = remote.src_prefix;
     spec.dst_prefix = bare ? std::string(kBranchPrefix) : remote.dst_prefix;
@@ -55,9 +55,9 @@ CloneResult clone(const std::string& url, const fs::path& dir, bool bare, const 
       t.commit();
     }
     if (!bare) {
-      set_upstream(repo, branch, {"origin", head});
+      set_upstream(repo, branch, {std::string(kDefaultRemote), head});
       if (auto id = r.fetched.remote.find(head)) {
-        SwitchResult s = switch_to(repo, branch, false, true, "refs/remotes/origin/" + branch, progress);
+        SwitchResult s = switch_to(repo, branch, false, true, remote.dst_prefix + branch, progress);
         r.files_written = s.files_written;
         r.branch = branch;
       }

@@ -77,18 +77,17 @@ FetchResult fetch_over(Repository& repo, Channel& c, const FetchSpec& spec, Prog
 FetchResult fetch(Repository& repo, const std::string& remote_or_url, const ConnectOptions& connect,
                   Progress* progress) {
   FetchSpec spec;
-  std::string url = remote_or_url;
-  if (auto remote = find_remote(repo, remote_or_url)) {
-    url = remote->url;
-    spec.src_prefix = remote->src_prefix;
-    spec.dst_prefix = remote->dst_prefix;
-  } else if (remote_or_url.find_first_of("/:.") == std::string::npos) {
-    throw Error(ErrorCode::NotFound, "'" + remote_or_url + "' does not appear to be an mvcs repository or a remote");
+  RemoteTarget target = resolve_remote(repo, remote_or_url);
+  if (target.remote) {
+    spec.src_prefix = target.remote->src_prefix;
+    spec.dst_prefix = target.remote->dst_prefix;
   }
   ConnectOptions o = connect;
   o.self_dir = repo.dir().string();
-  auto conn = Connection::open(url, o);
-  return fetch_over(repo, conn->channel(), spec, progress);
+  auto conn = Connection::open(target.url, o);
+  FetchResult r = fetch_over(repo, conn->channel(), spec, progress);
+  r.url = target.url;
+  return r;
 }
 
 }  // namespace mvcs::vcs

@@ -42,6 +42,7 @@ struct FetchResult {
   PackStats pack;
   size_t keyframes = 0;
   uint64_t bytes_in = 0, bytes_out = 0;  // on the wire, frames included
+  std::string url;  // what fetch() connected to (a named remote's URL); empty from fetch_over()
 };
 
 // Fetches over an open channel (the server's advertisement not read yet).

@@ -21,12 +21,9 @@ PullResult pull(Repository& repo, const std::optional<std::string>& remote_in, c
     refuse_during_merge(*t.txn, "pull");
   }
   PullResult r;
-  std::optional<std::string> current;
-  {
-    RepoTransaction t(repo, false);
-    if (auto b = t.refs.head_branch()) current = b->substr(kBranchPrefix.size());
-  }
-  std::optional<Upstream> up = current ? upstream_of(repo, *current) : std::nullopt;
+  CurrentBranch here = current_branch(repo);
+  const std::optional<std::string>& current = here.branch;
+  const std::optional<Upstream>& up = here.upstream;
   if (!remote_in && !up) {
     if (!current) throw Error(ErrorCode::Refused, "You are not currently on a branch.\n"
                                                   "Please specify which branch you want to merge with:\n\n"
@@ -36,9 +33,9 @@ PullResult pull(Repository& repo, const std::optional<std::string>& remote_in, c
                 "Please specify which branch you want to merge with:\n\n"
                 "    mvcs pull <remote> <branch>\n\n"
                 "If you wish to set tracking information for this branch you can do so with:\n\n"
-                "    mvcs config branch." + *current + ".remote origin\n"
+                "    mvcs config branch." + *current + ".remote " + std::string(kDefaultRemote) + "\n"
                 "    mvcs config branch." + *current + ".merge refs/heads/" + *current + "\n\n"
-                "or by pushing it once with 'mvcs push -u origin " + *current + "'.");
+                "or by pushing it once with 'mvcs push -u " + std::string(kDefaultRemote) + " " + *current + "'.");
   }
   r.remote = remote_in ? *remote_in : up->remote;
   if (branch_in) r.merge_ref = branch_in->rfind("refs/", 0) == 0 ? *branch_in : std::string(kBranchPrefix) + *branch_in;

@@ -17,16 +17,10 @@
 
 namespace mvcs::vcs {
 
-struct IntegrateResult {
-  enum class Kind { UpToDate, FastForward } kind = Kind::UpToDate;
-  std::optional<objects::ObjectId> old_head;
-  objects::ObjectId new_head;
-  size_t files_written = 0, files_removed = 0;
-};
-
-// Brings HEAD to `fetched` (described as `what` in messages, e.g. "origin/main").
-IntegrateResult integrate_fetched_head(Repository& repo, const objects::ObjectId& fetched, const std::string& what,
-                                       Progress* progress = nullptr);
+// Merges `fetched` into HEAD as vcs::merge does, described as the remote-tracking branch
+// `what` (e.g. "origin/main") in the merge message.
+MergeResult integrate_fetched_head(Repository& repo, const objects::ObjectId& fetched, const std::string& what,
+                                   const MergeOptions& merge_options, Progress* progress = nullptr);
 
 struct PullResult {
   FetchResult fetched;

@@ -1,9 +1,9 @@
-#include "vcs/history/CommitWalk.h"
 #include "vcs/remote/Push.h"
 
 #include <set>
 
 #include "vcs/base/Error.h"
+#include "vcs/history/CommitWalk.h"
 #include "vcs/remote/Protocol.h"
 #include "vcs/remote/Remotes.h"
 #include "vcs/repo/RepoTransaction.h"
@@ -11,13 +11,21 @@
 namespace mvcs::vcs {
 using objects::ObjectId;
 
-namespace {
-std::string short_name(const std::string& ref) {
-  for (std::string_view p : {kBranchPrefix, kTagPrefix})
-    if (ref.rfind(p, 0) == 0) return ref.substr(p.size());
-  return ref;
+std::optional<PushSpec> push_spec(const std::string& arg, const std::optional<std::string>& current, bool tags,
+                                  bool force) {
+  std::string local = arg, dst = arg;
+  if (auto colon = arg.find(':'); colon != std::string::npos) {
+    local = arg.substr(0, colon);
+    dst = arg.substr(colon + 1);
+  }
+  if (local.empty()) {
+    if (!current && !tags) throw Error(ErrorCode::Refused, "You are not currently on a branch; name the branch to push.");
+    if (!current) return std::nullopt;
+    local = dst = *current;
+  }
+  auto full = [](const std::string& n) { return n.rfind("refs/", 0) == 0 ? n : std::string(kBranchPrefix) + n; };
+  return PushSpec{full(local), full(dst), force};
 }
-}  // namespace
 
 PushResult push_over(Repository& repo, Channel& c, const std::vector<PushSpec>& specs_in, bool tags, bool force_tags,
                      Progress* progress) {
@@ -35,9 +43,9 @@ PushResult push_over(Repository& repo, Channel& c, const std::vector<PushSpec>& 
     if (!shareable_ref(s.remote_ref)) throw Error(ErrorCode::BadInput, "cannot push to '" + s.remote_ref + "'");
     if (!seen_remote.insert(s.remote_ref).second) continue;
     auto id = t.refs.resolve(s.local_ref);
-    if (!id) throw Error(ErrorCode::NotFound, "src refspec " + short_name(s.local_ref) + " does not match any");
+    if (!id) throw Error(ErrorCode::NotFound, "src refspec " + short_ref_name(s.local_ref) + " does not match any");
     PushedRef p{s.local_ref, s.remote_ref, adv.find(s.remote_ref), *id, false, false};
-    std::string label = short_name(s.local_ref) + " -> " + short_name(s.remote_ref);
+    std::string label = short_ref_name(s.local_ref) + " -> " + short_ref_name(s.remote_ref);
     if (p.old_id == p.new_id) {
       p.up_to_date = true;
       r.refs.push_back(p);
@@ -103,18 +111,16 @@ PushResult push_over(Repository& repo, Channel& c, const std::vector<PushSpec>& 
 
 PushResult push(Repository& repo, const std::string& remote_or_url, const std::vector<PushSpec>& specs, bool tags,
                 const ConnectOptions& connect, Progress* progress) {
-  std::string url = remote_or_url;
-  auto remote = find_remote(repo, remote_or_url);
-  if (remote) url = remote->url;
-  else if (remote_or_url.find_first_of("/:.") == std::string::npos)
-    throw Error(ErrorCode::NotFound, "'" + remote_or_url + "' does not appear to be an mvcs repository or a remote");
+  RemoteTarget target = resolve_remote(repo, remote_or_url);
+  const std::optional<Remote>& remote = target.remote;
   ConnectOptions o = connect;
   o.self_dir = repo.dir().string();
   PushResult r;
   {
-    auto conn = Connection::open(url, o);
+    auto conn = Connection::open(target.url, o);
     r = push_over(repo, conn->channel(), specs, tags, false, progress);
   }
+  r.url = target.url;
   if (remote) {
     RepoTransaction t(repo, true);
     for (const auto& p : r.refs) {

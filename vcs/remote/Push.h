@@ -37,6 +37,7 @@ struct PushResult {
   std::vector<PushedRef> refs;
   PackStats pack;
   uint64_t bytes_in = 0, bytes_out = 0;
+  std::string url;  // what push() connected to (a named remote's URL); empty from push_over()
   bool sent() const { return pack.objects > 0 || !all_up_to_date(); }
   bool all_up_to_date() const {
     for (const auto& r : refs)
@@ -44,6 +45,12 @@ struct PushResult {
     return true;
   }
 };
+
+// The PushSpec of `mvcs push REMOTE [ARG]`, ARG being BRANCH or LOCAL:REMOTE (a name
+// without "refs/" is a branch) or empty for `current`, HEAD's branch. nullopt when ARG is
+// empty and HEAD is detached but `tags` are pushed; Error(Refused) when neither.
+std::optional<PushSpec> push_spec(const std::string& arg, const std::optional<std::string>& current, bool tags,
+                                  bool force);
 
 // Pushes over an open channel. `tags`: also every local tag. Raises Error(Refused) with
 // git's "! [rejected] ..." messages, Error(RefConflict) when a ref moved meanwhile.

@@ -114,4 +114,29 @@ std::vector<std::pair<std::string, objects::ObjectId>> list_remote_branches(Repo
   return out;
 }
 
+CurrentBranch current_branch(Repository& repo) {
+  CurrentBranch c;
+  {
+    RepoTransaction t(repo, false);
+    c.branch = t.refs.head_branch_name();
+  }
+  if (c.branch) c.upstream = upstream_of(repo, *c.branch);
+  return c;
+}
+
+std::string default_remote(Repository& repo) {
+  CurrentBranch c = current_branch(repo);
+  return c.upstream ? c.upstream->remote : std::string(kDefaultRemote);
+}
+
+RemoteTarget resolve_remote(Repository& repo, const std::string& remote_or_url) {
+  RemoteTarget t;
+  t.remote = find_remote(repo, remote_or_url);
+  if (t.remote) t.url = t.remote->url;
+  else if (remote_or_url.find_first_of("/:.") == std::string::npos)
+    throw Error(ErrorCode::NotFound, "'" + remote_or_url + "' does not appear to be an mvcs repository or a remote");
+  else t.url = remote_or_url;
+  return t;
+}
+
 }  // namespace mvcs::vcs

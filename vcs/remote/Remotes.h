@@ -8,6 +8,7 @@
 
 #include <optional>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "objects/ObjectId.h"
@@ -15,6 +16,9 @@
 
 namespace mvcs::vcs {
 
+// The remote a clone names, and fetch and push use when none is named and the current
+// branch has no upstream.
+inline constexpr std::string_view kDefaultRemote = "origin";
 
 struct Remote {
   std::string name, url;
@@ -39,6 +43,26 @@ struct Upstream {
 };
 std::optional<Upstream> upstream_of(Repository& repo, const std::string& branch);
 void set_upstream(Repository& repo, const std::string& branch, const Upstream& upstream);
+
+// HEAD's branch name and its upstream, if any (for the defaults of fetch, push and pull).
+struct CurrentBranch {
+  std::optional<std::string> branch;  // nullopt: HEAD is detached
+  std::optional<Upstream> upstream;
+};
+CurrentBranch current_branch(Repository& repo);
+
+// What `fetch` and `push` talk to when no remote is named: the current branch's
+// upstream's remote, else kDefaultRemote.
+std::string default_remote(Repository& repo);
+
+// A remote name or a URL, as the transfer commands take it: a configured remote's URL
+// and refspec, or the URL itself (`remote` empty). Raises Error(NotFound) for a word
+// that is neither a configured remote nor looks like a URL or path.
+struct RemoteTarget {
+  std::optional<Remote> remote;
+  std::string url;
+};
+RemoteTarget resolve_remote(Repository& repo, const std::string& remote_or_url);
 
 // Tracking refs (refs/remotes/REMOTE/BRANCH) as "REMOTE/BRANCH" and their commits.
 std::vector<std::pair<std::string, objects::ObjectId>> list_remote_branches(Repository& repo);

@@ -12,12 +12,6 @@ using objects::ObjectType;
 
 namespace {
 
-std::string short_name(const std::string& ref) {
-  for (std::string_view p : {kBranchPrefix, kTagPrefix})
-    if (ref.rfind(p, 0) == 0) return ref.substr(p.size());
-  return ref;
-}
-
 void serve_fetch(Repository& repo, Channel& c, const Advertisement& adv, ServeResult& r) {
   std::vector<ObjectId> wants, haves;
   size_t lines = 0;
@@ -56,7 +50,7 @@ void serve_push(Repository& repo, Channel& c, const ServeOptions& o, ServeResult
   check_and_store_pack(t, repo.settings(), pack, tips);
   auto head_branch = t.refs.head_branch();
   for (const auto& u : updates) {
-    std::string name = short_name(u.name);
+    std::string name = short_ref_name(u.name);
     auto current = t.refs.resolve(u.name);
     if (current != u.old_id)
       throw Error(ErrorCode::RefConflict, "! [rejected] " + name + " (" + u.name + " moved meanwhile: it is " +

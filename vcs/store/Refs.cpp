@@ -26,6 +26,12 @@ bool valid_ref_name(std::string_view n) {
   return true;
 }
 
+std::string short_ref_name(std::string_view ref) {
+  for (std::string_view p : {kBranchPrefix, kTagPrefix, kRemotePrefix})
+    if (ref.size() > p.size() && ref.substr(0, p.size()) == p) return std::string(ref.substr(p.size()));
+  return std::string(ref);
+}
+
 std::optional<std::string> Refs::raw(std::string_view name) const { return txn_.get(Table::Refs, name); }
 
 std::optional<ObjectId> Refs::resolve(std::string_view name) const {
@@ -48,6 +54,12 @@ std::optional<std::string> Refs::head_branch() const {
   auto v = raw(kHead);
   if (v && v->rfind("ref: ", 0) == 0) return v->substr(5);
   return std::nullopt;
+}
+
+std::optional<std::string> Refs::head_branch_name() const {
+  auto b = head_branch();
+  if (!b) return std::nullopt;
+  return b->substr(kBranchPrefix.size());
 }
 
 void Refs::update(std::string_view name, const ObjectId& id, const std::optional<ObjectId>& expected) {

@@ -24,6 +24,10 @@ inline constexpr std::string_view kRemotePrefix = "refs/remotes/";  // refs/remo
 // git check-ref-format's rules for one branch or tag name (without refs/heads/).
 bool valid_ref_name(std::string_view name);
 
+// The name a ref is shown by: "main" for refs/heads/main, "v1" for refs/tags/v1,
+// "origin/main" for refs/remotes/origin/main; any other name as it is.
+std::string short_ref_name(std::string_view ref);
+
 class Refs {
  public:
   explicit Refs(Transaction& txn) : txn_(txn) {}
@@ -33,6 +37,8 @@ class Refs {
   std::optional<objects::ObjectId> resolve(std::string_view name) const;
   // HEAD's branch ("refs/heads/main"), or nullopt when HEAD is detached.
   std::optional<std::string> head_branch() const;
+  // The same without refs/heads/ ("main").
+  std::optional<std::string> head_branch_name() const;
 
   // Sets `name` to `id` if its current id is `expected` (nullopt: must not exist).
   void update(std::string_view name, const objects::ObjectId& id,
