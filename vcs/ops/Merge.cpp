@@ -181,214 +181,208 @@ bool remove_if_present(Repository& repo, const std::string& path) {
   return true;
 }
 
-}  // namespace
-
-MergeResult merge(Repository& repo, const std::string& rev, const MergeOptions& o, Progress* progress) {
-  ObjectId theirs;
-  std::string label;
-  {
-    RepoTransaction t(repo, false);
-    theirs = resolve_commit(t.store, t.refs, rev);
-    label = label_for(t.refs, rev);
+// Where HEAD is and whether there is anything to merge: fills r.branch, r.old_head and
+// r.base; returns false when HEAD already contains `theirs`.
+bool prepare(Repository& repo, const ObjectId& theirs, MergeResult& r) {
+  RepoTransaction t(repo, false);
+  refuse_during_merge(*t.txn, "merge");
+  std::optional<ObjectId> head = t.refs.resolve(kHead);
+  r.branch = t.refs.head_branch_name();
+  r.old_head = head;
+  if (head && reaches(t.store, *head, theirs)) {
+    r.commit = head;
+    return false;
   }
-  return merge(repo, theirs, label, o, progress);
+  if (head) r.base = merge_base(t.store, *head, theirs);
+  if (head && !r.base)
+    throw Error(ErrorCode::Refused, "refusing to merge unrelated histories: " + head->short_hex(7) + " and " +
+                                        theirs.short_hex(7) + " share no commit");
+  return true;
 }
 
-MergeResult merge(Repository& repo, const ObjectId& theirs, const std::string& label, const MergeOptions& o,
-                  Progress* progress) {
-  if (repo.bare()) throw Error(ErrorCode::Refused, "this operation must be run in a work tree");
-  MergeResult r;
-  r.theirs = theirs;
-  std::optional<ObjectId> head;
+void fast_forward_merge(Repository& repo, const MergeOptions& o, MergeResult& r, Progress* progress) {
+  FlatTree before;
   {
     RepoTransaction t(repo, false);
-    refuse_during_merge(*t.txn, "merge");
-    head = t.refs.resolve(kHead);
-    if (auto b = t.refs.head_branch()) r.branch = b->substr(kBranchPrefix.size());
-    r.old_head = head;
-    if (head && reaches(t.store, *head, theirs)) {
-      r.commit = head;
-      return r;  // already up to date
-    }
-    if (head) r.base = merge_base(t.store, *head, theirs);
-    if (head && !r.base)
-      throw Error(ErrorCode::Refused, "refusing to merge unrelated histories: " + head->short_hex(7) + " and " +
-                                          theirs.short_hex(7) + " share no commit");
+    before = read_commit_files(t.store, r.old_head);
   }
-  if (!head || (!o.no_ff && r.base == head)) {
-    FlatTree before;
-    {
-      RepoTransaction t(repo, false);
-      before = read_commit_files(t.store, head);
-    }
-    SwitchResult s = fast_forward(repo, theirs, head, progress);
-    r.kind = MergeResult::Kind::FastForward;
-    r.commit = theirs;
-    r.files_written = s.files_written;
-    r.files_removed = s.files_removed;
+  SwitchResult s = fast_forward(repo, r.theirs, r.old_head, progress);
+  r.kind = MergeResult::Kind::FastForward;
+  r.commit = r.theirs;
+  r.files_written = s.files_written;
+  r.files_removed = s.files_removed;
+  {
     RepoTransaction t(repo, false);
-    r.changes = compare_trees(t.chain, before, read_commit_files(t.store, theirs));
-    run_post_merge(repo, o);
-    return r;
+    r.changes = compare_trees(t.chain, before, read_commit_files(t.store, r.theirs));
   }
+  run_post_merge(repo, o);
+}
 
-  require_identity(o);  // before anything is written: a three-way merge ends in a commit
-  RepoTransaction t(repo, true);
-  if (t.refs.resolve(kHead) != head) throw Error(ErrorCode::RefConflict, "HEAD moved meanwhile; nothing was changed");
-  FlatTree base_files = read_commit_files(t.store, r.base);
-  FlatTree ours_files = read_commit_files(t.store, head);
-  FlatTree theirs_files = read_commit_files(t.store, theirs);
-  auto index = t.index.all();
-  if (!same_files(index_files(t.index), ours_files))
-    throw Error(ErrorCode::WouldOverwrite, "your index has staged changes; commit or stash them before you merge");
+// How one path merged: a clean result, or an unmerged path and what its work file shows.
+struct PathOutcome {
+  PathMerge merged;
+  bool clean = true;
+  Entry result;  // when clean (none: the path is deleted)
+  UnmergedPath unmerged;
+  std::optional<core::Mesh> unmerged_mesh;  // the merge so far of a conflicted mesh
+};
 
-  MergeState state;
-  state.theirs = theirs;
-  state.orig_head = *head;
-  state.base = r.base;
-  state.label = label;
-  state.message = o.message ? *o.message : default_message(label, r.branch);
+// Both sides changed a mesh: region by region (core::merge), conflicts settled by
+// o.favour when given.
+void merge_mesh_path(MeshChain& chain, const Triple& x, const MergeOptions& o, PathOutcome& out) {
+  core::merge::MergeOptions mo;
+  mo.match = o.match;
+  if (o.favour) mo.conflict_default = *o.favour;
+  auto bm = chain.load(x.base->id);
+  auto om = chain.load(x.ours->id);
+  auto tm = chain.load(x.theirs->id);
+  core::merge::MergeResult m = core::merge::merge_meshes(*bm, *om, *tm, mo);
+  out.merged.identical_regions = m.identical_regions;
+  if (m.clean() || o.favour) {
+    out.merged.how = PathMerge::How::MeshMerged;
+    out.merged.conflicts_favoured = m.conflicts.size();
+    ObjectId content = objects::mesh_content_id(m.mesh);
+    StoredMesh s = chain.store(m.mesh, content, x.ours->id);
+    out.result = FileEntry{EntryKind::Mesh, x.ours->executable, s.delta, content};
+    return;
+  }
+  out.clean = false;
+  out.unmerged.kind = UnmergedPath::Kind::Mesh;
+  for (const auto& c : m.conflicts)
+    out.unmerged.conflicts.push_back({c.number, c.base_faces, c.ours_faces, c.theirs_faces, c.box_min, c.box_max, {}});
+  out.unmerged_mesh = std::move(m.mesh);
+}
 
-  FlatTree result_index = ours_files;  // what the index becomes
-  std::map<std::string, WorkTarget> work;  // work files to write or remove
-  std::map<std::string, FileEntry> theirs_blob_entry;  // PATH.theirs files to write
-
-  std::vector<Triple> triples = pair_files(t.chain, base_files, ours_files, theirs_files);
-  ProgressScope bar(progress, "Merging", triples.size());
-  uint64_t done = 0;
-  for (Triple& x : triples) {
-    bar.advance(++done);
-    PathMerge pm;
-    pm.path = x.path;
-    pm.renamed_from = x.renamed_from;
-    Entry result;                // the clean outcome
-    bool clean = true;
-    UnmergedPath u;
-    u.path = x.path;
-    u.base = x.base;
-    u.ours = x.ours;
-    u.theirs = x.theirs;
-    std::optional<core::Mesh> unmerged_mesh;
-
-    if (x.base && x.renamed_from && (!x.ours || !x.theirs)) {
-      // One side renamed it, the other deleted it: git's rename/delete conflict.
-      clean = false;
-      u.kind = x.ours ? UnmergedPath::Kind::DeletedByThem : UnmergedPath::Kind::DeletedByUs;
-    } else if (same(x.ours, x.theirs) || same(x.base, x.theirs)) {
-      result = x.ours;
-    } else if (same(x.base, x.ours)) {
-      result = x.theirs;
-    } else if (x.ours && x.theirs) {
-      bool meshes = x.ours->kind == EntryKind::Mesh && x.theirs->kind == EntryKind::Mesh && x.base &&
-                    x.base->kind == EntryKind::Mesh;
-      if (meshes) {
-        core::merge::MergeOptions mo;
-        mo.match = o.match;
-        if (o.favour) mo.conflict_default = *o.favour;
-        auto bm = t.chain.load(x.base->id);
-        auto om = t.chain.load(x.ours->id);
-        auto tm = t.chain.load(x.theirs->id);
-        core::merge::MergeResult m = core::merge::merge_meshes(*bm, *om, *tm, mo);
-        pm.identical_regions = m.identical_regions;
-        if (m.clean() || o.favour) {
-          pm.how = PathMerge::How::MeshMerged;
-          pm.conflicts_favoured = m.conflicts.size();
-          ObjectId content = objects::mesh_content_id(m.mesh);
-          StoredMesh s = t.chain.store(m.mesh, content, x.ours->id);
-          result = FileEntry{EntryKind::Mesh, x.ours->executable, s.delta, content};
-        } else {
-          clean = false;
-          u.kind = UnmergedPath::Kind::Mesh;
-          for (const auto& c : m.conflicts)
-            u.conflicts.push_back({c.number, c.base_faces, c.ours_faces, c.theirs_faces, c.box_min, c.box_max, {}});
-          unmerged_mesh = std::move(m.mesh);
-        }
-      } else if (o.favour) {
-        pm.how = PathMerge::How::Favoured;
-        result = *o.favour == Side::Ours ? x.ours : x.theirs;
-      } else {
-        clean = false;
-        u.kind = UnmergedPath::Kind::Content;
-        u.theirs_file = x.path + ".theirs";
-      }
+// git's three-way rule for one path, with meshes merged region by region.
+PathOutcome merge_path(MeshChain& chain, const Triple& x, const MergeOptions& o) {
+  PathOutcome out;
+  out.merged.path = x.path;
+  out.merged.renamed_from = x.renamed_from;
+  out.unmerged.path = x.path;
+  out.unmerged.base = x.base;
+  out.unmerged.ours = x.ours;
+  out.unmerged.theirs = x.theirs;
+  auto deleted_on_one_side = [&] {
+    out.clean = false;
+    out.unmerged.kind = x.ours ? UnmergedPath::Kind::DeletedByThem : UnmergedPath::Kind::DeletedByUs;
+  };
+  if (x.base && x.renamed_from && (!x.ours || !x.theirs)) {
+    deleted_on_one_side();  // one side renamed it, the other deleted it: git's rename/delete conflict
+  } else if (same(x.ours, x.theirs) || same(x.base, x.theirs)) {
+    out.result = x.ours;
+  } else if (same(x.base, x.ours)) {
+    out.result = x.theirs;
+  } else if (x.ours && x.theirs) {
+    bool meshes = x.ours->kind == EntryKind::Mesh && x.theirs->kind == EntryKind::Mesh && x.base &&
+                  x.base->kind == EntryKind::Mesh;
+    if (meshes) {
+      merge_mesh_path(chain, x, o, out);
+    } else if (o.favour) {
+      out.merged.how = PathMerge::How::Favoured;
+      out.result = *o.favour == Side::Ours ? x.ours : x.theirs;
     } else {
-      clean = false;
-      u.kind = x.ours ? UnmergedPath::Kind::DeletedByThem : UnmergedPath::Kind::DeletedByUs;
+      out.clean = false;
+      out.unmerged.kind = UnmergedPath::Kind::Content;
+      out.unmerged.theirs_file = x.path + ".theirs";
     }
-
-    // Ours' file moves to the result path when theirs renamed it.
-    if (!x.ours_path.empty() && x.ours_path != x.path) {
-      result_index.erase(x.ours_path);
-      work[x.ours_path] = WorkTarget{};
-    }
-    if (clean) {
-      bool ours_here = x.ours_path.empty() || x.ours_path == x.path;
-      if (ours_here && same(result, find(ours_files, x.path))) continue;  // nothing changes in ours
-      if (result) result_index[x.path] = *result;
-      else result_index.erase(x.path);
-      work[x.path] = WorkTarget{result, std::nullopt};
-      r.paths.push_back(pm);
-      continue;
-    }
-    pm.how = PathMerge::How::Unmerged;
-    r.paths.push_back(pm);
-    // Unmerged: the index keeps ours' version; the work file shows the merge so far.
-    if (x.ours) result_index[x.path] = *x.ours;
-    else result_index.erase(x.path);
-    if (unmerged_mesh) work[x.path] = WorkTarget{std::nullopt, std::move(unmerged_mesh)};
-    else if (u.kind == UnmergedPath::Kind::DeletedByUs) work[x.path] = WorkTarget{x.theirs, std::nullopt};
-    else if (x.ours_path != x.path) work[x.path] = WorkTarget{x.ours, std::nullopt};
-    if (!u.theirs_file.empty()) theirs_blob_entry[u.theirs_file] = *x.theirs;
-    state.unmerged.push_back(std::move(u));
+  } else {
+    deleted_on_one_side();
   }
+  return out;
+}
 
-  // Refuse before anything is written, not halfway through.
+// What the merge writes: the index to be, the work files, and the PATH.theirs files of
+// unmerged non-mesh files.
+struct MergePlan {
+  FlatTree result_index;
+  std::map<std::string, WorkTarget> work;
+  std::map<std::string, FileEntry> theirs_files;
+};
+
+// Adds one path's outcome to the plan, the result and (when unmerged) the merge state.
+void plan_path(const Triple& x, PathOutcome out, const FlatTree& ours_files, MergePlan& plan, MergeState& state,
+               MergeResult& r) {
+  // Ours' file moves to the result path when theirs renamed it.
+  if (!x.ours_path.empty() && x.ours_path != x.path) {
+    plan.result_index.erase(x.ours_path);
+    plan.work[x.ours_path] = WorkTarget{};
+  }
+  if (out.clean) {
+    bool ours_here = x.ours_path.empty() || x.ours_path == x.path;
+    if (ours_here && same(out.result, find(ours_files, x.path))) return;  // nothing changes in ours
+    if (out.result) plan.result_index[x.path] = *out.result;
+    else plan.result_index.erase(x.path);
+    plan.work[x.path] = WorkTarget{out.result, std::nullopt};
+    r.paths.push_back(out.merged);
+    return;
+  }
+  out.merged.how = PathMerge::How::Unmerged;
+  r.paths.push_back(out.merged);
+  // Unmerged: the index keeps ours' version; the work file shows the merge so far.
+  if (x.ours) plan.result_index[x.path] = *x.ours;
+  else plan.result_index.erase(x.path);
+  if (out.unmerged_mesh) plan.work[x.path] = WorkTarget{std::nullopt, std::move(out.unmerged_mesh)};
+  else if (out.unmerged.kind == UnmergedPath::Kind::DeletedByUs) plan.work[x.path] = WorkTarget{x.theirs, std::nullopt};
+  else if (x.ours_path != x.path) plan.work[x.path] = WorkTarget{x.ours, std::nullopt};
+  if (!out.unmerged.theirs_file.empty()) plan.theirs_files[out.unmerged.theirs_file] = *x.theirs;
+  state.unmerged.push_back(std::move(out.unmerged));
+}
+
+// Refuses before anything is written, not halfway through.
+void refuse_overwrites(Repository& repo, const std::map<std::string, IndexEntry>& index, const MergePlan& plan) {
   std::vector<std::string> blocked;
-  for (const auto& [p, w] : work) {
+  auto check = [&](const std::string& p) {
     if (in_the_way(repo, index, p)) blocked.push_back(p);
     check_no_symlink_parents(repo.work_tree(), p);
-  }
-  for (const auto& [p, e] : theirs_blob_entry) {
-    if (in_the_way(repo, index, p)) blocked.push_back(p);
-    check_no_symlink_parents(repo.work_tree(), p);
-  }
-  if (!blocked.empty()) {
-    std::string msg = "your local changes or untracked files at these paths would be overwritten by merge:\n";
-    for (const auto& p : blocked) msg += "\t" + p + "\n";
-    msg += "commit, stash or move them before you merge; nothing was changed";
-    throw Error(ErrorCode::WouldOverwrite, msg);
-  }
+  };
+  for (const auto& [p, w] : plan.work) check(p);
+  for (const auto& [p, e] : plan.theirs_files) check(p);
+  if (blocked.empty()) return;
+  std::string msg = "your local changes or untracked files at these paths would be overwritten by merge:\n";
+  for (const auto& p : blocked) msg += "\t" + p + "\n";
+  msg += "commit, stash or move them before you merge; nothing was changed";
+  throw Error(ErrorCode::WouldOverwrite, msg);
+}
 
-  for (auto& [p, w] : work) {
+// Writes the plan's work files and brings the index to the plan's.
+void write_plan(Repository& repo, RepoTransaction& t, const std::map<std::string, IndexEntry>& index,
+                MergePlan& plan, MergeState& state, MergeResult& r) {
+  for (auto& [p, w] : plan.work) {
     state.touched.push_back(p);
     if (w.mesh) {
-      auto e = find(result_index, p);
+      auto e = find(plan.result_index, p);
       write_file_atomic(repo.work_tree() / p, mesh_file_bytes(*w.mesh), e && e->executable);
       ++r.files_written;
     } else if (w.entry) {
       IndexEntry written = write_work_entry(repo, t.store, t.chain, p, *w.entry);
       ++r.files_written;
-      if (same(find(result_index, p), w.entry)) t.index.put(p, written);
+      if (same(find(plan.result_index, p), w.entry)) t.index.put(p, written);
     } else {
       if (remove_if_present(repo, p)) ++r.files_removed;
     }
   }
-  for (const auto& [p, e] : theirs_blob_entry) {
+  for (const auto& [p, e] : plan.theirs_files) {
     write_work_entry(repo, t.store, t.chain, p, e);
     ++r.files_written;
   }
   // Index entries whose work file was not written (unmerged paths keep ours' entry).
-  for (const auto& [p, e] : result_index) {
-    auto w = work.find(p);
-    if (w != work.end() && w->second.entry && same(w->second.entry, e)) continue;
+  for (const auto& [p, e] : plan.result_index) {
+    auto w = plan.work.find(p);
+    if (w != plan.work.end() && w->second.entry && same(w->second.entry, e)) continue;
     auto cur = index.find(p);
     if (cur != index.end() && same(FileEntry{cur->second.kind, cur->second.executable, cur->second.id, cur->second.content}, e))
       continue;
     t.index.put(p, entry_without_stat(e));
   }
   for (const auto& [p, e] : index)
-    if (!result_index.count(p)) t.index.remove(p);
+    if (!plan.result_index.count(p)) t.index.remove(p);
+}
 
+// Ends a three-way merge whose files are written: stops with the merge state when paths
+// are unmerged, else commits (through continue_merge() when pre-merge-commit must see the
+// merge staged first).
+MergeResult finish(Repository& repo, RepoTransaction& t, const MergeState& state, const MergeOptions& o,
+                   MergeResult r) {
   r.unmerged = state.unmerged;
   if (!state.unmerged.empty()) {
     r.kind = MergeResult::Kind::Conflicted;
@@ -420,6 +414,62 @@ MergeResult merge(Repository& repo, const ObjectId& theirs, const std::string& l
   t.commit();
   run_post_merge(repo, o);
   return r;
+}
+
+}  // namespace
+
+MergeResult merge(Repository& repo, const std::string& rev, const MergeOptions& o, Progress* progress) {
+  ObjectId theirs;
+  std::string label;
+  {
+    RepoTransaction t(repo, false);
+    theirs = resolve_commit(t.store, t.refs, rev);
+    label = label_for(t.refs, rev);
+  }
+  return merge(repo, theirs, label, o, progress);
+}
+
+MergeResult merge(Repository& repo, const ObjectId& theirs, const std::string& label, const MergeOptions& o,
+                  Progress* progress) {
+  if (repo.bare()) throw Error(ErrorCode::Refused, "this operation must be run in a work tree");
+  MergeResult r;
+  r.theirs = theirs;
+  if (!prepare(repo, theirs, r)) return r;  // already up to date
+  const std::optional<ObjectId> head = r.old_head;
+  if (!head || (!o.no_ff && r.base == head)) {
+    fast_forward_merge(repo, o, r, progress);
+    return r;
+  }
+
+  require_identity(o);  // before anything is written: a three-way merge ends in a commit
+  RepoTransaction t(repo, true);
+  if (t.refs.resolve(kHead) != head) throw Error(ErrorCode::RefConflict, "HEAD moved meanwhile; nothing was changed");
+  FlatTree base_files = read_commit_files(t.store, r.base);
+  FlatTree ours_files = read_commit_files(t.store, head);
+  FlatTree theirs_files = read_commit_files(t.store, theirs);
+  auto index = t.index.all();
+  if (!same_files(index_files(t.index), ours_files))
+    throw Error(ErrorCode::WouldOverwrite, "your index has staged changes; commit or stash them before you merge");
+
+  MergeState state;
+  state.theirs = theirs;
+  state.orig_head = *head;
+  state.base = r.base;
+  state.label = label;
+  state.message = o.message ? *o.message : default_message(label, r.branch);
+
+  MergePlan plan;
+  plan.result_index = ours_files;
+  std::vector<Triple> triples = pair_files(t.chain, base_files, ours_files, theirs_files);
+  ProgressScope bar(progress, "Merging", triples.size());
+  uint64_t done = 0;
+  for (const Triple& x : triples) {
+    bar.advance(++done);
+    plan_path(x, merge_path(t.chain, x, o), ours_files, plan, state, r);
+  }
+  refuse_overwrites(repo, index, plan);
+  write_plan(repo, t, index, plan, state, r);
+  return finish(repo, t, state, o, std::move(r));
 }
 
 MergeResult continue_merge(Repository& repo, const MergeOptions& o) {
