@@ -1,10 +1,10 @@
 #include <filesystem>
 #include <iostream>
-#include <sstream>
 
 #include "commands/Commands.h"
 #include "commands/ImageOptions.h"
 #include "commands/JsonWriter.h"
+#include "commands/MergeReport.h"
 #include "commands/MeshDiffFormat.h"
 #include "commands/TerminalProgress.h"
 #include "commands/UserPaths.h"
@@ -99,14 +99,9 @@ int three_way(const std::vector<std::string>& files, const std::string& image_pa
     auto picture = core::render::render_three_way(base, ours, theirs, r, render);
     core::render::write_png(image_path, picture);
   }
-  for (const auto& c : r.conflicts) {
-    std::ostringstream box;
-    box.precision(6);
-    box << "(" << c.box_min[0] << ", " << c.box_min[1] << ", " << c.box_min[2] << ") - (" << c.box_max[0] << ", "
-        << c.box_max[1] << ", " << c.box_max[2] << ")";
+  for (const auto& c : r.conflicts)
     std::cout << "CONFLICT " << c.number << ": base " << c.base_faces << " faces, ours " << c.ours_faces
-              << " faces, theirs " << c.theirs_faces << " faces, box " << box.str() << "\n";
-  }
+              << " faces, theirs " << c.theirs_faces << " faces, box " << box_text(c.box_min, c.box_max) << "\n";
   if (!quiet)
     std::cout << files[0] << " -> " << files[1] << " | " << files[2] << ": " << r.ours_groups
               << " edit groups in ours, " << r.theirs_groups << " in theirs, " << r.identical_regions

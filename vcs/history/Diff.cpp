@@ -18,16 +18,10 @@ struct SideFiles {
   std::map<std::string, std::string> broken;  // work meshes that do not parse
 };
 
-FlatTree index_files(RepoTransaction& t) {
-  FlatTree out;
-  for (const auto& [path, e] : t.index.all()) out[path] = FileEntry{e.kind, e.executable, e.id, e.content};
-  return out;
-}
-
 SideFiles stored_side(RepoTransaction& t, const DiffSide& side) {
   SideFiles s;
   if (side.kind == DiffSide::Kind::Index)
-    s.entries = index_files(t);
+    s.entries = staged_files(t.index.all());
   else
     s.entries = read_commit_files(t.store, resolve_commit(t.store, t.refs, side.revision));
   return s;
@@ -47,7 +41,7 @@ SideFiles work_side(Repository& repo, RepoTransaction& t, const std::vector<std:
     WorkState w = compare_work_file(repo.work_tree(), path, e, &loaded);
     if (w == WorkState::Deleted) continue;
     if (w == WorkState::Unchanged) {
-      s.entries[path] = FileEntry{e.kind, e.executable, e.id, e.content};
+      s.entries[path] = file_entry(e);
       continue;
     }
     if (!loaded) {

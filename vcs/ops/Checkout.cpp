@@ -19,14 +19,9 @@ using objects::ObjectId;
 
 namespace {
 
-std::optional<FileEntry> find(const FlatTree& t, const std::string& p) {
-  auto it = t.find(p);
-  return it == t.end() ? std::nullopt : std::optional(it->second);
-}
-
 std::optional<FileEntry> as_file(const std::optional<IndexEntry>& e) {
   if (!e) return std::nullopt;
-  return FileEntry{e->kind, e->executable, e->id, e->content};
+  return file_entry(*e);
 }
 
 IndexEntry write_entry(Repository& repo, RepoTransaction& t, const std::string& path, const FileEntry& f) {
@@ -46,7 +41,7 @@ void move_work_tree(Repository& repo, RepoTransaction& t, const std::optional<Ob
 
   std::vector<std::string> blocked, changing;
   for (const std::string& p : paths) {
-    auto a = find(from, p), b = find(to, p);
+    auto a = find_file(from, p), b = find_file(to, p);
     if (a == b) continue;
     changing.push_back(p);
     auto it = index.find(p);
@@ -73,7 +68,7 @@ void move_work_tree(Repository& repo, RepoTransaction& t, const std::optional<Ob
   uint64_t done = 0;
   for (const std::string& p : changing) {
     bar.advance(++done);
-    if (auto b = find(to, p)) {
+    if (auto b = find_file(to, p)) {
       t.index.put(p, write_entry(repo, t, p, *b));
       ++r.files_written;
     } else {
@@ -123,8 +118,7 @@ std::vector<std::string> restore(Repository& repo, const std::vector<std::string
                                  Progress* progress) {
   RepoTransaction t(repo, true);
   auto index = t.index.all();
-  FlatTree staged;
-  for (const auto& [p, e] : index) staged[p] = FileEntry{e.kind, e.executable, e.id, e.content};
+  FlatTree staged = staged_files(index);
   // The source: a named revision, else HEAD for the index and the index for the work tree.
   FlatTree source;
   if (o.source) source = read_commit_files(t.store, resolve_commit(t.store, t.refs, *o.source));
@@ -148,7 +142,7 @@ std::vector<std::string> restore(Repository& repo, const std::vector<std::string
   std::vector<std::string> out;
   for (const std::string& p : paths) {
     bar.advance(++done);
-    auto src = find(source, p);
+    auto src = find_file(source, p);
     if (o.worktree) {
       if (src) {
         IndexEntry e = write_entry(repo, t, p, *src);
@@ -191,7 +185,7 @@ SwitchResult fast_forward(Repository& repo, const ObjectId& target, const std::o
   std::optional<ObjectId> head = t.refs.resolve(kHead);
   if (head != expected_head) throw Error(ErrorCode::RefConflict, "HEAD moved meanwhile; nothing was changed");
   r.commit = target;
-  if (auto b = t.refs.head_branch()) r.branch = b->substr(kBranchPrefix.size());
+  r.branch = t.refs.head_branch_name();
   move_work_tree(repo, t, head, r, progress);
   t.refs.update_head(target, head);
   t.commit();

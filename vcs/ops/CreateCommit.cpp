@@ -62,12 +62,6 @@ Base read_base(RepoTransaction& t, bool amend) {
   return b;
 }
 
-FlatTree as_files(const IndexMap& index) {
-  FlatTree files;
-  for (const auto& [path, e] : index) files[path] = FileEntry{e.kind, e.executable, e.id, e.content};
-  return files;
-}
-
 // git's "whitespace" cleanup: no trailing spaces, no leading or trailing blank lines.
 std::string clean_message(const std::string& text) {
   std::vector<std::string> lines;
@@ -119,7 +113,7 @@ CommitResult create_commit(Repository& repo, const CommitOptions& o, Progress* p
       IndexMap index = t.index.all();
       IndexMap before = index;
       if (o.all) stage_tracked(repo, t, index, base.head_files, progress);
-      if (compare_trees(t.chain, base.files, as_files(index)).empty() && !o.allow_empty && !o.amend) {
+      if (compare_trees(t.chain, base.files, staged_files(index)).empty() && !o.allow_empty && !o.amend) {
         CommitResult r;
         r.nothing_to_commit = true;
         return r;  // the transaction aborts: the index stays as it was
@@ -160,10 +154,10 @@ CommitResult create_commit(Repository& repo, const CommitOptions& o, Progress* p
     RepoTransaction t(repo, true);
     Base base = read_base(t, o.amend);
     r.parent = base.head;
-    if (auto b = t.refs.head_branch()) r.branch = b->substr(kBranchPrefix.size());
+    r.branch = t.refs.head_branch_name();
     IndexMap index = t.index.all();
     if (o.all && !saved) stage_tracked(repo, t, index, base.head_files, progress);
-    FlatTree files = as_files(index);
+    FlatTree files = staged_files(index);
     r.changes = compare_trees(t.chain, base.files, files);
     if (r.changes.empty() && !o.allow_empty && !o.amend) {
       r.nothing_to_commit = true;

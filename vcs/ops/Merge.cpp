@@ -27,11 +27,6 @@ namespace {
 
 using Entry = std::optional<FileEntry>;
 
-Entry find(const FlatTree& t, const std::string& p) {
-  auto it = t.find(p);
-  return it == t.end() ? std::nullopt : std::optional(it->second);
-}
-
 // Versions are the same when their content and mode are: two deltas of one mesh made
 // against different bases are one version.
 bool same(const Entry& a, const Entry& b) {
@@ -82,7 +77,7 @@ std::vector<Triple> pair_files(MeshChain& chain, const FlatTree& b, const FlatTr
     Triple x;
     x.path = x.ours_path = p;
     x.ours = oe;
-    if (!used_t.count(p)) x.theirs = find(t, p);
+    if (!used_t.count(p)) x.theirs = find_file(t, p);
     if (x.theirs) used_t.insert(p);
     out.push_back(std::move(x));
   }
@@ -122,12 +117,6 @@ std::string default_message(const std::string& label, const std::optional<std::s
   return m + "\n";
 }
 
-FlatTree index_files(const Index& index) {
-  FlatTree files;
-  for (const auto& [p, e] : index.all()) files[p] = FileEntry{e.kind, e.executable, e.id, e.content};
-  return files;
-}
-
 // Whether the work tree has something at `path` the merge would lose: a tracked file with
 // local changes, or an untracked file.
 bool in_the_way(Repository& repo, const std::map<std::string, IndexEntry>& index, const std::string& path) {
@@ -157,7 +146,7 @@ void commit_merge(RepoTransaction& t, const MergeState& state, const MergeOption
   std::optional<ObjectId> head = t.refs.resolve(kHead);
   if (head != state.orig_head) throw Error(ErrorCode::RefConflict, "HEAD moved during the merge; nothing was committed");
   require_identity(o);
-  FlatTree files = index_files(t.index);
+  FlatTree files = staged_files(t.index.all());
   objects::Commit c;
   c.tree = write_flat_tree(t.store, files);
   c.parents = {state.orig_head, state.theirs};
@@ -309,7 +298,7 @@ void plan_path(const Triple& x, PathOutcome out, const FlatTree& ours_files, Mer
   }
   if (out.clean) {
     bool ours_here = x.ours_path.empty() || x.ours_path == x.path;
-    if (ours_here && same(out.result, find(ours_files, x.path))) return;  // nothing changes in ours
+    if (ours_here && same(out.result, find_file(ours_files, x.path))) return;  // nothing changes in ours
     if (out.result) plan.result_index[x.path] = *out.result;
     else plan.result_index.erase(x.path);
     plan.work[x.path] = WorkTarget{out.result, std::nullopt};
@@ -350,13 +339,13 @@ void write_plan(Repository& repo, RepoTransaction& t, const std::map<std::string
   for (auto& [p, w] : plan.work) {
     state.touched.push_back(p);
     if (w.mesh) {
-      auto e = find(plan.result_index, p);
+      auto e = find_file(plan.result_index, p);
       write_file_atomic(repo.work_tree() / p, mesh_file_bytes(*w.mesh), e && e->executable);
       ++r.files_written;
     } else if (w.entry) {
       IndexEntry written = write_work_entry(repo, t.store, t.chain, p, *w.entry);
       ++r.files_written;
-      if (same(find(plan.result_index, p), w.entry)) t.index.put(p, written);
+      if (same(find_file(plan.result_index, p), w.entry)) t.index.put(p, written);
     } else {
       if (remove_if_present(repo, p)) ++r.files_removed;
     }
@@ -370,7 +359,7 @@ void write_plan(Repository& repo, RepoTransaction& t, const std::map<std::string
     auto w = plan.work.find(p);
     if (w != plan.work.end() && w->second.entry && same(w->second.entry, e)) continue;
     auto cur = index.find(p);
-    if (cur != index.end() && same(FileEntry{cur->second.kind, cur->second.executable, cur->second.id, cur->second.content}, e))
+    if (cur != index.end() && same(file_entry(cur->second), e))
       continue;
     t.index.put(p, entry_without_stat(e));
   }
@@ -448,7 +437,7 @@ MergeResult merge(Repository& repo, const ObjectId& theirs, const std::string& l
   FlatTree ours_files = read_commit_files(t.store, head);
   FlatTree theirs_files = read_commit_files(t.store, theirs);
   auto index = t.index.all();
-  if (!same_files(index_files(t.index), ours_files))
+  if (!same_files(staged_files(t.index.all()), ours_files))
     throw Error(ErrorCode::WouldOverwrite, "your index has staged changes; commit or stash them before you merge");
 
   MergeState state;
@@ -500,7 +489,7 @@ MergeResult continue_merge(Repository& repo, const MergeOptions& o) {
   r.theirs = state.theirs;
   r.old_head = state.orig_head;
   r.base = state.base;
-  if (auto b = t.refs.head_branch()) r.branch = b->substr(kBranchPrefix.size());
+  r.branch = t.refs.head_branch_name();
   commit_merge(t, state, o, r);
   t.commit();
   run_post_merge(repo, o);
@@ -518,7 +507,7 @@ void abort_merge(Repository& repo) {
   reset_index_and_work(repo, t, orig, false, counts);
   for (const auto& p : state->touched) check_no_symlink_parents(repo.work_tree(), p);
   for (const auto& p : state->touched) {
-    if (auto e = find(orig, p)) t.index.put(p, write_work_entry(repo, t.store, t.chain, p, *e));
+    if (auto e = find_file(orig, p)) t.index.put(p, write_work_entry(repo, t.store, t.chain, p, *e));
     else remove_if_present(repo, p);
   }
   for (const auto& u : state->unmerged) remove_if_present(repo, u.theirs_file);

@@ -19,11 +19,6 @@ using objects::EntryKind;
 
 namespace {
 
-std::optional<FileEntry> find(const FlatTree& t, const std::string& p) {
-  auto it = t.find(p);
-  return it == t.end() ? std::nullopt : std::optional(it->second);
-}
-
 }  // namespace
 
 RevertResult revert(Repository& repo, const std::string& rev, const RevertOptions& o) {
@@ -41,9 +36,8 @@ RevertResult revert(Repository& repo, const std::string& rev, const RevertOption
   FlatTree now = read_commit_files(t.store, head);
 
   // Like git: no staged changes at all.
-  FlatTree staged;
   auto index = t.index.all();
-  for (const auto& [p, e] : index) staged[p] = FileEntry{e.kind, e.executable, e.id, e.content};
+  FlatTree staged = staged_files(index);
   if (staged != now)
     throw Error(ErrorCode::WouldOverwrite, "your index has staged changes; commit or reset them before reverting");
 
@@ -53,7 +47,7 @@ RevertResult revert(Repository& repo, const std::string& rev, const RevertOption
   FlatTree result = now;
   std::vector<std::string> conflicts, touched;
   for (const std::string& p : paths) {
-    auto pe = find(parent, p), ce = find(child, p), he = find(now, p);
+    auto pe = find_file(parent, p), ce = find_file(child, p), he = find_file(now, p);
     if (pe == ce) continue;
     if (he == ce) {
       if (pe) result[p] = *pe;
@@ -95,7 +89,7 @@ RevertResult revert(Repository& repo, const std::string& rev, const RevertOption
     throw Error(ErrorCode::Conflict, msg);
   }
   r.commit.parent = head;
-  if (auto b = t.refs.head_branch()) r.commit.branch = b->substr(kBranchPrefix.size());
+  r.commit.branch = t.refs.head_branch_name();
   r.commit.changes = compare_trees(t.chain, now, result);
   if (r.commit.changes.empty()) {
     r.commit.nothing_to_commit = true;
@@ -121,7 +115,7 @@ RevertResult revert(Repository& repo, const std::string& rev, const RevertOption
     throw Error(ErrorCode::WouldOverwrite, msg);
   }
   for (const std::string& p : touched) {
-    if (auto f = find(result, p)) {
+    if (auto f = find_file(result, p)) {
       t.index.put(p, write_work_entry(repo, t.store, t.chain, p, *f));
     } else {
       t.index.remove(p);

@@ -16,11 +16,6 @@ using objects::ObjectId;
 
 namespace {
 
-std::optional<FileEntry> find(const FlatTree& t, const std::string& p) {
-  auto it = t.find(p);
-  return it == t.end() ? std::nullopt : std::optional(it->second);
-}
-
 std::string first_line(const std::string& s) { return s.substr(0, s.find('\n')); }
 
 std::vector<StashEntry> list_in(RepoTransaction& t) {
@@ -76,8 +71,8 @@ StashPushResult stash_push(Repository& repo, const std::optional<std::string>& m
     if (w == WorkState::Deleted) continue;
     if (w == WorkState::Modified) {
       if (!loaded) loaded = read_work_file(repo.work_tree(), p);
-      IndexEntry s = stage_file(t.store, t.chain, *loaded, find(head_files, p), e);
-      f = FileEntry{s.kind, s.executable, s.id, s.content};
+      IndexEntry s = stage_file(t.store, t.chain, *loaded, find_file(head_files, p), e);
+      f = file_entry(s);
     }
     work[p] = f;
   }
@@ -85,7 +80,7 @@ StashPushResult stash_push(Repository& repo, const std::optional<std::string>& m
     r.nothing = true;
     return r;
   }
-  std::string where = t.refs.head_branch() ? t.refs.head_branch()->substr(kBranchPrefix.size()) : "(no branch)";
+  std::string where = t.refs.head_branch_name().value_or("(no branch)");
   std::string msg = message ? "On " + where + ": " + *message
                             : "WIP on " + where + ": " + head->short_hex(7) + " " + first_line(hc.message);
   objects::Commit ic;
@@ -132,17 +127,17 @@ StashEntry stash_apply(Repository& repo, size_t n, bool drop) {
     for (const auto& [p, f] : *tree) paths.insert(p);
   std::vector<std::string> changing, problems;
   for (const std::string& p : paths) {
-    auto b = find(base, p), i = find(staged, p), w = find(work, p);
+    auto b = find_file(base, p), i = find_file(staged, p), w = find_file(work, p);
     if (b == i && b == w) continue;
     changing.push_back(p);
-    auto h = find(head, p);
+    auto h = find_file(head, p);
     if (h != b) {
       problems.push_back(p + " (changed in HEAD since the stash)");
       continue;
     }
     auto it = index.find(p);
     std::optional<FileEntry> idx;
-    if (it != index.end()) idx = FileEntry{it->second.kind, it->second.executable, it->second.id, it->second.content};
+    if (it != index.end()) idx = file_entry(it->second);
     if (idx != h) {
       problems.push_back(p + " (staged changes)");
     } else if (idx) {
@@ -161,7 +156,7 @@ StashEntry stash_apply(Repository& repo, size_t n, bool drop) {
   }
   for (const std::string& p : changing) check_no_symlink_parents(repo.work_tree(), p);
   for (const std::string& p : changing) {
-    auto i = find(staged, p), w = find(work, p);
+    auto i = find_file(staged, p), w = find_file(work, p);
     std::optional<IndexEntry> written;
     if (w) written = write_work_entry(repo, t.store, t.chain, p, *w);
     else remove_work_file(repo.work_tree(), p);

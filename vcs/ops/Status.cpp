@@ -41,12 +41,11 @@ Status status(Repository& repo, Progress* progress) {
   std::optional<RepoTransaction> tx(std::in_place, repo, false);
   RepoTransaction& t = *tx;
   Status s;
-  if (auto b = t.refs.head_branch()) s.branch = b->substr(kBranchPrefix.size());
+  s.branch = t.refs.head_branch_name();
   s.head = t.refs.resolve(kHead);
   FlatTree head = read_commit_files(t.store, s.head);
   auto index = t.index.all();
-  FlatTree staged;
-  for (const auto& [path, e] : index) staged[path] = FileEntry{e.kind, e.executable, e.id, e.content};
+  FlatTree staged = staged_files(index);
   s.staged = compare_trees(t.chain, head, staged);
   s.merge = read_merge_state(*t.txn);
   std::set<std::string> unmerged, side_files;
@@ -70,7 +69,7 @@ Status status(Repository& repo, Progress* progress) {
     }
     PathChange c;
     c.path = path;
-    c.old_entry = FileEntry{e.kind, e.executable, e.id, e.content};
+    c.old_entry = file_entry(e);
     c.mesh = e.kind == objects::EntryKind::Mesh;
     if (w == WorkState::Deleted) {
       c.kind = PathChange::Kind::Deleted;

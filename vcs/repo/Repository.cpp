@@ -8,6 +8,26 @@
 namespace mvcs::vcs {
 namespace fs = std::filesystem;
 
+namespace {
+
+// A new store's one ref: HEAD on the unborn branch main.
+void start_history(Backend& backend) {
+  auto txn = backend.begin(true);
+  Refs(*txn).set_symbolic(kHead, std::string(kBranchPrefix) + "main");
+  txn->commit();
+}
+
+// Written last, after the store: a half-made repository without its config is not one.
+Config write_new_config(const fs::path& dir, bool bare) {
+  Config config = Config::load(dir / "config");
+  config.set("core.formatversion", std::to_string(kFormatVersion));
+  if (bare) config.set("core.bare", "true");
+  config.save();
+  return config;
+}
+
+}  // namespace
+
 Repository::Repository(fs::path work_tree, fs::path dir, Config config, std::unique_ptr<Backend> backend)
     : work_tree_(std::move(work_tree)), dir_(std::move(dir)), config_(std::move(config)),
       backend_(std::move(backend)) {
@@ -44,15 +64,8 @@ Repository Repository::init(const fs::path& dir_in) {
   fs::create_directories(dir, ec);
   if (ec) throw Error(ErrorCode::Io, dir.string() + ": " + ec.message());
   auto backend = LmdbBackend::open(dir, true);
-  {
-    auto txn = backend->begin(true);
-    Refs(*txn).set_symbolic(kHead, std::string(kBranchPrefix) + "main");
-    txn->commit();
-  }
-  // The config is written last: a half-made repository without it is not a repository.
-  Config config = Config::load(dir / "config");
-  config.set("core.formatversion", std::to_string(kFormatVersion));
-  config.save();
+  start_history(*backend);
+  Config config = write_new_config(dir, false);
   return Repository(work, dir, std::move(config), std::move(backend));
 }
 
@@ -80,15 +93,8 @@ Repository Repository::init_bare(const fs::path& dir_in) {
     throw Error(ErrorCode::AlreadyExists, "a repository already exists at " + dir.string());
   if (!fs::is_directory(dir, ec)) throw Error(ErrorCode::Io, dir.string() + ": cannot create the directory");
   auto backend = LmdbBackend::open(dir, true);
-  {
-    auto txn = backend->begin(true);
-    Refs(*txn).set_symbolic(kHead, std::string(kBranchPrefix) + "main");
-    txn->commit();
-  }
-  Config config = Config::load(dir / "config");
-  config.set("core.formatversion", std::to_string(kFormatVersion));
-  config.set("core.bare", "true");
-  config.save();
+  start_history(*backend);
+  Config config = write_new_config(dir, true);
   Repository repo(dir, dir, std::move(config), std::move(backend));
   repo.bare_ = true;
   return repo;
@@ -139,11 +145,7 @@ Repository Repository::open(const fs::path& start) {
 Repository Repository::in_memory(const fs::path& work_tree) {
   fs::path work = fs::absolute(work_tree).lexically_normal();
   auto backend = std::make_unique<MemoryBackend>();
-  {
-    auto txn = backend->begin(true);
-    Refs(*txn).set_symbolic(kHead, std::string(kBranchPrefix) + "main");
-    txn->commit();
-  }
+  start_history(*backend);
   Config config;
   config.set("core.formatversion", std::to_string(kFormatVersion));
   return Repository(work, work / ".mvcs", std::move(config), std::move(backend));

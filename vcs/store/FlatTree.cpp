@@ -51,6 +51,19 @@ ObjectId write_range(ObjectStore& store, FlatTree::const_iterator begin, FlatTre
 
 }  // namespace
 
+std::optional<FileEntry> find_file(const FlatTree& files, const std::string& path) {
+  auto it = files.find(path);
+  return it == files.end() ? std::nullopt : std::optional(it->second);
+}
+
+FileEntry file_entry(const IndexEntry& e) { return FileEntry{e.kind, e.executable, e.id, e.content}; }
+
+FlatTree staged_files(const std::map<std::string, IndexEntry>& index) {
+  FlatTree files;
+  for (const auto& [path, e] : index) files.emplace_hint(files.end(), path, file_entry(e));
+  return files;
+}
+
 FlatTree read_flat_tree(const ObjectStore& store, const ObjectId& tree) {
   FlatTree out;
   read_into(store, tree, "", out, 0);

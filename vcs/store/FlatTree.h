@@ -2,10 +2,12 @@
 #pragma once
 
 #include <map>
+#include <optional>
 #include <string>
 
 #include "objects/ObjectId.h"
 #include "objects/Tree.h"
+#include "vcs/store/Index.h"
 #include "vcs/store/ObjectStore.h"
 
 namespace mvcs::vcs {
@@ -19,6 +21,14 @@ struct FileEntry {
 };
 
 using FlatTree = std::map<std::string, FileEntry>;
+
+// The entry at `path`, if any.
+std::optional<FileEntry> find_file(const FlatTree& files, const std::string& path);
+
+// An index entry's file: what a tree would record, without the stat data.
+FileEntry file_entry(const IndexEntry& e);
+// The staged files (Index::all()) as a tree would record them.
+FlatTree staged_files(const std::map<std::string, IndexEntry>& index);
 
 // Reads a tree and all its subtrees. Raises Error(MissingObject) / CorruptObject.
 FlatTree read_flat_tree(const ObjectStore& store, const objects::ObjectId& tree);
