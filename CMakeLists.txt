@@ -14,9 +14,9 @@ pkg_check_modules(LMDB REQUIRED IMPORTED_TARGET lmdb)
 pkg_check_modules(ZSTD REQUIRED IMPORTED_TARGET libzstd)
 pkg_check_modules(CRYPTOPP REQUIRED IMPORTED_TARGET libcrypto++)
 pkg_check_modules(XXHASH REQUIRED IMPORTED_TARGET libxxhash)
-pkg_check_modules(OSMESA REQUIRED IMPORTED_TARGET osmesa)
+# OSMesa for its headers only: core/render loads the library itself when it first draws.
+pkg_check_modules(OSMESA REQUIRED osmesa)
 pkg_check_modules(NANOFLANN REQUIRED IMPORTED_TARGET nanoflann)
-pkg_check_modules(EIGEN REQUIRED IMPORTED_TARGET eigen3)
 find_package(CLI11 REQUIRED)
 find_package(PNG REQUIRED)
 find_package(Threads REQUIRED)
@@ -66,10 +66,12 @@ set(CORE_DIRS core core/geometry core/spatial core/distance core/matching core/m
 
 # Mesh I/O, geometry and the algorithm cores: pure functions over plain data.
 mvcs_layer(mvcs_core DIRS ${CORE_DIRS}
-  LINKS PkgConfig::NANOFLANN PkgConfig::EIGEN Threads::Threads)
-# Offscreen pictures (OSMesa, libpng): only what draws links it.
+  LINKS PkgConfig::NANOFLANN Threads::Threads)
+# Offscreen pictures (libpng; OSMesa and GL are dlopened on the first picture, so that
+# commands that draw nothing do not load LLVM: core/render/OsMesaLibrary.h).
 mvcs_layer(mvcs_render DIRS core/render MAY_INCLUDE ${CORE_DIRS}
-  LINKS mvcs_core PkgConfig::OSMESA PNG::PNG)
+  LINKS mvcs_core PNG::PNG ${CMAKE_DL_LIBS})
+target_include_directories(mvcs_render SYSTEM PRIVATE ${OSMESA_INCLUDE_DIRS})
 # Object kinds, encodings and hashes.
 mvcs_layer(mvcs_objects DIRS objects MAY_INCLUDE ${CORE_DIRS}
   LINKS mvcs_core PkgConfig::CRYPTOPP PkgConfig::ZSTD PkgConfig::XXHASH)

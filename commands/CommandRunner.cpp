@@ -4,6 +4,7 @@
 #include <iostream>
 
 #include "core/ParseError.h"
+#include "core/render/Renderer.h"
 #include "objects/CorruptObject.h"
 #include "vcs/store/Backend.h"
 #include "vcs/base/Error.h"
@@ -43,6 +44,8 @@ int run_command(CLI::App& app, Args& args, const std::function<int()>& body) {
   } catch (const vcs::Error& e) {
     std::cerr << "mvcs: error: " << e.what() << "\n";
   } catch (const core::ParseError& e) {
+    std::cerr << "mvcs: error: " << e.what() << "\n";
+  } catch (const core::render::RenderUnavailable& e) {
     std::cerr << "mvcs: error: " << e.what() << "\n";
   } catch (const objects::CorruptObject& e) {
     std::cerr << "mvcs: fatal: corrupt repository: " << e.what() << " (run mvcs fsck)\n";

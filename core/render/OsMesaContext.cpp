@@ -1,20 +1,19 @@
 #include "core/render/OsMesaContext.h"
 
-#include <GL/osmesa.h>
-
 #include <cstring>
 #include <string>
 
+#include "core/render/OsMesaLibrary.h"
 #include "core/render/Renderer.h"
 
 namespace mvcs::core::render {
 
 OsMesaContext::OsMesaContext(int width, int height)
-    : width_(width), height_(height), buffer_(size_t(width) * size_t(height) * 4) {
-  OSMesaContext ctx = OSMesaCreateContextExt(OSMESA_RGBA, 24, 0, 0, nullptr);
+    : gl_(osmesa()), width_(width), height_(height), buffer_(size_t(width) * size_t(height) * 4) {
+  OSMesaContext ctx = gl_.OSMesaCreateContextExt(OSMESA_RGBA, 24, 0, 0, nullptr);
   if (!ctx) throw RenderError("cannot create an OSMesa context (RGBA, 24-bit depth)");
-  if (!OSMesaMakeCurrent(ctx, buffer_.data(), GL_UNSIGNED_BYTE, width, height)) {
-    OSMesaDestroyContext(ctx);
+  if (!gl_.OSMesaMakeCurrent(ctx, buffer_.data(), GL_UNSIGNED_BYTE, width, height)) {
+    gl_.OSMesaDestroyContext(ctx);
     throw RenderError("cannot bind a " + std::to_string(width) + "x" + std::to_string(height) +
                       " buffer to the OSMesa context");
   }
@@ -23,12 +22,12 @@ OsMesaContext::OsMesaContext(int width, int height)
 
 OsMesaContext::~OsMesaContext() {
   // Release the thread's binding before destroying, so no dangling current context stays.
-  OSMesaMakeCurrent(nullptr, nullptr, 0, 0, 0);
-  OSMesaDestroyContext(static_cast<OSMesaContext>(context_));
+  gl_.OSMesaMakeCurrent(nullptr, nullptr, 0, 0, 0);
+  gl_.OSMesaDestroyContext(static_cast<OSMesaContext>(context_));
 }
 
 Image OsMesaContext::read_pixels() {
-  glFinish();
+  gl_.glFinish();
   Image image;
   image.width = width_;
   image.height = height_;

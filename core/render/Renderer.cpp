@@ -2,14 +2,13 @@
 
 #include <cstdio>
 
-#include <GL/gl.h>
-
 #include <algorithm>
 #include <cmath>
 #include <string>
 
 #include "core/render/BitmapFont.h"
 #include "core/render/OsMesaContext.h"
+#include "core/render/OsMesaLibrary.h"
 #include "core/render/PanelGeometry.h"
 #include "core/render/ViewBasis.h"
 
@@ -202,57 +201,58 @@ Image render(const std::vector<Panel>& panels, const std::vector<LegendEntry>& l
   Image big;
   {
     OsMesaContext ctx(W, H);
-    glViewport(0, 0, W, H);
-    glClearColor(o.background.r / 255.0f, o.background.g / 255.0f, o.background.b / 255.0f, o.background.a / 255.0f);
-    glClearDepth(1.0);
-    glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
-    glMatrixMode(GL_PROJECTION);
-    glLoadIdentity();
+    const OsMesaLibrary& gl = ctx.gl();
+    gl.glViewport(0, 0, W, H);
+    gl.glClearColor(o.background.r / 255.0f, o.background.g / 255.0f, o.background.b / 255.0f, o.background.a / 255.0f);
+    gl.glClearDepth(1.0);
+    gl.glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+    gl.glMatrixMode(GL_PROJECTION);
+    gl.glLoadIdentity();
     // Final-image pixels with y up; eye z = view z (towards the viewer).
-    glOrtho(0, o.width, 0, o.height, -zmax, -zmin);
-    glDisable(GL_LIGHTING);  // lit on the CPU: one shade per face, two-sided
-    glDisable(GL_CULL_FACE);
-    glEnable(GL_DEPTH_TEST);
-    glDepthFunc(GL_LEQUAL);
-    glShadeModel(GL_SMOOTH);  // interpolates vertex colours; flat faces have equal corners
-    glEnableClientState(GL_VERTEX_ARRAY);
+    gl.glOrtho(0, o.width, 0, o.height, -zmax, -zmin);
+    gl.glDisable(GL_LIGHTING);  // lit on the CPU: one shade per face, two-sided
+    gl.glDisable(GL_CULL_FACE);
+    gl.glEnable(GL_DEPTH_TEST);
+    gl.glDepthFunc(GL_LEQUAL);
+    gl.glShadeModel(GL_SMOOTH);  // interpolates vertex colours; flat faces have equal corners
+    gl.glEnableClientState(GL_VERTEX_ARRAY);
     for (size_t i = 0; i < geometry.size(); ++i) {
       const PanelGeometry& g = geometry[i];
       if (g.box.empty) continue;
-      glMatrixMode(GL_MODELVIEW);
-      glLoadIdentity();
+      gl.glMatrixMode(GL_MODELVIEW);
+      gl.glLoadIdentity();
       double cx = origin_x + slot_centre[i] * scale, cy = line_y;
       double bx = (g.box.min[0] + g.box.max[0]) / 2, by = (g.box.min[1] + g.box.max[1]) / 2;
-      glTranslated(cx - bx * scale, (o.height - cy) - by * scale, 0);
-      glScaled(scale, scale, scale);
+      gl.glTranslated(cx - bx * scale, (o.height - cy) - by * scale, 0);
+      gl.glScaled(scale, scale, scale);
 
-      glEnable(GL_POLYGON_OFFSET_FILL);
-      glPolygonOffset(1.0f, 1.0f);
-      glEnableClientState(GL_COLOR_ARRAY);
-      glVertexPointer(3, GL_FLOAT, 0, g.triangle_xyz.data());
-      glColorPointer(4, GL_UNSIGNED_BYTE, 0, g.triangle_rgba.data());
-      glDrawArrays(GL_TRIANGLES, 0, GLsizei(g.triangle_xyz.size() / 3));
-      glDisableClientState(GL_COLOR_ARRAY);
-      glDisable(GL_POLYGON_OFFSET_FILL);
+      gl.glEnable(GL_POLYGON_OFFSET_FILL);
+      gl.glPolygonOffset(1.0f, 1.0f);
+      gl.glEnableClientState(GL_COLOR_ARRAY);
+      gl.glVertexPointer(3, GL_FLOAT, 0, g.triangle_xyz.data());
+      gl.glColorPointer(4, GL_UNSIGNED_BYTE, 0, g.triangle_rgba.data());
+      gl.glDrawArrays(GL_TRIANGLES, 0, GLsizei(g.triangle_xyz.size() / 3));
+      gl.glDisableClientState(GL_COLOR_ARRAY);
+      gl.glDisable(GL_POLYGON_OFFSET_FILL);
 
       double edge_px = g.typical_edge * scale;
       double alpha = std::clamp((edge_px - kEdgesInvisible) / (kEdgesOpaque - kEdgesInvisible), 0.0, 1.0);
       if (o.edges && alpha > 0.02 && panels[i].mesh) {
         std::vector<float> lines = build_edges(*panels[i].mesh, g);
-        glEnable(GL_BLEND);
-        glBlendFunc(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA);
-        glDepthMask(GL_FALSE);
-        glColorMask(GL_TRUE, GL_TRUE, GL_TRUE, GL_FALSE);  // faded edges keep the faces' alpha
-        glLineWidth(float(ss));
-        glColor4ub(o.edge_color.r, o.edge_color.g, o.edge_color.b, GLubyte(std::lround(alpha * o.edge_color.a)));
-        glVertexPointer(3, GL_FLOAT, 0, lines.data());
-        glDrawArrays(GL_LINES, 0, GLsizei(lines.size() / 3));
-        glColorMask(GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE);
-        glDepthMask(GL_TRUE);
-        glDisable(GL_BLEND);
+        gl.glEnable(GL_BLEND);
+        gl.glBlendFunc(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA);
+        gl.glDepthMask(GL_FALSE);
+        gl.glColorMask(GL_TRUE, GL_TRUE, GL_TRUE, GL_FALSE);  // faded edges keep the faces' alpha
+        gl.glLineWidth(float(ss));
+        gl.glColor4ub(o.edge_color.r, o.edge_color.g, o.edge_color.b, GLubyte(std::lround(alpha * o.edge_color.a)));
+        gl.glVertexPointer(3, GL_FLOAT, 0, lines.data());
+        gl.glDrawArrays(GL_LINES, 0, GLsizei(lines.size() / 3));
+        gl.glColorMask(GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE);
+        gl.glDepthMask(GL_TRUE);
+        gl.glDisable(GL_BLEND);
       }
     }
-    glDisableClientState(GL_VERTEX_ARRAY);
+    gl.glDisableClientState(GL_VERTEX_ARRAY);
     big = ctx.read_pixels();
   }
   Image img = downsample(big, ss);

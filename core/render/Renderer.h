@@ -14,8 +14,10 @@
 // built-in 5x8 bitmap font, doubled unless the image is under 320 pixels.
 //
 // Errors: render() throws RenderError when no OSMesa context can be made or a panel's
-// colour arrays do not match its mesh. It never prints. It is safe to call from several
-// threads; each call makes and destroys its own context.
+// colour arrays do not match its mesh, and RenderUnavailable when libOSMesa cannot be
+// loaded (it is loaded on the first render, core/render/OsMesaLibrary.h). It never
+// prints. It is safe to call from several threads; each call makes and destroys its own
+// context.
 #pragma once
 
 #include <cstdint>
@@ -32,6 +34,11 @@ namespace mvcs::core::render {
 
 struct RenderError : std::runtime_error {
   using std::runtime_error::runtime_error;
+};
+// Nothing can be drawn on this machine: libOSMesa is missing or unusable. The message
+// names the library and the package to install.
+struct RenderUnavailable : RenderError {
+  using RenderError::RenderError;
 };
 
 // Camera directions, all with +Y up except top (looking down -Y, with -Z up on screen).

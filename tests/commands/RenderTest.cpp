@@ -181,5 +181,26 @@ TEST_F(RenderTest, ErrorsExitTwoWithAMessage) {
   render_fails({"notes.txt@HEAD"}, "is not a mesh");
 }
 
+// mvcs loads libOSMesa only when it draws: with an unloadable libOSMesa.so.8 first on
+// the library path, commands that draw nothing still run (a binary linked against it
+// would not even start), and a picture fails with a message naming the library.
+TEST_F(RenderTest, LoadsOsMesaOnlyToDraw) {
+  h.copy_shared("meshes/igl_cube.off", "cube.off");
+  fs::create_directories(h.io() / "lib");
+  write_whole_file(h.io() / "lib" / "libOSMesa.so.8", "not a shared library\n");
+  CliOptions broken;
+  broken.env = {{"LD_LIBRARY_PATH", (h.io() / "lib").string()}};
+  CliResult version = h.run({"--version"}, broken);
+  EXPECT_EQ(version.exit, 0) << version.describe();
+  h.init();
+  h.must({"add", "cube.off"}, broken);
+  h.must({"commit", "-q", "-m", "cube"}, broken);
+  EXPECT_EQ(h.run({"status"}, broken).exit, 0);
+  CliResult r = render_fails({"cube.off"}, "cannot draw: cannot load libOSMesa.so.8", broken);
+  EXPECT_TRUE(contains(r.err, "mvcs: error:")) << r.describe();
+  EXPECT_FALSE(contains(r.err, "fatal")) << r.describe();
+  render_ok({"cube.off"});  // the real library, found on the system path
+}
+
 }  // namespace
 }  // namespace mvcs::test
