@@ -5,7 +5,7 @@
 // Parses the mesh once, then times render() at 1024x768 (iso view, edges on, the
 // default 2x supersampling) RUNS times and prints the median; also the median for
 // one and for two panels of the 12-face cube (the fixed cost of a context and a frame)
-// and for write_png of the result.
+// and for encode_png of the result.
 #include <chrono>
 #include <cstdio>
 #include <cstdlib>
@@ -61,15 +61,13 @@ int main(int argc, char** argv) {
   render::Panel c{&cube, {}, {}, "cube"};
   double t_cube = median_seconds(runs, [&] { render::render({c}, {}, o); });
   double t_cube_ss1 = median_seconds(runs, [&] { render::render({c}, {}, o1); });
-  bench::fs::path dir = bench::make_temp_dir("mvcs-bench-render");
-  double t_png = median_seconds(runs, [&] { render::write_png(dir / "large.png", image); });
-  bench::fs::remove_all(dir);
+  double t_png = median_seconds(runs, [&] { render::encode_png(image); });
 
   std::printf("render large mesh, 1 panel:                 %.3f s (median)\n", t_big);
   std::printf("render large mesh, 1 panel, no supersample: %.3f s (median)\n", t_big_ss1);
   std::printf("render large mesh, 2 panels, colours:       %.3f s (median)\n", t_two);
   std::printf("render cube (fixed cost):                   %.3f s (median)\n", t_cube);
   std::printf("render cube, no supersample:                %.3f s (median)\n", t_cube_ss1);
-  std::printf("write_png 1024x768:                         %.3f s (median)\n", t_png);
+  std::printf("encode_png 1024x768:                        %.3f s (median)\n", t_png);
   return 0;
 }

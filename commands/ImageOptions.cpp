@@ -1,6 +1,10 @@
 #include "commands/ImageOptions.h"
 
 #include <charconv>
+#include <filesystem>
+
+#include "vcs/base/AtomicFile.h"
+#include "vcs/base/Error.h"
 
 namespace mvcs::commands {
 
@@ -28,6 +32,20 @@ core::render::RenderOptions render_options(const ImageOptions& o) {
   if (!view) throw CLI::ValidationError("--view", "unknown view '" + o.view + "' (use front, side, top or iso)");
   r.view = *view;
   return r;
+}
+
+void check_image_path(const std::string& path) {
+  std::filesystem::path out(path);
+  std::error_code ec;
+  if (out.has_parent_path() && !std::filesystem::is_directory(out.parent_path(), ec))
+    throw vcs::Error(vcs::ErrorCode::NotFound,
+                     "cannot write '" + path + "': no directory '" + out.parent_path().string() + "'");
+  if (std::filesystem::is_directory(out, ec))
+    throw vcs::Error(vcs::ErrorCode::BadInput, "cannot write '" + path + "': it is a directory");
+}
+
+void write_image(const std::string& path, const core::render::Image& image) {
+  vcs::write_file_atomic(path, core::render::encode_png(image));
 }
 
 }  // namespace mvcs::commands

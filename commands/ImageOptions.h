@@ -1,10 +1,12 @@
-// The options every picture-making command shares: --size WxH and --view.
+// The options every picture-making command shares (--size WxH and --view), and where
+// their pictures go.
 #pragma once
 
 #include <string>
 
 #include <CLI/CLI.hpp>
 
+#include "core/render/Image.h"
 #include "core/render/Renderer.h"
 
 namespace mvcs::commands {
@@ -20,5 +22,13 @@ void add_image_options(CLI::App& app, ImageOptions& o);
 // The render options they name. Throws CLI::ValidationError for a malformed size
 // (not WxH, or a side outside 1..8192) or an unknown view.
 core::render::RenderOptions render_options(const ImageOptions& o);
+
+// Before drawing: that a picture can be written to `path`. vcs::Error(NotFound) when its
+// directory does not exist (it is not created), Error(BadInput) when it is a directory.
+void check_image_path(const std::string& path);
+
+// Writes `image` to `path` as a PNG, replacing it atomically (vcs::write_file_atomic).
+// vcs::Error(Io) naming the file when it cannot.
+void write_image(const std::string& path, const core::render::Image& image);
 
 }  // namespace mvcs::commands

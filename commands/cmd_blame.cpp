@@ -5,6 +5,7 @@
 
 #include "commands/Commands.h"
 #include "commands/Identity.h"
+#include "commands/ImageOptions.h"
 #include "commands/JsonWriter.h"
 #include "commands/UserPaths.h"
 #include "vcs/history/Blame.h"
@@ -62,19 +63,11 @@ int cmd_blame(Args& a) {
       auto view = core::render::parse_view(view_name);
       if (!view) throw Error(ErrorCode::BadInput, "unknown view '" + view_name + "' (use front, side, top or iso)");
       io.render.view = *view;
-      std::filesystem::path out(image);
-      std::error_code ec;
-      if (out.has_parent_path() && !std::filesystem::is_directory(out.parent_path(), ec))
-        throw Error(ErrorCode::NotFound, "cannot write '" + image + "': no directory '" + out.parent_path().string() + "'");
+      check_image_path(image);
     }
     vcs::Blame b = vcs::blame(repo, repo_paths(repo, {path})[0], rev);
     if (!image.empty()) {
-      core::render::Image img = vcs::render_blame(b, io);
-      try {
-        core::render::write_png(image, img);
-      } catch (const std::runtime_error& e) {
-        throw Error(ErrorCode::Io, e.what());
-      }
+      write_image(image, vcs::render_blame(b, io));
     }
     if (json) {
       JsonWriter w;

@@ -58,10 +58,9 @@ void write_json(const std::vector<vcs::PathDiff>& diffs) {
   std::cout << w.str() << "\n";
 }
 
-void write_image(const std::string& out, const core::Mesh& a, const core::Mesh& b,
-                 const core::matching::MeshDiff& d, const ImageOptions& image) {
-  auto picture = core::render::render_two_way(a, b, d, render_options(image));
-  core::render::write_png(out, picture);
+void write_diff_image(const std::string& out, const core::Mesh& a, const core::Mesh& b,
+                      const core::matching::MeshDiff& d, const ImageOptions& image) {
+  write_image(out, core::render::render_two_way(a, b, d, render_options(image)));
 }
 
 // GIT_EXTERNAL_DIFF: path old-file old-hex old-mode new-file new-hex new-mode. git
@@ -96,8 +95,7 @@ int three_way(const std::vector<std::string>& files, const std::string& image_pa
   core::Mesh theirs = core::load_mesh_file(files[2]);
   auto r = core::merge::merge_meshes(base, ours, theirs);
   if (!image_path.empty()) {
-    auto picture = core::render::render_three_way(base, ours, theirs, r, render);
-    core::render::write_png(image_path, picture);
+    write_image(image_path, core::render::render_three_way(base, ours, theirs, r, render));
   }
   for (const auto& c : r.conflicts) {
     std::ostringstream box;
@@ -147,6 +145,7 @@ int cmd_diff(Args& a) {
   app.add_flag("--exit-code", exit_code, "Accepted for git compatibility: the exit status always tells");
   add_quiet(app, quiet);
   return run_command(app, a, [&] {
+    if (!image_path.empty()) check_image_path(image_path);
     if (three_way_files) {
       if (no_index || cached || json || driver || !a.after_dashdash.empty())
         throw CLI::ValidationError("--three-way", "takes three files and only --image, --size, --view, -q");
@@ -162,7 +161,7 @@ int cmd_diff(Args& a) {
       auto ma = core::load_mesh_file(operands[0]);
       auto mb = core::load_mesh_file(operands[1]);
       auto d = core::matching::diff_meshes(ma, mb);
-      if (!image_path.empty()) write_image(image_path, ma, mb, d, image);
+      if (!image_path.empty()) write_diff_image(image_path, ma, mb, d, image);
       if (json) {
         JsonWriter w;
         w.begin_object();
@@ -208,7 +207,7 @@ int cmd_diff(Args& a) {
           one = &d;
         }
       if (!one) throw CLI::ValidationError("--image", "no mesh differs on both sides");
-      write_image(image_path, *one->old_file->mesh_data, *one->new_file->mesh_data, *one->mesh_diff, image);
+      write_diff_image(image_path, *one->old_file->mesh_data, *one->new_file->mesh_data, *one->mesh_diff, image);
     }
     if (json)
       write_json(diffs);

@@ -41,6 +41,7 @@ int cmd_merge(Args& a) {
   return run_command(app, a, [&] {
     if (!image_path.empty() && rev.empty()) throw CLI::ValidationError("--image", "needs REV (a merge to draw)");
     auto render = image_path.empty() ? core::render::RenderOptions{} : render_options(image);  // bad --size: before merging
+    if (!image_path.empty()) check_image_path(image_path);
     if (int(cont) + int(abort) + int(!rev.empty()) != 1)
       throw CLI::ValidationError("give exactly one of REV, --continue and --abort");
     auto repo = open_here();
@@ -76,7 +77,7 @@ int cmd_merge(Args& a) {
       std::optional<std::string> which;
       if (!image_mesh.empty()) which = vcs::to_repo_path(repo.work_tree(), std::filesystem::current_path(), image_mesh);
       vcs::MergeImage picture = vcs::merge_image(repo, r, which, o, render);
-      core::render::write_png(image_path, picture.image);
+      write_image(image_path, picture.image);
       if (!quiet) {
         std::cout << "wrote " << image_path << " (" << picture.path << ")\n";
         for (const auto& p : picture.others) std::cout << "  (also merged on both sides: " << p << "; --image-path draws it)\n";

@@ -61,12 +61,8 @@ int cmd_render(Args& a) {
   return run_command(app, a, [&] {
     core::render::RenderOptions o = render_options(image);
     o.edges = !no_edges;
-    fs::path out(output);
+    check_image_path(output);
     std::error_code ec;
-    if (out.has_parent_path() && !fs::is_directory(out.parent_path(), ec))
-      throw Error(ErrorCode::NotFound, "cannot write '" + output + "': no directory '" + out.parent_path().string() + "'");
-    if (fs::is_directory(out, ec)) throw Error(ErrorCode::BadInput, "cannot write '" + output + "': it is a directory");
-
     std::shared_ptr<const core::Mesh> mesh;
     fs::file_status st = fs::status(target, ec);
     if (fs::is_regular_file(st)) mesh = read_mesh_file(target);
@@ -78,11 +74,7 @@ int cmd_render(Args& a) {
     panel.mesh = mesh.get();
     panel.caption = target + "  (" + std::to_string(mesh->face_count()) + " faces)";
     core::render::Image image = core::render::render({panel}, {}, o);
-    try {
-      core::render::write_png(out, image);
-    } catch (const std::runtime_error& e) {
-      throw Error(ErrorCode::Io, e.what());
-    }
+    write_image(output, image);
     if (!quiet) std::cout << "wrote " << output << " (" << o.width << "x" << o.height << ")\n";
     return kOk;
   });

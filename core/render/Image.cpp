@@ -11,9 +11,6 @@
 #include <stdexcept>
 #include <string>
 
-#include <sys/stat.h>
-#include <unistd.h>
-
 namespace mvcs::core::render {
 
 Rgba blend(Rgba from, Rgba to, double t) {
@@ -52,7 +49,18 @@ using File = std::unique_ptr<std::FILE, FileCloser>;
 }
 void png_warning_ignored(png_structp, png_const_charp) {}
 
-void write_png_file(std::FILE* f, const Image& image) {
+void append_to_string(png_structp png, png_bytep data, png_size_t length) {
+  static_cast<std::string*>(png_get_io_ptr(png))->append(reinterpret_cast<const char*>(data), length);
+}
+void no_flush(png_structp) {}
+
+}  // namespace
+
+std::string encode_png(const Image& image) {
+  if (image.width <= 0 || image.height <= 0 || image.rgba.size() != size_t(image.width) * size_t(image.height) * 4)
+    throw std::invalid_argument("cannot encode an image of " + std::to_string(image.width) + "x" +
+                                std::to_string(image.height) + " pixels with " + std::to_string(image.rgba.size()) +
+                                " bytes as PNG");
   png_structp png = png_create_write_struct(PNG_LIBPNG_VER_STRING, nullptr, png_error_to_exception,
                                             png_warning_ignored);
   if (!png) throw std::runtime_error("cannot create a PNG writer");
@@ -63,7 +71,8 @@ void write_png_file(std::FILE* f, const Image& image) {
     ~Guard() { png_destroy_write_struct(png, info); }
   } guard{&png, &info};
   if (!info) throw std::runtime_error("cannot create a PNG writer");
-  png_init_io(png, f);
+  std::string bytes;
+  png_set_write_fn(png, &bytes, append_to_string, no_flush);
   png_set_IHDR(png, info, png_uint_32(image.width), png_uint_32(image.height), 8, PNG_COLOR_TYPE_RGBA,
                PNG_INTERLACE_NONE, PNG_COMPRESSION_TYPE_DEFAULT, PNG_FILTER_TYPE_DEFAULT);
   // Renders are mostly flat colour: a fast level compresses them nearly as well.
@@ -72,44 +81,7 @@ void write_png_file(std::FILE* f, const Image& image) {
   for (int y = 0; y < image.height; ++y)
     png_write_row(png, const_cast<png_bytep>(&image.rgba[size_t(y) * size_t(image.width) * 4]));
   png_write_end(png, nullptr);
-}
-
-}  // namespace
-
-void write_png(const std::filesystem::path& path, const Image& image) {
-  if (image.width <= 0 || image.height <= 0 || image.rgba.size() != size_t(image.width) * size_t(image.height) * 4)
-    throw std::runtime_error(path.string() + ": cannot write an image of " + std::to_string(image.width) + "x" +
-                             std::to_string(image.height) + " pixels with " + std::to_string(image.rgba.size()) +
-                             " bytes");
-  std::filesystem::path dir = path.parent_path();
-  std::string templ = ((dir.empty() ? std::filesystem::path(".") : dir) / ("." + path.filename().string() + ".XXXXXX")).string();
-  std::vector<char> name(templ.begin(), templ.end());
-  name.push_back('\0');
-  int fd = ::mkstemp(name.data());
-  if (fd < 0) throw std::runtime_error(path.string() + ": cannot create a temporary file: " + std::strerror(errno));
-  std::string tmp(name.data());
-  try {
-    File f(::fdopen(fd, "wb"));
-    if (!f) {
-      ::close(fd);
-      throw std::runtime_error(std::strerror(errno));
-    }
-    write_png_file(f.get(), image);
-    if (std::fflush(f.get()) != 0 || ::fsync(::fileno(f.get())) != 0) throw std::runtime_error(std::strerror(errno));
-    std::FILE* raw = f.release();
-    if (std::fclose(raw) != 0) throw std::runtime_error(std::strerror(errno));
-    // mkstemp makes the file 0600; an image is as readable as any file the user writes.
-    mode_t mask = ::umask(0);
-    ::umask(mask);
-    ::chmod(tmp.c_str(), 0666 & ~mask);
-    std::error_code ec;
-    std::filesystem::rename(tmp, path, ec);
-    if (ec) throw std::runtime_error(ec.message());
-  } catch (const std::exception& e) {
-    std::error_code ec;
-    std::filesystem::remove(tmp, ec);
-    throw std::runtime_error(path.string() + ": cannot write PNG: " + e.what());
-  }
+  return bytes;
 }
 
 Image read_png(const std::filesystem::path& path) {

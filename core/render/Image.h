@@ -3,6 +3,7 @@
 
 #include <cstdint>
 #include <filesystem>
+#include <string>
 #include <vector>
 
 namespace mvcs::core::render {
@@ -25,12 +26,14 @@ struct Image {
   void set(int x, int y, Rgba c);
 };
 
-// Writes an 8-bit RGBA PNG through a temporary file and a rename, so a reader never
-// sees half an image. Throws std::runtime_error with the path and the reason.
-void write_png(const std::filesystem::path& path, const Image& image);
+// The bytes of an 8-bit RGBA PNG of `image`. Writing them is the caller's: mvcs replaces
+// files in one place, vcs::write_file_atomic (vcs/base/AtomicFile.h). Throws
+// std::invalid_argument when the pixel array does not match the size, std::runtime_error
+// when libpng fails.
+std::string encode_png(const Image& image);
 
-// Reads a PNG written by write_png (or any 8-bit RGB/RGBA PNG); for tests and contact
-// sheets. Throws std::runtime_error on anything else.
+// Reads a PNG file (any 8-bit RGB/RGBA PNG, as encode_png makes); for tests. Throws
+// std::runtime_error with the path on anything else.
 Image read_png(const std::filesystem::path& path);
 
 // Tiles images left to right, top to bottom, `columns` per row, each cell scaled down

@@ -138,6 +138,16 @@ TEST_F(DiffRepoTest, ImageShowsBothSides) {
   EXPECT_TRUE(right);
   EXPECT_EQ(h.run({"diff", "--image", png.string(), "--size", "12"}).exit, kExitError);
   EXPECT_EQ(h.run({"diff", "--image", png.string(), "--view", "below"}).exit, kExitError);
+  // A picture goes only where the directory exists; no directory is made for it.
+  CliResult nodir = h.run({"diff", "--image", (h.io() / "no" / "diff.png").string()});
+  EXPECT_EQ(nodir.exit, kExitError) << nodir.describe();
+  EXPECT_TRUE(contains(nodir.err, "no directory")) << nodir.describe();
+  EXPECT_FALSE(fs::exists(h.io() / "no"));
+  // Replacing a picture leaves nothing beside it.
+  EXPECT_EQ(h.run({"diff", "-q", "--image", png.string()}).exit, kExitNo);
+  size_t files = 0;
+  for (const auto& e : fs::directory_iterator(h.io())) files += e.path().filename().string().find("diff.png") != std::string::npos;
+  EXPECT_EQ(files, 1u);
 }
 
 TEST_F(DiffRepoTest, GitExternalDriver) {

@@ -12,6 +12,7 @@
 #include "core/depgraph/TriangleDistance.h"
 #include "core/render/Image.h"
 #include "core/render/Renderer.h"
+#include "vcs/base/AtomicFile.h"
 
 namespace mvcs::commands {
 
@@ -145,13 +146,13 @@ std::vector<fs::path> write_summary_images(const vcs::PathSummary& s, const std:
     rd::Image img = rd::render({panel}, legend, ro);
     char name[32];
     std::snprintf(name, sizeof name, "step_%02zu.png", k + 1);
-    rd::write_png(dir / name, img);
+    vcs::write_file_atomic(dir / name, rd::encode_png(img));
     written.push_back(dir / name);
     sheet.push_back(std::move(img));
   }
   if (!sheet.empty()) {
     int columns = int(std::ceil(std::sqrt(double(sheet.size()))));
-    rd::write_png(dir / "summary.png", rd::contact_sheet(sheet, columns, 400, 300));
+    vcs::write_file_atomic(dir / "summary.png", rd::encode_png(rd::contact_sheet(sheet, columns, 400, 300)));
     written.push_back(dir / "summary.png");
   }
   return written;

@@ -477,36 +477,32 @@ TEST_F(PngTest, RoundTripsARender) {
   RenderOptions o = small_options(View::iso);
   o.background = Rgba{10, 20, 30, 128};  // alpha survives too
   Image img = render({Panel{&cube, std::vector<Rgba>(cube.face_count(), kRed), {}, "cube"}}, {{kBlue, "b"}}, o);
-  write_png(dir / "a.png", img);
+  std::string bytes = encode_png(img);
+  EXPECT_EQ(bytes.substr(1, 3), "PNG");
+  write_bytes(dir / "a.png", bytes);
   Image back = read_png(dir / "a.png");
   EXPECT_EQ(back.width, img.width);
   EXPECT_EQ(back.height, img.height);
   EXPECT_EQ(back.rgba, img.rgba);
   EXPECT_EQ(img.at(0, 0), (Rgba{10, 20, 30, 128}));
-  // Overwriting goes through a rename; no temporary file stays behind.
-  write_png(dir / "a.png", img);
-  size_t files = 0;
-  for (const auto& e : fs::directory_iterator(dir)) files += e.is_regular_file();
-  EXPECT_EQ(files, 1u);
+  EXPECT_EQ(encode_png(img), bytes);  // the same image, the same bytes
 }
 
-TEST_F(PngTest, ErrorsNameThePath) {
+TEST_F(PngTest, BadImagesAndFilesAreRefused) {
   Image img{2, 2, std::vector<std::uint8_t>(16, 255)};
-  try {
-    write_png(dir / "missing" / "a.png", img);
-    ADD_FAILURE() << "no error";
-  } catch (const std::runtime_error& e) {
-    EXPECT_NE(std::string(e.what()).find("missing"), std::string::npos) << e.what();
-  }
   Image bad{2, 2, std::vector<std::uint8_t>(3)};
-  EXPECT_THROW(write_png(dir / "bad.png", bad), std::runtime_error);
-  EXPECT_FALSE(fs::exists(dir / "bad.png"));
+  EXPECT_THROW(encode_png(bad), std::invalid_argument);
+  EXPECT_THROW(encode_png(Image{}), std::invalid_argument);
   write_bytes(dir / "text.png", "not a png");
   EXPECT_THROW(read_png(dir / "text.png"), std::runtime_error);
-  EXPECT_THROW(read_png(dir / "absent.png"), std::runtime_error);
+  try {
+    read_png(dir / "absent.png");
+    ADD_FAILURE() << "read a file that does not exist";
+  } catch (const std::runtime_error& e) {
+    EXPECT_NE(std::string(e.what()).find("absent.png"), std::string::npos) << e.what();
+  }
   // A truncated PNG is refused, not half read.
-  write_png(dir / "whole.png", img);
-  std::string bytes = test::read_file(dir / "whole.png");
+  std::string bytes = encode_png(img);
   write_bytes(dir / "cut.png", bytes.substr(0, bytes.size() / 2));
   EXPECT_THROW(read_png(dir / "cut.png"), std::runtime_error);
 }
