@@ -317,9 +317,7 @@ Image render_with_close_ups(const std::vector<Panel>& panels, const std::vector<
   out.rgba.assign(size_t(out.width) * size_t(out.height) * 4, 0);
   paste(out, render(panels, legend, main_o), 0);
 
-  const Rgba ink = 0.299 * options.background.r + 0.587 * options.background.g + 0.114 * options.background.b > 128
-                       ? Rgba{20, 20, 20, 255}
-                       : Rgba{235, 235, 235, 255};
+  const Rgba ink = ink_on(options.background);
   for (int s = 0; s < rows; ++s) {
     const Spot& spot = spots[s];
     Vec centre = spot.box.centre();
@@ -339,7 +337,7 @@ Image render_with_close_ups(const std::vector<Panel>& panels, const std::vector<
     for (size_t i = 0; i < panels.size(); ++i) cut_panels.push_back(cut(panels[i], centre, radius, r, meshes[i]));
     int y0 = main_o.height + s * close_h;
     paste(out, render(cut_panels, {}, close_o), y0);
-    for (int x = 0; x < out.width; ++x) out.set(x, y0, Rgba{200, 200, 200, 255});
+    for (int x = 0; x < out.width; ++x) out.set(x, y0, kRuleGray);
     int scale = std::min(options.width, close_h) < 320 ? 1 : 2;
     draw_text(out, 6, y0 + 6, "close-up " + std::to_string(s + 1) + (turned ? ", turned to face you" : ""), ink, scale);
   }

@@ -3,7 +3,7 @@
 // added faces green in the derivative, moved vertices blue with saturation proportional
 // to how far they moved (interpolated across faces), faces whose uv/normals/material
 // changed while their corners stayed put orange, everything else neutral gray; flat
-// shaded with edges.
+// shaded with edges. The colours are core/render/Palette.h's.
 #pragma once
 
 #include <string>
@@ -13,11 +13,6 @@
 #include "core/render/Renderer.h"
 
 namespace mvcs::core::render {
-
-inline constexpr Rgba kDeletedRed{220, 50, 40, 255};
-inline constexpr Rgba kAddedGreen{50, 180, 70, 255};
-inline constexpr Rgba kMovedBlue{40, 90, 230, 255};
-inline constexpr Rgba kAttributeOrange{240, 150, 30, 255};
 
 // Renders `d` (the diff of a to b). Captions name the sides. Throws RenderError.
 Image render_two_way(const Mesh& a, const Mesh& b, const matching::MeshDiff& d, const RenderOptions& options,

@@ -88,12 +88,6 @@ void frame_rect(Image& img, int x0, int y0, int x1, int y1, Rgba c) {
   fill_rect(img, x1 - 1, y0, x1, y1, c);
 }
 
-// Black or white, whichever reads better on `bg`.
-Rgba text_color_on(Rgba bg) {
-  double luma = 0.299 * bg.r + 0.587 * bg.g + 0.114 * bg.b;
-  return luma > 128 ? Rgba{20, 20, 20, 255} : Rgba{235, 235, 235, 255};
-}
-
 struct LegendBox {
   int width = 0, height = 0;
 };
@@ -114,7 +108,7 @@ void draw_legend(Image& img, const std::vector<LegendEntry>& legend, int x, int 
   if (!b.width) return;
   Rgba bg = o.background;
   bg.a = 255;
-  Rgba ink = text_color_on(bg);
+  Rgba ink = ink_on(bg);
   fill_rect(img, x, y, x + b.width, y + b.height, bg);
   frame_rect(img, x, y, x + b.width, y + b.height, ink);
   for (size_t i = 0; i < legend.size(); ++i) {
@@ -260,7 +254,7 @@ Image render(const std::vector<Panel>& panels, const std::vector<LegendEntry>& l
   // Captions centred under their panels, on one line below the tallest panel. Each may
   // use the width up to halfway to its neighbours' centres (shifting within it) and is
   // cut short with ".." beyond that, so captions of narrow panels never run together.
-  Rgba ink = text_color_on(o.background);
+  Rgba ink = ink_on(o.background);
   int caption_y = int(std::lround(line_y + total_h * scale / 2 + 6));
   caption_y = std::min(caption_y, o.height - text_height(text_scale) - 2);
   for (size_t i = 0; i < panels.size(); ++i) {

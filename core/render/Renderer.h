@@ -29,6 +29,7 @@
 
 #include "core/Mesh.h"
 #include "core/render/Image.h"
+#include "core/render/Palette.h"
 
 namespace mvcs::core::render {
 
@@ -71,8 +72,8 @@ struct RenderOptions {
   int height = 768;
   View view = View::iso;
   bool edges = true;
-  Rgba background{255, 255, 255, 255};
-  Rgba edge_color{40, 40, 40, 255};
+  Rgba background = kBackgroundWhite;
+  Rgba edge_color = kEdgeInk;
   // Gap between neighbouring panels, as a fraction of the widest panel's width.
   double gap = 0.15;
   // Draws at this multiple of the size and box-filters down (1 = off; at most 4, and
@@ -81,7 +82,7 @@ struct RenderOptions {
   int supersample = 2;
 };
 
-inline constexpr Rgba kNeutralGray{190, 190, 190, 255};
+// A face colour meaning "take the vertex colours" (alpha 0); colours are Palette.h's.
 inline constexpr Rgba kUseVertexColors{0, 0, 0, 0};
 
 // Renders the panels left to right, their bounding boxes centred on one line, with the

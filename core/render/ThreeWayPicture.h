@@ -1,7 +1,7 @@
 // The picture of a three-way mesh diff and merge (thesis ch. 4.6, Figures 4.1 bottom and
 // 4.8): base, ours, theirs and the merged mesh side by side under one camera. The colours
 // follow the two-way picture (core/render/DiffPicture.h), with brightness telling the
-// side: ours' edits in light tints, theirs' in dark tints.
+// side: ours' edits in light tints, theirs' in dark tints (core/render/Palette.h).
 //  - base: faces ours deleted (or replaced) light red, theirs' dark red; vertices moved
 //    light / dark blue.
 //  - ours: faces ours added light green; vertices it moved light blue. theirs: the same
@@ -25,13 +25,6 @@
 
 namespace mvcs::core::render {
 
-inline constexpr Rgba kOursAddedGreen{150, 230, 140, 255};
-inline constexpr Rgba kTheirsAddedGreen{15, 115, 40, 255};
-inline constexpr Rgba kOursDeletedRed{255, 150, 140, 255};
-inline constexpr Rgba kTheirsDeletedRed{150, 15, 20, 255};
-inline constexpr Rgba kOursMovedBlue{120, 175, 255, 255};
-inline constexpr Rgba kTheirsMovedBlue{20, 35, 165, 255};
-inline constexpr Rgba kConflictYellow{250, 215, 20, 255};
 // The least tint of a moved vertex (0 gray .. 1 full blue).
 inline constexpr double kThreeWayMoveFloor = 0.45;
 

@@ -4,20 +4,12 @@
 #include <cmath>
 #include <ctime>
 
+#include "core/render/Palette.h"
+
 namespace mvcs::vcs {
 using core::render::Rgba;
 
 namespace {
-
-// A blue-teal-yellow-red ramp over t in [0, 1].
-Rgba ramp(double t) {
-  static const double stops[][3] = {{30, 60, 160}, {30, 160, 170}, {240, 210, 60}, {210, 40, 40}};
-  t = std::clamp(t, 0.0, 1.0) * 3;
-  int i = std::min(2, int(t));
-  double f = t - i;
-  auto mix = [&](int c) { return uint8_t(std::lround(stops[i][c] + (stops[i + 1][c] - stops[i][c]) * f)); };
-  return Rgba{mix(0), mix(1), mix(2), 255};
-}
 
 std::string date_of(const objects::Signature& s) {
   std::time_t t = std::time_t(s.time + int64_t(s.tz_minutes) * 60);
@@ -50,7 +42,7 @@ BlameColors blame_colors(const Blame& b, size_t max_legend) {
   for (size_t k = 0; k < bins; ++k) {
     size_t lo = first[k], hi = first[k + 1];
     double mid = (double(b.commits[lo].step) + double(b.commits[hi - 1].step)) / 2;
-    Rgba c = ramp(b.history_steps > 1 ? mid / last_step : 0.0);
+    Rgba c = core::render::age_color(b.history_steps > 1 ? mid / last_step : 0.0);
     size_t faces = 0;
     for (size_t i = lo; i < hi; ++i) {
       color[i] = c;

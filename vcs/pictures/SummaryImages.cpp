@@ -11,6 +11,7 @@
 #include "core/Mesh.h"
 #include "core/depgraph/TriangleDistance.h"
 #include "core/render/Image.h"
+#include "core/render/Palette.h"
 #include "core/render/Renderer.h"
 #include "vcs/base/AtomicFile.h"
 
@@ -21,15 +22,6 @@ namespace dg = core::depgraph;
 namespace rd = core::render;
 
 namespace {
-
-constexpr rd::Rgba kAdded{70, 185, 80, 255};
-constexpr rd::Rgba kStrong{235, 175, 30, 255};
-
-rd::Rgba mix(rd::Rgba a, rd::Rgba b, double t) {
-  t = std::clamp(t, 0.0, 1.0);
-  auto m = [&](uint8_t x, uint8_t y) { return uint8_t(std::lround(x + (y - x) * t)); };
-  return {m(a.r, b.r), m(a.g, b.g), m(a.b, b.b), 255};
-}
 
 const dg::DeltaFaces& faces_of(const vcs::PathSummary& s, uint32_t inst) {
   const auto& src = s.faces.source[inst];
@@ -104,7 +96,7 @@ std::vector<fs::path> write_summary_images(const vcs::PathSummary& s, const std:
       face_colors.push_back(added.count(f) ? rd::kUseVertexColors : rd::kNeutralGray);
     }
     // Strength: a vertex's distance to the surface the step deleted.
-    std::vector<rd::Rgba> vertex_colors(m.vertex_count(), kAdded);
+    std::vector<rd::Rgba> vertex_colors(m.vertex_count(), rd::kAddedGreen);
     DeletedSurface surf;
     for (uint32_t f : st.deleted) {
       const auto& fs = faces_of(s, f);
@@ -135,14 +127,15 @@ std::vector<fs::path> write_summary_images(const vcs::PathSummary& s, const std:
         top = std::max(top, mag[v]);
       }
       for (size_t v = 0; v < m.vertex_count(); ++v)
-        vertex_colors[v] = vertex_added[v] ? mix(kAdded, kStrong, top > 0 ? mag[v] / top : 0) : rd::kNeutralGray;
+        vertex_colors[v] = vertex_added[v] ? rd::blend(rd::kAddedGreen, rd::kStrongChangeGold, top > 0 ? mag[v] / top : 0)
+                                : rd::kNeutralGray;
     }
     rd::Panel panel{&m, face_colors, vertex_colors, ""};
     char caption[160];
     std::snprintf(caption, sizeof caption, "step %zu/%zu: %zu commits, +%zu -%zu faces", k + 1, steps.size(),
                   steps[k].size(), st.faces_added, st.faces_deleted);
     panel.caption = caption;
-    std::vector<rd::LegendEntry> legend{{kAdded, "added"}, {kStrong, "strong change"}};
+    std::vector<rd::LegendEntry> legend{{rd::kAddedGreen, "added"}, {rd::kStrongChangeGold, "strong change"}};
     rd::Image img = rd::render({panel}, legend, ro);
     char name[32];
     std::snprintf(name, sizeof name, "step_%02zu.png", k + 1);
