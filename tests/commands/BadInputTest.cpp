@@ -135,7 +135,7 @@ TEST_F(BadInputTest, TruncatedFiles) {
         // Accepted: it must be staged and then round-trip like any mesh.
         Json st = h.status_json();
         bool staged = false;
-        for (const auto& c : st["staged"].items()) staged |= c["path"].str() == s.name;
+        for (const auto& c : st.at("staged")) staged |= c.at("path").get<std::string>() == s.name;
         EXPECT_TRUE(staged) << h.run({"status", "--json"}).out;
         std::string name = s.name;
         std::string ext = name.substr(name.size() - 3);
@@ -472,9 +472,9 @@ TEST_F(BadInputTest, UnparseableWorkFileDoesNotBreakStatus) {
   EXPECT_EQ(js.exit, 0) << js.describe();
   if (js.exit == 0) {
     Json s = Json::parse(js.out);
-    ASSERT_EQ(s["unstaged"].size(), 1u) << js.out;
-    EXPECT_EQ(s["unstaged"].at(0)["path"].str(), "wip.obj");
-    EXPECT_EQ(s["unstaged"].at(0)["status"].str(), "modified");
+    ASSERT_EQ(s.at("unstaged").size(), 1u) << js.out;
+    EXPECT_EQ(s.at("unstaged").at(0).at("path").get<std::string>(), "wip.obj");
+    EXPECT_EQ(s.at("unstaged").at(0).at("status").get<std::string>(), "modified");
   }
   // Staging it is what fails, with the line.
   CliResult add = h.run({"add", "wip.obj"});
@@ -497,7 +497,7 @@ TEST_F(BadInputTest, UnparseableWorkFileDoesNotBreakStatus) {
   // restore brings the committed version back.
   CliResult restore = h.run({"restore", "wip.obj"});
   EXPECT_EQ(restore.exit, 0) << restore.describe();
-  EXPECT_EQ(h.status_json()["unstaged"].size(), 0u);
+  EXPECT_EQ(h.status_json().at("unstaged").size(), 0u);
   EXPECT_EQ(h.run({"fsck", "-q"}).exit, 0);
 }
 

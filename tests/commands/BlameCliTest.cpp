@@ -29,25 +29,25 @@ class BlameCli : public ::testing::Test {
 TEST_F(BlameCli, JsonListsEveryFaceInOrderWithItsCommit) {
   Json j = h.json_of({"blame", "--json", "ship.obj"});
   ASSERT_TRUE(j.is_object());
-  EXPECT_EQ(j.keys(), std::vector<std::string>{"faces"});
-  const Json& faces = j["faces"];
+  EXPECT_EQ(keys_of(j), std::vector<std::string>{"faces"});
+  const Json& faces = j.at("faces");
   CliResult count = h.run_program({python3(), "-c",
                                    "import sys\nprint(sum(1 for l in open(sys.argv[1]) if l.startswith('f ')))",
                                    h.path("ship.obj").string()});
   ASSERT_EQ(faces.size(), size_t(std::stoul(count.out)));
   std::set<std::string> owners;
   for (size_t i = 0; i < faces.size(); ++i) {
-    EXPECT_EQ(faces.at(i).keys(), (std::vector<std::string>{"face", "commit"}));
-    ASSERT_EQ(size_t(faces.at(i)["face"].num()), i);
-    std::string c = faces.at(i)["commit"].str();
+    EXPECT_EQ(keys_of(faces.at(i)), (std::vector<std::string>{"face", "commit"}));
+    ASSERT_EQ(size_t(faces.at(i).at("face").get<double>()), i);
+    std::string c = faces.at(i).at("commit").get<std::string>();
     ASSERT_TRUE(std::find(ids.begin(), ids.end(), c) != ids.end()) << c;
     owners.insert(c);
   }
   EXPECT_GT(owners.size(), 1u);
   // An older revision: only its own ancestors own faces.
   Json old = h.json_of({"blame", "--json", "ship.obj", "HEAD~3"});
-  for (const auto& f : old["faces"].items()) {
-    std::string c = f["commit"].str();
+  for (const auto& f : old.at("faces")) {
+    std::string c = f.at("commit").get<std::string>();
     EXPECT_TRUE(c == ids[3] || c == ids[4]) << c;
   }
 }
@@ -60,7 +60,7 @@ TEST_F(BlameCli, TableGroupsFacesByCommit) {
   EXPECT_TRUE(contains(lines[0], "(5 commits changed it)")) << lines[0];
   Json j = h.json_of({"blame", "--json", "ship.obj"});
   std::map<std::string, size_t> per_commit;
-  for (const auto& f : j["faces"].items()) ++per_commit[f["commit"].str()];
+  for (const auto& f : j.at("faces")) ++per_commit[f.at("commit").get<std::string>()];
   ASSERT_EQ(lines.size(), per_commit.size() + 1) << r.out;
   for (size_t i = 1; i < lines.size(); ++i) {
     std::string shortid = lines[i].substr(0, 7);
@@ -108,7 +108,7 @@ TEST_F(BlameCli, FollowsRenamesAndReportsErrorsClearly) {
   h.must({"commit", "-q", "-m", "hull"});
   Json hull = h.json_of({"blame", "--json", "hull.obj"});
   std::set<std::string> owners;
-  for (const auto& f : hull["faces"].items()) owners.insert(f["commit"].str());
+  for (const auto& f : hull.at("faces")) owners.insert(f.at("commit").get<std::string>());
   EXPECT_GT(owners.size(), 1u);
   EXPECT_TRUE(owners.count(ids[1]) || owners.count(ids[2])) << "older commits still own faces";
   // Errors are clear.

@@ -41,11 +41,11 @@ class BranchTest : public ::testing::Test {
   std::vector<std::string> branch_list() { return split_lines(h.must({"branch"}).out); }
   std::string head_branch() {
     Json s = h.status_json();
-    return s.is_object() && s["branch"].is_string() ? s["branch"].str() : "";
+    return s.is_object() && s.at("branch").is_string() ? s.at("branch").get<std::string>() : "";
   }
   std::string head_id() {
     Json s = h.status_json();
-    return s.is_object() && s["head"].is_string() ? s["head"].str() : "";
+    return s.is_object() && s.at("head").is_string() ? s.at("head").get<std::string>() : "";
   }
 
   CliHarness h;
@@ -179,7 +179,7 @@ TEST_F(BranchTest, SwitchRefusesToOverwriteUncommittedChanges) {
   EXPECT_EQ(head_branch(), "main");
   EXPECT_EQ(head_id(), one);
   EXPECT_EQ(h.run({"status", "--json"}).out, h.run({"status", "--json"}).out);
-  EXPECT_EQ(h.status_json()["unstaged"].size(), before["unstaged"].size());
+  EXPECT_EQ(h.status_json().at("unstaged").size(), before.at("unstaged").size());
 
   // The same change staged.
   ASSERT_EQ(h.run({"add", "a.obj"}).exit, 0);
@@ -188,7 +188,7 @@ TEST_F(BranchTest, SwitchRefusesToOverwriteUncommittedChanges) {
   EXPECT_TRUE(contains(staged.err, "a.obj")) << staged.describe();
   EXPECT_TRUE(h.read("a.obj") == local);
   EXPECT_EQ(head_branch(), "main");
-  EXPECT_EQ(h.status_json()["staged"].size(), 1u) << "the staged change must survive";
+  EXPECT_EQ(h.status_json().at("staged").size(), 1u) << "the staged change must survive";
 
   // checkout BRANCH refuses the same way.
   CliResult co = h.run({"checkout", "feat"});
@@ -224,17 +224,17 @@ TEST_F(BranchTest, SwitchCarriesUnrelatedLocalChanges) {
   EXPECT_TRUE(h.exists("staged-new.off"));
   EXPECT_EQ(h.mesh_equal(prusa(2), h.path("a.obj")).exit, 0);
   Json s = h.status_json();
-  ASSERT_EQ(s["unstaged"].size(), 1u) << h.run({"status", "--json"}).out;
-  EXPECT_EQ(s["unstaged"].at(0)["path"].str(), "notes.txt");
-  ASSERT_EQ(s["staged"].size(), 1u) << h.run({"status", "--json"}).out;
-  EXPECT_EQ(s["staged"].at(0)["path"].str(), "staged-new.off");
-  EXPECT_EQ(s["staged"].at(0)["status"].str(), "added");
-  ASSERT_EQ(s["untracked"].size(), 1u);
-  EXPECT_EQ(s["untracked"].at(0).str(), "scratch.txt");
+  ASSERT_EQ(s.at("unstaged").size(), 1u) << h.run({"status", "--json"}).out;
+  EXPECT_EQ(s.at("unstaged").at(0).at("path").get<std::string>(), "notes.txt");
+  ASSERT_EQ(s.at("staged").size(), 1u) << h.run({"status", "--json"}).out;
+  EXPECT_EQ(s.at("staged").at(0).at("path").get<std::string>(), "staged-new.off");
+  EXPECT_EQ(s.at("staged").at(0).at("status").get<std::string>(), "added");
+  ASSERT_EQ(s.at("untracked").size(), 1u);
+  EXPECT_EQ(s.at("untracked").at(0).get<std::string>(), "scratch.txt");
   // And back again.
   ASSERT_EQ(h.run({"switch", "main"}).exit, 0);
   EXPECT_EQ(h.read("notes.txt"), "edited locally\n");
-  EXPECT_EQ(h.status_json()["staged"].size(), 1u);
+  EXPECT_EQ(h.status_json().at("staged").size(), 1u);
 }
 
 TEST_F(BranchTest, CheckoutCommitDetachesHead) {
@@ -246,8 +246,8 @@ TEST_F(BranchTest, CheckoutCommitDetachesHead) {
   EXPECT_TRUE(contains(st.out, "HEAD detached at")) << st.out;
   EXPECT_TRUE(contains(st.out, two.substr(0, 7))) << st.out;
   Json s = h.status_json();
-  EXPECT_TRUE(s["branch"].is_null()) << "status --json branch must be null when detached";
-  EXPECT_EQ(s["head"].str(), two);
+  EXPECT_TRUE(s.at("branch").is_null()) << "status --json branch must be null when detached";
+  EXPECT_EQ(s.at("head").get<std::string>(), two);
   EXPECT_EQ(h.mesh_equal(prusa(2), h.path("a.obj")).exit, 0);
   EXPECT_TRUE(h.exists("only-feat.off"));
 
@@ -266,11 +266,11 @@ TEST_F(BranchTest, CheckoutCommitDetachesHead) {
   EXPECT_FALSE(h.exists("only-feat.off"));
   // switch --detach with a revision; checkout of a tag detaches too.
   ASSERT_EQ(h.run({"switch", "--detach", "feat~1"}).exit, 0);
-  EXPECT_TRUE(h.status_json()["branch"].is_null());
+  EXPECT_TRUE(h.status_json().at("branch").is_null());
   EXPECT_EQ(head_id(), one);
   ASSERT_EQ(h.run({"tag", "t-two", two}).exit, 0);
   ASSERT_EQ(h.run({"checkout", "t-two"}).exit, 0);
-  EXPECT_TRUE(h.status_json()["branch"].is_null());
+  EXPECT_TRUE(h.status_json().at("branch").is_null());
   EXPECT_EQ(head_id(), two);
   // Plain `switch` to a non-branch revision is refused, like git.
   CliResult sw = h.run({"switch", one});
@@ -310,11 +310,11 @@ TEST_F(BranchTest, LightweightAndAnnotatedTags) {
   EXPECT_EQ(h.must({"cat-object", "-t", "v2"}).out, "tag\n");
   Json tag = h.json_of({"cat-object", "--json", "v2"});
   ASSERT_TRUE(tag.is_object());
-  EXPECT_EQ(tag["type"].str(), "tag");
-  EXPECT_EQ(tag["object"].str(), two);
-  EXPECT_EQ(tag["name"].str(), "v2");
-  EXPECT_TRUE(contains(tag["message"].str(), "Release two"));
-  EXPECT_EQ(tag["tagger"].str(), kAuthorName);
+  EXPECT_EQ(tag.at("type").get<std::string>(), "tag");
+  EXPECT_EQ(tag.at("object").get<std::string>(), two);
+  EXPECT_EQ(tag.at("name").get<std::string>(), "v2");
+  EXPECT_TRUE(contains(tag.at("message").get<std::string>(), "Release two"));
+  EXPECT_EQ(tag.at("tagger").get<std::string>(), kAuthorName);
   // Both resolve as revisions (the annotated tag peels to its commit).
   EXPECT_EQ(h.commit_ids("v1").front(), one);
   EXPECT_EQ(h.commit_ids("v2").front(), two);

@@ -13,7 +13,7 @@ namespace {
 bool is_hex_id(const std::string& s) { return std::regex_match(s, std::regex("[0-9a-f]{64}")); }
 
 std::set<std::string> key_set(const Json& o) {
-  auto k = o.keys();
+  auto k = keys_of(o);
   return {k.begin(), k.end()};
 }
 
@@ -101,13 +101,13 @@ TEST(CliBasicsTest, CommitDoesNotSwallowArgumentsIntoTheMessage) {
                                                    << r.describe();
   if (r.exit == 0) {
     Json top = h.log_json({"-n", "1"}).at(0);
-    EXPECT_EQ(top["message"].str(), "msg\n");
-    ASSERT_EQ(top["changes"].size(), 1u);
-    EXPECT_EQ(top["changes"].at(0)["path"].str(), "a.txt");
+    EXPECT_EQ(top.at("message").get<std::string>(), "msg\n");
+    ASSERT_EQ(top.at("changes").size(), 1u);
+    EXPECT_EQ(top.at("changes").at(0).at("path").get<std::string>(), "a.txt");
   }
   CliResult e = h.run({"commit", "--allow-empty", "-q", "-m", "empty", "stray"});
   if (e.exit == 0) {
-    EXPECT_EQ(h.log_json({"-n", "1"}).at(0)["message"].str(), "empty\n")
+    EXPECT_EQ(h.log_json({"-n", "1"}).at(0).at("message").get<std::string>(), "empty\n")
         << "a stray argument became part of the message";
   } else {
     EXPECT_EQ(e.exit, kExitError) << e.describe();
@@ -217,15 +217,15 @@ TEST(CliBasicsTest, QuietSilencesAddCommitStatus) {
 
 void expect_change_shape(const Json& c) {
   ASSERT_TRUE(c.is_object());
-  EXPECT_TRUE(c["path"].is_string());
-  const std::string status = c["status"].str();
+  EXPECT_TRUE(c.at("path").is_string());
+  const std::string status = c.at("status").get<std::string>();
   EXPECT_TRUE(status == "added" || status == "deleted" || status == "modified") << status;
-  const std::string kind = c["kind"].str();
+  const std::string kind = c.at("kind").get<std::string>();
   EXPECT_TRUE(kind == "mesh" || kind == "blob") << kind;
   if (kind == "mesh") {
     EXPECT_EQ(key_set(c), (std::set<std::string>{"path", "status", "kind", "faces_added", "faces_removed"}));
-    EXPECT_TRUE(c["faces_added"].is_number());
-    EXPECT_TRUE(c["faces_removed"].is_number());
+    EXPECT_TRUE(c.at("faces_added").is_number());
+    EXPECT_TRUE(c.at("faces_removed").is_number());
   } else {
     EXPECT_EQ(key_set(c), (std::set<std::string>{"path", "status", "kind"}));
   }
@@ -237,11 +237,11 @@ TEST(CliBasicsTest, StatusJsonShape) {
   Json unborn = h.status_json();
   ASSERT_TRUE(unborn.is_object());
   EXPECT_EQ(key_set(unborn), (std::set<std::string>{"branch", "head", "merge", "staged", "unstaged", "untracked"}));
-  EXPECT_EQ(unborn["branch"].str(), "main");
-  EXPECT_TRUE(unborn["head"].is_null()) << "no commit yet";
-  EXPECT_TRUE(unborn["staged"].is_array());
-  EXPECT_TRUE(unborn["unstaged"].is_array());
-  EXPECT_TRUE(unborn["untracked"].is_array());
+  EXPECT_EQ(unborn.at("branch").get<std::string>(), "main");
+  EXPECT_TRUE(unborn.at("head").is_null()) << "no commit yet";
+  EXPECT_TRUE(unborn.at("staged").is_array());
+  EXPECT_TRUE(unborn.at("unstaged").is_array());
+  EXPECT_TRUE(unborn.at("untracked").is_array());
 
   h.copy_shared("meshes/igl_cube.off", "cube.off");
   h.copy_shared("meshes/igl_2triangles.off", "gone.off");
@@ -260,59 +260,59 @@ TEST(CliBasicsTest, StatusJsonShape) {
   CliResult raw = h.run({"status", "--json"});
   EXPECT_EQ(split_lines(raw.out).size(), 1u) << "one JSON value on one line";
   Json s = Json::parse(raw.out);
-  EXPECT_EQ(s["branch"].str(), "main");
-  EXPECT_TRUE(is_hex_id(s["head"].str()));
-  EXPECT_EQ(s["head"].str(), h.commit_ids().front());
-  ASSERT_EQ(s["staged"].size(), 2u) << raw.out;
-  ASSERT_EQ(s["unstaged"].size(), 2u) << raw.out;
-  for (const auto& c : s["staged"].items()) expect_change_shape(c);
-  for (const auto& c : s["unstaged"].items()) expect_change_shape(c);
-  EXPECT_EQ(s["staged"].at(0)["path"].str(), "cube.off");
-  EXPECT_EQ(s["staged"].at(0)["status"].str(), "modified");
-  EXPECT_EQ(s["staged"].at(0)["kind"].str(), "mesh");
-  EXPECT_EQ(s["staged"].at(1)["path"].str(), "new.txt");
-  EXPECT_EQ(s["staged"].at(1)["status"].str(), "added");
-  EXPECT_EQ(s["staged"].at(1)["kind"].str(), "blob");
-  EXPECT_EQ(s["unstaged"].at(0)["path"].str(), "gone.off");
-  EXPECT_EQ(s["unstaged"].at(0)["status"].str(), "deleted");
-  EXPECT_EQ(s["unstaged"].at(0)["faces_removed"].raw_number(), "2");
-  EXPECT_EQ(s["unstaged"].at(0)["faces_added"].raw_number(), "0");
-  EXPECT_EQ(s["unstaged"].at(1)["path"].str(), "notes.txt");
-  EXPECT_EQ(s["unstaged"].at(1)["status"].str(), "modified");
-  ASSERT_EQ(s["untracked"].size(), 1u);
-  EXPECT_EQ(s["untracked"].at(0).str(), "untracked.bin");
+  EXPECT_EQ(s.at("branch").get<std::string>(), "main");
+  EXPECT_TRUE(is_hex_id(s.at("head").get<std::string>()));
+  EXPECT_EQ(s.at("head").get<std::string>(), h.commit_ids().front());
+  ASSERT_EQ(s.at("staged").size(), 2u) << raw.out;
+  ASSERT_EQ(s.at("unstaged").size(), 2u) << raw.out;
+  for (const auto& c : s.at("staged")) expect_change_shape(c);
+  for (const auto& c : s.at("unstaged")) expect_change_shape(c);
+  EXPECT_EQ(s.at("staged").at(0).at("path").get<std::string>(), "cube.off");
+  EXPECT_EQ(s.at("staged").at(0).at("status").get<std::string>(), "modified");
+  EXPECT_EQ(s.at("staged").at(0).at("kind").get<std::string>(), "mesh");
+  EXPECT_EQ(s.at("staged").at(1).at("path").get<std::string>(), "new.txt");
+  EXPECT_EQ(s.at("staged").at(1).at("status").get<std::string>(), "added");
+  EXPECT_EQ(s.at("staged").at(1).at("kind").get<std::string>(), "blob");
+  EXPECT_EQ(s.at("unstaged").at(0).at("path").get<std::string>(), "gone.off");
+  EXPECT_EQ(s.at("unstaged").at(0).at("status").get<std::string>(), "deleted");
+  EXPECT_EQ(s.at("unstaged").at(0).at("faces_removed").dump(), "2");
+  EXPECT_EQ(s.at("unstaged").at(0).at("faces_added").dump(), "0");
+  EXPECT_EQ(s.at("unstaged").at(1).at("path").get<std::string>(), "notes.txt");
+  EXPECT_EQ(s.at("unstaged").at(1).at("status").get<std::string>(), "modified");
+  ASSERT_EQ(s.at("untracked").size(), 1u);
+  EXPECT_EQ(s.at("untracked").at(0).get<std::string>(), "untracked.bin");
 
   // Detached: branch is null.
   ASSERT_EQ(h.run({"commit", "-q", "-a", "-m", "two"}).exit, 0);
   ASSERT_EQ(h.run({"checkout", "-q", "HEAD~1"}).exit, 0);
   Json d = h.status_json();
-  EXPECT_TRUE(d["branch"].is_null());
-  EXPECT_TRUE(is_hex_id(d["head"].str()));
+  EXPECT_TRUE(d.at("branch").is_null());
+  EXPECT_TRUE(is_hex_id(d.at("head").get<std::string>()));
 }
 
 void expect_signature_shape(const Json& s) {
   ASSERT_TRUE(s.is_object());
   EXPECT_EQ(key_set(s), (std::set<std::string>{"name", "email", "time", "tz"}));
-  EXPECT_TRUE(s["name"].is_string());
-  EXPECT_TRUE(s["email"].is_string());
-  EXPECT_TRUE(s["time"].is_number());
-  EXPECT_TRUE(s["tz"].is_number());
+  EXPECT_TRUE(s.at("name").is_string());
+  EXPECT_TRUE(s.at("email").is_string());
+  EXPECT_TRUE(s.at("time").is_number());
+  EXPECT_TRUE(s.at("tz").is_number());
 }
 
 void expect_commit_shape(const Json& c) {
   ASSERT_TRUE(c.is_object());
   for (const char* k : {"id", "tree", "parents", "author", "committer", "message", "operations", "changes"})
-    EXPECT_TRUE(c.has(k)) << "commit has no '" << k << "'";
-  EXPECT_TRUE(is_hex_id(c["id"].str()));
-  EXPECT_TRUE(is_hex_id(c["tree"].str()));
-  ASSERT_TRUE(c["parents"].is_array());
-  for (const auto& p : c["parents"].items()) EXPECT_TRUE(is_hex_id(p.str()));
-  expect_signature_shape(c["author"]);
-  expect_signature_shape(c["committer"]);
-  EXPECT_TRUE(c["message"].is_string());
-  EXPECT_TRUE(c["operations"].is_array());
-  ASSERT_TRUE(c["changes"].is_array());
-  for (const auto& ch : c["changes"].items()) expect_change_shape(ch);
+    EXPECT_TRUE(c.contains(k)) << "commit has no '" << k << "'";
+  EXPECT_TRUE(is_hex_id(c.at("id").get<std::string>()));
+  EXPECT_TRUE(is_hex_id(c.at("tree").get<std::string>()));
+  ASSERT_TRUE(c.at("parents").is_array());
+  for (const auto& p : c.at("parents")) EXPECT_TRUE(is_hex_id(p.get<std::string>()));
+  expect_signature_shape(c.at("author"));
+  expect_signature_shape(c.at("committer"));
+  EXPECT_TRUE(c.at("message").is_string());
+  EXPECT_TRUE(c.at("operations").is_array());
+  ASSERT_TRUE(c.at("changes").is_array());
+  for (const auto& ch : c.at("changes")) expect_change_shape(ch);
 }
 
 TEST(CliBasicsTest, LogAndShowJsonShape) {
@@ -331,44 +331,44 @@ TEST(CliBasicsTest, LogAndShowJsonShape) {
   Json log = Json::parse(raw.out);
   ASSERT_TRUE(log.is_array());
   ASSERT_EQ(log.size(), 2u);
-  for (const auto& c : log.items()) expect_commit_shape(c);
+  for (const auto& c : log) expect_commit_shape(c);
   const Json& top = log.at(0);
   const Json& root = log.at(1);
-  EXPECT_EQ(top["message"].str(), "two: \"quoted\" \\ \t\x01\n") << "the message survives JSON escaping";
-  EXPECT_EQ(root["message"].str(), "one\n\nsecond paragraph\n");
-  EXPECT_EQ(root["parents"].size(), 0u);
-  ASSERT_EQ(top["parents"].size(), 1u);
-  EXPECT_EQ(top["parents"].at(0).str(), root["id"].str());
-  EXPECT_EQ(top["author"]["name"].str(), kAuthorName);
-  EXPECT_EQ(top["author"]["email"].str(), kAuthorEmail);
-  EXPECT_EQ(top["author"]["time"].raw_number(), "1700000000");
-  EXPECT_EQ(top["author"]["tz"].raw_number(), "0");
-  ASSERT_EQ(top["changes"].size(), 1u);
-  EXPECT_EQ(top["changes"].at(0)["path"].str(), "notes.txt");
-  EXPECT_EQ(top["changes"].at(0)["kind"].str(), "blob");
-  ASSERT_EQ(root["changes"].size(), 1u);
-  EXPECT_EQ(root["changes"].at(0)["faces_added"].raw_number(), "6");
+  EXPECT_EQ(top.at("message").get<std::string>(), "two: \"quoted\" \\ \t\x01\n") << "the message survives JSON escaping";
+  EXPECT_EQ(root.at("message").get<std::string>(), "one\n\nsecond paragraph\n");
+  EXPECT_EQ(root.at("parents").size(), 0u);
+  ASSERT_EQ(top.at("parents").size(), 1u);
+  EXPECT_EQ(top.at("parents").at(0).get<std::string>(), root.at("id").get<std::string>());
+  EXPECT_EQ(top.at("author").at("name").get<std::string>(), kAuthorName);
+  EXPECT_EQ(top.at("author").at("email").get<std::string>(), kAuthorEmail);
+  EXPECT_EQ(top.at("author").at("time").dump(), "1700000000");
+  EXPECT_EQ(top.at("author").at("tz").dump(), "0");
+  ASSERT_EQ(top.at("changes").size(), 1u);
+  EXPECT_EQ(top.at("changes").at(0).at("path").get<std::string>(), "notes.txt");
+  EXPECT_EQ(top.at("changes").at(0).at("kind").get<std::string>(), "blob");
+  ASSERT_EQ(root.at("changes").size(), 1u);
+  EXPECT_EQ(root.at("changes").at(0).at("faces_added").dump(), "6");
 
   Json show = h.json_of({"show", "--json"});
   expect_commit_shape(show);
-  EXPECT_EQ(show["id"].str(), top["id"].str());
-  Json obj = h.json_of({"cat-object", "--json", top["id"].str()});
-  EXPECT_EQ(obj["type"].str(), "commit");
-  EXPECT_EQ(obj["tree"].str(), top["tree"].str());
-  Json tree = h.json_of({"cat-object", "--json", top["tree"].str()});
-  EXPECT_EQ(tree["type"].str(), "tree");
-  ASSERT_EQ(tree["entries"].size(), 2u);
-  EXPECT_EQ(tree["entries"].at(0)["name"].str(), "cube.off");
-  EXPECT_EQ(tree["entries"].at(0)["kind"].str(), "mesh");
-  EXPECT_TRUE(is_hex_id(tree["entries"].at(0)["content"].str()));
-  EXPECT_EQ(tree["entries"].at(1)["kind"].str(), "blob");
+  EXPECT_EQ(show.at("id").get<std::string>(), top.at("id").get<std::string>());
+  Json obj = h.json_of({"cat-object", "--json", top.at("id").get<std::string>()});
+  EXPECT_EQ(obj.at("type").get<std::string>(), "commit");
+  EXPECT_EQ(obj.at("tree").get<std::string>(), top.at("tree").get<std::string>());
+  Json tree = h.json_of({"cat-object", "--json", top.at("tree").get<std::string>()});
+  EXPECT_EQ(tree.at("type").get<std::string>(), "tree");
+  ASSERT_EQ(tree.at("entries").size(), 2u);
+  EXPECT_EQ(tree.at("entries").at(0).at("name").get<std::string>(), "cube.off");
+  EXPECT_EQ(tree.at("entries").at(0).at("kind").get<std::string>(), "mesh");
+  EXPECT_TRUE(is_hex_id(tree.at("entries").at(0).at("content").get<std::string>()));
+  EXPECT_EQ(tree.at("entries").at(1).at("kind").get<std::string>(), "blob");
   // The ids are reproducible: the same commits in another repository get the same ids.
   CliHarness h2;
   h2.init();
   h2.copy_shared("meshes/igl_cube.off", "cube.off");
   ASSERT_EQ(h2.run({"add", "cube.off"}).exit, 0);
   ASSERT_EQ(h2.run({"commit", "-q", "-m", "one", "-m", "second paragraph"}).exit, 0);
-  EXPECT_EQ(h2.commit_ids().front(), root["id"].str());
+  EXPECT_EQ(h2.commit_ids().front(), root.at("id").get<std::string>());
 }
 
 TEST(CliBasicsTest, NewerFormatVersionIsRefused) {
@@ -479,17 +479,17 @@ TEST(CliBasicsTest, CommitIdentityComesFromConfigWhenEnvironmentIsUnset) {
   CliResult g = h.run({"commit", "--allow-empty", "-q", "-m", "global"}, no_env);
   ASSERT_EQ(g.exit, 0) << g.describe();
   Json c = h.log_json({"-n", "1"}).at(0);
-  EXPECT_EQ(c["author"]["name"].str(), "Global Person");
-  EXPECT_EQ(c["author"]["email"].str(), "global@example.com");
-  EXPECT_EQ(c["committer"]["name"].str(), "Global Person");
-  EXPECT_EQ(c["author"]["time"].raw_number(), "1700000000") << "MVCS_AUTHOR_DATE still applies";
+  EXPECT_EQ(c.at("author").at("name").get<std::string>(), "Global Person");
+  EXPECT_EQ(c.at("author").at("email").get<std::string>(), "global@example.com");
+  EXPECT_EQ(c.at("committer").at("name").get<std::string>(), "Global Person");
+  EXPECT_EQ(c.at("author").at("time").dump(), "1700000000") << "MVCS_AUTHOR_DATE still applies";
 
   // The repository's config overrides the global one, per key.
   ASSERT_EQ(h.run({"config", "user.name", "Repo Person"}).exit, 0);
   ASSERT_EQ(h.run({"commit", "--allow-empty", "-q", "-m", "repo"}, no_env).exit, 0);
   c = h.log_json({"-n", "1"}).at(0);
-  EXPECT_EQ(c["author"]["name"].str(), "Repo Person");
-  EXPECT_EQ(c["author"]["email"].str(), "global@example.com");
+  EXPECT_EQ(c.at("author").at("name").get<std::string>(), "Repo Person");
+  EXPECT_EQ(c.at("author").at("email").get<std::string>(), "global@example.com");
 
   // The environment overrides both.
   CliOptions env_name;
@@ -497,8 +497,8 @@ TEST(CliBasicsTest, CommitIdentityComesFromConfigWhenEnvironmentIsUnset) {
   env_name.env = {{"MVCS_AUTHOR_NAME", "Env Person"}};
   ASSERT_EQ(h.run({"commit", "--allow-empty", "-q", "-m", "env"}, env_name).exit, 0);
   c = h.log_json({"-n", "1"}).at(0);
-  EXPECT_EQ(c["author"]["name"].str(), "Env Person");
-  EXPECT_EQ(c["author"]["email"].str(), "global@example.com");
+  EXPECT_EQ(c.at("author").at("name").get<std::string>(), "Env Person");
+  EXPECT_EQ(c.at("author").at("email").get<std::string>(), "global@example.com");
 
   // Without MVCS_AUTHOR_DATE the time is now.
   CliOptions no_date = no_env;
@@ -506,7 +506,7 @@ TEST(CliBasicsTest, CommitIdentityComesFromConfigWhenEnvironmentIsUnset) {
   long long before = (long long)time(nullptr);
   ASSERT_EQ(h.run({"commit", "--allow-empty", "-q", "-m", "now"}, no_date).exit, 0);
   c = h.log_json({"-n", "1"}).at(0);
-  long long t = std::stoll(c["author"]["time"].raw_number());
+  long long t = std::stoll(c.at("author").at("time").dump());
   EXPECT_GE(t, before - 5);
   EXPECT_LE(t, (long long)time(nullptr) + 5);
   // A bad MVCS_AUTHOR_DATE is an error.

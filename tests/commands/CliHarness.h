@@ -24,6 +24,7 @@
 #include <unistd.h>
 
 #include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
 
 #include <algorithm>
 #include <atomic>
@@ -42,13 +43,23 @@
 #include <utility>
 #include <vector>
 
-#include "tests/commands/MiniJson.h"
 
 extern char** environ;
 
 namespace mvcs::test {
 
 namespace fs = std::filesystem;
+
+// `--json` output as the tests read it: nlohmann's parser (strict, UTF-8 checked), with
+// object members kept in the order mvcs wrote them.
+using Json = nlohmann::ordered_json;
+
+// An object's keys in order.
+inline std::vector<std::string> keys_of(const Json& object) {
+  std::vector<std::string> keys;
+  for (const auto& [k, v] : object.items()) keys.push_back(k);
+  return keys;
+}
 
 inline constexpr const char* kAuthorName = "Test User";
 inline constexpr const char* kAuthorEmail = "test@example.com";
@@ -282,8 +293,8 @@ class CliHarness {
   // Whether `status --json` shows nothing staged, unstaged or untracked.
   bool status_clean(std::string* why = nullptr) {
     Json s = status_json();
-    bool clean = s.is_object() && s["staged"].size() == 0 && s["unstaged"].size() == 0 &&
-                 s["untracked"].size() == 0;
+    bool clean = s.is_object() && s.at("staged").size() == 0 && s.at("unstaged").size() == 0 &&
+                 s.at("untracked").size() == 0;
     if (!clean && why) *why = run({"status", "--json"}).out;
     return clean;
   }
@@ -292,7 +303,7 @@ class CliHarness {
     std::vector<std::string> ids;
     Json log = log_json({rev});
     if (!log.is_array()) return ids;
-    for (const auto& c : log.items()) ids.push_back(c["id"].str());
+    for (const auto& c : log) ids.push_back(c.at("id").get<std::string>());
     return ids;
   }
 

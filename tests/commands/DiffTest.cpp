@@ -31,15 +31,15 @@ TEST(DiffQuality, EditPairsMeetTheTargets) {
       SCOPED_TRACE(mesh + " " + kind);
       CliResult d;
       Json r = scored_case(h, mesh, kind, 1, &d);
-      EXPECT_GE(r["vertex_acc"].num(), 0.99);
-      EXPECT_LE(r["spurious"].num(), 0.01);
-      EXPECT_LE(r["missed"].num(), 0.02);
-      EXPECT_GE(r["moved_recall"].num(), 0.97);
+      EXPECT_GE(r.at("vertex_acc").get<double>(), 0.99);
+      EXPECT_LE(r.at("spurious").get<double>(), 0.01);
+      EXPECT_LE(r.at("missed").get<double>(), 0.02);
+      EXPECT_GE(r.at("moved_recall").get<double>(), 0.97);
       if (kind == "shuffle") {
         EXPECT_EQ(d.exit, kExitOk) << "a shuffle is no change";
         Json j = Json::parse(d.out);
-        EXPECT_EQ(j["faces_added"].size(), 0u);
-        EXPECT_EQ(j["vertices_moved"].size(), 0u);
+        EXPECT_EQ(j.at("faces_added").size(), 0u);
+        EXPECT_EQ(j.at("vertices_moved").size(), 0u);
       } else {
         EXPECT_EQ(d.exit, kExitNo);
       }
@@ -53,14 +53,14 @@ TEST(DiffJson, HasExactlyTheDocumentedFields) {
   Json j = Json::parse(d.out);
   for (const char* key : {"a", "b", "vertex_matches", "face_matches", "vertices_added", "vertices_deleted",
                           "vertices_moved", "faces_added", "faces_deleted", "faces_attributes_changed", "cost"})
-    EXPECT_TRUE(j.has(key)) << key;
-  const size_t faces = static_cast<size_t>(j["a"]["faces"].num());
+    EXPECT_TRUE(j.contains(key)) << key;
+  const size_t faces = static_cast<size_t>(j.at("a").at("faces").get<double>());
   EXPECT_EQ(faces, 500u);
-  for (const char* key : {"unmatched", "geometric", "adjacency", "total"}) EXPECT_TRUE(j["cost"].has(key)) << key;
-  EXPECT_NEAR(j["cost"]["total"].num(),
-              j["cost"]["unmatched"].num() + j["cost"]["geometric"].num() + j["cost"]["adjacency"].num(), 1e-6);
+  for (const char* key : {"unmatched", "geometric", "adjacency", "total"}) EXPECT_TRUE(j.at("cost").contains(key)) << key;
+  EXPECT_NEAR(j.at("cost").at("total").get<double>(),
+              j.at("cost").at("unmatched").get<double>() + j.at("cost").at("geometric").get<double>() + j.at("cost").at("adjacency").get<double>(), 1e-6);
   // Every face of a is matched or deleted, never both, in a delete.
-  EXPECT_EQ(j["face_matches"].size() + j["faces_deleted"].size(), faces);
+  EXPECT_EQ(j.at("face_matches").size() + j.at("faces_deleted").size(), faces);
 }
 
 class DiffRepoTest : public ::testing::Test {
@@ -111,13 +111,13 @@ TEST_F(DiffRepoTest, EachWayOfNamingTheSides) {
   CliResult jr = h.run({"diff", "--json", "HEAD~1", "HEAD", "--", "head.obj"});
   ASSERT_EQ(jr.exit, kExitNo) << jr.describe();
   Json j = Json::parse(jr.out);
-  ASSERT_EQ(j["files"].size(), 1u);
-  const Json& f = j["files"].at(0);
-  EXPECT_EQ(f["path"].str(), "head.obj");
-  EXPECT_EQ(f["status"].str(), "modified");
-  ASSERT_EQ(f["vertices_moved"].size(), 1u);
-  EXPECT_EQ(f["vertices_moved"].at(0).at(0).num(), 0);
-  EXPECT_EQ(f["faces_added"].size(), 0u);
+  ASSERT_EQ(j.at("files").size(), 1u);
+  const Json& f = j.at("files").at(0);
+  EXPECT_EQ(f.at("path").get<std::string>(), "head.obj");
+  EXPECT_EQ(f.at("status").get<std::string>(), "modified");
+  ASSERT_EQ(f.at("vertices_moved").size(), 1u);
+  EXPECT_EQ(f.at("vertices_moved").at(0).at(0).get<double>(), 0);
+  EXPECT_EQ(f.at("faces_added").size(), 0u);
 }
 
 TEST_F(DiffRepoTest, ImageShowsBothSides) {

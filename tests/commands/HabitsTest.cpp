@@ -53,15 +53,15 @@ TEST_F(Habits, AmendReplacesTheLastCommitKeepingParentAndAuthor) {
   EXPECT_NE(now[0], ids[0]);
   EXPECT_EQ(now[1], ids[1]);
   Json c = head_commit();
-  EXPECT_EQ(c["parents"].at(0).str(), ids[1]);
-  EXPECT_EQ(c["message"].str(), "v3 with more\n");
-  EXPECT_EQ(c["author"]["name"].str(), kAuthorName);      // git keeps the author
-  EXPECT_EQ(c["committer"]["name"].str(), "Other Artist");
+  EXPECT_EQ(c.at("parents").at(0).get<std::string>(), ids[1]);
+  EXPECT_EQ(c.at("message").get<std::string>(), "v3 with more\n");
+  EXPECT_EQ(c.at("author").at("name").get<std::string>(), kAuthorName);      // git keeps the author
+  EXPECT_EQ(c.at("committer").at("name").get<std::string>(), "Other Artist");
   EXPECT_TRUE(h.status_clean());
   // Without -m the message stays; the changes are counted against the parent.
   h.must({"commit", "--amend", "-q"});
   Json again = h.log_json({"-n", "1", "--stat"}).at(0);
-  EXPECT_EQ(again["message"].str(), "v3 with more\n");
+  EXPECT_EQ(again.at("message").get<std::string>(), "v3 with more\n");
   // The amended commit holds snapshot 200.
   h.remove("ship.obj");
   h.must({"checkout", "HEAD", "--", "ship.obj"});
@@ -88,16 +88,16 @@ TEST_F(Habits, ResetSoftMixedHard) {
   h.must({"reset", "--soft", "HEAD~1"});
   EXPECT_EQ(h.commit_ids()[0], ids[1]);
   Json s = h.status_json();
-  ASSERT_EQ(s["staged"].size(), 1u);
-  EXPECT_EQ(s["unstaged"].size(), 0u);
+  ASSERT_EQ(s.at("staged").size(), 1u);
+  EXPECT_EQ(s.at("unstaged").size(), 0u);
   expect_file_is("ship.obj", 120);
   // --mixed (default) back to v1: the index is v1's, the work file still v3's.
   CliResult r = h.must({"reset", ids[2]});
   EXPECT_TRUE(contains(r.out, "Unstaged changes after reset:")) << r.out;
   EXPECT_TRUE(contains(r.out, "M\tship.obj")) << r.out;
   s = h.status_json();
-  EXPECT_EQ(s["staged"].size(), 0u);
-  ASSERT_EQ(s["unstaged"].size(), 1u);
+  EXPECT_EQ(s.at("staged").size(), 0u);
+  ASSERT_EQ(s.at("unstaged").size(), 1u);
   expect_file_is("ship.obj", 120);
   // --hard to v2: everything is v2's; a file v2 lacks that was tracked goes, untracked stays.
   h.write("notes.txt", "tracked note\n");
@@ -126,14 +126,14 @@ TEST_F(Habits, ResetPathsUnstagesOrTakesTheRevisionsEntry) {
   // `reset -- PATH`: back to HEAD's entry; work file untouched.
   h.must({"reset", "-q", "--", "ship.obj", "new.txt"});
   Json s = h.status_json();
-  EXPECT_EQ(s["staged"].size(), 0u);
-  EXPECT_EQ(s["unstaged"].size(), 1u);
-  EXPECT_EQ(s["untracked"].size(), 1u);
+  EXPECT_EQ(s.at("staged").size(), 0u);
+  EXPECT_EQ(s.at("unstaged").size(), 1u);
+  EXPECT_EQ(s.at("untracked").size(), 1u);
   expect_file_is("ship.obj", 250);
   // `reset PATH` without "--": the same, as in git.
   h.must({"add", "ship.obj"});
   h.must({"reset", "-q", "ship.obj"});
-  EXPECT_EQ(h.status_json()["staged"].size(), 0u);
+  EXPECT_EQ(h.status_json().at("staged").size(), 0u);
   // `reset REV -- PATH`: the index takes v1's entry; HEAD stays.
   h.must({"reset", "-q", ids[2], "--", "ship.obj"});
   EXPECT_EQ(h.commit_ids()[0], ids[0]);
@@ -156,9 +156,9 @@ TEST_F(Habits, MvKeepsTheObjectAndLogFollowCrossesTheRename) {
   expect_file_is("models/boxship.obj", 120);
   // The staged change is a pure rename: nothing unstaged, the same content.
   Json s = h.status_json();
-  EXPECT_EQ(s["unstaged"].size(), 0u);
-  EXPECT_EQ(s["untracked"].size(), 0u);
-  EXPECT_EQ(s["staged"].size(), 2u);
+  EXPECT_EQ(s.at("unstaged").size(), 0u);
+  EXPECT_EQ(s.at("untracked").size(), 0u);
+  EXPECT_EQ(s.at("staged").size(), 2u);
   h.must({"commit", "-q", "-m", "move"});
   // Same content after the move, one more commit.
   h.copy_in(boxship(180), "models/boxship.obj");
@@ -214,14 +214,14 @@ TEST_F(Habits, IgnoreFilesHideUntrackedPathsFromStatusAndAdd) {
   h.write("parts/other.png", "x");
   Json s = h.status_json();
   std::set<std::string> untracked;
-  for (const auto& p : s["untracked"].items()) untracked.insert(p.str());
+  for (const auto& p : s.at("untracked")) untracked.insert(p.get<std::string>());
   EXPECT_EQ(untracked, (std::set<std::string>{".mvcsignore", "keep.png", "parts/.mvcsignore", "parts/hero.png",
                                               "ship.obj", "sub/build/kept.txt"}));
   // add -A and add . take the same set.
   h.must({"add", "-A"});
   s = h.status_json();
-  EXPECT_EQ(s["staged"].size(), untracked.size());
-  EXPECT_EQ(s["untracked"].size(), 0u);
+  EXPECT_EQ(s.at("staged").size(), untracked.size());
+  EXPECT_EQ(s.at("untracked").size(), 0u);
   // Naming an ignored file is refused unless -f; a tracked file is never ignored.
   CliResult r = h.run({"add", "a.png"});
   EXPECT_EQ(r.exit, kExitError) << r.describe();
@@ -229,12 +229,12 @@ TEST_F(Habits, IgnoreFilesHideUntrackedPathsFromStatusAndAdd) {
   h.must({"add", "-f", "a.png"});
   h.write("a.png", "changed");
   s = h.status_json();
-  EXPECT_EQ(s["unstaged"].size(), 1u);  // tracked now: its changes show
+  EXPECT_EQ(s.at("unstaged").size(), 1u);  // tracked now: its changes show
   h.must({"add", "."});
   h.must({"commit", "-q", "-m", "first"});
   h.write("a.png", "changed again");
   s = h.status_json();
-  EXPECT_EQ(s["unstaged"].size(), 1u) << "a tracked file shows changes even when it matches a pattern";
+  EXPECT_EQ(s.at("unstaged").size(), 1u) << "a tracked file shows changes even when it matches a pattern";
   expect_fsck();
 }
 
@@ -264,8 +264,8 @@ TEST_F(Habits, ConfigGetSetListUnsetAndGlobal) {
   CliResult c = h.run({"commit", "-q", "-m", "by config"}, no_env);
   ASSERT_EQ(c.exit, 0) << c.describe();
   Json head = head_commit();
-  EXPECT_EQ(head["author"]["name"].str(), "Ada Artist");
-  EXPECT_EQ(head["author"]["email"].str(), "ada@example.com");
+  EXPECT_EQ(head.at("author").at("name").get<std::string>(), "Ada Artist");
+  EXPECT_EQ(head.at("author").at("email").get<std::string>(), "ada@example.com");
 }
 
 }  // namespace

@@ -43,7 +43,7 @@ class HistoryTest : public ::testing::Test {
     CliResult r = h.run({"log", "--json", "-n", "1", rev});
     if (r.exit != 0) return "";
     Json j = Json::parse(r.out);
-    return j.size() == 1 ? j.at(0)["id"].str() : "";
+    return j.size() == 1 ? j.at(0).at("id").get<std::string>() : "";
   }
 
   // Checks out version v's part.obj from `rev` and compares it exactly with the original.
@@ -118,21 +118,21 @@ TEST_F(HistoryTest, LogJsonParses) {
   for (size_t i = 0; i < log.size(); ++i) {
     const Json& c = log.at(i);
     SCOPED_TRACE(i);
-    EXPECT_TRUE(is_hex_id(c["id"].str()));
-    EXPECT_TRUE(is_hex_id(c["tree"].str()));
-    EXPECT_EQ(c["message"].str(), "v" + std::to_string(kVersions - int(i)) + "\n");
-    EXPECT_EQ(c["author"]["name"].str(), kAuthorName);
-    EXPECT_EQ(c["author"]["time"].raw_number(), "1700000000");
+    EXPECT_TRUE(is_hex_id(c.at("id").get<std::string>()));
+    EXPECT_TRUE(is_hex_id(c.at("tree").get<std::string>()));
+    EXPECT_EQ(c.at("message").get<std::string>(), "v" + std::to_string(kVersions - int(i)) + "\n");
+    EXPECT_EQ(c.at("author").at("name").get<std::string>(), kAuthorName);
+    EXPECT_EQ(c.at("author").at("time").dump(), "1700000000");
     if (i + 1 < log.size()) {
-      ASSERT_EQ(c["parents"].size(), 1u);
-      EXPECT_EQ(c["parents"].at(0).str(), log.at(i + 1)["id"].str());
+      ASSERT_EQ(c.at("parents").size(), 1u);
+      EXPECT_EQ(c.at("parents").at(0).get<std::string>(), log.at(i + 1).at("id").get<std::string>());
     } else {
-      EXPECT_EQ(c["parents"].size(), 0u) << "the root commit has no parent";
+      EXPECT_EQ(c.at("parents").size(), 0u) << "the root commit has no parent";
     }
-    ASSERT_EQ(c["changes"].size(), 1u);
-    EXPECT_EQ(c["changes"].at(0)["path"].str(), "part.obj");
-    EXPECT_EQ(c["changes"].at(0)["kind"].str(), "mesh");
-    EXPECT_EQ(c["changes"].at(0)["status"].str(), i + 1 < log.size() ? "modified" : "added");
+    ASSERT_EQ(c.at("changes").size(), 1u);
+    EXPECT_EQ(c.at("changes").at(0).at("path").get<std::string>(), "part.obj");
+    EXPECT_EQ(c.at("changes").at(0).at("kind").get<std::string>(), "mesh");
+    EXPECT_EQ(c.at("changes").at(0).at("status").get<std::string>(), i + 1 < log.size() ? "modified" : "added");
   }
 }
 
@@ -144,9 +144,9 @@ TEST_F(HistoryTest, ShowOlderCommit) {
   EXPECT_TRUE(contains(r.out, "faces replaced or added")) << r.out;
   Json j = h.json_of({"show", "--json", "HEAD~2"});
   ASSERT_TRUE(j.is_object());
-  EXPECT_EQ(j["id"].str(), ids[2]);
-  EXPECT_EQ(j["message"].str(), "v12\n");
-  EXPECT_EQ(j["parents"].at(0).str(), ids[3]);
+  EXPECT_EQ(j.at("id").get<std::string>(), ids[2]);
+  EXPECT_EQ(j.at("message").get<std::string>(), "v12\n");
+  EXPECT_EQ(j.at("parents").at(0).get<std::string>(), ids[3]);
   CliResult bad = h.run({"show", "HEAD~14"});
   EXPECT_EQ(bad.exit, kExitError) << bad.describe();
   EXPECT_FALSE(bad.err.empty());
@@ -162,15 +162,15 @@ TEST_F(HistoryTest, CheckoutOldVersionOfPathRestoresItExactly) {
   EXPECT_EQ(eq.exit, 0) << eq.describe();
   // Like git, `checkout REV -- PATH` also stages the old version; HEAD does not move.
   Json s = h.status_json();
-  EXPECT_EQ(s["head"].str(), ids[0]);
-  EXPECT_EQ(s["branch"].str(), "main");
-  ASSERT_EQ(s["staged"].size(), 1u);
-  EXPECT_EQ(s["staged"].at(0)["status"].str(), "modified");
-  EXPECT_EQ(s["unstaged"].size(), 0u);
+  EXPECT_EQ(s.at("head").get<std::string>(), ids[0]);
+  EXPECT_EQ(s.at("branch").get<std::string>(), "main");
+  ASSERT_EQ(s.at("staged").size(), 1u);
+  EXPECT_EQ(s.at("staged").at(0).at("status").get<std::string>(), "modified");
+  EXPECT_EQ(s.at("unstaged").size(), 0u);
   // Committing it makes a 15th commit whose tree equals version 9's.
   CliResult c = h.must({"commit", "-q", "-m", "back to v9"});
-  EXPECT_EQ(h.json_of({"cat-object", "--json", "HEAD"})["tree"].str(),
-            h.json_of({"cat-object", "--json", id_of(9)})["tree"].str());
+  EXPECT_EQ(h.json_of({"cat-object", "--json", "HEAD"}).at("tree").get<std::string>(),
+            h.json_of({"cat-object", "--json", id_of(9)}).at("tree").get<std::string>());
   // And back to the newest version.
   ASSERT_EQ(h.run({"checkout", "HEAD~1", "--", "part.obj"}).exit, 0);
   EXPECT_EQ(h.mesh_equal(version_file(14), h.path("part.obj"), true).exit, 0);

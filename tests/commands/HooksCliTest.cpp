@@ -57,14 +57,14 @@ TEST_F(HooksCli, CommitMsgGetsTheMessageFileMayEditItOrRefuse) {
   CliResult r = h.run({"commit", "-m", "WIP hull"});
   EXPECT_EQ(r.exit, kExitNo) << r.describe();
   EXPECT_TRUE(contains(r.err, "no WIP commits")) << r.err;
-  EXPECT_EQ(h.status_json()["staged"].size(), 1u);
+  EXPECT_EQ(h.status_json().at("staged").size(), 1u);
   r = h.must({"commit", "-m", "hull"});
   EXPECT_TRUE(contains(r.out, "[ship] hull")) << r.out;
-  EXPECT_EQ(h.log_json({"-n", "1"}).at(0)["message"].str(), "[ship] hull\n\nReviewed-by: hook\n");
+  EXPECT_EQ(h.log_json({"-n", "1"}).at(0).at("message").get<std::string>(), "[ship] hull\n\nReviewed-by: hook\n");
   // --no-verify skips commit-msg too.
   h.copy_in(boxship(90), "ship.obj");
   h.must({"commit", "-q", "-a", "--no-verify", "-m", "WIP ok"});
-  EXPECT_EQ(h.log_json({"-n", "1"}).at(0)["message"].str(), "WIP ok\n");
+  EXPECT_EQ(h.log_json({"-n", "1"}).at(0).at("message").get<std::string>(), "WIP ok\n");
 }
 
 TEST_F(HooksCli, PostCommitAndPostCheckoutGetGitsArguments) {
@@ -87,7 +87,7 @@ TEST_F(HooksCli, PostCommitAndPostCheckoutGetGitsArguments) {
   hook("post-commit", "#!/bin/sh\nexit 7\n");
   h.copy_in(boxship(90), "ship.obj");
   h.must({"commit", "-q", "-a", "-m", "still committed"});
-  EXPECT_EQ(h.log_json({"-n", "1"}).at(0)["message"].str(), "still committed\n");
+  EXPECT_EQ(h.log_json({"-n", "1"}).at(0).at("message").get<std::string>(), "still committed\n");
 }
 
 TEST_F(HooksCli, SampleMeshLintRefusesNaNAndWarnsOnTheRest) {

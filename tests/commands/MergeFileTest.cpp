@@ -71,15 +71,15 @@ TEST(MergeFile, ConflictsAreListedAndOutIsWritten) {
   CliResult r = h.run(args({"--json"}));
   ASSERT_EQ(r.exit, kExitNo) << r.describe();
   Json j = Json::parse(r.out);
-  EXPECT_FALSE(j["clean"].boolean());
-  ASSERT_GE(j["conflicts"].size(), 1u);
-  Json c = j["conflicts"].at(0);
-  EXPECT_EQ(c["number"].num(), 1);
-  EXPECT_GT(c["base_faces"].num(), 0);
-  EXPECT_GT(c["ours_faces"].num() + c["theirs_faces"].num(), 0);
-  EXPECT_EQ(c["box_min"].size(), 3u);
-  EXPECT_LE(c["box_min"].at(0).num(), c["box_max"].at(0).num());
-  EXPECT_EQ(c["taken"].str(), "ours");
+  EXPECT_FALSE(j.at("clean").get<bool>());
+  ASSERT_GE(j.at("conflicts").size(), 1u);
+  Json c = j.at("conflicts").at(0);
+  EXPECT_EQ(c.at("number").get<double>(), 1);
+  EXPECT_GT(c.at("base_faces").get<double>(), 0);
+  EXPECT_GT(c.at("ours_faces").get<double>() + c.at("theirs_faces").get<double>(), 0);
+  EXPECT_EQ(c.at("box_min").size(), 3u);
+  EXPECT_LE(c.at("box_min").at(0).get<double>(), c.at("box_max").at(0).get<double>());
+  EXPECT_EQ(c.at("taken").get<std::string>(), "ours");
   // Ours everywhere it conflicts: with nothing else changed, that is ours itself.
   CliResult eq = h.run_program({python3(), shared_tool("mesh_equal.py").string(), (dir / "out.obj").string(),
                                 (dir / "ours.obj").string()});

@@ -6,7 +6,6 @@
 
 #include "tests/commands/CliHarness.h"
 #include "tests/commands/MergeCase.h"
-#include "tests/commands/MiniJson.h"
 #include "core/render/Image.h"
 
 namespace mvcs::test {
@@ -50,14 +49,14 @@ TEST(MergeCli, MergeCasesThroughTheRepository) {
           CliResult eq = h.mesh_equal(h.path("part.obj"), dir / "expected.obj", false);
           EXPECT_EQ(eq.exit, 0) << eq.describe();
           EXPECT_TRUE(h.status_clean());
-          EXPECT_EQ(h.log_json({"-n", "1"}).items()[0]["parents"].size(), 2u);
+          EXPECT_EQ(h.log_json({"-n", "1"}).at(0).at("parents").size(), 2u);
         } else {
           ASSERT_EQ(m.exit, kExitNo) << "an overlap must conflict, never merge silently\n" << m.describe();
           Json s = h.status_json();
-          ASSERT_TRUE(s["merge"].is_object()) << h.run({"status", "--json"}).out;
-          ASSERT_EQ(s["merge"]["unmerged"].size(), 1u);
-          EXPECT_EQ(s["merge"]["unmerged"].items()[0]["path"].str(), "part.obj");
-          EXPECT_GE(s["merge"]["unmerged"].items()[0]["conflicts"].size(), 1u);
+          ASSERT_TRUE(s.at("merge").is_object()) << h.run({"status", "--json"}).out;
+          ASSERT_EQ(s.at("merge").at("unmerged").size(), 1u);
+          EXPECT_EQ(s.at("merge").at("unmerged").at(0).at("path").get<std::string>(), "part.obj");
+          EXPECT_GE(s.at("merge").at("unmerged").at(0).at("conflicts").size(), 1u);
           h.must({"merge", "--abort"});
           EXPECT_EQ(h.mesh_equal(h.path("part.obj"), dir / "ours.obj").exit, 0);
           EXPECT_TRUE(h.status_clean());
@@ -123,7 +122,7 @@ TEST(MergeCli, ImageOfTheMerge) {
   commit_triple(h, make_merge_case(h, "c3d_spot.obj", "sculpt", "delete", 3, Mode::Overlap, false), "spot.obj");
   CliResult bad = h.run({"merge", "other", "--image", (h.io() / "x.png").string(), "--size", "0x0"});
   EXPECT_EQ(bad.exit, kExitError) << bad.describe();
-  EXPECT_FALSE(h.status_json()["merge"].is_object()) << "a refused --size must not start the merge";
+  EXPECT_FALSE(h.status_json().at("merge").is_object()) << "a refused --size must not start the merge";
   CliResult m = h.run({"merge", "other", "--image", (h.io() / "conflict.png").string(), "--size", "800x600"});
   EXPECT_EQ(m.exit, kExitNo) << m.describe();
   EXPECT_TRUE(contains(m.out, "wrote ")) << m.out;
@@ -158,7 +157,7 @@ TEST(MergeCli, UsageAndRefusals) {
   EXPECT_EQ(refused.exit, kExitError);
   EXPECT_TRUE(contains(refused.err, "part.obj")) << refused.err;
   EXPECT_EQ(h.read("part.obj"), "v 0 0 0\nf 1 1 9\n");
-  EXPECT_FALSE(h.status_json()["merge"].is_object());
+  EXPECT_FALSE(h.status_json().at("merge").is_object());
   EXPECT_EQ(h.run({"fsck", "-q"}).exit, 0);
 }
 

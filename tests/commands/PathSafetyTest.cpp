@@ -33,7 +33,7 @@ class PathSafetyTest : public ::testing::Test {
   std::string staged_paths() {
     std::string s;
     Json st = h.status_json();
-    for (const auto& c : st["staged"].items()) s += c["path"].str() + " ";
+    for (const auto& c : st.at("staged")) s += c.at("path").get<std::string>() + " ";
     return s;
   }
 
@@ -85,9 +85,9 @@ TEST_F(PathSafetyTest, AddOfTheTreeSkipsSymlinkedDirectories) {
   EXPECT_EQ(all.exit, 0) << all.describe();
   EXPECT_EQ(staged_paths(), "real.obj ") << "add . descended into a symlinked directory";
   EXPECT_EQ(h.run({"commit", "-q", "-m", "x"}).exit, 0);
-  Json tree = h.json_of({"cat-object", "--json", h.json_of({"cat-object", "--json", "HEAD"})["tree"].str()});
-  ASSERT_EQ(tree["entries"].size(), 1u);
-  EXPECT_EQ(tree["entries"].at(0)["name"].str(), "real.obj");
+  Json tree = h.json_of({"cat-object", "--json", h.json_of({"cat-object", "--json", "HEAD"}).at("tree").get<std::string>()});
+  ASSERT_EQ(tree.at("entries").size(), 1u);
+  EXPECT_EQ(tree.at("entries").at(0).at("name").get<std::string>(), "real.obj");
 }
 
 // A tracked directory replaced by a symlink to the outside: restoring its files must not
@@ -283,8 +283,8 @@ class CraftedTreeTest : public PathSafetyTest {
       for (const auto& p : must_not_exist) EXPECT_FALSE(fs::exists(fs::symlink_status(p))) << p << " was written";
       EXPECT_EQ(h.read(".mvcs/config"), config_before) << ".mvcs/config was overwritten";
       Json s = h.status_json();
-      EXPECT_EQ(s["branch"].is_string() ? s["branch"].str() : "(detached)", "main");
-      EXPECT_EQ(s["head"].is_string() ? s["head"].str() : "", honest_head);
+      EXPECT_EQ(s.at("branch").is_string() ? s.at("branch").get<std::string>() : "(detached)", "main");
+      EXPECT_EQ(s.at("head").is_string() ? s.at("head").get<std::string>() : "", honest_head);
       EXPECT_EQ(h.read("a.txt"), "honest\n");
     }
     CliResult fsck = h.run({"fsck"});

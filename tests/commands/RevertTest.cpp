@@ -59,8 +59,8 @@ TEST_F(Revert, NothingChangedSinceRestoresTheParentExactly) {
   CliResult eq = h.mesh_equal(boxship(60), h.path("ship.obj"), true);
   EXPECT_EQ(eq.exit, 0) << eq.describe();
   Json c = h.log_json({"-n", "1"}).at(0);
-  EXPECT_EQ(c["message"].str(), "Revert \"step 120\"\n\nThis reverts commit " + ids[0] + ".\n");
-  EXPECT_EQ(c["parents"].at(0).str(), ids[0]);
+  EXPECT_EQ(c.at("message").get<std::string>(), "Revert \"step 120\"\n\nThis reverts commit " + ids[0] + ".\n");
+  EXPECT_EQ(c.at("parents").at(0).get<std::string>(), ids[0]);
   EXPECT_TRUE(h.status_clean());
   // Reverting the revert gives step 120 back, exactly.
   h.must({"revert", "-q", "HEAD"});

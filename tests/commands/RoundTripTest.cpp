@@ -39,20 +39,20 @@ void round_trip_all(const std::vector<fs::path>& files, size_t expected_at_least
   {
     Json s = h.status_json();
     ASSERT_TRUE(s.is_object());
-    ASSERT_EQ(s["staged"].size(), files.size()) << "every file must be staged";
-    for (const auto& c : s["staged"].items()) EXPECT_EQ(c["kind"].str(), "mesh") << c["path"].str();
+    ASSERT_EQ(s.at("staged").size(), files.size()) << "every file must be staged";
+    for (const auto& c : s.at("staged")) EXPECT_EQ(c.at("kind").get<std::string>(), "mesh") << c.at("path").get<std::string>();
   }
   CliResult commit = h.run({"commit", "-q", "-m", "add meshes"});
   ASSERT_EQ(commit.exit, 0) << commit.describe();
-  const std::string tree_before = h.json_of({"cat-object", "--json", "HEAD"})["tree"].str();
+  const std::string tree_before = h.json_of({"cat-object", "--json", "HEAD"}).at("tree").get<std::string>();
 
   // Delete every work file: status must see the deletions.
   for (const auto& n : names) h.remove(n);
   {
     Json s = h.status_json();
     ASSERT_TRUE(s.is_object());
-    ASSERT_EQ(s["unstaged"].size(), files.size()) << "deleting the files must show as unstaged changes";
-    for (const auto& c : s["unstaged"].items()) EXPECT_EQ(c["status"].str(), "deleted") << c["path"].str();
+    ASSERT_EQ(s.at("unstaged").size(), files.size()) << "deleting the files must show as unstaged changes";
+    for (const auto& c : s.at("unstaged")) EXPECT_EQ(c.at("status").get<std::string>(), "deleted") << c.at("path").get<std::string>();
   }
 
   // Restore each file by name and compare it with its original.
@@ -84,13 +84,13 @@ void round_trip_all(const std::vector<fs::path>& files, size_t expected_at_least
   // the same objects: the index equals HEAD again and the tree id is unchanged.
   CliResult unstage = h.run({"rm", "--cached", "-q", top});
   ASSERT_EQ(unstage.exit, 0) << unstage.describe();
-  EXPECT_EQ(h.status_json()["staged"].size(), files.size()) << "rm --cached must stage deletions";
+  EXPECT_EQ(h.status_json().at("staged").size(), files.size()) << "rm --cached must stage deletions";
   CliResult readd = h.run({"add", "."});
   ASSERT_EQ(readd.exit, 0) << readd.describe();
   EXPECT_TRUE(h.status_clean(&why)) << "re-adding the restored files is a change: " << why;
   CliResult again2 = h.run({"commit", "-m", "again"});
   EXPECT_EQ(again2.exit, kExitNo) << "re-added restored files differ from the commit\n" << again2.describe();
-  EXPECT_EQ(h.json_of({"cat-object", "--json", "HEAD"})["tree"].str(), tree_before);
+  EXPECT_EQ(h.json_of({"cat-object", "--json", "HEAD"}).at("tree").get<std::string>(), tree_before);
 
   // `checkout HEAD -- PATH` writes the same bytes as `restore PATH`.
   std::vector<std::string> restored;
@@ -174,10 +174,10 @@ TEST(RoundTripTest, StlHistoryVersionsUnderOnePath) {
     CliResult co = h.run({"checkout", id, "--", "part.stl"});
     ASSERT_EQ(co.exit, 0) << co.describe();
     ASSERT_TRUE(h.exists("part.stl"));
-    EXPECT_EQ(h.status_json()["unstaged"].size(), 0u) << "checkout must leave the work file matching the index";
+    EXPECT_EQ(h.status_json().at("unstaged").size(), 0u) << "checkout must leave the work file matching the index";
     h.copy_in(original, "part.stl");
     Json s = h.status_json();
-    EXPECT_EQ(s["unstaged"].size(), 0u) << "the checked-out version differs from " << original
+    EXPECT_EQ(s.at("unstaged").size(), 0u) << "the checked-out version differs from " << original
                                         << ": " << h.run({"status", "--json"}).out;
   }
   CliResult fsck = h.run({"fsck"});

@@ -48,8 +48,8 @@ TEST_F(Stash, PushSetsChangesAsideAndPopBringsBackIndexAndWorkTree) {
   EXPECT_EQ(h.read("new.txt"), "new\n");
   Json s = h.status_json();
   // ship.obj staged (100) and modified (150); new.txt staged; dock.obj unstaged.
-  EXPECT_EQ(s["staged"].size(), 2u);
-  EXPECT_EQ(s["unstaged"].size(), 2u);
+  EXPECT_EQ(s.at("staged").size(), 2u);
+  EXPECT_EQ(s.at("unstaged").size(), 2u);
   EXPECT_EQ(h.must({"stash", "list"}).out, "");
   // The staged version is snapshot 100.
   h.must({"commit", "-q", "-m", "staged part"});

@@ -21,22 +21,22 @@ TEST(SummarizeCli, JsonSchemaLevelsPartitionAndPassCheckSummary) {
   import(h, "scout-task/artist0");
   CliResult r = h.must({"summarize", "artist0.obj", "--steps", "5,10,100000", "--json"});
   Json j = Json::parse(r.out);
-  EXPECT_EQ(j["path"].str(), "artist0.obj");
-  size_t n = j["commits"].size();
+  EXPECT_EQ(j.at("path").get<std::string>(), "artist0.obj");
+  size_t n = j.at("commits").size();
   ASSERT_GT(n, 100u);
-  EXPECT_EQ(j["commits"].at(0).str().size(), 64u);
-  ASSERT_EQ(j["levels"].size(), 3u);
+  EXPECT_EQ(j.at("commits").at(0).get<std::string>().size(), 64u);
+  ASSERT_EQ(j.at("levels").size(), 3u);
   std::vector<size_t> want{5, 10, n};  // in the order asked, clamped
   for (size_t l = 0; l < 3; ++l) {
-    const Json& level = j["levels"].at(l);
-    EXPECT_EQ(size_t(level["n"].num()), want[l]);
-    ASSERT_EQ(level["steps"].size(), want[l]);
+    const Json& level = j.at("levels").at(l);
+    EXPECT_EQ(size_t(level.at("n").get<double>()), want[l]);
+    ASSERT_EQ(level.at("steps").size(), want[l]);
     std::vector<size_t> all;
-    for (const Json& s : level["steps"].items()) {
-      EXPECT_EQ(s.keys(), (std::vector<std::string>{"commits", "faces_added", "faces_deleted", "area_added",
+    for (const Json& s : level.at("steps")) {
+      EXPECT_EQ(keys_of(s), (std::vector<std::string>{"commits", "faces_added", "faces_deleted", "area_added",
                                                     "area_deleted", "bbox"}));
-      for (const Json& c : s["commits"].items()) all.push_back(size_t(c.num()));
-      if (!s["bbox"].is_null()) EXPECT_EQ(s["bbox"].size(), 2u);
+      for (const Json& c : s.at("commits")) all.push_back(size_t(c.get<double>()));
+      if (!s.at("bbox").is_null()) EXPECT_EQ(s.at("bbox").size(), 2u);
     }
     std::sort(all.begin(), all.end());
     for (size_t i = 0; i < all.size(); ++i) ASSERT_EQ(all[i], i) << "level " << want[l] << " is no partition";
@@ -48,11 +48,11 @@ TEST(SummarizeCli, JsonSchemaLevelsPartitionAndPassCheckSummary) {
                                    (h.io() / "summary.json").string()});
   ASSERT_EQ(check.exit, 0) << check.describe();
   Json c = Json::parse(check.out);
-  EXPECT_EQ(size_t(c["commits"].num()), n);
+  EXPECT_EQ(size_t(c.at("commits").get<double>()), n);
   for (size_t l = 0; l < 2; ++l) {
-    EXPECT_TRUE(c["levels"].at(l)["partition"].boolean());
-    EXPECT_TRUE(c["levels"].at(l)["dependencies_kept"].boolean());
-    EXPECT_LT(c["levels"].at(l)["extent_vs_uniform"].num(), 1.0) << "3DFlow is not tighter than uniform intervals";
+    EXPECT_TRUE(c.at("levels").at(l).at("partition").get<bool>());
+    EXPECT_TRUE(c.at("levels").at(l).at("dependencies_kept").get<bool>());
+    EXPECT_LT(c.at("levels").at(l).at("extent_vs_uniform").get<double>(), 1.0) << "3DFlow is not tighter than uniform intervals";
   }
 }
 
@@ -90,16 +90,16 @@ TEST(SummarizeCli, MeshflowCountsNeverRise) {
   CliHarness h;
   import(h, "scout-task/artist2");
   Json j = Json::parse(h.must({"summarize", "artist2.obj", "--meshflow", "--json"}).out);
-  ASSERT_EQ(j["levels"].size(), 11u);
-  for (size_t l = 0; l < 11; ++l) EXPECT_EQ(size_t(j["levels"].at(l)["level"].num()), l);
-  for (size_t l = 1; l < 11; ++l) EXPECT_LE(j["levels"].at(l)["clusters"].num(), j["levels"].at(l - 1)["clusters"].num());
-  EXPECT_EQ(j["levels"].at(0)["clusters"].num(), 601);
-  EXPECT_EQ(j["clusters"].size(), size_t(j["levels"].at(10)["clusters"].num()));
+  ASSERT_EQ(j.at("levels").size(), 11u);
+  for (size_t l = 0; l < 11; ++l) EXPECT_EQ(size_t(j.at("levels").at(l).at("level").get<double>()), l);
+  for (size_t l = 1; l < 11; ++l) EXPECT_LE(j.at("levels").at(l).at("clusters").get<double>(), j.at("levels").at(l - 1).at("clusters").get<double>());
+  EXPECT_EQ(j.at("levels").at(0).at("clusters").get<double>(), 601);
+  EXPECT_EQ(j.at("clusters").size(), size_t(j.at("levels").at(10).at("clusters").get<double>()));
   Json l5 = Json::parse(h.must({"summarize", "artist2.obj", "--meshflow", "--level", "5", "--json"}).out);
-  EXPECT_EQ(l5["clusters"].size(), size_t(j["levels"].at(5)["clusters"].num()));
+  EXPECT_EQ(l5.at("clusters").size(), size_t(j.at("levels").at(5).at("clusters").get<double>()));
   size_t tags = 0;
-  for (const Json& c : l5["clusters"].items()) tags += c["tags"].size();
-  EXPECT_EQ(double(tags), j["levels"].at(1)["clusters"].num()) << "level 5 does not cover the kept operations";
+  for (const Json& c : l5.at("clusters")) tags += c.at("tags").size();
+  EXPECT_EQ(double(tags), j.at("levels").at(1).at("clusters").get<double>()) << "level 5 does not cover the kept operations";
   EXPECT_EQ(h.run({"summarize", "artist2.obj", "--meshflow", "--level", "11"}).exit, kExitError);
 }
 

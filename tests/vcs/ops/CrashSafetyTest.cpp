@@ -22,7 +22,7 @@ RepoState state_of(CliHarness& h) { return {h.commit_ids(), h.status_json()}; }
 
 std::string paths_of(const Json& changes) {
   std::string s;
-  for (const auto& c : changes.items()) s += c["path"].str() + ":" + c["status"].str() + " ";
+  for (const auto& c : changes) s += c.at("path").get<std::string>() + ":" + c.at("status").get<std::string>() + " ";
   return s;
 }
 
@@ -57,7 +57,7 @@ TEST(CrashSafetyTest, KillDuringBigCommitLeavesBeforeOrAfter) {
       ASSERT_EQ(c.exit, 0) << c.describe();
     }
     RepoState before = state_of(h);
-    ASSERT_EQ(before.status["unstaged"].size(), 0u);
+    ASSERT_EQ(before.status.at("unstaged").size(), 0u);
     h.write("big.obj", big_bytes);
     const std::string message = "big " + std::to_string(delay);
 
@@ -73,18 +73,18 @@ TEST(CrashSafetyTest, KillDuringBigCommitLeavesBeforeOrAfter) {
     EXPECT_TRUE(h.read("big.obj") == big_bytes) << "commit must not touch the work file";
     if (after.ids == before.ids) {
       // Before: nothing committed, nothing staged, the change still in the work tree.
-      EXPECT_EQ(after.status["head"].str(), before.ids.front());
-      EXPECT_EQ(after.status["staged"].size(), 0u) << "half state: staged " << paths_of(after.status["staged"]);
-      EXPECT_EQ(paths_of(after.status["unstaged"]), "big.obj:modified ");
+      EXPECT_EQ(after.status.at("head").get<std::string>(), before.ids.front());
+      EXPECT_EQ(after.status.at("staged").size(), 0u) << "half state: staged " << paths_of(after.status.at("staged"));
+      EXPECT_EQ(paths_of(after.status.at("unstaged")), "big.obj:modified ");
     } else {
       // After: exactly one new commit on top, with the message, and a clean status.
       ASSERT_EQ(after.ids.size(), before.ids.size() + 1) << "the log changed in an unexpected way";
       EXPECT_TRUE(std::equal(before.ids.begin(), before.ids.end(), after.ids.begin() + 1));
       Json top = h.log_json({"-n", "1"});
-      EXPECT_EQ(top.at(0)["message"].str(), message + "\n");
-      EXPECT_EQ(after.status["head"].str(), after.ids.front());
-      EXPECT_EQ(after.status["staged"].size(), 0u) << paths_of(after.status["staged"]);
-      EXPECT_EQ(after.status["unstaged"].size(), 0u) << paths_of(after.status["unstaged"]);
+      EXPECT_EQ(top.at(0).at("message").get<std::string>(), message + "\n");
+      EXPECT_EQ(after.status.at("head").get<std::string>(), after.ids.front());
+      EXPECT_EQ(after.status.at("staged").size(), 0u) << paths_of(after.status.at("staged"));
+      EXPECT_EQ(after.status.at("unstaged").size(), 0u) << paths_of(after.status.at("unstaged"));
     }
     // The repository is not left locked: the same commit can be made (or is done).
     CliOptions patient;
@@ -104,16 +104,16 @@ TEST(CrashSafetyTest, KillDuringBigCommitLeavesBeforeOrAfter) {
   ASSERT_EQ(h.run({"commit", "-q", "--allow-empty", "-m", "end"}).exit, 0);
   std::string last_big;
   Json log = h.log_json();
-  for (const auto& c : log.items())
-    if (c["message"].str().rfind("big", 0) == 0) {
-      last_big = c["id"].str();
+  for (const auto& c : log)
+    if (c.at("message").get<std::string>().rfind("big", 0) == 0) {
+      last_big = c.at("id").get<std::string>();
       break;
     }
   ASSERT_FALSE(last_big.empty());
   h.remove("big.obj");
   ASSERT_EQ(h.run({"checkout", last_big, "--", "big.obj"}).exit, 0);
   h.write("big.obj", big_bytes);
-  EXPECT_EQ(h.status_json()["unstaged"].size(), 0u);
+  EXPECT_EQ(h.status_json().at("unstaged").size(), 0u);
 }
 
 // `add BIG` then `commit`, each killed at several moments.
@@ -137,12 +137,12 @@ TEST(CrashSafetyTest, KillDuringBigAddThenCommit) {
     CliResult ar = h.finish(add, 60);
     expect_fsck_clean(h);
     Json st = h.status_json();
-    std::string staged = paths_of(st["staged"]);
+    std::string staged = paths_of(st.at("staged"));
     EXPECT_TRUE(staged == "" || staged == name + ":added ") << "half state: " << staged;
     if (staged.empty()) {
       EXPECT_NE(ar.exit, 0) << "add reported success but staged nothing";
-      ASSERT_EQ(st["untracked"].size(), 1u);
-      EXPECT_EQ(st["untracked"].at(0).str(), name);
+      ASSERT_EQ(st.at("untracked").size(), 1u);
+      EXPECT_EQ(st.at("untracked").at(0).get<std::string>(), name);
       CliResult again = h.run({"add", name});
       ASSERT_EQ(again.exit, 0) << again.describe();
     }
@@ -156,12 +156,12 @@ TEST(CrashSafetyTest, KillDuringBigAddThenCommit) {
     RepoState after = state_of(h);
     if (after.ids == before.ids) {
       EXPECT_NE(cr.exit, 0);
-      EXPECT_EQ(paths_of(after.status["staged"]), name + ":added ") << "the staged file was lost";
+      EXPECT_EQ(paths_of(after.status.at("staged")), name + ":added ") << "the staged file was lost";
       CliResult again = h.run({"commit", "-q", "-m", "add " + name});
       ASSERT_EQ(again.exit, 0) << again.describe();
     } else {
       ASSERT_EQ(after.ids.size(), before.ids.size() + 1);
-      EXPECT_EQ(after.status["staged"].size(), 0u) << paths_of(after.status["staged"]);
+      EXPECT_EQ(after.status.at("staged").size(), 0u) << paths_of(after.status.at("staged"));
     }
     std::string why;
     EXPECT_TRUE(h.status_clean(&why)) << why;
@@ -225,7 +225,7 @@ TEST(CrashSafetyTest, KillDuringGcLosesNothing) {
     CliResult co = h.run({"checkout", id, "--", "part.stl"});
     ASSERT_EQ(co.exit, 0) << co.describe();
     h.copy_in(versions[i], "part.stl");
-    EXPECT_EQ(h.status_json()["unstaged"].size(), 0u) << "version " << i + 1 << " changed after the killed gc";
+    EXPECT_EQ(h.status_json().at("unstaged").size(), 0u) << "version " << i + 1 << " changed after the killed gc";
   }
   CliResult gc = h.run({"gc", "-q"});
   EXPECT_EQ(gc.exit, 0) << gc.describe();
@@ -251,7 +251,7 @@ TEST(CrashSafetyTest, ConcurrentCommitsAreNotLost) {
   Json log = h.log_json();
   ASSERT_TRUE(log.is_array());
   std::multiset<std::string> messages;
-  for (const auto& c : log.items()) messages.insert(c["message"].str());
+  for (const auto& c : log) messages.insert(c.at("message").get<std::string>());
   EXPECT_EQ(log.size(), size_t(1 + 2 * rounds)) << "commits were lost";
   for (int i = 0; i < rounds; ++i) {
     EXPECT_EQ(messages.count("A" + std::to_string(i) + "\n"), 1u) << "lost commit A" << i;
@@ -259,8 +259,8 @@ TEST(CrashSafetyTest, ConcurrentCommitsAreNotLost) {
   }
   // The history is one line: each commit's parent is the next one in the log.
   for (size_t i = 0; i + 1 < log.size(); ++i) {
-    ASSERT_EQ(log.at(i)["parents"].size(), 1u);
-    EXPECT_EQ(log.at(i)["parents"].at(0).str(), log.at(i + 1)["id"].str());
+    ASSERT_EQ(log.at(i).at("parents").size(), 1u);
+    EXPECT_EQ(log.at(i).at("parents").at(0).get<std::string>(), log.at(i + 1).at("id").get<std::string>());
   }
   expect_fsck_clean(h);
 }
@@ -281,8 +281,8 @@ TEST(CrashSafetyTest, ConcurrentAddsAreNotLost) {
     EXPECT_EQ(ra.exit, 0) << ra.describe();
     EXPECT_EQ(rb.exit, 0) << rb.describe();
     Json s = h.status_json();
-    EXPECT_EQ(paths_of(s["staged"]), a + ":added " + b + ":added ") << "a staged file was lost";
-    EXPECT_EQ(s["untracked"].size(), 0u);
+    EXPECT_EQ(paths_of(s.at("staged")), a + ":added " + b + ":added ") << "a staged file was lost";
+    EXPECT_EQ(s.at("untracked").size(), 0u);
     ASSERT_EQ(h.run({"commit", "-q", "-m", "round " + std::to_string(i)}).exit, 0);
   }
   expect_fsck_clean(h);
@@ -304,7 +304,7 @@ TEST(CrashSafetyTest, ReadersDuringACommitSeeBeforeOrAfter) {
     ASSERT_EQ(log.exit, 0) << log.describe();
     Json j = Json::parse(log.out);
     ASSERT_EQ(j.size(), 1u);
-    const std::string msg = j.at(0)["message"].str();
+    const std::string msg = j.at(0).at("message").get<std::string>();
     EXPECT_TRUE(msg == "small\n" || msg == "big\n") << msg;
     CliResult fsck = h.run({"fsck", "-q"});
     EXPECT_EQ(fsck.exit, 0) << fsck.describe();
