@@ -21,6 +21,7 @@ find_package(CLI11 REQUIRED)
 find_package(PNG REQUIRED)
 find_package(Threads REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
+find_package(OpenMesh REQUIRED CONFIG)
 
 # ---------------------------------------------------------------------------------
 # Layers. Each folder below is one static library, and it sees only the headers of the
@@ -72,6 +73,10 @@ mvcs_layer(mvcs_core DIRS ${CORE_DIRS}
 mvcs_layer(mvcs_render DIRS core/render MAY_INCLUDE ${CORE_DIRS}
   LINKS mvcs_core PNG::PNG ${CMAKE_DL_LIBS})
 target_include_directories(mvcs_render SYSTEM PRIVATE ${OSMESA_INCLUDE_DIRS})
+# The halfedge view of a mesh (OpenMesh), derived for lint and never stored: only what
+# checks a mesh against halfedge tools links it.
+mvcs_layer(mvcs_halfedge DIRS core/halfedge MAY_INCLUDE ${CORE_DIRS}
+  LINKS mvcs_core OpenMeshCore)
 # Object kinds, encodings and hashes.
 mvcs_layer(mvcs_objects DIRS objects MAY_INCLUDE ${CORE_DIRS}
   LINKS mvcs_core PkgConfig::CRYPTOPP PkgConfig::ZSTD PkgConfig::XXHASH)
@@ -89,8 +94,8 @@ mvcs_layer(mvcs_vcs_history DIRS vcs/history
   MAY_INCLUDE ${VCS_BELOW} vcs/base vcs/store vcs/repo vcs/worktree
   LINKS mvcs_vcs_worktree)
 mvcs_layer(mvcs_vcs_ops DIRS vcs/ops
-  MAY_INCLUDE ${VCS_BELOW} vcs/base vcs/store vcs/repo vcs/worktree vcs/history
-  LINKS mvcs_vcs_history nlohmann_json::nlohmann_json)
+  MAY_INCLUDE ${VCS_BELOW} core/halfedge vcs/base vcs/store vcs/repo vcs/worktree vcs/history
+  LINKS mvcs_vcs_history mvcs_halfedge nlohmann_json::nlohmann_json)
 mvcs_layer(mvcs_vcs_remote DIRS vcs/remote
   MAY_INCLUDE ${VCS_BELOW} vcs/base vcs/store vcs/repo vcs/worktree vcs/history vcs/ops
   LINKS mvcs_vcs_ops)

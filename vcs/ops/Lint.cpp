@@ -58,6 +58,7 @@ std::vector<FileLint> lint(Repository& repo, const std::vector<std::string>& giv
     f.faces = mesh->face_count();
     f.vertices = mesh->vertex_count();
     f.report = core::lint_mesh(*mesh, o.mesh);
+    f.rejected = core::halfedge::halfedge_rejected_faces(*mesh);
     out.push_back(std::move(f));
   }
   return out;

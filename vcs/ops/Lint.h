@@ -1,10 +1,12 @@
-// `mvcs lint [--cached] [PATHS]`: core/MeshLint.h over a repository's meshes.
+// `mvcs lint [--cached] [PATHS]`: core/MeshLint.h over a repository's meshes, and the
+// faces halfedge-based tools would reject (core/halfedge/RejectedFaces.h).
 #pragma once
 
 #include <string>
 #include <vector>
 
 #include "core/MeshLint.h"
+#include "core/halfedge/RejectedFaces.h"
 #include "vcs/repo/Repository.h"
 
 namespace mvcs::vcs {
@@ -19,7 +21,14 @@ struct FileLint {
   std::string path;
   size_t faces = 0, vertices = 0;
   core::LintReport report;
+  std::vector<core::halfedge::RejectedFace> rejected;  // every one, in face order
   std::string unreadable;  // a work file that does not parse: why (no report then)
+
+  // Errors: the file does not parse, or has NaN coordinates. Warnings: the rest.
+  bool has_errors() const { return !unreadable.empty() || report.has_errors(); }
+  bool has_warnings() const {
+    return report.nonmanifold_edges || report.degenerate_faces || report.unreferenced_vertices || !rejected.empty();
+  }
 };
 
 // Lints the meshes at or below each repo path ("" or none: every tracked mesh; with
