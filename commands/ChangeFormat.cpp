@@ -29,7 +29,7 @@ bool any_mesh(const std::vector<PathChange>& changes) {
 
 void write_change(JsonWriter& w, const PathChange& c) {
   const char* status = c.kind == PathChange::Kind::Added ? "added" : c.kind == PathChange::Kind::Deleted ? "deleted" : "modified";
-  w.begin_object().field("path", c.path).field("status", status).field("kind", c.mesh ? "mesh" : "blob");
+  w.begin_object().path_field("path", c.path).field("status", status).field("kind", c.mesh ? "mesh" : "blob");
   if (!c.unreadable.empty()) w.field("unreadable", c.unreadable);
   else if (c.mesh) w.field("faces_added", c.faces_added).field("faces_removed", c.faces_deleted);
   w.end_object();

@@ -1,10 +1,17 @@
 #include "commands/JsonWriter.h"
 
+#include <nlohmann/json.hpp>
+
 #include <charconv>
 #include <cmath>
-#include <cstdio>
+
+#include "objects/Hex.h"
 
 namespace mvcs::commands {
+
+namespace {
+using Json = nlohmann::json;
+}  // namespace
 
 void JsonWriter::separate() {
   if (after_key_) {
@@ -47,27 +54,27 @@ JsonWriter& JsonWriter::key(std::string_view k) {
 }
 JsonWriter& JsonWriter::value(std::string_view s) {
   separate();
-  out_ += '"';
-  for (unsigned char c : s) {
-    switch (c) {
-      case '"': out_ += "\\\""; break;
-      case '\\': out_ += "\\\\"; break;
-      case '\n': out_ += "\\n"; break;
-      case '\r': out_ += "\\r"; break;
-      case '\t': out_ += "\\t"; break;
-      default:
-        if (c < 0x20) {
-          char buf[8];
-          std::snprintf(buf, sizeof buf, "\\u%04x", c);
-          out_ += buf;
-        } else {
-          out_ += char(c);
-        }
-    }
-  }
-  out_ += '"';
+  // nlohmann's serializer escapes and, asked to, replaces bytes that are not UTF-8 with
+  // U+FFFD, so no string mvcs writes can make the document invalid.
+  out_ += Json(s).dump(-1, ' ', false, Json::error_handler_t::replace);
   return *this;
 }
+
+JsonWriter& JsonWriter::path_field(std::string_view k, std::string_view path) {
+  field(k, path);
+  if (!is_utf8(path)) field(std::string(k) + "_hex", objects::to_hex(path));
+  return *this;
+}
+
+bool JsonWriter::is_utf8(std::string_view s) {
+  try {
+    Json(s).dump(-1, ' ', false, Json::error_handler_t::strict);
+    return true;
+  } catch (const Json::type_error&) {
+    return false;
+  }
+}
+
 JsonWriter& JsonWriter::value(int64_t v) {
   separate();
   out_ += std::to_string(v);

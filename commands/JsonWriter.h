@@ -1,4 +1,8 @@
 // A minimal streaming JSON writer for --json output (forms documented in docs/json.md).
+//
+// The output is always valid JSON in UTF-8: a string's bytes that are not UTF-8 (a
+// Latin-1 file name, say) are written as U+FFFD. Paths keep their bytes another way:
+// path_field() adds KEY_hex with the raw bytes when a path is not UTF-8.
 #pragma once
 
 #include <cstdint>
@@ -29,6 +33,11 @@ class JsonWriter {
     key(k);
     return value(v);
   }
+  // "k":"path" and, when the path's bytes are not UTF-8, "k_hex":"<their lowercase hex>".
+  JsonWriter& path_field(std::string_view k, std::string_view path);
+
+  // Whether `s` is valid UTF-8 (what value() writes unchanged).
+  static bool is_utf8(std::string_view s);
   const std::string& str() const { return out_; }
 
  private:

@@ -96,9 +96,9 @@ int print_merge(const vcs::MergeResult& r, bool quiet) {
 }
 
 void write_unmerged(JsonWriter& w, const UnmergedPath& u) {
-  w.begin_object().field("path", u.path).field("kind", vcs::kind_name(u.kind));
-  w.key("theirs_file");
-  u.theirs_file.empty() ? w.null() : w.value(u.theirs_file);
+  w.begin_object().path_field("path", u.path).field("kind", vcs::kind_name(u.kind));
+  if (u.theirs_file.empty()) w.key("theirs_file").null();
+  else w.path_field("theirs_file", u.theirs_file);
   w.key("conflicts").begin_array();
   for (const auto& c : u.conflicts) {
     w.begin_object();

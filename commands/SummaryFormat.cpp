@@ -43,7 +43,7 @@ std::vector<size_t> clamp_levels(const std::vector<size_t>& asked, size_t commit
 }
 
 void write_summary_json(JsonWriter& w, const vcs::PathSummary& s, const std::vector<size_t>& levels) {
-  w.begin_object().field("path", s.path).key("commits").begin_array();
+  w.begin_object().path_field("path", s.path).key("commits").begin_array();
   for (const auto& c : s.commits) w.value(c.hex());
   w.end_array().key("levels").begin_array();
   for (size_t n : levels) {

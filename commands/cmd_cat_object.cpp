@@ -43,7 +43,7 @@ void print_json(const vcs::NamedObject& n) {
     case objects::ObjectType::Tree: {
       w.key("entries").begin_array();
       for (const auto& e : objects::decode_tree(o.bytes).entries) {
-        w.begin_object().field("name", e.name).field("kind", kind_name(e.kind)).field("id", e.id.hex())
+        w.begin_object().path_field("name", e.name).field("kind", kind_name(e.kind)).field("id", e.id.hex())
             .field("executable", e.executable);
         if (e.kind == objects::EntryKind::Mesh) w.field("content", e.content.hex());
         w.end_object();

@@ -44,7 +44,7 @@ void write_json(const std::vector<vcs::PathDiff>& diffs) {
   JsonWriter w;
   w.begin_object().key("files").begin_array();
   for (const auto& d : diffs) {
-    w.begin_object().field("path", d.path).field("status", status_name(d.kind)).field("mesh", d.mesh_diff.has_value());
+    w.begin_object().path_field("path", d.path).field("status", status_name(d.kind)).field("mesh", d.mesh_diff.has_value());
     if (!d.unreadable.empty()) w.field("unreadable", d.unreadable);
     if (d.mesh_diff) {
       write_mesh_diff_fields(w, *d.mesh_diff);

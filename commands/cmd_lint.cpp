@@ -83,7 +83,7 @@ void finding(JsonWriter& w, const char* check, const char* severity, size_t coun
 
 void write_file_json(JsonWriter& w, const vcs::FileLint& f) {
   w.begin_object();
-  w.field("path", f.path);
+  w.path_field("path", f.path);
   if (!f.unreadable.empty()) {
     w.field("unreadable", f.unreadable).end_object();
     return;

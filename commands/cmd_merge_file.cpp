@@ -30,7 +30,7 @@ void print_json(const std::string& out_path, const core::merge::MergeResult& r) 
   JsonWriter w;
   w.begin_object()
       .field("clean", r.clean())
-      .field("output", out_path)
+      .path_field("output", out_path)
       .field("vertices", uint64_t(r.mesh.vertex_count()))
       .field("faces", uint64_t(r.mesh.face_count()))
       .field("ours_groups", uint64_t(r.ours_groups))

@@ -6,6 +6,7 @@
 #include "commands/MergeReport.h"
 #include "commands/TerminalProgress.h"
 #include "commands/UserPaths.h"
+#include "objects/Hex.h"
 #include "vcs/ops/Status.h"
 
 namespace mvcs::commands {
@@ -47,8 +48,18 @@ int cmd_status(Args& a) {
       w.end_array().key("unstaged").begin_array();
       for (const auto& c : s.unstaged) write_change(w, c);
       w.end_array().key("untracked").begin_array();
-      for (const auto& p : s.untracked) w.value(p);
-      w.end_array().key("merge");
+      bool all_utf8 = true;
+      for (const auto& p : s.untracked) {
+        w.value(p);
+        all_utf8 &= JsonWriter::is_utf8(p);
+      }
+      w.end_array();
+      if (!all_utf8) {  // the raw bytes, in step with `untracked`
+        w.key("untracked_hex").begin_array();
+        for (const auto& p : s.untracked) JsonWriter::is_utf8(p) ? w.null() : w.value(objects::to_hex(p));
+        w.end_array();
+      }
+      w.key("merge");
       if (s.merge) {
         w.begin_object().field("theirs", s.merge->theirs.hex()).field("label", s.merge->label).key("unmerged").begin_array();
         for (const auto& u : s.merge->unmerged) write_unmerged(w, u);

@@ -2,6 +2,8 @@
 
 #include <cstring>
 
+#include "objects/Hex.h"
+
 namespace mvcs::objects {
 
 bool ObjectId::is_zero() const {
@@ -10,15 +12,18 @@ bool ObjectId::is_zero() const {
   return true;
 }
 
-std::string ObjectId::hex() const {
+std::string to_hex(std::string_view bytes) {
   static constexpr char digits[] = "0123456789abcdef";
-  std::string s(kSize * 2, '0');
-  for (size_t i = 0; i < kSize; ++i) {
-    s[2 * i] = digits[bytes[i] >> 4];
-    s[2 * i + 1] = digits[bytes[i] & 15];
+  std::string s(bytes.size() * 2, '0');
+  for (size_t i = 0; i < bytes.size(); ++i) {
+    auto b = static_cast<unsigned char>(bytes[i]);
+    s[2 * i] = digits[b >> 4];
+    s[2 * i + 1] = digits[b & 15];
   }
   return s;
 }
+
+std::string ObjectId::hex() const { return to_hex(raw()); }
 
 std::string ObjectId::short_hex(size_t n) const { return hex().substr(0, n); }
 

@@ -315,6 +315,42 @@ void expect_commit_shape(const Json& c) {
   for (const auto& ch : c.at("changes")) expect_change_shape(ch);
 }
 
+// File names are bytes: a Latin-1 name still gives valid JSON (UTF-8, the bad byte as
+// U+FFFD), and path_hex / untracked_hex carry the name's raw bytes (docs/json.md).
+TEST(CliBasicsTest, JsonStaysValidForNamesThatAreNotUtf8) {
+  CliHarness h;
+  h.init();
+  const std::string naive = "na\xef" "ve.off", cafe = "caf\xe9.off";  // Latin-1 bytes
+  h.copy_shared("meshes/igl_cube.off", naive);
+  h.copy_shared("meshes/igl_cube.off", cafe);
+  h.copy_shared("meshes/igl_cube.off", "plain.off");
+  h.must({"add", naive, "plain.off"});
+  CliResult raw = h.run({"status", "--json"});
+  ASSERT_EQ(raw.exit, 0) << raw.describe();
+  Json s = Json::parse(raw.out);  // throws on invalid UTF-8
+  ASSERT_EQ(s.at("staged").size(), 2u);
+  const Json& bad = s.at("staged").at(0);
+  EXPECT_EQ(bad.at("path"), "na\xef\xbf\xbdve.off");
+  EXPECT_EQ(bad.at("path_hex"), "6e61ef76652e6f6666");
+  EXPECT_EQ(bad.at("status"), "added");
+  EXPECT_FALSE(s.at("staged").at(1).contains("path_hex"));  // plain.off is UTF-8
+  EXPECT_EQ(s.at("untracked"), Json::parse(R"(["caf\ufffd.off"])"));
+  EXPECT_EQ(s.at("untracked_hex"), Json::parse(R"(["636166e92e6f6666"])"));
+  // Without such a name there is no untracked_hex.
+  h.must({"add", cafe});
+  EXPECT_FALSE(h.status_json().contains("untracked_hex"));
+  // The same in the other forms that name paths.
+  h.must({"commit", "-q", "-m", "latin-1"});
+  Json log = h.log_json({"-n", "1"});
+  const Json& change = log.at(0).at("changes").at(0);
+  EXPECT_EQ(change.at("path_hex"), "636166e92e6f6666");
+  h.write(naive, "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\n");
+  Json diff = Json::parse(h.run({"diff", "--json"}).out);
+  EXPECT_EQ(diff.at("files").at(0).at("path_hex"), "6e61ef76652e6f6666");
+  Json lint = Json::parse(h.run({"lint", "--json", naive}).out);
+  EXPECT_EQ(lint.at("files").at(0).at("path_hex"), "6e61ef76652e6f6666");
+}
+
 TEST(CliBasicsTest, LogAndShowJsonShape) {
   CliHarness h;
   h.init();
