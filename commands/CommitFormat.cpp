@@ -3,7 +3,7 @@
 #include <sstream>
 
 #include "commands/ChangeFormat.h"
-#include "commands/Identity.h"
+#include "objects/SignatureDate.h"
 
 namespace mvcs::commands {
 

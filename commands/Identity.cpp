@@ -88,19 +88,4 @@ objects::Signature identity_if_known(vcs::Repository& repo) {
   }
 }
 
-std::string format_date(const objects::Signature& s) {
-  time_t shifted = time_t(s.time + int64_t(s.tz_minutes) * 60);
-  std::tm tm{};
-  gmtime_r(&shifted, &tm);
-  char buf[64];
-  std::strftime(buf, sizeof buf, "%a %b %e %H:%M:%S %Y", &tm);
-  int m = s.tz_minutes < 0 ? -s.tz_minutes : s.tz_minutes;
-  char zone[8];
-  std::snprintf(zone, sizeof zone, "%c%02d%02d", s.tz_minutes < 0 ? '-' : '+', m / 60, m % 60);
-  std::string out = buf;
-  // git prints the day without padding ("Dec 2"), strftime's %e pads it.
-  if (size_t pos = out.find("  "); pos != std::string::npos) out.erase(pos, 1);
-  return out + " " + zone;
-}
-
 }  // namespace mvcs::commands

@@ -24,7 +24,4 @@ objects::Signature identity_if_known(vcs::Repository& repo);
 // "@1700000000 +0100", "1700000000", or ISO 8601 "2026-12-12T05:34:46Z" / "...+01:00".
 objects::Signature with_date(objects::Signature s, const std::string& date);
 
-// git's default date format: "Sat Dec 12 05:34:46 2026 +0000" in the signer's zone.
-std::string format_date(const objects::Signature& s);
-
 }  // namespace mvcs::commands

@@ -4,10 +4,10 @@
 #include <iostream>
 
 #include "commands/Commands.h"
-#include "commands/Identity.h"
 #include "commands/ImageOptions.h"
 #include "commands/JsonWriter.h"
 #include "commands/UserPaths.h"
+#include "objects/SignatureDate.h"
 #include "vcs/history/Blame.h"
 #include "vcs/pictures/BlameImage.h"
 #include "vcs/base/Error.h"

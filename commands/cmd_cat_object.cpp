@@ -1,11 +1,11 @@
 #include <iostream>
 
 #include "commands/Commands.h"
-#include "commands/Identity.h"
 #include "commands/JsonWriter.h"
 #include "commands/UserPaths.h"
 #include "objects/MeshDelta.h"
 #include "objects/MeshSnapshot.h"
+#include "objects/SignatureDate.h"
 #include "vcs/history/ReadObject.h"
 
 namespace mvcs::commands {

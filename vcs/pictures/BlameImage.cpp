@@ -2,23 +2,14 @@
 
 #include <algorithm>
 #include <cmath>
-#include <ctime>
 
 #include "core/render/Palette.h"
+#include "objects/SignatureDate.h"
 
 namespace mvcs::vcs {
 using core::render::Rgba;
 
 namespace {
-
-std::string date_of(const objects::Signature& s) {
-  std::time_t t = std::time_t(s.time + int64_t(s.tz_minutes) * 60);
-  std::tm tm{};
-  gmtime_r(&t, &tm);
-  char buf[16];
-  std::strftime(buf, sizeof buf, "%Y-%m-%d", &tm);
-  return buf;
-}
 
 std::string printable(std::string s, size_t max) {
   s = s.substr(0, s.find('\n'));
@@ -51,7 +42,7 @@ BlameColors blame_colors(const Blame& b, size_t max_legend) {
     const BlameCommit& a = b.commits[lo];
     std::string label;
     if (hi - lo == 1) {
-      label = a.id.short_hex(7) + " " + date_of(a.commit.author) + " " + printable(a.commit.message, 28) + " (" +
+      label = a.id.short_hex(7) + " " + objects::format_short_date(a.commit.author) + " " + printable(a.commit.message, 28) + " (" +
               std::to_string(faces) + (faces == 1 ? " face)" : " faces)");
     } else {
       label = a.id.short_hex(7) + ".." + b.commits[hi - 1].id.short_hex(7) + " (" + std::to_string(hi - lo) +
