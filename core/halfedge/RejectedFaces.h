@@ -46,6 +46,7 @@ struct RejectedFace {
   uint32_t vertex = 0;                 // bowtie_vertex: where the fans meet; repeated_vertex
   std::array<uint32_t, 2> edge{0, 0};  // inconsistent_winding, nonmanifold_edge: from, to
   std::optional<uint32_t> neighbour;   // inconsistent_winding, nonmanifold_edge
+  bool operator==(const RejectedFace&) const = default;
 };
 
 // In face order.
