@@ -2,6 +2,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include <algorithm>
 #include <charconv>
 #include <cmath>
 
@@ -10,7 +11,16 @@
 namespace mvcs::commands {
 
 namespace {
+
 using Json = nlohmann::json;
+
+// Printable ASCII other than the quote and the backslash: written as it is. Keys, ids
+// and numbers-as-text are all this, and a large --json has millions of them.
+bool needs_no_escaping(std::string_view s) {
+  return std::all_of(s.begin(), s.end(),
+                     [](unsigned char c) { return c >= 0x20 && c < 0x7f && c != '"' && c != '\\'; });
+}
+
 }  // namespace
 
 void JsonWriter::separate() {
@@ -54,6 +64,12 @@ JsonWriter& JsonWriter::key(std::string_view k) {
 }
 JsonWriter& JsonWriter::value(std::string_view s) {
   separate();
+  if (needs_no_escaping(s)) {
+    out_ += '"';
+    out_ += s;
+    out_ += '"';
+    return *this;
+  }
   // nlohmann's serializer escapes and, asked to, replaces bytes that are not UTF-8 with
   // U+FFFD, so no string mvcs writes can make the document invalid.
   out_ += Json(s).dump(-1, ' ', false, Json::error_handler_t::replace);
@@ -67,6 +83,7 @@ JsonWriter& JsonWriter::path_field(std::string_view k, std::string_view path) {
 }
 
 bool JsonWriter::is_utf8(std::string_view s) {
+  if (std::all_of(s.begin(), s.end(), [](unsigned char c) { return c < 0x80; })) return true;
   try {
     Json(s).dump(-1, ' ', false, Json::error_handler_t::strict);
     return true;
