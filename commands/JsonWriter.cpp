@@ -1,10 +1,27 @@
 #include "commands/JsonWriter.h"
 
+#include <nlohmann/json.hpp>
+
+#include <algorithm>
 #include <charconv>
 #include <cmath>
-#include <cstdio>
+
+#include "objects/Hex.h"
 
 namespace mvcs::commands {
+
+namespace {
+
+using Json = nlohmann::json;
+
+// Printable ASCII other than the quote and the backslash: written as it is. Keys, ids
+// and numbers-as-text are all this, and a large --json has millions of them.
+bool needs_no_escaping(std::string_view s) {
+  return std::all_of(s.begin(), s.end(),
+                     [](unsigned char c) { return c >= 0x20 && c < 0x7f && c != '"' && c != '\\'; });
+}
+
+}  // namespace
 
 void JsonWriter::separate() {
   if (after_key_) {
@@ -47,27 +64,34 @@ JsonWriter& JsonWriter::key(std::string_view k) {
 }
 JsonWriter& JsonWriter::value(std::string_view s) {
   separate();
-  out_ += '"';
-  for (unsigned char c : s) {
-    switch (c) {
-      case '"': out_ += "\\\""; break;
-      case '\\': out_ += "\\\\"; break;
-      case '\n': out_ += "\\n"; break;
-      case '\r': out_ += "\\r"; break;
-      case '\t': out_ += "\\t"; break;
-      default:
-        if (c < 0x20) {
-          char buf[8];
-          std::snprintf(buf, sizeof buf, "\\u%04x", c);
-          out_ += buf;
-        } else {
-          out_ += char(c);
-        }
-    }
+  if (needs_no_escaping(s)) {
+    out_ += '"';
+    out_ += s;
+    out_ += '"';
+    return *this;
   }
-  out_ += '"';
+  // nlohmann's serializer escapes and, asked to, replaces bytes that are not UTF-8 with
+  // U+FFFD, so no string mvcs writes can make the document invalid.
+  out_ += Json(s).dump(-1, ' ', false, Json::error_handler_t::replace);
   return *this;
 }
+
+JsonWriter& JsonWriter::path_field(std::string_view k, std::string_view path) {
+  field(k, path);
+  if (!is_utf8(path)) field(std::string(k) + "_hex", objects::to_hex(path));
+  return *this;
+}
+
+bool JsonWriter::is_utf8(std::string_view s) {
+  if (std::all_of(s.begin(), s.end(), [](unsigned char c) { return c < 0x80; })) return true;
+  try {
+    Json(s).dump(-1, ' ', false, Json::error_handler_t::strict);
+    return true;
+  } catch (const Json::type_error&) {
+    return false;
+  }
+}
+
 JsonWriter& JsonWriter::value(int64_t v) {
   separate();
   out_ += std::to_string(v);
