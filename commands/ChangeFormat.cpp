@@ -14,11 +14,22 @@ std::string face_counts(const PathChange& c) {
   return std::to_string(c.faces_added) + " faces replaced or added, " + std::to_string(c.faces_deleted) + " removed";
 }
 
+const char* same_mesh_name(vcs::SameMesh s) {
+  switch (s) {
+    case vcs::SameMesh::VertexOrder: return "vertex order changed";
+    case vcs::SameMesh::FaceOrder: return "face order changed";
+    case vcs::SameMesh::FormattingOnly: return "formatting only";
+    case vcs::SameMesh::No: break;
+  }
+  return "";
+}
+
 std::string change_word(const PathChange& c) {
   switch (c.kind) {
     case PathChange::Kind::Added: return "new file";
     case PathChange::Kind::Deleted: return "deleted";
     case PathChange::Kind::Modified: return "modified";
+    case PathChange::Kind::Renamed: return "renamed";
   }
   return "";
 }
@@ -28,22 +39,30 @@ bool any_mesh(const std::vector<PathChange>& changes) {
 }
 
 void write_change(JsonWriter& w, const PathChange& c) {
-  const char* status = c.kind == PathChange::Kind::Added ? "added" : c.kind == PathChange::Kind::Deleted ? "deleted" : "modified";
+  const char* status = c.kind == PathChange::Kind::Added     ? "added"
+                       : c.kind == PathChange::Kind::Deleted ? "deleted"
+                       : c.kind == PathChange::Kind::Renamed ? "renamed"
+                                                             : "modified";
   w.begin_object().path_field("path", c.path).field("status", status).field("kind", c.mesh ? "mesh" : "blob");
+  if (c.kind == PathChange::Kind::Renamed) w.path_field("from", c.from);
   if (!c.unreadable.empty()) w.field("unreadable", c.unreadable);
   else if (c.mesh) w.field("faces_added", c.faces_added).field("faces_removed", c.faces_deleted);
+  if (c.same_mesh != vcs::SameMesh::No) w.field("same_mesh", same_mesh_name(c.same_mesh));
   w.end_object();
 }
 
 std::string stat_block(const std::vector<PathChange>& changes) {
+  // git's stat names a rename "old => new".
+  auto shown = [](const PathChange& c) { return c.kind == PathChange::Kind::Renamed ? c.from + " => " + c.path : c.path; };
   size_t width = 0;
-  for (const auto& c : changes) width = std::max(width, c.path.size());
+  for (const auto& c : changes) width = std::max(width, shown(c).size());
   std::string out;
   uint64_t added = 0, removed = 0;
   for (const auto& c : changes) {
     std::string detail = c.mesh ? face_counts(c) : (c.kind == PathChange::Kind::Modified ? "file changed" : change_word(c));
     if (c.mesh && c.kind != PathChange::Kind::Modified) detail += " (" + change_word(c) + ")";
-    out += " " + c.path + std::string(width - c.path.size(), ' ') + " | " + detail + "\n";
+    const std::string path = shown(c);
+    out += " " + path + std::string(width - path.size(), ' ') + " | " + detail + "\n";
     added += c.faces_added;
     removed += c.faces_deleted;
   }

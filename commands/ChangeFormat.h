@@ -11,6 +11,8 @@ namespace mvcs::commands {
 
 // "212 faces replaced or added, 180 removed" (meshes) or "" (blobs).
 std::string face_counts(const vcs::PathChange& c);
+// "vertex order changed", "face order changed", "formatting only"; "" for SameMesh::No.
+const char* same_mesh_name(vcs::SameMesh s);
 // "new file", "deleted", "modified".
 std::string change_word(const vcs::PathChange& c);
 // The note that says how faces are counted, printed once under any face counts.

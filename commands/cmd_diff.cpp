@@ -1,6 +1,7 @@
 #include <filesystem>
 #include <iostream>
 
+#include "commands/ChangeFormat.h"
 #include "commands/Commands.h"
 #include "commands/ImageOptions.h"
 #include "commands/JsonWriter.h"
@@ -13,6 +14,7 @@
 #include "core/merge/MeshMerge.h"
 #include "core/render/DiffPicture.h"
 #include "core/render/ThreeWayPicture.h"
+#include "vcs/base/AtomicFile.h"
 #include "vcs/history/Diff.h"
 
 namespace mvcs::commands {
@@ -22,12 +24,19 @@ const char* status_name(vcs::PathChange::Kind k) {
   switch (k) {
     case vcs::PathChange::Kind::Added: return "added";
     case vcs::PathChange::Kind::Deleted: return "deleted";
+    case vcs::PathChange::Kind::Renamed: return "renamed";
     default: return "modified";
   }
 }
 
+std::string same_mesh_line(const std::string& path, vcs::SameMesh s) {
+  if (s == vcs::SameMesh::FormattingOnly) return path + ": formatting only (the same mesh, other bytes)";
+  return path + ": " + same_mesh_name(s) + " (the same mesh)";
+}
+
 std::string summary_line(const vcs::PathDiff& d) {
   if (!d.unreadable.empty()) return d.path + ": does not parse: " + d.unreadable;
+  if (d.same_mesh != vcs::SameMesh::No) return same_mesh_line(d.path, d.same_mesh);
   if (d.mesh_diff) {
     std::string s = mesh_diff_summary(d.path, *d.mesh_diff);
     if (d.kind == vcs::PathChange::Kind::Added) s += " (new mesh)";
@@ -46,6 +55,7 @@ void write_json(const std::vector<vcs::PathDiff>& diffs) {
   for (const auto& d : diffs) {
     w.begin_object().path_field("path", d.path).field("status", status_name(d.kind)).field("mesh", d.mesh_diff.has_value());
     if (!d.unreadable.empty()) w.field("unreadable", d.unreadable);
+    if (d.same_mesh != vcs::SameMesh::No) w.field("same_mesh", same_mesh_name(d.same_mesh));
     if (d.mesh_diff) {
       write_mesh_diff_fields(w, *d.mesh_diff);
     } else if (d.unreadable.empty()) {
@@ -156,17 +166,22 @@ int cmd_diff(Args& a) {
       auto ma = core::load_mesh_file(operands[0]);
       auto mb = core::load_mesh_file(operands[1]);
       auto d = core::matching::diff_meshes(ma, mb);
+      auto same = vcs::SameMesh::No;
+      if (d.unchanged() && vcs::read_file(operands[0]) != vcs::read_file(operands[1])) same = vcs::same_mesh_kind(ma, mb);
       if (!image_path.empty()) write_diff_image(image_path, ma, mb, d, image);
       if (json) {
         JsonWriter w;
         w.begin_object();
+        if (same != vcs::SameMesh::No) w.field("same_mesh", same_mesh_name(same));
         write_mesh_diff_fields(w, d);
         w.end_object();
         std::cout << w.str() << "\n";
       } else if (!quiet) {
-        std::cout << mesh_diff_summary(operands[1], d) << "\n";
+        std::cout << (same != vcs::SameMesh::No ? same_mesh_line(operands[1], same)
+                                                            : mesh_diff_summary(operands[1], d))
+                  << "\n";
       }
-      return d.unchanged() ? kOk : kNo;
+      return d.unchanged() && same == vcs::SameMesh::No ? kOk : kNo;
     }
 
     vcs::DiffRequest req;

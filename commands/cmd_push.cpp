@@ -15,12 +15,13 @@ int cmd_push(Args& a) {
   CLI::App app{"Send branches (and with --tags, tags) to a remote. Refuses non-fast-forward updates "
                "unless --force.", "push"};
   std::string remote, branch, token_file;
-  bool quiet = false, force = false, tags = false, set_upstream = false;
+  bool quiet = false, force = false, tags = false, set_upstream = false, no_verify = false;
   app.add_option("remote", remote, "A remote name or URL (default: the upstream's remote, or origin)");
   app.add_option("branch", branch, "BRANCH or LOCAL:REMOTE (default: the current branch)");
   app.add_flag("-f,--force", force, "Update remote refs even when it is not a fast-forward");
   app.add_flag("--tags", tags, "Push all tags as well");
   app.add_flag("-u,--set-upstream", set_upstream, "Make the remote branch the upstream of the local one");
+  app.add_flag("--no-verify", no_verify, "Do not run the pre-push hook");
   app.add_option("--token-file", token_file, "File holding the daemon token (default: $MVCS_TOKEN)");
   add_quiet(app, quiet);
   return run_command(app, a, [&] {
@@ -31,7 +32,7 @@ int cmd_push(Args& a) {
     std::vector<vcs::PushSpec> specs;
     if (spec) specs.push_back(*spec);
     TerminalProgress progress(quiet);
-    vcs::PushResult r = vcs::push(repo, remote, specs, tags, connect, progress.get());
+    vcs::PushResult r = vcs::push(repo, remote, specs, tags, connect, progress.get(), !no_verify);
     if (set_upstream && spec) {
       std::string local = vcs::short_ref_name(spec->local_ref);
       vcs::set_upstream(repo, local, {remote, spec->remote_ref});

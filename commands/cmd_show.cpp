@@ -3,21 +3,33 @@
 #include "commands/CommitFormat.h"
 #include "commands/Commands.h"
 #include "commands/Identity.h"
+#include "commands/RevisionPath.h"
 #include "commands/UserPaths.h"
 #include "vcs/ops/Branches.h"
 #include "vcs/history/Log.h"
+#include "vcs/history/ReadMeshAt.h"
 
 namespace mvcs::commands {
 
 int cmd_show(Args& a) {
-  CLI::App app{"Show a commit (default HEAD): its header, message and per-path face counts.", "show"};
+  CLI::App app{"Show a commit (default HEAD): its header, message and per-path face counts; or REV:PATH, the "
+               "file's committed bytes (e.g. mvcs show HEAD~2:part.obj > old.obj).", "show"};
   std::string rev = "HEAD";
   bool quiet = false, json = false;
-  app.add_option("revision", rev, "The commit to show");
+  app.add_option("revision", rev, "The commit to show, or REV:PATH");
   app.add_flag("--json", json, "Print the machine-readable form (docs/json.md)");
   add_quiet(app, quiet);
   return run_command(app, a, [&] {
     auto repo = open_here_any();
+    if (rev.find(':') != std::string::npos) {
+      std::string bytes = read_revision_path(
+          repo, rev, [&](const std::string& r, const std::string& path) { return vcs::read_file_at(repo, r, path); },
+          false);
+      std::cout.write(bytes.data(), std::streamsize(bytes.size()));
+      std::cout.flush();
+      if (!std::cout) throw vcs::Error(vcs::ErrorCode::Io, "cannot write to standard output");
+      return kOk;
+    }
     vcs::LogOptions o;
     o.revision = rev;
     o.max_count = 1;

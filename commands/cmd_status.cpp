@@ -17,8 +17,10 @@ void print_section(const char* title, const char* hint, const std::vector<vcs::P
   std::cout << title << "\n  " << hint << "\n";
   for (const auto& c : changes) {
     std::string word = change_word(c) + ":";
-    std::cout << "\t" << word << std::string(12 - std::min<size_t>(12, word.size()), ' ') << c.path;
+    std::cout << "\t" << word << std::string(12 - std::min<size_t>(12, word.size()), ' ')
+              << (c.kind == vcs::PathChange::Kind::Renamed ? c.from + " -> " + c.path : c.path);
     if (!c.unreadable.empty()) std::cout << " (does not parse: " << c.unreadable << ")";
+    else if (c.same_mesh != vcs::SameMesh::No) std::cout << " (" << same_mesh_name(c.same_mesh) << ")";
     else if (c.mesh) std::cout << " (" << face_counts(c) << ")";
     std::cout << "\n";
   }

@@ -104,6 +104,9 @@ layout::FileLayout extract_with(std::string_view bytes, const Mesh& mesh, const 
   return {};
 }
 
+constexpr size_t kCheapRetryRecords = 20000;
+constexpr size_t kRetryExceptionShare = 64;
+
 // Styles a writer may have used for one stream that the first rows did not show:
 // printf's %g and %e with MSVC's three exponent digits ("1e-008"), which only tiny or
 // huge values reveal.
@@ -122,7 +125,12 @@ layout::FileLayout extract_layout(std::string_view bytes, const Mesh& mesh) {
   layout::FileLayout l;
   try {
     l = extract_with(bytes, mesh, nullptr);
-    for (size_t i = 0; i < l.styles.size() && !l.exceptions.empty(); ++i) {
+    // Each alternative is a whole extraction again: worth it on small files, or when
+    // the exceptions are many enough that a style the samples missed may explain them
+    // (an edit's few records written another way are cheaper kept as exceptions).
+    const size_t records = mesh.vertex_count() + mesh.texcoord_count() + mesh.normal_count() + mesh.face_count();
+    const bool retry = records < kCheapRetryRecords || l.exceptions.size() * kRetryExceptionShare >= records;
+    for (size_t i = 0; retry && i < l.styles.size() && !l.exceptions.empty(); ++i) {
       for (const layout::NumberStyle& s : alternatives(l.styles[i])) {
         std::vector<layout::NumberStyle> styles = l.styles;
         styles[i] = s;
@@ -130,7 +138,7 @@ layout::FileLayout extract_layout(std::string_view bytes, const Mesh& mesh) {
         if (alt.exceptions.size() < l.exceptions.size()) l = std::move(alt);
       }
     }
-    if (write_mesh(mesh, l) == bytes) return l;
+    if (write_mesh(mesh, l, layout::LayoutFit::Own) == bytes) return l;
     if (!l.empty() && write_mesh(mesh) == bytes) return {};
   } catch (const std::invalid_argument&) {
     // A mesh the writer refuses is still kept exactly, as the file's own bytes.
@@ -142,14 +150,14 @@ layout::FileLayout extract_layout(std::string_view bytes, const Mesh& mesh) {
   return verbatim;
 }
 
-std::string write_mesh(const Mesh& mesh, const layout::FileLayout& l) {
+std::string write_mesh(const Mesh& mesh, const layout::FileLayout& l, layout::LayoutFit fit) {
   if (l.verbatim) return l.literals.empty() ? std::string() : l.literals.front();
   if (l.empty()) return write_mesh(mesh);
   switch (mesh.format) {
-    case MeshFormat::Obj: return layout::write_obj(mesh, l);
-    case MeshFormat::Ply: return layout::write_ply(mesh, l);
-    case MeshFormat::Off: return layout::write_off(mesh, l);
-    case MeshFormat::Stl: return layout::write_stl(mesh, l);
+    case MeshFormat::Obj: return layout::write_obj(mesh, l, fit);
+    case MeshFormat::Ply: return layout::write_ply(mesh, l, fit);
+    case MeshFormat::Off: return layout::write_off(mesh, l, fit);
+    case MeshFormat::Stl: return layout::write_stl(mesh, l, fit);
   }
   throw std::invalid_argument("unknown mesh format");
 }

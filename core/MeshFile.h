@@ -51,15 +51,17 @@ Mesh read_mesh(std::string_view bytes, MeshFormat format, const std::string& nam
 std::string write_mesh(const Mesh& mesh);
 
 // The layout of `bytes` (core/layout/FileLayout.h), which read_mesh() parsed into `mesh`:
-// write_mesh(mesh, extract_layout(bytes, mesh)) == bytes always holds, because the
-// layout is verified by writing it before it is returned. A file the format's regular
+// write_mesh(mesh, extract_layout(bytes, mesh), LayoutFit::Own) == bytes always holds,
+// because the layout is verified by writing it so before it is returned. A file the format's regular
 // forms cannot express gets a verbatim layout (the bytes themselves); one the canonical
 // writer reproduces gets the empty layout.
 layout::FileLayout extract_layout(std::string_view bytes, const Mesh& mesh);
 
-// `mesh` written as `layout` says; the empty layout is write_mesh(mesh). A verbatim
-// layout gives back its bytes, whatever the mesh. Throws as write_mesh(mesh) does.
-std::string write_mesh(const Mesh& mesh, const layout::FileLayout& layout);
+// `mesh` written as `layout` says (core/layout/FileLayout.h: LayoutFit says whether the
+// layout is the mesh's own); the empty layout is write_mesh(mesh). A verbatim layout
+// gives back its bytes, whatever the mesh. Throws as write_mesh(mesh) does.
+std::string write_mesh(const Mesh& mesh, const layout::FileLayout& layout,
+                       layout::LayoutFit fit = layout::LayoutFit::Adapted);
 
 // Reads a mesh file from disk for tools that work without a repository. The format is
 // `format`, else the one `name_for_format` (or the path) names by extension, else the

@@ -47,12 +47,16 @@ class OutputBuffer {
   }
   // `v` spelled in `style` (core/layout/NumberStyle.h) when that reads back to `v` (to
   // the float `v` holds, for `float32`), else in the shortest round-trip form: a style
-  // never costs a value its bits.
+  // never costs a value its bits. After trust_styles(), always in `style`.
   void put_number(double v, const layout::NumberStyle& style, bool float32 = false) {
     if (style.kind == layout::NumberStyle::Kind::Shortest) return float32 ? put_float(float(v)) : put_double(v);
     room(400);
     char* b = buf_.data() + size_;
     size_t n = layout::format(v, style, b);
+    if (!check_styles_) {
+      size_ += n;
+      return;
+    }
     bool exact;
     if (float32) {
       float back = 0;
@@ -88,6 +92,11 @@ class OutputBuffer {
     size_ += n;
   }
 
+  // The values put_number() writes are known to be spelled in their styles in the file
+  // the layout came from (a layout being extracted, or written for the mesh it was
+  // extracted from): skip the read-back check, whose fallback that file cannot hold.
+  void trust_styles() { check_styles_ = false; }
+
   size_t size() const { return size_; }
   // The bytes written so far, valid until the next append; clear() forgets them.
   std::string_view view() const { return {buf_.data(), size_}; }
@@ -107,6 +116,7 @@ class OutputBuffer {
 
   std::string buf_;
   size_t size_ = 0;
+  bool check_styles_ = true;
 };
 
 }  // namespace mvcs::core

@@ -60,6 +60,12 @@ struct FileLayout {
   bool operator==(const FileLayout&) const = default;
 };
 
+// Which mesh a layout is written for. Own: the mesh it was extracted from (or one with
+// the same values, as a stored version's): every number is spelled in its stream's
+// style, which gives back that file exactly. Adapted: another mesh (a merge keeps ours'
+// layout): a value the style cannot spell exactly is written in its shortest form.
+enum class LayoutFit : uint8_t { Own, Adapted };
+
 // Builds a layout while a format's extractor walks a file record by record.
 class LayoutBuilder {
  public:

@@ -185,6 +185,7 @@ FileLayout extract_obj_layout(std::string_view bytes, const Mesh& m, const std::
                               uint32_t(m.face_count()), uint32_t(m.polylines.size())};
   uint32_t next[5] = {0, 0, 0, 0, 0};
   OutputBuffer regular(256);
+  regular.trust_styles();  // compared with the file's own bytes below
   TextLines lines(body);
   TextLine line;
   while (lines.next(line)) {
@@ -203,13 +204,14 @@ FileLayout extract_obj_layout(std::string_view bytes, const Mesh& m, const std::
   return b.finish(std::move(styles), probe.eol);
 }
 
-std::string write_obj(const Mesh& m, const FileLayout& layout) {
+std::string write_obj(const Mesh& m, const FileLayout& layout, LayoutFit fit) {
   if (layout.verbatim) return layout.literals.empty() ? std::string() : layout.literals[0];
   if (layout.empty()) return core::write_obj(m);
   check_obj_writable(m);
   const ObjStyles st = styles_of(layout);
   OutputBuffer out(m.positions.size() * 10 + m.corner_count() * 8 + m.texcoords.size() * 10 + m.normals.size() * 10 +
                    1024);
+  if (fit == LayoutFit::Own) out.trust_styles();
   FaceState state;
   const std::vector<uint32_t> counts = {uint32_t(m.vertex_count()), uint32_t(m.texcoord_count()),
                                         uint32_t(m.normal_count()), uint32_t(m.face_count()),

@@ -30,6 +30,6 @@ FileLayout extract_obj_layout(std::string_view bytes, const Mesh& mesh,
 
 // `mesh` written as `layout` says. Throws std::invalid_argument for meshes OBJ cannot
 // hold, as write_obj() does.
-std::string write_obj(const Mesh& mesh, const FileLayout& layout);
+std::string write_obj(const Mesh& mesh, const FileLayout& layout, LayoutFit fit = LayoutFit::Adapted);
 
 }  // namespace mvcs::core::layout

@@ -86,6 +86,7 @@ FileLayout extract_off_layout(std::string_view bytes, const Mesh& m, const std::
   const OffStyles st = styles_of(probe);
 
   OutputBuffer regular(256);
+  regular.trust_styles();  // compared with the file's own bytes below
   TextLines scan(bytes.substr(body));
   size_t kind = 0, seen = 0;
   while (scan.next(line)) {
@@ -101,10 +102,11 @@ FileLayout extract_off_layout(std::string_view bytes, const Mesh& m, const std::
   return b.finish(std::move(styles), probe.eol, {suffix[0], suffix[1]});
 }
 
-std::string write_off(const Mesh& m, const FileLayout& layout) {
+std::string write_off(const Mesh& m, const FileLayout& layout, LayoutFit fit) {
   const Column* color = check_off_writable(m);
   const OffStyles st = styles_of(layout);
   OutputBuffer out(m.positions.size() * 10 + m.corner_count() * 8 + 1024);
+  if (fit == LayoutFit::Own) out.trust_styles();
   walk(
       layout, {uint32_t(m.vertex_count()), uint32_t(m.face_count())}, [&](const std::string& bytes) { out.put(bytes); },
       [&](uint8_t kind, uint32_t i, const std::string* exact) {

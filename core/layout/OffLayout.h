@@ -23,6 +23,6 @@ FileLayout extract_off_layout(std::string_view bytes, const Mesh& mesh,
                               const std::vector<NumberStyle>* styles = nullptr);
 
 // `mesh` written as `layout` says. Throws std::invalid_argument as write_off() does.
-std::string write_off(const Mesh& mesh, const FileLayout& layout);
+std::string write_off(const Mesh& mesh, const FileLayout& layout, LayoutFit fit = LayoutFit::Adapted);
 
 }  // namespace mvcs::core::layout

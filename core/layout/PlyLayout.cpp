@@ -103,6 +103,7 @@ FileLayout extract_ply_layout(std::string_view bytes, const Mesh& m, const std::
   if (given && given->size() == styles.size()) styles = *given;
 
   OutputBuffer regular(256);
+  regular.trust_styles();  // compared with the file's own bytes below
   TextLines scan(body);
   size_t element = 0, seen = 0, strip_value = 0;
   while (scan.next(line)) {
@@ -129,7 +130,7 @@ FileLayout extract_ply_layout(std::string_view bytes, const Mesh& m, const std::
   return l;
 }
 
-std::string write_ply(const Mesh& m, const FileLayout& layout) {
+std::string write_ply(const Mesh& m, const FileLayout& layout, LayoutFit fit) {
   ply::PlyWriter w(m);
   const size_t nvf = w.fields(true).size(), nff = w.fields(false).size();
   std::vector<NumberStyle> styles = layout.styles;
@@ -139,6 +140,7 @@ std::string write_ply(const Mesh& m, const FileLayout& layout) {
   const std::vector<uint32_t> counts = {uint32_t(m.vertex_count()),
                                         uint32_t(has_strips ? strips.row_lengths.size() : m.face_count())};
   OutputBuffer out(m.positions.size() * 6 + m.corner_count() * 6 + 1024);
+  if (fit == LayoutFit::Own) out.trust_styles();
   size_t strip_value = 0;
   walk(
       layout, counts, [&](const std::string& bytes) { out.put(bytes); },

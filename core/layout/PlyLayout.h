@@ -25,6 +25,6 @@ FileLayout extract_ply_layout(std::string_view bytes, const Mesh& mesh,
                               const std::vector<NumberStyle>* styles = nullptr);
 
 // `mesh` written as `layout` says. Throws std::invalid_argument as write_ply() does.
-std::string write_ply(const Mesh& mesh, const FileLayout& layout);
+std::string write_ply(const Mesh& mesh, const FileLayout& layout, LayoutFit fit = LayoutFit::Adapted);
 
 }  // namespace mvcs::core::layout

@@ -104,6 +104,7 @@ FileLayout extract_stl_layout(std::string_view bytes, const Mesh& m, const std::
 
   LayoutBuilder b;
   OutputBuffer regular(512);
+  regular.trust_styles();  // compared with the file's own bytes below
   TextLines lines(bytes);
   TextLine line;
   size_t f = 0;
@@ -121,12 +122,13 @@ FileLayout extract_stl_layout(std::string_view bytes, const Mesh& m, const std::
   return b.finish(std::move(styles), probe.eol, std::move(indents));
 }
 
-std::string write_stl(const Mesh& m, const FileLayout& layout) {
+std::string write_stl(const Mesh& m, const FileLayout& layout, LayoutFit fit) {
   if (m.encoding != Encoding::Ascii) return core::write_stl(m);
   check_stl_writable(m);
   const StlNormals normals = stl_normals(m);
   const StlStyles st = styles_of(layout);
   OutputBuffer out(m.corner_count() * 60 + m.face_count() * 80 + 64);
+  if (fit == LayoutFit::Own) out.trust_styles();
   walk(
       layout, {uint32_t(m.face_count())}, [&](const std::string& bytes) { out.put(bytes); },
       [&](uint8_t, uint32_t f, const std::string* exact) {

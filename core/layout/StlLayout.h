@@ -24,6 +24,6 @@ FileLayout extract_stl_layout(std::string_view bytes, const Mesh& mesh,
                               const std::vector<NumberStyle>* styles = nullptr);
 
 // `mesh` written as `layout` says. Throws std::invalid_argument as write_stl() does.
-std::string write_stl(const Mesh& mesh, const FileLayout& layout);
+std::string write_stl(const Mesh& mesh, const FileLayout& layout, LayoutFit fit = LayoutFit::Adapted);
 
 }  // namespace mvcs::core::layout

@@ -382,8 +382,9 @@ TEST_F(BadInputTest, CrlfLineEndingsAccepted) {
   EXPECT_FALSE(h.status_clean(&why));
   Json st = h.status_json();
   ASSERT_EQ(st["unstaged"].size(), 1u) << why;
-  EXPECT_EQ(st["unstaged"].at(0)["faces_added"].num(), 0);
-  EXPECT_EQ(st["unstaged"].at(0)["faces_removed"].num(), 0);
+  EXPECT_EQ(st["unstaged"].at(0)["faces_added"].get<double>(), 0);
+  EXPECT_EQ(st["unstaged"].at(0)["faces_removed"].get<double>(), 0);
+  EXPECT_EQ(st["unstaged"].at(0)["same_mesh"].get<std::string>(), "formatting only");
   h.write("crlf.obj", crlf);
   EXPECT_TRUE(h.status_clean(&why)) << why;
   // Errors in CRLF files still name the right line.

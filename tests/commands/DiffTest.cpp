@@ -36,8 +36,9 @@ TEST(DiffQuality, EditPairsMeetTheTargets) {
       EXPECT_LE(r.at("missed").get<double>(), 0.02);
       EXPECT_GE(r.at("moved_recall").get<double>(), 0.97);
       if (kind == "shuffle") {
-        EXPECT_EQ(d.exit, kExitOk) << "a shuffle is no change";
+        EXPECT_EQ(d.exit, kExitNo) << "a shuffle is reported as such";
         Json j = Json::parse(d.out);
+        EXPECT_EQ(j.at("same_mesh").get<std::string>(), "vertex order changed");
         EXPECT_EQ(j.at("faces_added").size(), 0u);
         EXPECT_EQ(j.at("vertices_moved").size(), 0u);
       } else {
@@ -118,6 +119,48 @@ TEST_F(DiffRepoTest, EachWayOfNamingTheSides) {
   ASSERT_EQ(f.at("vertices_moved").size(), 1u);
   EXPECT_EQ(f.at("vertices_moved").at(0).at(0).get<double>(), 0);
   EXPECT_EQ(f.at("faces_added").size(), 0u);
+}
+
+// Issue 13: the same mesh in other bytes is reported for what it is, with exit 1.
+TEST(DiffSameMesh, OrderAndFormattingAreReportedAsSuch) {
+  CliHarness h;
+  h.init();
+  const std::string quad = "v 0 0 0\nv 1 0 0\nv 0 1 0\nv 1 1 0\nf 1 2 3\nf 2 4 3\n";
+  h.write("q.obj", quad);
+  h.must({"add", "q.obj"});
+  h.must({"commit", "-q", "-m", "quad"});
+  struct Case {
+    std::string bytes, says;
+  };
+  for (const Case& c : {Case{"v 0 0 0\r\nv 1 0 0\r\nv 0 1 0\r\nv 1 1 0\r\nf 1 2 3\r\nf 2 4 3\r\n", "formatting only"},
+                        Case{"v 0 0 0\nv 1 0 0\nv 0 1 0\nv 1 1 0\nf 2 4 3\nf 1 2 3\n", "face order changed"},
+                        Case{"v 1 0 0\nv 0 0 0\nv 0 1 0\nv 1 1 0\nf 2 1 3\nf 1 4 3\n", "vertex order changed"}}) {
+    SCOPED_TRACE(c.says);
+    h.write("q.obj", c.bytes);
+    CliResult r = h.run({"diff"});
+    EXPECT_EQ(r.exit, kExitNo) << r.describe();
+    EXPECT_TRUE(contains(r.out, "q.obj: " + c.says)) << r.out;
+    Json j = Json::parse(h.run({"diff", "--json"}).out);
+    EXPECT_EQ(j.at("files").at(0).at("same_mesh").get<std::string>(), c.says);
+    EXPECT_TRUE(contains(h.must({"status"}).out, "q.obj (" + c.says + ")")) << h.run({"status"}).out;
+    EXPECT_EQ(h.status_json().at("unstaged").at(0).at("same_mesh").get<std::string>(), c.says);
+    h.write("other.obj", c.bytes);
+    r = h.run({"diff", "--no-index", h.path("other.obj").string(), h.path("q.obj").string()});
+    EXPECT_EQ(r.exit, kExitOk) << "the same bytes";
+    h.write("other.obj", quad);
+    r = h.run({"diff", "--no-index", h.path("other.obj").string(), h.path("q.obj").string()});
+    EXPECT_EQ(r.exit, kExitNo) << r.describe();
+    EXPECT_TRUE(contains(r.out, c.says)) << r.out;
+    fs::remove(h.path("other.obj"));
+    // Committed, the two versions differ the same way.
+    h.must({"commit", "-q", "-a", "-m", c.says});
+    r = h.run({"diff", "HEAD~1", "HEAD"});
+    EXPECT_EQ(r.exit, kExitNo) << r.describe();
+    EXPECT_TRUE(contains(r.out, "q.obj: " + c.says)) << r.out;
+    h.write("q.obj", quad);
+    h.must({"commit", "-q", "-a", "-m", "back"});
+  }
+  EXPECT_EQ(h.run({"diff", "HEAD~1", "HEAD~1"}).exit, kExitOk);
 }
 
 TEST_F(DiffRepoTest, ImageShowsBothSides) {

@@ -158,8 +158,13 @@ TEST_F(Habits, MvKeepsTheObjectAndLogFollowCrossesTheRename) {
   Json s = h.status_json();
   EXPECT_EQ(s.at("unstaged").size(), 0u);
   EXPECT_EQ(s.at("untracked").size(), 0u);
-  EXPECT_EQ(s.at("staged").size(), 2u);
-  h.must({"commit", "-q", "-m", "move"});
+  ASSERT_EQ(s.at("staged").size(), 1u);
+  EXPECT_EQ(s.at("staged").at(0).at("status").get<std::string>(), "renamed");
+  EXPECT_EQ(s.at("staged").at(0).at("from").get<std::string>(), "ship.obj");
+  EXPECT_EQ(s.at("staged").at(0).at("path").get<std::string>(), "models/boxship.obj");
+  EXPECT_TRUE(contains(h.must({"status"}).out, "renamed:    ship.obj -> models/boxship.obj")) << h.run({"status"}).out;
+  CliResult moved = h.must({"commit", "-m", "move"});
+  EXPECT_TRUE(contains(moved.out, "ship.obj => models/boxship.obj")) << moved.out;
   // Same content after the move, one more commit.
   h.copy_in(boxship(180), "models/boxship.obj");
   h.must({"commit", "-q", "-a", "-m", "v4"});

@@ -90,6 +90,36 @@ TEST_F(HooksCli, PostCommitAndPostCheckoutGetGitsArguments) {
   EXPECT_EQ(h.log_json({"-n", "1"}).at(0).at("message").get<std::string>(), "still committed\n");
 }
 
+TEST_F(HooksCli, PrePushGetsGitsArgumentsAndLinesAndAFailureSendsNothing) {
+  const fs::path server = h.io() / "server.mvcs";
+  h.must({"init", "-q", "--bare", server.string()});
+  h.must({"remote", "add", "origin", server.string()});
+  hook("pre-push", "#!/bin/sh\necho \"pre-push $1 $2\" >> ../io/push.log\ncat >> ../io/push.log\n"
+                   "echo 'tests are red' >&2\nexit 1\n");
+  std::string head = h.commit_ids()[0];
+  CliResult r = h.run({"push", "origin", "main"});
+  EXPECT_EQ(r.exit, kExitNo) << r.describe();
+  EXPECT_TRUE(contains(r.err, "tests are red")) << r.err;
+  EXPECT_TRUE(contains(r.err, "pre-push hook failed")) << r.err;
+  auto lines = split_lines(read_whole_file(h.io() / "push.log"));
+  ASSERT_EQ(lines.size(), 2u) << read_whole_file(h.io() / "push.log");
+  EXPECT_EQ(lines[0], "pre-push origin " + server.string());
+  EXPECT_EQ(lines[1], "refs/heads/main " + head + " refs/heads/main " + std::string(64, '0'));
+  // Nothing reached the server: a fetch finds no branch there.
+  h.must({"fetch", "-q", "origin"});
+  EXPECT_EQ(h.must({"branch", "-r"}).out, "");
+  // --no-verify skips the hook; then it sees the remote's old id.
+  h.must({"push", "-q", "--no-verify", "origin", "main"});
+  h.must({"fetch", "-q", "origin"});
+  EXPECT_TRUE(contains(h.must({"branch", "-r"}).out, "origin/main"));
+  hook("pre-push", "#!/bin/sh\ncat >> ../io/push2.log\n");
+  h.copy_in(boxship(60), "ship.obj");
+  h.must({"commit", "-q", "-a", "-m", "more"});
+  h.must({"push", "-q", "origin", "main"});
+  EXPECT_EQ(read_whole_file(h.io() / "push2.log"),
+            "refs/heads/main " + h.commit_ids()[0] + " refs/heads/main " + head + "\n");
+}
+
 TEST_F(HooksCli, SampleMeshLintRefusesNaNAndWarnsOnTheRest) {
   install_sample("pre-commit-mesh-lint", "pre-commit");
   // Boxship passes (with warnings if any), the commit is made.

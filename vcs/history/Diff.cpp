@@ -76,11 +76,24 @@ DiffFile load_file(RepoTransaction& t, const SideFiles& side, const std::string&
   if (f.mesh) {
     f.mesh_data = t.chain.load(e.id);
   } else {
-    auto obj = t.store.get(e.id);
-    if (!obj) throw Error(ErrorCode::MissingObject, "missing blob " + e.id.hex() + " for " + path);
-    f.bytes = std::move(obj->bytes);
+    f.bytes = t.store.read(e.id, objects::ObjectType::Blob).bytes;
   }
   return f;
+}
+
+// Whether the two sides' files at `path` have the same bytes. A work file read from
+// disk knows its bytes' hash; a stored version is compared through its chain.
+bool same_bytes(RepoTransaction& t, const SideFiles& a, const SideFiles& b, const std::string& path) {
+  auto work_id = [&](const SideFiles& s) -> std::optional<objects::ObjectId> {
+    auto w = s.work.find(path);
+    return w == s.work.end() ? std::nullopt : std::optional(w->second.file);
+  };
+  std::optional<objects::ObjectId> wa = work_id(a), wb = work_id(b);
+  const FileEntry &ea = a.entries.at(path), &eb = b.entries.at(path);
+  if (!wa && !wb) return t.chain.same_bytes(ea.id, eb.id);
+  objects::ObjectId ia = wa ? *wa : file_id(t.chain.file_bytes(ea.id));
+  objects::ObjectId ib = wb ? *wb : file_id(t.chain.file_bytes(eb.id));
+  return ia == ib;
 }
 
 // All faces added (or deleted) when only one side is a mesh.
@@ -131,7 +144,15 @@ std::vector<PathDiff> diff(Repository& repo, const DiffRequest& request, Progres
       if (sides == 3) {
         const FileEntry &a = old_side.entries.at(path), &b = new_side.entries.at(path);
         bool broken = old_side.broken.count(path) || new_side.broken.count(path);
-        if (!broken && a.kind == b.kind && a.content == b.content) continue;
+        if (!broken && a.kind == b.kind && a.content == b.content) {
+          if (a.kind != objects::EntryKind::Mesh || same_bytes(t, old_side, new_side, path)) continue;
+          d.old_file = load_file(t, old_side, path);
+          d.new_file = load_file(t, new_side, path);
+          d.same_mesh = same_mesh_kind(*d.old_file->mesh_data, *d.new_file->mesh_data);
+          d.kind = PathChange::Kind::Modified;
+          out.push_back(std::move(d));
+          continue;
+        }
         d.kind = PathChange::Kind::Modified;
       } else {
         d.kind = sides == 1 ? PathChange::Kind::Deleted : PathChange::Kind::Added;
@@ -155,9 +176,10 @@ std::vector<PathDiff> diff(Repository& repo, const DiffRequest& request, Progres
     if (!d.unreadable.empty()) continue;
     const core::Mesh* a = d.old_file && d.old_file->mesh ? d.old_file->mesh_data.get() : nullptr;
     const core::Mesh* b = d.new_file && d.new_file->mesh ? d.new_file->mesh_data.get() : nullptr;
-    if (a && b)
+    if (a && b) {
       d.mesh_diff = core::matching::diff_meshes(*a, *b, request.matching);
-    else if (a || b)
+      if (d.same_mesh == SameMesh::No && d.mesh_diff->unchanged()) d.same_mesh = same_mesh_kind(*a, *b);
+    } else if (a || b)
       d.mesh_diff = one_sided(a, b);
   }
   return out;

@@ -51,6 +51,9 @@ struct PathDiff {
   // Both sides meshes: the matched diff. One side a mesh: every face added or deleted.
   std::optional<core::matching::MeshDiff> mesh_diff;
   std::string unreadable;  // a work-tree mesh that does not parse: why
+  // Both sides one mesh by value in files with different bytes (vcs/history/PathChange.h);
+  // mesh_diff then matches every element.
+  SameMesh same_mesh = SameMesh::No;
 };
 
 // The differing paths, in path order. Raises Error(BadRevision) for revisions that name

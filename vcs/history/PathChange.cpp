@@ -1,9 +1,50 @@
 #include "vcs/history/PathChange.h"
 
+#include <algorithm>
+#include <array>
+#include <set>
+
 #include "objects/MeshDelta.h"
+#include "vcs/history/RenameDetection.h"
 
 namespace mvcs::vcs {
+
 using objects::EntryKind;
+
+namespace {
+
+// Every table in the same order; file-level fields (comments, headers) may differ.
+bool same_tables(const core::Mesh& a, const core::Mesh& b) {
+  return a.positions == b.positions && a.positions_are_float32 == b.positions_are_float32 &&
+         a.vertex_columns == b.vertex_columns && a.texcoord_dim == b.texcoord_dim && a.texcoords == b.texcoords &&
+         a.normals == b.normals && a.face_offsets == b.face_offsets && a.corner_vertices == b.corner_vertices &&
+         a.corner_texcoords == b.corner_texcoords && a.corner_normals == b.corner_normals &&
+         a.face_columns == b.face_columns && a.names == b.names && a.face_objects == b.face_objects &&
+         a.face_groups == b.face_groups && a.face_materials == b.face_materials &&
+         a.face_smoothing == b.face_smoothing && a.polylines == b.polylines &&
+         a.material_libraries == b.material_libraries;
+}
+
+std::vector<std::array<double, 3>> sorted_positions(const core::Mesh& m) {
+  std::vector<std::array<double, 3>> p(m.vertex_count());
+  for (size_t v = 0; v < p.size(); ++v) p[v] = {m.positions[3 * v], m.positions[3 * v + 1], m.positions[3 * v + 2]};
+  std::sort(p.begin(), p.end());
+  return p;
+}
+
+}  // namespace
+
+SameMesh same_mesh_kind(const core::Mesh& a, const core::Mesh& b) {
+  if (same_tables(a, b)) return SameMesh::FormattingOnly;
+  if (a.vertex_count() != b.vertex_count() || a.face_count() != b.face_count() || a.polylines.size() != b.polylines.size() ||
+      a.material_libraries != b.material_libraries)
+    return SameMesh::No;
+  // The same faces by exact identity (objects/MeshRecords.h), as multisets.
+  objects::MeshDelta d = objects::compute_delta(&a, b, std::nullopt, 0);
+  if (d.faces_added || d.faces_deleted) return SameMesh::No;
+  if (a.positions == b.positions) return SameMesh::FaceOrder;
+  return sorted_positions(a) == sorted_positions(b) ? SameMesh::VertexOrder : SameMesh::No;
+}
 
 uint64_t stored_face_count(const ObjectStore& store, const objects::ObjectId& delta) {
   objects::DeltaSummary s = store.delta_summary(delta);
@@ -42,6 +83,31 @@ PathChange compare_entries(MeshChain& chain, const std::string& path, const std:
   return c;
 }
 
+namespace {
+
+// Pairs each added path with the deleted one it was renamed from (RenameDetection.h's
+// rule), as git's status and log do; the pair becomes one Renamed change.
+void pair_renames(MeshChain& chain, const FlatTree& a, const FlatTree& b, std::vector<PathChange>& changes) {
+  bool added = false, deleted = false;
+  for (const PathChange& c : changes) {
+    added |= c.kind == PathChange::Kind::Added;
+    deleted |= c.kind == PathChange::Kind::Deleted;
+  }
+  if (!added || !deleted) return;
+  std::set<std::string> taken;
+  for (PathChange& c : changes) {
+    if (c.kind != PathChange::Kind::Added) continue;
+    std::optional<std::string> from = rename_source(chain, a, b, c.path);
+    if (!from || !taken.insert(*from).second) continue;
+    c = compare_entries(chain, c.path, a.at(*from), b.at(c.path));
+    c.kind = PathChange::Kind::Renamed;
+    c.from = *from;
+  }
+  std::erase_if(changes, [&](const PathChange& c) { return c.kind == PathChange::Kind::Deleted && taken.count(c.path); });
+}
+
+}  // namespace
+
 std::vector<PathChange> compare_trees(MeshChain& chain, const FlatTree& a, const FlatTree& b) {
   std::vector<PathChange> out;
   auto ia = a.begin(), ib = b.begin();
@@ -58,6 +124,7 @@ std::vector<PathChange> compare_trees(MeshChain& chain, const FlatTree& a, const
       ++ib;
     }
   }
+  pair_renames(chain, a, b, out);
   return out;
 }
 

@@ -10,8 +10,8 @@ namespace mvcs::vcs {
 
 namespace {
 
-std::shared_ptr<const core::Mesh> load(RepoTransaction& t, const objects::ObjectId& commit, const std::string& path,
-                                       const std::string& what) {
+FileEntry find_file_at(RepoTransaction& t, const objects::ObjectId& commit, const std::string& path,
+                       const std::string& what) {
   FlatTree files = read_commit_files(t.store, commit);
   auto it = files.find(path);
   if (it == files.end()) {
@@ -21,9 +21,15 @@ std::shared_ptr<const core::Mesh> load(RepoTransaction& t, const objects::Object
       throw Error(ErrorCode::BadInput, "'" + path + "' is a directory in " + what + ", not a mesh");
     throw Error(ErrorCode::NotFound, "path '" + path + "' does not exist in " + what);
   }
-  if (it->second.kind != objects::EntryKind::Mesh)
+  return it->second;
+}
+
+std::shared_ptr<const core::Mesh> load(RepoTransaction& t, const objects::ObjectId& commit, const std::string& path,
+                                       const std::string& what) {
+  FileEntry f = find_file_at(t, commit, path, what);
+  if (f.kind != objects::EntryKind::Mesh)
     throw Error(ErrorCode::BadInput, "'" + path + "' in " + what + " is not a mesh (.obj, .ply, .off or .stl)");
-  return t.chain.load(it->second.id);
+  return t.chain.load(f.id);
 }
 
 }  // namespace
@@ -39,6 +45,18 @@ std::shared_ptr<const core::Mesh> read_mesh_at(Repository& repo, std::string_vie
   RepoTransaction t(repo, false);
   objects::ObjectId commit = resolve_commit(t.store, t.refs, revision);
   return load(t, commit, repo_path, "'" + std::string(revision) + "'");
+}
+
+}  // namespace mvcs::vcs
+
+namespace mvcs::vcs {
+
+std::string read_file_at(Repository& repo, std::string_view revision, const std::string& repo_path) {
+  RepoTransaction t(repo, false);
+  objects::ObjectId commit = resolve_commit(t.store, t.refs, revision);
+  FileEntry f = find_file_at(t, commit, repo_path, "'" + std::string(revision) + "'");
+  if (f.kind == objects::EntryKind::Mesh) return t.chain.file_bytes(f.id);
+  return t.store.read(f.id, objects::ObjectType::Blob).bytes;
 }
 
 }  // namespace mvcs::vcs

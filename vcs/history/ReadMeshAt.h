@@ -1,5 +1,5 @@
-// The mesh stored at one path in one commit (`mvcs render PATH@REV` and other readers
-// of old versions).
+// The mesh stored at one path in one commit (`mvcs render REV:PATH` and other readers
+// of old versions), and the file's committed bytes (`mvcs show REV:PATH`).
 //
 // Read-only: runs in its own read transaction. Raises Error(BadRevision) for a revision
 // that names no commit, Error(NotFound) when the commit has no file at `repo_path`,
@@ -24,5 +24,9 @@ std::shared_ptr<const core::Mesh> read_mesh_at(Repository& repo, const objects::
 // The same for a revision in git's syntax (vcs/repo/Revision.h); `revision` names it in errors.
 std::shared_ptr<const core::Mesh> read_mesh_at(Repository& repo, std::string_view revision,
                                                const std::string& repo_path);
+
+// The committed bytes of the file at `repo_path` (a mesh exactly as it was added, or a
+// blob), for any kind of entry. Errors as above, without the "not a mesh" case.
+std::string read_file_at(Repository& repo, std::string_view revision, const std::string& repo_path);
 
 }  // namespace mvcs::vcs

@@ -94,6 +94,7 @@ Status status(Repository& repo, Progress* progress) {
           auto d = objects::compute_delta(staged_mesh.get(), *loaded->mesh, std::nullopt, 0);
           c.faces_added = d.faces_added;
           c.faces_deleted = d.faces_deleted;
+          if (!d.faces_added && !d.faces_deleted) c.same_mesh = same_mesh_kind(*staged_mesh, *loaded->mesh);
         } else {
           c.faces_added = loaded->mesh->face_count();
         }

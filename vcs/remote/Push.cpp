@@ -6,6 +6,7 @@
 #include "vcs/history/CommitWalk.h"
 #include "vcs/remote/Protocol.h"
 #include "vcs/remote/Remotes.h"
+#include "vcs/repo/Hooks.h"
 #include "vcs/repo/RepoTransaction.h"
 
 namespace mvcs::vcs {
@@ -27,8 +28,30 @@ std::optional<PushSpec> push_spec(const std::string& arg, const std::optional<st
   return PushSpec{full(local), full(dst), force};
 }
 
+namespace {
+
+// githooks(5): "<local ref> <local sha> <remote ref> <remote sha>" per update, zeros for
+// a ref the remote does not have.
+void run_pre_push(Repository& repo, const PrePush& who, const std::vector<PushedRef>& refs) {
+  if (!hook_present(repo, "pre-push")) return;
+  const std::string zeros(2 * ObjectId::kSize, '0');
+  HookRun run;
+  run.args = {who.name, who.url};
+  for (const PushedRef& p : refs) {
+    if (p.up_to_date) continue;
+    run.stdin_data += p.local_ref + " " + p.new_id.hex() + " " + p.remote_ref + " " +
+                      (p.old_id ? p.old_id->hex() : zeros) + "\n";
+  }
+  auto status = run_hook(repo, "pre-push", run);
+  if (status && *status != 0)
+    throw Error(ErrorCode::HookFailed, "the pre-push hook failed (exit " + std::to_string(*status) +
+                                           "); nothing was pushed (use --no-verify to skip it)");
+}
+
+}  // namespace
+
 PushResult push_over(Repository& repo, Channel& c, const std::vector<PushSpec>& specs_in, bool tags, bool force_tags,
-                     Progress* progress) {
+                     Progress* progress, const PrePush* pre_push) {
   PushResult r;
   Advertisement adv = read_advertisement(c);
   RepoTransaction t(repo, false);
@@ -85,6 +108,14 @@ PushResult push_over(Repository& repo, Channel& c, const std::vector<PushSpec>& 
   if (!adv.push_allowed)
     throw Error(ErrorCode::Refused, "the remote does not accept pushes (a read-only daemon, or no valid push "
                                     "token: set MVCS_TOKEN or use --token-file)");
+  if (pre_push) {
+    try {
+      run_pre_push(repo, *pre_push, r.refs);
+    } catch (const Error&) {
+      c.close_write();
+      throw;
+    }
+  }
   std::vector<ObjectId> haves;
   for (const auto& [name, id] : adv.refs)
     if (t.store.has(id)) haves.push_back(id);
@@ -110,15 +141,16 @@ PushResult push_over(Repository& repo, Channel& c, const std::vector<PushSpec>& 
 }
 
 PushResult push(Repository& repo, const std::string& remote_or_url, const std::vector<PushSpec>& specs, bool tags,
-                const ConnectOptions& connect, Progress* progress) {
+                const ConnectOptions& connect, Progress* progress, bool verify) {
   RemoteTarget target = resolve_remote(repo, remote_or_url);
+  const PrePush who{target.remote ? target.remote->name : target.url, target.url};
   const std::optional<Remote>& remote = target.remote;
   ConnectOptions o = connect;
   o.self_dir = repo.dir().string();
   PushResult r;
   {
     auto conn = Connection::open(target.url, o);
-    r = push_over(repo, conn->channel(), specs, tags, false, progress);
+    r = push_over(repo, conn->channel(), specs, tags, false, progress, verify ? &who : nullptr);
   }
   r.url = target.url;
   if (remote) {

@@ -52,13 +52,23 @@ struct PushResult {
 std::optional<PushSpec> push_spec(const std::string& arg, const std::optional<std::string>& current, bool tags,
                                   bool force);
 
-// Pushes over an open channel. `tags`: also every local tag. Raises Error(Refused) with
-// git's "! [rejected] ..." messages, Error(RefConflict) when a ref moved meanwhile.
+// What the pre-push hook (vcs/repo/Hooks.h) is told: its two arguments, the remote's
+// name (the URL when there is no name) and its URL.
+struct PrePush {
+  std::string name, url;
+};
+
+// Pushes over an open channel. `tags`: also every local tag. With `pre_push`, the hook
+// runs once the updates are known and before anything is sent, with one stdin line per
+// ref to update; a non-zero exit sends nothing and raises Error(HookFailed). Raises
+// Error(Refused) with git's "! [rejected] ..." messages, Error(RefConflict) when a ref
+// moved meanwhile.
 PushResult push_over(Repository& repo, Channel& channel, const std::vector<PushSpec>& specs, bool tags,
-                     bool force_tags, Progress* progress = nullptr);
+                     bool force_tags, Progress* progress = nullptr, const PrePush* pre_push = nullptr);
 
 // Pushes to a configured remote or a URL; a named remote's tracking refs follow.
+// `verify` runs the pre-push hook (git's push --no-verify turns it off).
 PushResult push(Repository& repo, const std::string& remote_or_url, const std::vector<PushSpec>& specs, bool tags,
-                const ConnectOptions& connect, Progress* progress = nullptr);
+                const ConnectOptions& connect, Progress* progress = nullptr, bool verify = true);
 
 }  // namespace mvcs::vcs

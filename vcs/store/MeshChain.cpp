@@ -1,5 +1,6 @@
 #include "vcs/store/MeshChain.h"
 
+#include <future>
 #include <vector>
 
 #include "core/MeshFile.h"
@@ -74,6 +75,13 @@ MeshChain::Cached MeshChain::load_counting(const ObjectId& id) {
     if (chain.size() > (1u << 24)) throw objects::CorruptObject("mesh delta chain does not end");
     cur = base;
   }
+  // The deltas are decoded already: take the layout from them rather than inflating
+  // the newest one again when the file is written.
+  for (auto& [delta_id, d] : chain) {
+    if (d.layout_ref == objects::LayoutRef::SameAsBase) continue;
+    layout_cache_.emplace(id, d.layout_ref == objects::LayoutRef::Explicit ? d.layout : core::layout::FileLayout{});
+    break;
+  }
   for (auto it = chain.rbegin(); it != chain.rend(); ++it) {
     mesh = std::make_shared<const core::Mesh>(objects::apply_delta(mesh.get(), it->second));
     work += elements(*mesh);
@@ -102,7 +110,8 @@ core::layout::FileLayout MeshChain::layout(const ObjectId& id) {
 
 std::string MeshChain::file_bytes(const ObjectId& delta) {
   std::shared_ptr<const core::Mesh> mesh = load(delta);
-  return core::write_mesh(*mesh, layout(delta));
+  // Every stored layout was verified against its version's mesh when it was stored.
+  return core::write_mesh(*mesh, layout(delta), core::layout::LayoutFit::Own);
 }
 
 bool MeshChain::same_bytes(const ObjectId& a, const ObjectId& b) {
@@ -128,17 +137,21 @@ StoredMesh MeshChain::store(const core::Mesh& mesh, const ObjectId& content, con
     d.layout_ref = same ? objects::LayoutRef::SameAsBase : objects::LayoutRef::Explicit;
     if (!same) d.layout = layout;
   }
-  std::string bytes = objects::encode_delta(d);
+  const std::string bytes = objects::encode_delta(d);
   // Nothing is stored that cannot be read back: the bytes must decode to this delta.
-  bool reads_back = false;
-  try {
-    reads_back = objects::decode_delta(bytes) == d;
-  } catch (const objects::CorruptObject&) {
-  }
-  if (!reads_back)
+  // The check runs on a second core while the store hashes and compresses; if it fails
+  // the caller's transaction, which holds the put, is never committed.
+  std::future<bool> reads_back = std::async(std::launch::async, [&bytes, &d] {
+    try {
+      return objects::decode_delta(bytes) == d;
+    } catch (const objects::CorruptObject&) {
+      return false;
+    }
+  });
+  ObjectId id = store_.put(ObjectType::MeshDelta, bytes);
+  if (!reads_back.get())
     throw Error(ErrorCode::BadInput, "this mesh cannot be stored exactly (its encoding does not read back, a bug in "
                                      "mvcs to report); nothing was stored");
-  ObjectId id = store_.put(ObjectType::MeshDelta, bytes);
   if (keyframe_due(work + elements(mesh), elements(mesh), settings_) && !keyframe(id)) write_keyframe(id, mesh);
   return {id, content, d.faces_added, d.faces_deleted};
 }

@@ -1,5 +1,7 @@
 #include "vcs/store/ObjectStore.h"
 
+#include <future>
+
 #include <zstd.h>
 
 #include "objects/ContentHash.h"
@@ -119,7 +121,14 @@ objects::Tag ObjectStore::tag(const ObjectId& id) const {
   return objects::decode_tag(read(id, ObjectType::Tag).bytes);
 }
 objects::MeshDelta ObjectStore::delta(const ObjectId& id) const {
-  return objects::decode_delta(read(id, ObjectType::MeshDelta).bytes);
+  StoredObject o = read(id, ObjectType::MeshDelta, false);
+  // A delta is the largest object a checkout reads: its hash is checked on a second
+  // core while it decodes, and a mismatch discards what was decoded.
+  std::future<bool> hashes =
+      std::async(std::launch::async, [&o, &id] { return objects::hash_object(o.type, o.bytes) == id; });
+  objects::MeshDelta d = objects::decode_delta(o.bytes);
+  if (!hashes.get()) throw CorruptObject("object " + id.hex() + ": bytes do not match its id");
+  return d;
 }
 objects::DeltaSummary ObjectStore::delta_summary(const ObjectId& id) const {
   if (type_of(id) != ObjectType::MeshDelta) read(id, ObjectType::MeshDelta);  // raises the right error

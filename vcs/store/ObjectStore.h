@@ -37,10 +37,12 @@ class ObjectStore {
   bool has(const objects::ObjectId& id) const { return txn_.contains(Table::Objects, id.raw()); }
   std::optional<objects::ObjectType> type_of(const objects::ObjectId& id) const;
   std::optional<StoredObject> get(const objects::ObjectId& id) const;
-  // Throws Error(MissingObject) when absent, CorruptObject when undecodable or (with
-  // verify) when the bytes do not hash to `id`.
-  StoredObject read(const objects::ObjectId& id, bool verify = false) const;
-  StoredObject read(const objects::ObjectId& id, objects::ObjectType expected, bool verify = false) const;
+  // Throws Error(MissingObject) when absent, CorruptObject when undecodable or when the
+  // bytes do not hash to `id`: every object that reaches a user (a work file, stdout, a
+  // diff) is checked, so a damaged store is never read as a wrong mesh. `verify = false`
+  // is for callers that hash the bytes themselves.
+  StoredObject read(const objects::ObjectId& id, bool verify = true) const;
+  StoredObject read(const objects::ObjectId& id, objects::ObjectType expected, bool verify = true) const;
   size_t stored_size(const objects::ObjectId& id) const;  // bytes kept, 0 if absent
   // The first `n` bytes of an object (fewer if it is shorter), decompressing no more.
   std::string read_prefix(const objects::ObjectId& id, size_t n) const;

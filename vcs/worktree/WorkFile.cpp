@@ -1,5 +1,7 @@
 #include "vcs/worktree/WorkFile.h"
 
+#include <future>
+
 #include "core/MeshFile.h"
 #include "objects/ContentHash.h"
 #include "objects/MeshSnapshot.h"
@@ -25,18 +27,24 @@ void check_material_libraries(const core::Mesh& m, const std::string& repo_path)
   }
 }
 
-}  // namespace
-
-WorkFile read_work_bytes(const fs::path& work_tree, const std::string& repo_path) {
+// The bytes and stat data, not yet hashed.
+WorkFile read_unhashed(const fs::path& work_tree, const std::string& repo_path) {
   WorkFile f;
   check_no_symlink_parents(work_tree, repo_path);
   fs::path file = work_tree / repo_path;
   if (!stat_file(file, f.stat, f.executable)) throw Error(ErrorCode::Io, repo_path + ": not a regular file");
   f.bytes = read_file(file);
   f.stat.size = f.bytes.size();
+  if (is_mesh_path(repo_path)) f.kind = objects::EntryKind::Mesh;
+  return f;
+}
+
+}  // namespace
+
+WorkFile read_work_bytes(const fs::path& work_tree, const std::string& repo_path) {
+  WorkFile f = read_unhashed(work_tree, repo_path);
   f.file = file_id(f.bytes);
   f.content = f.file;
-  if (is_mesh_path(repo_path)) f.kind = objects::EntryKind::Mesh;
   return f;
 }
 
@@ -48,13 +56,24 @@ void parse_work_file(WorkFile& f, const std::string& repo_path) {
     throw Error(ErrorCode::BadInput, e.what());
   }
   check_material_libraries(*f.mesh, repo_path);
+  // The layout is one more pass over the file; it overlaps the content hash on a
+  // second core (both only read the mesh and the bytes).
+  std::future<core::layout::FileLayout> layout =
+      std::async(std::launch::async, [&f] { return core::extract_layout(f.bytes, *f.mesh); });
   f.content = objects::mesh_content_id(*f.mesh);
-  f.layout = core::extract_layout(f.bytes, *f.mesh);
+  f.layout = layout.get();
 }
 
 WorkFile read_work_file(const fs::path& work_tree, const std::string& repo_path) {
-  WorkFile f = read_work_bytes(work_tree, repo_path);
+  WorkFile f = read_unhashed(work_tree, repo_path);
+  if (f.kind != objects::EntryKind::Mesh) {
+    f.file = f.content = file_id(f.bytes);
+    return f;
+  }
+  // The bytes' hash and the parse are independent: one runs on a second core.
+  std::future<objects::ObjectId> file = std::async(std::launch::async, [&f] { return file_id(f.bytes); });
   parse_work_file(f, repo_path);
+  f.file = file.get();
   return f;
 }
 

@@ -35,7 +35,8 @@ WorkFile read_work_file(const std::filesystem::path& work_tree, const std::strin
 
 // The first half of read_work_file(): the bytes, stat data and file id, not parsed.
 WorkFile read_work_bytes(const std::filesystem::path& work_tree, const std::string& repo_path);
-// The second half: parses a mesh's bytes (nothing to do for a blob).
+// The second half: parses a mesh's bytes (nothing to do for a blob). Uses one extra
+// thread while it runs (the layout is extracted beside the content hash).
 void parse_work_file(WorkFile& f, const std::string& repo_path);
 
 // The bytes a merge writes for a mesh it built (the canonical writer's).

@@ -39,10 +39,12 @@ FileLayout codec_round_trip(const FileLayout& l) {
 FileLayout expect_exact(const std::string& bytes, MeshFormat format, const std::string& name) {
   Mesh m = read_mesh(bytes, format, name);
   FileLayout l = extract_layout(bytes, m);
-  EXPECT_EQ(write_mesh(m, l), bytes) << name;
+  EXPECT_EQ(write_mesh(m, l, LayoutFit::Own), bytes) << name;
+  // A file's own numbers read back in its styles, so the checked write agrees.
+  EXPECT_EQ(write_mesh(m, l, LayoutFit::Adapted), bytes) << name;
   FileLayout back = codec_round_trip(l);
   EXPECT_EQ(back, l) << name;
-  EXPECT_EQ(write_mesh(m, back), bytes) << name;
+  EXPECT_EQ(write_mesh(m, back, LayoutFit::Own), bytes) << name;
   return l;
 }
 
