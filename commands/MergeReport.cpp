@@ -19,7 +19,8 @@ void print_conflicts(const UnmergedPath& u, const char* indent) {
 
 }  // namespace
 
-std::string box_text(const std::array<double, 3>& lo, const std::array<double, 3>& hi) {
+std::string box_text(const core::geometry::Box& box) {
+  const auto &lo = box.lo, &hi = box.hi;
   std::ostringstream s;
   s.precision(6);
   s << "(" << lo[0] << ", " << lo[1] << ", " << lo[2] << ") - (" << hi[0] << ", " << hi[1] << ", " << hi[2] << ")";
@@ -29,7 +30,7 @@ std::string box_text(const std::array<double, 3>& lo, const std::array<double, 3
 std::string conflict_line(const vcs::ConflictRecord& c) {
   std::string s = "conflict " + std::to_string(c.number) + ": base " + std::to_string(c.base_faces) + " faces, ours " +
                   std::to_string(c.ours_faces) + ", theirs " + std::to_string(c.theirs_faces) + ", box " +
-                  box_text(c.box_min, c.box_max);
+                  box_text(c.box);
   if (c.choice) s += std::string(" (resolved: ") + side_name(*c.choice) + ")";
   return s;
 }

@@ -2,16 +2,16 @@
 // `status`, and the JSON form of an unmerged path (docs/json.md).
 #pragma once
 
-#include <array>
 #include <string>
 
 #include "commands/JsonWriter.h"
+#include "core/geometry/Box.h"
 #include "vcs/ops/Merge.h"
 
 namespace mvcs::commands {
 
 // "(x0, y0, z0) - (x1, y1, z1)", six significant digits.
-std::string box_text(const std::array<double, 3>& lo, const std::array<double, 3>& hi);
+std::string box_text(const core::geometry::Box& box);
 
 // "conflict 2: base 12 faces, ours 10, theirs 14, box (...) - (...)" and the choice if any.
 std::string conflict_line(const vcs::ConflictRecord& c);
@@ -29,8 +29,8 @@ void write_conflict_fields(JsonWriter& w, const Conflict& c) {
       .field("base_faces", uint64_t(c.base_faces))
       .field("ours_faces", uint64_t(c.ours_faces))
       .field("theirs_faces", uint64_t(c.theirs_faces));
-  w.key("box_min").begin_array().value(c.box_min[0]).value(c.box_min[1]).value(c.box_min[2]).end_array();
-  w.key("box_max").begin_array().value(c.box_max[0]).value(c.box_max[1]).value(c.box_max[2]).end_array();
+  w.key("box_min").begin_array().value(c.box.lo[0]).value(c.box.lo[1]).value(c.box.lo[2]).end_array();
+  w.key("box_max").begin_array().value(c.box.hi[0]).value(c.box.hi[1]).value(c.box.hi[2]).end_array();
 }
 
 // {"path":..,"kind":"mesh|content|deleted by them|deleted by us","theirs_file":..,

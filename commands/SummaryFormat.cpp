@@ -31,8 +31,8 @@ void print_summary(std::ostream& out, const vcs::PathSummary& s, const std::vect
     out << "    +" << st.faces_added << " faces  -" << st.faces_deleted << " faces  area +" << num(st.area_added)
         << " -" << num(st.area_deleted) << " (net " << (st.area_added >= st.area_deleted ? "+" : "")
         << num(st.area_added - st.area_deleted) << ")";
-    if (st.empty) out << "  region: none\n";
-    else out << "  region " << point(st.lo) << " to " << point(st.hi) << "\n";
+    if (st.box.empty()) out << "  region: none\n";
+    else out << "  region " << point(st.box.lo) << " to " << point(st.box.hi) << "\n";
   }
 }
 
@@ -57,13 +57,13 @@ void write_summary_json(JsonWriter& w, const vcs::PathSummary& s, const std::vec
       w.field("faces_added", uint64_t(st.faces_added)).field("faces_deleted", uint64_t(st.faces_deleted));
       w.field("area_added", st.area_added).field("area_deleted", st.area_deleted);
       w.key("bbox");
-      if (st.empty) {
+      if (st.box.empty()) {
         w.null();
       } else {
         w.begin_array().begin_array();
-        for (double v : st.lo) w.value(v);
+        for (double v : st.box.lo) w.value(v);
         w.end_array().begin_array();
-        for (double v : st.hi) w.value(v);
+        for (double v : st.box.hi) w.value(v);
         w.end_array().end_array();
       }
       w.end_object();

@@ -95,9 +95,9 @@ int cmd_blame(Args& a) {
       const vcs::BlameCommit& c = *it;
       std::string subject = c.commit.message.substr(0, c.commit.message.find('\n'));
       std::printf("%s %-16.16s %s %7zu faces  [%s %s %s]..[%s %s %s]  %s\n", c.id.short_hex(7).c_str(),
-                  c.commit.author.name.c_str(), format_date(c.commit.author).c_str(), c.faces, coord(c.min[0]).c_str(),
-                  coord(c.min[1]).c_str(), coord(c.min[2]).c_str(), coord(c.max[0]).c_str(), coord(c.max[1]).c_str(),
-                  coord(c.max[2]).c_str(), subject.c_str());
+                  c.commit.author.name.c_str(), format_date(c.commit.author).c_str(), c.faces, coord(c.box.lo[0]).c_str(),
+                  coord(c.box.lo[1]).c_str(), coord(c.box.lo[2]).c_str(), coord(c.box.hi[0]).c_str(), coord(c.box.hi[1]).c_str(),
+                  coord(c.box.hi[2]).c_str(), subject.c_str());
     }
     std::fflush(stdout);
     return kOk;

@@ -102,8 +102,8 @@ int three_way(const std::vector<std::string>& files, const std::string& image_pa
   for (const auto& c : r.conflicts) {
     std::ostringstream box;
     box.precision(6);
-    box << "(" << c.box_min[0] << ", " << c.box_min[1] << ", " << c.box_min[2] << ") - (" << c.box_max[0] << ", "
-        << c.box_max[1] << ", " << c.box_max[2] << ")";
+    box << "(" << c.box.lo[0] << ", " << c.box.lo[1] << ", " << c.box.lo[2] << ") - (" << c.box.hi[0] << ", "
+        << c.box.hi[1] << ", " << c.box.hi[2] << ")";
     std::cout << "CONFLICT " << c.number << ": base " << c.base_faces << " faces, ours " << c.ours_faces
               << " faces, theirs " << c.theirs_faces << " faces, box " << box.str() << "\n";
   }

@@ -17,7 +17,7 @@ namespace fs = std::filesystem;
 void print_text(const std::string& label, const core::merge::MergeResult& r, bool quiet) {
   for (const auto& c : r.conflicts)
     std::cout << "CONFLICT " << c.number << " in " << label << ": base " << c.base_faces << " faces, ours "
-              << c.ours_faces << " faces, theirs " << c.theirs_faces << " faces, box " << box_text(c.box_min, c.box_max) << " (took "
+              << c.ours_faces << " faces, theirs " << c.theirs_faces << " faces, box " << box_text(c.box) << " (took "
               << (c.taken == core::merge::Side::Ours ? "ours" : "theirs") << ")\n";
   if (quiet) return;
   std::cout << label << ": " << (r.clean() ? "merged cleanly" : "merged with conflicts") << ", "

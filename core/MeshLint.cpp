@@ -4,26 +4,25 @@
 #include <cmath>
 #include <unordered_map>
 
+#include "core/geometry/Box.h"
+#include "core/geometry/Polygon.h"
+
 namespace mvcs::core {
 
 LintReport lint_mesh(const Mesh& m, const LintOptions& o) {
   LintReport r;
   size_t nv = m.vertex_count();
-  double lo[3] = {INFINITY, INFINITY, INFINITY}, hi[3] = {-INFINITY, -INFINITY, -INFINITY};
+  geometry::Box box;
   for (size_t v = 0; v < nv; ++v) {
-    const double* p = &m.positions[3 * v];
+    const geometry::Vec3 p = geometry::position(m, uint32_t(v));
     if (std::isnan(p[0]) || std::isnan(p[1]) || std::isnan(p[2])) {
       if (r.nan_vertices++ < o.max_examples) r.nan_examples.push_back(uint32_t(v));
       continue;
     }
-    for (int a = 0; a < 3; ++a) {
-      lo[a] = std::min(lo[a], p[a]);
-      hi[a] = std::max(hi[a], p[a]);
-    }
+    box.add(p);
   }
-  double diag2 = 0;
-  for (int a = 0; a < 3; ++a)
-    if (hi[a] >= lo[a]) diag2 += (hi[a] - lo[a]) * (hi[a] - lo[a]);
+  const geometry::Vec3 extent = box.extent();
+  const double diag2 = geometry::dot(extent, extent);
 
   std::vector<bool> used(nv, false);
   std::unordered_map<uint64_t, uint32_t> edge_faces;
@@ -37,15 +36,7 @@ LintReport lint_mesh(const Mesh& m, const LintOptions& o) {
     distinct.erase(std::unique(distinct.begin(), distinct.end()), distinct.end());
     bool degenerate = distinct.size() < 3;
     if (!degenerate) {
-      double nx = 0, ny = 0, nz = 0;  // Newell's normal: twice the area vector
-      for (uint32_t k = 0; k < n; ++k) {
-        const double* p = &m.positions[3 * size_t(m.corner_vertices[b + k])];
-        const double* q = &m.positions[3 * size_t(m.corner_vertices[b + (k + 1) % n])];
-        nx += (p[1] - q[1]) * (p[2] + q[2]);
-        ny += (p[2] - q[2]) * (p[0] + q[0]);
-        nz += (p[0] - q[0]) * (p[1] + q[1]);
-      }
-      double len = std::sqrt(nx * nx + ny * ny + nz * nz);
+      double len = geometry::norm(geometry::newell_normal(m, uint32_t(f)));  // twice the area
       degenerate = !(len > o.area_epsilon * diag2);  // NaN counts as degenerate too
     }
     if (degenerate && r.degenerate_faces++ < o.max_examples) r.degenerate_examples.push_back(uint32_t(f));

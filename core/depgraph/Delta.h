@@ -3,10 +3,12 @@
 // version that created the mesh (it deletes nothing).
 #pragma once
 
-#include <array>
 #include <cstddef>
 #include <cstdint>
+#include <span>
 #include <vector>
+
+#include "core/geometry/Vec3.h"
 
 namespace mvcs::core::depgraph {
 
@@ -23,8 +25,12 @@ struct FaceKey {
 struct DeltaFaces {
   std::vector<FaceKey> keys;
   std::vector<uint32_t> offsets{0};
-  std::vector<std::array<double, 3>> corners;
+  std::vector<geometry::Vec3> corners;
   size_t size() const { return keys.size(); }
+  // The corners of face f.
+  std::span<const geometry::Vec3> face(size_t f) const {
+    return {corners.data() + offsets[f], corners.data() + offsets[f + 1]};
+  }
 };
 
 // The faces a version deleted from the previous one and the faces it added.

@@ -1,7 +1,8 @@
 #include "core/depgraph/FaceInstances.h"
 
-#include <cmath>
 #include <unordered_map>
+
+#include "core/geometry/Polygon.h"
 
 namespace mvcs::core::depgraph {
 
@@ -12,22 +13,6 @@ struct KeyHash {
 };
 
 }  // namespace
-
-double face_area(const DeltaFaces& faces, size_t f) {
-  uint32_t b = faces.offsets[f], e = faces.offsets[f + 1];
-  if (e - b < 3) return 0;
-  const auto& p0 = faces.corners[b];
-  double sum = 0;
-  for (uint32_t c = b + 1; c + 1 < e; ++c) {
-    const auto& p1 = faces.corners[c];
-    const auto& p2 = faces.corners[c + 1];
-    double ux = p1[0] - p0[0], uy = p1[1] - p0[1], uz = p1[2] - p0[2];
-    double vx = p2[0] - p0[0], vy = p2[1] - p0[1], vz = p2[2] - p0[2];
-    double cx = uy * vz - uz * vy, cy = uz * vx - ux * vz, cz = ux * vy - uy * vx;
-    sum += 0.5 * std::sqrt(cx * cx + cy * cy + cz * cz);
-  }
-  return sum;
-}
 
 FaceInstances resolve_faces(const std::vector<Delta>& deltas) {
   FaceInstances fi;
@@ -46,7 +31,7 @@ FaceInstances resolve_faces(const std::vector<Delta>& deltas) {
     uint32_t id = uint32_t(fi.creator.size());
     fi.creator.push_back(creator);
     fi.deleter.push_back(deleter);
-    fi.area.push_back(face_area(faces, f));
+    fi.area.push_back(geometry::area(faces.face(f)));
     fi.source.push_back({d, added, f});
     return id;
   };

@@ -9,6 +9,7 @@
 
 #include <cstddef>
 #include <cstdint>
+#include <span>
 #include <vector>
 
 #include "core/depgraph/Delta.h"
@@ -21,7 +22,7 @@ struct FaceInstances {
   // Per instance.
   std::vector<uint32_t> creator;  // delta index that added it, or kNoDelta
   std::vector<uint32_t> deleter;  // delta index that deleted it, or kNoDelta
-  std::vector<double> area;       // input units squared (fan triangulation)
+  std::vector<double> area;       // input units squared (geometry::area)
   // Where its geometry is: delta index, whether in `added` (else `deleted`), face index.
   struct Source {
     uint32_t delta;
@@ -29,14 +30,16 @@ struct FaceInstances {
     uint32_t face;
   };
   std::vector<Source> source;
+  // The corners of an instance, from the deltas it was resolved from.
+  std::span<const geometry::Vec3> corners(const std::vector<Delta>& deltas, uint32_t instance) const {
+    const Source& s = source[instance];
+    return (s.added ? deltas[s.delta].added : deltas[s.delta].deleted).face(s.face);
+  }
   // Per delta: the instances it added and deleted.
   std::vector<std::vector<uint32_t>> added, deleted;
   size_t size() const { return creator.size(); }
 };
 
 FaceInstances resolve_faces(const std::vector<Delta>& deltas);
-
-// Area of face f of a face list (sum of its fan triangles), input units squared.
-double face_area(const DeltaFaces& faces, size_t f);
 
 }  // namespace mvcs::core::depgraph

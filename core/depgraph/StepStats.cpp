@@ -1,6 +1,5 @@
 #include "core/depgraph/StepStats.h"
 
-#include <algorithm>
 #include <unordered_set>
 
 namespace mvcs::core::depgraph {
@@ -9,16 +8,7 @@ StepStats step_stats(const std::vector<Delta>& deltas, const FaceInstances& fi, 
   StepStats s;
   std::unordered_set<uint32_t> in(step.begin(), step.end());
   auto grow = [&](uint32_t inst) {
-    const auto& src = fi.source[inst];
-    const DeltaFaces& fs = src.added ? deltas[src.delta].added : deltas[src.delta].deleted;
-    for (uint32_t c = fs.offsets[src.face]; c < fs.offsets[src.face + 1]; ++c) {
-      const auto& p = fs.corners[c];
-      if (s.empty) {
-        s.lo = s.hi = p;
-        s.empty = false;
-      }
-      for (int k = 0; k < 3; ++k) s.lo[k] = std::min(s.lo[k], p[k]), s.hi[k] = std::max(s.hi[k], p[k]);
-    }
+    for (const geometry::Vec3& p : fi.corners(deltas, inst)) s.box.add(p);
   };
   for (uint32_t d : step) {
     for (uint32_t f : fi.added[d])

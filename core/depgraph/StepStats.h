@@ -2,10 +2,10 @@
 // delta of the step adds and another deletes cancel.
 #pragma once
 
-#include <array>
 #include <cstdint>
 #include <vector>
 
+#include "core/geometry/Box.h"
 #include "core/depgraph/Delta.h"
 #include "core/depgraph/FaceInstances.h"
 
@@ -14,10 +14,9 @@ namespace mvcs::core::depgraph {
 struct StepStats {
   size_t faces_added = 0, faces_deleted = 0;
   double area_added = 0, area_deleted = 0;  // input units squared
-  // Bounding box of the faces the step adds or deletes, input units; empty (lo > hi)
-  // when it changes none.
-  std::array<double, 3> lo{0, 0, 0}, hi{0, 0, 0};
-  bool empty = true;
+  // Box of the corners of the faces the step adds or deletes, input units; empty when it
+  // changes none.
+  geometry::Box box;
   std::vector<uint32_t> added, deleted;  // the net instances (see FaceInstances)
 };
 

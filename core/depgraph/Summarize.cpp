@@ -12,6 +12,8 @@
 
 #include "core/depgraph/FaceInstances.h"
 #include "core/depgraph/TriangleDistance.h"
+#include "core/geometry/Box.h"
+#include "core/geometry/Polygon.h"
 
 namespace mvcs::core::depgraph {
 
@@ -20,32 +22,14 @@ namespace {
 constexpr double kInf = std::numeric_limits<double>::infinity();
 constexpr uint32_t kNone = 0xFFFFFFFFu;
 
-struct Box {
-  double lo[3] = {kInf, kInf, kInf}, hi[3] = {-kInf, -kInf, -kInf};
-  void add(const double* p) {
-    for (int k = 0; k < 3; ++k) lo[k] = std::min(lo[k], p[k]), hi[k] = std::max(hi[k], p[k]);
-  }
-  void add(const Box& b) {
-    for (int k = 0; k < 3; ++k) lo[k] = std::min(lo[k], b.lo[k]), hi[k] = std::max(hi[k], b.hi[k]);
-  }
-  bool empty() const { return lo[0] > hi[0]; }
-};
-
-double box_distance(const Box& a, const Box& b) {
-  if (a.empty() || b.empty()) return kInf;
-  double s = 0;
-  for (int k = 0; k < 3; ++k) {
-    double d = std::max({0.0, a.lo[k] - b.hi[k], b.lo[k] - a.hi[k]});
-    s += d * d;
-  }
-  return std::sqrt(s);
-}
+using geometry::Box;
+using geometry::Vec3;
 
 // Face geometry in normalized coordinates: fan triangles, centroid, bounding radius.
 struct Geometry {
   std::vector<uint32_t> tri_begin;  // per instance, into tris; size instances+1
   std::vector<Triangle> tris;
-  std::vector<std::array<double, 3>> centroid;
+  std::vector<Vec3> centroid;
   std::vector<double> radius;
   std::vector<Box> box;
 };
@@ -159,17 +143,13 @@ class Contractor {
   // so a path search from A to B looks only between them.
   std::vector<uint32_t> seq_, pos_;
 
-  const DeltaFaces& faces_of(const FaceInstances::Source& s) const {
-    return s.added ? deltas_[s.delta].added : deltas_[s.delta].deleted;
-  }
-
   void build_geometry() {
     Box all;
     for (const auto& d : deltas_)
       for (const DeltaFaces* fs : {&d.added, &d.deleted}) {
         if (fs->offsets.size() != fs->keys.size() + 1 || fs->offsets.back() != fs->corners.size())
           throw std::invalid_argument("depgraph: face offsets do not match the corners");
-        for (const auto& c : fs->corners) all.add(c.data());
+        for (const auto& c : fs->corners) all.add(c);
       }
     double ext = 0;
     if (!all.empty())
@@ -182,32 +162,21 @@ class Contractor {
     geo_.box.resize(ni);
     geo_.tris.reserve(ni);
     for (size_t i = 0; i < ni; ++i) {
-      const auto& src = fi_.source[i];
-      const DeltaFaces& fs = faces_of(src);
-      uint32_t b = fs.offsets[src.face], e = fs.offsets[src.face + 1];
-      std::vector<Point> pts;
-      pts.reserve(e - b);
-      for (uint32_t c = b; c < e; ++c) {
-        Point p;
-        for (int k = 0; k < 3; ++k) p[k] = (fs.corners[c][k] - all.lo[k]) * scale;
-        pts.push_back(p);
-      }
+      auto corners = fi_.corners(deltas_, uint32_t(i));
+      std::vector<Vec3> pts;
+      pts.reserve(corners.size());
+      for (const Vec3& c : corners) pts.push_back(geometry::scaled(geometry::sub(c, all.lo), scale));
       geo_.tri_begin[i] = uint32_t(geo_.tris.size());
       if (pts.empty()) pts.push_back({0, 0, 0});
-      if (pts.size() < 3) {
-        geo_.tris.push_back({pts[0], pts.back(), pts.back()});
-      } else {
-        for (size_t c = 1; c + 1 < pts.size(); ++c) geo_.tris.push_back({pts[0], pts[c], pts[c + 1]});
-      }
-      Point cen{0, 0, 0};
-      for (const auto& p : pts)
-        for (int k = 0; k < 3; ++k) cen[k] += p[k] / double(pts.size());
+      geometry::for_each_fan_triangle(uint32_t(pts.size()), [&](uint32_t a, uint32_t b, uint32_t c) {
+        geo_.tris.push_back({pts[a], pts[b], pts[c]});
+      });
+      const Vec3 cen = geometry::centroid(pts);
       double r = 0;
       Box bx;
       for (const auto& p : pts) {
-        double dx = p[0] - cen[0], dy = p[1] - cen[1], dz = p[2] - cen[2];
-        r = std::max(r, std::sqrt(dx * dx + dy * dy + dz * dz));
-        bx.add(p.data());
+        r = std::max(r, geometry::distance(p, cen));
+        bx.add(p);
       }
       geo_.centroid[i] = cen;
       geo_.radius[i] = r;
@@ -304,7 +273,7 @@ class Contractor {
       q.exact = true;
       return;
     }
-    q.lb = box_distance(nodes_[q.a].box, nodes_[q.b].box);
+    q.lb = geometry::distance(nodes_[q.a].box, nodes_[q.b].box);
     if (!std::isfinite(q.lb)) q.lb = 0;
   }
 
@@ -417,7 +386,7 @@ class Contractor {
       if (self->dead_[g]) return true;
       // Centroids this far apart bound the faces' distance from below.
       if (std::sqrt(d2) - self->geo_.radius[f] - self->geo_.radius[g] >= best->d) return true;
-      if (box_distance(self->geo_.box[f], self->geo_.box[g]) >= best->d) return true;
+      if (geometry::distance(self->geo_.box[f], self->geo_.box[g]) >= best->d) return true;
       if (g == f) {
         best->d = 0;
         best->wa = best->wb = f;
@@ -445,7 +414,7 @@ class Contractor {
     const KdTree& t = tree(qt);
     for (uint32_t f : small.faces) {
       if (dead_[f]) continue;
-      if (box_distance(geo_.box[f], large.box) >= best.d) continue;
+      if (geometry::distance(geo_.box[f], large.box) >= best.d) continue;
       Search s{this, &large, f, !swap, &best, geo_.radius[f] + large.max_radius};
       s.update();
       t.findNeighbors(s, geo_.centroid[f].data(), nanoflann::SearchParams(32, 0, false));
@@ -461,10 +430,10 @@ class Contractor {
     if (best.d > 0) {
       std::vector<std::tuple<double, uint32_t, uint32_t>> cand;
       for (uint32_t la : A.leaves) {
-        double da = box_distance(leaves_[la].box, B.box);
+        double da = geometry::distance(leaves_[la].box, B.box);
         if (!(da < best.d)) continue;
         for (uint32_t lb : B.leaves) {
-          double d = box_distance(leaves_[la].box, leaves_[lb].box);
+          double d = geometry::distance(leaves_[la].box, leaves_[lb].box);
           if (d < best.d) cand.emplace_back(d, la, lb);
         }
       }
@@ -613,7 +582,7 @@ class Contractor {
       bool in_u = A.adj.count(c), in_v = B.adj.count(c);
       if (!(in_u && in_v)) {
         const Node& other = in_u ? B : A;
-        double lb = box_distance(other.box, nodes_[c].box);
+        double lb = geometry::distance(other.box, nodes_[c].box);
         if (!std::isfinite(lb)) lb = 0;
         np.lb = std::min(np.lb, lb);
         np.exact = false;

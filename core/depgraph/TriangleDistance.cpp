@@ -7,16 +7,12 @@ namespace mvcs::core::depgraph {
 
 namespace {
 
-inline Point sub(const Point& a, const Point& b) { return {a[0] - b[0], a[1] - b[1], a[2] - b[2]}; }
-inline double dot(const Point& a, const Point& b) { return a[0] * b[0] + a[1] * b[1] + a[2] * b[2]; }
-inline Point cross(const Point& a, const Point& b) {
-  return {a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0]};
-}
+using geometry::cross;
+using geometry::dot;
+using geometry::sub;
+inline double dist2(const Point& a, const Point& b) { return geometry::distance2(a, b); }
+// a + t d
 inline Point lerp(const Point& a, const Point& d, double t) { return {a[0] + t * d[0], a[1] + t * d[1], a[2] + t * d[2]}; }
-inline double dist2(const Point& a, const Point& b) {
-  Point d = sub(a, b);
-  return dot(d, d);
-}
 
 // Closest points of segments p1q1 and p2q2 (Ericson, Real-Time Collision Detection 5.1.9).
 double segment_distance2(const Point& p1, const Point& q1, const Point& p2, const Point& q2) {
@@ -108,12 +104,11 @@ double point_triangle_distance2(const Point& p, const Triangle& t) {
 }
 
 double face_point_distance(const DeltaFaces& faces, size_t f, const Point& p) {
-  uint32_t b = faces.offsets[f], e = faces.offsets[f + 1];
-  if (b == e) return INFINITY;
-  if (e - b < 3) return std::sqrt(point_triangle_distance2(p, {faces.corners[b], faces.corners[e - 1], faces.corners[e - 1]}));
+  auto c = faces.face(f);
   double best = INFINITY;
-  for (uint32_t c = b + 1; c + 1 < e; ++c)
-    best = std::min(best, point_triangle_distance2(p, {faces.corners[b], faces.corners[c], faces.corners[c + 1]}));
+  geometry::for_each_fan_triangle(uint32_t(c.size()), [&](uint32_t i, uint32_t j, uint32_t k) {
+    best = std::min(best, point_triangle_distance2(p, {c[i], c[j], c[k]}));
+  });
   return std::sqrt(best);
 }
 

@@ -3,15 +3,15 @@
 // corner-to-triangle and edge-to-edge distances.
 #pragma once
 
-#include <array>
 #include <cstddef>
 
 #include "core/depgraph/Delta.h"
+#include "core/geometry/Polygon.h"
 
 namespace mvcs::core::depgraph {
 
-using Point = std::array<double, 3>;
-using Triangle = std::array<Point, 3>;
+using Point = geometry::Vec3;
+using geometry::Triangle;
 
 double triangle_distance(const Triangle& a, const Triangle& b);
 

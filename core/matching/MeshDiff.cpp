@@ -85,8 +85,7 @@ MeshDiff describe_matching(const MeshGraph& a, const MeshGraph& b, const Matchin
     }
     d.vertex_matches.emplace_back(u, static_cast<uint32_t>(w));
     if (!same_position(a, u, b, static_cast<uint32_t>(w))) {
-      Vec3 p = a.position(u), q = b.position(static_cast<uint32_t>(w));
-      double dist = std::sqrt((p[0] - q[0]) * (p[0] - q[0]) + (p[1] - q[1]) * (p[1] - q[1]) + (p[2] - q[2]) * (p[2] - q[2]));
+      double dist = geometry::distance(a.position(u), b.position(static_cast<uint32_t>(w)));
       d.vertices_moved.push_back({u, static_cast<uint32_t>(w), dist});
       if (std::isfinite(dist)) d.max_move = std::max(d.max_move, dist);
       moved_a[u] = 1;

@@ -4,6 +4,8 @@
 #include <cmath>
 #include <thread>
 
+#include "core/geometry/Polygon.h"
+
 namespace mvcs::core::matching {
 namespace {
 
@@ -29,12 +31,6 @@ void build_csr(const std::vector<std::pair<uint32_t, uint32_t>>& pairs, uint32_t
     offsets[k + 1] = out;
   }
   values.resize(out);
-}
-
-Vec3 normalized(Vec3 v) {
-  double n = std::sqrt(v[0] * v[0] + v[1] * v[1] + v[2] * v[2]);
-  if (!(n > 0) || !std::isfinite(n)) return {0, 0, 0};
-  return {v[0] / n, v[1] / n, v[2] / n};
 }
 
 }  // namespace
@@ -67,29 +63,20 @@ MeshGraph build_mesh_graph(const Mesh& mesh) {
   g.face_normals.resize(nf);
   for (uint32_t f = 0; f < nf; ++f) {
     auto c = g.corners(f);
-    Vec3 centroid{0, 0, 0}, newell{0, 0, 0};
     for (size_t k = 0; k < c.size(); ++k) {
       uint32_t a = c[k], b = c[(k + 1) % c.size()];
-      Vec3 p = g.position(a), q = g.position(b);
-      for (int i = 0; i < 3; ++i) centroid[i] += p[i];
-      newell[0] += (p[1] - q[1]) * (p[2] + q[2]);
-      newell[1] += (p[2] - q[2]) * (p[0] + q[0]);
-      newell[2] += (p[0] - q[0]) * (p[1] + q[1]);
       if (a == b) continue;
       edges.push_back({std::min(a, b), std::max(a, b), f});
       vv.emplace_back(a, b);
       vv.emplace_back(b, a);
-      double len = std::sqrt((p[0] - q[0]) * (p[0] - q[0]) + (p[1] - q[1]) * (p[1] - q[1]) +
-                             (p[2] - q[2]) * (p[2] - q[2]));
+      double len = geometry::distance(g.position(a), g.position(b));
       if (std::isfinite(len)) {
         g.edge_length_sum += len;
         ++g.edge_count;
       }
     }
-    if (!c.empty())
-      for (int i = 0; i < 3; ++i) centroid[i] /= static_cast<double>(c.size());
-    g.face_centroids[f] = centroid;
-    g.face_normals[f] = normalized(newell);
+    g.face_centroids[f] = geometry::centroid(mesh, f);
+    g.face_normals[f] = geometry::normalized(geometry::newell_normal(mesh, f));
   }
   build_csr(vv, nv, g.vertex_neighbor_offsets, g.vertex_neighbors);
 
@@ -125,7 +112,7 @@ MeshGraph build_mesh_graph(const Mesh& mesh) {
     Vec3 n{0, 0, 0};
     for (uint32_t f : g.faces_of(v))
       for (int i = 0; i < 3; ++i) n[i] += g.face_normals[f][i];
-    g.vertex_normals[v] = normalized(n);
+    g.vertex_normals[v] = geometry::normalized(n);
   }
   return g;
 }

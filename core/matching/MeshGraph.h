@@ -7,17 +7,17 @@
 // are. Positions are in the mesh's own units; the matcher rescales distances itself.
 #pragma once
 
-#include <array>
 #include <cstdint>
 #include <span>
 #include <utility>
 #include <vector>
 
 #include "core/Mesh.h"
+#include "core/geometry/Vec3.h"
 
 namespace mvcs::core::matching {
 
-using Vec3 = std::array<double, 3>;
+using geometry::Vec3;
 
 struct MeshGraph {
   const Mesh* mesh = nullptr;  // not owned; must outlive the graph
@@ -29,8 +29,8 @@ struct MeshGraph {
   // Faces that share an edge with each face (any orientation), sorted, unique (CSR).
   std::vector<uint32_t> face_neighbor_offsets, face_neighbors;
 
-  std::vector<Vec3> face_centroids;  // mean of the corner positions
-  std::vector<Vec3> face_normals;    // unit Newell normal; zero for degenerate faces
+  std::vector<Vec3> face_centroids;  // mean of the corner positions (geometry::centroid)
+  std::vector<Vec3> face_normals;    // unit Newell normal (geometry::normalized); zero for degenerate faces
   std::vector<Vec3> vertex_normals;  // unit mean of adjacent face normals; may be zero
 
   // Valence: the number of graph edges at a node.
@@ -55,9 +55,7 @@ struct MeshGraph {
     return {mesh->corner_vertices.data() + mesh->face_offsets[f],
             mesh->corner_vertices.data() + mesh->face_offsets[f + 1]};
   }
-  Vec3 position(uint32_t v) const {
-    return {mesh->positions[3 * v], mesh->positions[3 * v + 1], mesh->positions[3 * v + 2]};
-  }
+  Vec3 position(uint32_t v) const { return geometry::position(*mesh, v); }
   uint32_t vertex_count() const { return static_cast<uint32_t>(mesh->vertex_count()); }
   uint32_t face_count() const { return static_cast<uint32_t>(mesh->face_count()); }
 

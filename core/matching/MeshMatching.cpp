@@ -14,15 +14,11 @@
 namespace mvcs::core::matching {
 namespace {
 
-double distance(const Vec3& p, const Vec3& q) {
-  double dx = p[0] - q[0], dy = p[1] - q[1], dz = p[2] - q[2];
-  return std::sqrt(dx * dx + dy * dy + dz * dz);
-}
+using geometry::distance;
+using geometry::is_zero;
 
 // d/(d+1): bounded, so distant elements can still match at a price. NaN saturates.
 double position_term(double d) { return std::isfinite(d) ? d / (d + 1) : 1.0; }
-
-bool is_zero(const Vec3& n) { return n[0] == 0 && n[1] == 0 && n[2] == 0; }
 
 double normal_term(const Vec3& n, const Vec3& m) {
   bool zn = is_zero(n), zm = is_zero(m);

@@ -9,6 +9,7 @@
 #include <unordered_map>
 
 #include "core/UnionFind.h"
+#include "core/geometry/Vec3.h"
 #include "core/matching/MeshGraph.h"
 
 namespace mvcs::core::merge {
@@ -17,9 +18,8 @@ namespace {
 using matching::kUnmatched;
 using matching::Matching;
 
-using Point = std::array<double, 3>;
-
-Point point(const Mesh& m, uint32_t v) { return {m.positions[3 * v], m.positions[3 * v + 1], m.positions[3 * v + 2]}; }
+using geometry::Vec3;
+using geometry::position;
 
 bool same_bits(double a, double b) { return std::bit_cast<uint64_t>(a) == std::bit_cast<uint64_t>(b); }
 // Equal values (0 and -0 alike: files write either for a vertex on a plane), or the same
@@ -217,11 +217,11 @@ SideEdits find_edits(const Mesh& base, const Mesh& side, Matching matching) {
 }
 
 // A face as the cycle of its corner positions, rotated to start at the smallest.
-using Cycle = std::vector<Point>;
+using Cycle = std::vector<Vec3>;
 Cycle cycle_of(const Mesh& m, uint32_t f) {
   Cycle c;
   for (uint32_t k = m.face_offsets[f]; k < m.face_offsets[f + 1]; ++k) {
-    Point p = point(m, m.corner_vertices[k]);
+    Vec3 p = position(m, m.corner_vertices[k]);
     for (double& x : p) x += 0.0;  // -0 becomes 0, so ties rotate alike
     c.push_back(p);
   }
@@ -386,28 +386,19 @@ MergeResult merge_meshes(const Mesh& base, const Mesh& ours, const Mesh& theirs,
                                                               : options.conflict_default;
     c.taken = choice;
     region_side[r] = choice == Side::Ours ? 0 : 1;
-    c.box_min = {std::numeric_limits<double>::infinity(), std::numeric_limits<double>::infinity(),
-                 std::numeric_limits<double>::infinity()};
-    c.box_max = {-c.box_min[0], -c.box_min[1], -c.box_min[2]};
     conflict_of[r] = int32_t(result.conflicts.size());
     result.conflicts.push_back(c);
   }
   auto applied = [&](int s, int32_t group) { return group >= 0 && region_side[region_of(s, group)] == s; };
 
   // Conflict figures.
-  auto grow = [](MergeConflict& c, const Point& p) {
-    for (int k = 0; k < 3; ++k) {
-      if (p[k] < c.box_min[k]) c.box_min[k] = p[k];  // NaN compares false: skipped
-      if (p[k] > c.box_max[k]) c.box_max[k] = p[k];
-    }
-  };
   if (!result.conflicts.empty()) {
     for (uint32_t f = 0; f < nbf; ++f) {
       int64_t r = base_face_region(f);
       if (r < 0 || conflict_of[r] < 0) continue;
       MergeConflict& c = result.conflicts[conflict_of[r]];
       ++c.base_faces;
-      for (uint32_t k = base.face_offsets[f]; k < base.face_offsets[f + 1]; ++k) grow(c, point(base, base.corner_vertices[k]));
+      for (uint32_t k = base.face_offsets[f]; k < base.face_offsets[f + 1]; ++k) c.box.add(position(base, base.corner_vertices[k]));
       if (!edits[0].face_deleted[f]) ++c.ours_faces;
       if (!edits[1].face_deleted[f]) ++c.theirs_faces;
     }
@@ -420,7 +411,7 @@ MergeResult merge_meshes(const Mesh& base, const Mesh& ours, const Mesh& theirs,
         MergeConflict& c = result.conflicts[conflict_of[r]];
         ++(s == 0 ? c.ours_faces : c.theirs_faces);
         for (uint32_t k = side.face_offsets[g]; k < side.face_offsets[g + 1]; ++k)
-          grow(c, point(side, side.corner_vertices[k]));
+          c.box.add(position(side, side.corner_vertices[k]));
       }
     }
   }
@@ -460,7 +451,7 @@ MergeResult merge_meshes(const Mesh& base, const Mesh& ours, const Mesh& theirs,
   std::vector<Source> faces;
   std::vector<uint32_t> corner_vertices;  // tentative ids
   std::vector<uint32_t> face_offsets{0};
-  std::vector<Point> new_positions;
+  std::vector<Vec3> new_positions;
   std::vector<std::pair<int, uint32_t>> new_sources;  // (side, side vertex)
   for (uint32_t f = 0; f < nbf; ++f) {
     bool gone = false;
@@ -486,7 +477,7 @@ MergeResult merge_meshes(const Mesh& base, const Mesh& ours, const Mesh& theirs,
         }
         if (new_id[w] == kNone) {
           new_id[w] = nbv + uint32_t(new_positions.size());
-          new_positions.push_back(point(side, w));
+          new_positions.push_back(position(side, w));
           new_sources.push_back({s, w});
         }
         corner_vertices.push_back(new_id[w]);
@@ -686,9 +677,7 @@ MergeResult merge_meshes(const Mesh& base, const Mesh& ours, const Mesh& theirs,
     }
   }
   auto distance = [](const Mesh& a, uint32_t va, const Mesh& b, uint32_t vb) {
-    const double* p = &a.positions[3 * size_t(va)];
-    const double* q = &b.positions[3 * size_t(vb)];
-    return std::hypot(p[0] - q[0], p[1] - q[1], p[2] - q[2]);
+    return geometry::distance(position(a, va), position(b, vb));
   };
   labels.base_vertices.assign(nbv, {});
   labels.ours_vertices.assign(ours.vertex_count(), {});

@@ -37,11 +37,11 @@
 // no face is added twice (identical regions are applied once).
 #pragma once
 
-#include <array>
 #include <cstdint>
 #include <vector>
 
 #include "core/Mesh.h"
+#include "core/geometry/Box.h"
 #include "core/matching/MeshMatching.h"
 
 namespace mvcs::core::merge {
@@ -60,8 +60,8 @@ struct MergeConflict {
   size_t base_faces = 0;    // base faces either side edited in the region
   size_t ours_faces = 0;    // faces of ours in the region (added or kept edited)
   size_t theirs_faces = 0;  // the same for theirs
-  // Axis-aligned box over the region's vertices on all three meshes, input units.
-  std::array<double, 3> box_min{}, box_max{};
+  // Box over the corners of the region's faces on all three meshes, input units.
+  geometry::Box box;
   Side taken = Side::Ours;  // which side the merged mesh has here
 };
 

@@ -3,25 +3,26 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
-#include <numeric>
 #include <optional>
 #include <string>
 #include <unordered_map>
 
+#include "core/UnionFind.h"
+#include "core/geometry/Box.h"
+#include "core/geometry/Polygon.h"
 #include "core/render/BitmapFont.h"
 #include "core/render/ViewBasis.h"
 
 namespace mvcs::core::render {
 namespace {
 
-using Vec = std::array<double, 3>;
-
-Vec sub(const Vec& a, const Vec& b) { return {a[0] - b[0], a[1] - b[1], a[2] - b[2]}; }
-double dot3(const Vec& a, const Vec& b) { return a[0] * b[0] + a[1] * b[1] + a[2] * b[2]; }
-Vec cross(const Vec& a, const Vec& b) {
-  return {a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0]};
-}
-double norm(const Vec& a) { return std::sqrt(dot3(a, a)); }
+using geometry::Box;
+using geometry::cross;
+using geometry::dot;
+using geometry::norm;
+using geometry::position;
+using geometry::sub;
+using geometry::Vec3;
 
 // Coordinates the renderer draws (it skips the rest).
 bool drawable(const Mesh& m, uint32_t v) {
@@ -30,25 +31,11 @@ bool drawable(const Mesh& m, uint32_t v) {
   return true;
 }
 
-struct Box {
-  Vec lo{HUGE_VAL, HUGE_VAL, HUGE_VAL}, hi{-HUGE_VAL, -HUGE_VAL, -HUGE_VAL};
-  void grow(const double* p) {
-    for (int k = 0; k < 3; ++k) lo[k] = std::min(lo[k], p[k]), hi[k] = std::max(hi[k], p[k]);
-  }
-  void grow(const Box& b) {
-    grow(b.lo.data());
-    grow(b.hi.data());
-  }
-  bool empty() const { return lo[0] > hi[0]; }
-  double diagonal() const { return empty() ? 0 : norm(sub(hi, lo)); }
-  Vec centre() const { return {(lo[0] + hi[0]) / 2, (lo[1] + hi[1]) / 2, (lo[2] + hi[2]) / 2}; }
-};
-
 struct ChangedFace {
   size_t panel;
   uint32_t face;
-  Vec centroid;
-  Vec normal;  // Newell normal, length twice the area
+  Vec3 centroid;
+  Vec3 normal;  // Newell normal, length twice the area
 };
 
 bool changed(const Panel& p, uint32_t f) {
@@ -60,31 +47,25 @@ bool changed(const Panel& p, uint32_t f) {
   return false;
 }
 
-bool face_geometry(const Mesh& m, uint32_t f, Vec& centroid, Vec& normal) {
+// A drawn face's centroid and Newell normal; false for faces the renderer skips.
+bool face_geometry(const Mesh& m, uint32_t f, Vec3& centroid, Vec3& normal) {
   const uint32_t b = m.face_offsets[f], n = m.face_size(f);
   if (n < 3) return false;
-  centroid = {0, 0, 0};
-  normal = {0, 0, 0};
-  for (uint32_t k = 0; k < n; ++k) {
-    uint32_t v = m.corner_vertices[b + k], w = m.corner_vertices[b + (k + 1) % n];
-    if (!drawable(m, v)) return false;
-    const double *p = &m.positions[3 * size_t(v)], *q = &m.positions[3 * size_t(w)];
-    for (int i = 0; i < 3; ++i) centroid[i] += p[i] / n;
-    normal[0] += (p[1] - q[1]) * (p[2] + q[2]);
-    normal[1] += (p[2] - q[2]) * (p[0] + q[0]);
-    normal[2] += (p[0] - q[0]) * (p[1] + q[1]);
-  }
+  for (uint32_t k = 0; k < n; ++k)
+    if (!drawable(m, m.corner_vertices[b + k])) return false;
+  centroid = geometry::centroid(m, f);
+  normal = geometry::newell_normal(m, f);
   return true;
 }
 
 struct Spot {
   Box box;
   size_t faces = 0;
-  Vec outward{0, 0, 0};     // sum of the faces' normals (orientation still unknown)
+  Vec3 outward{0, 0, 0};     // sum of the faces' normals (orientation still unknown)
   double normal_length = 0;  // sum of their lengths
   double radius = 0;         // of the ball a close-up shows
   bool hidden = false;       // most of it is behind other faces from the camera
-  std::optional<Vec> facing;  // the way the spot faces, when it is one patch
+  std::optional<Vec3> facing;  // the way the spot faces, when it is one patch
   std::vector<uint32_t> members;  // its changed faces (indices into the list of them)
 };
 
@@ -98,7 +79,7 @@ class Visibility {
     std::vector<double> sizes;
     for (const Panel& p : panels)
       for (uint32_t f = 0; f < p.mesh->face_count(); f += 1 + uint32_t(p.mesh->face_count() / 2000)) {
-        Vec c, n;
+        Vec3 c, n;
         if (face_geometry(*p.mesh, f, c, n)) sizes.push_back(std::sqrt(norm(n) / 2));
       }
     double typical = 0;
@@ -111,29 +92,29 @@ class Visibility {
     for (const Panel& p : panels) {
       std::unordered_map<uint64_t, double> nearest;
       const Mesh& m = *p.mesh;
-      auto splat = [&](const Vec& q) {
+      auto splat = [&](const Vec3& q) {
         auto [it, fresh] = nearest.try_emplace(key(q), depth(q));
         if (!fresh) it->second = std::max(it->second, depth(q));
       };
       for (uint32_t f = 0; f < m.face_count(); ++f) {
-        Vec c, n;
+        Vec3 c, n;
         if (face_geometry(m, f, c, n)) splat(c);
       }
       for (uint32_t v = 0; v < m.vertex_count(); ++v)
-        if (drawable(m, v)) splat({m.positions[3 * size_t(v)], m.positions[3 * size_t(v) + 1], m.positions[3 * size_t(v) + 2]});
+        if (drawable(m, v)) splat(position(m, v));
       maps_.push_back(std::move(nearest));
     }
   }
-  bool seen(size_t panel, const Vec& centroid) const {
+  bool seen(size_t panel, const Vec3& centroid) const {
     auto it = maps_[panel].find(key(centroid));
     return it == maps_[panel].end() || depth(centroid) >= it->second - 2 * cell_;
   }
 
  private:
   static constexpr double kCells = 160;
-  double depth(const Vec& p) const { return dot(basis_.back, p.data()); }
-  uint64_t key(const Vec& p) const {
-    int64_t x = int64_t(std::floor(dot(basis_.right, p.data()) / cell_)), y = int64_t(std::floor(dot(basis_.up, p.data()) / cell_));
+  double depth(const Vec3& p) const { return dot(basis_.back, p); }
+  uint64_t key(const Vec3& p) const {
+    int64_t x = int64_t(std::floor(dot(basis_.right, p) / cell_)), y = int64_t(std::floor(dot(basis_.up, p) / cell_));
     return (uint64_t(x & 0xFFFFFFFF) << 32) | uint64_t(y & 0xFFFFFFFF);
   }
   ViewBasis basis_;
@@ -147,18 +128,17 @@ constexpr size_t kSpotsLooked = 16;  // the largest spots, the ones worth a clos
 // with less of the surrounding surface (a patch has the body behind it), whatever the
 // faces' orientation. None for a spot that is not roughly one patch facing one way (a
 // ring around a limb).
-std::optional<Vec> facing(const Spot& spot, const std::vector<Panel>& panels) {
+std::optional<Vec3> facing(const Spot& spot, const std::vector<Panel>& panels) {
   double n = norm(spot.outward);
   if (!(n > 0.3 * spot.normal_length)) return std::nullopt;
-  Vec dir{spot.outward[0] / n, spot.outward[1] / n, spot.outward[2] / n};
-  Vec centre = spot.box.centre();
+  Vec3 dir{spot.outward[0] / n, spot.outward[1] / n, spot.outward[2] / n};
+  Vec3 centre = spot.box.centre();
   long balance = 0;
   for (const Panel& p : panels)
     for (uint32_t v = 0; v < p.mesh->vertex_count(); ++v) {
       if (!drawable(*p.mesh, v)) continue;
-      const double* q = &p.mesh->positions[3 * size_t(v)];
-      Vec d = sub({q[0], q[1], q[2]}, centre);
-      if (norm(d) <= spot.radius) balance += dot3(d, dir) > 0 ? 1 : -1;
+      Vec3 d = sub(position(*p.mesh, v), centre);
+      if (norm(d) <= spot.radius) balance += dot(d, dir) > 0 ? 1 : -1;
     }
   if (balance > 0)
     for (double& x : dir) x = -x;
@@ -166,7 +146,7 @@ std::optional<Vec> facing(const Spot& spot, const std::vector<Panel>& panels) {
 }
 
 // Changed faces clustered on a grid of `cell`-sized cells, neighbouring cells joined.
-std::vector<Spot> find_spots(const std::vector<ChangedFace>& faces, double cell, const Vec& centre) {
+std::vector<Spot> find_spots(const std::vector<ChangedFace>& faces, double cell, const Vec3& centre) {
   // Cells are counted from the centre so that keys stay small.
   auto key_of = [](int64_t x, int64_t y, int64_t z) {
     return (uint64_t(x & 0x1FFFFF) << 42) | (uint64_t(y & 0x1FFFFF) << 21) | uint64_t(z & 0x1FFFFF);
@@ -181,31 +161,25 @@ std::vector<Spot> find_spots(const std::vector<ChangedFace>& faces, double cell,
     if (fresh) cells.push_back(c);
     face_cell[i] = it->second;
   }
-  std::vector<uint32_t> parent(cells.size());
-  std::iota(parent.begin(), parent.end(), 0u);
-  auto find = [&](uint32_t x) {
-    while (parent[x] != x) x = parent[x] = parent[parent[x]];
-    return x;
-  };
+  UnionFind joined(cells.size());
   for (uint32_t i = 0; i < cells.size(); ++i)
     for (int dx = -1; dx <= 1; ++dx)
       for (int dy = -1; dy <= 1; ++dy)
         for (int dz = -1; dz <= 1; ++dz) {
           auto it = cell_id.find(key_of(cells[i][0] + dx, cells[i][1] + dy, cells[i][2] + dz));
           if (it == cell_id.end()) continue;
-          uint32_t a = find(i), b = find(it->second);
-          if (a != b) parent[std::max(a, b)] = std::min(a, b);
+          joined.unite(i, it->second);
         }
   std::vector<int32_t> spot_of(cells.size(), -1);
   std::vector<Spot> spots;
   for (size_t i = 0; i < faces.size(); ++i) {
-    uint32_t r = find(face_cell[i]);
+    uint32_t r = joined.find(face_cell[i]);
     if (spot_of[r] < 0) {
       spot_of[r] = int32_t(spots.size());
       spots.emplace_back();
     }
     Spot& s = spots[spot_of[r]];
-    s.box.grow(faces[i].centroid.data());
+    s.box.add(faces[i].centroid);
     ++s.faces;
     s.members.push_back(uint32_t(i));
     for (int k = 0; k < 3; ++k) s.outward[k] += faces[i].normal[k];
@@ -215,9 +189,9 @@ std::vector<Spot> find_spots(const std::vector<ChangedFace>& faces, double cell,
 }
 
 // Rodrigues: the rotation taking unit `from` onto unit `to`, as a 3x3 row-major matrix.
-std::array<double, 9> rotation(const Vec& from, const Vec& to, const Vec& fallback_axis) {
-  Vec axis = cross(from, to);
-  double s = norm(axis), c = dot3(from, to);
+std::array<double, 9> rotation(const Vec3& from, const Vec3& to, const Vec3& fallback_axis) {
+  Vec3 axis = cross(from, to);
+  double s = norm(axis), c = dot(from, to);
   if (s < 1e-9) {
     if (c > 0) return {1, 0, 0, 0, 1, 0, 0, 0, 1};
     axis = fallback_axis, s = 0, c = -1;  // half a turn
@@ -232,20 +206,20 @@ std::array<double, 9> rotation(const Vec& from, const Vec& to, const Vec& fallba
 
 // Panel `p` cut to the faces whose centroid is within `radius` of `centre`, turned by `r`
 // about `centre`; its mesh goes to `out`.
-Panel cut(const Panel& p, const Vec& centre, double radius, const std::array<double, 9>& r, Mesh& out) {
+Panel cut(const Panel& p, const Vec3& centre, double radius, const std::array<double, 9>& r, Mesh& out) {
   const Mesh& m = *p.mesh;
   Panel q;
   q.caption = p.caption;
   std::vector<uint32_t> id(m.vertex_count(), kNone);
   out = Mesh{};
   for (uint32_t f = 0; f < m.face_count(); ++f) {
-    Vec c, n;
+    Vec3 c, n;
     if (!face_geometry(m, f, c, n) || norm(sub(c, centre)) > radius) continue;
     for (uint32_t k = m.face_offsets[f]; k < m.face_offsets[f + 1]; ++k) {
       uint32_t v = m.corner_vertices[k];
       if (id[v] == kNone) {
         id[v] = uint32_t(out.vertex_count());
-        Vec d = sub({m.positions[3 * size_t(v)], m.positions[3 * size_t(v) + 1], m.positions[3 * size_t(v) + 2]}, centre);
+        Vec3 d = sub(position(m, v), centre);
         for (int i = 0; i < 3; ++i)
           out.positions.push_back(centre[i] + r[3 * i] * d[0] + r[3 * i + 1] * d[1] + r[3 * i + 2] * d[2]);
         if (!p.vertex_colors.empty()) q.vertex_colors.push_back(p.vertex_colors[v]);
@@ -280,7 +254,7 @@ Image render_with_close_ups(const std::vector<Panel>& panels, const std::vector<
   for (size_t i = 0; i < panels.size(); ++i) {
     const Mesh& m = *panels[i].mesh;
     for (uint32_t v = 0; v < m.vertex_count(); ++v)
-      if (drawable(m, v)) whole.grow(&m.positions[3 * size_t(v)]);
+      if (drawable(m, v)) whole.add(position(m, v));
     for (uint32_t f = 0; f < m.face_count(); ++f) {
       ChangedFace c{i, f, {}, {}};
       if (changed(panels[i], f) && face_geometry(m, f, c.centroid, c.normal)) faces.push_back(c);
@@ -292,7 +266,7 @@ Image render_with_close_ups(const std::vector<Panel>& panels, const std::vector<
   std::stable_sort(spots.begin(), spots.end(), [](const Spot& a, const Spot& b) { return a.faces > b.faces; });
   if (spots.size() > kSpotsLooked) spots.resize(kSpotsLooked);
   const ViewBasis basis = view_basis(options.view);
-  const Vec back{basis.back[0], basis.back[1], basis.back[2]};
+  const Vec3 back = basis.back;
   const Visibility visibility(panels, basis, diag);
   for (Spot& s : spots) {
     // Room around the spot to see where it is, at least a few percent of the whole.
@@ -322,12 +296,12 @@ Image render_with_close_ups(const std::vector<Panel>& panels, const std::vector<
                        : Rgba{235, 235, 235, 255};
   for (int s = 0; s < rows; ++s) {
     const Spot& spot = spots[s];
-    Vec centre = spot.box.centre();
+    Vec3 centre = spot.box.centre();
     const double radius = spot.radius;
     std::array<double, 9> r{1, 0, 0, 0, 1, 0, 0, 0, 1};
     bool turned = false;
-    Vec up{basis.up[0], basis.up[1], basis.up[2]};
-    if (spot.facing && dot3(*spot.facing, back) < 0.5) {
+    Vec3 up = basis.up;
+    if (spot.facing && dot(*spot.facing, back) < 0.5) {
       r = rotation(*spot.facing, back, up);
       turned = true;
     } else if (!spot.facing && spot.hidden) {

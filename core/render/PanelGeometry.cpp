@@ -4,6 +4,8 @@
 #include <cmath>
 #include <string>
 
+#include "core/geometry/Polygon.h"
+
 namespace mvcs::core::render {
 
 namespace {
@@ -47,25 +49,21 @@ PanelGeometry build_faces(const Panel& panel, const ViewBasis& basis, const std:
     g.vertex_finite[v] = std::abs(p[3 * v]) <= kFar && std::abs(p[3 * v + 1]) <= kFar && std::abs(p[3 * v + 2]) <= kFar;
 
   // Bounds in mesh coordinates of the corners of drawable faces, for the reference point.
-  double lo[3] = {INFINITY, INFINITY, INFINITY}, hi[3] = {-INFINITY, -INFINITY, -INFINITY};
+  geometry::Box bounds;
   for (size_t f = 0; f < nf; ++f) {
     if (!face_drawable(m, f, g.vertex_finite)) continue;
-    for (uint32_t c = m.face_offsets[f]; c < m.face_offsets[f + 1]; ++c)
-      for (int k = 0; k < 3; ++k) {
-        lo[k] = std::min(lo[k], p[3 * size_t(m.corner_vertices[c]) + k]);
-        hi[k] = std::max(hi[k], p[3 * size_t(m.corner_vertices[c]) + k]);
-      }
+    for (uint32_t c = m.face_offsets[f]; c < m.face_offsets[f + 1]; ++c) bounds.add(geometry::position(m, m.corner_vertices[c]));
   }
-  if (!(lo[0] <= hi[0])) return g;  // nothing drawable
-  double centre[3] = {(lo[0] + hi[0]) / 2, (lo[1] + hi[1]) / 2, (lo[2] + hi[2]) / 2};
+  if (bounds.empty()) return g;  // nothing drawable
+  const geometry::Vec3 centre = bounds.centre();
 
   g.vertex_xyz.assign(3 * nv, 0.0f);
   for (size_t v = 0; v < nv; ++v) {
     if (!g.vertex_finite[v]) continue;
-    double d[3] = {p[3 * v] - centre[0], p[3 * v + 1] - centre[1], p[3 * v + 2] - centre[2]};
-    g.vertex_xyz[3 * v] = float(dot(basis.right, d));
-    g.vertex_xyz[3 * v + 1] = float(dot(basis.up, d));
-    g.vertex_xyz[3 * v + 2] = float(dot(basis.back, d));
+    const geometry::Vec3 d = geometry::sub(geometry::position(m, uint32_t(v)), centre);
+    g.vertex_xyz[3 * v] = float(geometry::dot(basis.right, d));
+    g.vertex_xyz[3 * v + 1] = float(geometry::dot(basis.up, d));
+    g.vertex_xyz[3 * v + 2] = float(geometry::dot(basis.back, d));
   }
 
   size_t triangles = 0;
@@ -77,17 +75,8 @@ PanelGeometry build_faces(const Panel& panel, const ViewBasis& basis, const std:
     for (uint32_t c = m.face_offsets[f]; c < m.face_offsets[f + 1]; ++c) used[m.corner_vertices[c]] = 1;
   }
   if (g.drawn_faces == 0) return g;
-  g.box.empty = false;
-  for (int k = 0; k < 3; ++k) {
-    g.box.min[k] = INFINITY;
-    g.box.max[k] = -INFINITY;
-  }
   for (size_t v = 0; v < nv; ++v)
-    if (used[v])
-      for (int k = 0; k < 3; ++k) {
-        g.box.min[k] = std::min<double>(g.box.min[k], g.vertex_xyz[3 * v + k]);
-        g.box.max[k] = std::max<double>(g.box.max[k], g.vertex_xyz[3 * v + k]);
-      }
+    if (used[v]) g.box.add(geometry::Vec3{g.vertex_xyz[3 * v], g.vertex_xyz[3 * v + 1], g.vertex_xyz[3 * v + 2]});
 
   g.triangle_xyz.resize(triangles * 9);
   g.triangle_rgba.resize(triangles * 12);
@@ -101,17 +90,9 @@ PanelGeometry build_faces(const Panel& panel, const ViewBasis& basis, const std:
   for (size_t f = 0; f < nf; ++f) {
     if (!face_drawable(m, f, g.vertex_finite)) continue;
     uint32_t b = m.face_offsets[f], e = m.face_offsets[f + 1];
-    // Newell's normal: well defined for non-planar and concave polygons alike.
-    double n[3] = {0, 0, 0};
-    for (uint32_t c = b; c < e; ++c) {
-      const double* a = p + 3 * size_t(cv[c]);
-      const double* q = p + 3 * size_t(cv[c + 1 == e ? b : c + 1]);
-      n[0] += (a[1] - q[1]) * (a[2] + q[2]);
-      n[1] += (a[2] - q[2]) * (a[0] + q[0]);
-      n[2] += (a[0] - q[0]) * (a[1] + q[1]);
-    }
-    double len = std::sqrt(n[0] * n[0] + n[1] * n[1] + n[2] * n[2]);
-    double cosine = len > 0 ? std::abs(n[0] * light[0] + n[1] * light[1] + n[2] * light[2]) / len : 0.0;
+    const geometry::Vec3 n = geometry::newell_normal(m, uint32_t(f));
+    double len = geometry::norm(n);
+    double cosine = len > 0 ? std::abs(geometry::dot(n, light)) / len : 0.0;
     if (!std::isfinite(cosine)) cosine = 0;
     unsigned shade = unsigned(std::lround(std::min(1.0, kAmbient + kDiffuse * cosine) * 256));
 
@@ -131,11 +112,11 @@ PanelGeometry build_faces(const Panel& panel, const ViewBasis& basis, const std:
       out_rgba[3] = 255;
       out_rgba += 4;
     };
-    for (uint32_t c = b + 1; c + 1 < e; ++c) {
-      emit(cv[b]);
-      emit(cv[c]);
-      emit(cv[c + 1]);
-    }
+    geometry::for_each_fan_triangle(e - b, [&](uint32_t i, uint32_t j, uint32_t k) {
+      emit(cv[b + i]);
+      emit(cv[b + j]);
+      emit(cv[b + k]);
+    });
     if (drawn++ % side_stride == 0)
       for (uint32_t c = b; c < e; ++c) {
         const float* a = &g.vertex_xyz[3 * size_t(cv[c])];

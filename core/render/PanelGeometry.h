@@ -12,22 +12,17 @@
 #include <cstdint>
 #include <vector>
 
+#include "core/geometry/Box.h"
+
 #include "core/render/Renderer.h"
 #include "core/render/ViewBasis.h"
 
 namespace mvcs::core::render {
 
-struct ViewBox {
-  double min[3] = {0, 0, 0}, max[3] = {0, 0, 0};
-  bool empty = true;
-  double width() const { return empty ? 0 : max[0] - min[0]; }
-  double height() const { return empty ? 0 : max[1] - min[1]; }
-};
-
 struct PanelGeometry {
   std::vector<float> triangle_xyz;         // 3 floats per triangle corner
   std::vector<std::uint8_t> triangle_rgba; // 4 bytes per triangle corner, lit
-  ViewBox box;                             // of the drawn faces' corners
+  geometry::Box box;                       // of the drawn faces' corners, view coordinates
   double typical_edge = 0;                 // median projected polygon side, mesh units
   size_t drawn_faces = 0;
 

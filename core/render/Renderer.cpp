@@ -147,17 +147,17 @@ Image render(const std::vector<Panel>& panels, const std::vector<LegendEntry>& l
 
   // Lay the panels out in mesh units: left to right, box centres on the line y = 0.
   double widest = 0, tallest = 0;
-  for (const auto& g : geometry) widest = std::max(widest, g.box.width());
+  for (const auto& g : geometry) widest = std::max(widest, g.box.extent()[0]);
   double gap = std::max(0.0, o.gap) * widest;
   std::vector<double> slot_width(panels.size()), slot_centre(panels.size());
   double cursor = 0;
   for (size_t i = 0; i < geometry.size(); ++i) {
     // An empty panel keeps a slot as wide as the widest one, so the others do not move.
-    slot_width[i] = geometry[i].box.empty ? widest : geometry[i].box.width();
+    slot_width[i] = geometry[i].box.empty() ? widest : geometry[i].box.extent()[0];
     if (i) cursor += gap;
     slot_centre[i] = cursor + slot_width[i] / 2;
     cursor += slot_width[i];
-    tallest = std::max(tallest, geometry[i].box.height());
+    tallest = std::max(tallest, geometry[i].box.extent()[1]);
   }
   double total_w = cursor, total_h = tallest;
 
@@ -193,9 +193,9 @@ Image render(const std::vector<Panel>& panels, const std::vector<LegendEntry>& l
   // Depth range over all panels, in pixels like x and y so the ortho box is isotropic.
   double zmin = -1, zmax = 1;
   for (const auto& g : geometry)
-    if (!g.box.empty) {
-      zmin = std::min(zmin, g.box.min[2] * scale - 1);
-      zmax = std::max(zmax, g.box.max[2] * scale + 1);
+    if (!g.box.empty()) {
+      zmin = std::min(zmin, g.box.lo[2] * scale - 1);
+      zmax = std::max(zmax, g.box.hi[2] * scale + 1);
     }
 
   int W = o.width * ss, H = o.height * ss;
@@ -218,11 +218,11 @@ Image render(const std::vector<Panel>& panels, const std::vector<LegendEntry>& l
     glEnableClientState(GL_VERTEX_ARRAY);
     for (size_t i = 0; i < geometry.size(); ++i) {
       const PanelGeometry& g = geometry[i];
-      if (g.box.empty) continue;
+      if (g.box.empty()) continue;
       glMatrixMode(GL_MODELVIEW);
       glLoadIdentity();
       double cx = origin_x + slot_centre[i] * scale, cy = line_y;
-      double bx = (g.box.min[0] + g.box.max[0]) / 2, by = (g.box.min[1] + g.box.max[1]) / 2;
+      double bx = (g.box.lo[0] + g.box.hi[0]) / 2, by = (g.box.lo[1] + g.box.hi[1]) / 2;
       glTranslated(cx - bx * scale, (o.height - cy) - by * scale, 0);
       glScaled(scale, scale, scale);
 

@@ -1,6 +1,5 @@
 #include "vcs/history/Blame.h"
 
-#include <limits>
 #include <unordered_map>
 
 #include "objects/MeshDelta.h"
@@ -161,9 +160,6 @@ Blame blame(Repository& repo, const std::string& path, const std::string& revisi
     c.id = w.commits[s];
     c.commit = t.store.commit(c.id);
     c.step = s;
-    c.min = {std::numeric_limits<double>::infinity(), std::numeric_limits<double>::infinity(),
-             std::numeric_limits<double>::infinity()};
-    c.max = {-c.min[0], -c.min[1], -c.min[2]};
     b.commits.push_back(std::move(c));
   }
   b.face_commit.resize(keys.size());
@@ -172,13 +168,8 @@ Blame blame(Repository& repo, const std::string& path, const std::string& revisi
     b.face_commit[f] = ci;
     BlameCommit& c = b.commits[ci];
     ++c.faces;
-    for (uint32_t k = m.face_offsets[f]; k < m.face_offsets[f + 1]; ++k) {
-      const double* p = &m.positions[3 * size_t(m.corner_vertices[k])];
-      for (int a = 0; a < 3; ++a) {
-        c.min[a] = std::min(c.min[a], p[a]);
-        c.max[a] = std::max(c.max[a], p[a]);
-      }
-    }
+    for (uint32_t k = m.face_offsets[f]; k < m.face_offsets[f + 1]; ++k)
+      c.box.add(core::geometry::position(m, m.corner_vertices[k]));
   }
   return b;
 }

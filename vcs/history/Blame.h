@@ -14,12 +14,12 @@
 // between the two versions is computed from the two meshes.
 #pragma once
 
-#include <array>
 #include <memory>
 #include <string>
 #include <vector>
 
 #include "core/Mesh.h"
+#include "core/geometry/Box.h"
 #include "objects/Commit.h"
 #include "objects/ObjectId.h"
 #include "vcs/repo/Repository.h"
@@ -31,7 +31,7 @@ struct BlameCommit {
   objects::Commit commit;
   size_t step = 0;   // position among the changing commits walked (0: the oldest)
   size_t faces = 0;  // faces of the blamed version it added
-  std::array<double, 3> min{}, max{};  // bounding box of those faces' corners (input units)
+  core::geometry::Box box;  // of those faces' corners (input units)
 };
 
 struct Blame {

@@ -1,10 +1,8 @@
 #include "vcs/history/PathSummary.h"
 
 #include "core/depgraph/Levels.h"
-#include <algorithm>
-#include <cmath>
-
 #include "core/depgraph/TriangleDistance.h"
+#include "core/geometry/Box.h"
 #include "vcs/base/Error.h"
 #include "vcs/store/FlatTree.h"
 #include "vcs/history/MeshHistory.h"
@@ -66,14 +64,9 @@ PathSummary summarize_path(Repository& repo, const std::string& path, const std:
 
 bool PathSummary::touches(const std::vector<uint32_t>& step, const std::array<double, 3>& point, double radius) const {
   auto st = stats(step);
-  if (st.empty) return false;
+  if (st.box.empty()) return false;
   // Cheap reject: the point is farther than `radius` from the step's box.
-  double d2 = 0;
-  for (int k = 0; k < 3; ++k) {
-    double d = std::max({0.0, st.lo[k] - point[k], point[k] - st.hi[k]});
-    d2 += d * d;
-  }
-  if (d2 > radius * radius) return false;
+  if (core::geometry::distance2(st.box, point) > radius * radius) return false;
   for (const auto* list : {&st.added, &st.deleted})
     for (uint32_t f : *list) {
       const auto& src = faces.source[f];
@@ -84,16 +77,11 @@ bool PathSummary::touches(const std::vector<uint32_t>& step, const std::array<do
 }
 
 double PathSummary::default_radius() const {
-  std::array<double, 3> lo{0, 0, 0}, hi{0, 0, 0};
-  bool any = false;
+  core::geometry::Box box;
   for (const auto& d : deltas)
     for (const auto* fs : {&d.added, &d.deleted})
-      for (const auto& c : fs->corners) {
-        if (!any) lo = hi = c, any = true;
-        for (int k = 0; k < 3; ++k) lo[k] = std::min(lo[k], c[k]), hi[k] = std::max(hi[k], c[k]);
-      }
-  return 0.05 * std::sqrt((hi[0] - lo[0]) * (hi[0] - lo[0]) + (hi[1] - lo[1]) * (hi[1] - lo[1]) +
-                          (hi[2] - lo[2]) * (hi[2] - lo[2]));
+      for (const auto& c : fs->corners) box.add(c);
+  return 0.05 * box.diagonal();
 }
 
 std::string only_mesh_path(Repository& repo, const std::string& revision) {

@@ -300,7 +300,7 @@ MergeResult merge(Repository& repo, const ObjectId& theirs, const std::string& l
           clean = false;
           u.kind = UnmergedPath::Kind::Mesh;
           for (const auto& c : m.conflicts)
-            u.conflicts.push_back({c.number, c.base_faces, c.ours_faces, c.theirs_faces, c.box_min, c.box_max, {}});
+            u.conflicts.push_back({c.number, c.base_faces, c.ours_faces, c.theirs_faces, c.box, {}});
           unmerged_mesh = std::move(m.mesh);
         }
       } else if (o.favour) {

@@ -10,6 +10,7 @@
 
 #include "core/Mesh.h"
 #include "core/depgraph/TriangleDistance.h"
+#include "core/geometry/Polygon.h"
 #include "core/render/Image.h"
 #include "core/render/Renderer.h"
 
@@ -28,11 +29,6 @@ rd::Rgba mix(rd::Rgba a, rd::Rgba b, double t) {
   t = std::clamp(t, 0.0, 1.0);
   auto m = [&](uint8_t x, uint8_t y) { return uint8_t(std::lround(x + (y - x) * t)); };
   return {m(a.r, b.r), m(a.g, b.g), m(a.b, b.b), 255};
-}
-
-const dg::DeltaFaces& faces_of(const vcs::PathSummary& s, uint32_t inst) {
-  const auto& src = s.faces.source[inst];
-  return src.added ? s.deltas[src.delta].added : s.deltas[src.delta].deleted;
 }
 
 // Deleted faces' triangles with a k-d tree over their centroids, for the distance from a
@@ -88,12 +84,10 @@ std::vector<fs::path> write_summary_images(const vcs::PathSummary& s, const std:
     std::vector<uint8_t> vertex_added;
     std::vector<rd::Rgba> face_colors;
     for (uint32_t f : order) {
-      const auto& fs = faces_of(s, f);
-      uint32_t face = s.faces.source[f].face;
-      for (uint32_t c = fs.offsets[face]; c < fs.offsets[face + 1]; ++c) {
-        auto [it, fresh] = vindex.try_emplace(fs.corners[c], uint32_t(m.vertex_count()));
+      for (const core::geometry::Vec3& p : s.faces.corners(s.deltas, f)) {
+        auto [it, fresh] = vindex.try_emplace(p, uint32_t(m.vertex_count()));
         if (fresh) {
-          m.positions.insert(m.positions.end(), fs.corners[c].begin(), fs.corners[c].end());
+          m.positions.insert(m.positions.end(), p.begin(), p.end());
           vertex_added.push_back(0);
         }
         if (added.count(f)) vertex_added[it->second] = 1;
@@ -106,21 +100,14 @@ std::vector<fs::path> write_summary_images(const vcs::PathSummary& s, const std:
     std::vector<rd::Rgba> vertex_colors(m.vertex_count(), kAdded);
     DeletedSurface surf;
     for (uint32_t f : st.deleted) {
-      const auto& fs = faces_of(s, f);
-      uint32_t face = s.faces.source[f].face;
-      uint32_t b = fs.offsets[face], e = fs.offsets[face + 1];
-      if (e == b) continue;
-      std::vector<dg::Triangle> tris;
-      if (e - b < 3) tris.push_back({fs.corners[b], fs.corners[e - 1], fs.corners[e - 1]});
-      for (uint32_t c = b + 1; c + 1 < e; ++c) tris.push_back({fs.corners[b], fs.corners[c], fs.corners[c + 1]});
-      for (const auto& t : tris) {
-        dg::Point cen{(t[0][0] + t[1][0] + t[2][0]) / 3, (t[0][1] + t[1][1] + t[2][1]) / 3,
-                      (t[0][2] + t[1][2] + t[2][2]) / 3};
-        for (const auto& p : t)
-          surf.max_radius = std::max(surf.max_radius, std::hypot(p[0] - cen[0], p[1] - cen[1], p[2] - cen[2]));
+      auto c = s.faces.corners(s.deltas, f);
+      core::geometry::for_each_fan_triangle(uint32_t(c.size()), [&](uint32_t i, uint32_t j, uint32_t k) {
+        const dg::Triangle t{c[i], c[j], c[k]};
+        const dg::Point cen = core::geometry::centroid(t);
+        for (const auto& p : t) surf.max_radius = std::max(surf.max_radius, core::geometry::distance(p, cen));
         surf.tris.push_back(t);
         surf.centroid.push_back(cen);
-      }
+      });
     }
     if (!surf.tris.empty()) {
       Tree tree(3, surf, nanoflann::KDTreeSingleIndexAdaptorParams(16));

@@ -88,8 +88,8 @@ std::optional<MergeState> read_merge_state(Transaction& txn) {
         r.ours_faces = c.at("ours_faces").get<size_t>();
         r.theirs_faces = c.at("theirs_faces").get<size_t>();
         for (int i = 0; i < 3; ++i) {
-          r.box_min[i] = c.at("box_min").at(i).get<double>();
-          r.box_max[i] = c.at("box_max").at(i).get<double>();
+          r.box.lo[i] = c.at("box_min").at(i).get<double>();
+          r.box.hi[i] = c.at("box_max").at(i).get<double>();
         }
         if (!c.at("choice").is_null()) r.choice = c.at("choice") == "theirs" ? core::merge::Side::Theirs : core::merge::Side::Ours;
         p.conflicts.push_back(r);
@@ -113,8 +113,8 @@ void write_merge_state(Transaction& txn, const MergeState& s) {
                            {"base_faces", c.base_faces},
                            {"ours_faces", c.ours_faces},
                            {"theirs_faces", c.theirs_faces},
-                           {"box_min", c.box_min},
-                           {"box_max", c.box_max},
+                           {"box_min", c.box.lo},
+                           {"box_max", c.box.hi},
                            {"choice", choice}});
     }
     unmerged.push_back({{"path", p.path},

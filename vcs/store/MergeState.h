@@ -8,13 +8,13 @@
 // those roots keep reachable.
 #pragma once
 
-#include <array>
 #include <filesystem>
 #include <set>
 #include <optional>
 #include <string>
 #include <vector>
 
+#include "core/geometry/Box.h"
 #include "core/merge/MeshMerge.h"
 #include "objects/ObjectId.h"
 #include "vcs/store/Backend.h"
@@ -26,7 +26,7 @@ namespace mvcs::vcs {
 struct ConflictRecord {
   uint32_t number = 0;  // 1-based, per path
   size_t base_faces = 0, ours_faces = 0, theirs_faces = 0;
-  std::array<double, 3> box_min{}, box_max{};
+  core::geometry::Box box;
   std::optional<core::merge::Side> choice;  // set by `mvcs resolve`
 };
 

@@ -320,8 +320,8 @@ TEST(MeshMerge, OverlappingEditsConflictAndTakeTheChosenSide) {
     EXPECT_EQ(k.taken, Side::Ours);
     EXPECT_GT(k.base_faces, 0u);
     for (int i = 0; i < 3; ++i) {
-      EXPECT_LE(k.box_min[i], s.a[i] + 1e-9);
-      EXPECT_GE(k.box_max[i], s.a[i] - 1e-9);
+      EXPECT_LE(k.box.lo[i], s.a[i] + 1e-9);
+      EXPECT_GE(k.box.hi[i], s.a[i] - 1e-9);
     }
     // Nothing else changed, so taking ours gives ours and taking theirs gives theirs.
     EXPECT_TRUE(same_mesh(r.mesh, c.ours));

@@ -94,7 +94,7 @@ TEST_F(BoxshipBlame, FacesOlderRevisionsColoursAndErrors) {
   for (size_t i = 0; i < b.commits.size(); ++i) {
     total += b.commits[i].faces;
     if (i) EXPECT_LT(b.commits[i - 1].step, b.commits[i].step);  // oldest first
-    for (int a = 0; a < 3; ++a) EXPECT_LE(b.commits[i].min[a], b.commits[i].max[a]);
+    for (int a = 0; a < 3; ++a) EXPECT_LE(b.commits[i].box.lo[a], b.commits[i].box.hi[a]);
   }
   EXPECT_EQ(total, last.face_count());
   EXPECT_GT(b.commits.size(), 3u) << "a 307-step workflow has faces from many commits";

@@ -257,8 +257,8 @@ TEST_P(MergeFlow, ConflictsStopAndResolveContinueCommits) {
   ASSERT_EQ(mesh->conflicts.size(), 1u);
   EXPECT_EQ(mesh->conflicts[0].number, 1u);
   EXPECT_GT(mesh->conflicts[0].ours_faces, 0u);
-  EXPECT_LE(mesh->conflicts[0].box_min[0], 1.0);
-  EXPECT_GE(mesh->conflicts[0].box_max[0], 1.0);
+  EXPECT_LE(mesh->conflicts[0].box.lo[0], 1.0);
+  EXPECT_GE(mesh->conflicts[0].box.hi[0], 1.0);
 
   // Operations that would lose the merge refuse; continue refuses while paths are unmerged.
   EXPECT_THROW(merge(*repo_, "other", options()), Error);
