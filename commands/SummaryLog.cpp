@@ -76,16 +76,17 @@ int summarized_log(vcs::Repository& repo, const std::string& revision, const std
   if (steps && *steps == 0) throw vcs::Error(vcs::ErrorCode::BadInput, "--summarize wants at least 1 step");
   vcs::PathSummary s = steps ? vcs::summarize_path(repo, path, revision) : vcs::path_deltas(repo, path, revision);
   double radius = touch ? touch->radius.value_or(s.default_radius()) : 0;
+  const std::vector<uint32_t> near = touch ? s.faces_near(touch->point, radius) : std::vector<uint32_t>{};
   std::vector<std::vector<uint32_t>> shown;
   size_t level_steps = 0;
   if (steps) {
     auto all = s.level(*steps);
     level_steps = all.size();
     for (auto& step : all)
-      if (!touch || s.touches(step, touch->point, radius)) shown.push_back(std::move(step));
+      if (!touch || s.touches(step, near)) shown.push_back(std::move(step));
   } else {
     for (uint32_t i = uint32_t(s.commits.size()); i-- > 0;)  // newest first, as log
-      if (s.touches({i}, touch->point, radius)) shown.push_back({i});
+      if (s.touches({i}, near)) shown.push_back({i});
   }
   if (quiet) return kOk;
   if (steps) {

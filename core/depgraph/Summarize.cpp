@@ -1,7 +1,5 @@
 #include "core/depgraph/Summarize.h"
 
-#include <nanoflann.hpp>
-
 #include <algorithm>
 #include <cmath>
 #include <limits>
@@ -14,6 +12,7 @@
 #include "core/depgraph/TriangleDistance.h"
 #include "core/geometry/Box.h"
 #include "core/geometry/Polygon.h"
+#include "core/spatial/PointIndex.h"
 
 namespace mvcs::core::depgraph {
 
@@ -34,19 +33,14 @@ struct Geometry {
   std::vector<Box> box;
 };
 
-// One delta's faces (added and deleted) with a k-d tree over their centroids.
+// One delta's faces (added and deleted), with a spatial index over their centroids once
+// a distance needs it.
 struct Leaf {
   std::vector<uint32_t> faces;  // instances
   Box box;
   double max_radius = 0;
-  const Geometry* geo = nullptr;
-  // nanoflann dataset interface
-  size_t kdtree_get_point_count() const { return faces.size(); }
-  double kdtree_get_pt(size_t i, size_t dim) const { return geo->centroid[faces[i]][dim]; }
-  template <class B> bool kdtree_get_bbox(B&) const { return false; }
+  std::unique_ptr<spatial::PointIndex> index;
 };
-
-using KdTree = nanoflann::KDTreeSingleIndexAdaptor<nanoflann::L2_Simple_Adaptor<double, Leaf>, Leaf, 3, uint32_t>;
 
 struct Pair {
   uint32_t a = kNone, b = kNone;
@@ -131,7 +125,6 @@ class Contractor {
   const FaceInstances& fi_;
   Geometry geo_;
   std::vector<Leaf> leaves_;
-  std::vector<std::unique_ptr<KdTree>> trees_;
   std::vector<uint8_t> dead_;
   std::vector<Node> nodes_;
   std::vector<Pair> pairs_;
@@ -185,10 +178,8 @@ class Contractor {
     geo_.tri_begin[ni] = uint32_t(geo_.tris.size());
     dead_.assign(ni, 0);
     leaves_.resize(n_);
-    trees_.resize(n_);
     for (uint32_t d = 0; d < n_; ++d) {
       Leaf& l = leaves_[d];
-      l.geo = &geo_;
       l.faces = fi_.added[d];
       l.faces.insert(l.faces.end(), fi_.deleted[d].begin(), fi_.deleted[d].end());
       for (uint32_t f : l.faces) {
@@ -355,69 +346,50 @@ class Contractor {
     return best;
   }
 
-  const KdTree& tree(uint32_t leaf) {
-    if (!trees_[leaf]) {
-      trees_[leaf] = std::make_unique<KdTree>(3, leaves_[leaf], nanoflann::KDTreeSingleIndexAdaptorParams(16));
-      trees_[leaf]->buildIndex();
+  const spatial::PointIndex& index(Leaf& leaf) {
+    if (!leaf.index) {
+      std::vector<Vec3> points;
+      points.reserve(leaf.faces.size());
+      for (uint32_t f : leaf.faces) points.push_back(geo_.centroid[f]);
+      leaf.index = std::make_unique<spatial::PointIndex>(std::move(points), leaf.faces);
     }
-    return *trees_[leaf];
+    return *leaf.index;
   }
 
-  // Visits k-d tree hits within the current search radius, which shrinks as exact
-  // distances come in: a face g can beat `best` only if its centroid is within
-  // best + r(f) + max r of the leaf.
-  struct Search {
-    Contractor* self;
-    const Leaf* leaf;
-    uint32_t f;
-    bool f_is_a;
-    Best* best;
-    double slack;
-    double worst = 0;
-    void update() {
-      double r = best->d + slack;
-      worst = std::isfinite(r) ? r * r : std::numeric_limits<double>::max();
-    }
-    void init() {}
-    size_t size() const { return 0; }
-    bool full() const { return true; }
-    bool addPoint(double d2, uint32_t i) {
-      uint32_t g = leaf->faces[i];
-      if (self->dead_[g]) return true;
+  // Improves `best` with the faces of `leaf` nearer to face f: a face g can beat it only
+  // if its centroid is within best + r(f) + the leaf's largest r, a radius that shrinks
+  // as exact distances come in.
+  void nearer_faces(uint32_t f, bool f_is_a, Leaf& leaf, Best& best) {
+    const double slack = geo_.radius[f] + leaf.max_radius;
+    auto bound = [&] {
+      double r = best.d + slack;
+      return std::isfinite(r) ? r * r : std::numeric_limits<double>::max();
+    };
+    index(leaf).search(geo_.centroid[f], bound(), [&](uint32_t g, double d2) {
+      if (dead_[g]) return bound();
       // Centroids this far apart bound the faces' distance from below.
-      if (std::sqrt(d2) - self->geo_.radius[f] - self->geo_.radius[g] >= best->d) return true;
-      if (geometry::distance(self->geo_.box[f], self->geo_.box[g]) >= best->d) return true;
+      if (std::sqrt(d2) - geo_.radius[f] - geo_.radius[g] >= best.d) return bound();
+      if (geometry::distance(geo_.box[f], geo_.box[g]) >= best.d) return bound();
       if (g == f) {
-        best->d = 0;
-        best->wa = best->wb = f;
-        update();
-        return false;
+        best = {0, f, f};
+        return -1.0;
       }
-      double d = self->face_distance(f, g);
-      if (d < best->d) {
-        best->d = d;
-        best->wa = f_is_a ? f : g;
-        best->wb = f_is_a ? g : f;
-        update();
-      }
-      return best->d > 0;
-    }
-    double worstDist() const { return worst; }
-  };
+      double d = face_distance(f, g);
+      if (d < best.d) best = {d, f_is_a ? f : g, f_is_a ? g : f};
+      return best.d > 0 ? bound() : -1.0;
+    });
+  }
 
   void leaf_distance(uint32_t la, uint32_t lb, Best& best) {
     // Query the larger leaf's tree with each live face of the smaller.
     bool swap = leaves_[la].faces.size() > leaves_[lb].faces.size();
     uint32_t qs = swap ? lb : la, qt = swap ? la : lb;
     const Leaf& small = leaves_[qs];
-    const Leaf& large = leaves_[qt];
-    const KdTree& t = tree(qt);
+    Leaf& large = leaves_[qt];
     for (uint32_t f : small.faces) {
       if (dead_[f]) continue;
       if (geometry::distance(geo_.box[f], large.box) >= best.d) continue;
-      Search s{this, &large, f, !swap, &best, geo_.radius[f] + large.max_radius};
-      s.update();
-      t.findNeighbors(s, geo_.centroid[f].data(), nanoflann::SearchParams(32, 0, false));
+      nearer_faces(f, !swap, large, best);
       if (best.d <= 0) return;
     }
   }

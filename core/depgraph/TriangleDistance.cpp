@@ -103,8 +103,7 @@ double point_triangle_distance2(const Point& p, const Triangle& t) {
   return dist2(p, x);
 }
 
-double face_point_distance(const DeltaFaces& faces, size_t f, const Point& p) {
-  auto c = faces.face(f);
+double face_point_distance(std::span<const Point> c, const Point& p) {
   double best = INFINITY;
   geometry::for_each_fan_triangle(uint32_t(c.size()), [&](uint32_t i, uint32_t j, uint32_t k) {
     best = std::min(best, point_triangle_distance2(p, {c[i], c[j], c[k]}));

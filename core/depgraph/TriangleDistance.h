@@ -4,8 +4,8 @@
 #pragma once
 
 #include <cstddef>
+#include <span>
 
-#include "core/depgraph/Delta.h"
 #include "core/geometry/Polygon.h"
 
 namespace mvcs::core::depgraph {
@@ -18,8 +18,8 @@ double triangle_distance(const Triangle& a, const Triangle& b);
 // Squared distance from p to triangle t.
 double point_triangle_distance2(const Point& p, const Triangle& t);
 
-// Distance from p to face f of a face list (its fan triangles; points and segments for
-// faces of one or two corners), input units.
-double face_point_distance(const DeltaFaces& faces, size_t f, const Point& p);
+// Distance from p to the face with these corners (its fan triangles; a point or a segment
+// for one or two corners; infinite for none), input units.
+double face_point_distance(std::span<const Point> corners, const Point& p);
 
 }  // namespace mvcs::core::depgraph

@@ -9,7 +9,7 @@
 #include <thread>
 #include <unordered_map>
 
-#include "core/matching/PointIndex.h"
+#include "core/spatial/PointIndex.h"
 
 namespace mvcs::core::matching {
 namespace {
@@ -447,7 +447,7 @@ class Matcher {
     std::vector<Vec3> points;
     points.reserve(free_b.size());
     for (uint32_t f : free_b) points.push_back(b_.face_centroids[f]);
-    PointIndex index(std::move(points), free_b);
+    spatial::PointIndex index(std::move(points), free_b);
     unsigned threads = std::max(1u, std::min(o_.threads, static_cast<unsigned>(free_a.size() / 256 + 1)));
     std::vector<std::vector<Candidate>> parts(threads);
     auto work = [&](unsigned t) {
@@ -666,7 +666,7 @@ class Matcher {
         points.push_back(b_.position(v));
       }
     if (free_b.empty()) return;
-    PointIndex index(std::move(points), free_b);
+    spatial::PointIndex index(std::move(points), free_b);
     // First, vertices that moved with a rigidly moved part although none of their faces
     // survived (an extruded cap's corner next to the rim): one of the part's
     // translations takes them exactly onto an unmatched vertex.

@@ -1,7 +1,7 @@
 #include "vcs/history/PathSummary.h"
 
 #include "core/depgraph/Levels.h"
-#include "core/depgraph/TriangleDistance.h"
+#include "core/depgraph/SpatialFilter.h"
 #include "core/geometry/Box.h"
 #include "vcs/base/Error.h"
 #include "vcs/store/FlatTree.h"
@@ -62,18 +62,12 @@ PathSummary summarize_path(Repository& repo, const std::string& path, const std:
   return out;
 }
 
-bool PathSummary::touches(const std::vector<uint32_t>& step, const std::array<double, 3>& point, double radius) const {
-  auto st = stats(step);
-  if (st.box.empty()) return false;
-  // Cheap reject: the point is farther than `radius` from the step's box.
-  if (core::geometry::distance2(st.box, point) > radius * radius) return false;
-  for (const auto* list : {&st.added, &st.deleted})
-    for (uint32_t f : *list) {
-      const auto& src = faces.source[f];
-      const auto& fs = src.added ? deltas[src.delta].added : deltas[src.delta].deleted;
-      if (core::depgraph::face_point_distance(fs, src.face, point) <= radius) return true;
-    }
-  return false;
+std::vector<uint32_t> PathSummary::faces_near(const std::array<double, 3>& point, double radius) const {
+  return core::depgraph::faces_near(deltas, faces, point, radius);
+}
+
+bool PathSummary::touches(const std::vector<uint32_t>& step, const std::vector<uint32_t>& near) const {
+  return core::depgraph::step_changes_any(faces, step, near);
 }
 
 double PathSummary::default_radius() const {

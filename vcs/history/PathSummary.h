@@ -30,9 +30,11 @@ struct PathSummary {
   std::vector<std::vector<uint32_t>> level(size_t steps) const;
   core::depgraph::StepStats stats(const std::vector<uint32_t>& step) const;
 
-  // Spatial filtering (ch. 2.5, 3.5): whether the step adds or deletes a face within
-  // `radius` of `point` (input units; the faces the merged step changes, after cancels).
-  bool touches(const std::vector<uint32_t>& step, const std::array<double, 3>& point, double radius) const;
+  // Spatial filtering (ch. 2.5, 3.5, core/depgraph/SpatialFilter.h): the face instances
+  // within `radius` of `point` (input units), and whether a step adds or deletes one of
+  // them (the faces the merged step changes, after cancels).
+  std::vector<uint32_t> faces_near(const std::array<double, 3>& point, double radius) const;
+  bool touches(const std::vector<uint32_t>& step, const std::vector<uint32_t>& near) const;
   // The radius `--touching X,Y,Z` uses when none is given: 5% of the diagonal of the
   // bounding box of every face in the history.
   double default_radius() const;

@@ -1,7 +1,7 @@
 // `mvcs summarize --images DIR`: one render per step (DIR/step_NN.png, NN from 01) of the
 // mesh after the step, the faces it added in green shading to gold by the strength of
-// the change (a vertex's distance to the surface the step deleted, ch. 3.5), and a
-// contact sheet of them all (DIR/summary.png). Throws render::RenderError or
+// the change (a vertex's distance to the surface the step deleted, ch. 3.5; both from
+// core/depgraph/StepMesh.h), and a contact sheet of them all (DIR/summary.png). Throws render::RenderError or
 // std::runtime_error (with the path) when rendering or writing fails.
 #pragma once
 
