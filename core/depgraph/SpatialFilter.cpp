@@ -3,7 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
-#include "core/depgraph/TriangleDistance.h"
+#include "core/distance/TriangleDistance.h"
 #include "core/geometry/Polygon.h"
 #include "core/spatial/PointIndex.h"
 
@@ -32,7 +32,7 @@ std::vector<uint32_t> faces_near(const std::vector<Delta>& deltas, const FaceIns
   const double search = (radius + reach) * (1 + 1e-9) + 1e-9 * (1 + geometry::norm(point));
   std::vector<uint32_t> near;
   auto test = [&](uint32_t i) {
-    if (face_point_distance(faces.corners(deltas, i), point) <= radius) near.push_back(i);
+    if (distance::polygon_point_distance(faces.corners(deltas, i), point) <= radius) near.push_back(i);
   };
   for (const auto& hit : index.within(point, search)) test(hit.id);
   for (uint32_t i : unindexed) test(i);

@@ -4,7 +4,7 @@
 #include <cmath>
 #include <map>
 
-#include "core/depgraph/TriangleDistance.h"
+#include "core/distance/TriangleDistance.h"
 #include "core/geometry/Polygon.h"
 #include "core/spatial/PointIndex.h"
 
@@ -39,9 +39,9 @@ class DeletedSurface {
   // centroid within best + max_radius.
   double distance_to(const Vec3& p) const {
     double best = INFINITY;
-    for (const auto& hit : index_->nearest(p, 8)) best = std::min(best, std::sqrt(point_triangle_distance2(p, tris_[hit.id])));
+    for (const auto& hit : index_->nearest(p, 8)) best = std::min(best, std::sqrt(distance::point_triangle_distance2(p, tris_[hit.id])));
     for (const auto& hit : index_->within(p, best + max_radius_))
-      best = std::min(best, std::sqrt(point_triangle_distance2(p, tris_[hit.id])));
+      best = std::min(best, std::sqrt(distance::point_triangle_distance2(p, tris_[hit.id])));
     return best;
   }
 

@@ -9,7 +9,7 @@
 #include <unordered_map>
 
 #include "core/depgraph/FaceInstances.h"
-#include "core/depgraph/TriangleDistance.h"
+#include "core/distance/TriangleDistance.h"
 #include "core/geometry/Box.h"
 #include "core/geometry/Polygon.h"
 #include "core/spatial/PointIndex.h"
@@ -27,7 +27,7 @@ using geometry::Vec3;
 // Face geometry in normalized coordinates: fan triangles, centroid, bounding radius.
 struct Geometry {
   std::vector<uint32_t> tri_begin;  // per instance, into tris; size instances+1
-  std::vector<Triangle> tris;
+  std::vector<geometry::Triangle> tris;
   std::vector<Vec3> centroid;
   std::vector<double> radius;
   std::vector<Box> box;
@@ -338,13 +338,10 @@ class Contractor {
     uint32_t wa, wb;
   };
 
-  double face_distance(uint32_t f, uint32_t g) const {
-    double best = kInf;
-    for (uint32_t s = geo_.tri_begin[f]; s < geo_.tri_begin[f + 1]; ++s)
-      for (uint32_t t = geo_.tri_begin[g]; t < geo_.tri_begin[g + 1]; ++t)
-        best = std::min(best, triangle_distance(geo_.tris[s], geo_.tris[t]));
-    return best;
+  std::span<const geometry::Triangle> triangles(uint32_t f) const {
+    return {geo_.tris.data() + geo_.tri_begin[f], geo_.tris.data() + geo_.tri_begin[f + 1]};
   }
+  double face_distance(uint32_t f, uint32_t g) const { return distance::triangles_distance(triangles(f), triangles(g)); }
 
   const spatial::PointIndex& index(Leaf& leaf) {
     if (!leaf.index) {

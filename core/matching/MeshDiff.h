@@ -16,7 +16,7 @@
 #include <vector>
 
 #include "core/Mesh.h"
-#include "core/matching/MeshGraph.h"
+#include "core/distance/MeshGraph.h"
 #include "core/matching/MeshMatching.h"
 
 namespace mvcs::core::matching {
@@ -37,7 +37,7 @@ struct MeshDiff {
   // Connected regions of change: deleted, added and attribute-changed faces and faces
   // with a moved corner, joined through shared (or matched) vertices.
   size_t regions = 0;
-  EditCost cost;
+  distance::EditCost cost;
 
   bool unchanged() const {
     return vertices_added.empty() && vertices_deleted.empty() && vertices_moved.empty() && faces_added.empty() &&

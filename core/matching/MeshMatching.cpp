@@ -14,22 +14,12 @@
 namespace mvcs::core::matching {
 namespace {
 
+using distance::adjacency_weight;
+using distance::kUnmatchedCost;
+using distance::normal_term;
+using distance::position_term;
+using distance::sorted_contains;
 using geometry::distance;
-using geometry::is_zero;
-
-// d/(d+1): bounded, so distant elements can still match at a price. NaN saturates.
-double position_term(double d) { return std::isfinite(d) ? d / (d + 1) : 1.0; }
-
-double normal_term(const Vec3& n, const Vec3& m) {
-  bool zn = is_zero(n), zm = is_zero(m);
-  if (zn && zm) return 0;
-  if (zn || zm) return 1;
-  return 1 - (n[0] * m[0] + n[1] * m[1] + n[2] * m[2]);
-}
-
-bool sorted_contains(std::span<const uint32_t> list, uint32_t x) {
-  return std::binary_search(list.begin(), list.end(), x);
-}
 
 // Bits of a vertex position: the fast path's identity, so -0.0 and 0.0 differ and NaNs
 // with equal payloads are equal, exactly as the stored mesh keeps them.
@@ -126,10 +116,7 @@ using CandidateHeap = std::priority_queue<Candidate, std::vector<Candidate>, std
 class Matcher {
  public:
   Matcher(const MeshGraph& a, const MeshGraph& b, const MatchOptions& o) : a_(a), b_(b), o_(o) {
-    double len = a.edge_length_sum + b.edge_length_sum;
-    uint64_t count = a.edge_count + b.edge_count;
-    double avg = count ? len / static_cast<double>(count) : 0;
-    scale_ = (avg > 0 && std::isfinite(avg)) ? 1 / avg : 1;
+    scale_ = distance::unit_edge_scale(a, b);
     va_.assign(a.vertex_count(), kUnmatched);
     vb_.assign(b.vertex_count(), kUnmatched);
     fa_.assign(a.face_count(), kUnmatched);
@@ -347,11 +334,13 @@ class Matcher {
       neighbor_turn = std::max(neighbor_turn, normal_term(a_.face_normals[ga], b_.face_normals[gb]));
       double da = distance(a_.face_centroids[fa], a_.face_centroids[ga]);
       double db = distance(b_.face_centroids[fb], b_.face_centroids[gb]);
-      double w = (da + db > 0 && std::isfinite(da + db)) ? std::abs(da - db) / (da + db) : 0;
+      double w = adjacency_weight(da, db);
       reward += (1 - w) / (fval_a + a_.face_valence(ga)) + (1 - w) / (fval_b + b_.face_valence(gb));
     }
     if (fresh >= 2 && support > 0 && nt - neighbor_turn > o_.max_turn) return std::nullopt;
-    double delta = -2.0 - 2.0 * fresh + wg * (face_geom + corner_geom) - reward;
+    // Matching the pair and its fresh corners saves two unmatched elements each.
+    const double unmatched = 2 * kUnmatchedCost * (1 + fresh);
+    double delta = -unmatched + wg * (face_geom + corner_geom) - reward;
     if (!(delta < 0)) return std::nullopt;
     // Adjacency first: a pair held by more kept edge adjacencies always goes before one
     // held by fewer, so growth follows the connectivity even where the geometric term
@@ -699,7 +688,7 @@ class Matcher {
         double d = hit.distance * scale_;
         if (!(d <= kLeftoverReach)) break;
         double cost = wg_ * (position_term(d) + normal_term(a_.vertex_normals[u], b_.vertex_normals[hit.id]));
-        if (cost < 1.0) pairs.push_back({cost, u, hit.id});
+        if (cost < kUnmatchedCost) pairs.push_back({cost, u, hit.id});
       }
     }
     std::sort(pairs.begin(), pairs.end(), [](auto& x, auto& y) {
@@ -732,85 +721,11 @@ class Matcher {
   std::vector<Vec3> translations_;
 };
 
-// One side's adjacency term: each adjacent pair costs 1/(v1+v2) when its partners are
-// not adjacent (or not both matched), w/(v1+v2) when they are.
-double adjacency_side(const MeshGraph& g, const MeshGraph& h, const std::vector<int32_t>& vmap,
-                      const std::vector<int32_t>& fmap) {
-  double sum = 0;
-  auto w_term = [](double d, double e) { return (d + e > 0 && std::isfinite(d + e)) ? std::abs(d - e) / (d + e) : 0; };
-  for (uint32_t f = 0; f < g.face_count(); ++f) {
-    double fv = g.face_valence(f);
-    int32_t pf = fmap[f];
-    for (uint32_t n : g.neighbors_of_face(f)) {
-      if (n < f) continue;
-      double cost = 1;
-      if (pf != kUnmatched && fmap[n] != kUnmatched &&
-          sorted_contains(h.neighbors_of_face(static_cast<uint32_t>(pf)), static_cast<uint32_t>(fmap[n])))
-        cost = w_term(distance(g.face_centroids[f], g.face_centroids[n]),
-                      distance(h.face_centroids[pf], h.face_centroids[fmap[n]]));
-      sum += cost / (fv + g.face_valence(n));
-    }
-    auto c = g.corners(f);
-    for (size_t k = 0; k < c.size(); ++k) {
-      bool repeat = false;
-      for (size_t l = 0; l < k; ++l) repeat |= c[l] == c[k];
-      if (repeat) continue;
-      double cost = 1;
-      int32_t pv = vmap[c[k]];
-      if (pf != kUnmatched && pv != kUnmatched) {
-        auto pc = h.corners(static_cast<uint32_t>(pf));
-        if (std::find(pc.begin(), pc.end(), static_cast<uint32_t>(pv)) != pc.end())
-          cost = w_term(distance(g.face_centroids[f], g.position(c[k])),
-                        distance(h.face_centroids[pf], h.position(static_cast<uint32_t>(pv))));
-      }
-      sum += cost / (fv + g.vertex_valence(c[k]));
-    }
-  }
-  for (uint32_t v = 0; v < g.vertex_count(); ++v)
-    for (uint32_t n : g.neighbors_of_vertex(v)) {
-      if (n < v) continue;
-      double cost = 1;
-      if (vmap[v] != kUnmatched && vmap[n] != kUnmatched &&
-          sorted_contains(h.neighbors_of_vertex(static_cast<uint32_t>(vmap[v])), static_cast<uint32_t>(vmap[n])))
-        cost = w_term(distance(g.position(v), g.position(n)),
-                      distance(h.position(static_cast<uint32_t>(vmap[v])), h.position(static_cast<uint32_t>(vmap[n]))));
-      sum += cost / (g.vertex_valence(v) + g.vertex_valence(n));
-    }
-  return sum;
-}
-
 }  // namespace
-
-EditCost edit_cost(const MeshGraph& a, const MeshGraph& b, const Matching& m) {
-  EditCost c;
-  for (int32_t x : m.vertex_a_to_b) c.unmatched += x == kUnmatched;
-  for (int32_t x : m.vertex_b_to_a) c.unmatched += x == kUnmatched;
-  for (int32_t x : m.face_a_to_b) c.unmatched += x == kUnmatched;
-  for (int32_t x : m.face_b_to_a) c.unmatched += x == kUnmatched;
-  for (uint32_t v = 0; v < a.vertex_count(); ++v) {
-    int32_t w = m.vertex_a_to_b[v];
-    if (w == kUnmatched) continue;
-    c.geometric += position_term(distance(a.position(v), b.position(static_cast<uint32_t>(w))) * m.scale) +
-                   normal_term(a.vertex_normals[v], b.vertex_normals[w]);
-  }
-  for (uint32_t f = 0; f < a.face_count(); ++f) {
-    int32_t g = m.face_a_to_b[f];
-    if (g == kUnmatched) continue;
-    c.geometric += position_term(distance(a.face_centroids[f], b.face_centroids[g]) * m.scale) +
-                   normal_term(a.face_normals[f], b.face_normals[g]);
-  }
-  double side_a = 0, side_b = 0;
-  run_pair(
-      2, [&] { side_a = adjacency_side(a, b, m.vertex_a_to_b, m.face_a_to_b); },
-      [&] { side_b = adjacency_side(b, a, m.vertex_b_to_a, m.face_b_to_a); });
-  c.adjacency = side_a + side_b;
-  c.total = c.unmatched + c.geometric + c.adjacency;
-  return c;
-}
 
 Matching match_graphs(const MeshGraph& a, const MeshGraph& b, const MatchOptions& options) {
   Matching m = Matcher(a, b, options).run();
-  m.cost = edit_cost(a, b, m);
+  m.cost = distance::edit_cost(a, b, m);
   return m;
 }
 

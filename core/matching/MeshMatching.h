@@ -41,9 +41,16 @@
 #include <vector>
 
 #include "core/Mesh.h"
-#include "core/matching/MeshGraph.h"
+#include "core/distance/EditDistance.h"
+#include "core/distance/MeshGraph.h"
 
 namespace mvcs::core::matching {
+
+using distance::build_mesh_graph;
+using distance::build_mesh_graphs;
+using distance::kUnmatched;
+using distance::MeshGraph;
+using geometry::Vec3;
 
 struct MatchOptions {
   int iterations = 4;             // greedy + backtracking rounds
@@ -65,31 +72,18 @@ struct MatchOptions {
   unsigned threads = 2;           // for graph builds and seed costs; results do not depend on it
 };
 
-// The mesh edit distance of a matching (ch. 4.4), unweighted.
-struct EditCost {
-  double unmatched = 0;
-  double geometric = 0;
-  double adjacency = 0;
-  double total = 0;
-};
-
-inline constexpr int32_t kUnmatched = -1;
-
-struct Matching {
-  std::vector<int32_t> vertex_a_to_b, vertex_b_to_a;  // partner index or kUnmatched
-  std::vector<int32_t> face_a_to_b, face_b_to_a;
+// The correspondence found (vertex_a_to_b ... face_b_to_a, distance::Correspondence) and
+// how it was found.
+struct Matching : distance::Correspondence {
   // Fast-path matches (bit-identical positions) and rigid-move seeds; the rest came from
   // the greedy step's growth and geometric seeds.
   std::vector<uint8_t> face_exact_a;
-  double scale = 1;  // distances in the cost are input distance * scale
-  EditCost cost;
+  double scale = 1;  // distances in the cost are input distance * scale (distance::unit_edge_scale)
+  distance::EditCost cost;  // distance::edit_cost with the thesis's weights
 };
 
 // Matches two meshes. Corner indices must be valid (core::mesh_problem() is empty).
 Matching match_meshes(const Mesh& a, const Mesh& b, const MatchOptions& options = {});
 Matching match_graphs(const MeshGraph& a, const MeshGraph& b, const MatchOptions& options = {});
-
-// The edit distance of `m` between the graphs, with all weights 1.
-EditCost edit_cost(const MeshGraph& a, const MeshGraph& b, const Matching& m);
 
 }  // namespace mvcs::core::matching

@@ -10,12 +10,12 @@
 
 #include "core/UnionFind.h"
 #include "core/geometry/Vec3.h"
-#include "core/matching/MeshGraph.h"
+#include "core/distance/MeshGraph.h"
 
 namespace mvcs::core::merge {
 namespace {
 
-using matching::kUnmatched;
+using distance::kUnmatched;
 using matching::Matching;
 
 using geometry::Vec3;
@@ -262,8 +262,8 @@ MergeResult merge_meshes(const Mesh& base, const Mesh& ours, const Mesh& theirs,
   const uint32_t nbv = uint32_t(base.vertex_count()), nbf = uint32_t(base.face_count());
 
   // 1. Matchings, sharing base's graph.
-  matching::MeshGraph gb = matching::build_mesh_graph(base);
-  auto [go, gt] = matching::build_mesh_graphs(ours, theirs, options.match.threads);
+  distance::MeshGraph gb = distance::build_mesh_graph(base);
+  auto [go, gt] = distance::build_mesh_graphs(ours, theirs, options.match.threads);
   Matching mo = matching::match_graphs(gb, go, options.match);
   Matching mt = matching::match_graphs(gb, gt, options.match);
 

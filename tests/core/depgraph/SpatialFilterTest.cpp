@@ -8,7 +8,7 @@
 #include "core/depgraph/SpatialFilter.h"
 #include "core/depgraph/StepStats.h"
 #include "core/depgraph/Summarize.h"
-#include "core/depgraph/TriangleDistance.h"
+#include "core/distance/TriangleDistance.h"
 #include "tests/core/depgraph/DeltaSequence.h"
 
 namespace mvcs::core::depgraph {
@@ -19,7 +19,7 @@ bool touches_by_search(const std::vector<Delta>& deltas, const FaceInstances& fi
   StepStats st = step_stats(deltas, fi, step);
   for (const auto* list : {&st.added, &st.deleted})
     for (uint32_t f : *list)
-      if (face_point_distance(fi.corners(deltas, f), p) <= radius) return true;
+      if (distance::polygon_point_distance(fi.corners(deltas, f), p) <= radius) return true;
   return false;
 }
 

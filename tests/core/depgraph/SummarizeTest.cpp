@@ -9,7 +9,6 @@
 #include "core/depgraph/FaceInstances.h"
 #include "core/depgraph/Levels.h"
 #include "core/depgraph/StepStats.h"
-#include "core/depgraph/TriangleDistance.h"
 #include "tests/core/depgraph/DeltaSequence.h"
 
 namespace mvcs::core::depgraph {
@@ -135,18 +134,6 @@ TEST(DepgraphLevels, DisplayedLevelsFollowTheThesis) {
   EXPECT_FALSE(got.count(60));
   EXPECT_TRUE(std::is_sorted(l.rbegin(), l.rend()));
   EXPECT_EQ(displayed_levels(5), (std::vector<size_t>{5, 4, 3, 2, 1}));
-}
-
-TEST(DepgraphTriangleDistance, TouchingCrossingAndApart) {
-  Triangle a{{{0, 0, 0}, {1, 0, 0}, {0, 1, 0}}};
-  Triangle apart{{{0, 0, 2}, {1, 0, 2}, {0, 1, 2}}};
-  Triangle cross{{{0.2, 0.2, -1}, {0.2, 0.2, 1}, {0.3, 0.25, 1}}};
-  Triangle edge{{{2, 0, 0}, {3, 0, 0}, {2, 1, 0}}};
-  EXPECT_DOUBLE_EQ(triangle_distance(a, apart), 2.0);
-  EXPECT_DOUBLE_EQ(triangle_distance(a, cross), 0.0);
-  EXPECT_DOUBLE_EQ(triangle_distance(a, edge), 1.0);
-  Triangle diag{{{1, 1, 0}, {2, 2, 0}, {2, 1, 0}}};
-  EXPECT_NEAR(triangle_distance(a, diag), std::sqrt(0.5), 1e-12);
 }
 
 }  // namespace

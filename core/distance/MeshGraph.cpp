@@ -1,4 +1,4 @@
-#include "core/matching/MeshGraph.h"
+#include "core/distance/MeshGraph.h"
 
 #include <algorithm>
 #include <cmath>
@@ -6,7 +6,7 @@
 
 #include "core/geometry/Polygon.h"
 
-namespace mvcs::core::matching {
+namespace mvcs::core::distance {
 namespace {
 
 // CSR from (key, value) pairs, each key's values sorted and unique. Keys are dense, so
@@ -131,4 +131,4 @@ std::pair<MeshGraph, MeshGraph> build_mesh_graphs(const Mesh& a, const Mesh& b, 
   return graphs;
 }
 
-}  // namespace mvcs::core::matching
+}  // namespace mvcs::core::distance

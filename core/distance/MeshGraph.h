@@ -1,12 +1,14 @@
-// The attributed graph of one mesh that matching works on (thesis ch. 4.5): a node per
-// vertex and per face, with the face-face (shared edge), face-vertex (corner) and
-// vertex-vertex (edge) adjacencies, and each node's position and normal.
+// The attributed graph of one mesh that the mesh edit distance is defined on and
+// matching works on (thesis ch. 4.5): a node per vertex and per face, with the face-face
+// (shared edge), face-vertex (corner) and vertex-vertex (edge) adjacencies, and each
+// node's position and normal.
 //
 // Built from the plain arrays of core::Mesh without changing anything: non-manifold
 // edges keep every face on them, repeated corners and degenerate faces stay as they
 // are. Positions are in the mesh's own units; the matcher rescales distances itself.
 #pragma once
 
+#include <algorithm>
 #include <cstdint>
 #include <span>
 #include <utility>
@@ -15,7 +17,7 @@
 #include "core/Mesh.h"
 #include "core/geometry/Vec3.h"
 
-namespace mvcs::core::matching {
+namespace mvcs::core::distance {
 
 using geometry::Vec3;
 
@@ -64,9 +66,14 @@ struct MeshGraph {
   uint64_t edge_count = 0;
 };
 
+// Whether a sorted list (a CSR row above) holds x.
+inline bool sorted_contains(std::span<const uint32_t> list, uint32_t x) {
+  return std::binary_search(list.begin(), list.end(), x);
+}
+
 // Builds the graph. Corner indices must be valid (core::mesh_problem() is empty).
 MeshGraph build_mesh_graph(const Mesh& mesh);
 // Both graphs, built on two threads when threads >= 2.
 std::pair<MeshGraph, MeshGraph> build_mesh_graphs(const Mesh& a, const Mesh& b, unsigned threads);
 
-}  // namespace mvcs::core::matching
+}  // namespace mvcs::core::distance
