@@ -14,13 +14,14 @@ pkg_check_modules(LMDB REQUIRED IMPORTED_TARGET lmdb)
 pkg_check_modules(ZSTD REQUIRED IMPORTED_TARGET libzstd)
 pkg_check_modules(CRYPTOPP REQUIRED IMPORTED_TARGET libcrypto++)
 pkg_check_modules(XXHASH REQUIRED IMPORTED_TARGET libxxhash)
-pkg_check_modules(OSMESA REQUIRED IMPORTED_TARGET osmesa)
+# OSMesa for its headers only: core/render loads the library itself when it first draws.
+pkg_check_modules(OSMESA REQUIRED osmesa)
 pkg_check_modules(NANOFLANN REQUIRED IMPORTED_TARGET nanoflann)
-pkg_check_modules(EIGEN REQUIRED IMPORTED_TARGET eigen3)
 find_package(CLI11 REQUIRED)
 find_package(PNG REQUIRED)
 find_package(Threads REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
+find_package(OpenMesh REQUIRED CONFIG)
 
 # ---------------------------------------------------------------------------------
 # Layers. Each folder below is one static library, and it sees only the headers of the
@@ -66,10 +67,16 @@ set(CORE_DIRS core core/geometry core/spatial core/distance core/matching core/m
 
 # Mesh I/O, geometry and the algorithm cores: pure functions over plain data.
 mvcs_layer(mvcs_core DIRS ${CORE_DIRS}
-  LINKS PkgConfig::NANOFLANN PkgConfig::EIGEN Threads::Threads)
-# Offscreen pictures (OSMesa, libpng): only what draws links it.
+  LINKS PkgConfig::NANOFLANN Threads::Threads)
+# Offscreen pictures (libpng; OSMesa and GL are dlopened on the first picture, so that
+# commands that draw nothing do not load LLVM: core/render/OsMesaLibrary.h).
 mvcs_layer(mvcs_render DIRS core/render MAY_INCLUDE ${CORE_DIRS}
-  LINKS mvcs_core PkgConfig::OSMESA PNG::PNG)
+  LINKS mvcs_core PNG::PNG ${CMAKE_DL_LIBS})
+target_include_directories(mvcs_render SYSTEM PRIVATE ${OSMESA_INCLUDE_DIRS})
+# The halfedge view of a mesh (OpenMesh), derived for lint and never stored: only what
+# checks a mesh against halfedge tools links it.
+mvcs_layer(mvcs_halfedge DIRS core/halfedge MAY_INCLUDE ${CORE_DIRS}
+  LINKS mvcs_core OpenMeshCore)
 # Object kinds, encodings and hashes.
 mvcs_layer(mvcs_objects DIRS objects MAY_INCLUDE ${CORE_DIRS}
   LINKS mvcs_core PkgConfig::CRYPTOPP PkgConfig::ZSTD PkgConfig::XXHASH)
@@ -87,8 +94,8 @@ mvcs_layer(mvcs_vcs_history DIRS vcs/history
   MAY_INCLUDE ${VCS_BELOW} vcs/base vcs/store vcs/repo vcs/worktree
   LINKS mvcs_vcs_worktree)
 mvcs_layer(mvcs_vcs_ops DIRS vcs/ops
-  MAY_INCLUDE ${VCS_BELOW} vcs/base vcs/store vcs/repo vcs/worktree vcs/history
-  LINKS mvcs_vcs_history nlohmann_json::nlohmann_json)
+  MAY_INCLUDE ${VCS_BELOW} core/halfedge vcs/base vcs/store vcs/repo vcs/worktree vcs/history
+  LINKS mvcs_vcs_history mvcs_halfedge nlohmann_json::nlohmann_json)
 mvcs_layer(mvcs_vcs_remote DIRS vcs/remote
   MAY_INCLUDE ${VCS_BELOW} vcs/base vcs/store vcs/repo vcs/worktree vcs/history vcs/ops
   LINKS mvcs_vcs_ops)

@@ -14,8 +14,10 @@
 // built-in 5x8 bitmap font, doubled unless the image is under 320 pixels.
 //
 // Errors: render() throws RenderError when no OSMesa context can be made or a panel's
-// colour arrays do not match its mesh. It never prints. It is safe to call from several
-// threads; each call makes and destroys its own context.
+// colour arrays do not match its mesh, and RenderUnavailable when libOSMesa cannot be
+// loaded (it is loaded on the first render, core/render/OsMesaLibrary.h). It never
+// prints. It is safe to call from several threads; each call makes and destroys its own
+// context.
 #pragma once
 
 #include <cstdint>
@@ -27,11 +29,17 @@
 
 #include "core/Mesh.h"
 #include "core/render/Image.h"
+#include "core/render/Palette.h"
 
 namespace mvcs::core::render {
 
 struct RenderError : std::runtime_error {
   using std::runtime_error::runtime_error;
+};
+// Nothing can be drawn on this machine: libOSMesa is missing or unusable. The message
+// names the library and the package to install.
+struct RenderUnavailable : RenderError {
+  using RenderError::RenderError;
 };
 
 // Camera directions, all with +Y up except top (looking down -Y, with -Z up on screen).
@@ -64,8 +72,8 @@ struct RenderOptions {
   int height = 768;
   View view = View::iso;
   bool edges = true;
-  Rgba background{255, 255, 255, 255};
-  Rgba edge_color{40, 40, 40, 255};
+  Rgba background = kBackgroundWhite;
+  Rgba edge_color = kEdgeInk;
   // Gap between neighbouring panels, as a fraction of the widest panel's width.
   double gap = 0.15;
   // Draws at this multiple of the size and box-filters down (1 = off; at most 4, and
@@ -74,7 +82,7 @@ struct RenderOptions {
   int supersample = 2;
 };
 
-inline constexpr Rgba kNeutralGray{190, 190, 190, 255};
+// A face colour meaning "take the vertex colours" (alpha 0); colours are Palette.h's.
 inline constexpr Rgba kUseVertexColors{0, 0, 0, 0};
 
 // Renders the panels left to right, their bounding boxes centred on one line, with the

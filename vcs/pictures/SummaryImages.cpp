@@ -6,25 +6,14 @@
 
 #include "core/depgraph/StepMesh.h"
 #include "core/render/Image.h"
+#include "core/render/Palette.h"
 #include "core/render/Renderer.h"
+#include "vcs/base/AtomicFile.h"
 
 namespace mvcs::commands {
 
 namespace fs = std::filesystem;
 namespace rd = core::render;
-
-namespace {
-
-constexpr rd::Rgba kAdded{70, 185, 80, 255};
-constexpr rd::Rgba kStrong{235, 175, 30, 255};
-
-rd::Rgba mix(rd::Rgba a, rd::Rgba b, double t) {
-  t = std::clamp(t, 0.0, 1.0);
-  auto m = [&](uint8_t x, uint8_t y) { return uint8_t(std::lround(x + (y - x) * t)); };
-  return {m(a.r, b.r), m(a.g, b.g), m(a.b, b.b), 255};
-}
-
-}  // namespace
 
 std::vector<fs::path> write_summary_images(const vcs::PathSummary& s, const std::vector<std::vector<uint32_t>>& steps,
                                            const fs::path& dir) {
@@ -41,30 +30,32 @@ std::vector<fs::path> write_summary_images(const vcs::PathSummary& s, const std:
     std::vector<rd::Rgba> face_colors;
     for (uint8_t added : step.face_added) face_colors.push_back(added ? rd::kUseVertexColors : rd::kNeutralGray);
     // Added faces shade from green to gold by the strength of the change.
-    std::vector<rd::Rgba> vertex_colors(m.vertex_count(), kAdded);
+    std::vector<rd::Rgba> vertex_colors(m.vertex_count(), rd::kAddedGreen);
     if (!step.strength.empty()) {
       double top = 0;
       for (size_t v = 0; v < m.vertex_count(); ++v)
         if (step.vertex_added[v]) top = std::max(top, step.strength[v]);
       for (size_t v = 0; v < m.vertex_count(); ++v)
-        vertex_colors[v] = step.vertex_added[v] ? mix(kAdded, kStrong, top > 0 ? step.strength[v] / top : 0) : rd::kNeutralGray;
+        vertex_colors[v] = step.vertex_added[v]
+                               ? rd::blend(rd::kAddedGreen, rd::kStrongChangeGold, top > 0 ? step.strength[v] / top : 0)
+                               : rd::kNeutralGray;
     }
     rd::Panel panel{&m, face_colors, vertex_colors, ""};
     char caption[160];
     std::snprintf(caption, sizeof caption, "step %zu/%zu: %zu commits, +%zu -%zu faces", k + 1, steps.size(),
                   steps[k].size(), step.stats.faces_added, step.stats.faces_deleted);
     panel.caption = caption;
-    std::vector<rd::LegendEntry> legend{{kAdded, "added"}, {kStrong, "strong change"}};
+    std::vector<rd::LegendEntry> legend{{rd::kAddedGreen, "added"}, {rd::kStrongChangeGold, "strong change"}};
     rd::Image img = rd::render({panel}, legend, ro);
     char name[32];
     std::snprintf(name, sizeof name, "step_%02zu.png", k + 1);
-    rd::write_png(dir / name, img);
+    vcs::write_file_atomic(dir / name, rd::encode_png(img));
     written.push_back(dir / name);
     sheet.push_back(std::move(img));
   }
   if (!sheet.empty()) {
     int columns = int(std::ceil(std::sqrt(double(sheet.size()))));
-    rd::write_png(dir / "summary.png", rd::contact_sheet(sheet, columns, 400, 300));
+    vcs::write_file_atomic(dir / "summary.png", rd::encode_png(rd::contact_sheet(sheet, columns, 400, 300)));
     written.push_back(dir / "summary.png");
   }
   return written;
