@@ -5,6 +5,7 @@
 #include <map>
 
 #include "core/distance/TriangleDistance.h"
+#include "core/geometry/MeshBuilder.h"
 #include "core/geometry/Polygon.h"
 #include "core/spatial/PointIndex.h"
 
@@ -62,22 +63,27 @@ StepMesh StepMeshes::next(const std::vector<uint32_t>& step) {
 
   std::vector<uint32_t> order(live_.begin(), live_.end());
   std::sort(order.begin(), order.end());
-  Mesh& m = out.mesh;
+  const Mesh nothing;
+  geometry::MeshBuilder mesh(nothing);
   std::map<Vec3, uint32_t> vindex;
+  std::vector<uint32_t> corners;
   for (uint32_t f : order) {
     const bool is_added = added.count(f);
+    corners.clear();
     for (const Vec3& p : faces_.corners(deltas_, f)) {
-      auto [it, fresh] = vindex.try_emplace(p, uint32_t(m.vertex_count()));
+      auto [it, fresh] = vindex.try_emplace(p, 0);
       if (fresh) {
-        m.positions.insert(m.positions.end(), p.begin(), p.end());
+        it->second = mesh.add_vertex(p);
         out.vertex_added.push_back(0);
       }
       if (is_added) out.vertex_added[it->second] = 1;
-      m.corner_vertices.push_back(it->second);
+      corners.push_back(it->second);
     }
-    m.face_offsets.push_back(uint32_t(m.corner_vertices.size()));
+    mesh.add_face(corners);
     out.face_added.push_back(is_added);
   }
+  out.mesh = mesh.finish();
+  const Mesh& m = out.mesh;
   DeletedSurface surface(deltas_, faces_, out.stats.deleted);
   if (!surface.empty()) {
     out.strength.assign(m.vertex_count(), 0);

@@ -16,8 +16,8 @@ namespace mvcs::core::depgraph {
 
 struct StepMesh {
   StepStats stats;  // what the step did, after its cancels
-  // The faces present after the step, in instance order; corners at identical positions
-  // (bits) are one vertex. Positions only: deltas carry no other attributes.
+  // The faces present after the step, in instance order; corners at equal positions are
+  // one vertex. Positions only: deltas carry no other attributes.
   Mesh mesh;
   std::vector<uint8_t> face_added;    // per face of `mesh`: the step added it
   std::vector<uint8_t> vertex_added;  // per vertex: a corner of a face the step added

@@ -9,6 +9,7 @@
 #include <unordered_map>
 
 #include "core/UnionFind.h"
+#include "core/geometry/MeshBuilder.h"
 #include "core/geometry/Vec3.h"
 #include "core/distance/MeshGraph.h"
 
@@ -229,32 +230,6 @@ Cycle cycle_of(const Mesh& m, uint32_t f) {
   return c;
 }
 
-const Column* find_column(const Column& like, const std::vector<Column>& columns) {
-  for (const Column& c : columns)
-    if (c.name == like.name && c.is_list == like.is_list) return &c;
-  return nullptr;
-}
-
-// Appends the value of element `i` of `src` (nullptr: a zero, or an empty list) to `dst`.
-void append_column_value(Column& dst, const Column* src, size_t i) {
-  if (dst.is_list) {
-    if (src) dst.values.insert(dst.values.end(), src->values.begin() + src->offsets[i], src->values.begin() + src->offsets[i + 1]);
-    dst.offsets.push_back(uint32_t(dst.values.size()));
-  } else {
-    dst.values.push_back(src ? src->values[i] : 0.0);
-  }
-}
-
-Column empty_like(const Column& c) {
-  Column out;
-  out.name = c.name;
-  out.type = c.type;
-  out.is_list = c.is_list;
-  out.count_type = c.count_type;
-  if (c.is_list) out.offsets.push_back(0);
-  return out;
-}
-
 }  // namespace
 
 MergeResult merge_meshes(const Mesh& base, const Mesh& ours, const Mesh& theirs, const MergeOptions& options) {
@@ -416,233 +391,57 @@ MergeResult merge_meshes(const Mesh& base, const Mesh& ours, const Mesh& theirs,
     }
   }
 
-  // 5. The merged mesh. Vertex ids below nbv are base vertices; new ones follow.
-  Mesh& out = result.mesh;
-  out.take_file_fields(base);
-  out.material_libraries = base.material_libraries;
-  for (const Mesh* side : {&ours, &theirs})
-    for (const std::string& lib : side->material_libraries)
-      if (std::find(out.material_libraries.begin(), out.material_libraries.end(), lib) == out.material_libraries.end())
-        out.material_libraries.push_back(lib);
-
-  // Base vertex positions after applied moves; deletions by applied groups.
-  std::vector<double> positions(base.positions);
-  std::vector<uint8_t> deleted_by_merge(nbv, 0);
+  // 5. The merged mesh: base's kept faces in base order (moved vertices where applied
+  // edits put them), then the faces the applied groups added, ours' first.
+  geometry::MeshBuilder out(base);
+  out.add_material_libraries(ours);
+  out.add_material_libraries(theirs);
   std::vector<std::pair<int8_t, int32_t>> vertex_source(nbv, {-1, 0});  // (side, its vertex) in applied edits
   for (uint32_t v = 0; v < nbv; ++v)
     for (int s = 0; s < 2; ++s) {
       if (!applied(s, edits[s].vertex_group[v])) continue;
       int32_t w = edits[s].match.vertex_a_to_b[v];
       if (w == kUnmatched) {
-        deleted_by_merge[v] = 1;
+        out.remove_vertex(v);
       } else {
-        for (int k = 0; k < 3; ++k) positions[3 * v + k] = edits[s].side->positions[3 * size_t(w) + k];
+        out.set_vertex(v, *edits[s].side, uint32_t(w));
         vertex_source[v] = {int8_t(s), w};
       }
       break;
     }
-
-  // Faces, with their sources: (mesh, face index in it).
+  // The merged mesh's faces, with their sources: (face index, side; -1 base).
   struct Source {
-    const Mesh* mesh;
     uint32_t face;
-    int side;  // -1 base
+    int side;
   };
   std::vector<Source> faces;
-  std::vector<uint32_t> corner_vertices;  // tentative ids
-  std::vector<uint32_t> face_offsets{0};
-  std::vector<Vec3> new_positions;
-  std::vector<std::pair<int, uint32_t>> new_sources;  // (side, side vertex)
   for (uint32_t f = 0; f < nbf; ++f) {
     bool gone = false;
     for (int s = 0; s < 2; ++s) gone = gone || (edits[s].face_deleted[f] && applied(s, edits[s].base_face_group[f]));
-    if (gone) continue;
-    faces.push_back({&base, f, -1});
-    for (uint32_t k = base.face_offsets[f]; k < base.face_offsets[f + 1]; ++k) corner_vertices.push_back(base.corner_vertices[k]);
-    face_offsets.push_back(uint32_t(corner_vertices.size()));
+    if (gone) out.remove_face(f);
+    else faces.push_back({f, -1});
   }
+  std::vector<uint32_t> corners;
   for (int s = 0; s < 2; ++s) {
     const Mesh& side = *edits[s].side;
     const Matching& m = edits[s].match;
-    std::vector<uint32_t> new_id(side.vertex_count(), kNone);
+    std::vector<uint32_t> new_id(side.vertex_count(), kNone);  // a side's own vertices are not welded
     for (uint32_t g = 0; g < side.face_count(); ++g) {
       if (!edits[s].face_added[g] || !applied(s, edits[s].side_face_group[g])) continue;
-      faces.push_back({&side, g, s});
+      faces.push_back({g, s});
+      corners.clear();
       for (uint32_t k = side.face_offsets[g]; k < side.face_offsets[g + 1]; ++k) {
         uint32_t w = side.corner_vertices[k];
         int32_t v = m.vertex_b_to_a[w];
-        if (v != kUnmatched) {
-          corner_vertices.push_back(uint32_t(v));
-          continue;
-        }
-        if (new_id[w] == kNone) {
-          new_id[w] = nbv + uint32_t(new_positions.size());
-          new_positions.push_back(position(side, w));
-          new_sources.push_back({s, w});
-        }
-        corner_vertices.push_back(new_id[w]);
+        if (v == kUnmatched && new_id[w] == kNone) new_id[w] = out.add_vertex(side, w);
+        corners.push_back(v != kUnmatched ? uint32_t(v) : new_id[w]);
       }
-      face_offsets.push_back(uint32_t(corner_vertices.size()));
+      out.add_face(side, g, corners);
     }
   }
-
-  // Which base vertices survive: used by an output face or polyline, or never used by a
-  // base face and not deleted by the merge. A used vertex is never dropped, so no face
-  // can point at a missing vertex even if the two sides disagree about it.
-  std::vector<uint8_t> used(nbv, 0), used_in_base(nbv, 0);
-  for (uint32_t v : corner_vertices)
-    if (v < nbv) used[v] = 1;
-  for (const Polyline& p : base.polylines)
-    for (uint32_t v : p.vertices) used[v] = 1;
-  for (uint32_t v : base.corner_vertices) used_in_base[v] = 1;
-  std::vector<uint32_t> final_id(size_t(nbv) + new_positions.size(), kNone);
-  uint32_t next = 0;
-  for (uint32_t v = 0; v < nbv; ++v)
-    if (used[v] || (!used_in_base[v] && !deleted_by_merge[v])) final_id[v] = next++;
-  std::vector<uint32_t> new_order;  // new vertices in order of first use
-  for (uint32_t& v : corner_vertices) {
-    if (v >= nbv && final_id[v] == kNone) {
-      final_id[v] = next++;
-      new_order.push_back(v - nbv);
-    }
-    v = final_id[v];
-  }
-  out.positions.reserve(size_t(next) * 3);
-  for (uint32_t v = 0; v < nbv; ++v)
-    if (final_id[v] != kNone) out.positions.insert(out.positions.end(), positions.begin() + 3 * v, positions.begin() + 3 * v + 3);
-  for (uint32_t i : new_order) out.positions.insert(out.positions.end(), new_positions[i].begin(), new_positions[i].end());
-  out.corner_vertices = std::move(corner_vertices);
-  out.face_offsets = std::move(face_offsets);
-
-  // Vertex columns: base's, with values for new vertices from their side (by name).
-  for (const Column& c : base.vertex_columns) {
-    Column col = empty_like(c);
-    // A vertex in an applied edit has that side's values (a moved vertex's normal).
-    const Column* side_col[2] = {find_column(c, ours.vertex_columns), find_column(c, theirs.vertex_columns)};
-    for (uint32_t v = 0; v < nbv; ++v) {
-      if (final_id[v] == kNone) continue;
-      auto [s, w] = vertex_source[v];
-      if (s < 0 || !side_col[s]) append_column_value(col, &c, v);
-      else append_column_value(col, side_col[s], uint32_t(w));
-    }
-    for (uint32_t i : new_order) {
-      auto [s, w] = new_sources[i];
-      append_column_value(col, side_col[s], w);
-    }
-    out.vertex_columns.push_back(std::move(col));
-  }
-
-  // Face columns likewise.
-  for (const Column& c : base.face_columns) {
-    Column col = empty_like(c);
-    const Column* side_col[2] = {find_column(c, ours.face_columns), find_column(c, theirs.face_columns)};
-    for (const Source& src : faces) append_column_value(col, src.side < 0 ? &c : side_col[src.side], src.face);
-    out.face_columns.push_back(std::move(col));
-  }
-
-  // Per-corner texcoords and normals: base's pools kept, added faces' values appended.
-  out.texcoords = base.texcoords;
-  out.normals = base.normals;
-  out.texcoord_dim = base.texcoord_dim;
-  if (base.texcoords.empty())
-    for (const Mesh* side : {&ours, &theirs})
-      if (!side->texcoords.empty()) {
-        out.texcoord_dim = side->texcoord_dim;
-        break;
-      }
-  bool any_t = !base.corner_texcoords.empty(), any_n = !base.corner_normals.empty();
-  for (const Source& src : faces) {
-    any_t = any_t || !src.mesh->corner_texcoords.empty();
-    any_n = any_n || !src.mesh->corner_normals.empty();
-  }
-  std::unordered_map<uint64_t, uint32_t> t_memo, n_memo;  // (side, index) -> out index
-  auto pooled = [&](const Source& src, const std::vector<uint32_t>& corners, const std::vector<double>& pool,
-                    size_t dim, std::vector<double>& out_pool, size_t out_dim,
-                    std::unordered_map<uint64_t, uint32_t>& memo, uint32_t corner) -> uint32_t {
-    uint32_t i = corners.empty() ? kNone : corners[corner];
-    if (i == kNone || src.side < 0) return i;
-    uint64_t key = (uint64_t(src.side) << 32) | i;
-    auto [it, fresh] = memo.try_emplace(key, uint32_t(out_dim ? out_pool.size() / out_dim : 0));
-    if (fresh)
-      for (size_t k = 0; k < out_dim; ++k) out_pool.push_back(k < dim ? pool[i * dim + k] : 0.0);
-    return it->second;
-  };
-  if (any_t || any_n) {
-    for (const Source& src : faces) {
-      const Mesh& m = *src.mesh;
-      for (uint32_t k = m.face_offsets[src.face]; k < m.face_offsets[src.face + 1]; ++k) {
-        if (any_t)
-          out.corner_texcoords.push_back(pooled(src, m.corner_texcoords, m.texcoords, m.texcoord_dim, out.texcoords,
-                                                out.texcoord_dim, t_memo, k));
-        if (any_n) out.corner_normals.push_back(pooled(src, m.corner_normals, m.normals, 3, out.normals, 3, n_memo, k));
-      }
-    }
-    if (std::all_of(out.corner_texcoords.begin(), out.corner_texcoords.end(), [](uint32_t i) { return i == kNone; }))
-      out.corner_texcoords.clear();
-    if (std::all_of(out.corner_normals.begin(), out.corner_normals.end(), [](uint32_t i) { return i == kNone; }))
-      out.corner_normals.clear();
-  }
-
-  // Grouping state: names by value, then put into the form a reader returns (a state,
-  // once set, stays set; names in order of first use by faces, then polylines).
-  auto has_state = [&](std::vector<uint32_t> Mesh::*member) {
-    if (!(base.*member).empty()) return true;
-    for (const Source& src : faces)
-      if (!(src.mesh->*member).empty()) return true;
-    return false;
-  };
-  std::vector<std::string> raw_names;
-  std::unordered_map<std::string, uint32_t> raw_ids;
-  auto intern = [&](const std::string* name) -> uint32_t {
-    if (!name) return kNone;
-    auto [it, fresh] = raw_ids.try_emplace(*name, uint32_t(raw_names.size()));
-    if (fresh) raw_names.push_back(*name);
-    return it->second;
-  };
-  std::vector<uint32_t> Mesh::*name_members[3] = {&Mesh::face_objects, &Mesh::face_groups, &Mesh::face_materials};
-  for (auto member : name_members) {
-    if (!has_state(member)) continue;
-    std::vector<uint32_t>& dst = out.*member;
-    uint32_t last = kNone;
-    for (const Source& src : faces) {
-      uint32_t id = intern(name_of(*src.mesh, src.mesh->*member, src.face));
-      if (id == kNone) id = last;
-      dst.push_back(last = id);
-    }
-  }
-  if (has_state(&Mesh::face_smoothing)) {
-    uint32_t last = kNone;
-    for (const Source& src : faces) {
-      uint32_t value = state(src.mesh->face_smoothing, src.face);
-      if (value == kNone) value = last;
-      out.face_smoothing.push_back(last = value);
-    }
-  }
-  for (const Polyline& p : base.polylines) {
-    Polyline q = p;
-    for (uint32_t& v : q.vertices) v = final_id[v];
-    q.object = intern(p.object == kNone ? nullptr : &base.names[p.object]);
-    q.group = intern(p.group == kNone ? nullptr : &base.names[p.group]);
-    q.material = intern(p.material == kNone ? nullptr : &base.names[p.material]);
-    out.polylines.push_back(std::move(q));
-  }
-  std::vector<uint32_t> name_id(raw_names.size(), kNone);
-  auto use = [&](uint32_t& raw) {
-    if (raw == kNone) return;
-    if (name_id[raw] == kNone) {
-      name_id[raw] = uint32_t(out.names.size());
-      out.names.push_back(raw_names[raw]);
-    }
-    raw = name_id[raw];
-  };
-  for (size_t f = 0; f < faces.size(); ++f)
-    for (auto member : name_members)
-      if (!(out.*member).empty()) use((out.*member)[f]);
-  for (Polyline& p : out.polylines) {
-    use(p.object);
-    use(p.group);
-    use(p.material);
-  }
+  // A used vertex is never dropped, so no face can point at a missing vertex even if the
+  // two sides disagree about it.
+  result.mesh = out.finish(geometry::MeshBuilder::Compaction::Unused);
 
   // Labels for pictures, from the edits, regions and sources above.
   MergeLabels& labels = result.labels;
@@ -719,11 +518,11 @@ MergeResult merge_meshes(const Mesh& base, const Mesh& ours, const Mesh& theirs,
     labels.merged_faces[i] = bits;
     labels.merged_origins[i] = origin;
   }
-  labels.merged_vertices.assign(out.vertex_count(), {});
+  labels.merged_vertices.assign(result.mesh.vertex_count(), {});
   for (uint32_t v = 0; v < nbv; ++v) {
     auto [s, w] = vertex_source[v];
-    if (final_id[v] == kNone || s < 0 || !edits[s].vertex_changed[v]) continue;
-    labels.merged_vertices[final_id[v]].*move_of[s] = distance(base, v, *edits[s].side, uint32_t(w));
+    if (out.result_vertex(v) == kNone || s < 0 || !edits[s].vertex_changed[v]) continue;
+    labels.merged_vertices[out.result_vertex(v)].*move_of[s] = distance(base, v, *edits[s].side, uint32_t(w));
   }
   return result;
 }

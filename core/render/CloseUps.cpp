@@ -9,6 +9,7 @@
 
 #include "core/UnionFind.h"
 #include "core/geometry/Box.h"
+#include "core/geometry/MeshBuilder.h"
 #include "core/geometry/Polygon.h"
 #include "core/render/BitmapFont.h"
 #include "core/render/ViewBasis.h"
@@ -210,25 +211,27 @@ Panel cut(const Panel& p, const Vec3& centre, double radius, const std::array<do
   const Mesh& m = *p.mesh;
   Panel q;
   q.caption = p.caption;
-  std::vector<uint32_t> id(m.vertex_count(), kNone);
-  out = Mesh{};
+  const Mesh nothing;
+  geometry::MeshBuilder cut(nothing);  // positions and faces only: that is what is drawn
+  std::vector<uint32_t> id(m.vertex_count(), kNone), corners;
   for (uint32_t f = 0; f < m.face_count(); ++f) {
     Vec3 c, n;
     if (!face_geometry(m, f, c, n) || norm(sub(c, centre)) > radius) continue;
+    corners.clear();
     for (uint32_t k = m.face_offsets[f]; k < m.face_offsets[f + 1]; ++k) {
       uint32_t v = m.corner_vertices[k];
       if (id[v] == kNone) {
-        id[v] = uint32_t(out.vertex_count());
-        Vec3 d = sub(position(m, v), centre);
-        for (int i = 0; i < 3; ++i)
-          out.positions.push_back(centre[i] + r[3 * i] * d[0] + r[3 * i + 1] * d[1] + r[3 * i + 2] * d[2]);
+        Vec3 d = sub(position(m, v), centre), turned;
+        for (int i = 0; i < 3; ++i) turned[i] = centre[i] + r[3 * i] * d[0] + r[3 * i + 1] * d[1] + r[3 * i + 2] * d[2];
+        id[v] = cut.add_vertex(turned);
         if (!p.vertex_colors.empty()) q.vertex_colors.push_back(p.vertex_colors[v]);
       }
-      out.corner_vertices.push_back(id[v]);
+      corners.push_back(id[v]);
     }
-    out.face_offsets.push_back(uint32_t(out.corner_vertices.size()));
+    cut.add_face(corners);
     if (!p.face_colors.empty()) q.face_colors.push_back(p.face_colors[f]);
   }
+  out = cut.finish();
   q.mesh = &out;
   return q;
 }

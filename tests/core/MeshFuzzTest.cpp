@@ -12,6 +12,7 @@
 #include <typeinfo>
 
 #include "core/MeshFile.h"
+#include "core/geometry/MeshBuilder.h"
 #include "tests/core/MeshTestSupport.h"
 
 // Sanitizers reserve address space of their own, so the cap below is Linux-only and off
@@ -52,39 +53,9 @@ struct Seed {
 // The first `faces` faces of a mesh and the vertices they use (in order of first use),
 // with their columns: a small valid mesh of the same kind as a big shared one.
 Mesh first_faces(const Mesh& m, size_t faces) {
-  Mesh s = m;
-  s.positions.clear();
-  s.face_offsets = {0};
-  s.corner_vertices.clear();
-  std::vector<uint32_t> new_id(m.vertex_count(), kNone), kept;
-  for (size_t f = 0; f < faces && f < m.face_count(); ++f) {
-    for (uint32_t c = m.face_offsets[f]; c < m.face_offsets[f + 1]; ++c) {
-      uint32_t v = m.corner_vertices[c];
-      if (new_id[v] == kNone) new_id[v] = uint32_t(kept.size()), kept.push_back(v);
-      s.corner_vertices.push_back(new_id[v]);
-    }
-    s.face_offsets.push_back(uint32_t(s.corner_vertices.size()));
-  }
-  for (uint32_t v : kept) s.positions.insert(s.positions.end(), &m.positions[3 * v], &m.positions[3 * v] + 3);
-  auto take = [](const Column& c, const std::vector<uint32_t>& rows) {
-    Column out = c;
-    out.values.clear();
-    out.offsets.assign(c.is_list ? 1 : 0, 0);
-    for (uint32_t r : rows) {
-      if (!c.is_list) {
-        out.values.push_back(c.values[r]);
-        continue;
-      }
-      out.values.insert(out.values.end(), c.values.begin() + c.offsets[r], c.values.begin() + c.offsets[r + 1]);
-      out.offsets.push_back(uint32_t(out.values.size()));
-    }
-    return out;
-  };
-  std::vector<uint32_t> face_rows;
-  for (size_t f = 0; f + 1 < s.face_offsets.size(); ++f) face_rows.push_back(uint32_t(f));
-  for (size_t i = 0; i < m.vertex_columns.size(); ++i) s.vertex_columns[i] = take(m.vertex_columns[i], kept);
-  for (size_t i = 0; i < m.face_columns.size(); ++i) s.face_columns[i] = take(m.face_columns[i], face_rows);
-  return s;
+  geometry::MeshBuilder s(m);
+  for (size_t f = faces; f < m.face_count(); ++f) s.remove_face(uint32_t(f));
+  return s.finish(geometry::MeshBuilder::Compaction::FirstUse);
 }
 
 Seed from_shared(const char* rel, size_t faces, std::optional<Encoding> encoding = std::nullopt) {

@@ -2,14 +2,14 @@
 
 #include <unordered_map>
 
-#include "core/MeshFile.h"
-#include "core/ParseError.h"
+#include "core/geometry/MeshBuilder.h"
 #include "objects/MeshRecords.h"
 #include "objects/RecordKey.h"
 
 namespace mvcs::vcs {
 using core::kNone;
 using core::Mesh;
+using core::geometry::MeshBuilder;
 using objects::RecordKey;
 
 namespace {
@@ -26,159 +26,69 @@ bool same_schema(const std::vector<core::Column>& a, const std::vector<core::Col
   return true;
 }
 
-void append_value(core::Column& dst, const core::Column& src, size_t i) {
-  if (!src.is_list) {
-    dst.values.push_back(src.values[i]);
-    return;
-  }
-  if (dst.offsets.empty()) dst.offsets.push_back(0);
-  for (uint32_t k = src.offsets[i]; k < src.offsets[i + 1]; ++k) dst.values.push_back(src.values[k]);
-  dst.offsets.push_back(uint32_t(dst.values.size()));
-}
-
-// Builds the result face by face from `current` (kept faces) and `parent` (restored ones).
-class Builder {
+// Restores faces of `parent` into a builder that started from `current`, on current's
+// vertices where an identical one is kept (so restored faces reconnect), else on new ones.
+class Restorer {
  public:
-  explicit Builder(const Mesh& cur) : cur_(cur) {
-    out_ = cur;
-    out_.face_offsets = {0};
-    out_.corner_vertices.clear();
-    out_.corner_texcoords.clear();
-    out_.corner_normals.clear();
-    for (auto& c : out_.face_columns) {
-      c.values.clear();
-      c.offsets.clear();
-      if (c.is_list) c.offsets.push_back(0);
-    }
-    out_.face_objects.clear();
-    out_.face_groups.clear();
-    out_.face_materials.clear();
-    out_.face_smoothing.clear();
-    for (size_t i = 0; i < out_.names.size(); ++i) name_index_[out_.names[i]] = uint32_t(i);
+  Restorer(const Mesh& parent, const Mesh& current, const std::vector<bool>& kept_vertex, MeshBuilder& out)
+      : parent_(parent), current_(current), out_(out), parent_keys_(objects::vertex_keys(parent)),
+        parent_map_(parent.vertex_count(), kNone) {
+    auto keys = objects::vertex_keys(current);
+    for (size_t v = 0; v < current.vertex_count(); ++v)
+      if (kept_vertex[v]) by_key_.emplace(keys[v], uint32_t(v));
   }
 
-  // Keeps current's vertices that `keep` marks, in order, and remaps polylines.
-  void keep_vertices(const std::vector<bool>& keep) {
-    cur_map_.assign(cur_.vertex_count(), kNone);
-    Mesh& o = out_;
-    o.positions.clear();
-    for (auto& c : o.vertex_columns) {
-      c.values.clear();
-      c.offsets.clear();
-      if (c.is_list) c.offsets.push_back(0);
-    }
-    auto vkeys = objects::vertex_keys(cur_);
-    for (size_t v = 0; v < cur_.vertex_count(); ++v) {
-      if (!keep[v]) continue;
-      cur_map_[v] = uint32_t(o.vertex_count());
-      for (int a = 0; a < 3; ++a) o.positions.push_back(cur_.positions[3 * v + a]);
-      for (size_t c = 0; c < o.vertex_columns.size(); ++c) append_value(o.vertex_columns[c], cur_.vertex_columns[c], v);
-      by_key_.emplace(vkeys[v], cur_map_[v]);
-    }
-    for (auto& pl : o.polylines)
-      for (auto& v : pl.vertices) v = cur_map_[v];
-  }
-
-  void add_current_face(size_t f) { add_face(cur_, f, cur_map_, nullptr); }
-
-  // Restores face f of `parent`; false (with `why`) when its data cannot be carried over.
-  bool add_parent_face(const Mesh& parent, size_t f, std::string& why) {
-    if (parent_map_.empty()) {
-      parent_map_.assign(parent.vertex_count(), kNone);
-      parent_keys_ = objects::vertex_keys(parent);
-      tex_map_.assign(parent.texcoord_count(), kNone);
-      nor_map_.assign(parent.normal_count(), kNone);
-    }
-    if (!same_schema(parent.face_columns, out_.face_columns)) {
+  // Restores face f; false (with `why`) when its data cannot be carried over.
+  bool restore(uint32_t f, std::string& why) {
+    if (!same_schema(parent_.face_columns, current_.face_columns)) {
       why = "its faces' attributes differ from the current version's";
       return false;
     }
-    for (uint32_t k = parent.face_offsets[f]; k < parent.face_offsets[f + 1]; ++k) {
-      uint32_t v = parent.corner_vertices[k];
-      if (parent_map_[v] != kNone) continue;
-      auto it = by_key_.find(parent_keys_[v]);
-      if (it != by_key_.end()) {
-        parent_map_[v] = it->second;
-        continue;
+    corners_.clear();
+    for (uint32_t k = parent_.face_offsets[f]; k < parent_.face_offsets[f + 1]; ++k) {
+      uint32_t v = parent_.corner_vertices[k];
+      if (parent_map_[v] == kNone) {
+        auto it = by_key_.find(parent_keys_[v]);
+        if (it != by_key_.end()) {
+          parent_map_[v] = it->second;
+        } else {
+          if (!same_schema(parent_.vertex_columns, current_.vertex_columns)) {
+            why = "its vertices' attributes differ from the current version's";
+            return false;
+          }
+          parent_map_[v] = out_.add_vertex(parent_, v);
+          by_key_.emplace(parent_keys_[v], parent_map_[v]);
+        }
       }
-      if (!same_schema(parent.vertex_columns, out_.vertex_columns)) {
-        why = "its vertices' attributes differ from the current version's";
-        return false;
-      }
-      parent_map_[v] = uint32_t(out_.vertex_count());
-      for (int a = 0; a < 3; ++a) out_.positions.push_back(parent.positions[3 * size_t(v) + a]);
-      for (size_t c = 0; c < out_.vertex_columns.size(); ++c)
-        append_value(out_.vertex_columns[c], parent.vertex_columns[c], v);
-      by_key_.emplace(parent_keys_[v], parent_map_[v]);
+      corners_.push_back(parent_map_[v]);
     }
-    if (!parent.corner_texcoords.empty() && parent.texcoord_dim != out_.texcoord_dim && out_.texcoord_count()) {
+    if (!parent_.corner_texcoords.empty() && parent_.texcoord_dim != current_.texcoord_dim && current_.texcoord_count()) {
       why = "its texture coordinates have another dimension";
       return false;
     }
-    return add_face(parent, f, parent_map_, &parent);
-  }
-
-  Mesh take() { return std::move(out_); }
-
- private:
-  uint32_t intern(const Mesh& src, uint32_t name) {
-    if (name == kNone) return kNone;
-    auto [it, fresh] = name_index_.emplace(src.names[name], uint32_t(out_.names.size()));
-    if (fresh) out_.names.push_back(src.names[name]);
-    return it->second;
-  }
-
-  bool add_face(const Mesh& src, size_t f, const std::vector<uint32_t>& vmap, const Mesh* parent) {
-    Mesh& o = out_;
-    size_t corners_before = o.corner_count();
-    for (uint32_t k = src.face_offsets[f]; k < src.face_offsets[f + 1]; ++k) {
-      o.corner_vertices.push_back(vmap[src.corner_vertices[k]]);
-      auto pool = [&](std::vector<uint32_t>& dst, const std::vector<uint32_t>& from, std::vector<double>& values,
-                      const std::vector<double>& src_values, size_t dim, std::vector<uint32_t>* map) {
-        uint32_t idx = from.empty() ? kNone : from[k];
-        if (idx != kNone && map) {
-          if ((*map)[idx] == kNone) {
-            (*map)[idx] = uint32_t(values.size() / dim);
-            for (size_t a = 0; a < dim; ++a) values.push_back(src_values[idx * dim + a]);
-          }
-          idx = (*map)[idx];
-        }
-        if (idx == kNone && dst.empty()) return;
-        if (dst.size() < corners_before + (k - src.face_offsets[f])) dst.resize(corners_before + (k - src.face_offsets[f]), kNone);
-        dst.push_back(idx);
-      };
-      if (o.texcoord_dim == 0) o.texcoord_dim = src.texcoord_dim;
-      pool(o.corner_texcoords, src.corner_texcoords, o.texcoords, src.texcoords, src.texcoord_dim ? src.texcoord_dim : 1,
-           parent ? &tex_map_ : nullptr);
-      pool(o.corner_normals, src.corner_normals, o.normals, src.normals, 3, parent ? &nor_map_ : nullptr);
-    }
-    o.face_offsets.push_back(uint32_t(o.corner_count()));
-    for (auto* v : {&o.corner_texcoords, &o.corner_normals})
-      if (!v->empty() && v->size() < o.corner_count()) v->resize(o.corner_count(), kNone);
-    for (size_t c = 0; c < o.face_columns.size(); ++c) append_value(o.face_columns[c], src.face_columns[c], f);
-    // Grouping state: filled with kNone for earlier faces the first time a face sets it. A
-    // kNone after a set state cannot be written; the face then takes the state before it.
-    auto set_group = [&](std::vector<uint32_t>& dst, const std::vector<uint32_t>& s) {
-      uint32_t v = s.empty() ? kNone : intern(src, s[f]);
-      if (v == kNone && dst.empty()) return;
-      if (dst.size() < o.face_count() - 1) dst.resize(o.face_count() - 1, kNone);
-      if (v == kNone) v = dst.empty() ? kNone : dst.back();
-      dst.push_back(v);
-    };
-    set_group(o.face_objects, src.face_objects);
-    set_group(o.face_groups, src.face_groups);
-    set_group(o.face_materials, src.face_materials);
-    set_group(o.face_smoothing, src.face_smoothing);
+    out_.add_face(parent_, f, corners_);
     return true;
   }
 
-  const Mesh& cur_;
-  Mesh out_;
-  std::vector<uint32_t> cur_map_, parent_map_, tex_map_, nor_map_;
+ private:
+  const Mesh& parent_;
+  const Mesh& current_;
+  MeshBuilder& out_;
   std::vector<RecordKey> parent_keys_;
+  std::vector<uint32_t> parent_map_, corners_;
   std::unordered_map<RecordKey, uint32_t, KeyHash> by_key_;
-  std::unordered_map<std::string, uint32_t> name_index_;
 };
+
+// What reading the written file would give where a format stores less than a Mesh: STL
+// files number their welded vertices by first use (core/StlFormat.h), and an OFF file has
+// a face colour column only while some face has a colour (core/OffFormat.h).
+Mesh as_the_format_reads(MeshBuilder& out, core::MeshFormat format) {
+  Mesh m = out.finish(format == core::MeshFormat::Stl ? MeshBuilder::Compaction::FirstUse
+                                                      : MeshBuilder::Compaction::Unused);
+  if (format == core::MeshFormat::Off)
+    std::erase_if(m.face_columns, [](const core::Column& c) { return c.name == "color" && c.is_list && c.values.empty(); });
+  return m;
+}
 
 }  // namespace
 
@@ -212,21 +122,23 @@ InvertResult invert_change(const Mesh& parent, const Mesh& child, const Mesh& cu
     r.why = path + ": " + std::to_string(missing) + " of the faces the commit added are gone or changed since";
     return r;
   }
-  std::vector<bool> keep_vertex(current.vertex_count(), false), used(current.vertex_count(), false);
+  // Vertices only the removed faces used go with them (MeshBuilder's Compaction::Unused);
+  // restored faces reconnect to the others.
+  std::vector<bool> kept_vertex(current.vertex_count(), false), used(current.vertex_count(), false);
   for (size_t f = 0; f < kcur.size(); ++f)
     for (uint32_t k = current.face_offsets[f]; k < current.face_offsets[f + 1]; ++k) {
       used[current.corner_vertices[k]] = true;
-      if (!remove[f]) keep_vertex[current.corner_vertices[k]] = true;
+      if (!remove[f]) kept_vertex[current.corner_vertices[k]] = true;
     }
   for (const auto& pl : current.polylines)
-    for (uint32_t v : pl.vertices) keep_vertex[v] = true;
+    for (uint32_t v : pl.vertices) kept_vertex[v] = true;
   for (size_t v = 0; v < used.size(); ++v)
-    if (!used[v]) keep_vertex[v] = true;  // unreferenced before: not the change's to drop
+    if (!used[v]) kept_vertex[v] = true;  // unreferenced before: not the change's to drop
 
-  Builder b(current);
-  b.keep_vertices(keep_vertex);
+  MeshBuilder out(current);
   for (size_t f = 0; f < kcur.size(); ++f)
-    if (!remove[f]) b.add_current_face(f);
+    if (remove[f]) out.remove_face(uint32_t(f));
+  Restorer restorer(parent, current, kept_vertex, out);
   for (size_t f = 0; f < kp.size(); ++f) {
     if (parent_kept[f]) continue;
     auto it = in_current.find(kp[f]);
@@ -235,20 +147,13 @@ InvertResult invert_change(const Mesh& parent, const Mesh& child, const Mesh& cu
       continue;
     }
     std::string why;
-    if (!b.add_parent_face(parent, f, why)) {
+    if (!restorer.restore(uint32_t(f), why)) {
       r.why = path + ": cannot restore the faces the commit deleted: " + why;
       return r;
     }
     ++r.faces_restored;
   }
-  // Written and read back: exactly what a checkout writes and a parse of it gives.
-  Mesh built = b.take();
-  try {
-    r.mesh = core::read_mesh(core::write_mesh(built), current.format, path);
-  } catch (const core::ParseError& e) {
-    r.why = path + ": the reverted mesh does not write back cleanly (" + e.what() + ")";
-    r.mesh.reset();
-  }
+  r.mesh = as_the_format_reads(out, current.format);
   return r;
 }
 

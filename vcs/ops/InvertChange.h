@@ -6,8 +6,10 @@
 // faces it added and puts back the faces it deleted, with their vertices (an identical
 // vertex of `current` is reused, so restored faces reconnect), texcoords, normals,
 // attributes and grouping. Vertices only the removed faces used go with them. Restored
-// faces come after the kept ones, in the parent's order. Faces it deleted that `current`
-// already has again are not added twice.
+// faces come after the kept ones, in the parent's order; current's vertices keep their
+// order, new ones follow. Faces it deleted that `current` already has again are not added
+// twice. The result is in the form reading its file gives (core/geometry/MeshBuilder.h),
+// so it is what a checkout writes and a later parse reads.
 #pragma once
 
 #include <optional>
@@ -23,8 +25,7 @@ struct InvertResult {
   size_t faces_removed = 0, faces_restored = 0;
 };
 
-// `path` names the file in messages and in the written-and-reparsed result (which makes
-// the mesh exactly what a checkout writes and a later parse reads).
+// `path` names the file in messages.
 InvertResult invert_change(const core::Mesh& parent, const core::Mesh& child, const core::Mesh& current,
                            const std::string& path);
 

@@ -8,6 +8,7 @@
 #include <random>
 
 #include "core/matching/MeshDiff.h"
+#include "core/geometry/MeshBuilder.h"
 #include "core/matching/MeshMatching.h"
 #include "tests/SharedData.h"
 
@@ -106,22 +107,10 @@ TEST(MeshMatching, DeletedFacesAndTheirVerticesAreExactlyTheDeletedOnes) {
   // Drop the faces whose first corner is below some height, and the vertices nothing uses.
   std::vector<uint8_t> gone(a.face_count());
   for (uint32_t f = 0; f < a.face_count(); ++f) gone[f] = a.positions[3 * a.corner_vertices[a.face_offsets[f]] + 1] < -0.3;
-  std::vector<int32_t> new_index(a.vertex_count(), -1);
-  Mesh b;
-  std::vector<uint32_t> kept_faces;
-  for (uint32_t f = 0; f < a.face_count(); ++f) {
-    if (gone[f]) continue;
-    kept_faces.push_back(f);
-    for (uint32_t k = a.face_offsets[f]; k < a.face_offsets[f + 1]; ++k) {
-      uint32_t v = a.corner_vertices[k];
-      if (new_index[v] < 0) {
-        new_index[v] = static_cast<int32_t>(b.vertex_count());
-        for (int c = 0; c < 3; ++c) b.positions.push_back(a.positions[3 * v + c]);
-      }
-      b.corner_vertices.push_back(static_cast<uint32_t>(new_index[v]));
-    }
-    b.face_offsets.push_back(static_cast<uint32_t>(b.corner_vertices.size()));
-  }
+  geometry::MeshBuilder kept(a);
+  for (uint32_t f = 0; f < a.face_count(); ++f)
+    if (gone[f]) kept.remove_face(f);
+  Mesh b = kept.finish(geometry::MeshBuilder::Compaction::FirstUse);
   MeshDiff d = diff_meshes(a, b);
   std::vector<uint32_t> expected_deleted;
   for (uint32_t f = 0; f < a.face_count(); ++f)
@@ -130,7 +119,8 @@ TEST(MeshMatching, DeletedFacesAndTheirVerticesAreExactlyTheDeletedOnes) {
   EXPECT_TRUE(d.faces_added.empty());
   EXPECT_TRUE(d.vertices_moved.empty());
   EXPECT_TRUE(d.vertices_added.empty());
-  size_t unused = static_cast<size_t>(std::count(new_index.begin(), new_index.end(), -1));
+  size_t unused = 0;
+  for (uint32_t v = 0; v < a.vertex_count(); ++v) unused += kept.result_vertex(v) == kNone;
   EXPECT_EQ(d.vertices_deleted.size(), unused);
 }
 

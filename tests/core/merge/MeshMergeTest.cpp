@@ -11,6 +11,7 @@
 
 #include "core/MeshCheck.h"
 #include "core/MeshFile.h"
+#include "core/geometry/MeshBuilder.h"
 #include "core/merge/MeshMerge.h"
 #include "tests/SharedData.h"
 
@@ -57,36 +58,12 @@ void carry_face_states(const Mesh& m, Mesh& out, const std::vector<uint32_t>& fr
 }
 
 // Faces with their centroid within r of c removed, with the vertices only they used.
-// Corner attributes of the remaining faces are kept.
+// Attributes of the remaining faces are kept.
 Mesh delete_faces(const Mesh& m, const P& c, double r) {
-  Mesh out = m;
-  out.face_offsets = {0};
-  out.corner_vertices.clear();
-  out.corner_texcoords.clear();
-  out.corner_normals.clear();
-  std::vector<uint32_t> keep;
+  geometry::MeshBuilder out(m);
   for (uint32_t f = 0; f < m.face_count(); ++f)
-    if (dist(centroid(m, f), c) >= r) keep.push_back(f);
-  std::vector<uint32_t> id(m.vertex_count(), kNone);
-  for (uint32_t f : keep)
-    for (uint32_t k = m.face_offsets[f]; k < m.face_offsets[f + 1]; ++k) id[m.corner_vertices[k]] = 0;
-  out.positions.clear();
-  uint32_t n = 0;
-  for (uint32_t v = 0; v < m.vertex_count(); ++v)
-    if (id[v] == 0) {
-      id[v] = n++;
-      out.positions.insert(out.positions.end(), m.positions.begin() + 3 * v, m.positions.begin() + 3 * v + 3);
-    }
-  for (uint32_t f : keep) {
-    for (uint32_t k = m.face_offsets[f]; k < m.face_offsets[f + 1]; ++k) {
-      out.corner_vertices.push_back(id[m.corner_vertices[k]]);
-      if (!m.corner_texcoords.empty()) out.corner_texcoords.push_back(m.corner_texcoords[k]);
-      if (!m.corner_normals.empty()) out.corner_normals.push_back(m.corner_normals[k]);
-    }
-    out.face_offsets.push_back(uint32_t(out.corner_vertices.size()));
-  }
-  carry_face_states(m, out, keep);
-  return out;
+    if (dist(centroid(m, f), c) < r) out.remove_face(f);
+  return out.finish(geometry::MeshBuilder::Compaction::Unused);
 }
 
 // Faces with their centroid within r of c split into a fan around a new centre vertex;

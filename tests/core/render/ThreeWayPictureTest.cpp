@@ -7,6 +7,8 @@
 #include <map>
 
 #include "core/MeshFile.h"
+#include "core/geometry/MeshBuilder.h"
+#include "core/geometry/Polygon.h"
 #include "core/merge/MeshMerge.h"
 #include "core/render/ThreeWayPicture.h"
 #include "tests/SharedData.h"
@@ -122,25 +124,20 @@ TEST(ThreeWayPicture, ConflictsAreYellowOnAllPanels) {
 // Faces within `radius` of vertex v's position removed (and the vertices only they used);
 // positions and faces only.
 Mesh delete_near(const Mesh& m, uint32_t v, double radius) {
-  const double* c = &m.positions[3 * size_t(v)];
-  Mesh out;
-  std::vector<uint32_t> id(m.vertex_count(), kNone);
+  const Mesh nothing;
+  geometry::MeshBuilder out(nothing);
+  std::vector<uint32_t> id(m.vertex_count(), kNone), corners;
   for (uint32_t f = 0; f < m.face_count(); ++f) {
-    double cen[3] = {0, 0, 0};
-    for (uint32_t k = m.face_offsets[f]; k < m.face_offsets[f + 1]; ++k)
-      for (int i = 0; i < 3; ++i) cen[i] += m.positions[3 * size_t(m.corner_vertices[k]) + i] / m.face_size(f);
-    if (std::hypot(cen[0] - c[0], cen[1] - c[1], cen[2] - c[2]) < radius) continue;
+    if (geometry::distance(geometry::centroid(m, f), geometry::position(m, v)) < radius) continue;
+    corners.clear();
     for (uint32_t k = m.face_offsets[f]; k < m.face_offsets[f + 1]; ++k) {
       uint32_t w = m.corner_vertices[k];
-      if (id[w] == kNone) {
-        id[w] = uint32_t(out.vertex_count());
-        out.positions.insert(out.positions.end(), m.positions.begin() + 3 * w, m.positions.begin() + 3 * w + 3);
-      }
-      out.corner_vertices.push_back(id[w]);
+      if (id[w] == kNone) id[w] = out.add_vertex(geometry::position(m, w));
+      corners.push_back(id[w]);
     }
-    out.face_offsets.push_back(uint32_t(out.corner_vertices.size()));
+    out.add_face(corners);
   }
-  return out;
+  return out.finish();
 }
 
 // The close-up rows are below light gray rules across the whole width: the first, or -1.

@@ -9,6 +9,7 @@
 #include "vcs/ops/InvertChange.h"
 #include "tests/ObjText.h"
 #include "tests/SharedData.h"
+#include "tests/core/MeshTestSupport.h"
 
 namespace mvcs::vcs {
 namespace {
@@ -71,6 +72,89 @@ TEST_F(InvertChange, NothingChangedSinceGivesTheParentsFaces) {
   InvertResult r = invert_change(parent, child, child, "monkey.obj");
   ASSERT_TRUE(r.mesh) << r.why;
   EXPECT_EQ(keys(*r.mesh), keys(parent));
+}
+
+// Lines of `text` with the 1-based lines in `drop` left out.
+std::string without_lines(const std::string& text, const std::set<size_t>& drop) {
+  std::string out, line;
+  size_t n = 0;
+  for (size_t i = 0; i < text.size(); ++i) {
+    line += text[i];
+    if (text[i] != '\n') continue;
+    if (!drop.count(++n)) out += line;
+    line.clear();
+  }
+  return out + line;
+}
+
+// Six quads in a strip with texcoords, a normal, an object, groups, materials and
+// smoothing groups, and a polyline (line 35); the faces are lines 25, 26, 29, 31, 33, 34.
+const char* kStrip =
+    "mtllib strip.mtl\n"
+    "v 0 0 0\nv 1 0 0\nv 2 0 0\nv 3 0 0\nv 4 0 0\nv 5 0 0\nv 6 0 0\n"
+    "v 0 1 0\nv 1 1 0\nv 2 1 0\nv 3 1 0\nv 4 1 0\nv 5 1 0\nv 6 1 0\n"
+    "vt 0 0\nvt 1 0\nvt 1 1\nvt 0 1\n"
+    "vn 0 0 1\n"
+    "o strip\ng left\nusemtl red\ns 1\n"
+    "f 1/1/1 2/2/1 9/3/1 8/4/1\n"
+    "f 2/1/1 3/2/1 10/3/1 9/4/1\n"
+    "g right\ns 2\nf 3/1/1 4/2/1 11/3/1 10/4/1\n"
+    "usemtl blue\nf 4/1/1 5/2/1 12/3/1 11/4/1\n"
+    "s off\nf 5/1/1 6/2/1 13/3/1 12/4/1\n"
+    "f 6/1/1 7/2/1 14/3/1 13/4/1\n"
+    "l 1 14\n";
+
+TEST_F(InvertChange, RestoredFacesKeepTheirAttributesAndTheResultReadsBackAsItIs) {
+  const std::string strip = kStrip;
+  core::Mesh parent = core::read_mesh(strip, core::MeshFormat::Obj, "strip.obj");
+  ASSERT_EQ(parent.face_count(), 6u);
+  // The commit deleted the second and fourth quads; later the last one went too.
+  core::Mesh child = core::read_mesh(without_lines(strip, {26, 31}), core::MeshFormat::Obj, "strip.obj");
+  core::Mesh current = core::read_mesh(without_lines(strip, {26, 31, 34}), core::MeshFormat::Obj, "strip.obj");
+  ASSERT_EQ(child.face_count(), 4u);
+  ASSERT_EQ(current.face_count(), 3u);
+  InvertResult r = invert_change(parent, child, current, "strip.obj");
+  ASSERT_TRUE(r.mesh) << r.why;
+  EXPECT_EQ(r.faces_restored, 2u);
+  // Same faces, by identity (positions, texcoords, normals, object, group, material and
+  // smoothing state), as the parent without the last quad.
+  core::Mesh expected = core::read_mesh(without_lines(strip, {34}), core::MeshFormat::Obj, "strip.obj");
+  EXPECT_EQ(keys(*r.mesh), keys(expected));
+  EXPECT_EQ(r.mesh->vertex_count(), current.vertex_count());  // reconnected
+  EXPECT_TRUE(core::test::round_trips(*r.mesh, "reverted strip"));
+}
+
+TEST_F(InvertChange, StlResultNumbersItsVerticesAsAnStlFileDoes) {
+  // Triangles (a, b, c) and (b, d, c); the commit added the first.
+  const char* one = "solid s\nfacet normal 0 0 1\nouter loop\nvertex 1 0 0\nvertex 1 1 0\nvertex 0 1 0\nendloop\nendfacet\n";
+  const char* first = "facet normal 0 0 1\nouter loop\nvertex 0 0 0\nvertex 1 0 0\nvertex 0 1 0\nendloop\nendfacet\n";
+  std::string parent_text = std::string(one) + "endsolid s\n";
+  std::string child_text = std::string("solid s\n") + first + (one + 8) + "endsolid s\n";
+  core::Mesh parent = core::read_mesh(parent_text, core::MeshFormat::Stl, "t.stl");
+  core::Mesh child = core::read_mesh(child_text, core::MeshFormat::Stl, "t.stl");
+  InvertResult r = invert_change(parent, child, child, "t.stl");
+  ASSERT_TRUE(r.mesh) << r.why;
+  EXPECT_EQ(r.faces_removed, 1u);
+  EXPECT_EQ(keys(*r.mesh), keys(parent));
+  EXPECT_TRUE(core::test::round_trips(*r.mesh, "reverted stl"));
+}
+
+TEST_F(InvertChange, OffWithoutItsOnlyColouredFaceHasNoColourColumn) {
+  const std::string vertices = "0 0 0\n1 0 0\n1 1 0\n0 1 0\n";
+  auto off = [&](const std::string& faces, int count) {
+    return core::read_mesh("OFF\n4 " + std::to_string(count) + " 0\n" + vertices + faces, core::MeshFormat::Off, "t.off");
+  };
+  // The commit added a coloured face; later the other coloured face went.
+  core::Mesh parent = off("3 0 1 2\n3 0 2 3 0 0 255\n", 2);
+  core::Mesh child = off("3 0 1 2\n3 0 2 3 0 0 255\n3 1 2 3 255 0 0\n", 3);
+  core::Mesh current = off("3 0 1 2\n3 1 2 3 255 0 0\n", 2);
+  ASSERT_EQ(current.face_columns.size(), 1u);
+  InvertResult r = invert_change(parent, child, current, "t.off");
+  ASSERT_TRUE(r.mesh) << r.why;
+  EXPECT_EQ(r.faces_removed, 1u);
+  EXPECT_EQ(r.mesh->face_count(), 1u);
+  EXPECT_TRUE(r.mesh->face_columns.empty());  // as reading the file gives it
+  EXPECT_TRUE(core::test::round_trips(*r.mesh, "reverted off"));
 }
 
 }  // namespace
