@@ -41,8 +41,10 @@ std::string mesh_diff_summary(const std::string& path, const core::matching::Mes
   if (!d.vertices_added.empty() || !d.vertices_deleted.empty())
     s += ", +" + std::to_string(d.vertices_added.size()) + "/-" + std::to_string(d.vertices_deleted.size()) +
          " vertices";
+  if (!d.vertices_attributes_changed.empty())
+    s += ", " + plural(d.vertices_attributes_changed.size(), "vertex", "vertices") + " with new attributes";
   if (!d.faces_attributes_changed.empty())
-    s += ", " + plural(d.faces_attributes_changed.size(), "face", "faces") + " with new uv/normals";
+    s += ", " + plural(d.faces_attributes_changed.size(), "face", "faces") + " with new attributes";
   s += ", " + plural(d.regions, "region", "regions");
   return s;
 }
@@ -58,6 +60,7 @@ void write_mesh_diff_fields(JsonWriter& w, const core::matching::MeshDiff& d) {
   for (const auto& m : d.vertices_moved)
     w.begin_array().value(uint64_t(m.a)).value(uint64_t(m.b)).value(m.distance).end_array();
   w.end_array();
+  pair_array(w, "vertices_attributes_changed", d.vertices_attributes_changed);
   index_array(w, "faces_added", d.faces_added);
   index_array(w, "faces_deleted", d.faces_deleted);
   pair_array(w, "faces_attributes_changed", d.faces_attributes_changed);

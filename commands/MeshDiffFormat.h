@@ -9,8 +9,8 @@
 
 namespace mvcs::commands {
 
-// "ship.obj: +212 faces, -180 faces, 96 vertices moved (max 0.31), 14 faces with new
-// uv/normals, 3 regions", or "ship.obj: unchanged".
+// "ship.obj: +212 faces, -180 faces, 96 vertices moved (max 0.31), 5 vertices with new
+// attributes, 14 faces with new attributes, 3 regions", or "ship.obj: unchanged".
 std::string mesh_diff_summary(const std::string& path, const core::matching::MeshDiff& d);
 
 // The schema's fields (a, b, vertex_matches, ..., cost), written into the open object.

@@ -1,11 +1,11 @@
 #include "core/matching/MeshDiff.h"
 
 #include <cmath>
-#include <cstring>
 #include <optional>
 #include <string_view>
 
 #include "core/UnionFind.h"
+#include "core/matching/ElementChange.h"
 
 namespace mvcs::core::matching {
 namespace {
@@ -26,47 +26,6 @@ std::optional<uint32_t> corner_rotation(const MeshGraph& a, const MeshGraph& b, 
   return std::nullopt;
 }
 
-bool same_values(const std::vector<double>& pool, size_t dim, uint32_t i, const std::vector<double>& pool2,
-                 size_t dim2, uint32_t j) {
-  bool ai = i != kNone, bj = j != kNone;
-  if (ai != bj) return false;
-  if (!ai) return true;
-  if (dim != dim2) return false;
-  for (size_t d = 0; d < dim; ++d)
-    if (std::memcmp(&pool[i * dim + d], &pool2[j * dim2 + d], sizeof(double)) != 0) return false;
-  return true;
-}
-
-std::string_view name_of(const Mesh& m, const std::vector<uint32_t>& ids, uint32_t f) {
-  if (ids.empty() || ids[f] == kNone || ids[f] >= m.names.size()) return {};
-  return m.names[ids[f]];
-}
-
-bool attributes_equal(const Mesh& a, const Mesh& b, uint32_t fa, uint32_t fb, uint32_t rot) {
-  const uint32_t n = a.face_size(fa);
-  const uint32_t oa = a.face_offsets[fa], ob = b.face_offsets[fb];
-  auto corner = [](const std::vector<uint32_t>& v, uint32_t c) { return v.empty() ? kNone : v[c]; };
-  for (uint32_t k = 0; k < n; ++k) {
-    uint32_t ka = oa + k, kb = ob + (k + rot) % n;
-    if (!same_values(a.texcoords, a.texcoord_dim, corner(a.corner_texcoords, ka), b.texcoords, b.texcoord_dim,
-                     corner(b.corner_texcoords, kb)))
-      return false;
-    if (!same_values(a.normals, 3, corner(a.corner_normals, ka), b.normals, 3, corner(b.corner_normals, kb)))
-      return false;
-  }
-  if (name_of(a, a.face_materials, fa) != name_of(b, b.face_materials, fb)) return false;
-  if (name_of(a, a.face_groups, fa) != name_of(b, b.face_groups, fb)) return false;
-  if (name_of(a, a.face_objects, fa) != name_of(b, b.face_objects, fb)) return false;
-  uint32_t sa = a.face_smoothing.empty() ? 0 : a.face_smoothing[fa];
-  uint32_t sb = b.face_smoothing.empty() ? 0 : b.face_smoothing[fb];
-  return sa == sb;
-}
-
-bool same_position(const MeshGraph& a, uint32_t u, const MeshGraph& b, uint32_t w) {
-  return std::memcmp(&a.mesh->positions[3 * u], &b.mesh->positions[3 * w], 3 * sizeof(double)) == 0 ||
-         a.position(u) == b.position(w);
-}
-
 }  // namespace
 
 MeshDiff describe_matching(const MeshGraph& a, const MeshGraph& b, const Matching& m) {
@@ -76,7 +35,8 @@ MeshDiff describe_matching(const MeshGraph& a, const MeshGraph& b, const Matchin
   d.b_vertices = b.vertex_count();
   d.b_faces = b.face_count();
   d.cost = m.cost;
-  std::vector<uint8_t> moved_a(a.vertex_count(), 0);
+  const ElementChange change(*a.mesh, *b.mesh);
+  std::vector<uint8_t> moved_a(a.vertex_count(), 0);  // moved or with changed attributes
   for (uint32_t u = 0; u < a.vertex_count(); ++u) {
     int32_t w = m.vertex_a_to_b[u];
     if (w == kUnmatched) {
@@ -84,12 +44,14 @@ MeshDiff describe_matching(const MeshGraph& a, const MeshGraph& b, const Matchin
       continue;
     }
     d.vertex_matches.emplace_back(u, static_cast<uint32_t>(w));
-    if (!same_position(a, u, b, static_cast<uint32_t>(w))) {
+    const VertexChange c = change.vertex(u, static_cast<uint32_t>(w));
+    if (c.position) {
       double dist = geometry::distance(a.position(u), b.position(static_cast<uint32_t>(w)));
       d.vertices_moved.push_back({u, static_cast<uint32_t>(w), dist});
       if (std::isfinite(dist)) d.max_move = std::max(d.max_move, dist);
-      moved_a[u] = 1;
     }
+    if (c.attributes()) d.vertices_attributes_changed.emplace_back(u, static_cast<uint32_t>(w));
+    moved_a[u] = c.any();
   }
   for (uint32_t w = 0; w < b.vertex_count(); ++w)
     if (m.vertex_b_to_a[w] == kUnmatched) d.vertices_added.push_back(w);
@@ -107,7 +69,7 @@ MeshDiff describe_matching(const MeshGraph& a, const MeshGraph& b, const Matchin
       changed_a[f] = changed_b[g] = 1;
       continue;
     }
-    if (!attributes_equal(*a.mesh, *b.mesh, f, static_cast<uint32_t>(g), *rot)) {
+    if (change.face(f, static_cast<uint32_t>(g), *rot).any()) {
       d.faces_attributes_changed.emplace_back(f, static_cast<uint32_t>(g));
       changed_a[f] = 2;
     }

@@ -6,8 +6,11 @@
 // - A matched face whose corners are not matched, in cyclic order, to its partner's
 //   corners changed its adjacency: it is listed as deleted and added as well as matched.
 //   A face whose own corners match in order is unchanged even if a neighbour is gone.
-// - A matched face whose texture coordinates, normals, material, group, object or
-//   smoothing group changed has changed attributes (compared by value, not by index).
+// - A matched vertex whose column values (colours, PLY normals, other properties)
+//   changed has changed attributes; a matched face whose texture coordinates, normals,
+//   column values (colours, ...), material, group, object or smoothing group changed has
+//   changed attributes. Both by value, as core/matching/ElementChange.h compares them
+//   (-0 equals 0; only columns both meshes have).
 // All index lists are 0-based in each mesh's own order and sorted.
 #pragma once
 
@@ -31,17 +34,19 @@ struct MeshDiff {
   std::vector<std::pair<uint32_t, uint32_t>> vertex_matches, face_matches;  // (a, b), by a
   std::vector<uint32_t> vertices_added, vertices_deleted;                   // b, a indices
   std::vector<MovedVertex> vertices_moved;                                  // by a
+  std::vector<std::pair<uint32_t, uint32_t>> vertices_attributes_changed;   // (a, b), by a
   std::vector<uint32_t> faces_added, faces_deleted;                         // b, a indices
   std::vector<std::pair<uint32_t, uint32_t>> faces_attributes_changed;      // (a, b), by a
   double max_move = 0;  // largest finite moved distance
   // Connected regions of change: deleted, added and attribute-changed faces and faces
-  // with a moved corner, joined through shared (or matched) vertices.
+  // with a moved or attribute-changed corner, joined through shared (or matched) vertices.
   size_t regions = 0;
   distance::EditCost cost;
 
   bool unchanged() const {
-    return vertices_added.empty() && vertices_deleted.empty() && vertices_moved.empty() && faces_added.empty() &&
-           faces_deleted.empty() && faces_attributes_changed.empty();
+    return vertices_added.empty() && vertices_deleted.empty() && vertices_moved.empty() &&
+           vertices_attributes_changed.empty() && faces_added.empty() && faces_deleted.empty() &&
+           faces_attributes_changed.empty();
   }
 };
 

@@ -1,80 +1,24 @@
 #include "core/merge/MeshMerge.h"
 
 #include <algorithm>
-#include <bit>
 #include <cmath>
-#include <cstring>
 #include <limits>
-#include <string>
-#include <unordered_map>
 
 #include "core/UnionFind.h"
 #include "core/geometry/MeshBuilder.h"
 #include "core/geometry/Vec3.h"
+#include "core/matching/ElementChange.h"
 #include "core/distance/MeshGraph.h"
 
 namespace mvcs::core::merge {
 namespace {
 
 using distance::kUnmatched;
+using matching::ElementChange;
 using matching::Matching;
 
 using geometry::Vec3;
 using geometry::position;
-
-bool same_bits(double a, double b) { return std::bit_cast<uint64_t>(a) == std::bit_cast<uint64_t>(b); }
-// Equal values (0 and -0 alike: files write either for a vertex on a plane), or the same
-// non-finite bits.
-bool same_value(double a, double b) { return a == b || same_bits(a, b); }
-bool same_point(const Mesh& a, uint32_t va, const Mesh& b, uint32_t vb) {
-  for (int k = 0; k < 3; ++k)
-    if (!same_value(a.positions[3 * va + k], b.positions[3 * vb + k])) return false;
-  return true;
-}
-
-// The vertex columns (colours, PLY normals, ...) two meshes both have, by name and shape.
-using ColumnPairs = std::vector<std::pair<const Column*, const Column*>>;
-ColumnPairs shared_vertex_columns(const Mesh& a, const Mesh& b) {
-  ColumnPairs out;
-  for (const Column& ca : a.vertex_columns)
-    for (const Column& cb : b.vertex_columns)
-      if (ca.name == cb.name && ca.is_list == cb.is_list) out.emplace_back(&ca, &cb);
-  return out;
-}
-bool same_column_value(const Column& a, size_t i, const Column& b, size_t j) {
-  if (!a.is_list) return same_value(a.values[i], b.values[j]);
-  size_t na = a.offsets[i + 1] - a.offsets[i], nb = b.offsets[j + 1] - b.offsets[j];
-  if (na != nb) return false;
-  for (size_t k = 0; k < na; ++k)
-    if (!same_value(a.values[a.offsets[i] + k], b.values[b.offsets[j] + k])) return false;
-  return true;
-}
-// The same position and the same values in every vertex column both meshes have: a
-// vertex whose colour alone changed is edited too.
-bool same_vertex(const Mesh& a, uint32_t va, const Mesh& b, uint32_t vb, const ColumnPairs& columns) {
-  if (!same_point(a, va, b, vb)) return false;
-  for (const auto& [ca, cb] : columns)
-    if (!same_column_value(*ca, va, *cb, vb)) return false;
-  return true;
-}
-
-uint32_t state(const std::vector<uint32_t>& v, size_t f) { return v.empty() ? kNone : v[f]; }
-const std::string* name_of(const Mesh& m, const std::vector<uint32_t>& v, size_t f) {
-  uint32_t i = state(v, f);
-  return i == kNone ? nullptr : &m.names[i];
-}
-bool same_name(const std::string* a, const std::string* b) { return (!a && !b) || (a && b && *a == *b); }
-
-// Per-corner attribute values compared by value (pools differ between files).
-bool same_pool_value(const std::vector<uint32_t>& ca, const std::vector<double>& pa, size_t dim_a, size_t corner_a,
-                     const std::vector<uint32_t>& cb, const std::vector<double>& pb, size_t dim_b, size_t corner_b) {
-  uint32_t ia = ca.empty() ? kNone : ca[corner_a], ib = cb.empty() ? kNone : cb[corner_b];
-  if (ia == kNone || ib == kNone) return ia == ib;
-  if (dim_a != dim_b) return false;
-  for (size_t k = 0; k < dim_a; ++k)
-    if (!same_value(pa[ia * dim_a + k], pb[ib * dim_b + k])) return false;
-  return true;
-}
 
 // One side's edits of base, grouped.
 struct SideEdits {
@@ -93,7 +37,7 @@ struct SideEdits {
 
 // Whether base face f's matched partner keeps its corners in cyclic order, with the same
 // attributes: then the face is unchanged by this side (up to vertex moves).
-bool face_kept(const Mesh& base, const Mesh& side, const Matching& m, uint32_t f) {
+bool face_kept(const Mesh& base, const Mesh& side, const Matching& m, const ElementChange& change, uint32_t f) {
   int32_t g = m.face_a_to_b[f];
   if (g == kUnmatched) return false;
   const uint32_t n = base.face_size(f);
@@ -103,18 +47,7 @@ bool face_kept(const Mesh& base, const Mesh& side, const Matching& m, uint32_t f
     bool ok = true;
     for (uint32_t k = 0; k < n && ok; ++k)
       ok = m.vertex_b_to_a[side.corner_vertices[so + (k + r) % n]] == int32_t(base.corner_vertices[bo + k]);
-    if (!ok) continue;
-    for (uint32_t k = 0; k < n && ok; ++k) {
-      size_t cb = bo + k, cs = so + (k + r) % n;
-      ok = same_pool_value(base.corner_texcoords, base.texcoords, base.texcoord_dim, cb, side.corner_texcoords,
-                           side.texcoords, side.texcoord_dim, cs) &&
-           same_pool_value(base.corner_normals, base.normals, 3, cb, side.corner_normals, side.normals, 3, cs);
-    }
-    if (!ok) continue;
-    return same_name(name_of(base, base.face_objects, f), name_of(side, side.face_objects, g)) &&
-           same_name(name_of(base, base.face_groups, f), name_of(side, side.face_groups, g)) &&
-           same_name(name_of(base, base.face_materials, f), name_of(side, side.face_materials, g)) &&
-           state(base.face_smoothing, f) == state(side.face_smoothing, g);
+    if (ok && !change.face(f, uint32_t(g), r).any()) return true;
   }
   return false;
 }
@@ -126,8 +59,9 @@ SideEdits find_edits(const Mesh& base, const Mesh& side, Matching matching) {
   Matching& m = e.match;
   const uint32_t nbv = uint32_t(base.vertex_count()), nbf = uint32_t(base.face_count());
   const uint32_t nsv = uint32_t(side.vertex_count()), nsf = uint32_t(side.face_count());
+  const ElementChange change(base, side);
   std::vector<uint8_t> kept(nbf, 0);
-  for (uint32_t f = 0; f < nbf; ++f) kept[f] = face_kept(base, side, m, f);
+  for (uint32_t f = 0; f < nbf; ++f) kept[f] = face_kept(base, side, m, change, f);
   // A vertex match that no kept face carries (every base face of the vertex deleted,
   // every side face of its partner added) says nothing about identity, only about
   // position: the matcher may pair leftovers far apart. Such a vertex is deleted and its
@@ -154,12 +88,12 @@ SideEdits find_edits(const Mesh& base, const Mesh& side, Matching matching) {
       m.vertex_b_to_a[w] = kUnmatched;
     }
   }
-  std::vector<uint8_t> moved(nbv, 0), vdeleted(nbv, 0);  // moved: position or vertex values
-  const ColumnPairs columns = shared_vertex_columns(base, side);
+  // moved: position or vertex values (a vertex whose colour alone changed is edited too)
+  std::vector<uint8_t> moved(nbv, 0), vdeleted(nbv, 0);
   for (uint32_t v = 0; v < nbv; ++v) {
     int32_t w = m.vertex_a_to_b[v];
     if (w == kUnmatched) vdeleted[v] = 1;
-    else if (!same_vertex(base, v, side, uint32_t(w), columns)) moved[v] = 1;
+    else if (change.vertex(v, uint32_t(w)).any()) moved[v] = 1;
   }
   // Union-find nodes: base vertices, then side vertices (only unmatched ones are used).
   auto node_of_side = [&](uint32_t w) -> uint32_t {
@@ -217,17 +151,41 @@ SideEdits find_edits(const Mesh& base, const Mesh& side, Matching matching) {
   return e;
 }
 
-// A face as the cycle of its corner positions, rotated to start at the smallest.
+// A face of a side as the cycle of its corner positions, rotated to start at the
+// smallest, with the face and the corner it starts at, so that faces of equal cycles can
+// be compared corner by corner.
 using Cycle = std::vector<Vec3>;
-Cycle cycle_of(const Mesh& m, uint32_t f) {
-  Cycle c;
+struct FaceOutcome {
+  Cycle cycle;
+  uint32_t face, start;
+  bool operator<(const FaceOutcome& o) const { return cycle < o.cycle || (cycle == o.cycle && face < o.face); }
+};
+FaceOutcome outcome_of(const Mesh& m, uint32_t f) {
+  FaceOutcome o{{}, f, 0};
   for (uint32_t k = m.face_offsets[f]; k < m.face_offsets[f + 1]; ++k) {
     Vec3 p = position(m, m.corner_vertices[k]);
     for (double& x : p) x += 0.0;  // -0 becomes 0, so ties rotate alike
-    c.push_back(p);
+    o.cycle.push_back(p);
   }
-  if (!c.empty()) std::rotate(c.begin(), std::min_element(c.begin(), c.end()), c.end());
-  return c;
+  if (o.cycle.empty()) return o;
+  auto first = std::min_element(o.cycle.begin(), o.cycle.end());
+  o.start = uint32_t(first - o.cycle.begin());
+  std::rotate(o.cycle.begin(), first, o.cycle.end());
+  return o;
+}
+
+// Whether ours' and theirs' faces (each sorted) are the same: the same corner positions
+// and, corner by corner, the same attributes.
+bool same_outcome(const std::vector<FaceOutcome>& ours, const std::vector<FaceOutcome>& theirs,
+                  const ElementChange& change) {
+  if (ours.size() != theirs.size()) return false;
+  for (size_t i = 0; i < ours.size(); ++i) {
+    const FaceOutcome &o = ours[i], &t = theirs[i];
+    if (o.cycle != t.cycle) return false;
+    const uint32_t n = uint32_t(o.cycle.size());
+    if (n && change.face(o.face, t.face, (t.start + n - o.start) % n).any()) return false;
+  }
+  return true;
 }
 
 }  // namespace
@@ -269,8 +227,8 @@ MergeResult merge_meshes(const Mesh& base, const Mesh& ours, const Mesh& theirs,
   auto mixed = [&](uint32_t r) { return has_side[0][r] && has_side[1][r]; };
 
   // Identical outcomes in mixed regions: faces by corner positions, vertex states.
-  std::vector<std::vector<Cycle>> outcome[2] = {std::vector<std::vector<Cycle>>(n_nodes),
-                                                std::vector<std::vector<Cycle>>(n_nodes)};
+  std::vector<std::vector<FaceOutcome>> outcome[2] = {std::vector<std::vector<FaceOutcome>>(n_nodes),
+                                                      std::vector<std::vector<FaceOutcome>>(n_nodes)};
   std::vector<uint8_t> differs(n_nodes, 0);
   std::vector<uint32_t> first_vertex(n_nodes, std::numeric_limits<uint32_t>::max());
   auto base_face_region = [&](uint32_t f) -> int64_t {
@@ -278,11 +236,11 @@ MergeResult merge_meshes(const Mesh& base, const Mesh& ours, const Mesh& theirs,
       if (edits[s].base_face_group[f] >= 0) return region_of(s, edits[s].base_face_group[f]);
     return -1;
   };
-  const ColumnPairs sides_columns = shared_vertex_columns(ours, theirs);
+  const ElementChange sides_change(ours, theirs);
   for (uint32_t v = 0; v < nbv; ++v) {
     int32_t wo = edits[0].match.vertex_a_to_b[v], wt = edits[1].match.vertex_a_to_b[v];
     bool same = (wo == kUnmatched && wt == kUnmatched) ||
-                (wo != kUnmatched && wt != kUnmatched && same_vertex(ours, uint32_t(wo), theirs, uint32_t(wt), sides_columns));
+                (wo != kUnmatched && wt != kUnmatched && !sides_change.vertex(uint32_t(wo), uint32_t(wt)).any());
     for (int s = 0; s < 2; ++s) {
       if (edits[s].vertex_group[v] < 0) continue;
       uint32_t r = region_of(s, edits[s].vertex_group[v]);
@@ -297,12 +255,12 @@ MergeResult merge_meshes(const Mesh& base, const Mesh& ours, const Mesh& theirs,
       if (edits[s].face_deleted[f]) continue;
       int64_t r = base_face_region(f);
       if (r < 0 || !mixed(uint32_t(r)) || differs[r]) continue;
-      outcome[s][r].push_back(cycle_of(side, uint32_t(m.face_a_to_b[f])));
+      outcome[s][r].push_back(outcome_of(side, uint32_t(m.face_a_to_b[f])));
     }
     for (uint32_t g = 0; g < side.face_count(); ++g) {
       if (!edits[s].face_added[g] || edits[s].side_face_group[g] < 0) continue;
       uint32_t r = region_of(s, edits[s].side_face_group[g]);
-      if (mixed(r) && !differs[r]) outcome[s][r].push_back(cycle_of(side, g));
+      if (mixed(r) && !differs[r]) outcome[s][r].push_back(outcome_of(side, g));
     }
   }
 
@@ -314,17 +272,17 @@ MergeResult merge_meshes(const Mesh& base, const Mesh& ours, const Mesh& theirs,
   std::stable_sort(roots.begin(), roots.end(), [&](uint32_t a, uint32_t b) { return first_vertex[a] < first_vertex[b]; });
   // Parts both sides added apart from base (touching no base vertex) are compared whole:
   // the same part, by corner positions, is added once.
-  std::vector<std::vector<Cycle>> detached[2] = {std::vector<std::vector<Cycle>>(n_nodes),
-                                                 std::vector<std::vector<Cycle>>(n_nodes)};
+  std::vector<std::vector<FaceOutcome>> detached[2] = {std::vector<std::vector<FaceOutcome>>(n_nodes),
+                                                       std::vector<std::vector<FaceOutcome>>(n_nodes)};
   for (int s = 0; s < 2; ++s) {
     const Mesh& side = *edits[s].side;
     for (uint32_t g = 0; g < side.face_count(); ++g) {
       if (!edits[s].face_added[g] || edits[s].side_face_group[g] < 0) continue;
       uint32_t r = region_of(s, edits[s].side_face_group[g]);
-      if (first_vertex[r] == std::numeric_limits<uint32_t>::max()) detached[s][r].push_back(cycle_of(side, g));
+      if (first_vertex[r] == std::numeric_limits<uint32_t>::max()) detached[s][r].push_back(outcome_of(side, g));
     }
   }
-  std::vector<std::vector<Cycle>*> ours_detached;
+  std::vector<std::vector<FaceOutcome>*> ours_detached;
   for (uint32_t r : roots)
     if (has_side[0][r] && !detached[0][r].empty()) {
       std::sort(detached[0][r].begin(), detached[0][r].end());
@@ -338,7 +296,7 @@ MergeResult merge_meshes(const Mesh& base, const Mesh& ours, const Mesh& theirs,
       if (region_side[r] == 1 && !detached[1][r].empty()) {
         std::sort(detached[1][r].begin(), detached[1][r].end());
         for (size_t i = 0; i < ours_detached.size(); ++i)
-          if (!ours_detached_used[i] && *ours_detached[i] == detached[1][r]) {
+          if (!ours_detached_used[i] && same_outcome(*ours_detached[i], detached[1][r], sides_change)) {
             ours_detached_used[i] = 1;
             region_side[r] = 0;  // ours' copy is the one added
             ++result.identical_regions;
@@ -349,7 +307,7 @@ MergeResult merge_meshes(const Mesh& base, const Mesh& ours, const Mesh& theirs,
     }
     if (!differs[r]) {
       for (auto& o : outcome) std::sort(o[r].begin(), o[r].end());
-      if (outcome[0][r] == outcome[1][r]) {
+      if (same_outcome(outcome[0][r], outcome[1][r], sides_change)) {
         region_side[r] = 0;
         ++result.identical_regions;
         continue;

@@ -4,10 +4,12 @@
 // The pipeline, all deterministic:
 //  1. Match base->ours and base->theirs (core/matching/MeshMatching.h).
 //  2. Each side's edits, in base terms: base faces deleted (unmatched, matched with
-//     corners out of cyclic order, or with changed attributes), side faces added (the
-//     same, seen from the side), base vertices deleted (unmatched) and moved (matched,
-//     position not equal, 0 and -0 alike, or a value of a vertex column both have, such
-//     as a colour, not equal). A base face with a moved corner is edited.
+//     corners out of cyclic order, or with changed attributes: texcoords, normals, face
+//     columns such as a colour, object, group, material, smoothing), side faces added
+//     (the same, seen from the side), base vertices deleted (unmatched) and moved
+//     (matched, with a changed position or vertex column value). "Changed" is the one
+//     notion of core/matching/ElementChange.h (by value, 0 and -0 alike). A base face
+//     with a moved corner is edited.
 //  3. Groups: the edited elements of one side joined through shared vertices (a side
 //     vertex matched to a base vertex counts as that vertex). A group uses the base
 //     vertices of its elements and changes the ones it moves or deletes.
@@ -16,11 +18,11 @@
 //     both edits' faces reach, is no overlap: both keep it where it is).
 //     A region with groups of one side only is applied. A region with groups of both
 //     sides is applied from ours without conflict when both sides have the identical
-//     outcome there (the same faces by corner positions, each base vertex deleted by
-//     both or at the same place, with the same vertex values, on both); otherwise it is a conflict, applied from the
-//     side `MergeOptions` chooses for it (ours by default) and reported. A part that
-//     both sides added apart from base (touching no base vertex) with the same faces by
-//     corner positions is added once.
+//     outcome there (the same faces by corner positions with the same attributes, each
+//     base vertex deleted by both or at the same place with the same vertex values);
+//     otherwise it is a conflict, applied from the side `MergeOptions` chooses for it
+//     (ours by default) and reported. A part that both sides added apart from base
+//     (touching no base vertex) with the same faces, so compared, is added once.
 //  5. Output: base's kept faces in base order (positions updated by applied moves),
 //     then the faces added by applied groups, ours' first, each side's in its own order.
 //     Vertices: base vertices in base order that some output face or polyline uses (or

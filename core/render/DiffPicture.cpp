@@ -35,7 +35,7 @@ Image render_two_way(const Mesh& a, const Mesh& b, const matching::MeshDiff& d, 
   legend.push_back({kMovedBlue, "moved: " + std::to_string(d.vertices_moved.size()) + " vertices (max " +
                                     legend_number(d.max_move) + ")"});
   if (!d.faces_attributes_changed.empty())
-    legend.push_back({kAttributeOrange, "uv/normals: " + std::to_string(d.faces_attributes_changed.size()) + " faces"});
+    legend.push_back({kAttributeOrange, "attributes: " + std::to_string(d.faces_attributes_changed.size()) + " faces"});
   return render({pa, pb}, legend, options);
 }
 

@@ -1,9 +1,9 @@
 // The picture of a two-way mesh diff (thesis ch. 4.5.2, Figure 4.1 top): the original
 // and the derivative side by side under one camera, deleted faces red in the original,
 // added faces green in the derivative, moved vertices blue with saturation proportional
-// to how far they moved (interpolated across faces), faces whose uv/normals/material
-// changed while their corners stayed put orange, everything else neutral gray; flat
-// shaded with edges. The colours are core/render/Palette.h's.
+// to how far they moved (interpolated across faces), faces whose attributes (uv, normals,
+// colours, material, ...; core/matching/ElementChange.h) changed while their corners
+// stayed put orange, everything else neutral gray; flat shaded with edges. The colours are core/render/Palette.h's.
 #pragma once
 
 #include <string>
