@@ -188,64 +188,78 @@ bool same_outcome(const std::vector<FaceOutcome>& ours, const std::vector<FaceOu
   return true;
 }
 
-}  // namespace
-
-MergeResult merge_meshes(const Mesh& base, const Mesh& ours, const Mesh& theirs, const MergeOptions& options) {
-  MergeResult result;
-  const uint32_t nbv = uint32_t(base.vertex_count()), nbf = uint32_t(base.face_count());
-
-  // 1. Matchings, sharing base's graph.
-  distance::MeshGraph gb = distance::build_mesh_graph(base);
-  auto [go, gt] = distance::build_mesh_graphs(ours, theirs, options.match.threads);
-  Matching mo = matching::match_graphs(gb, go, options.match);
-  Matching mt = matching::match_graphs(gb, gt, options.match);
-
-  // 2-3. Edits and groups per side.
-  SideEdits edits[2] = {find_edits(base, ours, std::move(mo)), find_edits(base, theirs, std::move(mt))};
-  result.ours_groups = edits[0].groups;
-  result.theirs_groups = edits[1].groups;
-
-  // 4. Regions: groups of both sides that edit the same base face, or where one side
-  // moves or deletes a vertex the other uses. Merely sharing an unchanged vertex (a pole
-  // both edits' faces reach) is no conflict: both edits keep it where it is.
-  const uint32_t n_o = uint32_t(edits[0].groups), n_t = uint32_t(edits[1].groups);
-  UnionFind regions(size_t(n_o) + n_t);
-  for (uint32_t v = 0; v < nbv; ++v)
-    if (edits[0].vertex_group[v] >= 0 && edits[1].vertex_group[v] >= 0 &&
-        (edits[0].vertex_changed[v] || edits[1].vertex_changed[v]))
-      regions.unite(uint32_t(edits[0].vertex_group[v]), n_o + uint32_t(edits[1].vertex_group[v]));
-  for (uint32_t f = 0; f < nbf; ++f)
-    if (edits[0].base_face_group[f] >= 0 && edits[1].base_face_group[f] >= 0)
-      regions.unite(uint32_t(edits[0].base_face_group[f]), n_o + uint32_t(edits[1].base_face_group[f]));
-  auto region_of = [&](int side, int32_t group) -> uint32_t {
-    return regions.find(side == 0 ? uint32_t(group) : n_o + uint32_t(group));
-  };
-  const size_t n_nodes = size_t(n_o) + n_t;
-  std::vector<uint8_t> has_side[2] = {std::vector<uint8_t>(n_nodes, 0), std::vector<uint8_t>(n_nodes, 0)};
-  for (uint32_t g = 0; g < n_o; ++g) has_side[0][region_of(0, int32_t(g))] = 1;
-  for (uint32_t g = 0; g < n_t; ++g) has_side[1][region_of(1, int32_t(g))] = 1;
-  auto mixed = [&](uint32_t r) { return has_side[0][r] && has_side[1][r]; };
-
-  // Identical outcomes in mixed regions: faces by corner positions, vertex states.
-  std::vector<std::vector<FaceOutcome>> outcome[2] = {std::vector<std::vector<FaceOutcome>>(n_nodes),
-                                                      std::vector<std::vector<FaceOutcome>>(n_nodes)};
-  std::vector<uint8_t> differs(n_nodes, 0);
-  std::vector<uint32_t> first_vertex(n_nodes, std::numeric_limits<uint32_t>::max());
-  auto base_face_region = [&](uint32_t f) -> int64_t {
+// Step 4's regions: groups of both sides joined when they edit the same base face, or
+// where one side moves or deletes a vertex the other uses. Merely sharing an unchanged
+// vertex (a pole both edits' faces reach) is no conflict: both edits keep it where it is.
+// One node per group, ours' first; a region is named by its root node.
+class Regions {
+ public:
+  Regions(const SideEdits (&edits)[2], uint32_t nbv, uint32_t nbf)
+      : edits_(edits), n_o_(uint32_t(edits[0].groups)), uf_(edits[0].groups + edits[1].groups) {
+    for (uint32_t v = 0; v < nbv; ++v)
+      if (edits[0].vertex_group[v] >= 0 && edits[1].vertex_group[v] >= 0 &&
+          (edits[0].vertex_changed[v] || edits[1].vertex_changed[v]))
+        uf_.unite(uint32_t(edits[0].vertex_group[v]), n_o_ + uint32_t(edits[1].vertex_group[v]));
+    for (uint32_t f = 0; f < nbf; ++f)
+      if (edits[0].base_face_group[f] >= 0 && edits[1].base_face_group[f] >= 0)
+        uf_.unite(uint32_t(edits[0].base_face_group[f]), n_o_ + uint32_t(edits[1].base_face_group[f]));
+    for (int s = 0; s < 2; ++s) {
+      has_side_[s].assign(size(), 0);
+      for (uint32_t g = 0; g < edits[s].groups; ++g) has_side_[s][of(s, int32_t(g))] = 1;
+    }
+  }
+  size_t size() const { return edits_[0].groups + edits_[1].groups; }
+  uint32_t of(int side, int32_t group) { return uf_.find(side == 0 ? uint32_t(group) : n_o_ + uint32_t(group)); }
+  // The region of a base face either side edited, or -1.
+  int64_t of_base_face(uint32_t f) {
     for (int s = 0; s < 2; ++s)
-      if (edits[s].base_face_group[f] >= 0) return region_of(s, edits[s].base_face_group[f]);
+      if (edits_[s].base_face_group[f] >= 0) return of(s, edits_[s].base_face_group[f]);
     return -1;
-  };
-  const ElementChange sides_change(ours, theirs);
+  }
+  bool is_root(uint32_t r) { return uf_.find(r) == r; }
+  bool has(int side, uint32_t r) const { return has_side_[side][r] != 0; }
+  bool mixed(uint32_t r) const { return has(0, r) && has(1, r); }
+
+ private:
+  const SideEdits (&edits_)[2];
+  uint32_t n_o_;
+  UnionFind uf_;
+  std::vector<uint8_t> has_side_[2];
+};
+
+constexpr uint32_t kNoVertex = std::numeric_limits<uint32_t>::max();
+
+// What each side has in each region, for telling identical outcomes from conflicts.
+struct RegionOutcomes {
+  std::vector<uint32_t> first_vertex;  // the region's smallest base vertex, or kNoVertex
+  std::vector<uint8_t> differs;        // mixed, and a base vertex's outcome differs
+  // Mixed regions that do not differ: the faces each side has there (kept partners of the
+  // region's base faces and added faces).
+  std::vector<std::vector<FaceOutcome>> faces[2];
+  // Regions touching no base vertex: the faces each side added apart from base.
+  std::vector<std::vector<FaceOutcome>> detached[2];
+};
+
+RegionOutcomes region_outcomes(const Mesh& base, const SideEdits (&edits)[2], Regions& regions,
+                               const ElementChange& sides_change) {
+  const uint32_t nbv = uint32_t(base.vertex_count()), nbf = uint32_t(base.face_count());
+  RegionOutcomes o;
+  o.first_vertex.assign(regions.size(), kNoVertex);
+  o.differs.assign(regions.size(), 0);
+  for (int s = 0; s < 2; ++s) {
+    o.faces[s].resize(regions.size());
+    o.detached[s].resize(regions.size());
+  }
+  // Vertex states: deleted by both, or at the same place with the same values on both.
   for (uint32_t v = 0; v < nbv; ++v) {
     int32_t wo = edits[0].match.vertex_a_to_b[v], wt = edits[1].match.vertex_a_to_b[v];
     bool same = (wo == kUnmatched && wt == kUnmatched) ||
                 (wo != kUnmatched && wt != kUnmatched && !sides_change.vertex(uint32_t(wo), uint32_t(wt)).any());
     for (int s = 0; s < 2; ++s) {
       if (edits[s].vertex_group[v] < 0) continue;
-      uint32_t r = region_of(s, edits[s].vertex_group[v]);
-      first_vertex[r] = std::min(first_vertex[r], v);
-      if (mixed(r) && !same) differs[r] = 1;
+      uint32_t r = regions.of(s, edits[s].vertex_group[v]);
+      o.first_vertex[r] = std::min(o.first_vertex[r], v);
+      if (regions.mixed(r) && !same) o.differs[r] = 1;
     }
   }
   for (int s = 0; s < 2; ++s) {
@@ -253,108 +267,129 @@ MergeResult merge_meshes(const Mesh& base, const Mesh& ours, const Mesh& theirs,
     const Matching& m = edits[s].match;
     for (uint32_t f = 0; f < nbf; ++f) {
       if (edits[s].face_deleted[f]) continue;
-      int64_t r = base_face_region(f);
-      if (r < 0 || !mixed(uint32_t(r)) || differs[r]) continue;
-      outcome[s][r].push_back(outcome_of(side, uint32_t(m.face_a_to_b[f])));
+      int64_t r = regions.of_base_face(f);
+      if (r < 0 || !regions.mixed(uint32_t(r)) || o.differs[r]) continue;
+      o.faces[s][r].push_back(outcome_of(side, uint32_t(m.face_a_to_b[f])));
     }
     for (uint32_t g = 0; g < side.face_count(); ++g) {
       if (!edits[s].face_added[g] || edits[s].side_face_group[g] < 0) continue;
-      uint32_t r = region_of(s, edits[s].side_face_group[g]);
-      if (mixed(r) && !differs[r]) outcome[s][r].push_back(outcome_of(side, g));
+      uint32_t r = regions.of(s, edits[s].side_face_group[g]);
+      if (regions.mixed(r) && !o.differs[r]) o.faces[s][r].push_back(outcome_of(side, g));
+      if (o.first_vertex[r] == kNoVertex) o.detached[s][r].push_back(outcome_of(side, g));
     }
   }
+  for (int s = 0; s < 2; ++s)
+    for (uint32_t r = 0; r < regions.size(); ++r) {
+      std::sort(o.faces[s][r].begin(), o.faces[s][r].end());
+      std::sort(o.detached[s][r].begin(), o.detached[s][r].end());
+    }
+  return o;
+}
 
-  // Which side each region takes; conflicts numbered by their first base vertex.
-  std::vector<int8_t> region_side(n_nodes, -1);
-  std::vector<uint32_t> roots;
-  for (uint32_t r = 0; r < n_nodes; ++r)
-    if (regions.find(r) == r) roots.push_back(r);
-  std::stable_sort(roots.begin(), roots.end(), [&](uint32_t a, uint32_t b) { return first_vertex[a] < first_vertex[b]; });
-  // Parts both sides added apart from base (touching no base vertex) are compared whole:
-  // the same part, by corner positions, is added once.
-  std::vector<std::vector<FaceOutcome>> detached[2] = {std::vector<std::vector<FaceOutcome>>(n_nodes),
-                                                       std::vector<std::vector<FaceOutcome>>(n_nodes)};
-  for (int s = 0; s < 2; ++s) {
-    const Mesh& side = *edits[s].side;
-    for (uint32_t g = 0; g < side.face_count(); ++g) {
-      if (!edits[s].face_added[g] || edits[s].side_face_group[g] < 0) continue;
-      uint32_t r = region_of(s, edits[s].side_face_group[g]);
-      if (first_vertex[r] == std::numeric_limits<uint32_t>::max()) detached[s][r].push_back(outcome_of(side, g));
-    }
+// Which side each region takes (-1 for non-root nodes) and, for conflicts, the index of
+// its MergeConflict.
+struct RegionChoice {
+  std::vector<int8_t> side;
+  std::vector<int32_t> conflict_of;
+  // Whether `group` of side s is applied.
+  bool applied(Regions& regions, int s, int32_t group) const {
+    return group >= 0 && side[regions.of(s, group)] == s;
   }
-  std::vector<std::vector<FaceOutcome>*> ours_detached;
+  bool conflicted(int64_t r) const { return r >= 0 && conflict_of[r] >= 0; }
+};
+
+// Chooses each region's side; conflicts are numbered by their region's first base vertex.
+RegionChoice choose_sides(Regions& regions, const RegionOutcomes& o, const ElementChange& sides_change,
+                          const MergeOptions& options, MergeResult& result) {
+  RegionChoice choice{std::vector<int8_t>(regions.size(), -1), std::vector<int32_t>(regions.size(), -1)};
+  std::vector<uint32_t> roots;
+  for (uint32_t r = 0; r < regions.size(); ++r)
+    if (regions.is_root(r)) roots.push_back(r);
+  std::stable_sort(roots.begin(), roots.end(),
+                   [&](uint32_t a, uint32_t b) { return o.first_vertex[a] < o.first_vertex[b]; });
+  // Parts both sides added apart from base are compared whole: the same part is added once.
+  std::vector<const std::vector<FaceOutcome>*> ours_detached;
   for (uint32_t r : roots)
-    if (has_side[0][r] && !detached[0][r].empty()) {
-      std::sort(detached[0][r].begin(), detached[0][r].end());
-      ours_detached.push_back(&detached[0][r]);
-    }
+    if (regions.has(0, r) && !o.detached[0][r].empty()) ours_detached.push_back(&o.detached[0][r]);
   std::vector<uint8_t> ours_detached_used(ours_detached.size(), 0);
-  std::vector<int32_t> conflict_of(n_nodes, -1);
   for (uint32_t r : roots) {
-    if (!mixed(r)) {
-      region_side[r] = has_side[0][r] ? 0 : 1;
-      if (region_side[r] == 1 && !detached[1][r].empty()) {
-        std::sort(detached[1][r].begin(), detached[1][r].end());
+    if (!regions.mixed(r)) {
+      choice.side[r] = regions.has(0, r) ? 0 : 1;
+      if (choice.side[r] == 1 && !o.detached[1][r].empty())
         for (size_t i = 0; i < ours_detached.size(); ++i)
-          if (!ours_detached_used[i] && same_outcome(*ours_detached[i], detached[1][r], sides_change)) {
+          if (!ours_detached_used[i] && same_outcome(*ours_detached[i], o.detached[1][r], sides_change)) {
             ours_detached_used[i] = 1;
-            region_side[r] = 0;  // ours' copy is the one added
+            choice.side[r] = 0;  // ours' copy is the one added
             ++result.identical_regions;
             break;
           }
-      }
       continue;
     }
-    if (!differs[r]) {
-      for (auto& o : outcome) std::sort(o[r].begin(), o[r].end());
-      if (same_outcome(outcome[0][r], outcome[1][r], sides_change)) {
-        region_side[r] = 0;
-        ++result.identical_regions;
-        continue;
-      }
+    if (!o.differs[r] && same_outcome(o.faces[0][r], o.faces[1][r], sides_change)) {
+      choice.side[r] = 0;
+      ++result.identical_regions;
+      continue;
     }
     MergeConflict c;
     c.number = uint32_t(result.conflicts.size() + 1);
-    Side choice = c.number <= options.conflict_choices.size() ? options.conflict_choices[c.number - 1]
-                                                              : options.conflict_default;
-    c.taken = choice;
-    region_side[r] = choice == Side::Ours ? 0 : 1;
-    conflict_of[r] = int32_t(result.conflicts.size());
+    c.taken = c.number <= options.conflict_choices.size() ? options.conflict_choices[c.number - 1]
+                                                          : options.conflict_default;
+    choice.side[r] = c.taken == Side::Ours ? 0 : 1;
+    choice.conflict_of[r] = int32_t(result.conflicts.size());
     result.conflicts.push_back(c);
   }
-  auto applied = [&](int s, int32_t group) { return group >= 0 && region_side[region_of(s, group)] == s; };
+  return choice;
+}
 
-  // Conflict figures.
-  if (!result.conflicts.empty()) {
-    for (uint32_t f = 0; f < nbf; ++f) {
-      int64_t r = base_face_region(f);
-      if (r < 0 || conflict_of[r] < 0) continue;
-      MergeConflict& c = result.conflicts[conflict_of[r]];
-      ++c.base_faces;
-      for (uint32_t k = base.face_offsets[f]; k < base.face_offsets[f + 1]; ++k) c.box.add(position(base, base.corner_vertices[k]));
-      if (!edits[0].face_deleted[f]) ++c.ours_faces;
-      if (!edits[1].face_deleted[f]) ++c.theirs_faces;
-    }
-    for (int s = 0; s < 2; ++s) {
-      const Mesh& side = *edits[s].side;
-      for (uint32_t g = 0; g < side.face_count(); ++g) {
-        if (edits[s].side_face_group[g] < 0) continue;
-        uint32_t r = region_of(s, edits[s].side_face_group[g]);
-        if (conflict_of[r] < 0) continue;
-        MergeConflict& c = result.conflicts[conflict_of[r]];
-        ++(s == 0 ? c.ours_faces : c.theirs_faces);
-        for (uint32_t k = side.face_offsets[g]; k < side.face_offsets[g + 1]; ++k)
-          c.box.add(position(side, side.corner_vertices[k]));
-      }
+// Each conflict's face counts and box.
+void measure_conflicts(const Mesh& base, const SideEdits (&edits)[2], Regions& regions, const RegionChoice& choice,
+                       MergeResult& result) {
+  if (result.conflicts.empty()) return;
+  for (uint32_t f = 0; f < base.face_count(); ++f) {
+    int64_t r = regions.of_base_face(f);
+    if (!choice.conflicted(r)) continue;
+    MergeConflict& c = result.conflicts[choice.conflict_of[r]];
+    ++c.base_faces;
+    for (uint32_t k = base.face_offsets[f]; k < base.face_offsets[f + 1]; ++k) c.box.add(position(base, base.corner_vertices[k]));
+    if (!edits[0].face_deleted[f]) ++c.ours_faces;
+    if (!edits[1].face_deleted[f]) ++c.theirs_faces;
+  }
+  for (int s = 0; s < 2; ++s) {
+    const Mesh& side = *edits[s].side;
+    for (uint32_t g = 0; g < side.face_count(); ++g) {
+      if (edits[s].side_face_group[g] < 0) continue;
+      uint32_t r = regions.of(s, edits[s].side_face_group[g]);
+      if (!choice.conflicted(r)) continue;
+      MergeConflict& c = result.conflicts[choice.conflict_of[r]];
+      ++(s == 0 ? c.ours_faces : c.theirs_faces);
+      for (uint32_t k = side.face_offsets[g]; k < side.face_offsets[g + 1]; ++k)
+        c.box.add(position(side, side.corner_vertices[k]));
     }
   }
+}
 
-  // 5. The merged mesh: base's kept faces in base order (moved vertices where applied
-  // edits put them), then the faces the applied groups added, ours' first.
+// Where the merged mesh's elements come from, for its labels.
+struct MergedSources {
+  struct Face {
+    uint32_t face;
+    int side;  // -1: base
+  };
+  std::vector<Face> faces;                               // per merged face
+  std::vector<std::pair<int8_t, int32_t>> vertex_source;  // per base vertex: (side, its vertex) in applied edits
+  std::vector<uint32_t> merged_vertex;                   // per base vertex: in the merged mesh, or kNone
+};
+
+// Step 5: base's kept faces in base order (moved vertices where applied edits put them),
+// then the faces the applied groups added, ours' first.
+MergedSources build_merged(const Mesh& base, const Mesh& ours, const Mesh& theirs, const SideEdits (&edits)[2],
+                           Regions& regions, const RegionChoice& choice, Mesh& merged) {
+  const uint32_t nbv = uint32_t(base.vertex_count()), nbf = uint32_t(base.face_count());
+  auto applied = [&](int s, int32_t group) { return choice.applied(regions, s, group); };
+  MergedSources src;
   geometry::MeshBuilder out(base);
   out.add_material_libraries(ours);
   out.add_material_libraries(theirs);
-  std::vector<std::pair<int8_t, int32_t>> vertex_source(nbv, {-1, 0});  // (side, its vertex) in applied edits
+  src.vertex_source.assign(nbv, {-1, 0});
   for (uint32_t v = 0; v < nbv; ++v)
     for (int s = 0; s < 2; ++s) {
       if (!applied(s, edits[s].vertex_group[v])) continue;
@@ -363,21 +398,15 @@ MergeResult merge_meshes(const Mesh& base, const Mesh& ours, const Mesh& theirs,
         out.remove_vertex(v);
       } else {
         out.set_vertex(v, *edits[s].side, uint32_t(w));
-        vertex_source[v] = {int8_t(s), w};
+        src.vertex_source[v] = {int8_t(s), w};
       }
       break;
     }
-  // The merged mesh's faces, with their sources: (face index, side; -1 base).
-  struct Source {
-    uint32_t face;
-    int side;
-  };
-  std::vector<Source> faces;
   for (uint32_t f = 0; f < nbf; ++f) {
     bool gone = false;
     for (int s = 0; s < 2; ++s) gone = gone || (edits[s].face_deleted[f] && applied(s, edits[s].base_face_group[f]));
     if (gone) out.remove_face(f);
-    else faces.push_back({f, -1});
+    else src.faces.push_back({f, -1});
   }
   std::vector<uint32_t> corners;
   for (int s = 0; s < 2; ++s) {
@@ -386,7 +415,7 @@ MergeResult merge_meshes(const Mesh& base, const Mesh& ours, const Mesh& theirs,
     std::vector<uint32_t> new_id(side.vertex_count(), kNone);  // a side's own vertices are not welded
     for (uint32_t g = 0; g < side.face_count(); ++g) {
       if (!edits[s].face_added[g] || !applied(s, edits[s].side_face_group[g])) continue;
-      faces.push_back({g, s});
+      src.faces.push_back({g, s});
       corners.clear();
       for (uint32_t k = side.face_offsets[g]; k < side.face_offsets[g + 1]; ++k) {
         uint32_t w = side.corner_vertices[k];
@@ -399,20 +428,31 @@ MergeResult merge_meshes(const Mesh& base, const Mesh& ours, const Mesh& theirs,
   }
   // A used vertex is never dropped, so no face can point at a missing vertex even if the
   // two sides disagree about it.
-  result.mesh = out.finish(geometry::MeshBuilder::Compaction::Unused);
+  merged = out.finish(geometry::MeshBuilder::Compaction::Unused);
+  src.merged_vertex.resize(nbv);
+  for (uint32_t v = 0; v < nbv; ++v) src.merged_vertex[v] = out.result_vertex(v);
+  return src;
+}
 
-  // Labels for pictures, from the edits, regions and sources above.
-  MergeLabels& labels = result.labels;
-  const uint8_t edited_bit[2] = {kFaceEditedByOurs, kFaceEditedByTheirs};
-  const uint8_t moved_bit[2] = {kFaceMovedByOurs, kFaceMovedByTheirs};
-  auto conflicted = [&](int64_t r) { return r >= 0 && conflict_of[r] >= 0; };
+constexpr uint8_t kEditedBit[2] = {kFaceEditedByOurs, kFaceEditedByTheirs};
+constexpr uint8_t kMovedBit[2] = {kFaceMovedByOurs, kFaceMovedByTheirs};
+constexpr double VertexMove::*kMoveOf[2] = {&VertexMove::ours, &VertexMove::theirs};
+
+double move_distance(const Mesh& a, uint32_t va, const Mesh& b, uint32_t vb) {
+  return geometry::distance(position(a, va), position(b, vb));
+}
+
+// Labels of base's, ours' and theirs' faces and vertices.
+void label_inputs(const Mesh& base, const SideEdits (&edits)[2], Regions& regions, const RegionChoice& choice,
+                  MergeLabels& labels) {
+  const uint32_t nbv = uint32_t(base.vertex_count()), nbf = uint32_t(base.face_count());
   labels.base_faces.assign(nbf, 0);
   for (uint32_t f = 0; f < nbf; ++f) {
     uint8_t bits = 0;
     for (int s = 0; s < 2; ++s)
-      if (edits[s].face_deleted[f]) bits |= edited_bit[s];
-      else if (edits[s].face_edited[f]) bits |= moved_bit[s];
-    if (conflicted(base_face_region(f))) bits |= kFaceInConflict;
+      if (edits[s].face_deleted[f]) bits |= kEditedBit[s];
+      else if (edits[s].face_edited[f]) bits |= kMovedBit[s];
+    if (choice.conflicted(regions.of_base_face(f))) bits |= kFaceInConflict;
     labels.base_faces[f] = bits;
   }
   std::vector<uint8_t>* side_faces[2] = {&labels.ours_faces, &labels.theirs_faces};
@@ -423,65 +463,91 @@ MergeResult merge_meshes(const Mesh& base, const Mesh& ours, const Mesh& theirs,
     bits.assign(side.face_count(), 0);
     for (uint32_t g = 0; g < side.face_count(); ++g) {
       if (edits[s].face_added[g]) {
-        bits[g] = edited_bit[s];
+        bits[g] = kEditedBit[s];
         int32_t group = edits[s].side_face_group[g];
-        if (group >= 0 && conflicted(region_of(s, group))) bits[g] |= kFaceInConflict;
+        if (group >= 0 && choice.conflicted(regions.of(s, group))) bits[g] |= kFaceInConflict;
         continue;
       }
       int32_t f = m.face_b_to_a[g];  // matched and kept, since not added
-      if (edits[s].face_edited[f]) bits[g] |= moved_bit[s];
+      if (edits[s].face_edited[f]) bits[g] |= kMovedBit[s];
       if (labels.base_faces[f] & kFaceInConflict) bits[g] |= kFaceInConflict;
     }
   }
-  auto distance = [](const Mesh& a, uint32_t va, const Mesh& b, uint32_t vb) {
-    return geometry::distance(position(a, va), position(b, vb));
-  };
   labels.base_vertices.assign(nbv, {});
-  labels.ours_vertices.assign(ours.vertex_count(), {});
-  labels.theirs_vertices.assign(theirs.vertex_count(), {});
+  labels.ours_vertices.assign(edits[0].side->vertex_count(), {});
+  labels.theirs_vertices.assign(edits[1].side->vertex_count(), {});
   std::vector<VertexMove>* side_vertices[2] = {&labels.ours_vertices, &labels.theirs_vertices};
-  double VertexMove::*move_of[2] = {&VertexMove::ours, &VertexMove::theirs};
   for (uint32_t v = 0; v < nbv; ++v)
     for (int s = 0; s < 2; ++s) {
       int32_t w = edits[s].match.vertex_a_to_b[v];
       if (w == kUnmatched || !edits[s].vertex_changed[v]) continue;  // changed and matched: moved
-      double d = distance(base, v, *edits[s].side, uint32_t(w));
-      labels.base_vertices[v].*move_of[s] = d;
-      (*side_vertices[s])[w].*move_of[s] = d;
+      double d = move_distance(base, v, *edits[s].side, uint32_t(w));
+      labels.base_vertices[v].*kMoveOf[s] = d;
+      (*side_vertices[s])[w].*kMoveOf[s] = d;
     }
-  labels.merged_faces.assign(faces.size(), 0);
-  labels.merged_origins.assign(faces.size(), FaceOrigin::Base);
-  for (size_t i = 0; i < faces.size(); ++i) {
-    const Source& src = faces[i];
+}
+
+// Labels of the merged mesh's faces and vertices.
+void label_merged(const Mesh& base, const SideEdits (&edits)[2], Regions& regions, const RegionChoice& choice,
+                  const MergedSources& src, size_t merged_vertices, MergeLabels& labels) {
+  labels.merged_faces.assign(src.faces.size(), 0);
+  labels.merged_origins.assign(src.faces.size(), FaceOrigin::Base);
+  for (size_t i = 0; i < src.faces.size(); ++i) {
+    const MergedSources::Face& face = src.faces[i];
     uint8_t bits = 0;
     int64_t r;
     int from = -1;  // the side whose applied edit made or moved the face
-    if (src.side < 0) {
+    if (face.side < 0) {
       for (int s = 0; s < 2; ++s)
-        if (edits[s].face_edited[src.face] && applied(s, edits[s].base_face_group[src.face])) {
-          bits |= moved_bit[s];
+        if (edits[s].face_edited[face.face] && choice.applied(regions, s, edits[s].base_face_group[face.face])) {
+          bits |= kMovedBit[s];
           from = s;
         }
-      r = base_face_region(src.face);
+      r = regions.of_base_face(face.face);
     } else {
-      from = src.side;
-      bits = edited_bit[from];
-      r = region_of(from, edits[from].side_face_group[src.face]);
+      from = face.side;
+      bits = kEditedBit[from];
+      r = regions.of(from, edits[from].side_face_group[face.face]);
     }
     FaceOrigin origin = from < 0 ? FaceOrigin::Base : from == 0 ? FaceOrigin::Ours : FaceOrigin::Theirs;
-    if (conflicted(r)) {
+    if (choice.conflicted(r)) {
       bits |= kFaceInConflict;
-      origin = region_side[r] == 0 ? FaceOrigin::ConflictOurs : FaceOrigin::ConflictTheirs;
+      origin = choice.side[r] == 0 ? FaceOrigin::ConflictOurs : FaceOrigin::ConflictTheirs;
     }
     labels.merged_faces[i] = bits;
     labels.merged_origins[i] = origin;
   }
-  labels.merged_vertices.assign(result.mesh.vertex_count(), {});
-  for (uint32_t v = 0; v < nbv; ++v) {
-    auto [s, w] = vertex_source[v];
-    if (out.result_vertex(v) == kNone || s < 0 || !edits[s].vertex_changed[v]) continue;
-    labels.merged_vertices[out.result_vertex(v)].*move_of[s] = distance(base, v, *edits[s].side, uint32_t(w));
+  labels.merged_vertices.assign(merged_vertices, {});
+  for (uint32_t v = 0; v < base.vertex_count(); ++v) {
+    auto [s, w] = src.vertex_source[v];
+    if (src.merged_vertex[v] == kNone || s < 0 || !edits[s].vertex_changed[v]) continue;
+    labels.merged_vertices[src.merged_vertex[v]].*kMoveOf[s] = move_distance(base, v, *edits[s].side, uint32_t(w));
   }
+}
+
+}  // namespace
+
+MergeResult merge_meshes(const Mesh& base, const Mesh& ours, const Mesh& theirs, const MergeOptions& options) {
+  MergeResult result;
+  // 1. Matchings, sharing base's graph.
+  distance::MeshGraph gb = distance::build_mesh_graph(base);
+  auto [go, gt] = distance::build_mesh_graphs(ours, theirs, options.match.threads);
+  Matching mo = matching::match_graphs(gb, go, options.match);
+  Matching mt = matching::match_graphs(gb, gt, options.match);
+  // 2-3. Edits and groups per side.
+  const SideEdits edits[2] = {find_edits(base, ours, std::move(mo)), find_edits(base, theirs, std::move(mt))};
+  result.ours_groups = edits[0].groups;
+  result.theirs_groups = edits[1].groups;
+  // 4. Regions, identical outcomes and conflicts.
+  Regions regions(edits, uint32_t(base.vertex_count()), uint32_t(base.face_count()));
+  const ElementChange sides_change(ours, theirs);
+  const RegionChoice choice =
+      choose_sides(regions, region_outcomes(base, edits, regions, sides_change), sides_change, options, result);
+  measure_conflicts(base, edits, regions, choice, result);
+  // 5. The merged mesh, and labels for pictures from the edits, regions and sources.
+  const MergedSources src = build_merged(base, ours, theirs, edits, regions, choice, result.mesh);
+  label_inputs(base, edits, regions, choice, result.labels);
+  label_merged(base, edits, regions, choice, src, result.mesh.vertex_count(), result.labels);
   return result;
 }
 
