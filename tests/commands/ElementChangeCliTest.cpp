@@ -153,19 +153,30 @@ CliResult merge_branches(CliHarness& h, const fs::path& dir, const std::string& 
 
 const std::vector<std::array<double, 3>> kFirstFace{{0, 0, 0}, {1, 0, 0}, {1, 1, 0}};  // face 0
 
+// The triple of these tests: ours sets element 0 of `values` (face or vertex reds) to 99,
+// theirs adds the extra triangle.
+fs::path recolour_triple(CliHarness& h, const PlyGrid& base, std::map<int, int> PlyGrid::*values) {
+  PlyGrid ours = base, theirs = base;
+  (ours.*values)[0] = 99;
+  theirs.extra = true;
+  return write_triple(h, ".ply", base.text(), ours.text(), theirs.text());
+}
+
+// `mvcs diff --no-index A B --json`, expecting `exit`.
+Json diff_json(CliHarness& h, const fs::path& a, const fs::path& b, int exit) {
+  CliResult d = h.run({"diff", "--no-index", a.string(), b.string(), "--json"});
+  EXPECT_EQ(d.exit, exit) << d.describe();
+  return Json::parse(d.out);
+}
+
 TEST(ElementChangeCli, FaceColourChangeIsDiffedAndMergedFromEitherSide) {
   CliHarness h;
   h.init();
   PlyGrid base;
   base.face_red = true;
-  PlyGrid ours = base, theirs = base;
-  ours.face_red_at[0] = 99;
-  theirs.extra = true;
-  fs::path dir = write_triple(h, ".ply", base.text(), ours.text(), theirs.text());
+  fs::path dir = recolour_triple(h, base, &PlyGrid::face_red_at);
 
-  CliResult d = h.run({"diff", "--no-index", (dir / "base.ply").string(), (dir / "ours.ply").string(), "--json"});
-  ASSERT_EQ(d.exit, kExitNo) << "a colour change is a difference\n" << d.describe();
-  Json j = Json::parse(d.out);
+  Json j = diff_json(h, dir / "base.ply", dir / "ours.ply", kExitNo);  // a colour change is a difference
   EXPECT_EQ(j.at("faces_attributes_changed"), Json::parse("[[0,0]]"));
   EXPECT_EQ(j.at("faces_added").size(), 0u);
   EXPECT_EQ(j.at("faces_deleted").size(), 0u);
@@ -218,18 +229,13 @@ TEST(ElementChangeCli, VertexColourChangeIsDiffedAndMerged) {
   h.init();
   PlyGrid base;
   base.vertex_rgb = true;
-  PlyGrid ours = base, theirs = base;
-  ours.vertex_red_at[0] = 99;
-  theirs.extra = true;
-  fs::path dir = write_triple(h, ".ply", base.text(), ours.text(), theirs.text());
+  fs::path dir = recolour_triple(h, base, &PlyGrid::vertex_red_at);
 
-  CliResult d = h.run({"diff", "--no-index", (dir / "base.ply").string(), (dir / "ours.ply").string(), "--json"});
-  ASSERT_EQ(d.exit, kExitNo) << d.describe();
-  Json j = Json::parse(d.out);
+  Json j = diff_json(h, dir / "base.ply", dir / "ours.ply", kExitNo);
   EXPECT_EQ(j.at("vertices_attributes_changed"), Json::parse("[[0,0]]"));
   EXPECT_EQ(j.at("vertices_moved").size(), 0u);
   EXPECT_EQ(j.at("faces_attributes_changed").size(), 0u);
-  d = h.run({"diff", "--no-index", (dir / "base.ply").string(), (dir / "ours.ply").string()});
+  CliResult d = h.run({"diff", "--no-index", (dir / "base.ply").string(), (dir / "ours.ply").string()});
   EXPECT_TRUE(contains(d.out, "1 vertex with new attributes")) << d.out;
 
   CliResult m = merge_file(h, dir, ".ply");
@@ -280,12 +286,10 @@ TEST(ElementChangeCli, TexcoordSignIsNoChange) {
   // ours writes -0 where base has 0; theirs moves that texcoord to 0.25.
   fs::path dir = write_triple(h, ".obj", base, signed_zero, obj_grid("0.25", false));
 
-  CliResult d = h.run({"diff", "--no-index", (dir / "base.obj").string(), (dir / "ours.obj").string(), "--json"});
-  EXPECT_EQ(d.exit, kExitOk) << "-0 and 0 are the same texcoord\n" << d.describe();
-  EXPECT_EQ(Json::parse(d.out).at("faces_attributes_changed").size(), 0u);
-  d = h.run({"diff", "--no-index", (dir / "base.obj").string(), (dir / "theirs.obj").string(), "--json"});
-  EXPECT_EQ(d.exit, kExitNo) << d.describe();
-  EXPECT_EQ(Json::parse(d.out).at("faces_attributes_changed").size(), 2u) << "the two faces using it";
+  // -0 and 0 are the same texcoord.
+  EXPECT_EQ(diff_json(h, dir / "base.obj", dir / "ours.obj", kExitOk).at("faces_attributes_changed").size(), 0u);
+  EXPECT_EQ(diff_json(h, dir / "base.obj", dir / "theirs.obj", kExitNo).at("faces_attributes_changed").size(), 2u)
+      << "the two faces using it";
 
   // Ours changed nothing, so theirs' texcoord merges without a conflict.
   CliResult m = merge_file(h, dir, ".obj");
