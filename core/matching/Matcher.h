@@ -16,6 +16,14 @@
 
 namespace mvcs::core::matching::detail {
 
+// The distance core's terms the steps are written in.
+using distance::adjacency_weight;
+using distance::kUnmatchedCost;
+using distance::normal_term;
+using distance::position_term;
+using distance::sorted_contains;
+using geometry::distance;
+
 struct Candidate {
   double priority;
   uint32_t fa, fb, rot;

@@ -7,13 +7,6 @@
 
 namespace mvcs::core::matching::detail {
 
-using distance::adjacency_weight;
-using distance::kUnmatchedCost;
-using distance::normal_term;
-using distance::position_term;
-using distance::sorted_contains;
-using geometry::distance;
-
 namespace {
 
 // Runs fa(), fb() on two threads when allowed; both finish before it returns.

@@ -10,13 +10,6 @@
 
 namespace mvcs::core::matching::detail {
 
-using distance::adjacency_weight;
-using distance::kUnmatchedCost;
-using distance::normal_term;
-using distance::position_term;
-using distance::sorted_contains;
-using geometry::distance;
-
 bool Matcher::consistent(uint32_t fa, uint32_t fb, uint32_t rot) const {
   auto ca = a_.corners(fa), cb = b_.corners(fb);
   const size_t n = ca.size();

@@ -10,13 +10,6 @@
 namespace mvcs::core::matching {
 namespace detail {
 
-using distance::adjacency_weight;
-using distance::kUnmatchedCost;
-using distance::normal_term;
-using distance::position_term;
-using distance::sorted_contains;
-using geometry::distance;
-
 Matcher::Matcher(const MeshGraph& a, const MeshGraph& b, const MatchOptions& o) : a_(a), b_(b), o_(o) {
   scale_ = distance::unit_edge_scale(a, b);
   va_.assign(a.vertex_count(), kUnmatched);
