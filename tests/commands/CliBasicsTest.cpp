@@ -444,6 +444,27 @@ TEST(CliBasicsTest, NewerFormatVersionIsRefused) {
   EXPECT_EQ(h.commit_ids().size(), 1u);
 }
 
+// Red team (issue 14, item 9): a value with newlines once wrote a section of its own
+// and bricked the repository; now it is escaped as git escapes it and reads back whole.
+TEST(CliBasicsTest, ConfigValuesWithNewlinesRoundTripAndTheRepositoryStillOpens) {
+  CliHarness h;
+  h.init();
+  const std::string hostile = "Eve\n[core]\n\tformatversion = 99";
+  CliResult set = h.run({"config", "user.name", hostile});
+  ASSERT_EQ(set.exit, 0) << set.describe();
+  CliResult get = h.run({"config", "user.name"});
+  EXPECT_EQ(get.exit, 0) << get.describe();
+  EXPECT_EQ(get.out, hostile + "\n");
+  EXPECT_EQ(h.run({"config", "core.formatversion"}).out, "1\n") << h.read(".mvcs/config");
+  EXPECT_EQ(h.run({"status"}).exit, 0) << h.read(".mvcs/config");
+  EXPECT_EQ(h.run({"config", "user.email", "  spaced  "}).exit, 0);
+  EXPECT_EQ(h.run({"config", "user.email"}).out, "  spaced  \n");
+  EXPECT_EQ(h.run({"config", "--unset", "user.name"}).exit, 0);
+  CliResult key = h.run({"config", "user.na\nme", "x"});
+  EXPECT_EQ(key.exit, kExitError) << key.describe();
+  EXPECT_EQ(h.run({"fsck", "-q"}).exit, 0);
+}
+
 TEST(CliBasicsTest, ConfigSetGetUnsetList) {
   CliHarness h;
   h.init();
