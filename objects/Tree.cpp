@@ -6,9 +6,15 @@
 namespace mvcs::objects {
 
 bool valid_entry_name(std::string_view name) {
-  if (name.empty() || name == "." || name == ".." || name == ".mvcs") return false;
-  for (char c : name)
-    if (c == '/' || c == '\\' || c == '\0') return false;
+  if (name.empty() || name == "." || name == "..") return false;
+  static constexpr std::string_view kStore = ".mvcs";
+  if (name.size() == kStore.size()) {
+    bool same = true;
+    for (size_t i = 0; i < name.size(); ++i) same &= char(name[i] | 0x20) == kStore[i];
+    if (same) return false;
+  }
+  for (unsigned char c : name)
+    if (c == '/' || c == '\\' || c < 0x20 || c == 0x7F) return false;
   return true;
 }
 

@@ -513,5 +513,23 @@ TEST_F(BadInputTest, OtherFormatsReportTheLine) {
   expect_add_refused("bad.stl", "solid x\n  facet normal 0 0 1\n    outer loop\n      vertex 0 0 zero\n", "bad.stl:4:");
 }
 
+// Red team (issue 14, item 12): a path longer than the store holds failed with LMDB's
+// MDB_BAD_VALSIZE, naming no file; `add` now refuses it with its name and the limit.
+TEST_F(BadInputTest, PathLongerThanTheStoreHoldsRefusedAtAddWithItsName) {
+  std::string dir(200, 'd');
+  std::string path = dir + "/" + dir + "/" + dir + "/long.obj";  // 611 bytes
+  CliResult r = expect_add_refused(path, kTriangle + std::string("f 1 2 3\n"), "long.obj' is 611 bytes long");
+  EXPECT_TRUE(contains(r.err, "up to 510 bytes")) << r.describe();
+  // One byte under the limit is stored and checked out again.
+  std::string fits = dir + "/" + dir + "/" + std::string(510 - 2 * 201 - 4, 'f') + ".obj";
+  ASSERT_EQ(fits.size(), 510u);
+  h.write(fits, kTriangle + std::string("f 1 2 3\n"));
+  h.must({"add", fits});
+  h.must({"commit", "-q", "-m", "long path"});
+  h.remove(fits);
+  h.must({"restore", fits});
+  EXPECT_TRUE(h.exists(fits));
+}
+
 }  // namespace
 }  // namespace mvcs::test

@@ -51,6 +51,7 @@ AddResult add(Repository& repo, const std::vector<std::string>& specs, Progress*
     msg += "use -f if you really want to add them";
     throw Error(ErrorCode::Refused, msg);
   }
+  for (const std::string& path : files) check_path_length(path);
   AddResult result;
   ProgressScope bar(progress, "Staging", files.size());
   uint64_t done = 0;

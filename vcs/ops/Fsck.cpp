@@ -1,6 +1,8 @@
 #include "vcs/ops/Fsck.h"
 
+#include "objects/CorruptObject.h"
 #include "objects/MeshSnapshot.h"
+#include "vcs/store/FlatTree.h"
 #include "vcs/store/ObjectGraph.h"
 #include "vcs/repo/RepoTransaction.h"
 
@@ -36,6 +38,19 @@ FsckReport fsck(Repository& repo, Progress* progress) {
   });
 
   if (!t.refs.raw(kHead)) r.problems.push_back("HEAD is missing");
+
+  // What checkout could not write: a commit whose paths pass the length every reader holds to.
+  PathLengths lengths;
+  for (const auto& [id, type] : g.reachable) {
+    if (type != ObjectType::Commit) continue;
+    try {
+      longest_path(t.store, t.store.commit(id).tree, lengths);
+    } catch (const objects::CorruptObject& e) {
+      r.problems.push_back("commit " + id.hex() + ": " + e.what());
+    } catch (const std::exception&) {
+      // a missing or undecodable tree: the walk reported it
+    }
+  }
 
   for (const auto& [delta, content] : g.claimed_content) {
     auto it = g.delta_result.find(delta);

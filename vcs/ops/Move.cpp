@@ -28,6 +28,7 @@ std::vector<std::pair<std::string, std::string>> move(Repository& repo, const st
     throw Error(ErrorCode::AlreadyExists, "destination exists, source=" + from + ", destination=" + to);
   for (const auto& [a, b] : moves) {
     if (!valid_repo_path(b)) throw Error(ErrorCode::BadPath, "'" + b + "' is not a valid path");
+    check_path_length(b);
     if (core::format_from_path(a) != core::format_from_path(b))
       throw Error(ErrorCode::Refused, "'" + a + "' -> '" + b + "' changes the file's format by its extension; "
                                       "convert the file and add it instead");

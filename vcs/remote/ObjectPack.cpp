@@ -15,7 +15,9 @@
 #include "objects/Tag.h"
 #include "objects/Tree.h"
 #include "vcs/base/Error.h"
+#include "vcs/store/FlatTree.h"
 #include "vcs/store/MeshChain.h"
+#include "vcs/store/ObjectGraph.h"
 #include "vcs/repo/RepoTransaction.h"
 
 namespace mvcs::vcs {
@@ -30,42 +32,6 @@ constexpr uint8_t kPackVersion = 1;
 
 using IdSet = std::unordered_set<ObjectId, objects::ObjectIdHash>;
 
-// The ids an object refers to, with the type each must have.
-std::vector<std::pair<ObjectId, ObjectType>> references(ObjectType type, std::string_view bytes, bool full_delta) {
-  std::vector<std::pair<ObjectId, ObjectType>> out;
-  switch (type) {
-    case ObjectType::Commit: {
-      auto c = objects::decode_commit(bytes);
-      out.emplace_back(c.tree, ObjectType::Tree);
-      for (const auto& p : c.parents) out.emplace_back(p, ObjectType::Commit);
-      break;
-    }
-    case ObjectType::Tree:
-      for (const auto& e : objects::decode_tree(bytes).entries)
-        out.emplace_back(e.id, e.kind == objects::EntryKind::Blob   ? ObjectType::Blob
-                               : e.kind == objects::EntryKind::Mesh ? ObjectType::MeshDelta
-                                                                    : ObjectType::Tree);
-      break;
-    case ObjectType::Tag: {
-      auto t = objects::decode_tag(bytes);
-      out.emplace_back(t.object, t.type);
-      break;
-    }
-    case ObjectType::MeshDelta: {
-      if (full_delta) objects::decode_delta(bytes);
-      auto s = objects::read_delta_summary(bytes);
-      if (s.base) out.emplace_back(*s.base, ObjectType::MeshDelta);
-      break;
-    }
-    case ObjectType::MeshSnapshot:
-      if (full_delta) objects::decode_snapshot(bytes);
-      break;
-    case ObjectType::Blob:
-      break;
-  }
-  return out;
-}
-
 // Reads what an object refers to from the store, reading only a delta's prefix.
 std::vector<ObjectId> stored_references(const ObjectStore& store, const ObjectId& id) {
   auto type = store.type_of(id);
@@ -77,7 +43,7 @@ std::vector<ObjectId> stored_references(const ObjectStore& store, const ObjectId
   }
   if (*type == ObjectType::Blob || *type == ObjectType::MeshSnapshot) return out;
   StoredObject o = store.read(id);
-  for (const auto& [ref, t] : references(o.type, o.bytes, false)) out.push_back(ref);
+  for (const auto& [ref, t] : object_references(o.type, o.bytes, false)) out.push_back(ref);
   return out;
 }
 
@@ -322,7 +288,7 @@ StoredPack check_and_store_pack(RepoTransaction& t, const StoreSettings& setting
         throw reject(std::string(type_name(o.type)) + " " + o.id.hex() + ": its bytes do not match its id");
       std::vector<std::pair<ObjectId, ObjectType>> refs;
       try {
-        refs = references(o.type, o.bytes, true);
+        refs = object_references(o.type, o.bytes, true);
       } catch (const objects::CorruptObject& e) {
         throw reject(std::string(type_name(o.type)) + " " + o.id.hex() + " does not decode: " + e.what());
       }
@@ -351,6 +317,16 @@ StoredPack check_and_store_pack(RepoTransaction& t, const StoreSettings& setting
     t.store.put_with_id(o.id, o.type, o.bytes);
     ++r.new_objects;
     if (o.type == ObjectType::MeshDelta) new_deltas.push_back(o.id);
+  }
+  // Every new commit can be checked out: no path longer than a reader takes.
+  PathLengths lengths;
+  for (const auto& o : pack.objects) {
+    if (o.type != ObjectType::Commit) continue;
+    try {
+      longest_path(t.store, objects::decode_commit(o.bytes).tree, lengths);
+    } catch (const objects::CorruptObject& e) {
+      throw reject("commit " + o.id.hex() + ": " + e.what());
+    }
   }
 
   // New mesh versions: rebuild each (bases first), compare with the content it records,

@@ -3,6 +3,7 @@
 #include <algorithm>
 
 #include "objects/CorruptObject.h"
+#include "vcs/base/Error.h"
 
 namespace mvcs::vcs {
 using objects::EntryKind;
@@ -10,13 +11,20 @@ using objects::ObjectId;
 
 namespace {
 
-void read_into(const ObjectStore& store, const ObjectId& id, const std::string& prefix, FlatTree& out, int depth) {
-  if (depth > 256) throw objects::CorruptObject("tree " + id.hex() + ": nested too deep");
+// `at`: the path that is too long or a name on the way to it ("": somewhere below).
+objects::CorruptObject too_long(const ObjectId& tree, std::string_view at) {
+  std::string where = at.empty() ? "" : " (at '" + std::string(at.substr(0, 60)) + (at.size() > 60 ? "...')" : "')");
+  return objects::CorruptObject("tree " + tree.hex() + ": a path" + where + " is longer than " +
+                                std::to_string(objects::kMaxPathBytes) + " bytes: trees nest too deep");
+}
+
+void read_into(const ObjectStore& store, const ObjectId& id, const std::string& prefix, FlatTree& out) {
   objects::Tree t = store.tree(id);
   for (const auto& e : t.entries) {
     std::string path = prefix.empty() ? e.name : prefix + "/" + e.name;
+    if (path.size() > objects::kMaxPathBytes) throw too_long(id, path);
     if (e.kind == EntryKind::Tree) {
-      read_into(store, e.id, path, out, depth + 1);
+      read_into(store, e.id, path, out);
       continue;
     }
     out[path] = FileEntry{e.kind, e.executable, e.id, e.content};
@@ -27,16 +35,22 @@ void read_into(const ObjectStore& store, const ObjectId& id, const std::string& 
 ObjectId write_range(ObjectStore& store, FlatTree::const_iterator begin, FlatTree::const_iterator end,
                      size_t prefix_len) {
   objects::Tree t;
+  // Nothing is stored that a reader would refuse.
+  auto unstorable = [](const std::string& path) {
+    return Error(ErrorCode::BadPath, "'" + path + "' cannot be stored: its name or length is not one a tree may hold");
+  };
   for (auto it = begin; it != end;) {
     std::string_view rest = std::string_view(it->first).substr(prefix_len);
     size_t slash = rest.find('/');
     if (slash == std::string_view::npos) {
+      if (!objects::valid_entry_name(rest) || it->first.size() > objects::kMaxPathBytes) throw unstorable(it->first);
       const FileEntry& f = it->second;
       t.entries.push_back({std::string(rest), f.kind, f.executable, f.id, f.content});
       ++it;
       continue;
     }
     std::string dir(rest.substr(0, slash));
+    if (!objects::valid_entry_name(dir)) throw unstorable(it->first);
     std::string dir_prefix = it->first.substr(0, prefix_len) + dir + "/";
     auto stop = it;
     while (stop != end && stop->first.compare(0, dir_prefix.size(), dir_prefix) == 0) ++stop;
@@ -66,8 +80,26 @@ FlatTree staged_files(const std::map<std::string, IndexEntry>& index) {
 
 FlatTree read_flat_tree(const ObjectStore& store, const ObjectId& tree) {
   FlatTree out;
-  read_into(store, tree, "", out, 0);
+  read_into(store, tree, "", out);
   return out;
+}
+
+size_t longest_path(const ObjectStore& store, const ObjectId& tree, PathLengths& known, size_t prefix) {
+  auto it = known.find(tree);
+  size_t longest = 0;
+  if (it != known.end()) {
+    longest = it->second;
+  } else {
+    for (const auto& e : store.tree(tree).entries) {
+      size_t own = prefix + e.name.size();
+      if (own > objects::kMaxPathBytes) throw too_long(tree, e.name);
+      size_t below = e.kind == EntryKind::Tree ? longest_path(store, e.id, known, own + 1) : 0;
+      longest = std::max(longest, e.name.size() + (below ? 1 + below : 0));
+    }
+    known.emplace(tree, longest);
+  }
+  if (prefix + longest > objects::kMaxPathBytes) throw too_long(tree, "");
+  return longest;
 }
 
 FlatTree read_commit_files(const ObjectStore& store, const std::optional<ObjectId>& commit) {

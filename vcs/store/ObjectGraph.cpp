@@ -5,6 +5,10 @@
 #include "objects/ContentHash.h"
 #include "objects/CorruptObject.h"
 #include "objects/MeshDelta.h"
+#include "objects/MeshSnapshot.h"
+#include "objects/Tag.h"
+#include "objects/Tree.h"
+#include "objects/Commit.h"
 #include "vcs/base/Error.h"
 #include "vcs/store/Index.h"
 #include "vcs/store/Refs.h"
@@ -12,6 +16,41 @@
 namespace mvcs::vcs {
 using objects::ObjectId;
 using objects::ObjectType;
+
+std::vector<std::pair<ObjectId, ObjectType>> object_references(ObjectType type, std::string_view bytes, bool decode_fully) {
+  std::vector<std::pair<ObjectId, ObjectType>> out;
+  switch (type) {
+    case ObjectType::Commit: {
+      auto c = objects::decode_commit(bytes);
+      out.emplace_back(c.tree, ObjectType::Tree);
+      for (const auto& p : c.parents) out.emplace_back(p, ObjectType::Commit);
+      break;
+    }
+    case ObjectType::Tree:
+      for (const auto& e : objects::decode_tree(bytes).entries)
+        out.emplace_back(e.id, e.kind == objects::EntryKind::Blob   ? ObjectType::Blob
+                               : e.kind == objects::EntryKind::Mesh ? ObjectType::MeshDelta
+                                                                    : ObjectType::Tree);
+      break;
+    case ObjectType::Tag: {
+      auto t = objects::decode_tag(bytes);
+      out.emplace_back(t.object, t.type);
+      break;
+    }
+    case ObjectType::MeshDelta: {
+      if (decode_fully) objects::decode_delta(bytes);
+      auto s = objects::read_delta_summary(bytes);
+      if (s.base) out.emplace_back(*s.base, ObjectType::MeshDelta);
+      break;
+    }
+    case ObjectType::MeshSnapshot:
+      if (decode_fully) objects::decode_snapshot(bytes);
+      break;
+    case ObjectType::Blob:
+      break;
+  }
+  return out;
+}
 
 ObjectGraph walk_objects(const ObjectStore& store, bool verify, Progress* progress) {
   ObjectGraph g;

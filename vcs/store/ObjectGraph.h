@@ -27,6 +27,13 @@ struct ObjectGraph {
   std::vector<std::string> problems;
 };
 
+// The ids an object refers to, each with the type it must have: a commit's tree and
+// parents, a tree's entries, a tag's object, a mesh delta's base. With `decode_fully`,
+// deltas and snapshots are decoded whole, not just their prefix. Raises CorruptObject.
+std::vector<std::pair<objects::ObjectId, objects::ObjectType>> object_references(objects::ObjectType type,
+                                                                                 std::string_view bytes,
+                                                                                 bool decode_fully);
+
 // With `verify`, every object's bytes are re-hashed against its id.
 ObjectGraph walk_objects(const ObjectStore& store, bool verify, Progress* progress = nullptr);
 

@@ -25,6 +25,13 @@ bool valid_repo_path(std::string_view path) {
   }
 }
 
+void check_path_length(const std::string& repo_path) {
+  if (repo_path.size() <= objects::kMaxPathBytes) return;
+  throw Error(ErrorCode::BadPath, "'" + repo_path + "' is " + std::to_string(repo_path.size()) +
+                                      " bytes long; mvcs stores paths of up to " +
+                                      std::to_string(objects::kMaxPathBytes) + " bytes");
+}
+
 std::string to_repo_path(const fs::path& work_tree, const fs::path& cwd, const fs::path& user_path) {
   fs::path abs = (user_path.is_absolute() ? user_path : cwd / user_path).lexically_normal();
   fs::path root = work_tree.lexically_normal();

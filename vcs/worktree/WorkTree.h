@@ -18,6 +18,10 @@ namespace mvcs::vcs {
 
 bool valid_repo_path(std::string_view path);
 
+// Raises Error(BadPath), naming the path and the limit, for a repo path longer than a
+// tree may hold (objects::kMaxPathBytes): what add and mv refuse before staging it.
+void check_path_length(const std::string& repo_path);
+
 // `user_path` (relative to `cwd`, or absolute) as a repo path of `work_tree`; "" for the
 // work tree itself. Raises Error(BadPath) when it lies outside or inside .mvcs.
 std::string to_repo_path(const std::filesystem::path& work_tree, const std::filesystem::path& cwd,

@@ -30,6 +30,7 @@
 #include "vcs/repo/RepoTransaction.h"
 #include "vcs/remote/Serve.h"
 #include "tests/SharedData.h"
+#include "tests/vcs/remote/FakeServer.h"
 
 namespace mvcs::vcs {
 namespace {
@@ -247,60 +248,6 @@ TEST_F(Share, RemoteUrlsAndTheirRefusals) {
   EXPECT_EQ(shell_quote("it's"), "'it'\\''s'");
 }
 
-// A server played by the test: it advertises `refs` and answers a fetch with `pack`.
-class FakeServer {
- public:
-  FakeServer(Advertisement adv, std::string raw_pack) {
-    int sv[2];
-    EXPECT_EQ(::socketpair(AF_UNIX, SOCK_STREAM, 0, sv), 0);
-    client_ = std::make_unique<FdChannel>(sv[0], sv[0]);
-    thread_ = std::thread([adv, raw_pack, fd = sv[1]] {
-      FdChannel ch(fd, fd);
-      try {
-        write_advertisement(ch, adv);
-        while (read_text(ch)) {
-        }
-        size_t n = ZSTD_compressBound(raw_pack.size());
-        std::string z(n, '\0');
-        z.resize(ZSTD_compress(z.data(), n, raw_pack.data(), raw_pack.size(), 3));
-        write_pack_piece(ch, z);
-        write_flush(ch);
-        read_text(ch);
-      } catch (...) {
-      }
-    });
-  }
-  ~FakeServer() {
-    client_.reset();
-    thread_.join();
-  }
-  Channel& channel() { return *client_; }
-
- private:
-  std::unique_ptr<FdChannel> client_;
-  std::thread thread_;
-};
-
-std::string varint(uint64_t v) {
-  std::string s;
-  while (v >= 0x80) s.push_back(char(uint8_t(v) | 0x80)), v >>= 7;
-  s.push_back(char(v));
-  return s;
-}
-
-// The pack format of ObjectPack.h, written independently of it.
-std::string raw_pack(const std::vector<std::tuple<objects::ObjectType, ObjectId, std::string>>& objs) {
-  std::string s = "MVCSPACK";
-  s.push_back(1);
-  s += varint(objs.size());
-  for (const auto& [type, id, bytes] : objs) {
-    s.push_back(char(type));
-    s.append(id.raw());
-    s += varint(bytes.size());
-    s += bytes;
-  }
-  return s + "MVCSEND!";
-}
 
 TEST_F(Share, MaliciousServerCannotSlipInBadObjects) {
   // The real history the fake server draws from.
