@@ -17,7 +17,7 @@ int cmd_fetch(Args& a) {
   add_quiet(app, quiet);
   return run_command(app, a, [&] {
     auto repo = open_here_any();
-    auto connect = connect_options(token_file);
+    auto connect = connect_options(token_file, &repo);
     if (remote.empty()) remote = vcs::default_remote(repo);
     TerminalProgress progress(quiet);
     vcs::FetchResult r = vcs::fetch(repo, remote, connect, progress.get());

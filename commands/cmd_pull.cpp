@@ -20,7 +20,7 @@ int cmd_pull(Args& a) {
   add_quiet(app, quiet);
   return run_command(app, a, [&] {
     auto repo = open_here();
-    auto connect = connect_options(token_file);
+    auto connect = connect_options(token_file, &repo);
     TerminalProgress progress(quiet);
     vcs::MergeOptions merge;
     merge.author = merge.committer = identity_if_known(repo);

@@ -25,7 +25,7 @@ int cmd_push(Args& a) {
   add_quiet(app, quiet);
   return run_command(app, a, [&] {
     auto repo = open_here_any();
-    auto connect = connect_options(token_file);
+    auto connect = connect_options(token_file, &repo);
     if (remote.empty()) remote = vcs::default_remote(repo);
     std::optional<vcs::PushSpec> spec = vcs::push_spec(branch, vcs::current_branch(repo).branch, tags, force);
     std::vector<vcs::PushSpec> specs;

@@ -35,6 +35,7 @@ CloneResult clone(const std::string& url, const fs::path& dir, bool bare, const 
     FetchSpec spec;
     spec.src_prefix = remote.src_prefix;
     spec.dst_prefix = bare ? std::string(kBranchPrefix) : remote.dst_prefix;
+    spec.limits = connect.limits;
     ConnectOptions o = connect;
     o.self_dir = repo.dir().string();
     {

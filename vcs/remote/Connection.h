@@ -18,6 +18,7 @@
 
 #include "vcs/base/Subprocess.h"
 #include "vcs/remote/Channel.h"
+#include "vcs/remote/ObjectPack.h"
 #include "vcs/remote/RemoteUrl.h"
 
 namespace mvcs::vcs {
@@ -29,6 +30,9 @@ struct ConnectOptions {
   // The local repository's own directory, so a remote naming it is refused (one
   // process must not open the same store twice).
   std::string self_dir;
+  // What a fetch or clone accepts from the remote (a hostile server's pack is refused
+  // once its declared sizes pass these; commands take max_bytes from transfer.maxpackmb).
+  PackLimits limits;
 };
 
 class Connection {

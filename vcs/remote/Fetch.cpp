@@ -82,6 +82,7 @@ FetchResult fetch(Repository& repo, const std::string& remote_or_url, const Conn
     spec.src_prefix = target.remote->src_prefix;
     spec.dst_prefix = target.remote->dst_prefix;
   }
+  spec.limits = connect.limits;
   ConnectOptions o = connect;
   o.self_dir = repo.dir().string();
   auto conn = Connection::open(target.url, o);

@@ -55,63 +55,40 @@ void put_varint(std::string& out, uint64_t v) {
   out.push_back(char(v));
 }
 
-// Parses the decompressed stream as it grows.
+// Parses the decompressed stream as it grows, taking from each piece only what the pack
+// has declared so far (room()): a stream that inflates past its declarations is refused
+// there, not inflated further. An object's bytes go straight into its own buffer, so the
+// memory a pack takes is what it declares, not a multiple of it.
 class PackParser {
  public:
   explicit PackParser(const PackLimits& l) : limits_(l) {}
-  // Consumes what it can from buf_ after more bytes were appended.
+
+  // Bytes the parser can take now: the rest of the object being read, or the next
+  // header's fixed part, then its varint a byte at a time (a header never takes a byte
+  // of what follows it).
+  size_t room() const {
+    if (in_body_) return size_t(body_left_);
+    if (done_) return 0;
+    size_t fixed = !header_ ? kMagic.size() + 1 : count_done() ? kTrailer.size() : 1 + ObjectId::kSize;
+    return buf_.size() < fixed ? fixed - buf_.size() : 1;
+  }
+
+  // Consumes `more` (at most room() bytes).
   void feed(std::string_view more, ReceivedPack& pack) {
-    buf_.append(more);
-    for (;;) {
-      if (!header_) {
-        if (buf_.size() - pos_ < kMagic.size() + 1) return;
-        if (std::string_view(buf_).substr(pos_, kMagic.size()) != kMagic)
-          throw Error(ErrorCode::Refused, "protocol error: not a pack stream");
-        if (uint8_t(buf_[pos_ + kMagic.size()]) != kPackVersion)
-          throw Error(ErrorCode::Refused, "protocol error: pack version " +
-                                              std::to_string(uint8_t(buf_[pos_ + kMagic.size()])) + " is not supported");
-        size_t p = pos_ + kMagic.size() + 1;
-        auto n = varint(p);
-        if (!n) return;
-        if (*n > limits_.max_objects)
-          throw Error(ErrorCode::Refused, "transfer rejected: " + std::to_string(*n) + " objects is over the limit");
-        count_ = *n;
-        pos_ = p;
-        header_ = true;
-        pack.objects.reserve(size_t(std::min<uint64_t>(count_, 1 << 20)));
+    while (!more.empty()) {
+      if (in_body_) {
+        size_t n = size_t(std::min<uint64_t>(body_left_, more.size()));
+        append_body(more.substr(0, n));
+        more.remove_prefix(n);
+        if (body_left_ == 0) finish_object(pack);
         continue;
       }
-      if (pack.objects.size() == count_) {
-        if (buf_.size() - pos_ < kTrailer.size()) return;
-        if (std::string_view(buf_).substr(pos_, kTrailer.size()) != kTrailer)
-          throw Error(ErrorCode::Refused, "protocol error: pack does not end where its header says");
-        pos_ += kTrailer.size();
-        done_ = true;
-        if (pos_ != buf_.size()) throw Error(ErrorCode::Refused, "protocol error: bytes after the pack's end");
-        return;
-      }
-      size_t p = pos_;
-      if (buf_.size() - p < 1 + ObjectId::kSize) return;
-      auto type = objects::type_from_byte(uint8_t(buf_[p]));
-      if (!type) throw Error(ErrorCode::Refused, "transfer rejected: an object of unknown type");
-      ObjectId id = ObjectId::from_raw(std::string_view(buf_).substr(p + 1, ObjectId::kSize));
-      p += 1 + ObjectId::kSize;
-      auto len = varint(p);
-      if (!len) return;
-      total_ += *len;
-      if (*len > limits_.max_bytes || total_ > limits_.max_bytes)
-        throw Error(ErrorCode::Refused, "transfer rejected: the pack is over the size limit of " +
-                                            std::to_string(limits_.max_bytes) + " bytes");
-      total_ -= *len;
-      if (buf_.size() - p < *len) return;
-      total_ += *len;
-      pack.objects.push_back({id, *type, buf_.substr(p, size_t(*len))});
-      pos_ = p + size_t(*len);
-      // Drop what was parsed so the buffer holds at most one partial object.
-      if (pos_ > (size_t(1) << 22)) {
-        buf_.erase(0, pos_);
-        pos_ = 0;
-      }
+      if (done_) throw Error(ErrorCode::Refused, "protocol error: bytes after the pack's end");
+      size_t n = std::min(more.size(), room());
+      if (n == 0) throw Error(ErrorCode::Refused, "protocol error: a header longer than it can be");
+      buf_.append(more.substr(0, n));
+      more.remove_prefix(n);
+      parse_header(pack);
     }
   }
   bool done() const { return done_; }
@@ -119,6 +96,69 @@ class PackParser {
   uint64_t raw() const { return total_; }
 
  private:
+  bool count_done() const { return objects_ == count_; }
+
+  // Parses what buf_ holds: the pack header, an object's header, or the trailer.
+  void parse_header(ReceivedPack& pack) {
+    size_t p = 0;
+    if (!header_) {
+      if (buf_.size() < kMagic.size() + 1) return;
+      if (std::string_view(buf_).substr(0, kMagic.size()) != kMagic)
+        throw Error(ErrorCode::Refused, "protocol error: not a pack stream");
+      if (uint8_t(buf_[kMagic.size()]) != kPackVersion)
+        throw Error(ErrorCode::Refused, "protocol error: pack version " +
+                                            std::to_string(uint8_t(buf_[kMagic.size()])) + " is not supported");
+      p = kMagic.size() + 1;
+      auto n = varint(p);
+      if (!n) return;
+      if (*n > limits_.max_objects)
+        throw Error(ErrorCode::Refused, "transfer rejected: " + std::to_string(*n) + " objects is over the limit");
+      count_ = *n;
+      header_ = true;
+      pack.objects.reserve(size_t(std::min<uint64_t>(count_, 1 << 20)));
+    } else if (count_done()) {
+      if (buf_.size() < kTrailer.size()) return;
+      if (buf_ != kTrailer) throw Error(ErrorCode::Refused, "protocol error: pack does not end where its header says");
+      done_ = true;
+      p = buf_.size();
+    } else {
+      if (buf_.size() < 1 + ObjectId::kSize) return;
+      auto type = objects::type_from_byte(uint8_t(buf_[0]));
+      if (!type) throw Error(ErrorCode::Refused, "transfer rejected: an object of unknown type");
+      p = 1 + ObjectId::kSize;
+      auto len = varint(p);
+      if (!len) return;
+      if (*len > limits_.max_bytes || total_ + *len > limits_.max_bytes)
+        throw Error(ErrorCode::Refused, "transfer rejected: the pack is over the size limit of " +
+                                            std::to_string(limits_.max_bytes) + " bytes");
+      total_ += *len;
+      current_ = {ObjectId::from_raw(std::string_view(buf_).substr(1, ObjectId::kSize)), *type, {}};
+      body_left_ = *len;
+      in_body_ = true;
+    }
+    if (p != buf_.size()) throw Error(ErrorCode::Refused, "protocol error: a malformed header");
+    buf_.clear();
+    if (in_body_ && body_left_ == 0) finish_object(pack);
+  }
+
+  void append_body(std::string_view bytes) {
+    std::string& b = current_.bytes;
+    if (b.capacity() - b.size() < bytes.size()) {
+      // Grow towards the declared size without passing it.
+      uint64_t need = b.size() + body_left_;
+      b.reserve(size_t(std::min<uint64_t>(need, std::max<uint64_t>(b.capacity() * 2, uint64_t(1) << 20))));
+    }
+    b.append(bytes);
+    body_left_ -= bytes.size();
+  }
+
+  void finish_object(ReceivedPack& pack) {
+    pack.objects.push_back(std::move(current_));
+    current_ = {};
+    in_body_ = false;
+    ++objects_;
+  }
+
   std::optional<uint64_t> varint(size_t& p) const {
     uint64_t v = 0;
     for (int shift = 0; shift < 64; shift += 7) {
@@ -130,10 +170,10 @@ class PackParser {
     throw Error(ErrorCode::Refused, "protocol error: bad number in the pack");
   }
   const PackLimits& limits_;
-  std::string buf_;
-  size_t pos_ = 0;
-  bool header_ = false, done_ = false;
-  uint64_t count_ = 0, total_ = 0;
+  std::string buf_;  // a header being read (never object bytes)
+  ReceivedObject current_;
+  bool header_ = false, done_ = false, in_body_ = false;
+  uint64_t count_ = 0, objects_ = 0, total_ = 0, body_left_ = 0;
 };
 
 }  // namespace
@@ -224,6 +264,22 @@ ReceivedPack receive_pack(Channel& channel, const PackLimits& limits, Progress* 
   std::string out(ZSTD_DStreamOutSize(), '\0');
   std::optional<ProgressScope> bar;  // started once the header says how many objects
   size_t last_rc = 1;
+  // Inflates one output chunk from `ib` and hands it to the parser, which refuses what
+  // passes the pack's declarations: nothing is inflated more than a chunk past them.
+  // Returns whether the chunk was full (the decoder may hold more).
+  auto inflate = [&](ZSTD_inBuffer& ib) {
+    ZSTD_outBuffer ob{out.data(), out.size(), 0};
+    size_t in_before = ib.pos;
+    size_t rc = ZSTD_decompressStream(dctx, &ob, &ib);
+    if (ZSTD_isError(rc))
+      throw Error(ErrorCode::Refused, std::string("transfer rejected: the pack does not decompress: ") +
+                                          ZSTD_getErrorName(rc));
+    // A call that moved nothing (the flush after a frame's end) reports the next frame's
+    // header size, not the state of this one.
+    if (ob.pos > 0 || ib.pos > in_before) last_rc = rc;
+    parser.feed(std::string_view(out.data(), ob.pos), pack);
+    return ob.pos == ob.size;
+  };
   for (;;) {
     Frame f = read_frame(channel, kMaxPackFrame);
     if (f.flush()) break;
@@ -231,22 +287,13 @@ ReceivedPack receive_pack(Channel& channel, const PackLimits& limits, Progress* 
     pack.stats.wire_bytes += f.payload.size();
     ZSTD_inBuffer ib{f.payload.data(), f.payload.size(), 0};
     while (ib.pos < ib.size) {
-      ZSTD_outBuffer ob{out.data(), out.size(), 0};
-      last_rc = ZSTD_decompressStream(dctx, &ob, &ib);
-      if (ZSTD_isError(last_rc))
-        throw Error(ErrorCode::Refused, std::string("transfer rejected: the pack does not decompress: ") +
-                                            ZSTD_getErrorName(last_rc));
-      parser.feed(std::string_view(out.data(), ob.pos), pack);
+      inflate(ib);
       if (last_rc == 0 && ib.pos < ib.size) throw Error(ErrorCode::Refused, "protocol error: bytes after the pack");
     }
     // Flush whatever the decoder still holds for this input.
     for (;;) {
       ZSTD_inBuffer empty{nullptr, 0, 0};
-      ZSTD_outBuffer ob{out.data(), out.size(), 0};
-      size_t rc = ZSTD_decompressStream(dctx, &ob, &empty);
-      if (ZSTD_isError(rc)) throw Error(ErrorCode::Refused, "transfer rejected: the pack does not decompress");
-      parser.feed(std::string_view(out.data(), ob.pos), pack);
-      if (ob.pos < ob.size) break;
+      if (!inflate(empty)) break;
     }
     if (!bar && parser.count()) bar.emplace(progress, "Receiving objects", parser.count());
     if (bar) {

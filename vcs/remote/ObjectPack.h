@@ -42,8 +42,13 @@ struct PackStats {
 PackStats send_pack(const ObjectStore& store, const std::vector<objects::ObjectId>& ids, Channel& channel,
                     Progress* progress = nullptr, int level = 3);
 
+// What a receiver accepts. Each object's size is declared before its bytes, and a pack
+// whose declarations pass max_bytes is refused before the bytes are inflated; nothing is
+// inflated more than one decoder chunk (128 KiB) past what the pack declares (a
+// decompression bomb is cut off, not expanded), and the memory a received pack takes is
+// about what it declares.
 struct PackLimits {
-  uint64_t max_bytes = uint64_t(16) << 30;  // object bytes after decompression
+  uint64_t max_bytes = uint64_t(8) << 30;  // object bytes after decompression (clients: transfer.maxpackmb)
   uint64_t max_objects = uint64_t(1) << 26;
 };
 
