@@ -1,3 +1,4 @@
+#include <netdb.h>
 #include <signal.h>
 #include <sys/socket.h>
 #include <sys/time.h>
@@ -10,6 +11,7 @@
 #include "commands/Commands.h"
 #include "commands/RemoteOptions.h"
 #include "vcs/remote/Daemon.h"
+#include "vcs/remote/DaemonSlots.h"
 #include "vcs/base/Error.h"
 
 namespace mvcs::commands {
@@ -43,14 +45,17 @@ int cmd_daemon(Args& a) {
                "--allow-push with --token-file.", "daemon"};
   std::string listen = "0.0.0.0:9419", root, token_file;
   bool quiet = false, allow_push = false;
-  int max_clients = 32, timeout_s = 120;
+  int max_clients = 256, max_per_address = 64, timeout_s = 120, request_timeout_s = 60, connection_timeout_s = 3600;
   uint64_t max_pack_mb = 4096;
   app.add_option("--listen", listen, "ADDR:PORT to listen on (PORT 0: any free port)");
   app.add_option("--root", root, "Directory holding the served repositories")->required();
   app.add_flag("--allow-push", allow_push, "Accept pushes from clients presenting the token");
   app.add_option("--token-file", token_file, "File whose first line is the push token");
   app.add_option("--max-clients", max_clients, "Clients served at once (more are turned away)");
+  app.add_option("--max-per-address", max_per_address, "Clients served at once from one address");
   app.add_option("--timeout", timeout_s, "Seconds a client may stay silent");
+  app.add_option("--request-timeout", request_timeout_s, "Seconds a client may take to send one request");
+  app.add_option("--connection-timeout", connection_timeout_s, "Seconds a connection may last");
   app.add_option("--max-pack-mb", max_pack_mb, "Largest push accepted, in MiB of object bytes");
   add_quiet(app, quiet);
   return run_command(app, a, [&]() -> int {
@@ -64,6 +69,10 @@ int cmd_daemon(Args& a) {
       o.token = read_token_file(token_file);
     }
     o.limits.max_bytes = max_pack_mb << 20;
+    if (max_clients < 1 || max_per_address < 1 || timeout_s < 1 || request_timeout_s < 1 || connection_timeout_s < 1)
+      throw vcs::Error(vcs::ErrorCode::BadInput, "the client limits and timeouts must be at least 1");
+    o.request_timeout = std::chrono::seconds(request_timeout_s);
+    o.connection_timeout = std::chrono::seconds(connection_timeout_s);
     auto colon = listen.rfind(':');
     if (colon == std::string::npos) throw vcs::Error(vcs::ErrorCode::BadInput, "--listen wants ADDR:PORT");
     std::string addr = listen.substr(0, colon);
@@ -80,19 +89,26 @@ int cmd_daemon(Args& a) {
     std::fprintf(stderr, "mvcs daemon: listening on %s:%d, root %s, %s\n", addr.c_str(), bound, root.c_str(),
                  allow_push ? "pushes with the token" : "read-only");
     std::fflush(stderr);
-    int live = 0;
+    vcs::DaemonSlots slots{size_t(max_clients), size_t(max_per_address)};
+    auto reap = [&] {
+      for (pid_t p; (p = ::waitpid(-1, nullptr, WNOHANG)) > 0;) slots.remove(p);
+    };
     for (;;) {
-      while (::waitpid(-1, nullptr, WNOHANG) > 0) --live;
-      int fd = ::accept4(lfd, nullptr, nullptr, SOCK_CLOEXEC);
+      reap();
+      sockaddr_storage peer{};
+      socklen_t peer_len = sizeof peer;
+      int fd = ::accept4(lfd, reinterpret_cast<sockaddr*>(&peer), &peer_len, SOCK_CLOEXEC);
       if (fd < 0) {
         if (errno == EINTR || errno == ECONNABORTED || errno == EMFILE || errno == ENFILE) continue;
         throw vcs::Error(vcs::ErrorCode::Io, "accept failed");
       }
-      while (::waitpid(-1, nullptr, WNOHANG) > 0) --live;
-      if (live >= max_clients) {
+      reap();
+      char host[NI_MAXHOST] = "?";
+      ::getnameinfo(reinterpret_cast<sockaddr*>(&peer), peer_len, host, sizeof host, nullptr, 0, NI_NUMERICHOST);
+      if (auto why = slots.refusal(host)) {
         vcs::FdChannel c(fd, fd);
         try {
-          vcs::write_error(c, "too many clients; try again later");
+          vcs::write_error(c, *why);
         } catch (...) {
         }
         continue;
@@ -103,7 +119,7 @@ int cmd_daemon(Args& a) {
         handle_client(fd, o, timeout_s);
       }
       ::close(fd);
-      if (pid > 0) ++live;
+      if (pid > 0) slots.add(pid, host);
     }
   });
 }

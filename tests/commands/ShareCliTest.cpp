@@ -187,6 +187,14 @@ TEST_F(ShareCli, DaemonServesConcurrentClientsWithTokensInsideItsRoot) {
   must_in("a", {"push", h_.path("served/team/ship.mvcs").string(), "main"});
   write_whole_file(h_.path("token"), "s3cret\n");
   fs::create_directory_symlink(h_.path("outside.mvcs"), h_.path("served/link"));
+  // Red team (issue 14, item 5): a directory inside the root whose .mvcs, or a bare
+  // repository whose store file, is a symlink to a repository outside.
+  must_in("", {"init", "-q", "outside-work"});
+  fs::create_directories(h_.path("served/sneaky"));
+  fs::create_directory_symlink(h_.path("outside-work/.mvcs"), h_.path("served/sneaky/.mvcs"));
+  fs::create_directories(h_.path("served/sneaky2.mvcs"));
+  fs::copy_file(h_.path("outside.mvcs/config"), h_.path("served/sneaky2.mvcs/config"));
+  fs::create_symlink(h_.path("outside.mvcs/data.mdb"), h_.path("served/sneaky2.mvcs/data.mdb"));
 
   Daemon d(h_, env(), {"--allow-push", "--token-file", h_.path("token").string()});
   // A client that sends garbage and one that hangs up early harm nobody.
@@ -231,12 +239,17 @@ TEST_F(ShareCli, DaemonServesConcurrentClientsWithTokensInsideItsRoot) {
   // Confined to the root: no "..", no symlink out, nothing that is not there.
   for (auto [path, why] : std::vector<std::pair<std::string, std::string>>{
            {"../outside.mvcs", "leaves"}, {"team/../../outside.mvcs", "leaves"}, {"link", "leaves"},
+           {"sneaky", "leaves"}, {"sneaky2.mvcs", "leaves"},
            {"team/missing", "no repository"}}) {
     CliResult r = in("", {"clone", d.url(path), "x"});
     EXPECT_EQ(r.exit, kExitError) << r.describe();
     EXPECT_TRUE(contains(r.err, why)) << path << ": " << r.err;
   }
   EXPECT_FALSE(h_.exists("x"));
+  CliResult sneaky_push = in("c0", {"push", d.url("sneaky"), "main:planted"}, {{"MVCS_TOKEN", "s3cret"}});
+  EXPECT_EQ(sneaky_push.exit, kExitError) << sneaky_push.describe();
+  EXPECT_TRUE(contains(sneaky_push.err, "leaves")) << sneaky_push.err;
+  EXPECT_FALSE(contains(in("outside-work", {"branch"}).out, "planted")) << "a push through the symlink reached outside";
 
   // A daemon without --allow-push is read-only, token or not.
   Daemon ro(h_, env(), {});
@@ -298,6 +311,80 @@ TEST_F(ShareCli, KilledFetchAndPushLeaveBothRepositoriesAsTheyWere) {
   // And the same fetch, not interrupted, then works.
   must_in("b", {"fetch", "slow"});
   EXPECT_NE(state("b"), b_before);
+}
+
+// A TCP client of the daemon from source address `from` (any 127/8 address is this host).
+int connect_from(const char* from, int port) {
+  int fd = ::socket(AF_INET, SOCK_STREAM | SOCK_CLOEXEC, 0);
+  sockaddr_in src{};
+  src.sin_family = AF_INET;
+  ::inet_pton(AF_INET, from, &src.sin_addr);
+  EXPECT_EQ(::bind(fd, reinterpret_cast<sockaddr*>(&src), sizeof src), 0) << std::strerror(errno);
+  sockaddr_in sa{};
+  sa.sin_family = AF_INET;
+  sa.sin_port = htons(uint16_t(port));
+  sa.sin_addr.s_addr = htonl(INADDR_LOOPBACK);
+  EXPECT_EQ(::connect(fd, reinterpret_cast<sockaddr*>(&sa), sizeof sa), 0) << std::strerror(errno);
+  return fd;
+}
+
+// What the daemon sent on `fd` so far (without waiting), and whether it closed it.
+std::pair<std::string, bool> received(int fd) {
+  std::string got;
+  char buf[4096];
+  for (;;) {
+    ssize_t n = ::recv(fd, buf, sizeof buf, MSG_DONTWAIT);
+    if (n > 0) {
+      got.append(buf, size_t(n));
+      continue;
+    }
+    return {got, n == 0 || (errno != EAGAIN && errno != EWOULDBLOCK)};
+  }
+}
+
+// Red team (issue 14, item 7): slowloris. Clients that trickle their greeting a byte at a
+// time once held every slot for as long as they liked (--timeout is per read). Now one
+// address gets at most --max-per-address slots, and a request that outlasts
+// --request-timeout is dropped however steadily its bytes come.
+TEST_F(ShareCli, DaemonDropsTricklingClientsAndLimitsEachAddress) {
+  must_in("", {"init", "-q", "--bare", "served/ship.mvcs"});
+  must_in("", {"init", "-q", "a"});
+  commit_steps("a", 0, 1);
+  must_in("a", {"push", h_.path("served/ship.mvcs").string(), "main"});
+  Daemon d(h_, env(), {"--max-clients", "4", "--max-per-address", "2", "--request-timeout", "2", "--timeout", "60"});
+  const std::string hello = "mvcs-daemon 1 ship.mvcs";
+  std::string frame = {0, 0, 0, char(hello.size() + 1), 'T'};
+  frame += hello;
+  std::vector<int> slow;
+  for (int i = 0; i < 4; ++i) slow.push_back(connect_from("127.0.0.2", d.port()));
+  auto started = std::chrono::steady_clock::now();
+  Child clone = h_.start({"clone", "-q", d.url("ship.mvcs"), "b"}, env());  // from 127.0.0.1
+  std::vector<bool> closed(slow.size(), false);
+  std::vector<std::string> said(slow.size());
+  for (size_t byte = 0; byte < frame.size(); ++byte) {
+    for (size_t i = 0; i < slow.size(); ++i) {
+      auto [got, gone] = received(slow[i]);
+      said[i] += got;
+      if (gone && !closed[i]) closed[i] = true;
+      if (!closed[i]) (void)::send(slow[i], &frame[byte], 1, MSG_NOSIGNAL);
+    }
+    if (std::all_of(closed.begin(), closed.end(), [](bool c) { return c; })) break;
+    std::this_thread::sleep_for(std::chrono::milliseconds(250));
+  }
+  double took = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
+  CliResult r = h_.finish(clone, 60);
+  EXPECT_EQ(r.exit, 0) << "a client from another address was turned away\n" << r.describe();
+  int limited = 0, dropped = 0;
+  for (size_t i = 0; i < slow.size(); ++i) {
+    EXPECT_TRUE(closed[i]) << "slow client " << i << " still held its slot after " << took << " s";
+    limited += contains(said[i], "too many connections from 127.0.0.2");
+    dropped += contains(said[i], "the request took longer than the server allows");
+    ::close(slow[i]);
+  }
+  EXPECT_EQ(limited, 2);
+  EXPECT_EQ(dropped, 2);
+  EXPECT_LT(took, 5.0) << "the trickling clients were dropped late";
+  EXPECT_TRUE(mesh_equal_files(h_.path("b/ship.obj"), shared_data(boxship_rel(0))));
 }
 
 }  // namespace

@@ -1,7 +1,9 @@
 #include "vcs/remote/Channel.h"
 
 #include <errno.h>
+#include <poll.h>
 #include <sys/socket.h>
+#include <sys/time.h>
 #include <unistd.h>
 
 #include <cstring>
@@ -10,6 +12,45 @@
 
 namespace mvcs::vcs {
 
+std::optional<Channel::Clock::time_point> Channel::deadline(bool reading, bool* is_request) const {
+  std::optional<Clock::time_point> d = connection_deadline_;
+  if (is_request) *is_request = false;
+  if (reading && request_deadline_ && (!d || *request_deadline_ < *d)) {
+    d = request_deadline_;
+    if (is_request) *is_request = true;
+  }
+  return d;
+}
+
+void FdChannel::wait_ready(int fd, short events) {
+  bool request = false;
+  auto d = deadline(events == POLLIN, &request);
+  if (!d) return;
+  // The socket's own idle timeout (SO_RCVTIMEO/SO_SNDTIMEO), which poll() would outwait.
+  timeval tv{};
+  socklen_t len = sizeof tv;
+  long long idle_ms = -1;
+  if (::getsockopt(fd, SOL_SOCKET, events == POLLIN ? SO_RCVTIMEO : SO_SNDTIMEO, &tv, &len) == 0 &&
+      (tv.tv_sec || tv.tv_usec))
+    idle_ms = (long long)tv.tv_sec * 1000 + tv.tv_usec / 1000;
+  auto idle_until = Clock::now() + std::chrono::milliseconds(idle_ms < 0 ? 0 : idle_ms);
+  for (;;) {
+    auto now = Clock::now();
+    auto left = std::chrono::duration_cast<std::chrono::milliseconds>(*d - now).count();
+    bool idle_first = idle_ms >= 0 && idle_until < *d;
+    if (idle_first) left = std::chrono::duration_cast<std::chrono::milliseconds>(idle_until - now).count();
+    pollfd p{fd, events, 0};
+    // Past the deadline a write still polls once without waiting: it goes out if it fits.
+    int r = left > 0 ? ::poll(&p, 1, int(std::min<long long>(left, 1 << 30))) : events == POLLOUT ? ::poll(&p, 1, 0) : 0;
+    if (r > 0) return;
+    if (r < 0 && errno == EINTR) continue;
+    if (r < 0) throw Error(ErrorCode::Io, std::string("waiting for the remote: ") + std::strerror(errno));
+    if (idle_first) throw Error(ErrorCode::Io, "the remote end timed out");
+    throw Error(ErrorCode::Io, request ? "the request took longer than the server allows"
+                                       : "the connection lasted longer than the server allows");
+  }
+}
+
 FdChannel::~FdChannel() {
   if (in_ >= 0) ::close(in_);
   if (out_ >= 0 && out_ != in_) ::close(out_);
@@ -17,6 +58,7 @@ FdChannel::~FdChannel() {
 
 size_t FdChannel::read_some(char* buf, size_t n) {
   for (;;) {
+    wait_ready(in_, POLLIN);
     ssize_t r = ::read(in_, buf, n);
     if (r >= 0) {
       read_ += uint64_t(r);
@@ -31,6 +73,7 @@ size_t FdChannel::read_some(char* buf, size_t n) {
 void FdChannel::write_all(std::string_view bytes) {
   if (out_ < 0) throw Error(ErrorCode::Io, "writing to the remote: stream closed");
   while (!bytes.empty()) {
+    wait_ready(out_, POLLOUT);
     ssize_t w = ::send(out_, bytes.data(), bytes.size(), MSG_NOSIGNAL);
     if (w < 0 && errno == ENOTSOCK) w = ::write(out_, bytes.data(), bytes.size());
     if (w < 0) {

@@ -9,6 +9,7 @@
 // Error(Refused) with "remote: MESSAGE".
 #pragma once
 
+#include <chrono>
 #include <cstdint>
 #include <optional>
 #include <string>
@@ -26,11 +27,28 @@ class Channel {
   // Tells the peer nothing more will be written (half-close), where the stream can.
   virtual void close_write() {}
 
+  // Deadlines (a server's defence against a peer that trickles bytes in or out, which an
+  // idle timeout never catches): a read or write still waiting at the earlier of the two
+  // raises Error(Io). The connection's holds for everything from now on; a request's
+  // (nullopt: none) for what is read until it is cleared. Past the connection's, a write
+  // the peer can take at once (a short error frame) still goes out. Channels that cannot
+  // wait with a limit ignore them.
+  using Clock = std::chrono::steady_clock;
+  void set_connection_deadline(Clock::time_point t) { connection_deadline_ = t; }
+  void set_request_deadline(std::optional<Clock::time_point> t) { request_deadline_ = t; }
+
   uint64_t bytes_read() const { return read_; }
   uint64_t bytes_written() const { return written_; }
 
  protected:
+  // The deadline a read (`reading`) or a write must meet, if any, and whether it is the
+  // request's. The request's binds reads only: a reply, or the error frame that says the
+  // request was too slow, is still written.
+  std::optional<Clock::time_point> deadline(bool reading, bool* is_request = nullptr) const;
   uint64_t read_ = 0, written_ = 0;
+
+ private:
+  std::optional<Clock::time_point> connection_deadline_, request_deadline_;
 };
 
 // A Channel over file descriptors (a socket, or a pair of pipes). Owns and closes them.
@@ -46,6 +64,8 @@ class FdChannel : public Channel {
   void close_write() override;
 
  private:
+  // Waits until `fd` is ready for `events` or a deadline passes (then raises).
+  void wait_ready(int fd, short events);
   int in_, out_;
 };
 

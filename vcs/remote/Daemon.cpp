@@ -21,6 +21,14 @@ bool same_secret(const std::string& a, const std::string& b) {
   return diff == 0;
 }
 
+// Whether `p` is `root` or below it (both real paths).
+bool inside(const fs::path& root, const fs::path& p) {
+  auto r = root.begin(), q = p.begin();
+  for (; r != root.end(); ++r, ++q)
+    if (q == p.end() || *q != *r) return false;
+  return true;
+}
+
 }  // namespace
 
 fs::path confine_to_root(const fs::path& root, const std::string& path) {
@@ -35,16 +43,26 @@ fs::path confine_to_root(const fs::path& root, const std::string& path) {
   if (ec) throw Error(ErrorCode::Io, "the daemon's root " + root.string() + ": " + ec.message());
   fs::path real = fs::canonical(real_root / rel, ec);
   if (ec) throw Error(ErrorCode::NotFound, "no repository '" + path + "' here");
-  auto r = real_root.begin(), p = real.begin();
-  for (; r != real_root.end(); ++r, ++p)
-    if (p == real.end() || *p != *r)
-      throw Error(ErrorCode::Refused, "repository path '" + path + "' leaves the daemon's root");
+  auto leaves = [&] { return Error(ErrorCode::Refused, "repository path '" + path + "' leaves the daemon's root"); };
+  if (!inside(real_root, real)) throw leaves();
+  // The store too: a directory inside the root whose .mvcs, or whose store's files, are
+  // symbolic links to elsewhere would serve (and take pushes into) a repository outside.
+  fs::path store = fs::exists(fs::symlink_status(real / ".mvcs", ec)) ? real / ".mvcs" : real;
+  for (const char* name : {"", "config", "data.mdb", "lock.mdb", "open.lock", "write.lock"}) {
+    fs::path f = *name ? store / name : store;
+    if (!fs::exists(fs::symlink_status(f, ec))) continue;
+    fs::path resolved = fs::canonical(f, ec);
+    if (ec || !inside(real_root, resolved)) throw leaves();
+  }
   return real;
 }
 
 DaemonClient serve_daemon_client(Channel& c, const DaemonOptions& o) {
   DaemonClient d;
   bool serving = false;  // serve() reports its own failures
+  auto now = Channel::Clock::now();
+  c.set_connection_deadline(now + o.connection_timeout);
+  c.set_request_deadline(now + o.request_timeout);
   try {
     auto first = read_text(c);
     if (!first || first->rfind("mvcs-daemon ", 0) != 0) throw Error(ErrorCode::Refused, "protocol error: not an mvcs client");
@@ -58,6 +76,7 @@ DaemonClient serve_daemon_client(Channel& c, const DaemonOptions& o) {
       if (line->rfind("token ", 0) == 0) token = line->substr(6);
       // Unknown request lines are later versions' options.
     }
+    c.set_request_deadline(std::nullopt);
     d.push_allowed = o.allow_push && !o.token.empty() && !token.empty() && same_secret(token, o.token);
     fs::path dir = confine_to_root(o.root, d.path);
     Repository repo = Repository::open_at(dir);
@@ -68,6 +87,7 @@ DaemonClient serve_daemon_client(Channel& c, const DaemonOptions& o) {
                       : d.push_allowed ? ""
                                        : "the push token is wrong";
     so.limits = o.limits;
+    so.request_timeout = o.request_timeout;
     serving = true;
     ServeResult r = serve(repo, c, so);
     d.pushed = r.pushed;

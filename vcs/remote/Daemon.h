@@ -2,13 +2,15 @@
 //
 // The client first sends T "mvcs-daemon 1 PATH", optionally T "token TOKEN", then a
 // flush. PATH names a repository below the daemon's root: no ".." component, and its
-// real path (symlinks resolved) must stay inside the root's real path. Pushes are
+// real path (symlinks resolved) must stay inside the root's real path, and so must its
+// store's (.mvcs, and the config and LMDB files in it). Pushes are
 // accepted only when the daemon allows them and the token equals its token (compared
 // in constant time); otherwise the repository is served read-only. Sizes are capped by
 // `limits` and the frame limits. The accept loop, one process per client, lives in the
 // command; this is what each client's process runs.
 #pragma once
 
+#include <chrono>
 #include <filesystem>
 #include <string>
 
@@ -22,6 +24,11 @@ struct DaemonOptions {
   bool allow_push = false;
   std::string token;           // required for pushes when allow_push (never empty then)
   PackLimits limits{uint64_t(4) << 30, uint64_t(1) << 24};
+  // Each request (the client's greeting, then its command) must arrive within
+  // request_timeout, and the whole connection end within connection_timeout, however
+  // steadily the client trickles bytes (ServeOptions::request_timeout, Channel deadlines).
+  std::chrono::seconds request_timeout{60};
+  std::chrono::seconds connection_timeout{3600};
 };
 
 struct DaemonClient {
@@ -32,7 +39,8 @@ struct DaemonClient {
 };
 
 // The repository directory PATH names below `root`. Raises Error(Refused) for a path
-// that leaves the root (".." or a symlink) and Error(NotFound) for one that is absent.
+// that leaves the root (".." or a symlink, the repository's own or its store's) and
+// Error(NotFound) for one that is absent.
 std::filesystem::path confine_to_root(const std::filesystem::path& root, const std::string& path);
 
 // Handles one client. Failures are sent to the client and raised.

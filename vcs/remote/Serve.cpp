@@ -23,6 +23,7 @@ void serve_fetch(Repository& repo, Channel& c, const Advertisement& adv, ServeRe
     else if (line->rfind("have ", 0) == 0) haves.push_back(*id);
     else throw Error(ErrorCode::Refused, "protocol error: bad negotiation line");
   }
+  c.set_request_deadline(std::nullopt);
   // Only what the refs reach may be asked for: unreachable objects stay private.
   for (const auto& w : wants) {
     bool advertised = false;
@@ -42,6 +43,7 @@ void serve_push(Repository& repo, Channel& c, const ServeOptions& o, ServeResult
     updates.push_back(parse_update(*line));
   }
   if (!o.allow_push) throw Error(ErrorCode::Refused, o.push_refusal);
+  c.set_request_deadline(std::nullopt);
   ReceivedPack pack = receive_pack(c, o.limits);
   std::vector<ObjectId> tips;
   for (const auto& u : updates) tips.push_back(u.new_id);
@@ -101,6 +103,7 @@ ServeResult serve(Repository& repo, Channel& c, const ServeOptions& o) {
     Advertisement adv = advertise(repo, o.allow_push);
     write_advertisement(c, adv);
     std::optional<std::string> command;
+    if (o.request_timeout) c.set_request_deadline(Channel::Clock::now() + *o.request_timeout);
     try {
       command = read_text(c);
     } catch (const Error&) {

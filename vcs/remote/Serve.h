@@ -9,6 +9,8 @@
 // repository. Failures are sent to the client as an 'E' frame and raised here too.
 #pragma once
 
+#include <chrono>
+#include <optional>
 #include <string>
 
 #include "vcs/remote/Channel.h"
@@ -23,6 +25,10 @@ struct ServeOptions {
   // Said to a client whose push is refused for want of permission.
   std::string push_refusal = "this server does not accept pushes";
   PackLimits limits;
+  // When set, each of the client's requests (its command with the wants and haves or
+  // the ref updates that follow it) must arrive within this time; packs are bounded by
+  // the channel's connection deadline only (Channel::set_request_deadline).
+  std::optional<std::chrono::seconds> request_timeout;
 };
 
 struct ServeResult {
