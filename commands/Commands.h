@@ -20,6 +20,7 @@ int cmd_branch(Args& a);
 int cmd_tag(Args& a);
 int cmd_fsck(Args& a);
 int cmd_gc(Args& a);
+int cmd_salvage(Args& a);
 int cmd_cat_object(Args& a);
 int cmd_config(Args& a);
 int cmd_diff(Args& a);

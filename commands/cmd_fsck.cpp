@@ -13,9 +13,14 @@ int cmd_fsck(Args& a) {
   bool quiet = false;
   add_quiet(app, quiet);
   return run_command(app, a, [&] {
-    auto repo = open_here_any();
     TerminalProgress progress(quiet);
-    vcs::FsckReport r = vcs::fsck(repo, progress.get());
+    vcs::FsckReport r;
+    try {
+      auto repo = open_here_any();
+      r = vcs::fsck(repo, progress.get());
+    } catch (const vcs::StorageError& e) {  // a store too damaged to open is fsck's answer, not an error
+      r = vcs::damaged_store_report(e);
+    }
     for (const auto& p : r.problems) std::cout << "error: " << p << "\n";
     if (!quiet)
       std::cout << "checked " << r.objects << " objects, " << r.mesh_versions << " mesh versions, " << r.keyframes

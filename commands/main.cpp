@@ -28,6 +28,7 @@ constexpr CommandInfo kCommands[] = {
     {"tag", mvcs::commands::cmd_tag, "List, create or delete tags"},
     {"fsck", mvcs::commands::cmd_fsck, "Verify every object, delta chain and ref"},
     {"gc", mvcs::commands::cmd_gc, "Drop unreachable objects, refresh keyframes, compact"},
+    {"salvage", mvcs::commands::cmd_salvage, "Copy what is readable out of a damaged store"},
     {"cat-object", mvcs::commands::cmd_cat_object, "Print a stored object (plumbing)"},
     {"config", mvcs::commands::cmd_config, "Get and set options"},
     {"diff", mvcs::commands::cmd_diff, "Show changes between meshes, element by element"},

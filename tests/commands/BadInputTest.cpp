@@ -531,5 +531,24 @@ TEST_F(BadInputTest, PathLongerThanTheStoreHoldsRefusedAtAddWithItsName) {
   EXPECT_TRUE(h.exists(fits));
 }
 
+// Red team (issue 14, item 12): a full disk read "object store: committing: Input/output
+// error". Now the message says "no space left on device" and names the file system. The
+// disk is a 3 MiB tmpfs in a mount namespace of the test's own (unshare -rm).
+TEST_F(BadInputTest, FullDiskSaysSoAndNamesTheFileSystem) {
+  fs::path mnt = h.root() / "small";
+  fs::create_directories(mnt);
+  std::mt19937 rng(7);
+  std::string noise;
+  for (int i = 0; i < 2 << 20; ++i) noise.push_back(char(rng()));
+  write_whole_file(h.io() / "noise.bin", noise);  // incompressible: the store needs all of it
+  std::string script = "mount -t tmpfs -o size=3m tmpfs '" + mnt.string() + "' && cd '" + mnt.string() +
+                       "' && '" MVCS_BINARY "' init -q && cp '" + (h.io() / "noise.bin").string() +
+                       "' . && '" MVCS_BINARY "' add noise.bin";
+  CliResult r = h.run_program({"/usr/bin/unshare", "-rm", "/bin/sh", "-c", script});
+  EXPECT_EQ(r.exit, kExitError) << r.describe();
+  EXPECT_TRUE(contains(r.err, "no space left on device")) << r.describe();
+  EXPECT_TRUE(contains(r.err, "file system mounted at " + mnt.string())) << r.describe();
+}
+
 }  // namespace
 }  // namespace mvcs::test

@@ -10,7 +10,9 @@ namespace mvcs::vcs {
 using objects::ObjectId;
 using objects::ObjectType;
 
-FsckReport fsck(Repository& repo, Progress* progress) {
+namespace {
+
+FsckReport check(Repository& repo, Progress* progress) {
   RepoTransaction t(repo, false);
   FsckReport r;
   ObjectGraph g = walk_objects(t.store, true, progress);
@@ -80,6 +82,26 @@ FsckReport fsck(Repository& repo, Progress* progress) {
     return true;
   });
   r.dangling = stored > r.objects ? stored - r.objects : 0;
+  return r;
+}
+
+}  // namespace
+
+FsckReport fsck(Repository& repo, Progress* progress) {
+  try {
+    return check(repo, progress);
+  } catch (const StorageError& e) {
+    return damaged_store_report(e);
+  }
+}
+
+FsckReport damaged_store_report(const StorageError& e) {
+  std::string what = e.what();
+  const std::string said = "the store is damaged at the LMDB level";
+  FsckReport r;
+  r.problems.push_back((what.find(said) == std::string::npos ? said + ": " : std::string()) + what +
+                       "; recover it from another copy (mvcs clone), or copy what is readable out of it "
+                       "with 'mvcs salvage DEST' (README, \"When the store is damaged\")");
   return r;
 }
 

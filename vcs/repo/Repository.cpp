@@ -108,21 +108,22 @@ Repository Repository::open_at(const fs::path& at) {
   return open(p);
 }
 
-Repository Repository::open(const fs::path& start) {
+fs::path Repository::find_store(const fs::path& start) {
   fs::path p = fs::absolute(start).lexically_normal();
-  bool bare = false;
   for (;;) {
-    if (fs::exists(p / ".mvcs" / "config")) break;
-    if (is_bare_dir(p)) {
-      bare = true;
-      break;
-    }
+    if (fs::exists(p / ".mvcs" / "config")) return p / ".mvcs";
+    if (is_bare_dir(p)) return p;
     if (!p.has_parent_path() || p.parent_path() == p)
       throw Error(ErrorCode::NotARepository, "not an mvcs repository (or any parent up to /): " +
                                                  fs::absolute(start).string());
     p = p.parent_path();
   }
-  fs::path dir = bare ? p : p / ".mvcs";
+}
+
+Repository Repository::open(const fs::path& start) {
+  fs::path dir = find_store(start);
+  bool bare = dir.filename() != ".mvcs" || is_bare_dir(dir);
+  fs::path p = bare ? dir : dir.parent_path();
   Config config = Config::load(dir / "config");
   auto version = config.get("core.formatversion");
   int v = 0;

@@ -26,6 +26,10 @@ class Repository {
   // Finds the repository containing `start` (searching upward). Raises
   // Error(NotARepository), or Error(UnsupportedFormat) for a newer format version.
   static Repository open(const std::filesystem::path& start);
+  // The store directory (WORK/.mvcs, or a bare repository's directory) of the repository
+  // containing `start`, found as open() finds it but without opening the store (for
+  // commands that must reach a store too damaged to open). Raises Error(NotARepository).
+  static std::filesystem::path find_store(const std::filesystem::path& start);
   // A bare repository: DIR itself holds config (core.bare = true) and the store, and
   // there is no work tree (work_tree() is DIR; commands that need one refuse).
   static Repository init_bare(const std::filesystem::path& dir);

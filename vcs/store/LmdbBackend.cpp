@@ -1,22 +1,28 @@
 #include "vcs/store/LmdbBackend.h"
 
+#include "vcs/base/DiskSpace.h"
+
 #include <fcntl.h>
 #include <lmdb.h>
 #include <sys/file.h>
 #include <unistd.h>
 
 #include <algorithm>
+#include <cerrno>
 #include <vector>
 
 namespace mvcs::vcs {
 namespace {
 
-// Enough for every process and daemon connection that reads at once; each slot costs
-// 64 bytes of lock.mdb.
-constexpr unsigned kMaxReaders = 64;
+// Enough for every process and daemon connection that reads at once (the daemon serves up
+// to 256 clients, one process and about one reader each); each slot costs 64 bytes of
+// lock.mdb.
+constexpr unsigned kMaxReaders = 512;
 
 [[noreturn]] void fail(const char* what, int rc) {
-  throw StorageError(std::string("object store: ") + what + ": " + mdb_strerror(rc));
+  bool damaged = rc == MDB_CORRUPTED || rc == MDB_PAGE_NOTFOUND || rc == MDB_INVALID || rc == MDB_VERSION_MISMATCH;
+  throw StorageError(std::string("object store: ") + (damaged ? "the store is damaged at the LMDB level: " : "") +
+                     what + ": " + mdb_strerror(rc));
 }
 
 // All tables live in LMDB's main database, each key prefixed by its table's byte: one
@@ -56,6 +62,14 @@ std::vector<std::string_view> pieces_of(std::string_view v) {
   return out;
 }
 
+// LMDB asserts on some damage it finds (a zeroed branch page read as a leaf) and then
+// aborts the process; raising instead lets every command, fsck first, report it. The
+// exception unwinds through LMDB's C frames (built with unwind tables), which hold no
+// resources of their own; the transaction is then aborted as on any failure.
+void on_lmdb_assert(MDB_env*, const char* what) {
+  throw StorageError(std::string("object store: the store is damaged at the LMDB level (") + what + ")");
+}
+
 MDB_val val(std::string_view s) { return MDB_val{s.size(), const_cast<char*>(s.data())}; }
 std::string_view view(const MDB_val& v) { return {static_cast<const char*>(v.mv_data), v.mv_size}; }
 
@@ -67,6 +81,7 @@ struct LmdbBackend::Env {
   std::filesystem::path dir;
   size_t initial_map = 0;
   int lock_fd = -1;
+  bool pad_short_file = false;  // a salvage copy: extend it instead of refusing it
 
   ~Env() {
     if (env) mdb_env_close(env);
@@ -83,11 +98,13 @@ struct LmdbBackend::Env {
     mdb_env_set_mapsize(env, map);
     // NOTLS: read transactions are not tied to threads, so one thread may hold a reader
     // while it writes (as a command that reads history before committing does).
+    mdb_env_set_assert(env, on_lmdb_assert);
     if (int rc = mdb_env_open(env, dir.c_str(), MDB_NOTLS, 0644)) {
       mdb_env_close(env);
       env = nullptr;
       fail(("opening " + dir.string()).c_str(), rc);
     }
+    check_file_size();
     int dead = 0;
     mdb_reader_check(env, &dead);
     MDB_txn* txn = begin_txn(false);
@@ -97,6 +114,28 @@ struct LmdbBackend::Env {
       fail("opening the database", rc);
     }
     if ((rc = mdb_txn_commit(txn))) fail("opening the database", rc);
+  }
+
+  // A file shorter than the pages its meta page counts (truncated, or cut by a full disk)
+  // would raise SIGBUS at the first read of a missing page: refuse it before any read.
+  void check_file_size() {
+    MDB_envinfo info;
+    MDB_stat st;
+    mdb_env_info(env, &info);
+    mdb_env_stat(env, &st);
+    std::error_code ec;
+    uint64_t size = std::filesystem::file_size(dir / "data.mdb", ec);
+    uint64_t needed = (uint64_t(info.me_last_pgno) + 1) * st.ms_psize;
+    if (ec || size >= needed) return;
+    if (pad_short_file) {
+      std::filesystem::resize_file(dir / "data.mdb", needed, ec);
+      if (!ec) return;
+    }
+    mdb_env_close(env);
+    env = nullptr;
+    throw StorageError("object store: the store is damaged at the LMDB level: " + (dir / "data.mdb").string() +
+                       " holds " + std::to_string(size) + " bytes, but its pages run to " + std::to_string(needed) +
+                       " (the file was cut short)");
   }
 
   void grow() {
@@ -121,10 +160,35 @@ struct LmdbBackend::Env {
 
 namespace {
 
+// mvcs's own writer lock (DIR/write.lock), held from before LMDB's writer lock until the
+// transaction ends. Growing a full map needs LMDB's transaction aborted, which lets its
+// lock go; this one is kept across the growth, so no other writer can commit between a
+// transaction's reads and its replayed writes. A descriptor of its own per transaction:
+// flock() excludes other descriptors, so threads of one process wait for each other too.
+class WriterLock {
+ public:
+  explicit WriterLock(const std::filesystem::path& dir) {
+    fd_ = ::open((dir / "write.lock").c_str(), O_RDWR | O_CREAT | O_CLOEXEC, 0644);
+    if (fd_ < 0) throw StorageError("object store: cannot open " + (dir / "write.lock").string());
+    while (::flock(fd_, LOCK_EX) != 0)
+      if (errno != EINTR) {
+        ::close(fd_);
+        throw StorageError("object store: cannot lock " + (dir / "write.lock").string());
+      }
+  }
+  ~WriterLock() { ::close(fd_); }  // closing the last descriptor releases the lock
+  WriterLock(const WriterLock&) = delete;
+  WriterLock& operator=(const WriterLock&) = delete;
+
+ private:
+  int fd_ = -1;
+};
+
 class LmdbTransaction : public Transaction {
  public:
   LmdbTransaction(std::shared_ptr<LmdbBackend::Env> env, bool write)
-      : env_(std::move(env)), write_(write), txn_(env_->begin_txn(write)) {}
+      : env_(std::move(env)), write_(write),
+        lock_(write ? std::make_unique<WriterLock>(env_->dir) : nullptr), txn_(env_->begin_txn(write)) {}
   ~LmdbTransaction() override {
     if (txn_) mdb_txn_abort(txn_);
   }
@@ -187,8 +251,11 @@ class LmdbTransaction : public Transaction {
     for (;;) {
       int rc = mdb_txn_commit(txn_);
       txn_ = nullptr;  // LMDB frees the transaction whether or not the commit succeeded
-      if (rc == 0) return;
-      if (rc != MDB_MAP_FULL || !write_) fail("committing", rc);
+      if (rc == 0) {
+        lock_.reset();  // committed: the next writer may go, as LMDB's own lock lets it
+        return;
+      }
+      if (rc != MDB_MAP_FULL || !write_) fail_writing("committing", rc);
       replay();
     }
   }
@@ -244,12 +311,23 @@ class LmdbTransaction : public Transaction {
     MDB_val k = val(w.key), v = val(w.value);
     int rc = w.erase ? mdb_del(txn_, env_->dbi, &k, nullptr) : mdb_put(txn_, env_->dbi, &k, &v, 0);
     if (rc == MDB_MAP_FULL) return false;
-    if (rc && !(w.erase && rc == MDB_NOTFOUND)) fail(w.erase ? "deleting" : "writing", rc);
+    if (rc && !(w.erase && rc == MDB_NOTFOUND)) fail_writing(w.erase ? "deleting" : "writing", rc);
     return true;
   }
 
+  // A full disk says so, naming the file system (LMDB reports a short write as EIO).
+  [[noreturn]] void fail_writing(const char* what, int rc) {
+    std::filesystem::path file = env_->dir / "data.mdb";
+    if (rc > 0 && out_of_space(rc, file))
+      throw StorageError(std::string("object store: ") + what + ": " + out_of_space_message(file));
+    if (rc == MDB_BAD_VALSIZE)
+      throw StorageError(std::string("object store: ") + what + ": a key is longer than the store can hold");
+    fail(what, rc);
+  }
+
   // A full map cannot grow under a live transaction: drop it, double the map, and redo
-  // every write of this transaction in a fresh one.
+  // every write of this transaction in a fresh one. lock_ is held throughout, so the
+  // fresh transaction starts from the very state the dropped one read.
   void replay() {
     for (;;) {
       if (txn_) mdb_txn_abort(txn_);
@@ -268,22 +346,45 @@ class LmdbTransaction : public Transaction {
 
   std::shared_ptr<LmdbBackend::Env> env_;
   bool write_;
+  std::unique_ptr<WriterLock> lock_;  // declared before txn_: taken first, released last
   MDB_txn* txn_;
   std::vector<Write> log_;
 };
 
 }  // namespace
 
-std::unique_ptr<LmdbBackend> LmdbBackend::open(const std::filesystem::path& dir, bool create, size_t initial_map) {
+namespace {
+
+std::shared_ptr<LmdbBackend::Env> locked_env(const std::filesystem::path& dir, bool create, size_t initial_map) {
   std::error_code ec;
   if (create) std::filesystem::create_directories(dir, ec);
   if (!std::filesystem::is_directory(dir)) throw StorageError("object store: no directory " + dir.string());
-  auto env = std::make_shared<Env>();
+  auto env = std::make_shared<LmdbBackend::Env>();
   env->dir = dir;
   env->initial_map = initial_map;
   env->lock_fd = ::open((dir / "open.lock").c_str(), O_RDWR | O_CREAT | O_CLOEXEC, 0644);
   if (env->lock_fd < 0 || ::flock(env->lock_fd, LOCK_SH) != 0)
     throw StorageError("object store: cannot lock " + (dir / "open.lock").string());
+  return env;
+}
+
+}  // namespace
+
+std::unique_ptr<LmdbBackend> LmdbBackend::open(const std::filesystem::path& dir, bool create, size_t initial_map) {
+  auto env = locked_env(dir, create, initial_map);
+  env->open_env();
+  return std::unique_ptr<LmdbBackend>(new LmdbBackend(std::move(env)));
+}
+
+std::unique_ptr<LmdbBackend> LmdbBackend::open_salvage_copy(const std::filesystem::path& source,
+                                                            const std::filesystem::path& scratch) {
+  namespace fs = std::filesystem;
+  std::error_code ec;
+  fs::create_directories(scratch, ec);
+  fs::copy_file(source / "data.mdb", scratch / "data.mdb", fs::copy_options::overwrite_existing, ec);
+  if (ec) throw StorageError("object store: copying " + (source / "data.mdb").string() + ": " + ec.message());
+  auto env = locked_env(scratch, false, kDefaultMap);
+  env->pad_short_file = true;
   env->open_env();
   return std::unique_ptr<LmdbBackend>(new LmdbBackend(std::move(env)));
 }

@@ -2,10 +2,14 @@
 // database holds every Table, keys prefixed by the table's byte.
 //
 // - Durable: default LMDB flags, every write transaction is synced on commit.
-// - Write transactions hold LMDB's writer lock from begin() to commit or destruction, so
-//   writers in different processes run one after the other and each sees the last.
+// - Write transactions hold a writer lock (DIR/write.lock, then LMDB's own) from begin()
+//   to commit or destruction, so writers in different processes, or threads, run one
+//   after the other and each sees the last.
 // - The map grows: on MDB_MAP_FULL the transaction is replayed in a map twice the size,
-//   so there is no fixed ceiling. Stale reader slots of dead processes are cleared at open.
+//   so there is no fixed ceiling. The writer lock is kept across the replay: no other
+//   writer commits between what the transaction read and what it writes, and nothing a
+//   committed transaction wrote is ever overwritten by a replay. Stale reader slots of
+//   dead processes are cleared at open.
 // Errors raise StorageError with LMDB's message.
 #pragma once
 
@@ -21,9 +25,16 @@ class LmdbBackend : public Backend {
   // Address space, not memory: the map doubles whenever it fills.
   static constexpr size_t kDefaultMap = size_t(64) << 20;
   // Opens (creating if `create`) the environment in `dir`. The map starts at
-  // `initial_map` bytes (or twice the file) and doubles whenever it fills.
+  // `initial_map` bytes (or twice the file) and doubles whenever it fills; tests pass a
+  // tiny one to make transactions grow it.
   static std::unique_ptr<LmdbBackend> open(const std::filesystem::path& dir, bool create,
                                            size_t initial_map = kDefaultMap);
+  // For salvaging a damaged store: copies `source`'s data.mdb into `scratch` (created),
+  // zero-fills the copy to the length its pages need (so a truncated store's missing
+  // pages read as zeros, which LMDB reports as damage, rather than raising SIGBUS), and
+  // opens the copy. `source` is only read.
+  static std::unique_ptr<LmdbBackend> open_salvage_copy(const std::filesystem::path& source,
+                                                        const std::filesystem::path& scratch);
   ~LmdbBackend() override;
   std::unique_ptr<Transaction> begin(bool write) override;
   // Every open holds a shared lock on DIR/open.lock; compaction needs it exclusively.
