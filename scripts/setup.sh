@@ -7,7 +7,7 @@ packages=(
   liblmdb-dev libzstd-dev libcrypto++-dev libxxhash-dev
   libopenmesh-dev libnanoflann-dev libeigen3-dev
   libcli11-dev libosmesa6-dev libpng-dev libgtest-dev
-  git zstd python3 python3-numpy
+  git zstd python3 python3-numpy strace
   nlohmann-json3-dev
 )
 missing=()

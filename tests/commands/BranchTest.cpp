@@ -342,5 +342,80 @@ TEST_F(BranchTest, LightweightAndAnnotatedTags) {
   EXPECT_EQ(h.run({"fsck", "-q"}).exit, 0);
 }
 
+// Red team (issue 14, item 11): a file in one branch where the other has a directory
+// made the switch fail halfway (it wrote the file over the directory, or the reverse);
+// now removals go first, and a directory holding anything else stops the switch before
+// it writes anything.
+TEST_F(BranchTest, SwitchBetweenAFileAndADirectoryOfTheSameName) {
+  h.write("parts", "a file named parts\n");
+  h.must({"add", "parts"});
+  h.must({"commit", "-q", "-m", "parts as a file"});
+  h.must({"switch", "-q", "-c", "feat"});
+  h.must({"rm", "-q", "parts"});
+  h.copy_in(prusa(2), "a.obj");
+  h.copy_in(prusa(3), "parts/wheel.obj");
+  h.must({"add", "."});
+  h.must({"commit", "-q", "-m", "parts as a directory"});
+  CliResult back = h.run({"switch", "main"});
+  ASSERT_EQ(back.exit, 0) << back.describe();
+  EXPECT_EQ(h.read("parts"), "a file named parts\n");
+  EXPECT_EQ(h.mesh_equal(prusa(1), h.path("a.obj")).exit, 0);
+  std::string why;
+  EXPECT_TRUE(h.status_clean(&why)) << why;
+  h.must({"switch", "feat"});
+  EXPECT_EQ(h.mesh_equal(prusa(3), h.path("parts/wheel.obj")).exit, 0);
+  EXPECT_TRUE(h.status_clean(&why)) << why;
+
+  // An untracked file in the directory: refused, and nothing written.
+  h.write("parts/extra.txt", "mine\n");
+  CliResult r = h.run({"switch", "main"});
+  EXPECT_EQ(r.exit, kExitError) << r.describe();
+  EXPECT_TRUE(contains(r.err, "parts (a directory where the target has a file)")) << r.describe();
+  EXPECT_EQ(h.mesh_equal(prusa(2), h.path("a.obj")).exit, 0) << "a refused switch wrote a.obj";
+  EXPECT_EQ(h.read("parts/extra.txt"), "mine\n");
+  EXPECT_EQ(head_branch(), "feat");
+  h.remove("parts/extra.txt");
+  // An untracked file where the target has a directory.
+  h.must({"switch", "main"});
+  h.must({"rm", "-q", "--cached", "parts"});
+  h.must({"commit", "-q", "-m", "parts untracked"});
+  CliResult f = h.run({"switch", "feat"});
+  EXPECT_EQ(f.exit, kExitError) << f.describe();
+  EXPECT_TRUE(contains(f.err, "parts (a file where the target has a directory)")) << f.describe();
+  EXPECT_EQ(h.read("parts"), "a file named parts\n");
+}
+
+// A switch killed halfway (strace delivers SIGKILL at the fsync of the third file it
+// writes: two files are in place, the third's temporary is on disk) is finished by
+// running it again, which leaves no temporary behind. The re-run used to refuse: the
+// files already written looked like local changes.
+TEST_F(BranchTest, ARerunFinishesAKilledSwitchAndLeavesNoTemporaries) {
+  h.must({"switch", "-q", "-c", "feat"});
+  for (int i = 0; i < 6; ++i) h.copy_in(prusa(2 + i), "part" + std::to_string(i) + ".obj");
+  h.must({"add", "."});
+  h.must({"commit", "-q", "-m", "six parts"});
+  h.must({"switch", "-q", "main"});
+  CliResult killed = h.run_program(
+      {"/usr/bin/strace", "-f", "-qq", "-o", "/dev/null", "-e", "inject=fsync:signal=KILL:when=3", MVCS_BINARY, "switch", "feat"});
+  EXPECT_NE(killed.exit, 0) << killed.describe();
+  EXPECT_EQ(head_branch(), "main");
+  auto temporaries = [&] {
+    int n = 0;
+    for (const auto& e : fs::directory_iterator(h.work()))
+      n += contains(e.path().filename().string(), ".mvcs-tmp-");
+    return n;
+  };
+  EXPECT_EQ(temporaries(), 1) << "the kill came elsewhere than meant";
+  EXPECT_TRUE(h.exists("part0.obj") && h.exists("part1.obj") && !h.exists("part5.obj"));
+  CliResult again = h.run({"switch", "feat"});
+  ASSERT_EQ(again.exit, 0) << again.describe();
+  EXPECT_EQ(head_branch(), "feat");
+  EXPECT_EQ(temporaries(), 0);
+  for (int i = 0; i < 6; ++i) EXPECT_EQ(h.mesh_equal(prusa(2 + i), h.path("part" + std::to_string(i) + ".obj")).exit, 0);
+  std::string why;
+  EXPECT_TRUE(h.status_clean(&why)) << why;
+  EXPECT_EQ(h.run({"fsck", "-q"}).exit, 0);
+}
+
 }  // namespace
 }  // namespace mvcs::test

@@ -110,5 +110,51 @@ TEST_F(Stash, PopRefusesOverLocalChangesAndKeepsTheEntry) {
   EXPECT_EQ(h.run({"fsck"}).exit, 0);
 }
 
+// Red team (issue 14, item 3): `stash` killed at one of its system calls (strace injects
+// SIGKILL, or SIGINT as Ctrl-C would, at the Nth call) loses nothing: the change is still
+// in the work tree, or it is in the stash and comes back from it. The work tree used to be
+// reset before the stash committed, so a kill at the commit's first write lost the change.
+TEST_F(Stash, KilledAtAnyStepLosesNoChange) {
+  h.copy_in(boxship(150), "ship.obj");
+  h.write("notes.txt", "edited notes\n");
+  h.must({"add", "notes.txt"});
+  h.must({"commit", "-q", "-m", "notes"});
+  h.write("notes.txt", "uncommitted notes\n");
+  CliResult base = h.must({"log", "--oneline"});
+  struct Point {
+    const char* syscall;
+    int when;
+    const char* signal;
+  };
+  int stashed = 0, untouched = 0;
+  // The stash's commit (page writes, a sync, the meta page), then the work files (each
+  // written, synced and renamed), then the index's commit.
+  for (Point p : std::vector<Point>{{"pwrite64", 1, "INT"}, {"pwrite64", 1, "KILL"}, {"pwrite64", 3, "KILL"},
+                                    {"rename", 1, "KILL"}, {"rename", 2, "KILL"}, {"fdatasync", 2, "KILL"}}) {
+    std::string inject = std::string("inject=") + p.syscall + ":signal=" + p.signal + ":when=" + std::to_string(p.when);
+    SCOPED_TRACE(inject);
+    CliResult killed = h.run_program({"/usr/bin/strace", "-f", "-qq", "-o", "/dev/null", "-e", inject, MVCS_BINARY, "stash"});
+    EXPECT_NE(killed.exit, 0) << "the injection point was never reached: " << killed.describe();
+    CliResult f = h.run({"fsck", "-q"});
+    EXPECT_EQ(f.exit, 0) << f.describe();
+    if (h.read("notes.txt") == "uncommitted notes\n" && h.mesh_equal(boxship(150), h.path("ship.obj")).exit == 0) {
+      ++untouched;
+      if (h.must({"stash", "list"}).out.empty()) continue;
+      h.must({"stash", "drop"});  // saved and still here: keep one copy for the next round
+      continue;
+    }
+    // The work tree was (partly) reset: the stash must hold both changes.
+    ++stashed;
+    ASSERT_EQ(split_lines(h.must({"stash", "list"}).out).size(), 1u) << "the changes are in neither place";
+    h.must({"reset", "-q", "--hard"});
+    h.must({"stash", "pop"});
+    expect_mesh("ship.obj", 150);
+    EXPECT_EQ(h.read("notes.txt"), "uncommitted notes\n");
+  }
+  EXPECT_EQ(h.must({"log", "--oneline"}).out, base.out);
+  EXPECT_GT(stashed, 0) << "no kill came after the stash was saved";
+  EXPECT_GT(untouched, 0);
+}
+
 }  // namespace
 }  // namespace mvcs::test

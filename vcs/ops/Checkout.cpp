@@ -28,8 +28,65 @@ IndexEntry write_entry(Repository& repo, RepoTransaction& t, const std::string& 
   return write_work_entry(repo, t.store, t.chain, path, f);
 }
 
+// Whether the work tree already holds `b` at `p` (a switch killed halfway wrote it).
+bool holds(const std::optional<WorkFile>& loaded, const std::optional<FileEntry>& b) {
+  return loaded && b && loaded->kind == b->kind && loaded->content == b->content;
+}
+
+// Whether local changes keep the switch from writing or removing `p` (from `a` to `b`):
+// staged changes, changed or untracked files, unless a file already holds exactly the
+// target's content (a re-run of a switch that was interrupted finishes it).
+bool in_the_way(Repository& repo, const std::map<std::string, IndexEntry>& index, const std::string& p,
+                const std::optional<FileEntry>& a, const std::optional<FileEntry>& b) {
+  auto it = index.find(p);
+  std::optional<IndexEntry> idx = it == index.end() ? std::nullopt : std::optional(it->second);
+  if (as_file(idx) != a) return true;
+  std::optional<WorkFile> loaded;
+  if (idx) {
+    WorkState w = compare_work_file(repo.work_tree(), p, *idx, &loaded);
+    if (w == WorkState::Unchanged || (w == WorkState::Deleted && !b)) return false;
+    if (w == WorkState::Deleted) return true;
+  } else {
+    FileStat st;
+    bool exec;
+    if (!stat_file(repo.work_tree() / p, st, exec)) return false;
+  }
+  if (!b) return true;
+  try {
+    if (!loaded) loaded = read_work_file(repo.work_tree(), p);
+  } catch (const Error&) {
+    return true;  // not even a mesh: certainly not the target's
+  }
+  return !holds(loaded, b);
+}
+
+// File/directory conflicts, found before anything is written: where the target has a
+// file, a directory in the work tree must hold only files the switch removes; where it
+// has a directory, a file on the way must be one the switch removes.
+void find_shape_conflicts(Repository& repo, const FlatTree& to, const std::set<std::string>& removed,
+                          std::vector<std::string>& blocked) {
+  namespace fs = std::filesystem;
+  std::error_code ec;
+  std::set<std::string> seen;
+  for (const auto& [p, f] : to) {
+    for (size_t slash = p.find('/'); slash != std::string::npos; slash = p.find('/', slash + 1)) {
+      std::string dir = p.substr(0, slash);
+      if (!seen.insert(dir).second) continue;
+      auto st = fs::symlink_status(repo.work_tree() / dir, ec);
+      if (fs::exists(st) && !fs::is_directory(st) && !removed.count(dir))
+        blocked.push_back(dir + " (a file where the target has a directory)");
+    }
+    if (!fs::is_directory(fs::symlink_status(repo.work_tree() / p, ec))) continue;
+    for (const std::string& inside : list_work_files(repo.work_tree(), p))
+      if (!removed.count(inside)) {
+        blocked.push_back(p + " (a directory where the target has a file)");
+        break;
+      }
+  }
+}
+
 // Moves the work tree and index from commit `head` to `r.commit` inside `t`, refusing
-// (before writing anything) where local changes are in the way.
+// (before writing anything) where local changes or a file/directory clash are in the way.
 void move_work_tree(Repository& repo, RepoTransaction& t, const std::optional<ObjectId>& head, SwitchResult& r,
                     Progress* progress) {
   FlatTree from = read_commit_files(t.store, head);
@@ -39,22 +96,16 @@ void move_work_tree(Repository& repo, RepoTransaction& t, const std::optional<Ob
   for (const auto& [p, e] : from) paths.insert(p);
   for (const auto& [p, e] : to) paths.insert(p);
 
-  std::vector<std::string> blocked, changing;
+  std::vector<std::string> blocked, writes;
+  std::set<std::string> removed;
   for (const std::string& p : paths) {
     auto a = find_file(from, p), b = find_file(to, p);
     if (a == b) continue;
-    changing.push_back(p);
-    auto it = index.find(p);
-    std::optional<IndexEntry> idx = it == index.end() ? std::nullopt : std::optional(it->second);
-    if (as_file(idx) != a) { blocked.push_back(p); continue; }
-    if (idx) {
-      if (compare_work_file(repo.work_tree(), p, *idx) != WorkState::Unchanged) blocked.push_back(p);
-    } else {
-      FileStat st;
-      bool exec;
-      if (stat_file(repo.work_tree() / p, st, exec)) blocked.push_back(p);
-    }
+    if (in_the_way(repo, index, p, a, b)) blocked.push_back(p);
+    else if (b) writes.push_back(p);
+    else removed.insert(p);
   }
+  find_shape_conflicts(repo, to, removed, blocked);
   if (!blocked.empty()) {
     std::string msg = "your local changes to the following files would be overwritten by checkout:\n";
     for (const auto& p : blocked) msg += "\t" + p + "\n";
@@ -63,19 +114,22 @@ void move_work_tree(Repository& repo, RepoTransaction& t, const std::optional<Ob
   }
 
   // Refuse before anything is written, not halfway through.
-  for (const std::string& p : changing) check_no_symlink_parents(repo.work_tree(), p);
-  ProgressScope bar(progress, "Checking out", changing.size());
+  for (const std::string& p : removed) check_no_symlink_parents(repo.work_tree(), p);
+  for (const std::string& p : writes) check_no_symlink_parents(repo.work_tree(), p);
+  remove_stale_temporaries(repo.work_tree(), writes);
+  ProgressScope bar(progress, "Checking out", removed.size() + writes.size());
   uint64_t done = 0;
-  for (const std::string& p : changing) {
+  // Removals first: a directory the target has as a file empties before the file comes.
+  for (const std::string& p : removed) {
     bar.advance(++done);
-    if (auto b = find_file(to, p)) {
-      t.index.put(p, write_entry(repo, t, p, *b));
-      ++r.files_written;
-    } else {
-      t.index.remove(p);
-      remove_work_file(repo.work_tree(), p);
-      ++r.files_removed;
-    }
+    t.index.remove(p);
+    remove_work_file(repo.work_tree(), p);
+    ++r.files_removed;
+  }
+  for (const std::string& p : writes) {
+    bar.advance(++done);
+    t.index.put(p, write_entry(repo, t, p, *find_file(to, p)));
+    ++r.files_written;
   }
 }
 

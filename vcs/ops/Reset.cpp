@@ -22,8 +22,10 @@ void reset_index_and_work(Repository& repo, RepoTransaction& t, const FlatTree& 
     std::set<std::string> paths;
     for (const auto& [p, e] : index) paths.insert(p);
     for (const auto& [p, e] : target) paths.insert(p);
-    if (mode == ResetMode::Hard)
+    if (mode == ResetMode::Hard) {
       for (const std::string& p : paths) check_no_symlink_parents(repo.work_tree(), p);
+      remove_stale_temporaries(repo.work_tree(), std::vector<std::string>(paths.begin(), paths.end()));
+    }
     ProgressScope bar(progress, "Resetting", paths.size());
     uint64_t done = 0;
     for (const std::string& p : paths) {

@@ -98,9 +98,16 @@ StashPushResult stash_push(Repository& repo, const std::optional<std::string>& m
   wc.message = msg + "\n";
   r.entry = {0, t.store.put(objects::ObjectType::Commit, objects::encode_commit(wc)), msg};
   t.refs.update(kStashRef, r.entry.id, previous);
-  ResetResult counts;
-  reset_index_and_work(repo, t, head_files, true, counts);
+  // The stash is durable before any work file is replaced: an interruption from here on
+  // leaves the changes in the stash, in the work tree, or in both, never in neither.
   t.commit();
+  RepoTransaction reset(repo, true);
+  if (reset.refs.resolve(kHead) != head || reset.refs.resolve(kStashRef) != r.entry.id)
+    throw Error(ErrorCode::RefConflict, "HEAD or the stash moved meanwhile; the changes are saved as " +
+                                            r.entry.id.short_hex(7) + " and the work tree was left as it was");
+  ResetResult counts;
+  reset_index_and_work(repo, reset, head_files, true, counts);
+  reset.commit();
   return r;
 }
 

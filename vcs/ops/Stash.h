@@ -10,8 +10,13 @@
 // Applying entry N puts back, for every path the stash changed against B, its index entry
 // (from I) and its work file (from W). It refuses, with Error(Conflict) and nothing
 // changed, when such a path has local changes (index or work tree differ from HEAD, or an
-// untracked file is in the way), or HEAD changed it since B. Each operation is one
-// transaction; work files are written before it commits.
+// untracked file is in the way), or HEAD changed it since B.
+//
+// Nothing is lost to an interruption (a kill, Ctrl-C, a full disk): a work file is
+// replaced only once the repository durably holds what it held. Pushing commits the
+// entry first and then resets the work tree and index in a second transaction; applying
+// replaces only files that hold HEAD's content, in one transaction that also drops the
+// entry for `pop`, so the entry stays until the files are back.
 #pragma once
 
 #include <optional>

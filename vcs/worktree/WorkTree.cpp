@@ -4,9 +4,11 @@
 #include <sys/stat.h>
 #include <unistd.h>
 
-#include <chrono>
 #include <algorithm>
+#include <chrono>
 #include <cstring>
+#include <map>
+#include <set>
 
 #include "objects/Tree.h"
 #include "vcs/base/Error.h"
@@ -91,6 +93,29 @@ bool stat_file(const fs::path& file, FileStat& out, bool& executable) {
   out.inode = uint64_t(st.st_ino);
   executable = (st.st_mode & S_IXUSR) != 0;
   return true;
+}
+
+void remove_stale_temporaries(const fs::path& work_tree, const std::vector<std::string>& repo_paths) {
+  std::map<std::string, std::set<std::string>> by_dir;  // directory -> names written there
+  for (const std::string& p : repo_paths) {
+    size_t slash = p.rfind('/');
+    by_dir[slash == std::string::npos ? "" : p.substr(0, slash)].insert(
+        slash == std::string::npos ? p : p.substr(slash + 1));
+  }
+  static constexpr std::string_view kTmp = ".mvcs-tmp-";
+  for (const auto& [dir, names] : by_dir) {
+    std::error_code ec;
+    for (auto it = fs::directory_iterator(dir.empty() ? work_tree : work_tree / dir, ec);
+         !ec && it != fs::directory_iterator(); it.increment(ec)) {
+      std::string name = it->path().filename().string();
+      size_t at = name.rfind(kTmp);
+      if (at == std::string::npos || !names.count(name.substr(0, at))) continue;
+      std::string_view n = std::string_view(name).substr(at + kTmp.size());
+      if (n.empty() || n.find_first_not_of("0123456789") != std::string_view::npos) continue;
+      std::error_code rm;
+      if (it->is_regular_file(rm) && !it->is_symlink(rm)) fs::remove(it->path(), rm);
+    }
+  }
 }
 
 void remove_work_file(const fs::path& work_tree, const std::string& repo_path) {

@@ -36,6 +36,12 @@ std::vector<std::string> list_work_files(const std::filesystem::path& work_tree,
 void check_no_symlink_parents(const std::filesystem::path& work_tree, const std::string& repo_path);
 
 bool stat_file(const std::filesystem::path& file, FileStat& out, bool& executable);
+
+// Removes the temporary files (NAME.mvcs-tmp-N, vcs/base/AtomicFile.h) that an
+// interrupted write of any of `repo_paths` left beside it: what a command about to write
+// those paths calls first, so that a re-run leaves none behind. One directory listing per
+// directory.
+void remove_stale_temporaries(const std::filesystem::path& work_tree, const std::vector<std::string>& repo_paths);
 // Removes a work file and then any directories it leaves empty, up to `work_tree`.
 void remove_work_file(const std::filesystem::path& work_tree, const std::string& repo_path);
 
