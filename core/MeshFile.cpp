@@ -1,7 +1,15 @@
 #include "core/MeshFile.h"
 
+#include <fcntl.h>
+#include <sys/stat.h>
+#include <unistd.h>
+
+#include <algorithm>
+#include <cerrno>
+#include <cstring>
 #include <fstream>
 #include <sstream>
+#include <system_error>
 
 #include "core/MeshCheck.h"
 #include "core/ObjFormat.h"
@@ -88,17 +96,70 @@ std::string write_mesh(const Mesh& mesh) {
   throw std::invalid_argument("unknown mesh format");
 }
 
+std::string read_mesh_file_bytes(const std::filesystem::path& path, MeshFormat format, const std::string& name) {
+  int fd = ::open(path.c_str(), O_RDONLY | O_CLOEXEC);
+  if (fd < 0) throw std::system_error(errno, std::generic_category(), path.string());
+  struct Close {
+    int fd;
+    ~Close() { ::close(fd); }
+  } close_it{fd};
+  struct stat st;
+  if (::fstat(fd, &st) != 0) throw std::system_error(errno, std::generic_category(), path.string());
+  uint64_t size = uint64_t(st.st_size);
+  bool text = format == MeshFormat::Obj || format == MeshFormat::Off;
+  std::string bytes;
+  size_t newlines = 0;  // before the piece being read, for the line of a NUL byte
+  constexpr size_t kHead = 64 << 10, kPiece = 16 << 20;
+  while (bytes.size() < size) {
+    size_t at = bytes.size();
+    size_t want = size_t(std::min<uint64_t>(size - at, at == 0 ? kHead : kPiece));
+    bytes.resize(at + want);
+    size_t got = 0;
+    while (got < want) {
+      ssize_t n = ::read(fd, bytes.data() + at + got, want - got);
+      if (n < 0 && errno == EINTR) continue;
+      if (n < 0) throw std::system_error(errno, std::generic_category(), path.string());
+      if (n == 0) break;  // shorter than it was: what is there is the file
+      got += size_t(n);
+    }
+    bytes.resize(at + got);
+    std::string_view piece = std::string_view(bytes).substr(at);
+    if (at == 0 && format == MeshFormat::Stl) check_stl_head(piece, size, name);
+    if (text) {
+      if (const void* nul = std::memchr(piece.data(), 0, piece.size())) {
+        size_t off = size_t(static_cast<const char*>(nul) - bytes.data());
+        size_t line = 1 + newlines + size_t(std::count(piece.data(), static_cast<const char*>(nul), '\n'));
+        throw ParseError(name, line, TextScanner::nul_message(off));
+      }
+      newlines += size_t(std::count(piece.begin(), piece.end(), '\n'));
+    }
+    if (got < want) break;
+  }
+  return bytes;
+}
+
 Mesh load_mesh_file(const std::filesystem::path& path, std::optional<MeshFormat> format,
                     std::string_view name_for_format) {
   const std::string name = path.string();
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw ParseError(name, 0, "cannot open file");
-  std::ostringstream buffer;
-  buffer << in.rdbuf();
-  if (in.bad()) throw ParseError(name, 0, "cannot read file");
-  std::string bytes = std::move(buffer).str();
   if (!format && !name_for_format.empty()) format = format_from_path(name_for_format);
   if (!format) format = format_from_path(name);
+  std::string bytes;
+  try {
+    if (format) {
+      bytes = read_mesh_file_bytes(path, *format, name);
+    } else {
+      std::ifstream in(path, std::ios::binary);
+      if (!in) throw ParseError(name, 0, "cannot open file");
+      std::ostringstream buffer;
+      buffer << in.rdbuf();
+      if (in.bad()) throw ParseError(name, 0, "cannot read file");
+      bytes = std::move(buffer).str();
+    }
+  } catch (const std::system_error& e) {
+    throw ParseError(name, 0, e.code() == std::errc::no_such_file_or_directory || e.code() == std::errc::permission_denied
+                                  ? "cannot open file"
+                                  : "cannot read file");
+  }
   if (!format) format = sniff_format(bytes);
   if (!format) throw ParseError(name, 0, "is not a mesh file (.obj, .ply, .off or .stl)");
   Mesh mesh = read_mesh(bytes, *format, name);

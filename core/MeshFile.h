@@ -17,7 +17,8 @@
 //   have line 0 and a byte offset in the message.
 // - NaN and Inf coordinates are data, not errors: they are kept bit for bit
 //   (docs/format.md, "Non-finite coordinates").
-// - Pure functions: no file system, no globals; thread-safe.
+// - Pure functions: no file system (but for the two readers at the end), no globals;
+//   thread-safe.
 #pragma once
 
 #include <filesystem>
@@ -48,6 +49,13 @@ Mesh read_mesh(std::string_view bytes, MeshFormat format, const std::string& nam
                const ReadOptions& options = {});
 
 std::string write_mesh(const Mesh& mesh);
+
+// Reads a mesh file's bytes from disk, refusing it as soon as what has been read decides
+// that the whole parse would fail: a text format's first NUL byte (OBJ, OFF), or an STL
+// that is neither binary by its size nor text. So a huge sparse or zero-filled file is
+// refused after its first pieces, not once it is all in memory; the ParseError is the
+// one read_mesh() would raise. Raises std::system_error when the file cannot be read.
+std::string read_mesh_file_bytes(const std::filesystem::path& path, MeshFormat format, const std::string& name);
 
 // Reads a mesh file from disk for tools that work without a repository. The format is
 // `format`, else the one `name_for_format` (or the path) names by extension, else the

@@ -76,13 +76,27 @@ Column make_column(const char* name, ScalarType type, size_t reserve) {
 
 uint32_t stated_count(std::string_view bytes) { return load<uint32_t>(bytes.data() + kHeaderSize, false); }
 
-std::string size_mismatch(std::string_view bytes) {
-  if (bytes.size() < kHeaderSize + 4)
-    return "not an STL file: too short for binary STL (" + std::to_string(bytes.size()) +
+// `head`: the file's first bytes (at least 84 when `size` is); `size`: the whole file's.
+std::string size_mismatch(std::string_view head, uint64_t size) {
+  if (size < kHeaderSize + 4)
+    return "not an STL file: too short for binary STL (" + std::to_string(size) +
            " bytes, at least 84 needed) and it does not start with 'solid'";
-  uint64_t n = stated_count(bytes);
+  uint64_t n = stated_count(head);
   return "binary STL size mismatch: the count says " + std::to_string(n) +
-         " triangles = " + std::to_string(84 + 50 * n) + " bytes, the file has " + std::to_string(bytes.size());
+         " triangles = " + std::to_string(84 + 50 * n) + " bytes, the file has " + std::to_string(size);
+}
+std::string size_mismatch(std::string_view bytes) { return size_mismatch(bytes, bytes.size()); }
+
+bool is_binary_stl_size(std::string_view head, uint64_t size) {
+  return head.size() >= kHeaderSize + 4 && size == kHeaderSize + 4 + kTriangleSize * uint64_t(stated_count(head));
+}
+
+// Where the text of an ASCII STL starts: after a BOM and blank lines.
+size_t text_start(std::string_view bytes) {
+  size_t s = 0;
+  if (bytes.substr(0, 3) == "\xEF\xBB\xBF") s = 3;
+  while (s < bytes.size() && (TextScanner::is_blank(bytes[s]) || bytes[s] == '\n')) ++s;
+  return s;
 }
 
 Mesh read_binary(std::string_view bytes, const std::string& name, const ReadOptions& options) {
@@ -172,16 +186,24 @@ Mesh read_ascii(std::string_view bytes, const std::string& name, const ReadOptio
 
 }  // namespace
 
-bool is_binary_stl_size(std::string_view bytes) {
-  return bytes.size() >= kHeaderSize + 4 &&
-         bytes.size() == kHeaderSize + 4 + kTriangleSize * uint64_t(stated_count(bytes));
+bool is_binary_stl_size(std::string_view bytes) { return is_binary_stl_size(bytes, bytes.size()); }
+
+void check_stl_head(std::string_view head, uint64_t size, const std::string& name) {
+  if (is_binary_stl_size(head, size)) return;
+  size_t s = text_start(head);
+  if (s == head.size() && head.size() < size) return;  // blank as far as it goes: no verdict yet
+  if (!iequals(head.substr(s, 5), "solid")) throw ParseError(name, 0, size_mismatch(head, size));
+  if (size < kHeaderSize + 4) return;
+  try {
+    TextScanner(head, name).reject_nul();
+  } catch (const ParseError& e) {
+    throw ParseError(name, 0, size_mismatch(head, size) + " (and it is not ASCII STL: " + e.what() + ")");
+  }
 }
 
 Mesh read_stl(std::string_view bytes, const std::string& name, const ReadOptions& options) {
   if (is_binary_stl_size(bytes)) return read_binary(bytes, name, options);
-  size_t s = 0;
-  if (bytes.substr(0, 3) == "\xEF\xBB\xBF") s = 3;
-  while (s < bytes.size() && (TextScanner::is_blank(bytes[s]) || bytes[s] == '\n')) ++s;
+  size_t s = text_start(bytes);
   if (!iequals(bytes.substr(s, 5), "solid")) throw ParseError(name, 0, size_mismatch(bytes));
   try {
     return read_ascii(bytes, name, options);

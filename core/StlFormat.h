@@ -18,6 +18,7 @@
 // other face columns, obj_only_data()) or faces it cannot express.
 #pragma once
 
+#include <cstdint>
 #include <string>
 #include <string_view>
 
@@ -28,6 +29,11 @@ namespace mvcs::core {
 // True when the bytes have the exact size of a binary STL with the triangle count they
 // state.
 bool is_binary_stl_size(std::string_view bytes);
+
+// Raises the ParseError read_stl() would, when the first bytes of a file of `size` bytes
+// already decide it (not binary by its size and count, and not text starting "solid", or
+// ASCII with a NUL byte); returns when they do not.
+void check_stl_head(std::string_view head, uint64_t size, const std::string& name);
 
 Mesh read_stl(std::string_view bytes, const std::string& name, const ReadOptions& options = {});
 std::string write_stl(const Mesh& mesh);

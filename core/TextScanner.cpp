@@ -15,7 +15,11 @@ void TextScanner::reject_nul() const {
   if (!nul) return;
   const char* at = static_cast<const char*>(nul);
   size_t line = pos_line_ + size_t(std::count(pos_, at, '\n'));
-  fail_at(line, "NUL byte in a text file (byte offset " + std::to_string(at - begin_) + ")");
+  fail_at(line, nul_message(size_t(at - begin_)));
+}
+
+std::string TextScanner::nul_message(size_t offset) {
+  return "NUL byte in a text file (byte offset " + std::to_string(offset) + ")";
 }
 
 bool TextScanner::next_line(std::string_view& line) {

@@ -41,6 +41,8 @@ class TextScanner {
 
   // Throws ParseError at the line of the first NUL byte between here and the end.
   void reject_nul() const;
+  // Its message, for a NUL at byte `offset` of the text.
+  static std::string nul_message(size_t offset);
 
   // --- line mode ----------------------------------------------------------------------
   // The rest of the current line (without '\n' and trailing '\r's); false at the end.

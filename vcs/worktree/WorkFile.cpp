@@ -25,6 +25,17 @@ void check_material_libraries(const core::Mesh& m, const std::string& repo_path)
   }
 }
 
+// A mesh file is refused at its first bad piece, not after it is all in memory.
+std::string read_mesh_bytes(const fs::path& file, core::MeshFormat format, const std::string& repo_path) {
+  try {
+    return core::read_mesh_file_bytes(file, format, repo_path);
+  } catch (const core::ParseError& e) {
+    throw Error(ErrorCode::BadInput, e.what());
+  } catch (const std::system_error& e) {
+    throw Error(ErrorCode::Io, repo_path + ": " + e.code().message());
+  }
+}
+
 }  // namespace
 
 WorkFile read_work_file(const fs::path& work_tree, const std::string& repo_path) {
@@ -32,9 +43,9 @@ WorkFile read_work_file(const fs::path& work_tree, const std::string& repo_path)
   check_no_symlink_parents(work_tree, repo_path);
   fs::path file = work_tree / repo_path;
   if (!stat_file(file, f.stat, f.executable)) throw Error(ErrorCode::Io, repo_path + ": not a regular file");
-  f.bytes = read_file(file);
-  f.stat.size = f.bytes.size();
   auto format = core::format_from_path(repo_path);
+  f.bytes = format ? read_mesh_bytes(file, *format, repo_path) : read_file(file);
+  f.stat.size = f.bytes.size();
   if (!format) {
     f.content = objects::hash_object(objects::ObjectType::Blob, f.bytes);
     return f;
