@@ -38,6 +38,14 @@ bool is_obj_statement(std::string_view w) {
   return false;
 }
 
+// Whether a PLY file's first bytes hold its whole header and it declares the ASCII
+// encoding: then the file is text throughout, as OBJ and OFF are. A header that does not
+// end within them decides nothing.
+bool ply_head_is_ascii(std::string_view head) {
+  size_t end = head.find("\nend_header");
+  return end != std::string_view::npos && head.substr(0, end).find("\nformat ascii ") != std::string_view::npos;
+}
+
 }  // namespace
 
 std::optional<MeshFormat> format_from_path(std::string_view path) {
@@ -125,6 +133,7 @@ std::string read_mesh_file_bytes(const std::filesystem::path& path, MeshFormat f
     bytes.resize(at + got);
     std::string_view piece = std::string_view(bytes).substr(at);
     if (at == 0 && format == MeshFormat::Stl) check_stl_head(piece, size, name);
+    if (at == 0 && format == MeshFormat::Ply) text = ply_head_is_ascii(piece);
     if (text) {
       if (const void* nul = std::memchr(piece.data(), 0, piece.size())) {
         size_t off = size_t(static_cast<const char*>(nul) - bytes.data());

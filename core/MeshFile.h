@@ -51,7 +51,8 @@ Mesh read_mesh(std::string_view bytes, MeshFormat format, const std::string& nam
 std::string write_mesh(const Mesh& mesh);
 
 // Reads a mesh file's bytes from disk, refusing it as soon as what has been read decides
-// that the whole parse would fail: a text format's first NUL byte (OBJ, OFF), or an STL
+// that the whole parse would fail: a text format's first NUL byte (OBJ, OFF, ASCII PLY
+// whose header is in the first 64 KiB), or an STL
 // that is neither binary by its size nor text. So a huge sparse or zero-filled file is
 // refused after its first pieces, not once it is all in memory; the ParseError is the
 // one read_mesh() would raise. Raises std::system_error when the file cannot be read.

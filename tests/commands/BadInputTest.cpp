@@ -551,24 +551,34 @@ TEST_F(BadInputTest, FullDiskSaysSoAndNamesTheFileSystem) {
 }
 
 // Red team (issue 14, item 13): a sparse 2 GiB .obj was read whole (2.1 GB of memory,
-// 6-11 s) before its first NUL byte was refused. Now the file is checked as it is read
-// and refused at the first bad piece, here under a 1 GiB address-space limit.
-TEST_F(BadInputTest, SparseHugeObjRefusedWithoutReadingItWhole) {
-  fs::path huge = h.path("huge.obj");
-  write_whole_file(huge, "v 0 0 0\n");
-  fs::resize_file(huge, uint64_t(2) << 30);
-  Snapshot before = snapshot();
-  CliOptions opts;
-  opts.address_space = uint64_t(1) << 30;
-  opts.timeout_seconds = 30;
-  auto started = std::chrono::steady_clock::now();
-  CliResult r = h.run({"add", "huge.obj"}, opts);
-  double took = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
-  EXPECT_EQ(r.exit, kExitError) << r.describe();
-  EXPECT_TRUE(contains(r.err, "huge.obj:2: NUL byte in a text file (byte offset 8)")) << r.describe();
-  EXPECT_LT(took, 3.0) << "the file was read whole";
-  expect_unchanged(before);
-  h.remove("huge.obj");
+// 6-11 s) before its first NUL byte was refused. Now a text mesh (OBJ, OFF, ASCII PLY)
+// is checked as it is read and refused at the first bad piece, here under a 1 GiB
+// address-space limit.
+TEST_F(BadInputTest, SparseHugeTextMeshesRefusedWithoutReadingThemWhole) {
+  const std::string ply = "ply\nformat ascii 1.0\nelement vertex 1\nproperty float x\nproperty float y\n"
+                          "property float z\nend_header\n0 0 0\n";
+  for (auto [name, text] : std::vector<std::pair<std::string, std::string>>{
+           {"huge.obj", "v 0 0 0\n"}, {"huge.off", "OFF\n1 0 0\n0 0 0\n"}, {"huge.ply", ply}}) {
+    SCOPED_TRACE(name);
+    fs::path huge = h.path(name);
+    write_whole_file(huge, text);
+    fs::resize_file(huge, uint64_t(2) << 30);
+    Snapshot before = snapshot();
+    CliOptions opts;
+    opts.address_space = uint64_t(1) << 30;
+    opts.timeout_seconds = 30;
+    auto started = std::chrono::steady_clock::now();
+    CliResult r = h.run({"add", name}, opts);
+    double took = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
+    EXPECT_EQ(r.exit, kExitError) << r.describe();
+    size_t line = 1 + size_t(std::count(text.begin(), text.end(), '\n'));
+    EXPECT_TRUE(contains(r.err, name + ":" + std::to_string(line) + ": NUL byte in a text file (byte offset " +
+                                    std::to_string(text.size()) + ")"))
+        << r.describe();
+    EXPECT_LT(took, 3.0) << "the file was read whole";
+    expect_unchanged(before);
+    h.remove(name);
+  }
 }
 
 }  // namespace
