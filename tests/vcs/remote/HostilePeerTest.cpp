@@ -17,6 +17,7 @@
 #include "vcs/repo/RepoTransaction.h"
 #include "vcs/store/FlatTree.h"
 #include "tests/vcs/remote/FakeServer.h"
+#include "tests/TestPath.h"
 
 namespace mvcs::vcs {
 namespace {
@@ -28,9 +29,7 @@ using Objects = std::vector<std::tuple<ObjectType, ObjectId, std::string>>;
 class HostilePeer : public ::testing::Test {
  protected:
   void SetUp() override {
-    root_ = fs::temp_directory_path() / ("mvcs-hostile-" + std::to_string(::getpid()) + "-" +
-                                         ::testing::UnitTest::GetInstance()->current_test_info()->name());
-    fs::remove_all(root_);
+    root_ = test::fresh_test_path("hostile");
     fs::create_directories(root_);
   }
   void TearDown() override { fs::remove_all(root_); }

@@ -12,6 +12,7 @@
 
 #include "vcs/base/Error.h"
 #include "vcs/repo/Config.h"
+#include "tests/TestPath.h"
 
 namespace mvcs::vcs {
 namespace {
@@ -32,8 +33,7 @@ const std::vector<std::string> kHostile = {
 class ConfigFile : public ::testing::Test {
  protected:
   void SetUp() override {
-    file_ = fs::temp_directory_path() / ("mvcs-config-" + std::to_string(::getpid()) + "-" +
-                                         ::testing::UnitTest::GetInstance()->current_test_info()->name());
+    file_ = test::fresh_test_path("config");
   }
   void TearDown() override { fs::remove(file_); }
   std::string text() {

@@ -15,6 +15,7 @@
 #include <thread>
 
 #include "vcs/store/LmdbBackend.h"
+#include "tests/TestPath.h"
 
 namespace mvcs::vcs {
 namespace {
@@ -25,9 +26,7 @@ constexpr size_t kTinyMap = size_t(64) << 10;
 class LmdbGrowth : public ::testing::Test {
  protected:
   void SetUp() override {
-    dir_ = fs::temp_directory_path() / ("mvcs-lmdb-" + std::to_string(::getpid()) + "-" +
-                                        ::testing::UnitTest::GetInstance()->current_test_info()->name());
-    fs::remove_all(dir_);
+    dir_ = test::fresh_test_path("lmdb");
     auto b = LmdbBackend::open(dir_, true, kTinyMap);
     auto t = b->begin(true);
     t->put(Table::State, "counter", "0");
