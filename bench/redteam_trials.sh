@@ -47,7 +47,7 @@ run_stash() {
     cp "$DATA/meshes/c3d_beast.obj" ship.obj && echo "uncommitted $t" > notes.txt
     local calls=(pwrite64 fdatasync fsync rename openat write)
     local sys=${calls[RANDOM % ${#calls[@]}]} when=$((RANDOM % 12 + 1))
-    strace -f -qq -o /dev/null -e "inject=$sys:signal=KILL:when=$when" "$MVCS" stash >/dev/null 2>&1
+    { strace -f -qq -o /dev/null -e "inject=$sys:signal=KILL:when=$when" "$MVCS" stash >/dev/null 2>&1; } 2>/dev/null
     if cmp -s notes.txt <(echo "uncommitted $t") && $EQUAL "$DATA/meshes/c3d_beast.obj" ship.obj >/dev/null 2>&1; then
       :  # untouched
     elif [ "$("$MVCS" stash list | wc -l)" -eq 1 ] && "$MVCS" reset -q --hard && "$MVCS" stash pop >/dev/null &&
@@ -102,7 +102,7 @@ run_switch() {
     "$MVCS" switch -q main
     local calls=(fsync rename pwrite64 openat unlink)
     local sys=${calls[RANDOM % ${#calls[@]}]} when=$((RANDOM % 8 + 1))
-    strace -f -qq -o /dev/null -e "inject=$sys:signal=KILL:when=$when" "$MVCS" switch feat >/dev/null 2>&1
+    { strace -f -qq -o /dev/null -e "inject=$sys:signal=KILL:when=$when" "$MVCS" switch feat >/dev/null 2>&1; } 2>/dev/null
     if ! "$MVCS" switch -q feat || ! "$MVCS" status | grep -q "nothing to commit" || ls | grep -q 'mvcs-tmp'; then
       echo "switch: the re-run did not finish after $sys #$when (trial $t)"; fails=$((fails + 1))
     fi
