@@ -4,9 +4,11 @@
 #include <sys/stat.h>
 #include <unistd.h>
 
-#include <chrono>
 #include <algorithm>
+#include <chrono>
 #include <cstring>
+#include <map>
+#include <set>
 
 #include "objects/Tree.h"
 #include "vcs/base/Error.h"
@@ -23,6 +25,13 @@ bool valid_repo_path(std::string_view path) {
     if (end == path.npos) return true;
     start = end + 1;
   }
+}
+
+void check_path_length(const std::string& repo_path) {
+  if (repo_path.size() <= objects::kMaxPathBytes) return;
+  throw Error(ErrorCode::BadPath, "'" + repo_path + "' is " + std::to_string(repo_path.size()) +
+                                      " bytes long; mvcs stores paths of up to " +
+                                      std::to_string(objects::kMaxPathBytes) + " bytes");
 }
 
 std::string to_repo_path(const fs::path& work_tree, const fs::path& cwd, const fs::path& user_path) {
@@ -84,6 +93,29 @@ bool stat_file(const fs::path& file, FileStat& out, bool& executable) {
   out.inode = uint64_t(st.st_ino);
   executable = (st.st_mode & S_IXUSR) != 0;
   return true;
+}
+
+void remove_stale_temporaries(const fs::path& work_tree, const std::vector<std::string>& repo_paths) {
+  std::map<std::string, std::set<std::string>> by_dir;  // directory -> names written there
+  for (const std::string& p : repo_paths) {
+    size_t slash = p.rfind('/');
+    by_dir[slash == std::string::npos ? "" : p.substr(0, slash)].insert(
+        slash == std::string::npos ? p : p.substr(slash + 1));
+  }
+  static constexpr std::string_view kTmp = ".mvcs-tmp-";
+  for (const auto& [dir, names] : by_dir) {
+    std::error_code ec;
+    for (auto it = fs::directory_iterator(dir.empty() ? work_tree : work_tree / dir, ec);
+         !ec && it != fs::directory_iterator(); it.increment(ec)) {
+      std::string name = it->path().filename().string();
+      size_t at = name.rfind(kTmp);
+      if (at == std::string::npos || !names.count(name.substr(0, at))) continue;
+      std::string_view n = std::string_view(name).substr(at + kTmp.size());
+      if (n.empty() || n.find_first_not_of("0123456789") != std::string_view::npos) continue;
+      std::error_code rm;
+      if (it->is_regular_file(rm) && !it->is_symlink(rm)) fs::remove(it->path(), rm);
+    }
+  }
 }
 
 void remove_work_file(const fs::path& work_tree, const std::string& repo_path) {
