@@ -109,7 +109,7 @@ int three_way(const std::vector<std::string>& files, const std::string& image_pa
   }
   for (const auto& c : r.conflicts)
     std::cout << "CONFLICT " << c.number << ": base " << c.base_faces << " faces, ours " << c.ours_faces
-              << " faces, theirs " << c.theirs_faces << " faces, box " << box_text(c.box_min, c.box_max) << "\n";
+              << " faces, theirs " << c.theirs_faces << " faces, box " << box_text(c.box) << "\n";
   if (!quiet)
     std::cout << files[0] << " -> " << files[1] << " | " << files[2] << ": " << r.ours_groups
               << " edit groups in ours, " << r.theirs_groups << " in theirs, " << r.identical_regions

@@ -1,7 +1,5 @@
 #include "core/depgraph/Summarize.h"
 
-#include <nanoflann.hpp>
-
 #include <algorithm>
 #include <cmath>
 #include <limits>
@@ -11,7 +9,10 @@
 #include <unordered_map>
 
 #include "core/depgraph/FaceInstances.h"
-#include "core/depgraph/TriangleDistance.h"
+#include "core/distance/TriangleDistance.h"
+#include "core/geometry/Box.h"
+#include "core/geometry/Polygon.h"
+#include "core/spatial/PointIndex.h"
 
 namespace mvcs::core::depgraph {
 
@@ -20,49 +21,26 @@ namespace {
 constexpr double kInf = std::numeric_limits<double>::infinity();
 constexpr uint32_t kNone = 0xFFFFFFFFu;
 
-struct Box {
-  double lo[3] = {kInf, kInf, kInf}, hi[3] = {-kInf, -kInf, -kInf};
-  void add(const double* p) {
-    for (int k = 0; k < 3; ++k) lo[k] = std::min(lo[k], p[k]), hi[k] = std::max(hi[k], p[k]);
-  }
-  void add(const Box& b) {
-    for (int k = 0; k < 3; ++k) lo[k] = std::min(lo[k], b.lo[k]), hi[k] = std::max(hi[k], b.hi[k]);
-  }
-  bool empty() const { return lo[0] > hi[0]; }
-};
-
-double box_distance(const Box& a, const Box& b) {
-  if (a.empty() || b.empty()) return kInf;
-  double s = 0;
-  for (int k = 0; k < 3; ++k) {
-    double d = std::max({0.0, a.lo[k] - b.hi[k], b.lo[k] - a.hi[k]});
-    s += d * d;
-  }
-  return std::sqrt(s);
-}
+using geometry::Box;
+using geometry::Vec3;
 
 // Face geometry in normalized coordinates: fan triangles, centroid, bounding radius.
 struct Geometry {
   std::vector<uint32_t> tri_begin;  // per instance, into tris; size instances+1
-  std::vector<Triangle> tris;
-  std::vector<std::array<double, 3>> centroid;
+  std::vector<geometry::Triangle> tris;
+  std::vector<Vec3> centroid;
   std::vector<double> radius;
   std::vector<Box> box;
 };
 
-// One delta's faces (added and deleted) with a k-d tree over their centroids.
+// One delta's faces (added and deleted), with a spatial index over their centroids once
+// a distance needs it.
 struct Leaf {
   std::vector<uint32_t> faces;  // instances
   Box box;
   double max_radius = 0;
-  const Geometry* geo = nullptr;
-  // nanoflann dataset interface
-  size_t kdtree_get_point_count() const { return faces.size(); }
-  double kdtree_get_pt(size_t i, size_t dim) const { return geo->centroid[faces[i]][dim]; }
-  template <class B> bool kdtree_get_bbox(B&) const { return false; }
+  std::unique_ptr<spatial::PointIndex> index;
 };
-
-using KdTree = nanoflann::KDTreeSingleIndexAdaptor<nanoflann::L2_Simple_Adaptor<double, Leaf>, Leaf, 3, uint32_t>;
 
 struct Pair {
   uint32_t a = kNone, b = kNone;
@@ -147,7 +125,6 @@ class Contractor {
   const FaceInstances& fi_;
   Geometry geo_;
   std::vector<Leaf> leaves_;
-  std::vector<std::unique_ptr<KdTree>> trees_;
   std::vector<uint8_t> dead_;
   std::vector<Node> nodes_;
   std::vector<Pair> pairs_;
@@ -159,17 +136,13 @@ class Contractor {
   // so a path search from A to B looks only between them.
   std::vector<uint32_t> seq_, pos_;
 
-  const DeltaFaces& faces_of(const FaceInstances::Source& s) const {
-    return s.added ? deltas_[s.delta].added : deltas_[s.delta].deleted;
-  }
-
   void build_geometry() {
     Box all;
     for (const auto& d : deltas_)
       for (const DeltaFaces* fs : {&d.added, &d.deleted}) {
         if (fs->offsets.size() != fs->keys.size() + 1 || fs->offsets.back() != fs->corners.size())
           throw std::invalid_argument("depgraph: face offsets do not match the corners");
-        for (const auto& c : fs->corners) all.add(c.data());
+        for (const auto& c : fs->corners) all.add(c);
       }
     double ext = 0;
     if (!all.empty())
@@ -182,32 +155,21 @@ class Contractor {
     geo_.box.resize(ni);
     geo_.tris.reserve(ni);
     for (size_t i = 0; i < ni; ++i) {
-      const auto& src = fi_.source[i];
-      const DeltaFaces& fs = faces_of(src);
-      uint32_t b = fs.offsets[src.face], e = fs.offsets[src.face + 1];
-      std::vector<Point> pts;
-      pts.reserve(e - b);
-      for (uint32_t c = b; c < e; ++c) {
-        Point p;
-        for (int k = 0; k < 3; ++k) p[k] = (fs.corners[c][k] - all.lo[k]) * scale;
-        pts.push_back(p);
-      }
+      auto corners = fi_.corners(deltas_, uint32_t(i));
+      std::vector<Vec3> pts;
+      pts.reserve(corners.size());
+      for (const Vec3& c : corners) pts.push_back(geometry::scaled(geometry::sub(c, all.lo), scale));
       geo_.tri_begin[i] = uint32_t(geo_.tris.size());
       if (pts.empty()) pts.push_back({0, 0, 0});
-      if (pts.size() < 3) {
-        geo_.tris.push_back({pts[0], pts.back(), pts.back()});
-      } else {
-        for (size_t c = 1; c + 1 < pts.size(); ++c) geo_.tris.push_back({pts[0], pts[c], pts[c + 1]});
-      }
-      Point cen{0, 0, 0};
-      for (const auto& p : pts)
-        for (int k = 0; k < 3; ++k) cen[k] += p[k] / double(pts.size());
+      geometry::for_each_fan_triangle(uint32_t(pts.size()), [&](uint32_t a, uint32_t b, uint32_t c) {
+        geo_.tris.push_back({pts[a], pts[b], pts[c]});
+      });
+      const Vec3 cen = geometry::centroid(pts);
       double r = 0;
       Box bx;
       for (const auto& p : pts) {
-        double dx = p[0] - cen[0], dy = p[1] - cen[1], dz = p[2] - cen[2];
-        r = std::max(r, std::sqrt(dx * dx + dy * dy + dz * dz));
-        bx.add(p.data());
+        r = std::max(r, geometry::distance(p, cen));
+        bx.add(p);
       }
       geo_.centroid[i] = cen;
       geo_.radius[i] = r;
@@ -216,10 +178,8 @@ class Contractor {
     geo_.tri_begin[ni] = uint32_t(geo_.tris.size());
     dead_.assign(ni, 0);
     leaves_.resize(n_);
-    trees_.resize(n_);
     for (uint32_t d = 0; d < n_; ++d) {
       Leaf& l = leaves_[d];
-      l.geo = &geo_;
       l.faces = fi_.added[d];
       l.faces.insert(l.faces.end(), fi_.deleted[d].begin(), fi_.deleted[d].end());
       for (uint32_t f : l.faces) {
@@ -304,7 +264,7 @@ class Contractor {
       q.exact = true;
       return;
     }
-    q.lb = box_distance(nodes_[q.a].box, nodes_[q.b].box);
+    q.lb = geometry::distance(nodes_[q.a].box, nodes_[q.b].box);
     if (!std::isfinite(q.lb)) q.lb = 0;
   }
 
@@ -378,77 +338,55 @@ class Contractor {
     uint32_t wa, wb;
   };
 
-  double face_distance(uint32_t f, uint32_t g) const {
-    double best = kInf;
-    for (uint32_t s = geo_.tri_begin[f]; s < geo_.tri_begin[f + 1]; ++s)
-      for (uint32_t t = geo_.tri_begin[g]; t < geo_.tri_begin[g + 1]; ++t)
-        best = std::min(best, triangle_distance(geo_.tris[s], geo_.tris[t]));
-    return best;
+  std::span<const geometry::Triangle> triangles(uint32_t f) const {
+    return {geo_.tris.data() + geo_.tri_begin[f], geo_.tris.data() + geo_.tri_begin[f + 1]};
+  }
+  double face_distance(uint32_t f, uint32_t g) const { return distance::triangles_distance(triangles(f), triangles(g)); }
+
+  const spatial::PointIndex& index(Leaf& leaf) {
+    if (!leaf.index) {
+      std::vector<Vec3> points;
+      points.reserve(leaf.faces.size());
+      for (uint32_t f : leaf.faces) points.push_back(geo_.centroid[f]);
+      leaf.index = std::make_unique<spatial::PointIndex>(std::move(points), leaf.faces);
+    }
+    return *leaf.index;
   }
 
-  const KdTree& tree(uint32_t leaf) {
-    if (!trees_[leaf]) {
-      trees_[leaf] = std::make_unique<KdTree>(3, leaves_[leaf], nanoflann::KDTreeSingleIndexAdaptorParams(16));
-      trees_[leaf]->buildIndex();
-    }
-    return *trees_[leaf];
-  }
-
-  // Visits k-d tree hits within the current search radius, which shrinks as exact
-  // distances come in: a face g can beat `best` only if its centroid is within
-  // best + r(f) + max r of the leaf.
-  struct Search {
-    Contractor* self;
-    const Leaf* leaf;
-    uint32_t f;
-    bool f_is_a;
-    Best* best;
-    double slack;
-    double worst = 0;
-    void update() {
-      double r = best->d + slack;
-      worst = std::isfinite(r) ? r * r : std::numeric_limits<double>::max();
-    }
-    void init() {}
-    size_t size() const { return 0; }
-    bool full() const { return true; }
-    bool addPoint(double d2, uint32_t i) {
-      uint32_t g = leaf->faces[i];
-      if (self->dead_[g]) return true;
+  // Improves `best` with the faces of `leaf` nearer to face f: a face g can beat it only
+  // if its centroid is within best + r(f) + the leaf's largest r, a radius that shrinks
+  // as exact distances come in.
+  void nearer_faces(uint32_t f, bool f_is_a, Leaf& leaf, Best& best) {
+    const double slack = geo_.radius[f] + leaf.max_radius;
+    auto bound = [&] {
+      double r = best.d + slack;
+      return std::isfinite(r) ? r * r : std::numeric_limits<double>::max();
+    };
+    index(leaf).search(geo_.centroid[f], bound(), [&](uint32_t g, double d2) {
+      if (dead_[g]) return bound();
       // Centroids this far apart bound the faces' distance from below.
-      if (std::sqrt(d2) - self->geo_.radius[f] - self->geo_.radius[g] >= best->d) return true;
-      if (box_distance(self->geo_.box[f], self->geo_.box[g]) >= best->d) return true;
+      if (std::sqrt(d2) - geo_.radius[f] - geo_.radius[g] >= best.d) return bound();
+      if (geometry::distance(geo_.box[f], geo_.box[g]) >= best.d) return bound();
       if (g == f) {
-        best->d = 0;
-        best->wa = best->wb = f;
-        update();
-        return false;
+        best = {0, f, f};
+        return -1.0;
       }
-      double d = self->face_distance(f, g);
-      if (d < best->d) {
-        best->d = d;
-        best->wa = f_is_a ? f : g;
-        best->wb = f_is_a ? g : f;
-        update();
-      }
-      return best->d > 0;
-    }
-    double worstDist() const { return worst; }
-  };
+      double d = face_distance(f, g);
+      if (d < best.d) best = {d, f_is_a ? f : g, f_is_a ? g : f};
+      return best.d > 0 ? bound() : -1.0;
+    });
+  }
 
   void leaf_distance(uint32_t la, uint32_t lb, Best& best) {
     // Query the larger leaf's tree with each live face of the smaller.
     bool swap = leaves_[la].faces.size() > leaves_[lb].faces.size();
     uint32_t qs = swap ? lb : la, qt = swap ? la : lb;
     const Leaf& small = leaves_[qs];
-    const Leaf& large = leaves_[qt];
-    const KdTree& t = tree(qt);
+    Leaf& large = leaves_[qt];
     for (uint32_t f : small.faces) {
       if (dead_[f]) continue;
-      if (box_distance(geo_.box[f], large.box) >= best.d) continue;
-      Search s{this, &large, f, !swap, &best, geo_.radius[f] + large.max_radius};
-      s.update();
-      t.findNeighbors(s, geo_.centroid[f].data(), nanoflann::SearchParams(32, 0, false));
+      if (geometry::distance(geo_.box[f], large.box) >= best.d) continue;
+      nearer_faces(f, !swap, large, best);
       if (best.d <= 0) return;
     }
   }
@@ -461,10 +399,10 @@ class Contractor {
     if (best.d > 0) {
       std::vector<std::tuple<double, uint32_t, uint32_t>> cand;
       for (uint32_t la : A.leaves) {
-        double da = box_distance(leaves_[la].box, B.box);
+        double da = geometry::distance(leaves_[la].box, B.box);
         if (!(da < best.d)) continue;
         for (uint32_t lb : B.leaves) {
-          double d = box_distance(leaves_[la].box, leaves_[lb].box);
+          double d = geometry::distance(leaves_[la].box, leaves_[lb].box);
           if (d < best.d) cand.emplace_back(d, la, lb);
         }
       }
@@ -613,7 +551,7 @@ class Contractor {
       bool in_u = A.adj.count(c), in_v = B.adj.count(c);
       if (!(in_u && in_v)) {
         const Node& other = in_u ? B : A;
-        double lb = box_distance(other.box, nodes_[c].box);
+        double lb = geometry::distance(other.box, nodes_[c].box);
         if (!std::isfinite(lb)) lb = 0;
         np.lb = std::min(np.lb, lb);
         np.exact = false;

@@ -1,79 +1,24 @@
 #include "core/merge/MeshMerge.h"
 
 #include <algorithm>
-#include <bit>
 #include <cmath>
-#include <cstring>
 #include <limits>
-#include <string>
-#include <unordered_map>
 
 #include "core/UnionFind.h"
-#include "core/matching/MeshGraph.h"
+#include "core/geometry/MeshBuilder.h"
+#include "core/geometry/Vec3.h"
+#include "core/matching/ElementChange.h"
+#include "core/distance/MeshGraph.h"
 
 namespace mvcs::core::merge {
 namespace {
 
-using matching::kUnmatched;
+using distance::kUnmatched;
+using matching::ElementChange;
 using matching::Matching;
 
-using Point = std::array<double, 3>;
-
-Point point(const Mesh& m, uint32_t v) { return {m.positions[3 * v], m.positions[3 * v + 1], m.positions[3 * v + 2]}; }
-
-bool same_bits(double a, double b) { return std::bit_cast<uint64_t>(a) == std::bit_cast<uint64_t>(b); }
-// Equal values (0 and -0 alike: files write either for a vertex on a plane), or the same
-// non-finite bits.
-bool same_value(double a, double b) { return a == b || same_bits(a, b); }
-bool same_point(const Mesh& a, uint32_t va, const Mesh& b, uint32_t vb) {
-  for (int k = 0; k < 3; ++k)
-    if (!same_value(a.positions[3 * va + k], b.positions[3 * vb + k])) return false;
-  return true;
-}
-
-// The vertex columns (colours, PLY normals, ...) two meshes both have, by name and shape.
-using ColumnPairs = std::vector<std::pair<const Column*, const Column*>>;
-ColumnPairs shared_vertex_columns(const Mesh& a, const Mesh& b) {
-  ColumnPairs out;
-  for (const Column& ca : a.vertex_columns)
-    for (const Column& cb : b.vertex_columns)
-      if (ca.name == cb.name && ca.is_list == cb.is_list) out.emplace_back(&ca, &cb);
-  return out;
-}
-bool same_column_value(const Column& a, size_t i, const Column& b, size_t j) {
-  if (!a.is_list) return same_value(a.values[i], b.values[j]);
-  size_t na = a.offsets[i + 1] - a.offsets[i], nb = b.offsets[j + 1] - b.offsets[j];
-  if (na != nb) return false;
-  for (size_t k = 0; k < na; ++k)
-    if (!same_value(a.values[a.offsets[i] + k], b.values[b.offsets[j] + k])) return false;
-  return true;
-}
-// The same position and the same values in every vertex column both meshes have: a
-// vertex whose colour alone changed is edited too.
-bool same_vertex(const Mesh& a, uint32_t va, const Mesh& b, uint32_t vb, const ColumnPairs& columns) {
-  if (!same_point(a, va, b, vb)) return false;
-  for (const auto& [ca, cb] : columns)
-    if (!same_column_value(*ca, va, *cb, vb)) return false;
-  return true;
-}
-
-uint32_t state(const std::vector<uint32_t>& v, size_t f) { return v.empty() ? kNone : v[f]; }
-const std::string* name_of(const Mesh& m, const std::vector<uint32_t>& v, size_t f) {
-  uint32_t i = state(v, f);
-  return i == kNone ? nullptr : &m.names[i];
-}
-bool same_name(const std::string* a, const std::string* b) { return (!a && !b) || (a && b && *a == *b); }
-
-// Per-corner attribute values compared by value (pools differ between files).
-bool same_pool_value(const std::vector<uint32_t>& ca, const std::vector<double>& pa, size_t dim_a, size_t corner_a,
-                     const std::vector<uint32_t>& cb, const std::vector<double>& pb, size_t dim_b, size_t corner_b) {
-  uint32_t ia = ca.empty() ? kNone : ca[corner_a], ib = cb.empty() ? kNone : cb[corner_b];
-  if (ia == kNone || ib == kNone) return ia == ib;
-  if (dim_a != dim_b) return false;
-  for (size_t k = 0; k < dim_a; ++k)
-    if (!same_value(pa[ia * dim_a + k], pb[ib * dim_b + k])) return false;
-  return true;
-}
+using geometry::Vec3;
+using geometry::position;
 
 // One side's edits of base, grouped.
 struct SideEdits {
@@ -92,7 +37,7 @@ struct SideEdits {
 
 // Whether base face f's matched partner keeps its corners in cyclic order, with the same
 // attributes: then the face is unchanged by this side (up to vertex moves).
-bool face_kept(const Mesh& base, const Mesh& side, const Matching& m, uint32_t f) {
+bool face_kept(const Mesh& base, const Mesh& side, const Matching& m, const ElementChange& change, uint32_t f) {
   int32_t g = m.face_a_to_b[f];
   if (g == kUnmatched) return false;
   const uint32_t n = base.face_size(f);
@@ -102,18 +47,7 @@ bool face_kept(const Mesh& base, const Mesh& side, const Matching& m, uint32_t f
     bool ok = true;
     for (uint32_t k = 0; k < n && ok; ++k)
       ok = m.vertex_b_to_a[side.corner_vertices[so + (k + r) % n]] == int32_t(base.corner_vertices[bo + k]);
-    if (!ok) continue;
-    for (uint32_t k = 0; k < n && ok; ++k) {
-      size_t cb = bo + k, cs = so + (k + r) % n;
-      ok = same_pool_value(base.corner_texcoords, base.texcoords, base.texcoord_dim, cb, side.corner_texcoords,
-                           side.texcoords, side.texcoord_dim, cs) &&
-           same_pool_value(base.corner_normals, base.normals, 3, cb, side.corner_normals, side.normals, 3, cs);
-    }
-    if (!ok) continue;
-    return same_name(name_of(base, base.face_objects, f), name_of(side, side.face_objects, g)) &&
-           same_name(name_of(base, base.face_groups, f), name_of(side, side.face_groups, g)) &&
-           same_name(name_of(base, base.face_materials, f), name_of(side, side.face_materials, g)) &&
-           state(base.face_smoothing, f) == state(side.face_smoothing, g);
+    if (ok && !change.face(f, uint32_t(g), r).any()) return true;
   }
   return false;
 }
@@ -125,8 +59,9 @@ SideEdits find_edits(const Mesh& base, const Mesh& side, Matching matching) {
   Matching& m = e.match;
   const uint32_t nbv = uint32_t(base.vertex_count()), nbf = uint32_t(base.face_count());
   const uint32_t nsv = uint32_t(side.vertex_count()), nsf = uint32_t(side.face_count());
+  const ElementChange change(base, side);
   std::vector<uint8_t> kept(nbf, 0);
-  for (uint32_t f = 0; f < nbf; ++f) kept[f] = face_kept(base, side, m, f);
+  for (uint32_t f = 0; f < nbf; ++f) kept[f] = face_kept(base, side, m, change, f);
   // A vertex match that no kept face carries (every base face of the vertex deleted,
   // every side face of its partner added) says nothing about identity, only about
   // position: the matcher may pair leftovers far apart. Such a vertex is deleted and its
@@ -153,12 +88,12 @@ SideEdits find_edits(const Mesh& base, const Mesh& side, Matching matching) {
       m.vertex_b_to_a[w] = kUnmatched;
     }
   }
-  std::vector<uint8_t> moved(nbv, 0), vdeleted(nbv, 0);  // moved: position or vertex values
-  const ColumnPairs columns = shared_vertex_columns(base, side);
+  // moved: position or vertex values (a vertex whose colour alone changed is edited too)
+  std::vector<uint8_t> moved(nbv, 0), vdeleted(nbv, 0);
   for (uint32_t v = 0; v < nbv; ++v) {
     int32_t w = m.vertex_a_to_b[v];
     if (w == kUnmatched) vdeleted[v] = 1;
-    else if (!same_vertex(base, v, side, uint32_t(w), columns)) moved[v] = 1;
+    else if (change.vertex(v, uint32_t(w)).any()) moved[v] = 1;
   }
   // Union-find nodes: base vertices, then side vertices (only unmatched ones are used).
   auto node_of_side = [&](uint32_t w) -> uint32_t {
@@ -216,103 +151,115 @@ SideEdits find_edits(const Mesh& base, const Mesh& side, Matching matching) {
   return e;
 }
 
-// A face as the cycle of its corner positions, rotated to start at the smallest.
-using Cycle = std::vector<Point>;
-Cycle cycle_of(const Mesh& m, uint32_t f) {
-  Cycle c;
+// A face of a side as the cycle of its corner positions, rotated to start at the
+// smallest, with the face and the corner it starts at, so that faces of equal cycles can
+// be compared corner by corner.
+using Cycle = std::vector<Vec3>;
+struct FaceOutcome {
+  Cycle cycle;
+  uint32_t face, start;
+  bool operator<(const FaceOutcome& o) const { return cycle < o.cycle || (cycle == o.cycle && face < o.face); }
+};
+FaceOutcome outcome_of(const Mesh& m, uint32_t f) {
+  FaceOutcome o{{}, f, 0};
   for (uint32_t k = m.face_offsets[f]; k < m.face_offsets[f + 1]; ++k) {
-    Point p = point(m, m.corner_vertices[k]);
+    Vec3 p = position(m, m.corner_vertices[k]);
     for (double& x : p) x += 0.0;  // -0 becomes 0, so ties rotate alike
-    c.push_back(p);
+    o.cycle.push_back(p);
   }
-  if (!c.empty()) std::rotate(c.begin(), std::min_element(c.begin(), c.end()), c.end());
-  return c;
+  if (o.cycle.empty()) return o;
+  auto first = std::min_element(o.cycle.begin(), o.cycle.end());
+  o.start = uint32_t(first - o.cycle.begin());
+  std::rotate(o.cycle.begin(), first, o.cycle.end());
+  return o;
 }
 
-const Column* find_column(const Column& like, const std::vector<Column>& columns) {
-  for (const Column& c : columns)
-    if (c.name == like.name && c.is_list == like.is_list) return &c;
-  return nullptr;
-}
-
-// Appends the value of element `i` of `src` (nullptr: a zero, or an empty list) to `dst`.
-void append_column_value(Column& dst, const Column* src, size_t i) {
-  if (dst.is_list) {
-    if (src) dst.values.insert(dst.values.end(), src->values.begin() + src->offsets[i], src->values.begin() + src->offsets[i + 1]);
-    dst.offsets.push_back(uint32_t(dst.values.size()));
-  } else {
-    dst.values.push_back(src ? src->values[i] : 0.0);
+// Whether ours' and theirs' faces (each sorted) are the same: the same corner positions
+// and, corner by corner, the same attributes.
+bool same_outcome(const std::vector<FaceOutcome>& ours, const std::vector<FaceOutcome>& theirs,
+                  const ElementChange& change) {
+  if (ours.size() != theirs.size()) return false;
+  for (size_t i = 0; i < ours.size(); ++i) {
+    const FaceOutcome &o = ours[i], &t = theirs[i];
+    if (o.cycle != t.cycle) return false;
+    const uint32_t n = uint32_t(o.cycle.size());
+    if (n && change.face(o.face, t.face, (t.start + n - o.start) % n).any()) return false;
   }
+  return true;
 }
 
-Column empty_like(const Column& c) {
-  Column out;
-  out.name = c.name;
-  out.type = c.type;
-  out.is_list = c.is_list;
-  out.count_type = c.count_type;
-  if (c.is_list) out.offsets.push_back(0);
-  return out;
-}
-
-}  // namespace
-
-MergeResult merge_meshes(const Mesh& base, const Mesh& ours, const Mesh& theirs, const MergeOptions& options) {
-  MergeResult result;
-  const uint32_t nbv = uint32_t(base.vertex_count()), nbf = uint32_t(base.face_count());
-
-  // 1. Matchings, sharing base's graph.
-  matching::MeshGraph gb = matching::build_mesh_graph(base);
-  auto [go, gt] = matching::build_mesh_graphs(ours, theirs, options.match.threads);
-  Matching mo = matching::match_graphs(gb, go, options.match);
-  Matching mt = matching::match_graphs(gb, gt, options.match);
-
-  // 2-3. Edits and groups per side.
-  SideEdits edits[2] = {find_edits(base, ours, std::move(mo)), find_edits(base, theirs, std::move(mt))};
-  result.ours_groups = edits[0].groups;
-  result.theirs_groups = edits[1].groups;
-
-  // 4. Regions: groups of both sides that edit the same base face, or where one side
-  // moves or deletes a vertex the other uses. Merely sharing an unchanged vertex (a pole
-  // both edits' faces reach) is no conflict: both edits keep it where it is.
-  const uint32_t n_o = uint32_t(edits[0].groups), n_t = uint32_t(edits[1].groups);
-  UnionFind regions(size_t(n_o) + n_t);
-  for (uint32_t v = 0; v < nbv; ++v)
-    if (edits[0].vertex_group[v] >= 0 && edits[1].vertex_group[v] >= 0 &&
-        (edits[0].vertex_changed[v] || edits[1].vertex_changed[v]))
-      regions.unite(uint32_t(edits[0].vertex_group[v]), n_o + uint32_t(edits[1].vertex_group[v]));
-  for (uint32_t f = 0; f < nbf; ++f)
-    if (edits[0].base_face_group[f] >= 0 && edits[1].base_face_group[f] >= 0)
-      regions.unite(uint32_t(edits[0].base_face_group[f]), n_o + uint32_t(edits[1].base_face_group[f]));
-  auto region_of = [&](int side, int32_t group) -> uint32_t {
-    return regions.find(side == 0 ? uint32_t(group) : n_o + uint32_t(group));
-  };
-  const size_t n_nodes = size_t(n_o) + n_t;
-  std::vector<uint8_t> has_side[2] = {std::vector<uint8_t>(n_nodes, 0), std::vector<uint8_t>(n_nodes, 0)};
-  for (uint32_t g = 0; g < n_o; ++g) has_side[0][region_of(0, int32_t(g))] = 1;
-  for (uint32_t g = 0; g < n_t; ++g) has_side[1][region_of(1, int32_t(g))] = 1;
-  auto mixed = [&](uint32_t r) { return has_side[0][r] && has_side[1][r]; };
-
-  // Identical outcomes in mixed regions: faces by corner positions, vertex states.
-  std::vector<std::vector<Cycle>> outcome[2] = {std::vector<std::vector<Cycle>>(n_nodes),
-                                                std::vector<std::vector<Cycle>>(n_nodes)};
-  std::vector<uint8_t> differs(n_nodes, 0);
-  std::vector<uint32_t> first_vertex(n_nodes, std::numeric_limits<uint32_t>::max());
-  auto base_face_region = [&](uint32_t f) -> int64_t {
+// Step 4's regions: groups of both sides joined when they edit the same base face, or
+// where one side moves or deletes a vertex the other uses. Merely sharing an unchanged
+// vertex (a pole both edits' faces reach) is no conflict: both edits keep it where it is.
+// One node per group, ours' first; a region is named by its root node.
+class Regions {
+ public:
+  Regions(const SideEdits (&edits)[2], uint32_t nbv, uint32_t nbf)
+      : edits_(edits), n_o_(uint32_t(edits[0].groups)), uf_(edits[0].groups + edits[1].groups) {
+    for (uint32_t v = 0; v < nbv; ++v)
+      if (edits[0].vertex_group[v] >= 0 && edits[1].vertex_group[v] >= 0 &&
+          (edits[0].vertex_changed[v] || edits[1].vertex_changed[v]))
+        uf_.unite(uint32_t(edits[0].vertex_group[v]), n_o_ + uint32_t(edits[1].vertex_group[v]));
+    for (uint32_t f = 0; f < nbf; ++f)
+      if (edits[0].base_face_group[f] >= 0 && edits[1].base_face_group[f] >= 0)
+        uf_.unite(uint32_t(edits[0].base_face_group[f]), n_o_ + uint32_t(edits[1].base_face_group[f]));
+    for (int s = 0; s < 2; ++s) {
+      has_side_[s].assign(size(), 0);
+      for (uint32_t g = 0; g < edits[s].groups; ++g) has_side_[s][of(s, int32_t(g))] = 1;
+    }
+  }
+  size_t size() const { return edits_[0].groups + edits_[1].groups; }
+  uint32_t of(int side, int32_t group) { return uf_.find(side == 0 ? uint32_t(group) : n_o_ + uint32_t(group)); }
+  // The region of a base face either side edited, or -1.
+  int64_t of_base_face(uint32_t f) {
     for (int s = 0; s < 2; ++s)
-      if (edits[s].base_face_group[f] >= 0) return region_of(s, edits[s].base_face_group[f]);
+      if (edits_[s].base_face_group[f] >= 0) return of(s, edits_[s].base_face_group[f]);
     return -1;
-  };
-  const ColumnPairs sides_columns = shared_vertex_columns(ours, theirs);
+  }
+  bool is_root(uint32_t r) { return uf_.find(r) == r; }
+  bool has(int side, uint32_t r) const { return has_side_[side][r] != 0; }
+  bool mixed(uint32_t r) const { return has(0, r) && has(1, r); }
+
+ private:
+  const SideEdits (&edits_)[2];
+  uint32_t n_o_;
+  UnionFind uf_;
+  std::vector<uint8_t> has_side_[2];
+};
+
+constexpr uint32_t kNoVertex = std::numeric_limits<uint32_t>::max();
+
+// What each side has in each region, for telling identical outcomes from conflicts.
+struct RegionOutcomes {
+  std::vector<uint32_t> first_vertex;  // the region's smallest base vertex, or kNoVertex
+  std::vector<uint8_t> differs;        // mixed, and a base vertex's outcome differs
+  // Mixed regions that do not differ: the faces each side has there (kept partners of the
+  // region's base faces and added faces).
+  std::vector<std::vector<FaceOutcome>> faces[2];
+  // Regions touching no base vertex: the faces each side added apart from base.
+  std::vector<std::vector<FaceOutcome>> detached[2];
+};
+
+RegionOutcomes region_outcomes(const Mesh& base, const SideEdits (&edits)[2], Regions& regions,
+                               const ElementChange& sides_change) {
+  const uint32_t nbv = uint32_t(base.vertex_count()), nbf = uint32_t(base.face_count());
+  RegionOutcomes o;
+  o.first_vertex.assign(regions.size(), kNoVertex);
+  o.differs.assign(regions.size(), 0);
+  for (int s = 0; s < 2; ++s) {
+    o.faces[s].resize(regions.size());
+    o.detached[s].resize(regions.size());
+  }
+  // Vertex states: deleted by both, or at the same place with the same values on both.
   for (uint32_t v = 0; v < nbv; ++v) {
     int32_t wo = edits[0].match.vertex_a_to_b[v], wt = edits[1].match.vertex_a_to_b[v];
     bool same = (wo == kUnmatched && wt == kUnmatched) ||
-                (wo != kUnmatched && wt != kUnmatched && same_vertex(ours, uint32_t(wo), theirs, uint32_t(wt), sides_columns));
+                (wo != kUnmatched && wt != kUnmatched && !sides_change.vertex(uint32_t(wo), uint32_t(wt)).any());
     for (int s = 0; s < 2; ++s) {
       if (edits[s].vertex_group[v] < 0) continue;
-      uint32_t r = region_of(s, edits[s].vertex_group[v]);
-      first_vertex[r] = std::min(first_vertex[r], v);
-      if (mixed(r) && !same) differs[r] = 1;
+      uint32_t r = regions.of(s, edits[s].vertex_group[v]);
+      o.first_vertex[r] = std::min(o.first_vertex[r], v);
+      if (regions.mixed(r) && !same) o.differs[r] = 1;
     }
   }
   for (int s = 0; s < 2; ++s) {
@@ -320,351 +267,192 @@ MergeResult merge_meshes(const Mesh& base, const Mesh& ours, const Mesh& theirs,
     const Matching& m = edits[s].match;
     for (uint32_t f = 0; f < nbf; ++f) {
       if (edits[s].face_deleted[f]) continue;
-      int64_t r = base_face_region(f);
-      if (r < 0 || !mixed(uint32_t(r)) || differs[r]) continue;
-      outcome[s][r].push_back(cycle_of(side, uint32_t(m.face_a_to_b[f])));
+      int64_t r = regions.of_base_face(f);
+      if (r < 0 || !regions.mixed(uint32_t(r)) || o.differs[r]) continue;
+      o.faces[s][r].push_back(outcome_of(side, uint32_t(m.face_a_to_b[f])));
     }
     for (uint32_t g = 0; g < side.face_count(); ++g) {
       if (!edits[s].face_added[g] || edits[s].side_face_group[g] < 0) continue;
-      uint32_t r = region_of(s, edits[s].side_face_group[g]);
-      if (mixed(r) && !differs[r]) outcome[s][r].push_back(cycle_of(side, g));
+      uint32_t r = regions.of(s, edits[s].side_face_group[g]);
+      if (regions.mixed(r) && !o.differs[r]) o.faces[s][r].push_back(outcome_of(side, g));
+      if (o.first_vertex[r] == kNoVertex) o.detached[s][r].push_back(outcome_of(side, g));
     }
   }
+  for (int s = 0; s < 2; ++s)
+    for (uint32_t r = 0; r < regions.size(); ++r) {
+      std::sort(o.faces[s][r].begin(), o.faces[s][r].end());
+      std::sort(o.detached[s][r].begin(), o.detached[s][r].end());
+    }
+  return o;
+}
 
-  // Which side each region takes; conflicts numbered by their first base vertex.
-  std::vector<int8_t> region_side(n_nodes, -1);
-  std::vector<uint32_t> roots;
-  for (uint32_t r = 0; r < n_nodes; ++r)
-    if (regions.find(r) == r) roots.push_back(r);
-  std::stable_sort(roots.begin(), roots.end(), [&](uint32_t a, uint32_t b) { return first_vertex[a] < first_vertex[b]; });
-  // Parts both sides added apart from base (touching no base vertex) are compared whole:
-  // the same part, by corner positions, is added once.
-  std::vector<std::vector<Cycle>> detached[2] = {std::vector<std::vector<Cycle>>(n_nodes),
-                                                 std::vector<std::vector<Cycle>>(n_nodes)};
-  for (int s = 0; s < 2; ++s) {
-    const Mesh& side = *edits[s].side;
-    for (uint32_t g = 0; g < side.face_count(); ++g) {
-      if (!edits[s].face_added[g] || edits[s].side_face_group[g] < 0) continue;
-      uint32_t r = region_of(s, edits[s].side_face_group[g]);
-      if (first_vertex[r] == std::numeric_limits<uint32_t>::max()) detached[s][r].push_back(cycle_of(side, g));
-    }
+// Which side each region takes (-1 for non-root nodes) and, for conflicts, the index of
+// its MergeConflict.
+struct RegionChoice {
+  std::vector<int8_t> side;
+  std::vector<int32_t> conflict_of;
+  // Whether `group` of side s is applied.
+  bool applied(Regions& regions, int s, int32_t group) const {
+    return group >= 0 && side[regions.of(s, group)] == s;
   }
-  std::vector<std::vector<Cycle>*> ours_detached;
+  bool conflicted(int64_t r) const { return r >= 0 && conflict_of[r] >= 0; }
+};
+
+// Chooses each region's side; conflicts are numbered by their region's first base vertex.
+RegionChoice choose_sides(Regions& regions, const RegionOutcomes& o, const ElementChange& sides_change,
+                          const MergeOptions& options, MergeResult& result) {
+  RegionChoice choice{std::vector<int8_t>(regions.size(), -1), std::vector<int32_t>(regions.size(), -1)};
+  std::vector<uint32_t> roots;
+  for (uint32_t r = 0; r < regions.size(); ++r)
+    if (regions.is_root(r)) roots.push_back(r);
+  std::stable_sort(roots.begin(), roots.end(),
+                   [&](uint32_t a, uint32_t b) { return o.first_vertex[a] < o.first_vertex[b]; });
+  // Parts both sides added apart from base are compared whole: the same part is added once.
+  std::vector<const std::vector<FaceOutcome>*> ours_detached;
   for (uint32_t r : roots)
-    if (has_side[0][r] && !detached[0][r].empty()) {
-      std::sort(detached[0][r].begin(), detached[0][r].end());
-      ours_detached.push_back(&detached[0][r]);
-    }
+    if (regions.has(0, r) && !o.detached[0][r].empty()) ours_detached.push_back(&o.detached[0][r]);
   std::vector<uint8_t> ours_detached_used(ours_detached.size(), 0);
-  std::vector<int32_t> conflict_of(n_nodes, -1);
   for (uint32_t r : roots) {
-    if (!mixed(r)) {
-      region_side[r] = has_side[0][r] ? 0 : 1;
-      if (region_side[r] == 1 && !detached[1][r].empty()) {
-        std::sort(detached[1][r].begin(), detached[1][r].end());
+    if (!regions.mixed(r)) {
+      choice.side[r] = regions.has(0, r) ? 0 : 1;
+      if (choice.side[r] == 1 && !o.detached[1][r].empty())
         for (size_t i = 0; i < ours_detached.size(); ++i)
-          if (!ours_detached_used[i] && *ours_detached[i] == detached[1][r]) {
+          if (!ours_detached_used[i] && same_outcome(*ours_detached[i], o.detached[1][r], sides_change)) {
             ours_detached_used[i] = 1;
-            region_side[r] = 0;  // ours' copy is the one added
+            choice.side[r] = 0;  // ours' copy is the one added
             ++result.identical_regions;
             break;
           }
-      }
       continue;
     }
-    if (!differs[r]) {
-      for (auto& o : outcome) std::sort(o[r].begin(), o[r].end());
-      if (outcome[0][r] == outcome[1][r]) {
-        region_side[r] = 0;
-        ++result.identical_regions;
-        continue;
-      }
+    if (!o.differs[r] && same_outcome(o.faces[0][r], o.faces[1][r], sides_change)) {
+      choice.side[r] = 0;
+      ++result.identical_regions;
+      continue;
     }
     MergeConflict c;
     c.number = uint32_t(result.conflicts.size() + 1);
-    Side choice = c.number <= options.conflict_choices.size() ? options.conflict_choices[c.number - 1]
-                                                              : options.conflict_default;
-    c.taken = choice;
-    region_side[r] = choice == Side::Ours ? 0 : 1;
-    c.box_min = {std::numeric_limits<double>::infinity(), std::numeric_limits<double>::infinity(),
-                 std::numeric_limits<double>::infinity()};
-    c.box_max = {-c.box_min[0], -c.box_min[1], -c.box_min[2]};
-    conflict_of[r] = int32_t(result.conflicts.size());
+    c.taken = c.number <= options.conflict_choices.size() ? options.conflict_choices[c.number - 1]
+                                                          : options.conflict_default;
+    choice.side[r] = c.taken == Side::Ours ? 0 : 1;
+    choice.conflict_of[r] = int32_t(result.conflicts.size());
     result.conflicts.push_back(c);
   }
-  auto applied = [&](int s, int32_t group) { return group >= 0 && region_side[region_of(s, group)] == s; };
+  return choice;
+}
 
-  // Conflict figures.
-  auto grow = [](MergeConflict& c, const Point& p) {
-    for (int k = 0; k < 3; ++k) {
-      if (p[k] < c.box_min[k]) c.box_min[k] = p[k];  // NaN compares false: skipped
-      if (p[k] > c.box_max[k]) c.box_max[k] = p[k];
-    }
-  };
-  if (!result.conflicts.empty()) {
-    for (uint32_t f = 0; f < nbf; ++f) {
-      int64_t r = base_face_region(f);
-      if (r < 0 || conflict_of[r] < 0) continue;
-      MergeConflict& c = result.conflicts[conflict_of[r]];
-      ++c.base_faces;
-      for (uint32_t k = base.face_offsets[f]; k < base.face_offsets[f + 1]; ++k) grow(c, point(base, base.corner_vertices[k]));
-      if (!edits[0].face_deleted[f]) ++c.ours_faces;
-      if (!edits[1].face_deleted[f]) ++c.theirs_faces;
-    }
-    for (int s = 0; s < 2; ++s) {
-      const Mesh& side = *edits[s].side;
-      for (uint32_t g = 0; g < side.face_count(); ++g) {
-        if (edits[s].side_face_group[g] < 0) continue;
-        uint32_t r = region_of(s, edits[s].side_face_group[g]);
-        if (conflict_of[r] < 0) continue;
-        MergeConflict& c = result.conflicts[conflict_of[r]];
-        ++(s == 0 ? c.ours_faces : c.theirs_faces);
-        for (uint32_t k = side.face_offsets[g]; k < side.face_offsets[g + 1]; ++k)
-          grow(c, point(side, side.corner_vertices[k]));
-      }
+// Each conflict's face counts and box.
+void measure_conflicts(const Mesh& base, const SideEdits (&edits)[2], Regions& regions, const RegionChoice& choice,
+                       MergeResult& result) {
+  if (result.conflicts.empty()) return;
+  for (uint32_t f = 0; f < base.face_count(); ++f) {
+    int64_t r = regions.of_base_face(f);
+    if (!choice.conflicted(r)) continue;
+    MergeConflict& c = result.conflicts[choice.conflict_of[r]];
+    ++c.base_faces;
+    for (uint32_t k = base.face_offsets[f]; k < base.face_offsets[f + 1]; ++k) c.box.add(position(base, base.corner_vertices[k]));
+    if (!edits[0].face_deleted[f]) ++c.ours_faces;
+    if (!edits[1].face_deleted[f]) ++c.theirs_faces;
+  }
+  for (int s = 0; s < 2; ++s) {
+    const Mesh& side = *edits[s].side;
+    for (uint32_t g = 0; g < side.face_count(); ++g) {
+      if (edits[s].side_face_group[g] < 0) continue;
+      uint32_t r = regions.of(s, edits[s].side_face_group[g]);
+      if (!choice.conflicted(r)) continue;
+      MergeConflict& c = result.conflicts[choice.conflict_of[r]];
+      ++(s == 0 ? c.ours_faces : c.theirs_faces);
+      for (uint32_t k = side.face_offsets[g]; k < side.face_offsets[g + 1]; ++k)
+        c.box.add(position(side, side.corner_vertices[k]));
     }
   }
+}
 
-  // 5. The merged mesh. Vertex ids below nbv are base vertices; new ones follow.
-  Mesh& out = result.mesh;
-  out.take_file_fields(base);
-  out.material_libraries = base.material_libraries;
-  for (const Mesh* side : {&ours, &theirs})
-    for (const std::string& lib : side->material_libraries)
-      if (std::find(out.material_libraries.begin(), out.material_libraries.end(), lib) == out.material_libraries.end())
-        out.material_libraries.push_back(lib);
+// Where the merged mesh's elements come from, for its labels.
+struct MergedSources {
+  struct Face {
+    uint32_t face;
+    int side;  // -1: base
+  };
+  std::vector<Face> faces;                               // per merged face
+  std::vector<std::pair<int8_t, int32_t>> vertex_source;  // per base vertex: (side, its vertex) in applied edits
+  std::vector<uint32_t> merged_vertex;                   // per base vertex: in the merged mesh, or kNone
+};
 
-  // Base vertex positions after applied moves; deletions by applied groups.
-  std::vector<double> positions(base.positions);
-  std::vector<uint8_t> deleted_by_merge(nbv, 0);
-  std::vector<std::pair<int8_t, int32_t>> vertex_source(nbv, {-1, 0});  // (side, its vertex) in applied edits
+// Step 5: base's kept faces in base order (moved vertices where applied edits put them),
+// then the faces the applied groups added, ours' first.
+MergedSources build_merged(const Mesh& base, const Mesh& ours, const Mesh& theirs, const SideEdits (&edits)[2],
+                           Regions& regions, const RegionChoice& choice, Mesh& merged) {
+  const uint32_t nbv = uint32_t(base.vertex_count()), nbf = uint32_t(base.face_count());
+  auto applied = [&](int s, int32_t group) { return choice.applied(regions, s, group); };
+  MergedSources src;
+  geometry::MeshBuilder out(base);
+  out.add_material_libraries(ours);
+  out.add_material_libraries(theirs);
+  src.vertex_source.assign(nbv, {-1, 0});
   for (uint32_t v = 0; v < nbv; ++v)
     for (int s = 0; s < 2; ++s) {
       if (!applied(s, edits[s].vertex_group[v])) continue;
       int32_t w = edits[s].match.vertex_a_to_b[v];
       if (w == kUnmatched) {
-        deleted_by_merge[v] = 1;
+        out.remove_vertex(v);
       } else {
-        for (int k = 0; k < 3; ++k) positions[3 * v + k] = edits[s].side->positions[3 * size_t(w) + k];
-        vertex_source[v] = {int8_t(s), w};
+        out.set_vertex(v, *edits[s].side, uint32_t(w));
+        src.vertex_source[v] = {int8_t(s), w};
       }
       break;
     }
-
-  // Faces, with their sources: (mesh, face index in it).
-  struct Source {
-    const Mesh* mesh;
-    uint32_t face;
-    int side;  // -1 base
-  };
-  std::vector<Source> faces;
-  std::vector<uint32_t> corner_vertices;  // tentative ids
-  std::vector<uint32_t> face_offsets{0};
-  std::vector<Point> new_positions;
-  std::vector<std::pair<int, uint32_t>> new_sources;  // (side, side vertex)
   for (uint32_t f = 0; f < nbf; ++f) {
     bool gone = false;
     for (int s = 0; s < 2; ++s) gone = gone || (edits[s].face_deleted[f] && applied(s, edits[s].base_face_group[f]));
-    if (gone) continue;
-    faces.push_back({&base, f, -1});
-    for (uint32_t k = base.face_offsets[f]; k < base.face_offsets[f + 1]; ++k) corner_vertices.push_back(base.corner_vertices[k]);
-    face_offsets.push_back(uint32_t(corner_vertices.size()));
+    if (gone) out.remove_face(f);
+    else src.faces.push_back({f, -1});
   }
+  std::vector<uint32_t> corners;
   for (int s = 0; s < 2; ++s) {
     const Mesh& side = *edits[s].side;
     const Matching& m = edits[s].match;
-    std::vector<uint32_t> new_id(side.vertex_count(), kNone);
+    std::vector<uint32_t> new_id(side.vertex_count(), kNone);  // a side's own vertices are not welded
     for (uint32_t g = 0; g < side.face_count(); ++g) {
       if (!edits[s].face_added[g] || !applied(s, edits[s].side_face_group[g])) continue;
-      faces.push_back({&side, g, s});
+      src.faces.push_back({g, s});
+      corners.clear();
       for (uint32_t k = side.face_offsets[g]; k < side.face_offsets[g + 1]; ++k) {
         uint32_t w = side.corner_vertices[k];
         int32_t v = m.vertex_b_to_a[w];
-        if (v != kUnmatched) {
-          corner_vertices.push_back(uint32_t(v));
-          continue;
-        }
-        if (new_id[w] == kNone) {
-          new_id[w] = nbv + uint32_t(new_positions.size());
-          new_positions.push_back(point(side, w));
-          new_sources.push_back({s, w});
-        }
-        corner_vertices.push_back(new_id[w]);
+        if (v == kUnmatched && new_id[w] == kNone) new_id[w] = out.add_vertex(side, w);
+        corners.push_back(v != kUnmatched ? uint32_t(v) : new_id[w]);
       }
-      face_offsets.push_back(uint32_t(corner_vertices.size()));
+      out.add_face(side, g, corners);
     }
   }
+  // A used vertex is never dropped, so no face can point at a missing vertex even if the
+  // two sides disagree about it.
+  merged = out.finish(geometry::MeshBuilder::Compaction::Unused);
+  src.merged_vertex.resize(nbv);
+  for (uint32_t v = 0; v < nbv; ++v) src.merged_vertex[v] = out.result_vertex(v);
+  return src;
+}
 
-  // Which base vertices survive: used by an output face or polyline, or never used by a
-  // base face and not deleted by the merge. A used vertex is never dropped, so no face
-  // can point at a missing vertex even if the two sides disagree about it.
-  std::vector<uint8_t> used(nbv, 0), used_in_base(nbv, 0);
-  for (uint32_t v : corner_vertices)
-    if (v < nbv) used[v] = 1;
-  for (const Polyline& p : base.polylines)
-    for (uint32_t v : p.vertices) used[v] = 1;
-  for (uint32_t v : base.corner_vertices) used_in_base[v] = 1;
-  std::vector<uint32_t> final_id(size_t(nbv) + new_positions.size(), kNone);
-  uint32_t next = 0;
-  for (uint32_t v = 0; v < nbv; ++v)
-    if (used[v] || (!used_in_base[v] && !deleted_by_merge[v])) final_id[v] = next++;
-  std::vector<uint32_t> new_order;  // new vertices in order of first use
-  for (uint32_t& v : corner_vertices) {
-    if (v >= nbv && final_id[v] == kNone) {
-      final_id[v] = next++;
-      new_order.push_back(v - nbv);
-    }
-    v = final_id[v];
-  }
-  out.positions.reserve(size_t(next) * 3);
-  for (uint32_t v = 0; v < nbv; ++v)
-    if (final_id[v] != kNone) out.positions.insert(out.positions.end(), positions.begin() + 3 * v, positions.begin() + 3 * v + 3);
-  for (uint32_t i : new_order) out.positions.insert(out.positions.end(), new_positions[i].begin(), new_positions[i].end());
-  out.corner_vertices = std::move(corner_vertices);
-  out.face_offsets = std::move(face_offsets);
+constexpr uint8_t kEditedBit[2] = {kFaceEditedByOurs, kFaceEditedByTheirs};
+constexpr uint8_t kMovedBit[2] = {kFaceMovedByOurs, kFaceMovedByTheirs};
+constexpr double VertexMove::*kMoveOf[2] = {&VertexMove::ours, &VertexMove::theirs};
 
-  // Vertex columns: base's, with values for new vertices from their side (by name).
-  for (const Column& c : base.vertex_columns) {
-    Column col = empty_like(c);
-    // A vertex in an applied edit has that side's values (a moved vertex's normal).
-    const Column* side_col[2] = {find_column(c, ours.vertex_columns), find_column(c, theirs.vertex_columns)};
-    for (uint32_t v = 0; v < nbv; ++v) {
-      if (final_id[v] == kNone) continue;
-      auto [s, w] = vertex_source[v];
-      if (s < 0 || !side_col[s]) append_column_value(col, &c, v);
-      else append_column_value(col, side_col[s], uint32_t(w));
-    }
-    for (uint32_t i : new_order) {
-      auto [s, w] = new_sources[i];
-      append_column_value(col, side_col[s], w);
-    }
-    out.vertex_columns.push_back(std::move(col));
-  }
+double move_distance(const Mesh& a, uint32_t va, const Mesh& b, uint32_t vb) {
+  return geometry::distance(position(a, va), position(b, vb));
+}
 
-  // Face columns likewise.
-  for (const Column& c : base.face_columns) {
-    Column col = empty_like(c);
-    const Column* side_col[2] = {find_column(c, ours.face_columns), find_column(c, theirs.face_columns)};
-    for (const Source& src : faces) append_column_value(col, src.side < 0 ? &c : side_col[src.side], src.face);
-    out.face_columns.push_back(std::move(col));
-  }
-
-  // Per-corner texcoords and normals: base's pools kept, added faces' values appended.
-  out.texcoords = base.texcoords;
-  out.normals = base.normals;
-  out.texcoord_dim = base.texcoord_dim;
-  if (base.texcoords.empty())
-    for (const Mesh* side : {&ours, &theirs})
-      if (!side->texcoords.empty()) {
-        out.texcoord_dim = side->texcoord_dim;
-        break;
-      }
-  bool any_t = !base.corner_texcoords.empty(), any_n = !base.corner_normals.empty();
-  for (const Source& src : faces) {
-    any_t = any_t || !src.mesh->corner_texcoords.empty();
-    any_n = any_n || !src.mesh->corner_normals.empty();
-  }
-  std::unordered_map<uint64_t, uint32_t> t_memo, n_memo;  // (side, index) -> out index
-  auto pooled = [&](const Source& src, const std::vector<uint32_t>& corners, const std::vector<double>& pool,
-                    size_t dim, std::vector<double>& out_pool, size_t out_dim,
-                    std::unordered_map<uint64_t, uint32_t>& memo, uint32_t corner) -> uint32_t {
-    uint32_t i = corners.empty() ? kNone : corners[corner];
-    if (i == kNone || src.side < 0) return i;
-    uint64_t key = (uint64_t(src.side) << 32) | i;
-    auto [it, fresh] = memo.try_emplace(key, uint32_t(out_dim ? out_pool.size() / out_dim : 0));
-    if (fresh)
-      for (size_t k = 0; k < out_dim; ++k) out_pool.push_back(k < dim ? pool[i * dim + k] : 0.0);
-    return it->second;
-  };
-  if (any_t || any_n) {
-    for (const Source& src : faces) {
-      const Mesh& m = *src.mesh;
-      for (uint32_t k = m.face_offsets[src.face]; k < m.face_offsets[src.face + 1]; ++k) {
-        if (any_t)
-          out.corner_texcoords.push_back(pooled(src, m.corner_texcoords, m.texcoords, m.texcoord_dim, out.texcoords,
-                                                out.texcoord_dim, t_memo, k));
-        if (any_n) out.corner_normals.push_back(pooled(src, m.corner_normals, m.normals, 3, out.normals, 3, n_memo, k));
-      }
-    }
-    if (std::all_of(out.corner_texcoords.begin(), out.corner_texcoords.end(), [](uint32_t i) { return i == kNone; }))
-      out.corner_texcoords.clear();
-    if (std::all_of(out.corner_normals.begin(), out.corner_normals.end(), [](uint32_t i) { return i == kNone; }))
-      out.corner_normals.clear();
-  }
-
-  // Grouping state: names by value, then put into the form a reader returns (a state,
-  // once set, stays set; names in order of first use by faces, then polylines).
-  auto has_state = [&](std::vector<uint32_t> Mesh::*member) {
-    if (!(base.*member).empty()) return true;
-    for (const Source& src : faces)
-      if (!(src.mesh->*member).empty()) return true;
-    return false;
-  };
-  std::vector<std::string> raw_names;
-  std::unordered_map<std::string, uint32_t> raw_ids;
-  auto intern = [&](const std::string* name) -> uint32_t {
-    if (!name) return kNone;
-    auto [it, fresh] = raw_ids.try_emplace(*name, uint32_t(raw_names.size()));
-    if (fresh) raw_names.push_back(*name);
-    return it->second;
-  };
-  std::vector<uint32_t> Mesh::*name_members[3] = {&Mesh::face_objects, &Mesh::face_groups, &Mesh::face_materials};
-  for (auto member : name_members) {
-    if (!has_state(member)) continue;
-    std::vector<uint32_t>& dst = out.*member;
-    uint32_t last = kNone;
-    for (const Source& src : faces) {
-      uint32_t id = intern(name_of(*src.mesh, src.mesh->*member, src.face));
-      if (id == kNone) id = last;
-      dst.push_back(last = id);
-    }
-  }
-  if (has_state(&Mesh::face_smoothing)) {
-    uint32_t last = kNone;
-    for (const Source& src : faces) {
-      uint32_t value = state(src.mesh->face_smoothing, src.face);
-      if (value == kNone) value = last;
-      out.face_smoothing.push_back(last = value);
-    }
-  }
-  for (const Polyline& p : base.polylines) {
-    Polyline q = p;
-    for (uint32_t& v : q.vertices) v = final_id[v];
-    q.object = intern(p.object == kNone ? nullptr : &base.names[p.object]);
-    q.group = intern(p.group == kNone ? nullptr : &base.names[p.group]);
-    q.material = intern(p.material == kNone ? nullptr : &base.names[p.material]);
-    out.polylines.push_back(std::move(q));
-  }
-  std::vector<uint32_t> name_id(raw_names.size(), kNone);
-  auto use = [&](uint32_t& raw) {
-    if (raw == kNone) return;
-    if (name_id[raw] == kNone) {
-      name_id[raw] = uint32_t(out.names.size());
-      out.names.push_back(raw_names[raw]);
-    }
-    raw = name_id[raw];
-  };
-  for (size_t f = 0; f < faces.size(); ++f)
-    for (auto member : name_members)
-      if (!(out.*member).empty()) use((out.*member)[f]);
-  for (Polyline& p : out.polylines) {
-    use(p.object);
-    use(p.group);
-    use(p.material);
-  }
-
-  // Labels for pictures, from the edits, regions and sources above.
-  MergeLabels& labels = result.labels;
-  const uint8_t edited_bit[2] = {kFaceEditedByOurs, kFaceEditedByTheirs};
-  const uint8_t moved_bit[2] = {kFaceMovedByOurs, kFaceMovedByTheirs};
-  auto conflicted = [&](int64_t r) { return r >= 0 && conflict_of[r] >= 0; };
+// Labels of base's, ours' and theirs' faces and vertices.
+void label_inputs(const Mesh& base, const SideEdits (&edits)[2], Regions& regions, const RegionChoice& choice,
+                  MergeLabels& labels) {
+  const uint32_t nbv = uint32_t(base.vertex_count()), nbf = uint32_t(base.face_count());
   labels.base_faces.assign(nbf, 0);
   for (uint32_t f = 0; f < nbf; ++f) {
     uint8_t bits = 0;
     for (int s = 0; s < 2; ++s)
-      if (edits[s].face_deleted[f]) bits |= edited_bit[s];
-      else if (edits[s].face_edited[f]) bits |= moved_bit[s];
-    if (conflicted(base_face_region(f))) bits |= kFaceInConflict;
+      if (edits[s].face_deleted[f]) bits |= kEditedBit[s];
+      else if (edits[s].face_edited[f]) bits |= kMovedBit[s];
+    if (choice.conflicted(regions.of_base_face(f))) bits |= kFaceInConflict;
     labels.base_faces[f] = bits;
   }
   std::vector<uint8_t>* side_faces[2] = {&labels.ours_faces, &labels.theirs_faces};
@@ -675,67 +463,91 @@ MergeResult merge_meshes(const Mesh& base, const Mesh& ours, const Mesh& theirs,
     bits.assign(side.face_count(), 0);
     for (uint32_t g = 0; g < side.face_count(); ++g) {
       if (edits[s].face_added[g]) {
-        bits[g] = edited_bit[s];
+        bits[g] = kEditedBit[s];
         int32_t group = edits[s].side_face_group[g];
-        if (group >= 0 && conflicted(region_of(s, group))) bits[g] |= kFaceInConflict;
+        if (group >= 0 && choice.conflicted(regions.of(s, group))) bits[g] |= kFaceInConflict;
         continue;
       }
       int32_t f = m.face_b_to_a[g];  // matched and kept, since not added
-      if (edits[s].face_edited[f]) bits[g] |= moved_bit[s];
+      if (edits[s].face_edited[f]) bits[g] |= kMovedBit[s];
       if (labels.base_faces[f] & kFaceInConflict) bits[g] |= kFaceInConflict;
     }
   }
-  auto distance = [](const Mesh& a, uint32_t va, const Mesh& b, uint32_t vb) {
-    const double* p = &a.positions[3 * size_t(va)];
-    const double* q = &b.positions[3 * size_t(vb)];
-    return std::hypot(p[0] - q[0], p[1] - q[1], p[2] - q[2]);
-  };
   labels.base_vertices.assign(nbv, {});
-  labels.ours_vertices.assign(ours.vertex_count(), {});
-  labels.theirs_vertices.assign(theirs.vertex_count(), {});
+  labels.ours_vertices.assign(edits[0].side->vertex_count(), {});
+  labels.theirs_vertices.assign(edits[1].side->vertex_count(), {});
   std::vector<VertexMove>* side_vertices[2] = {&labels.ours_vertices, &labels.theirs_vertices};
-  double VertexMove::*move_of[2] = {&VertexMove::ours, &VertexMove::theirs};
   for (uint32_t v = 0; v < nbv; ++v)
     for (int s = 0; s < 2; ++s) {
       int32_t w = edits[s].match.vertex_a_to_b[v];
       if (w == kUnmatched || !edits[s].vertex_changed[v]) continue;  // changed and matched: moved
-      double d = distance(base, v, *edits[s].side, uint32_t(w));
-      labels.base_vertices[v].*move_of[s] = d;
-      (*side_vertices[s])[w].*move_of[s] = d;
+      double d = move_distance(base, v, *edits[s].side, uint32_t(w));
+      labels.base_vertices[v].*kMoveOf[s] = d;
+      (*side_vertices[s])[w].*kMoveOf[s] = d;
     }
-  labels.merged_faces.assign(faces.size(), 0);
-  labels.merged_origins.assign(faces.size(), FaceOrigin::Base);
-  for (size_t i = 0; i < faces.size(); ++i) {
-    const Source& src = faces[i];
+}
+
+// Labels of the merged mesh's faces and vertices.
+void label_merged(const Mesh& base, const SideEdits (&edits)[2], Regions& regions, const RegionChoice& choice,
+                  const MergedSources& src, size_t merged_vertices, MergeLabels& labels) {
+  labels.merged_faces.assign(src.faces.size(), 0);
+  labels.merged_origins.assign(src.faces.size(), FaceOrigin::Base);
+  for (size_t i = 0; i < src.faces.size(); ++i) {
+    const MergedSources::Face& face = src.faces[i];
     uint8_t bits = 0;
     int64_t r;
     int from = -1;  // the side whose applied edit made or moved the face
-    if (src.side < 0) {
+    if (face.side < 0) {
       for (int s = 0; s < 2; ++s)
-        if (edits[s].face_edited[src.face] && applied(s, edits[s].base_face_group[src.face])) {
-          bits |= moved_bit[s];
+        if (edits[s].face_edited[face.face] && choice.applied(regions, s, edits[s].base_face_group[face.face])) {
+          bits |= kMovedBit[s];
           from = s;
         }
-      r = base_face_region(src.face);
+      r = regions.of_base_face(face.face);
     } else {
-      from = src.side;
-      bits = edited_bit[from];
-      r = region_of(from, edits[from].side_face_group[src.face]);
+      from = face.side;
+      bits = kEditedBit[from];
+      r = regions.of(from, edits[from].side_face_group[face.face]);
     }
     FaceOrigin origin = from < 0 ? FaceOrigin::Base : from == 0 ? FaceOrigin::Ours : FaceOrigin::Theirs;
-    if (conflicted(r)) {
+    if (choice.conflicted(r)) {
       bits |= kFaceInConflict;
-      origin = region_side[r] == 0 ? FaceOrigin::ConflictOurs : FaceOrigin::ConflictTheirs;
+      origin = choice.side[r] == 0 ? FaceOrigin::ConflictOurs : FaceOrigin::ConflictTheirs;
     }
     labels.merged_faces[i] = bits;
     labels.merged_origins[i] = origin;
   }
-  labels.merged_vertices.assign(out.vertex_count(), {});
-  for (uint32_t v = 0; v < nbv; ++v) {
-    auto [s, w] = vertex_source[v];
-    if (final_id[v] == kNone || s < 0 || !edits[s].vertex_changed[v]) continue;
-    labels.merged_vertices[final_id[v]].*move_of[s] = distance(base, v, *edits[s].side, uint32_t(w));
+  labels.merged_vertices.assign(merged_vertices, {});
+  for (uint32_t v = 0; v < base.vertex_count(); ++v) {
+    auto [s, w] = src.vertex_source[v];
+    if (src.merged_vertex[v] == kNone || s < 0 || !edits[s].vertex_changed[v]) continue;
+    labels.merged_vertices[src.merged_vertex[v]].*kMoveOf[s] = move_distance(base, v, *edits[s].side, uint32_t(w));
   }
+}
+
+}  // namespace
+
+MergeResult merge_meshes(const Mesh& base, const Mesh& ours, const Mesh& theirs, const MergeOptions& options) {
+  MergeResult result;
+  // 1. Matchings, sharing base's graph.
+  distance::MeshGraph gb = distance::build_mesh_graph(base);
+  auto [go, gt] = distance::build_mesh_graphs(ours, theirs, options.match.threads);
+  Matching mo = matching::match_graphs(gb, go, options.match);
+  Matching mt = matching::match_graphs(gb, gt, options.match);
+  // 2-3. Edits and groups per side.
+  const SideEdits edits[2] = {find_edits(base, ours, std::move(mo)), find_edits(base, theirs, std::move(mt))};
+  result.ours_groups = edits[0].groups;
+  result.theirs_groups = edits[1].groups;
+  // 4. Regions, identical outcomes and conflicts.
+  Regions regions(edits, uint32_t(base.vertex_count()), uint32_t(base.face_count()));
+  const ElementChange sides_change(ours, theirs);
+  const RegionChoice choice =
+      choose_sides(regions, region_outcomes(base, edits, regions, sides_change), sides_change, options, result);
+  measure_conflicts(base, edits, regions, choice, result);
+  // 5. The merged mesh, and labels for pictures from the edits, regions and sources.
+  const MergedSources src = build_merged(base, ours, theirs, edits, regions, choice, result.mesh);
+  label_inputs(base, edits, regions, choice, result.labels);
+  label_merged(base, edits, regions, choice, src, result.mesh.vertex_count(), result.labels);
   return result;
 }
 

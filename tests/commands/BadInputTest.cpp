@@ -520,5 +520,73 @@ TEST_F(BadInputTest, OtherFormatsReportTheLine) {
   expect_add_refused("bad.stl", "solid x\n  facet normal 0 0 1\n    outer loop\n      vertex 0 0 zero\n", "bad.stl:4:");
 }
 
+// Red team (issue 14, item 12): a path longer than the store holds failed with LMDB's
+// MDB_BAD_VALSIZE, naming no file; `add` now refuses it with its name and the limit.
+TEST_F(BadInputTest, PathLongerThanTheStoreHoldsRefusedAtAddWithItsName) {
+  std::string dir(200, 'd');
+  std::string path = dir + "/" + dir + "/" + dir + "/long.obj";  // 611 bytes
+  CliResult r = expect_add_refused(path, kTriangle + std::string("f 1 2 3\n"), "long.obj' is 611 bytes long");
+  EXPECT_TRUE(contains(r.err, "up to 510 bytes")) << r.describe();
+  // One byte under the limit is stored and checked out again.
+  std::string fits = dir + "/" + dir + "/" + std::string(510 - 2 * 201 - 4, 'f') + ".obj";
+  ASSERT_EQ(fits.size(), 510u);
+  h.write(fits, kTriangle + std::string("f 1 2 3\n"));
+  h.must({"add", fits});
+  h.must({"commit", "-q", "-m", "long path"});
+  h.remove(fits);
+  h.must({"restore", fits});
+  EXPECT_TRUE(h.exists(fits));
+}
+
+// Red team (issue 14, item 12): a full disk read "object store: committing: Input/output
+// error". Now the message says "no space left on device" and names the file system. The
+// disk is a 3 MiB tmpfs in a mount namespace of the test's own (unshare -rm).
+TEST_F(BadInputTest, FullDiskSaysSoAndNamesTheFileSystem) {
+  fs::path mnt = h.root() / "small";
+  fs::create_directories(mnt);
+  std::mt19937 rng(7);
+  std::string noise;
+  for (int i = 0; i < 2 << 20; ++i) noise.push_back(char(rng()));
+  write_whole_file(h.io() / "noise.bin", noise);  // incompressible: the store needs all of it
+  std::string script = "mount -t tmpfs -o size=3m tmpfs '" + mnt.string() + "' && cd '" + mnt.string() +
+                       "' && '" MVCS_BINARY "' init -q && cp '" + (h.io() / "noise.bin").string() +
+                       "' . && '" MVCS_BINARY "' add noise.bin";
+  CliResult r = h.run_program({"/usr/bin/unshare", "-rm", "/bin/sh", "-c", script});
+  EXPECT_EQ(r.exit, kExitError) << r.describe();
+  EXPECT_TRUE(contains(r.err, "no space left on device")) << r.describe();
+  EXPECT_TRUE(contains(r.err, "file system mounted at " + mnt.string())) << r.describe();
+}
+
+// Red team (issue 14, item 13): a sparse 2 GiB .obj was read whole (2.1 GB of memory,
+// 6-11 s) before its first NUL byte was refused. Now a text mesh (OBJ, OFF, ASCII PLY)
+// is checked as it is read and refused at the first bad piece, here under a 1 GiB
+// address-space limit.
+TEST_F(BadInputTest, SparseHugeTextMeshesRefusedWithoutReadingThemWhole) {
+  const std::string ply = "ply\nformat ascii 1.0\nelement vertex 1\nproperty float x\nproperty float y\n"
+                          "property float z\nend_header\n0 0 0\n";
+  for (auto [name, text] : std::vector<std::pair<std::string, std::string>>{
+           {"huge.obj", "v 0 0 0\n"}, {"huge.off", "OFF\n1 0 0\n0 0 0\n"}, {"huge.ply", ply}}) {
+    SCOPED_TRACE(name);
+    fs::path huge = h.path(name);
+    write_whole_file(huge, text);
+    fs::resize_file(huge, uint64_t(2) << 30);
+    Snapshot before = snapshot();
+    CliOptions opts;
+    opts.address_space = uint64_t(1) << 30;
+    opts.timeout_seconds = 30;
+    auto started = std::chrono::steady_clock::now();
+    CliResult r = h.run({"add", name}, opts);
+    double took = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
+    EXPECT_EQ(r.exit, kExitError) << r.describe();
+    size_t line = 1 + size_t(std::count(text.begin(), text.end(), '\n'));
+    EXPECT_TRUE(contains(r.err, name + ":" + std::to_string(line) + ": NUL byte in a text file (byte offset " +
+                                    std::to_string(text.size()) + ")"))
+        << r.describe();
+    EXPECT_LT(took, 3.0) << "the file was read whole";
+    expect_unchanged(before);
+    h.remove(name);
+  }
+}
+
 }  // namespace
 }  // namespace mvcs::test

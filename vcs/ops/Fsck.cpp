@@ -1,6 +1,8 @@
 #include "vcs/ops/Fsck.h"
 
+#include "objects/CorruptObject.h"
 #include "objects/MeshSnapshot.h"
+#include "vcs/store/FlatTree.h"
 #include "vcs/store/ObjectGraph.h"
 #include "vcs/repo/RepoTransaction.h"
 
@@ -8,7 +10,9 @@ namespace mvcs::vcs {
 using objects::ObjectId;
 using objects::ObjectType;
 
-FsckReport fsck(Repository& repo, Progress* progress) {
+namespace {
+
+FsckReport check(Repository& repo, Progress* progress) {
   RepoTransaction t(repo, false);
   FsckReport r;
   ObjectGraph g = walk_objects(t.store, true, progress);
@@ -36,6 +40,19 @@ FsckReport fsck(Repository& repo, Progress* progress) {
   });
 
   if (!t.refs.raw(kHead)) r.problems.push_back("HEAD is missing");
+
+  // What checkout could not write: a commit whose paths pass the length every reader holds to.
+  PathLengths lengths;
+  for (const auto& [id, type] : g.reachable) {
+    if (type != ObjectType::Commit) continue;
+    try {
+      longest_path(t.store, t.store.commit(id).tree, lengths);
+    } catch (const objects::CorruptObject& e) {
+      r.problems.push_back("commit " + id.hex() + ": " + e.what());
+    } catch (const std::exception&) {
+      // a missing or undecodable tree: the walk reported it
+    }
+  }
 
   for (const auto& [delta, content] : g.claimed_content) {
     auto it = g.delta_result.find(delta);
@@ -65,6 +82,26 @@ FsckReport fsck(Repository& repo, Progress* progress) {
     return true;
   });
   r.dangling = stored > r.objects ? stored - r.objects : 0;
+  return r;
+}
+
+}  // namespace
+
+FsckReport fsck(Repository& repo, Progress* progress) {
+  try {
+    return check(repo, progress);
+  } catch (const StorageError& e) {
+    return damaged_store_report(e);
+  }
+}
+
+FsckReport damaged_store_report(const StorageError& e) {
+  std::string what = e.what();
+  const std::string said = "the store is damaged at the LMDB level";
+  FsckReport r;
+  r.problems.push_back((what.find(said) == std::string::npos ? said + ": " : std::string()) + what +
+                       "; recover it from another copy (mvcs clone), or copy what is readable out of it "
+                       "with 'mvcs salvage DEST' (README, \"When the store is damaged\")");
   return r;
 }
 

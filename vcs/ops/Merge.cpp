@@ -238,7 +238,7 @@ void merge_mesh_path(MeshChain& chain, const Triple& x, const MergeOptions& o, P
   out.clean = false;
   out.unmerged.kind = UnmergedPath::Kind::Mesh;
   for (const auto& c : m.conflicts)
-    out.unmerged.conflicts.push_back({c.number, c.base_faces, c.ours_faces, c.theirs_faces, c.box_min, c.box_max, {}});
+    out.unmerged.conflicts.push_back({c.number, c.base_faces, c.ours_faces, c.theirs_faces, c.box, {}});
   out.unmerged_mesh = std::move(m.mesh);
 }
 

@@ -1,23 +1,25 @@
-// The attributed graph of one mesh that matching works on (thesis ch. 4.5): a node per
-// vertex and per face, with the face-face (shared edge), face-vertex (corner) and
-// vertex-vertex (edge) adjacencies, and each node's position and normal.
+// The attributed graph of one mesh that the mesh edit distance is defined on and
+// matching works on (thesis ch. 4.5): a node per vertex and per face, with the face-face
+// (shared edge), face-vertex (corner) and vertex-vertex (edge) adjacencies, and each
+// node's position and normal.
 //
 // Built from the plain arrays of core::Mesh without changing anything: non-manifold
 // edges keep every face on them, repeated corners and degenerate faces stay as they
 // are. Positions are in the mesh's own units; the matcher rescales distances itself.
 #pragma once
 
-#include <array>
+#include <algorithm>
 #include <cstdint>
 #include <span>
 #include <utility>
 #include <vector>
 
 #include "core/Mesh.h"
+#include "core/geometry/Vec3.h"
 
-namespace mvcs::core::matching {
+namespace mvcs::core::distance {
 
-using Vec3 = std::array<double, 3>;
+using geometry::Vec3;
 
 struct MeshGraph {
   const Mesh* mesh = nullptr;  // not owned; must outlive the graph
@@ -29,8 +31,8 @@ struct MeshGraph {
   // Faces that share an edge with each face (any orientation), sorted, unique (CSR).
   std::vector<uint32_t> face_neighbor_offsets, face_neighbors;
 
-  std::vector<Vec3> face_centroids;  // mean of the corner positions
-  std::vector<Vec3> face_normals;    // unit Newell normal; zero for degenerate faces
+  std::vector<Vec3> face_centroids;  // mean of the corner positions (geometry::centroid)
+  std::vector<Vec3> face_normals;    // unit Newell normal (geometry::normalized); zero for degenerate faces
   std::vector<Vec3> vertex_normals;  // unit mean of adjacent face normals; may be zero
 
   // Valence: the number of graph edges at a node.
@@ -55,9 +57,7 @@ struct MeshGraph {
     return {mesh->corner_vertices.data() + mesh->face_offsets[f],
             mesh->corner_vertices.data() + mesh->face_offsets[f + 1]};
   }
-  Vec3 position(uint32_t v) const {
-    return {mesh->positions[3 * v], mesh->positions[3 * v + 1], mesh->positions[3 * v + 2]};
-  }
+  Vec3 position(uint32_t v) const { return geometry::position(*mesh, v); }
   uint32_t vertex_count() const { return static_cast<uint32_t>(mesh->vertex_count()); }
   uint32_t face_count() const { return static_cast<uint32_t>(mesh->face_count()); }
 
@@ -66,9 +66,14 @@ struct MeshGraph {
   uint64_t edge_count = 0;
 };
 
+// Whether a sorted list (a CSR row above) holds x.
+inline bool sorted_contains(std::span<const uint32_t> list, uint32_t x) {
+  return std::binary_search(list.begin(), list.end(), x);
+}
+
 // Builds the graph. Corner indices must be valid (core::mesh_problem() is empty).
 MeshGraph build_mesh_graph(const Mesh& mesh);
 // Both graphs, built on two threads when threads >= 2.
 std::pair<MeshGraph, MeshGraph> build_mesh_graphs(const Mesh& a, const Mesh& b, unsigned threads);
 
-}  // namespace mvcs::core::matching
+}  // namespace mvcs::core::distance
