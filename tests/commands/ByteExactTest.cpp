@@ -110,6 +110,8 @@ TEST(ByteExact, WriterVariantsComeBack) {
       {"blender.stl", slurp(shared_data("exports/spot_blender_ascii.stl"))},
       {"blender_bin.stl", slurp(shared_data("exports/spot_blender.stl"))},
       {"zero.off", "OFF\n# zero-corner face\n3 2 0\n0 0 0\n1 0 0\n0 1 0\n3 0 1 2\n0\n"},
+      {"zero.ply", "ply\nformat ascii 1.0\nelement vertex 3\nproperty float x\nproperty float y\nproperty float z\n"
+                   "element face 2\nproperty list uchar int vertex_indices\nend_header\n0 0 0\n1 0 0\n0 1 0\n3 0 1 2\n0\n"},
   };
   for (const auto& [name, bytes] : files) std::ofstream(h.work() / name, std::ios::binary) << bytes;
   h.must({"add", "."});
@@ -118,6 +120,18 @@ TEST(ByteExact, WriterVariantsComeBack) {
   h.must({"checkout", "HEAD", "--", "."});
   for (const auto& [name, bytes] : files) EXPECT_EQ(slurp(h.work() / name), bytes) << name;
   EXPECT_TRUE(h.status_clean());
+  // Issue 14, item 2: zero-corner faces survive an edit, status, a commit and gc.
+  for (const std::string name : {"zero.off", "zero.ply"}) {
+    std::string edited = files.at(name);
+    edited.replace(edited.find("1 0 0\n"), 6, "2 0 0\n");
+    std::ofstream(h.work() / name, std::ios::binary) << edited;
+  }
+  EXPECT_EQ(h.status_json().at("unstaged").size(), 2u);
+  h.must({"commit", "-q", "-a", "-m", "moved"});
+  h.must({"gc", "-q"});
+  EXPECT_EQ(h.run({"fsck"}).exit, 0);
+  h.must({"checkout", "HEAD~1", "--", "zero.off", "zero.ply"});
+  for (const std::string name : {"zero.off", "zero.ply"}) EXPECT_EQ(slurp(h.work() / name), files.at(name)) << name;
 }
 
 }  // namespace

@@ -478,7 +478,7 @@ TEST(CliBasicsTest, ConfigValuesWithNewlinesRoundTripAndTheRepositoryStillOpens)
   CliResult get = h.run({"config", "user.name"});
   EXPECT_EQ(get.exit, 0) << get.describe();
   EXPECT_EQ(get.out, hostile + "\n");
-  EXPECT_EQ(h.run({"config", "core.formatversion"}).out, "1\n") << h.read(".mvcs/config");
+  EXPECT_EQ(h.run({"config", "core.formatversion"}).out, "2\n") << h.read(".mvcs/config");
   EXPECT_EQ(h.run({"status"}).exit, 0) << h.read(".mvcs/config");
   EXPECT_EQ(h.run({"config", "user.email", "  spaced  "}).exit, 0);
   EXPECT_EQ(h.run({"config", "user.email"}).out, "  spaced  \n");

@@ -162,6 +162,15 @@ fs::path recolour_triple(CliHarness& h, const PlyGrid& base, std::map<int, int> 
   return write_triple(h, ".ply", base.text(), ours.text(), theirs.text());
 }
 
+// The two files hold one mesh by value: diff finds nothing, or only that the files
+// differ in spelling or element order (issue 13: "formatting only", "vertex order
+// changed", exit 1).
+void expect_same_mesh(CliHarness& h, const fs::path& a, const fs::path& b) {
+  CliResult d = h.run({"diff", "--no-index", a.string(), b.string(), "--json"});
+  ASSERT_NE(d.exit, kExitError) << d.describe();
+  if (d.exit == kExitNo) EXPECT_NE(Json::parse(d.out).value("same_mesh", ""), "") << d.out;
+}
+
 // `mvcs diff --no-index A B --json`, expecting `exit`.
 Json diff_json(CliHarness& h, const fs::path& a, const fs::path& b, int exit) {
   CliResult d = h.run({"diff", "--no-index", a.string(), b.string(), "--json"});
@@ -286,24 +295,26 @@ TEST(ElementChangeCli, TexcoordSignIsNoChange) {
   // ours writes -0 where base has 0; theirs moves that texcoord to 0.25.
   fs::path dir = write_triple(h, ".obj", base, signed_zero, obj_grid("0.25", false));
 
-  // -0 and 0 are the same texcoord.
-  EXPECT_EQ(diff_json(h, dir / "base.obj", dir / "ours.obj", kExitOk).at("faces_attributes_changed").size(), 0u);
+  // -0 and 0 are the same texcoord: the mesh is unchanged, only its file's spelling.
+  Json same = diff_json(h, dir / "base.obj", dir / "ours.obj", kExitNo);
+  EXPECT_EQ(same.at("same_mesh").get<std::string>(), "formatting only");
+  EXPECT_EQ(same.at("faces_attributes_changed").size(), 0u);
   EXPECT_EQ(diff_json(h, dir / "base.obj", dir / "theirs.obj", kExitNo).at("faces_attributes_changed").size(), 2u)
       << "the two faces using it";
 
   // Ours changed nothing, so theirs' texcoord merges without a conflict.
   CliResult m = merge_file(h, dir, ".obj");
   ASSERT_EQ(m.exit, kExitOk) << m.describe();
-  EXPECT_EQ(h.run({"diff", "--no-index", (dir / "out.obj").string(), (dir / "theirs.obj").string()}).exit, kExitOk);
+  expect_same_mesh(h, dir / "out.obj", dir / "theirs.obj");
   m = merge_branches(h, dir, ".obj");
   ASSERT_EQ(m.exit, kExitOk) << m.describe();
-  EXPECT_EQ(h.run({"diff", "--no-index", h.path("part.obj").string(), (dir / "theirs.obj").string()}).exit, kExitOk);
+  expect_same_mesh(h, h.path("part.obj"), dir / "theirs.obj");
 
   // And with the -0 on one side and a new triangle on the other, the merge is clean too.
   write_whole_file(dir / "theirs.obj", obj_grid("0", true));
   m = merge_file(h, dir, ".obj");
   ASSERT_EQ(m.exit, kExitOk) << m.describe();
-  EXPECT_EQ(h.run({"diff", "--no-index", (dir / "out.obj").string(), (dir / "theirs.obj").string()}).exit, kExitOk);
+  expect_same_mesh(h, dir / "out.obj", dir / "theirs.obj");
 }
 
 }  // namespace
