@@ -62,7 +62,7 @@ Status status(Repository& repo, Progress* progress) {
     bar.advance(++done);
     if (unmerged.count(path)) continue;  // listed as unmerged, not as a local change
     std::optional<WorkFile> loaded;
-    WorkState w = compare_work_file(repo.work_tree(), path, e, &loaded);
+    WorkState w = compare_work_file(repo.work_tree(), path, e, &loaded, false);
     if (w == WorkState::Unchanged) {
       if (loaded && racy(e)) verified.emplace_back(path, e);
       continue;
@@ -78,7 +78,7 @@ Status status(Repository& repo, Progress* progress) {
       c.kind = PathChange::Kind::Modified;
       if (!loaded) {
         try {
-          loaded = read_work_file(repo.work_tree(), path);
+          loaded = read_work_file(repo.work_tree(), path, false);
         } catch (const Error& err) {
           if (err.code() != ErrorCode::BadInput) throw;
           c.unreadable = err.what();

@@ -1,5 +1,6 @@
 #include "vcs/worktree/Staging.h"
 
+#include "core/MeshFile.h"
 #include "vcs/base/Error.h"
 #include "vcs/worktree/WorkTree.h"
 
@@ -22,7 +23,7 @@ bool racy(const IndexEntry& e) {
 }
 
 WorkState compare_work_file(const std::filesystem::path& work_tree, const std::string& path,
-                            const IndexEntry& entry, std::optional<WorkFile>* loaded) {
+                            const IndexEntry& entry, std::optional<WorkFile>* loaded, bool with_layout) {
   FileStat st;
   bool exec = false;
   if (!stat_file(work_tree / path, st, exec)) return WorkState::Deleted;
@@ -36,12 +37,12 @@ WorkState compare_work_file(const std::filesystem::path& work_tree, const std::s
     if (entry.file) {
       if (f.file == *entry.file && f.kind == entry.kind && f.executable == entry.executable) return WorkState::Unchanged;
       if (loaded) {
-        parse_work_file(f, path);
+        parse_work_file(f, path, with_layout);
         *loaded = std::move(f);
       }
       return WorkState::Modified;
     }
-    parse_work_file(f, path);
+    parse_work_file(f, path, with_layout);
   } catch (const Error& e) {
     if (e.code() == ErrorCode::BadInput) return WorkState::Modified;
     throw;
@@ -61,11 +62,18 @@ IndexEntry stage_file(ObjectStore& store, MeshChain& chain, const WorkFile& file
   e.file = file.file;
   e.stat = file.stat;
   e.staged_ns = now_ns();
+  // A file read for comparing only (status) has its layout extracted here.
+  std::optional<core::layout::FileLayout> extracted;
+  auto layout = [&]() -> const core::layout::FileLayout& {
+    if (file.layout) return *file.layout;
+    if (!extracted) extracted = core::extract_layout(file.bytes, *file.mesh);
+    return *extracted;
+  };
   // A stored version is reused only for the very same bytes: the same mesh with another
   // layout (a re-export, other line endings) is a new version of the file.
   auto same = [&](EntryKind kind, const objects::ObjectId& id, const objects::ObjectId& content) {
     if (kind != file.kind || content != file.content) return false;
-    return kind == EntryKind::Blob || chain.layout(id) == file.layout;
+    return kind == EntryKind::Blob || chain.layout(id) == layout();
   };
   if (current && current->file ? *current->file == file.file && current->kind == file.kind
                                : current && same(current->kind, current->id, current->content)) {
@@ -77,7 +85,7 @@ IndexEntry stage_file(ObjectStore& store, MeshChain& chain, const WorkFile& file
   } else {
     std::optional<objects::ObjectId> base;
     if (head && head->kind == EntryKind::Mesh) base = head->id;
-    e.id = chain.store(*file.mesh, file.content, base, file.layout).delta;
+    e.id = chain.store(*file.mesh, file.content, base, layout()).delta;
   }
   return e;
 }

@@ -23,9 +23,11 @@ bool racy(const IndexEntry& entry);
 // Compares the work file at `path` with `entry`, trusting unchanged stat data unless the
 // file may have changed within the timestamp's granularity of staging (racy). When the
 // file had to be read, `*loaded` receives it. A mesh that no longer parses is Modified
-// (and `*loaded` stays empty): only staging it is an error.
+// (and `*loaded` stays empty): only staging it is an error. `with_layout` as for
+// read_work_file().
 WorkState compare_work_file(const std::filesystem::path& work_tree, const std::string& path,
-                            const IndexEntry& entry, std::optional<WorkFile>* loaded = nullptr);
+                            const IndexEntry& entry, std::optional<WorkFile>* loaded = nullptr,
+                            bool with_layout = true);
 
 // The index entry for `file`, storing its blob or mesh delta. A mesh is stored as a delta
 // against `head` (the path's entry in HEAD) when that is a mesh, and not stored again

@@ -60,7 +60,7 @@ WorkFile read_work_bytes(const fs::path& work_tree, const std::string& repo_path
   return f;
 }
 
-void parse_work_file(WorkFile& f, const std::string& repo_path) {
+void parse_work_file(WorkFile& f, const std::string& repo_path, bool with_layout) {
   if (f.kind != objects::EntryKind::Mesh || f.mesh) return;
   try {
     f.mesh = core::read_mesh(f.bytes, *core::format_from_path(repo_path), repo_path);
@@ -68,6 +68,10 @@ void parse_work_file(WorkFile& f, const std::string& repo_path) {
     throw Error(ErrorCode::BadInput, e.what());
   }
   check_material_libraries(*f.mesh, repo_path);
+  if (!with_layout) {
+    f.content = objects::mesh_content_id(*f.mesh);
+    return;
+  }
   // The layout is one more pass over the file; it overlaps the content hash on a
   // second core (both only read the mesh and the bytes).
   std::future<core::layout::FileLayout> layout =
@@ -76,7 +80,7 @@ void parse_work_file(WorkFile& f, const std::string& repo_path) {
   f.layout = layout.get();
 }
 
-WorkFile read_work_file(const fs::path& work_tree, const std::string& repo_path) {
+WorkFile read_work_file(const fs::path& work_tree, const std::string& repo_path, bool with_layout) {
   WorkFile f = read_unhashed(work_tree, repo_path);
   if (f.kind != objects::EntryKind::Mesh) {
     f.file = f.content = file_id(f.bytes);
@@ -84,7 +88,7 @@ WorkFile read_work_file(const fs::path& work_tree, const std::string& repo_path)
   }
   // The bytes' hash and the parse are independent: one runs on a second core.
   std::future<objects::ObjectId> file = std::async(std::launch::async, [&f] { return file_id(f.bytes); });
-  parse_work_file(f, repo_path);
+  parse_work_file(f, repo_path, with_layout);
   f.file = file.get();
   return f;
 }

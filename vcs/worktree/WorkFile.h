@@ -19,7 +19,8 @@ struct WorkFile {
   objects::EntryKind kind = objects::EntryKind::Blob;
   std::string bytes;                 // the file as read
   std::optional<core::Mesh> mesh;    // for meshes
-  core::layout::FileLayout layout;   // for meshes: what gives back `bytes` from `mesh`
+  // For meshes, once extracted: what gives back `bytes` from `mesh`.
+  std::optional<core::layout::FileLayout> layout;
   objects::ObjectId content;         // mesh content id, or blob id
   objects::ObjectId file;            // the blob id of `bytes` (== content for blobs)
   FileStat stat;
@@ -31,13 +32,16 @@ bool is_mesh_path(const std::string& repo_path);
 
 // Reads and identifies the file. Raises Error(BadInput) for a mesh that does not parse
 // or whose mtllib points outside the work tree, Error(Io) if it cannot be read.
-WorkFile read_work_file(const std::filesystem::path& work_tree, const std::string& repo_path);
+// `with_layout` false leaves a mesh's layout for stage_file() to extract, for callers
+// that only compare (status).
+WorkFile read_work_file(const std::filesystem::path& work_tree, const std::string& repo_path,
+                        bool with_layout = true);
 
 // The first half of read_work_file(): the bytes, stat data and file id, not parsed.
 WorkFile read_work_bytes(const std::filesystem::path& work_tree, const std::string& repo_path);
 // The second half: parses a mesh's bytes (nothing to do for a blob). Uses one extra
 // thread while it runs (the layout is extracted beside the content hash).
-void parse_work_file(WorkFile& f, const std::string& repo_path);
+void parse_work_file(WorkFile& f, const std::string& repo_path, bool with_layout = true);
 
 // The bytes a merge writes for a mesh it built (the canonical writer's).
 std::string mesh_file_bytes(const core::Mesh& mesh);
