@@ -15,6 +15,10 @@ using objects::ObjectType;
 
 namespace {
 constexpr size_t kCacheSize = 3;
+// A delta takes its base's layout only while the step count to a stored layout stays
+// below this, so finding a version's layout reads a bounded number of deltas however
+// long its history (the layout is stored again, once per this many versions).
+constexpr uint64_t kMaxLayoutHops = 16;
 uint64_t elements(const core::Mesh& m) { return m.face_count() + m.vertex_count(); }
 }  // namespace
 
@@ -77,9 +81,11 @@ MeshChain::Cached MeshChain::load_counting(const ObjectId& id) {
   }
   // The deltas are decoded already: take the layout from them rather than inflating
   // the newest one again when the file is written.
-  for (auto& [delta_id, d] : chain) {
+  for (size_t i = 0; i < chain.size(); ++i) {
+    const objects::MeshDelta& d = chain[i].second;
     if (d.layout_ref == objects::LayoutRef::SameAsBase) continue;
-    layout_cache_.emplace(id, d.layout_ref == objects::LayoutRef::Explicit ? d.layout : core::layout::FileLayout{});
+    layout_cache_ = ResolvedLayout{
+        id, d.layout_ref == objects::LayoutRef::Explicit ? d.layout : core::layout::FileLayout{}, uint64_t(i)};
     break;
   }
   for (auto it = chain.rbegin(); it != chain.rend(); ++it) {
@@ -91,17 +97,23 @@ MeshChain::Cached MeshChain::load_counting(const ObjectId& id) {
   return entry;
 }
 
-core::layout::FileLayout MeshChain::layout(const ObjectId& id) {
-  if (layout_cache_ && layout_cache_->first == id) return layout_cache_->second;
+core::layout::FileLayout MeshChain::layout(const ObjectId& id) { return resolve_layout(id).layout; }
+
+const MeshChain::ResolvedLayout& MeshChain::resolve_layout(const ObjectId& id) {
+  if (layout_cache_ && layout_cache_->id == id) return *layout_cache_;
   std::optional<ObjectId> cur = id;
   for (uint64_t steps = 0; cur; ++steps) {
     if (steps > (1u << 24)) throw objects::CorruptObject("mesh delta chain does not end");
-    if (layout_cache_ && layout_cache_->first == *cur) return layout_cache_->second;
+    if (layout_cache_ && layout_cache_->id == *cur) {
+      layout_cache_ = ResolvedLayout{id, std::move(layout_cache_->layout), layout_cache_->hops + steps};
+      return *layout_cache_;
+    }
     std::string bytes = store_.read(*cur, ObjectType::MeshDelta).bytes;
     auto [ref, l] = objects::read_delta_layout(bytes);
     if (ref != objects::LayoutRef::SameAsBase) {
-      layout_cache_.emplace(id, ref == objects::LayoutRef::Explicit ? std::move(l) : core::layout::FileLayout{});
-      return layout_cache_->second;
+      layout_cache_ =
+          ResolvedLayout{id, ref == objects::LayoutRef::Explicit ? std::move(l) : core::layout::FileLayout{}, steps};
+      return *layout_cache_;
     }
     cur = objects::read_delta_summary(bytes).base;
   }
@@ -133,7 +145,11 @@ StoredMesh MeshChain::store(const core::Mesh& mesh, const ObjectId& content, con
   objects::MeshDelta d = objects::compute_delta(parent.get(), mesh, base, depth);
   d.result = content;
   if (!layout.empty()) {
-    bool same = base && this->layout(*base) == layout;
+    bool same = false;
+    if (base) {
+      const ResolvedLayout& b = resolve_layout(*base);
+      same = b.hops + 1 < kMaxLayoutHops && b.layout == layout;
+    }
     d.layout_ref = same ? objects::LayoutRef::SameAsBase : objects::LayoutRef::Explicit;
     if (!same) d.layout = layout;
   }

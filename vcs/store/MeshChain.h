@@ -78,7 +78,14 @@ class MeshChain {
   ObjectStore& store_;
   const StoreSettings& settings_;
   std::list<Cached> cache_;  // most recent first
-  std::optional<std::pair<objects::ObjectId, core::layout::FileLayout>> layout_cache_;
+  // A delta's layout and how many SameAsBase steps led to it.
+  struct ResolvedLayout {
+    objects::ObjectId id;
+    core::layout::FileLayout layout;
+    uint64_t hops = 0;
+  };
+  const ResolvedLayout& resolve_layout(const objects::ObjectId& delta);
+  std::optional<ResolvedLayout> layout_cache_;
 };
 
 }  // namespace mvcs::vcs
