@@ -2,6 +2,8 @@
 
 #include <algorithm>
 #include <array>
+#include <bit>
+#include <cstdint>
 #include <set>
 
 #include "objects/MeshDelta.h"
@@ -25,9 +27,11 @@ bool same_tables(const core::Mesh& a, const core::Mesh& b) {
          a.material_libraries == b.material_libraries;
 }
 
-std::vector<std::array<double, 3>> sorted_positions(const core::Mesh& m) {
-  std::vector<std::array<double, 3>> p(m.vertex_count());
-  for (size_t v = 0; v < p.size(); ++v) p[v] = {m.positions[3 * v], m.positions[3 * v + 1], m.positions[3 * v + 2]};
+// By bits, as exact identity compares them (and so that NaN coordinates sort).
+std::vector<std::array<uint64_t, 3>> sorted_positions(const core::Mesh& m) {
+  std::vector<std::array<uint64_t, 3>> p(m.vertex_count());
+  for (size_t v = 0; v < p.size(); ++v)
+    for (size_t k = 0; k < 3; ++k) p[v][k] = std::bit_cast<uint64_t>(m.positions[3 * v + k]);
   std::sort(p.begin(), p.end());
   return p;
 }
