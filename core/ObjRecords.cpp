@@ -3,13 +3,8 @@
 namespace mvcs::core {
 
 void put_obj_vertex(OutputBuffer& out, const Mesh& m, size_t v, const ObjStyles& s) {
-  const double* p = m.positions.data() + 3 * v;
   out.put("v ");
-  out.put_number(p[0], s.positions);
-  out.put(' ');
-  out.put_number(p[1], s.positions);
-  out.put(' ');
-  out.put_number(p[2], s.positions);
+  out.put_numbers(m.positions.data() + 3 * v, 3, s.positions);
   for (const Column& c : m.vertex_columns) {
     out.put(' ');
     out.put_number(c.values[v], s.columns);
@@ -18,23 +13,14 @@ void put_obj_vertex(OutputBuffer& out, const Mesh& m, size_t v, const ObjStyles&
 }
 
 void put_obj_texcoord(OutputBuffer& out, const Mesh& m, size_t t, const ObjStyles& s) {
-  const size_t dim = m.texcoord_dim;
-  out.put("vt");
-  for (size_t k = 0; k < dim; ++k) {
-    out.put(' ');
-    out.put_number(m.texcoords[t * dim + k], s.texcoords);
-  }
+  out.put("vt ");
+  out.put_numbers(m.texcoords.data() + t * m.texcoord_dim, m.texcoord_dim, s.texcoords);
   out.put(s.eol);
 }
 
 void put_obj_normal(OutputBuffer& out, const Mesh& m, size_t n, const ObjStyles& s) {
-  const double* p = m.normals.data() + 3 * n;
   out.put("vn ");
-  out.put_number(p[0], s.normals);
-  out.put(' ');
-  out.put_number(p[1], s.normals);
-  out.put(' ');
-  out.put_number(p[2], s.normals);
+  out.put_numbers(m.normals.data() + 3 * n, 3, s.normals);
   out.put(s.eol);
 }
 

@@ -182,12 +182,7 @@ Mesh read_off(std::string_view bytes, const std::string& name, const ReadOptions
 }
 
 void put_off_vertex(OutputBuffer& out, const Mesh& m, size_t v, const OffStyles& s) {
-  const double* p = m.positions.data() + 3 * v;
-  out.put_number(p[0], s.positions);
-  out.put(' ');
-  out.put_number(p[1], s.positions);
-  out.put(' ');
-  out.put_number(p[2], s.positions);
+  out.put_numbers(m.positions.data() + 3 * v, 3, s.positions);
   for (const Column& c : m.vertex_columns) {
     out.put(' ');
     out.put_number(c.values[v], s.columns);

@@ -70,6 +70,13 @@ class OutputBuffer {
     if (!exact) return float32 ? put_float(float(v)) : put_double(v);
     size_ += n;
   }
+  // `n` values from `v`, each as put_number() spells it, separated by single spaces.
+  void put_numbers(const double* v, size_t n, const layout::NumberStyle& style) {
+    for (size_t i = 0; i < n; ++i) {
+      if (i) put(' ');
+      put_number(v[i], style);
+    }
+  }
   void put_uint(uint64_t v) {
     room(24);
     char* b = buf_.data() + size_;

@@ -226,14 +226,9 @@ void put_stl_facet(OutputBuffer& out, const Mesh& m, size_t f, const StlNormals&
   out.put("outer loop");
   out.put(s.eol);
   for (uint32_t c = m.face_offsets[f]; c < m.face_offsets[f + 1]; ++c) {
-    const double* p = m.positions.data() + 3 * size_t(m.corner_vertices[c]);
     out.put(s.indents[2]);
     out.put("vertex ");
-    out.put_number(p[0], s.positions);
-    out.put(' ');
-    out.put_number(p[1], s.positions);
-    out.put(' ');
-    out.put_number(p[2], s.positions);
+    out.put_numbers(m.positions.data() + 3 * size_t(m.corner_vertices[c]), 3, s.positions);
     out.put(s.eol);
   }
   out.put(s.indents[3]);
