@@ -260,10 +260,10 @@ void check_stl_writable(const Mesh& m) {
   const bool binary = m.encoding != Encoding::Ascii;
   for (const Column& c : m.face_columns) {
     int k = c.name == "nx" ? 0 : c.name == "ny" ? 1 : c.name == "nz" ? 2 : c.name == "attribute" && binary ? 3 : -1;
-    if (k < 0 || c.is_list || c.values.size() != m.face_count()) unwritable("STL cannot store face column '" + c.name + "'");
+    if (k < 0 || c.is_list || c.values.size() != nf) unwritable("STL cannot store face column '" + c.name + "'");
   }
   if (!binary)
-    for (size_t f = 0; f < m.face_count(); ++f)
+    for (size_t f = 0; f < nf; ++f)
       if (m.face_size(f) < 3) unwritable("an STL facet needs at least 3 vertices");
 }
 
