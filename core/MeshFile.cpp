@@ -223,6 +223,11 @@ std::string read_mesh_file_bytes(const std::filesystem::path& path, MeshFormat f
 
 Mesh load_mesh_file(const std::filesystem::path& path, std::optional<MeshFormat> format,
                     std::string_view name_for_format) {
+  return load_mesh_file_with_bytes(path, format, name_for_format).mesh;
+}
+
+LoadedMesh load_mesh_file_with_bytes(const std::filesystem::path& path, std::optional<MeshFormat> format,
+                                     std::string_view name_for_format) {
   const std::string name = path.string();
   if (!format && !name_for_format.empty()) format = format_from_path(name_for_format);
   if (!format) format = format_from_path(name);
@@ -247,7 +252,7 @@ Mesh load_mesh_file(const std::filesystem::path& path, std::optional<MeshFormat>
   if (!format) throw ParseError(name, 0, "is not a mesh file (.obj, .ply, .off or .stl)");
   Mesh mesh = read_mesh(bytes, *format, name);
   if (std::string problem = mesh_problem(mesh); !problem.empty()) throw ParseError(name, 0, problem);
-  return mesh;
+  return {std::move(mesh), std::move(bytes)};
 }
 
 }  // namespace mvcs::core

@@ -79,4 +79,12 @@ std::string read_mesh_file_bytes(const std::filesystem::path& path, MeshFormat f
 Mesh load_mesh_file(const std::filesystem::path& path, std::optional<MeshFormat> format = std::nullopt,
                     std::string_view name_for_format = {});
 
+// The same, with the file's bytes (for a caller that keeps the file's layout).
+struct LoadedMesh {
+  Mesh mesh;
+  std::string bytes;
+};
+LoadedMesh load_mesh_file_with_bytes(const std::filesystem::path& path, std::optional<MeshFormat> format = std::nullopt,
+                                     std::string_view name_for_format = {});
+
 }  // namespace mvcs::core

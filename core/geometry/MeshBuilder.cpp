@@ -209,10 +209,24 @@ uint32_t MeshBuilder::pooled(Source& s, bool texcoord, uint32_t index, Mesh& out
   if (texcoord && out.texcoords.empty()) out.texcoord_dim = m.texcoord_dim;
   const size_t dim = texcoord ? m.texcoord_dim : 3, out_dim = texcoord ? out.texcoord_dim : 3;
   const std::vector<double>& pool = texcoord ? m.texcoords : m.normals;
-  std::vector<double>& out_pool = texcoord ? out.texcoords : out.normals;
-  ids[index] = uint32_t(out_dim ? out_pool.size() / out_dim : 0);
-  for (size_t k = 0; k < out_dim; ++k) out_pool.push_back(k < dim ? pool[index * dim + k] : 0.0);
-  return ids[index];
+  double values[3] = {0, 0, 0};
+  for (size_t k = 0; k < out_dim && k < dim; ++k) values[k] = pool[index * dim + k];
+  return ids[index] = pool_entry(texcoord, values, out);
+}
+
+// Reusing an equal entry keeps a merge from duplicating the pools (Blender writes each
+// distinct normal once, and a merge of two of its files should too).
+uint32_t MeshBuilder::pool_entry(bool texcoord, const double* values, Mesh& out) {
+  const size_t dim = texcoord ? out.texcoord_dim : 3;
+  std::vector<double>& pool = texcoord ? out.texcoords : out.normals;
+  auto& index = pool_index_[texcoord ? 0 : 1];
+  auto key = [dim](const double* v) { return std::string(reinterpret_cast<const char*>(v), dim * sizeof(double)); };
+  if (index.empty() && dim)
+    for (size_t i = 0; i * dim < pool.size(); ++i) index.try_emplace(key(pool.data() + i * dim), uint32_t(i));
+  const uint32_t next = uint32_t(dim ? pool.size() / dim : 0);
+  auto [it, fresh] = index.try_emplace(key(values), next);
+  if (fresh) pool.insert(pool.end(), values, values + dim);
+  return it->second;
 }
 
 void MeshBuilder::write_corners(Mesh& out, const std::vector<FaceFrom>& faces) {
@@ -318,6 +332,9 @@ Mesh MeshBuilder::finish(Compaction compaction) {
   out.texcoords = start_.texcoords;
   out.normals = start_.normals;
   const std::vector<FaceFrom> faces = result_faces();
+  result_face_.assign(start_face_.size(), kNone);
+  for (uint32_t f = 0, next = 0; f < start_face_.size(); ++f)
+    if (start_face_[f] != kRemoved) result_face_[f] = next++;
   number_vertices(compaction, faces);
   write_vertices(out);
   write_corners(out, faces);

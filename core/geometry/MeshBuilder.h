@@ -11,7 +11,8 @@
 //   face stays at its place), then the added faces in order of adding.
 // - A face from another mesh carries its per-corner texcoords and normals (their values
 //   copied into the result's pools once per source entry, never the whole pool; padded
-//   with 0 or cut to the result's texcoord dimension), its face column values, and its
+//   with 0 or cut to the result's texcoord dimension; an entry whose value the result's
+//   pool already holds, bit for bit, reuses that entry), its face column values, and its
 //   object, group, material (by name) and smoothing group. A vertex from another mesh
 //   carries its position and column values. Columns are the start's: a source's column
 //   of the same name and shape (list or not) gives the values, 0 or an empty list where
@@ -33,6 +34,7 @@
 
 #include <cstdint>
 #include <span>
+#include <string>
 #include <unordered_map>
 #include <vector>
 
@@ -83,6 +85,9 @@ class MeshBuilder {
   Mesh finish(Compaction compaction = Compaction::None);
   // After finish(): the result index of builder vertex v, or kNone when it was dropped.
   uint32_t result_vertex(uint32_t v) const { return result_id_[v]; }
+  // After finish(): the result index of start face f (a replaced face included), or kNone
+  // when it was removed.
+  uint32_t result_face(uint32_t f) const { return result_face_[f]; }
 
  private:
   static constexpr uint32_t kStart = 0;       // source index of the start mesh
@@ -120,6 +125,7 @@ class MeshBuilder {
   void write_face_columns(Mesh& out, const std::vector<FaceFrom>& faces) const;
   void write_states(Mesh& out, const std::vector<FaceFrom>& faces) const;
   uint32_t pooled(Source& s, bool texcoord, uint32_t index, Mesh& out);
+  uint32_t pool_entry(bool texcoord, const double* values, Mesh& out);
 
   const Mesh& start_;
   std::vector<Source> sources_;
@@ -134,6 +140,9 @@ class MeshBuilder {
   std::vector<uint32_t> corners_;      // corners of faces_
   std::vector<std::string> libraries_;
   std::vector<uint32_t> result_id_;    // per builder vertex, after finish()
+  std::vector<uint32_t> result_face_;  // per start face, after finish()
+  // Per pool (texcoords, normals): the result's entries by the bytes of their values.
+  std::unordered_map<std::string, uint32_t> pool_index_[2];
 };
 
 }  // namespace mvcs::core::geometry
