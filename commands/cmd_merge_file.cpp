@@ -6,6 +6,8 @@
 #include "commands/JsonWriter.h"
 #include "commands/MergeReport.h"
 #include "core/MeshFile.h"
+#include "core/merge/ConflictSides.h"
+#include "core/merge/MergedFile.h"
 #include "core/merge/MeshMerge.h"
 #include "vcs/base/AtomicFile.h"
 
@@ -53,15 +55,17 @@ int cmd_merge_file(Args& a) {
   CLI::App app{"Three-way merge of mesh files, element by element (MeshGit), without a repository.\n"
                "  mvcs merge-file BASE OURS THEIRS -o OUT\n"
                "  mvcs merge-file --git-driver %O %A %B %P   (git merge driver: result to %A)\n"
-               "Edits of the two sides that touch different parts of BASE are both applied; where\n"
-               "both touched the same part differently, the result has ours and the conflict is\n"
-               "listed. Exit status: 0 clean, 1 conflicts (OUT is still written), 2 error.",
+               "Edits of the two sides that touch different parts of BASE are both applied, and the\n"
+               "result keeps OURS' file (its layout, vertex order and numbers). Where both touched\n"
+               "the same part differently, the conflict is listed and an OBJ result holds both\n"
+               "sides there, in groups mvcs-conflict-N-ours and mvcs-conflict-N-theirs (other\n"
+               "formats hold ours). Exit status: 0 clean, 1 conflicts (OUT is still written), 2 error.",
                "merge-file"};
   std::vector<std::string> operands;
   std::string out_path;
   bool json = false, driver = false, quiet = false, take_theirs = false;
   app.add_option("operands", operands, "BASE OURS THEIRS, or with --git-driver %O %A %B [%P]");
-  app.add_option("-o,--output", out_path, "Where to write the merged mesh (in BASE's format, or OUT's extension's)");
+  app.add_option("-o,--output", out_path, "Where to write the merged mesh (in OURS' file layout, or OUT's extension's)");
   app.add_flag("--json", json, "Print the machine-readable form (docs/json.md)");
   app.add_flag("--theirs", take_theirs, "Take theirs, not ours, for every conflict (still exit 1)");
   app.add_flag("--git-driver", driver, "Run as git's merge driver: %O %A %B %P; writes %A");
@@ -85,20 +89,28 @@ int cmd_merge_file(Args& a) {
     }
     // git's temporary files have no useful extension: %P names the format, else the content.
     core::Mesh base = core::load_mesh_file(args[0], std::nullopt, name_for_format);
-    core::Mesh ours = core::load_mesh_file(args[1], std::nullopt, name_for_format);
+    core::LoadedMesh ours = core::load_mesh_file_with_bytes(args[1], std::nullopt, name_for_format);
     core::Mesh theirs = core::load_mesh_file(args[2], std::nullopt, name_for_format);
     core::merge::MergeOptions options;
     if (take_theirs) options.conflict_default = core::merge::Side::Theirs;
-    core::merge::MergeResult r = core::merge::merge_meshes(base, ours, theirs, options);
-    if (!driver)
-      if (auto f = core::format_from_path(out_path); f && *f != r.mesh.format) {
+    core::merge::MergeResult r = core::merge::merge_meshes(base, ours.mesh, theirs, options);
+    std::string bytes;
+    try {
+      auto f = driver ? std::nullopt : core::format_from_path(out_path);
+      if (f && *f != r.mesh.format) {  // -o names another format: its canonical form
         r.mesh.format = *f;
         r.mesh.encoding = core::Encoding::Ascii;
         r.mesh.ply = {};
+        bytes = core::write_mesh(r.mesh);
+      } else {  // the merge keeps ours' file: its layout, order and numbers
+        const core::layout::FileLayout layout = core::extract_layout(ours.bytes, ours.mesh);
+        if (!r.clean() && !take_theirs && r.mesh.format == core::MeshFormat::Obj) {  // both sides, in groups
+          core::merge::BothSides both = core::merge::with_both_sides(r, ours.mesh, theirs);
+          bytes = core::merge::merged_file(both.mesh, both.from_ours, ours.mesh, layout).bytes;
+        } else {
+          bytes = core::merge::merged_file(r.mesh, r.from_ours, ours.mesh, layout).bytes;
+        }
       }
-    std::string bytes;
-    try {
-      bytes = core::write_mesh(r.mesh);
     } catch (const std::invalid_argument& e) {
       throw std::runtime_error(out_path + ": cannot write the merged mesh in this format: " + e.what());
     }

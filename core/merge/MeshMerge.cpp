@@ -32,6 +32,9 @@ struct SideEdits {
   std::vector<int32_t> base_face_group;  // per edited base face
   std::vector<int32_t> side_face_group;  // per added side face
   std::vector<int32_t> side_vertex_group;  // per unmatched side vertex
+  // Per base vertex: the side vertex the matcher paired it with where the merge takes the
+  // pair as a deletion and an addition (see find_edits), else kUnmatched.
+  std::vector<int32_t> unpaired;
   size_t groups = 0;
 };
 
@@ -81,9 +84,11 @@ SideEdits find_edits(const Mesh& base, const Mesh& side, Matching matching) {
         if (k_g) side_has_kept[side.corner_vertices[k]] = 1;
       }
     }
+    e.unpaired.assign(nbv, kUnmatched);
     for (uint32_t v = 0; v < nbv; ++v) {
       int32_t w = m.vertex_a_to_b[v];
       if (w == kUnmatched || base_has_kept[v] || side_has_kept[w] || !base_has_face[v] || !side_has_face[w]) continue;
+      e.unpaired[v] = w;
       m.vertex_a_to_b[v] = kUnmatched;
       m.vertex_b_to_a[w] = kUnmatched;
     }
@@ -296,6 +301,8 @@ struct RegionChoice {
     return group >= 0 && side[regions.of(s, group)] == s;
   }
   bool conflicted(int64_t r) const { return r >= 0 && conflict_of[r] >= 0; }
+  // The number of region r's conflict, or 0.
+  uint32_t number(int64_t r) const { return conflicted(r) ? uint32_t(conflict_of[r] + 1) : 0; }
 };
 
 // Chooses each region's side; conflicts are numbered by their region's first base vertex.
@@ -379,58 +386,122 @@ struct MergedSources {
   std::vector<uint32_t> merged_vertex;                   // per base vertex: in the merged mesh, or kNone
 };
 
-// Step 5: base's kept faces in base order (moved vertices where applied edits put them),
-// then the faces the applied groups added, ours' first.
+// Step 5: ours' faces in ours' order, less those the merge removes, then the faces theirs
+// brings, in theirs' order (see MeshMerge.h).
 MergedSources build_merged(const Mesh& base, const Mesh& ours, const Mesh& theirs, const SideEdits (&edits)[2],
-                           Regions& regions, const RegionChoice& choice, Mesh& merged) {
-  const uint32_t nbv = uint32_t(base.vertex_count()), nbf = uint32_t(base.face_count());
+                           Regions& regions, const RegionChoice& choice, MergeResult& result) {
+  const uint32_t nbv = uint32_t(base.vertex_count());
   auto applied = [&](int s, int32_t group) { return choice.applied(regions, s, group); };
+  const SideEdits &eo = edits[0], &et = edits[1];
+  const Matching &mo = eo.match, &mt = et.match;
   MergedSources src;
-  geometry::MeshBuilder out(base);
-  out.add_material_libraries(ours);
+  geometry::MeshBuilder out(ours);
   out.add_material_libraries(theirs);
+  // The side whose applied edit decides base vertex v, or -1 (neither: base's values).
+  auto side_at = [&](uint32_t v) { return applied(0, eo.vertex_group[v]) ? 0 : applied(1, et.vertex_group[v]) ? 1 : -1; };
   src.vertex_source.assign(nbv, {-1, 0});
+  std::vector<uint32_t> vertex_of(nbv, kNone);                     // base vertex -> builder vertex
+  // Ours' vertices the merge leaves unused (theirs' applied edit deletes them, or ours'
+  // edit that made them is not taken): theirs' new vertices take their places first, so
+  // that ours' other vertices keep their indices (a patch made again changes those lines
+  // only). No face of the result uses them; polylines are not edited, so a vertex one
+  // uses keeps its place.
+  std::vector<uint8_t> vacant(ours.vertex_count(), 0);
+  std::vector<uint32_t> vacated;
+  std::vector<uint8_t> on_polyline(ours.vertex_count(), 0);
+  for (const Polyline& p : ours.polylines)
+    for (uint32_t x : p.vertices) on_polyline[x] = 1;
+  auto vacate = [&](uint32_t u) {
+    if (on_polyline[u]) return out.remove_vertex(u);
+    vacant[u] = 1;
+    vacated.push_back(u);
+  };
+  for (uint32_t u = 0; u < ours.vertex_count(); ++u)
+    if (mo.vertex_b_to_a[u] == kUnmatched && eo.side_vertex_group[u] >= 0 && !applied(0, eo.side_vertex_group[u]))
+      vacate(u);
+  for (uint32_t v = 0; v < nbv; ++v) {
+    const int s = side_at(v);
+    const int32_t u = mo.vertex_a_to_b[v], w = mt.vertex_a_to_b[v];
+    if (s >= 0 && edits[s].match.vertex_a_to_b[v] != kUnmatched) src.vertex_source[v] = {int8_t(s), edits[s].match.vertex_a_to_b[v]};
+    if (u == kUnmatched) continue;  // ours deleted it: made again if a face needs it
+    vertex_of[v] = uint32_t(u);
+    if (s == 1 && w == kUnmatched) vacate(uint32_t(u));
+    else if (s == 1 && (et.vertex_changed[v] || eo.vertex_changed[v])) out.set_vertex(uint32_t(u), theirs, uint32_t(w));
+    else if (s < 0 && eo.vertex_changed[v]) out.set_vertex(uint32_t(u), base, v);  // ours' edit not taken
+  }
+  size_t next_vacated = 0;
+  // A new vertex with `from`'s vertex x, in ours' vertex `prefer`'s place when that is
+  // vacant (the vertex ours made of the same base vertex), else in the next vacant one.
+  auto new_vertex = [&](const Mesh& from, uint32_t x, int32_t prefer) {
+    uint32_t u = kNone;
+    if (prefer != kUnmatched && vacant[prefer]) u = uint32_t(prefer);
+    while (u == kNone && next_vacated < vacated.size())
+      if (vacant[vacated[next_vacated++]]) u = vacated[next_vacated - 1];
+    if (u == kNone) return out.add_vertex(from, x);
+    vacant[u] = 0;
+    out.set_vertex(u, from, x);
+    return u;
+  };
+  std::vector<int32_t> unpaired_base(theirs.vertex_count(), kUnmatched);  // inverse of et.unpaired
   for (uint32_t v = 0; v < nbv; ++v)
-    for (int s = 0; s < 2; ++s) {
-      if (!applied(s, edits[s].vertex_group[v])) continue;
-      int32_t w = edits[s].match.vertex_a_to_b[v];
-      if (w == kUnmatched) {
-        out.remove_vertex(v);
-      } else {
-        out.set_vertex(v, *edits[s].side, uint32_t(w));
-        src.vertex_source[v] = {int8_t(s), w};
-      }
-      break;
+    if (et.unpaired[v] != kUnmatched) unpaired_base[et.unpaired[v]] = int32_t(v);
+  // Ours' vertex of the base vertex a new vertex w of theirs was paired with, if any.
+  auto ours_partner_of_theirs = [&](uint32_t w) {
+    const int32_t v = unpaired_base[w];
+    if (v == kUnmatched) return kUnmatched;
+    return mo.vertex_a_to_b[v] != kUnmatched ? mo.vertex_a_to_b[v] : eo.unpaired[v];
+  };
+  auto base_vertex = [&](uint32_t v) {
+    if (vertex_of[v] == kNone) {
+      const int32_t w = mt.vertex_a_to_b[v];
+      vertex_of[v] = side_at(v) == 1 && w != kUnmatched ? new_vertex(theirs, uint32_t(w), eo.unpaired[v])
+                                                         : new_vertex(base, v, eo.unpaired[v]);
     }
-  for (uint32_t f = 0; f < nbf; ++f) {
-    bool gone = false;
-    for (int s = 0; s < 2; ++s) gone = gone || (edits[s].face_deleted[f] && applied(s, edits[s].base_face_group[f]));
-    if (gone) out.remove_face(f);
-    else src.faces.push_back({f, -1});
+    return vertex_of[v];
+  };
+  for (uint32_t g = 0; g < ours.face_count(); ++g) {
+    const uint32_t f = eo.face_added[g] ? 0 : uint32_t(mo.face_b_to_a[g]);
+    const bool keep = eo.face_added[g] ? applied(0, eo.side_face_group[g])
+                                        : !(et.face_deleted[f] && applied(1, et.base_face_group[f]));
+    if (!keep) out.remove_face(g);
   }
-  std::vector<uint32_t> corners;
-  for (int s = 0; s < 2; ++s) {
-    const Mesh& side = *edits[s].side;
-    const Matching& m = edits[s].match;
-    std::vector<uint32_t> new_id(side.vertex_count(), kNone);  // a side's own vertices are not welded
-    for (uint32_t g = 0; g < side.face_count(); ++g) {
-      if (!edits[s].face_added[g] || !applied(s, edits[s].side_face_group[g])) continue;
-      src.faces.push_back({g, s});
-      corners.clear();
-      for (uint32_t k = side.face_offsets[g]; k < side.face_offsets[g + 1]; ++k) {
-        uint32_t w = side.corner_vertices[k];
-        int32_t v = m.vertex_b_to_a[w];
-        if (v == kUnmatched && new_id[w] == kNone) new_id[w] = out.add_vertex(side, w);
-        corners.push_back(v != kUnmatched ? uint32_t(v) : new_id[w]);
-      }
-      out.add_face(side, g, corners);
+  std::vector<MergedSources::Face> appended;
+  std::vector<uint32_t> corners, new_id(theirs.vertex_count(), kNone);  // theirs' own vertices, not welded
+  for (uint32_t g = 0; g < theirs.face_count(); ++g) {
+    if (et.face_added[g]) {
+      if (!applied(1, et.side_face_group[g])) continue;
+      appended.push_back({g, 1});
+    } else {
+      const uint32_t f = uint32_t(mt.face_b_to_a[g]);
+      // A base face ours deleted where ours' edit is not taken and theirs keeps it.
+      if (!eo.face_deleted[f] || applied(0, eo.base_face_group[f])) continue;
+      appended.push_back({f, -1});
     }
+    corners.clear();
+    for (uint32_t k = theirs.face_offsets[g]; k < theirs.face_offsets[g + 1]; ++k) {
+      const uint32_t w = theirs.corner_vertices[k];
+      const int32_t v = mt.vertex_b_to_a[w];
+      if (v != kUnmatched) corners.push_back(base_vertex(uint32_t(v)));
+      else if (new_id[w] == kNone) corners.push_back(new_id[w] = new_vertex(theirs, w, ours_partner_of_theirs(w)));
+      else corners.push_back(new_id[w]);
+    }
+    out.add_face(theirs, g, corners);
   }
+  for (uint32_t u : vacated)
+    if (vacant[u]) out.remove_vertex(u);
   // A used vertex is never dropped, so no face can point at a missing vertex even if the
   // two sides disagree about it.
-  merged = out.finish(geometry::MeshBuilder::Compaction::Unused);
+  result.mesh = out.finish(geometry::MeshBuilder::Compaction::Unused);
+  for (uint32_t g = 0; g < ours.face_count(); ++g)
+    if (out.result_face(g) != kNone)
+      src.faces.push_back(eo.face_added[g] ? MergedSources::Face{g, 0} : MergedSources::Face{uint32_t(mo.face_b_to_a[g]), -1});
+  src.faces.insert(src.faces.end(), appended.begin(), appended.end());
   src.merged_vertex.resize(nbv);
-  for (uint32_t v = 0; v < nbv; ++v) src.merged_vertex[v] = out.result_vertex(v);
+  for (uint32_t v = 0; v < nbv; ++v) src.merged_vertex[v] = vertex_of[v] == kNone ? kNone : out.result_vertex(vertex_of[v]);
+  result.from_ours.vertices.resize(ours.vertex_count());
+  for (uint32_t u = 0; u < ours.vertex_count(); ++u) result.from_ours.vertices[u] = out.result_vertex(u);
+  result.from_ours.faces.resize(ours.face_count());
+  for (uint32_t g = 0; g < ours.face_count(); ++g) result.from_ours.faces[g] = out.result_face(g);
   return src;
 }
 
@@ -447,30 +518,36 @@ void label_inputs(const Mesh& base, const SideEdits (&edits)[2], Regions& region
                   MergeLabels& labels) {
   const uint32_t nbv = uint32_t(base.vertex_count()), nbf = uint32_t(base.face_count());
   labels.base_faces.assign(nbf, 0);
+  labels.base_conflicts.assign(nbf, 0);
   for (uint32_t f = 0; f < nbf; ++f) {
     uint8_t bits = 0;
     for (int s = 0; s < 2; ++s)
       if (edits[s].face_deleted[f]) bits |= kEditedBit[s];
       else if (edits[s].face_edited[f]) bits |= kMovedBit[s];
-    if (choice.conflicted(regions.of_base_face(f))) bits |= kFaceInConflict;
+    labels.base_conflicts[f] = choice.number(regions.of_base_face(f));
+    if (labels.base_conflicts[f]) bits |= kFaceInConflict;
     labels.base_faces[f] = bits;
   }
   std::vector<uint8_t>* side_faces[2] = {&labels.ours_faces, &labels.theirs_faces};
+  std::vector<uint32_t>* side_conflicts[2] = {&labels.ours_conflicts, &labels.theirs_conflicts};
   for (int s = 0; s < 2; ++s) {
     const Mesh& side = *edits[s].side;
     const Matching& m = edits[s].match;
     std::vector<uint8_t>& bits = *side_faces[s];
+    std::vector<uint32_t>& conflicts = *side_conflicts[s];
     bits.assign(side.face_count(), 0);
+    conflicts.assign(side.face_count(), 0);
     for (uint32_t g = 0; g < side.face_count(); ++g) {
       if (edits[s].face_added[g]) {
         bits[g] = kEditedBit[s];
         int32_t group = edits[s].side_face_group[g];
-        if (group >= 0 && choice.conflicted(regions.of(s, group))) bits[g] |= kFaceInConflict;
-        continue;
+        if (group >= 0) conflicts[g] = choice.number(regions.of(s, group));
+      } else {
+        int32_t f = m.face_b_to_a[g];  // matched and kept, since not added
+        if (edits[s].face_edited[f]) bits[g] |= kMovedBit[s];
+        conflicts[g] = labels.base_conflicts[f];
       }
-      int32_t f = m.face_b_to_a[g];  // matched and kept, since not added
-      if (edits[s].face_edited[f]) bits[g] |= kMovedBit[s];
-      if (labels.base_faces[f] & kFaceInConflict) bits[g] |= kFaceInConflict;
+      if (conflicts[g]) bits[g] |= kFaceInConflict;
     }
   }
   labels.base_vertices.assign(nbv, {});
@@ -491,6 +568,7 @@ void label_inputs(const Mesh& base, const SideEdits (&edits)[2], Regions& region
 void label_merged(const Mesh& base, const SideEdits (&edits)[2], Regions& regions, const RegionChoice& choice,
                   const MergedSources& src, size_t merged_vertices, MergeLabels& labels) {
   labels.merged_faces.assign(src.faces.size(), 0);
+  labels.merged_conflicts.assign(src.faces.size(), 0);
   labels.merged_origins.assign(src.faces.size(), FaceOrigin::Base);
   for (size_t i = 0; i < src.faces.size(); ++i) {
     const MergedSources::Face& face = src.faces[i];
@@ -513,6 +591,7 @@ void label_merged(const Mesh& base, const SideEdits (&edits)[2], Regions& region
     if (choice.conflicted(r)) {
       bits |= kFaceInConflict;
       origin = choice.side[r] == 0 ? FaceOrigin::ConflictOurs : FaceOrigin::ConflictTheirs;
+      labels.merged_conflicts[i] = choice.number(r);
     }
     labels.merged_faces[i] = bits;
     labels.merged_origins[i] = origin;
@@ -545,7 +624,7 @@ MergeResult merge_meshes(const Mesh& base, const Mesh& ours, const Mesh& theirs,
       choose_sides(regions, region_outcomes(base, edits, regions, sides_change), sides_change, options, result);
   measure_conflicts(base, edits, regions, choice, result);
   // 5. The merged mesh, and labels for pictures from the edits, regions and sources.
-  const MergedSources src = build_merged(base, ours, theirs, edits, regions, choice, result.mesh);
+  const MergedSources src = build_merged(base, ours, theirs, edits, regions, choice, result);
   label_inputs(base, edits, regions, choice, result.labels);
   label_merged(base, edits, regions, choice, src, result.mesh.vertex_count(), result.labels);
   return result;

@@ -23,17 +23,22 @@
 //     otherwise it is a conflict, applied from the side `MergeOptions` chooses for it
 //     (ours by default) and reported. A part that both sides added apart from base
 //     (touching no base vertex) with the same faces, so compared, is added once.
-//  5. Output: base's kept faces in base order (positions updated by applied moves),
-//     then the faces added by applied groups, ours' first, each side's in its own order.
-//     Vertices: base vertices in base order that some output face or polyline uses (or
-//     that no base face used and no applied group deleted), then the new vertices in
-//     order of first use. Nothing is welded by position: a side's distinct vertices stay
+//  5. Output, in ours' layout: ours' faces in ours' order, less those the merge removes
+//     (a base face theirs' applied edit deleted or replaced; an ours-added face of a
+//     region taken from theirs), then what theirs brings, in theirs' order: its added
+//     faces of applied regions, and base faces ours deleted in a region taken from theirs.
+//     Vertices: ours' vertices in ours' order (dropped only when the merge leaves them
+//     unused, or theirs' applied edit deleted them), then the new ones in order of first
+//     use. A vertex takes theirs' values where theirs' edit is applied, base's where
+//     ours' edit of it is not, and keeps ours' otherwise. Texcoord and normal pools are
+//     ours', with theirs' values appended only where ours has no equal entry. Nothing is
+//     welded by position: a side's distinct vertices stay
 //     distinct (seams, split normals). A vertex match that no kept face carries (all of
 //     the vertex's base faces deleted, all its partner's faces added) is taken as a
 //     deletion and an addition. Added faces carry their side's per-corner
 //     texcoord and normal values, group, material, object, smoothing and face columns.
 //     Vertices in applied edits take their side's vertex columns (colours, normals).
-//     File-level fields (format, encoding, header, comments, PLY layout) are base's.
+//     File-level fields (format, encoding, header, comments, PLY layout) are ours'.
 //
 // Guarantees: no face points at a missing vertex; no vertex is orphaned by the merge;
 // no face is added twice (identical regions are applied once).
@@ -109,11 +114,22 @@ struct VertexMove {
 struct MergeLabels {
   std::vector<uint8_t> base_faces, ours_faces, theirs_faces, merged_faces;  // kFace* bits
   std::vector<FaceOrigin> merged_origins;                                   // per merged face
+  // Per face: the number of the conflict whose region it is in (the faces that carry
+  // kFaceInConflict), or 0.
+  std::vector<uint32_t> base_conflicts, ours_conflicts, theirs_conflicts, merged_conflicts;
   std::vector<VertexMove> base_vertices, ours_vertices, theirs_vertices, merged_vertices;
+};
+
+// Where ours' elements are in the merged mesh, for writing it in ours' file layout
+// (core/layout/AdaptLayout.h): per ours vertex (face), its merged index or kNone.
+// Texcoord and normal entries and polylines keep their indices.
+struct OursInMerged {
+  std::vector<uint32_t> vertices, faces;
 };
 
 struct MergeResult {
   Mesh mesh;
+  OursInMerged from_ours;
   std::vector<MergeConflict> conflicts;  // by number
   size_t ours_groups = 0, theirs_groups = 0;  // edit groups found on each side
   size_t identical_regions = 0;               // regions both sides edited identically

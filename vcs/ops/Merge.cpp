@@ -1,6 +1,9 @@
 #include "vcs/history/CommitWalk.h"
 #include "vcs/ops/Merge.h"
 
+#include "core/merge/MergedFile.h"
+#include "vcs/ops/ConflictedMesh.h"
+
 #include <set>
 
 #include "objects/MeshSnapshot.h"
@@ -94,7 +97,7 @@ std::vector<Triple> pair_files(MeshChain& chain, const FlatTree& b, const FlatTr
 // What one path's work file must become.
 struct WorkTarget {
   Entry entry;                     // a stored version (or none: remove the file)
-  std::optional<core::Mesh> mesh;  // or this unstored mesh (an unmerged mesh's file)
+  std::optional<std::string> bytes;  // or these unstored bytes (an unmerged mesh's file)
 };
 
 bool same_files(const FlatTree& a, const FlatTree& b) {
@@ -213,8 +216,17 @@ struct PathOutcome {
   bool clean = true;
   Entry result;  // when clean (none: the path is deleted)
   UnmergedPath unmerged;
-  std::optional<core::Mesh> unmerged_mesh;  // the merge so far of a conflicted mesh
+  std::optional<ConflictedFiles> conflicted;  // a conflicted mesh's work file and conflict files
 };
+
+// Stores the merged mesh as the file it is in ours' layout (core/merge/MergedFile.h).
+FileEntry store_merged(MeshChain& chain, const core::merge::MergeResult& m, const FileEntry& ours_entry,
+                       const core::Mesh& ours) {
+  core::merge::MergedFile file = core::merge::merged_file(m.mesh, m.from_ours, ours, chain.layout(ours_entry.id));
+  ObjectId content = objects::mesh_content_id(m.mesh);
+  StoredMesh s = chain.store(m.mesh, content, ours_entry.id, file.layout);
+  return FileEntry{EntryKind::Mesh, ours_entry.executable, s.delta, content};
+}
 
 // Both sides changed a mesh: region by region (core::merge), conflicts settled by
 // o.favour when given.
@@ -230,16 +242,15 @@ void merge_mesh_path(MeshChain& chain, const Triple& x, const MergeOptions& o, P
   if (m.clean() || o.favour) {
     out.merged.how = PathMerge::How::MeshMerged;
     out.merged.conflicts_favoured = m.conflicts.size();
-    ObjectId content = objects::mesh_content_id(m.mesh);
-    StoredMesh s = chain.store(m.mesh, content, x.ours->id);
-    out.result = FileEntry{EntryKind::Mesh, x.ours->executable, s.delta, content};
+    out.result = store_merged(chain, m, *x.ours, *om);
     return;
   }
   out.clean = false;
   out.unmerged.kind = UnmergedPath::Kind::Mesh;
   for (const auto& c : m.conflicts)
     out.unmerged.conflicts.push_back({c.number, c.base_faces, c.ours_faces, c.theirs_faces, c.box, {}});
-  out.unmerged_mesh = std::move(m.mesh);
+  out.conflicted = conflicted_files(chain, m, x.path, x.ours->id, *om, *tm, std::vector<bool>(m.conflicts.size(), true));
+  for (const auto& [p, bytes] : out.conflicted->sides) out.unmerged.conflict_files.push_back(p);
 }
 
 // git's three-way rule for one path, with meshes merged region by region.
@@ -286,6 +297,7 @@ struct MergePlan {
   FlatTree result_index;
   std::map<std::string, WorkTarget> work;
   std::map<std::string, FileEntry> theirs_files;
+  std::map<std::string, std::string> conflict_files;  // conflicted meshes' side files: bytes
 };
 
 // Adds one path's outcome to the plan, the result and (when unmerged) the merge state.
@@ -310,7 +322,10 @@ void plan_path(const Triple& x, PathOutcome out, const FlatTree& ours_files, Mer
   // Unmerged: the index keeps ours' version; the work file shows the merge so far.
   if (x.ours) plan.result_index[x.path] = *x.ours;
   else plan.result_index.erase(x.path);
-  if (out.unmerged_mesh) plan.work[x.path] = WorkTarget{std::nullopt, std::move(out.unmerged_mesh)};
+  if (out.conflicted) {
+    plan.work[x.path] = WorkTarget{std::nullopt, std::move(out.conflicted->work)};
+    for (auto& [p, bytes] : out.conflicted->sides) plan.conflict_files[p] = std::move(bytes);
+  }
   else if (out.unmerged.kind == UnmergedPath::Kind::DeletedByUs) plan.work[x.path] = WorkTarget{x.theirs, std::nullopt};
   else if (x.ours_path != x.path) plan.work[x.path] = WorkTarget{x.ours, std::nullopt};
   if (!out.unmerged.theirs_file.empty()) plan.theirs_files[out.unmerged.theirs_file] = *x.theirs;
@@ -326,6 +341,7 @@ void refuse_overwrites(Repository& repo, const std::map<std::string, IndexEntry>
   };
   for (const auto& [p, w] : plan.work) check(p);
   for (const auto& [p, e] : plan.theirs_files) check(p);
+  for (const auto& [p, bytes] : plan.conflict_files) check(p);
   if (blocked.empty()) return;
   std::string msg = "your local changes or untracked files at these paths would be overwritten by merge:\n";
   for (const auto& p : blocked) msg += "\t" + p + "\n";
@@ -338,9 +354,9 @@ void write_plan(Repository& repo, RepoTransaction& t, const std::map<std::string
                 MergePlan& plan, MergeState& state, MergeResult& r) {
   for (auto& [p, w] : plan.work) {
     state.touched.push_back(p);
-    if (w.mesh) {
+    if (w.bytes) {
       auto e = find_file(plan.result_index, p);
-      write_file_atomic(repo.work_tree() / p, mesh_file_bytes(*w.mesh), e && e->executable);
+      write_file_atomic(repo.work_tree() / p, *w.bytes, e && e->executable);
       ++r.files_written;
     } else if (w.entry) {
       IndexEntry written = write_work_entry(repo, t.store, t.chain, p, *w.entry);
@@ -352,6 +368,10 @@ void write_plan(Repository& repo, RepoTransaction& t, const std::map<std::string
   }
   for (const auto& [p, e] : plan.theirs_files) {
     write_work_entry(repo, t.store, t.chain, p, e);
+    ++r.files_written;
+  }
+  for (const auto& [p, bytes] : plan.conflict_files) {
+    write_file_atomic(repo.work_tree() / p, bytes, false);
     ++r.files_written;
   }
   // Index entries whose work file was not written (unmerged paths keep ours' entry).
@@ -510,7 +530,8 @@ void abort_merge(Repository& repo) {
     if (auto e = find_file(orig, p)) t.index.put(p, write_work_entry(repo, t.store, t.chain, p, *e));
     else remove_if_present(repo, p);
   }
-  for (const auto& u : state->unmerged) remove_if_present(repo, u.theirs_file);
+  for (const auto& u : state->unmerged)
+    for (const std::string& f : side_files(u)) remove_if_present(repo, f);
   clear_merge_state(*t.txn);
   t.commit();
 }
@@ -536,7 +557,7 @@ ResolveResult resolve(Repository& repo, const std::string& path, const ResolveCh
       t.index.remove(path);
       remove_if_present(repo, path);
     }
-    remove_if_present(repo, u.theirs_file);
+    for (const std::string& f : side_files(u)) remove_if_present(repo, f);
     r.resolved = true;
   } else {
     for (auto& c : u.conflicts)
@@ -552,23 +573,34 @@ ResolveResult resolve(Repository& repo, const std::string& path, const ResolveCh
       mo.conflict_choices.push_back(c.choice ? *c.choice : Side::Ours);
       if (!c.choice) r.pending.push_back(c.number);
     }
-    core::merge::MergeResult m =
-        core::merge::merge_meshes(*t.chain.load(u.base->id), *t.chain.load(u.ours->id), *t.chain.load(u.theirs->id), mo);
+    auto ours = t.chain.load(u.ours->id);
+    auto theirs = t.chain.load(u.theirs->id);
+    core::merge::MergeResult m = core::merge::merge_meshes(*t.chain.load(u.base->id), *ours, *theirs, mo);
     if (m.conflicts.size() != u.conflicts.size())
       throw Error(ErrorCode::Conflict, "'" + path + "': merging again found " + std::to_string(m.conflicts.size()) +
                                            " conflicts where the merge recorded " + std::to_string(u.conflicts.size()));
     r.faces = m.mesh.face_count();
+    for (const std::string& f : u.conflict_files) remove_if_present(repo, f);
+    u.conflict_files.clear();
     if (r.pending.empty()) {
-      ObjectId content = objects::mesh_content_id(m.mesh);
-      StoredMesh s = t.chain.store(m.mesh, content, u.ours->id);
-      t.index.put(path, write_work_entry(repo, t.store, t.chain, path,
-                                         FileEntry{EntryKind::Mesh, u.ours->executable, s.delta, content}));
+      t.index.put(path, write_work_entry(repo, t.store, t.chain, path, store_merged(t.chain, m, *u.ours, *ours)));
       r.resolved = true;
     } else {
-      write_file_atomic(repo.work_tree() / path, mesh_file_bytes(m.mesh), u.ours->executable);
+      std::vector<bool> pending(u.conflicts.size(), false);
+      for (uint32_t n : r.pending) pending[n - 1] = true;
+      ConflictedFiles files = conflicted_files(t.chain, m, path, u.ours->id, *ours, *theirs, pending);
+      write_file_atomic(repo.work_tree() / path, files.work, u.ours->executable);
+      for (const auto& [p, bytes] : files.sides) {
+        write_file_atomic(repo.work_tree() / p, bytes, false);
+        u.conflict_files.push_back(p);
+      }
     }
   }
-  if (r.resolved) state->unmerged.erase(it);
+  if (r.resolved) {
+    std::erase_if(state->settled, [&](const UnmergedPath& s) { return s.path == path; });
+    state->settled.push_back(std::move(*it));
+    state->unmerged.erase(it);
+  }
   write_merge_state(*t.txn, *state);
   t.commit();
   return r;
