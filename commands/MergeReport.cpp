@@ -11,6 +11,12 @@ using vcs::UnmergedPath;
 
 namespace {
 
+std::string join_paths(const std::vector<std::string>& paths) {
+  std::string out;
+  for (const auto& p : paths) out += (out.empty() ? "" : ", ") + p;
+  return out;
+}
+
 const char* side_name(core::merge::Side s) { return s == core::merge::Side::Ours ? "ours" : "theirs"; }
 
 void print_conflicts(const UnmergedPath& u, const char* indent) {
@@ -63,7 +69,11 @@ int print_merge(const vcs::MergeResult& r, bool quiet) {
     switch (u.kind) {
       case UnmergedPath::Kind::Mesh:
         std::cout << "CONFLICT (mesh): " << u.conflicts.size() << " region conflict" << (u.conflicts.size() == 1 ? "" : "s")
-                  << " in " << u.path << "; every other change is merged, and each conflict is ours for now:\n";
+                  << " in " << u.path << "; every other change is merged, and "
+                  << (u.conflict_files.empty() ? "the file shows both sides of each conflict (groups mvcs-conflict-N-ours "
+                                                 "and mvcs-conflict-N-theirs):\n"
+                                               : "the file has ours in each conflict, theirs' side is in " +
+                                                     join_paths(u.conflict_files) + ":\n");
         print_conflicts(u, "  ");
         break;
       case UnmergedPath::Kind::Content:
@@ -100,6 +110,9 @@ void write_unmerged(JsonWriter& w, const UnmergedPath& u) {
   w.begin_object().path_field("path", u.path).field("kind", vcs::kind_name(u.kind));
   if (u.theirs_file.empty()) w.key("theirs_file").null();
   else w.path_field("theirs_file", u.theirs_file);
+  w.key("conflict_files").begin_array();
+  for (const auto& f : u.conflict_files) w.value(f);
+  w.end_array();
   w.key("conflicts").begin_array();
   for (const auto& c : u.conflicts) {
     w.begin_object();
@@ -124,7 +137,8 @@ void print_unmerged(const vcs::MergeState& s) {
     std::string word;
     switch (u.kind) {
       case UnmergedPath::Kind::Mesh:
-        word = "both modified (mesh, " + std::to_string(u.conflicts.size()) + (u.conflicts.size() == 1 ? " conflict)" : " conflicts)");
+        word = "both modified (mesh, " + std::to_string(u.conflicts.size()) + (u.conflicts.size() == 1 ? " conflict" : " conflicts") +
+               (u.conflict_files.empty() ? ")" : "; theirs in " + join_paths(u.conflict_files) + ")");
         break;
       case UnmergedPath::Kind::Content: word = "both modified (theirs in " + u.theirs_file + ")"; break;
       case UnmergedPath::Kind::DeletedByThem: word = "deleted by them"; break;

@@ -1,3 +1,5 @@
+#include <iostream>
+
 #include "commands/Commands.h"
 #include "commands/HookEnvironment.h"
 #include "commands/SwitchReport.h"
@@ -5,6 +7,7 @@
 #include "commands/UserPaths.h"
 #include "vcs/ops/Branches.h"
 #include "vcs/ops/Checkout.h"
+#include "vcs/ops/RecreateConflict.h"
 #include "vcs/repo/Hooks.h"
 #include "vcs/base/Error.h"
 
@@ -14,13 +17,25 @@ int cmd_checkout(Args& a) {
   CLI::App app{"Switch to a branch or commit (git's form), or with `REV -- PATH...` restore paths "
                "from REV into the index and the work tree.", "checkout"};
   std::string target, create;
-  bool quiet = false;
+  bool quiet = false, merge = false;
   app.add_option("target", target, "Branch name or revision");
   app.add_option("-b", create, "Create branch NEW at the target (default HEAD) and switch to it");
+  app.add_flag("-m,--merge", merge,
+               "During a merge: put PATH... back in the conflicted state the merge left them in "
+               "(a resolution can be redone)");
   add_quiet(app, quiet);
   return run_command(app, a, [&] {
     auto repo = open_here();
     TerminalProgress progress(quiet);
+    if (merge) {
+      std::vector<std::string> paths = a.after_dashdash;
+      if (!target.empty()) paths.insert(paths.begin(), target);
+      if (paths.empty()) throw vcs::Error(vcs::ErrorCode::BadInput, "checkout --merge needs the paths to re-create");
+      vcs::recreate_conflicts(repo, repo_paths(repo, paths));
+      if (!quiet)
+        std::cout << "Recreated " << paths.size() << " merge conflict" << (paths.size() == 1 ? "" : "s") << "\n";
+      return kOk;
+    }
     if (!a.after_dashdash.empty()) {
       vcs::RestoreOptions o;
       o.source = target.empty() ? std::nullopt : std::optional(target);

@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include "tests/commands/CliHarness.h"
+#include "tests/commands/ConflictGroups.h"
 #include "tests/commands/MergeCase.h"
 
 namespace mvcs::test {
@@ -80,9 +81,15 @@ TEST(MergeFile, ConflictsAreListedAndOutIsWritten) {
   EXPECT_EQ(c.at("box_min").size(), 3u);
   EXPECT_LE(c.at("box_min").at(0).get<double>(), c.at("box_max").at(0).get<double>());
   EXPECT_EQ(c.at("taken").get<std::string>(), "ours");
-  // Ours everywhere it conflicts: with nothing else changed, that is ours itself.
-  CliResult eq = h.run_program({python3(), shared_tool("mesh_equal.py").string(), (dir / "out.obj").string(),
-                                (dir / "ours.obj").string()});
+  // Both sides of each conflict, in its groups: without theirs' side, with nothing else
+  // changed, that is ours itself.
+  const std::string out = read_whole_file(dir / "out.obj");
+  EXPECT_TRUE(contains(out, "\ng mvcs-conflict-1-ours\n")) << "conflict groups";
+  EXPECT_TRUE(contains(out, "\ng mvcs-conflict-1-theirs\n")) << "conflict groups";
+  write_whole_file(dir / "out-ours.obj", used_geometry(without_side(out, "theirs")));
+  write_whole_file(dir / "ours-used.obj", used_geometry(read_whole_file(dir / "ours.obj")));
+  CliResult eq = h.run_program({python3(), shared_tool("mesh_equal.py").string(), (dir / "out-ours.obj").string(),
+                                (dir / "ours-used.obj").string()});
   EXPECT_EQ(eq.exit, 0) << eq.out;
   CliResult t = h.run(args({"--theirs"}));
   EXPECT_EQ(t.exit, kExitNo);
@@ -156,7 +163,8 @@ TEST(MergeFile, GitMergeDriver) {
   EXPECT_EQ(eq.exit, 0) << eq.out;
   EXPECT_EQ(git({"status", "--porcelain"}).out, "");
 
-  // A conflicting merge: git stops, the file has ours in the conflict, and is unmerged.
+  // A conflicting merge: git stops, the file shows both sides of the conflict (ours once
+  // theirs' side is deleted), and is unmerged.
   ASSERT_EQ(git({"checkout", "-q", "-b", "theirs2"}).exit, 0);
   fs::copy_file(conflict / "theirs.obj", h.path("other.obj"), fs::copy_options::overwrite_existing);
   ASSERT_EQ(git({"commit", "-q", "-am", "theirs2"}).exit, 0);
@@ -167,8 +175,10 @@ TEST(MergeFile, GitMergeDriver) {
   EXPECT_NE(c.exit, 0) << c.describe();
   EXPECT_TRUE(contains(c.out, "CONFLICT 1 in other.obj")) << c.out;
   EXPECT_TRUE(contains(git({"status", "--porcelain"}).out, "UU other.obj"));
-  eq = h.run_program({python3(), shared_tool("mesh_equal.py").string(), h.path("other.obj").string(),
-                      (conflict / "ours.obj").string()});
+  write_whole_file(h.io() / "other-ours.obj", used_geometry(without_side(read_whole_file(h.path("other.obj")), "theirs")));
+  write_whole_file(h.io() / "ours-used.obj", used_geometry(read_whole_file(conflict / "ours.obj")));
+  eq = h.run_program({python3(), shared_tool("mesh_equal.py").string(), (h.io() / "other-ours.obj").string(),
+                      (h.io() / "ours-used.obj").string()});
   EXPECT_EQ(eq.exit, 0) << eq.out;
 }
 

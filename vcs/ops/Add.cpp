@@ -1,5 +1,6 @@
 #include "vcs/ops/Add.h"
 
+#include <map>
 #include <set>
 
 #include "vcs/base/Error.h"
@@ -52,6 +53,10 @@ AddResult add(Repository& repo, const std::vector<std::string>& specs, Progress*
     throw Error(ErrorCode::Refused, msg);
   }
   for (const std::string& path : files) check_path_length(path);
+  std::map<std::string, UnmergedPath> unmerged;
+  if (auto merge = read_merge_state(*t.txn))
+    for (UnmergedPath& u : merge->unmerged) unmerged.emplace(u.path, std::move(u));
+  std::string unsettled;
   AddResult result;
   ProgressScope bar(progress, "Staging", files.size());
   uint64_t done = 0;
@@ -66,14 +71,25 @@ AddResult add(Repository& repo, const std::vector<std::string>& specs, Progress*
       result.removed.push_back(path);
       continue;
     }
-    if (state == WorkState::Unchanged && !loaded) continue;
+    auto u = unmerged.find(path);
+    if (state == WorkState::Unchanged && !loaded) {
+      if (u != unmerged.end()) unsettled += unsettled_conflicts(u->second, repo.work_tree(), nullptr);
+      continue;
+    }
     if (!loaded) loaded = read_work_file(repo.work_tree(), path);
+    if (u != unmerged.end())
+      unsettled += unsettled_conflicts(u->second, repo.work_tree(), loaded->mesh ? &*loaded->mesh : nullptr);
     auto h = head.find(path);
     // An unchanged file that had to be re-read gets fresh stat data and nothing else.
     IndexEntry e = stage_file(t.store, t.chain, *loaded, h == head.end() ? std::nullopt : std::optional(h->second), cur);
     t.index.put(path, e);
     if (state != WorkState::Unchanged) result.staged.push_back(path);
   }
+  if (!unsettled.empty())
+    throw Error(ErrorCode::Conflict,
+                "refusing to mark conflicts resolved that the files still show:\n" + unsettled +
+                    "hint: delete the side you don't want (or edit both into one) and save, delete the conflict "
+                    "files,\nhint: or choose with 'mvcs resolve PATH --ours|--theirs|--conflict N=SIDE'; nothing was staged");
   result.resolved = settle_unmerged(*t.txn, repo.work_tree(), files);
   t.commit();
   return result;

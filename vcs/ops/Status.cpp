@@ -52,7 +52,7 @@ Status status(Repository& repo, Progress* progress) {
   if (s.merge)
     for (const auto& u : s.merge->unmerged) {
       unmerged.insert(u.path);
-      if (!u.theirs_file.empty()) side_files.insert(u.theirs_file);
+      for (std::string& f : vcs::side_files(u)) side_files.insert(std::move(f));
     }
 
   ProgressScope bar(progress, "Checking work tree", index.size());

@@ -54,6 +54,40 @@ std::string kind_name(UnmergedPath::Kind kind) {
 
 bool merge_in_progress(Transaction& txn) { return txn.contains(Table::State, kMergeHead); }
 
+namespace {
+
+UnmergedPath unmerged_of(const json& u) {
+  UnmergedPath p;
+  p.path = u.at("path").get<std::string>();
+  std::string kind = u.at("kind").get<std::string>();
+  bool known = false;
+  for (auto k : kKinds)
+    if (kind_name(k) == kind) p.kind = k, known = true;
+  if (!known) throw objects::CorruptObject("MERGE_STATE: unknown kind " + kind);
+  p.base = entry_of(u.at("base"));
+  p.ours = entry_of(u.at("ours"));
+  p.theirs = entry_of(u.at("theirs"));
+  p.theirs_file = u.at("theirs_file").get<std::string>();
+  if (u.contains("conflict_files"))  // absent from records written before conflict files
+    for (const json& f : u.at("conflict_files")) p.conflict_files.push_back(f.get<std::string>());
+  for (const json& c : u.at("conflicts")) {
+    ConflictRecord r;
+    r.number = c.at("number").get<uint32_t>();
+    r.base_faces = c.at("base_faces").get<size_t>();
+    r.ours_faces = c.at("ours_faces").get<size_t>();
+    r.theirs_faces = c.at("theirs_faces").get<size_t>();
+    for (int i = 0; i < 3; ++i) {
+      r.box.lo[i] = c.at("box_min").at(i).get<double>();
+      r.box.hi[i] = c.at("box_max").at(i).get<double>();
+    }
+    if (!c.at("choice").is_null()) r.choice = c.at("choice") == "theirs" ? core::merge::Side::Theirs : core::merge::Side::Ours;
+    p.conflicts.push_back(r);
+  }
+  return p;
+}
+
+}  // namespace
+
 std::optional<MergeState> read_merge_state(Transaction& txn) {
   auto head = txn.get(Table::State, kMergeHead);
   if (!head) return std::nullopt;
@@ -69,67 +103,52 @@ std::optional<MergeState> read_merge_state(Transaction& txn) {
     s.label = j.at("label").get<std::string>();
     s.message = j.at("message").get<std::string>();
     for (const json& t : j.at("touched")) s.touched.push_back(t.get<std::string>());
-    for (const json& u : j.at("unmerged")) {
-      UnmergedPath p;
-      p.path = u.at("path").get<std::string>();
-      std::string kind = u.at("kind").get<std::string>();
-      bool known = false;
-      for (auto k : kKinds)
-        if (kind_name(k) == kind) p.kind = k, known = true;
-      if (!known) throw objects::CorruptObject("MERGE_STATE: unknown kind " + kind);
-      p.base = entry_of(u.at("base"));
-      p.ours = entry_of(u.at("ours"));
-      p.theirs = entry_of(u.at("theirs"));
-      p.theirs_file = u.at("theirs_file").get<std::string>();
-      for (const json& c : u.at("conflicts")) {
-        ConflictRecord r;
-        r.number = c.at("number").get<uint32_t>();
-        r.base_faces = c.at("base_faces").get<size_t>();
-        r.ours_faces = c.at("ours_faces").get<size_t>();
-        r.theirs_faces = c.at("theirs_faces").get<size_t>();
-        for (int i = 0; i < 3; ++i) {
-          r.box.lo[i] = c.at("box_min").at(i).get<double>();
-          r.box.hi[i] = c.at("box_max").at(i).get<double>();
-        }
-        if (!c.at("choice").is_null()) r.choice = c.at("choice") == "theirs" ? core::merge::Side::Theirs : core::merge::Side::Ours;
-        p.conflicts.push_back(r);
-      }
-      s.unmerged.push_back(std::move(p));
-    }
+    for (const json& u : j.at("unmerged")) s.unmerged.push_back(unmerged_of(u));
+    if (j.contains("settled"))
+      for (const json& u : j.at("settled")) s.settled.push_back(unmerged_of(u));
     return s;
   } catch (const json::exception& e) {
     throw objects::CorruptObject(std::string("MERGE_STATE does not decode: ") + e.what());
   }
 }
 
-void write_merge_state(Transaction& txn, const MergeState& s) {
-  json unmerged = json::array();
-  for (const UnmergedPath& p : s.unmerged) {
-    json conflicts = json::array();
-    for (const ConflictRecord& c : p.conflicts) {
-      json choice = nullptr;
-      if (c.choice) choice = *c.choice == core::merge::Side::Theirs ? "theirs" : "ours";
-      conflicts.push_back({{"number", c.number},
-                           {"base_faces", c.base_faces},
-                           {"ours_faces", c.ours_faces},
-                           {"theirs_faces", c.theirs_faces},
-                           {"box_min", c.box.lo},
-                           {"box_max", c.box.hi},
-                           {"choice", choice}});
-    }
-    unmerged.push_back({{"path", p.path},
-                        {"kind", kind_name(p.kind)},
-                        {"base", entry_json(p.base)},
-                        {"ours", entry_json(p.ours)},
-                        {"theirs", entry_json(p.theirs)},
-                        {"theirs_file", p.theirs_file},
-                        {"conflicts", conflicts}});
+namespace {
+
+json unmerged_json(const UnmergedPath& p) {
+  json conflicts = json::array();
+  for (const ConflictRecord& c : p.conflicts) {
+    json choice = nullptr;
+    if (c.choice) choice = *c.choice == core::merge::Side::Theirs ? "theirs" : "ours";
+    conflicts.push_back({{"number", c.number},
+                         {"base_faces", c.base_faces},
+                         {"ours_faces", c.ours_faces},
+                         {"theirs_faces", c.theirs_faces},
+                         {"box_min", c.box.lo},
+                         {"box_max", c.box.hi},
+                         {"choice", choice}});
   }
+  return {{"path", p.path},
+          {"kind", kind_name(p.kind)},
+          {"base", entry_json(p.base)},
+          {"ours", entry_json(p.ours)},
+          {"theirs", entry_json(p.theirs)},
+          {"theirs_file", p.theirs_file},
+          {"conflict_files", p.conflict_files},
+          {"conflicts", conflicts}};
+}
+
+}  // namespace
+
+void write_merge_state(Transaction& txn, const MergeState& s) {
+  json unmerged = json::array(), settled = json::array();
+  for (const UnmergedPath& p : s.unmerged) unmerged.push_back(unmerged_json(p));
+  for (const UnmergedPath& p : s.settled) settled.push_back(unmerged_json(p));
   json j = {{"base", s.base ? json(s.base->hex()) : json(nullptr)},
             {"label", s.label},
             {"message", s.message},
             {"touched", s.touched},
-            {"unmerged", unmerged}};
+            {"unmerged", unmerged},
+            {"settled", settled}};
   txn.put(Table::State, kMergeHead, s.theirs.hex());
   txn.put(Table::State, kOrigHead, s.orig_head.hex());
   txn.put(Table::State, kMergeState, j.dump());
@@ -156,6 +175,10 @@ std::vector<UnmergedPath> drop_unmerged(Transaction& txn, const std::set<std::st
   for (UnmergedPath& u : state->unmerged) (paths.count(u.path) ? dropped : left).push_back(std::move(u));
   if (dropped.empty()) return dropped;
   state->unmerged = std::move(left);
+  for (const UnmergedPath& u : dropped) {
+    std::erase_if(state->settled, [&](const UnmergedPath& s) { return s.path == u.path; });
+    state->settled.push_back(u);
+  }
   write_merge_state(txn, *state);
   return dropped;
 }
@@ -164,8 +187,22 @@ std::set<std::string> theirs_files(Transaction& txn) {
   std::set<std::string> out;
   if (auto state = read_merge_state(txn))
     for (const auto& u : state->unmerged)
-      if (!u.theirs_file.empty()) out.insert(u.theirs_file);
+      for (std::string& f : side_files(u)) out.insert(std::move(f));
   return out;
+}
+
+std::vector<std::string> side_files(const UnmergedPath& u) {
+  std::vector<std::string> out = u.conflict_files;
+  if (!u.theirs_file.empty()) out.insert(out.begin(), u.theirs_file);
+  return out;
+}
+
+std::string conflict_file_path(const std::string& path, uint32_t number) {
+  const size_t slash = path.rfind('/');
+  const size_t dot = path.rfind('.');
+  const bool has_ext = dot != std::string::npos && (slash == std::string::npos || dot > slash + 1);
+  const std::string stem = has_ext ? path.substr(0, dot) : path, ext = has_ext ? path.substr(dot) : "";
+  return stem + ".conflict-" + std::to_string(number) + "-theirs" + ext;
 }
 
 }  // namespace mvcs::vcs

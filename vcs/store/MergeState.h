@@ -42,7 +42,16 @@ struct UnmergedPath {
   std::optional<FileEntry> base, ours, theirs;  // the three versions (any may be absent)
   std::vector<ConflictRecord> conflicts;        // Mesh only, by number
   std::string theirs_file;                      // "PATH.theirs" when merge wrote one
+  // Mesh formats without groups: theirs' region of each conflict, written beside the
+  // work file (conflict_file_path()).
+  std::vector<std::string> conflict_files;
 };
+
+// The files merge writes beside an unmerged path: PATH.theirs and conflict files.
+std::vector<std::string> side_files(const UnmergedPath& u);
+// Where theirs' region of conflict `number` of mesh `path` goes: "dir/spot.ply" gives
+// "dir/spot.conflict-1-theirs.ply" (the extension last, so tools open it).
+std::string conflict_file_path(const std::string& path, uint32_t number);
 
 struct MergeState {
   objects::ObjectId theirs;      // MERGE_HEAD
@@ -51,6 +60,9 @@ struct MergeState {
   std::string label;             // what was merged, e.g. "branch 'feature'"
   std::string message;           // the merge commit's message
   std::vector<UnmergedPath> unmerged;  // by path
+  // Paths the user settled (resolve, add, rm), as the merge left them: `checkout --merge`
+  // brings one back.
+  std::vector<UnmergedPath> settled;
   std::vector<std::string> touched;    // paths whose work file the merge wrote or removed
 };
 
@@ -65,12 +77,12 @@ void clear_merge_state(Transaction& txn);
 // lose it (commit, switch, stash, revert, another merge) ask the user to finish it first.
 void refuse_during_merge(Transaction& txn, const std::string& what);
 
-// The user settled `paths`: their unmerged records go. Returns the records removed, so
+// The user settled `paths`: their unmerged records move to `settled`. Returns them, so
 // the caller can remove the side files merge wrote for them (vcs/worktree/MergeSideFiles.h).
 // Does nothing when no merge is in progress.
 std::vector<UnmergedPath> drop_unmerged(Transaction& txn, const std::set<std::string>& paths);
-// The PATH.theirs files of the merge in progress (none when there is none): `add` of a
-// directory skips them, `status` lists them with their paths rather than as untracked.
+// The side files (side_files()) of the merge in progress (none when there is none): `add`
+// of a directory skips them, `status` lists them with their paths rather than as untracked.
 std::set<std::string> theirs_files(Transaction& txn);
 
 }  // namespace mvcs::vcs
