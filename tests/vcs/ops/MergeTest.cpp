@@ -13,6 +13,7 @@
 
 #include "core/MeshCheck.h"
 #include "core/MeshFile.h"
+#include "core/merge/ConflictSides.h"
 #include "vcs/ops/Add.h"
 #include "vcs/history/Blame.h"
 #include "vcs/ops/Branches.h"
@@ -237,10 +238,15 @@ TEST_P(MergeFlow, ConflictsStopAndResolveContinueCommits) {
   ASSERT_EQ(r.kind, MergeResult::Kind::Conflicted);
   ASSERT_EQ(r.unmerged.size(), 2u);
   EXPECT_EQ(*head_commit(*repo_), ours);  // nothing committed
-  // The mesh: theirs' (6,1) lift merged, (6,6) from ours, and the (1,1) conflict from ours.
+  // The mesh: theirs' (6,1) lift merged, (6,6) from ours, and the (1,1) conflict from ours,
+  // with theirs' side of it after ours' vertices (conflict groups).
   core::Mesh partial = mesh_at("grid.obj");
-  EXPECT_EQ(partial.positions, core::read_mesh(grid_obj(8, {{{1, 1}, 0.5}, {{6, 6}, 0.5}, {{6, 1}, 0.75}}),
-                                               core::MeshFormat::Obj, "p.obj").positions);
+  const std::vector<double> expected = core::read_mesh(grid_obj(8, {{{1, 1}, 0.5}, {{6, 6}, 0.5}, {{6, 1}, 0.75}}),
+                                                       core::MeshFormat::Obj, "p.obj").positions;
+  ASSERT_GE(partial.positions.size(), expected.size());
+  EXPECT_EQ(std::vector<double>(partial.positions.begin(), partial.positions.begin() + expected.size()), expected);
+  ASSERT_EQ(core::merge::conflict_groups(partial).size(), 1u);
+  EXPECT_TRUE(core::merge::conflict_groups(partial)[0].both());
   EXPECT_EQ(read("notes.txt"), "ours\n");
   EXPECT_EQ(read("notes.txt.theirs"), "theirs\n");
 
@@ -462,10 +468,19 @@ TEST_P(MergeFlow, RealPrintedPartHistoryMergesToAValidMesh) {
     fs::copy_file(h / "0004.obj", work_ / "part.obj", fs::copy_options::overwrite_existing);
     commit_all("0004");
     to("main");
-    auto valid = [&] {
+    // With conflicts pending, the file shows both sides of each (their faces may coincide
+    // and theirs' side has vertices of its own); settled, it is one clean mesh.
+    auto valid = [&](bool pending = false) {
       core::Mesh m = mesh_at("part.obj");
       EXPECT_EQ(core::mesh_problem(m), "");
       EXPECT_GT(m.face_count(), 0u);
+      auto groups = core::merge::conflict_groups(m);
+      if (pending) {
+        EXPECT_FALSE(groups.empty());
+        for (const auto& g : groups) EXPECT_TRUE(g.both()) << "conflict " << g.number;
+        return;
+      }
+      EXPECT_TRUE(groups.empty());
       std::vector<bool> used(m.vertex_count());
       for (uint32_t v : m.corner_vertices) used[v] = true;
       EXPECT_EQ(std::count(used.begin(), used.end(), false), 0) << "orphaned vertices";
@@ -478,12 +493,12 @@ TEST_P(MergeFlow, RealPrintedPartHistoryMergesToAValidMesh) {
     };
     MergeResult r = merge(*repo_, "other", options());
     ASSERT_TRUE(r.kind == MergeResult::Kind::Merged || r.kind == MergeResult::Kind::Conflicted);
-    valid();
+    valid(r.kind == MergeResult::Kind::Conflicted);
     if (r.kind == MergeResult::Kind::Conflicted) {
       ASSERT_EQ(r.unmerged.size(), 1u);
       ASSERT_FALSE(r.unmerged[0].conflicts.size() == 0);
       ResolveResult one = resolve(*repo_, "part.obj", ResolveChoice{std::nullopt, {{1, Side::Theirs}}});
-      valid();
+      valid(!one.resolved);
       EXPECT_EQ(one.resolved, r.unmerged[0].conflicts.size() == 1);
       if (!one.resolved) {
         resolve(*repo_, "part.obj", ResolveChoice{Side::Theirs, {}});
