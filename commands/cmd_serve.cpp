@@ -23,7 +23,8 @@ int cmd_serve(Args& a) {
       if (const char* home = std::getenv("HOME")) path = std::string(home) + path.substr(1);
     vcs::Repository repo = [&] {
       try {
-        return vcs::Repository::open_at(path);
+        // One process per ssh connection, each a reader of the same store.
+        return vcs::Repository::open_at(path, vcs::LmdbOptions{.max_readers = vcs::kServerReaders});
       } catch (const std::exception& e) {
         vcs::FdChannel out(-1, ::dup(STDOUT_FILENO));
         vcs::write_error(out, e.what());

@@ -220,6 +220,9 @@ TEST_F(ShareCli, DaemonServesConcurrentClientsWithTokensInsideItsRoot) {
     EXPECT_TRUE(mesh_equal_files(h_.path("c" + std::to_string(i) + "/ship.obj"), shared_data(boxship_rel(9))));
     EXPECT_EQ(in("c" + std::to_string(i), {"fsck", "-q"}).exit, 0);
   }
+  // The daemon's processes opened the store for many readers (a work-tree command made
+  // its lock table with LMDB's default 126 slots); gc gives the default back (at the end).
+  EXPECT_GT(fs::file_size(h_.path("served/team/ship.mvcs/lock.mdb")), 32000u);
 
   // Pushes need the token.
   commit_steps("c0", 20, 21);
@@ -259,6 +262,8 @@ TEST_F(ShareCli, DaemonServesConcurrentClientsWithTokensInsideItsRoot) {
   EXPECT_TRUE(contains(rp.err, "does not accept pushes")) << rp.err;
   must_in("", {"clone", "-q", ro.url("team/ship.mvcs"), "c9"});
   EXPECT_EQ(in("served/team/ship.mvcs", {"fsck", "-q"}).exit, 0);
+  must_in("served/team/ship.mvcs", {"gc", "-q"});
+  EXPECT_LT(fs::file_size(h_.path("served/team/ship.mvcs/lock.mdb")), 9000u);
 }
 
 TEST_F(ShareCli, KilledFetchAndPushLeaveBothRepositoriesAsTheyWere) {

@@ -79,7 +79,7 @@ DaemonClient serve_daemon_client(Channel& c, const DaemonOptions& o) {
     c.set_request_deadline(std::nullopt);
     d.push_allowed = o.allow_push && !o.token.empty() && !token.empty() && same_secret(token, o.token);
     fs::path dir = confine_to_root(o.root, d.path);
-    Repository repo = Repository::open_at(dir);
+    Repository repo = Repository::open_at(dir, o.store);
     ServeOptions so;
     so.allow_push = d.push_allowed;
     so.push_refusal = !o.allow_push ? "this daemon is read-only (started without --allow-push)"

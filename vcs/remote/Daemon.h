@@ -16,6 +16,7 @@
 
 #include "vcs/remote/Channel.h"
 #include "vcs/remote/ObjectPack.h"
+#include "vcs/store/LmdbBackend.h"
 
 namespace mvcs::vcs {
 
@@ -29,6 +30,8 @@ struct DaemonOptions {
   // steadily the client trickles bytes (ServeOptions::request_timeout, Channel deadlines).
   std::chrono::seconds request_timeout{60};
   std::chrono::seconds connection_timeout{3600};
+  // How each client's process opens its repository: many clients read one store at once.
+  LmdbOptions store{.max_readers = kServerReaders};
 };
 
 struct DaemonClient {

@@ -100,12 +100,12 @@ Repository Repository::init_bare(const fs::path& dir_in) {
   return repo;
 }
 
-Repository Repository::open_at(const fs::path& at) {
+Repository Repository::open_at(const fs::path& at, const LmdbOptions& store) {
   fs::path p = fs::absolute(at).lexically_normal();
   if (p.filename().empty()) p = p.parent_path();
   if (!fs::exists(p / ".mvcs" / "config") && !is_bare_dir(p))
     throw Error(ErrorCode::NotARepository, "not an mvcs repository: " + p.string());
-  return open(p);
+  return open(p, store);
 }
 
 fs::path Repository::find_store(const fs::path& start) {
@@ -120,7 +120,7 @@ fs::path Repository::find_store(const fs::path& start) {
   }
 }
 
-Repository Repository::open(const fs::path& start) {
+Repository Repository::open(const fs::path& start, const LmdbOptions& store) {
   fs::path dir = find_store(start);
   bool bare = dir.filename() != ".mvcs" || is_bare_dir(dir);
   fs::path p = bare ? dir : dir.parent_path();
@@ -137,7 +137,7 @@ Repository Repository::open(const fs::path& start) {
     throw Error(ErrorCode::UnsupportedFormat,
                 "repository format version " + std::to_string(v) + " is newer than this mvcs supports (" +
                     std::to_string(kFormatVersion) + "); upgrade mvcs to use " + p.string());
-  auto backend = LmdbBackend::open(dir, false);
+  auto backend = LmdbBackend::open(dir, false, store);
   Repository repo(p, dir, std::move(config), std::move(backend));
   repo.bare_ = bare;
   repo.format_version_ = v;

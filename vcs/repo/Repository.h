@@ -12,6 +12,7 @@
 #include <optional>
 
 #include "vcs/store/Backend.h"
+#include "vcs/store/LmdbBackend.h"
 #include "vcs/repo/Config.h"
 #include "vcs/store/StoreSettings.h"
 
@@ -25,7 +26,9 @@ class Repository {
   static Repository init(const std::filesystem::path& dir);
   // Finds the repository containing `start` (searching upward). Raises
   // Error(NotARepository), or Error(UnsupportedFormat) for a newer format version.
-  static Repository open(const std::filesystem::path& start);
+  // `store` says how the store is opened: a work-tree command keeps the defaults, a
+  // server asks for kServerReaders.
+  static Repository open(const std::filesystem::path& start, const LmdbOptions& store = {});
   // The store directory (WORK/.mvcs, or a bare repository's directory) of the repository
   // containing `start`, found as open() finds it but without opening the store (for
   // commands that must reach a store too damaged to open). Raises Error(NotARepository).
@@ -35,7 +38,7 @@ class Repository {
   static Repository init_bare(const std::filesystem::path& dir);
   // The repository at exactly `dir` (its work tree, or a bare repository's directory),
   // without searching upward: what a server opens for a path it was given.
-  static Repository open_at(const std::filesystem::path& dir);
+  static Repository open_at(const std::filesystem::path& dir, const LmdbOptions& store = {});
   // A repository whose store lives in memory (MemoryBackend) over `work_tree`; the same
   // operations work on it, for tests. Its config is not persisted.
   static Repository in_memory(const std::filesystem::path& work_tree);

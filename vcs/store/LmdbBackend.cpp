@@ -9,15 +9,11 @@
 
 #include <algorithm>
 #include <cerrno>
+#include <thread>
 #include <vector>
 
 namespace mvcs::vcs {
 namespace {
-
-// Enough for every process and daemon connection that reads at once (the daemon serves up
-// to 256 clients, one process and about one reader each); each slot costs 64 bytes of
-// lock.mdb.
-constexpr unsigned kMaxReaders = 512;
 
 [[noreturn]] void fail(const char* what, int rc) {
   bool damaged = rc == MDB_CORRUPTED || rc == MDB_PAGE_NOTFOUND || rc == MDB_INVALID || rc == MDB_VERSION_MISMATCH;
@@ -79,7 +75,7 @@ struct LmdbBackend::Env {
   MDB_env* env = nullptr;
   MDB_dbi dbi = 0;
   std::filesystem::path dir;
-  size_t initial_map = 0;
+  LmdbOptions options;
   int lock_fd = -1;
   bool pad_short_file = false;  // a salvage copy: extend it instead of refusing it
 
@@ -90,8 +86,8 @@ struct LmdbBackend::Env {
 
   void open_env() {
     if (int rc = mdb_env_create(&env)) fail("creating the environment", rc);
-    mdb_env_set_maxreaders(env, kMaxReaders);
-    size_t map = initial_map;
+    mdb_env_set_maxreaders(env, options.max_readers);
+    size_t map = options.initial_map;
     std::error_code ec;
     auto size = std::filesystem::file_size(dir / "data.mdb", ec);
     if (!ec && size * 2 > map) map = size * 2;
@@ -145,6 +141,8 @@ struct LmdbBackend::Env {
   }
 
   MDB_txn* begin_txn(bool write) {
+    auto deadline = std::chrono::steady_clock::now() + options.reader_wait;
+    auto pause = std::chrono::milliseconds(1);
     for (;;) {
       MDB_txn* txn = nullptr;
       int rc = mdb_txn_begin(env, nullptr, write ? 0 : MDB_RDONLY, &txn);
@@ -152,9 +150,29 @@ struct LmdbBackend::Env {
         if ((rc = mdb_env_set_mapsize(env, 0))) fail("adopting the map size", rc);
         continue;
       }
+      // Every slot is taken, possibly because a process that sized the table for fewer
+      // readers opened the store first: a slot frees when some transaction ends (or its
+      // process dies, which reader_check notices), so wait for one.
+      if (rc == MDB_READERS_FULL && std::chrono::steady_clock::now() < deadline) {
+        int dead = 0;
+        mdb_reader_check(env, &dead);
+        if (!dead) std::this_thread::sleep_for(pause);
+        pause = std::min(pause * 2, std::chrono::milliseconds(50));
+        continue;
+      }
+      if (rc == MDB_READERS_FULL)
+        throw StorageError("object store: all " + std::to_string(max_readers()) + " reader slots of " +
+                           (dir / "lock.mdb").string() + " stayed in use for " +
+                           std::to_string(options.reader_wait.count()) + " ms");
       if (rc) fail("beginning a transaction", rc);
       return txn;
     }
+  }
+
+  unsigned max_readers() const {
+    unsigned n = 0;
+    mdb_env_get_maxreaders(env, &n);
+    return n;
   }
 };
 
@@ -355,13 +373,13 @@ class LmdbTransaction : public Transaction {
 
 namespace {
 
-std::shared_ptr<LmdbBackend::Env> locked_env(const std::filesystem::path& dir, bool create, size_t initial_map) {
+std::shared_ptr<LmdbBackend::Env> locked_env(const std::filesystem::path& dir, bool create, const LmdbOptions& options) {
   std::error_code ec;
   if (create) std::filesystem::create_directories(dir, ec);
   if (!std::filesystem::is_directory(dir)) throw StorageError("object store: no directory " + dir.string());
   auto env = std::make_shared<LmdbBackend::Env>();
   env->dir = dir;
-  env->initial_map = initial_map;
+  env->options = options;
   env->lock_fd = ::open((dir / "open.lock").c_str(), O_RDWR | O_CREAT | O_CLOEXEC, 0644);
   if (env->lock_fd < 0 || ::flock(env->lock_fd, LOCK_SH) != 0)
     throw StorageError("object store: cannot lock " + (dir / "open.lock").string());
@@ -370,8 +388,9 @@ std::shared_ptr<LmdbBackend::Env> locked_env(const std::filesystem::path& dir, b
 
 }  // namespace
 
-std::unique_ptr<LmdbBackend> LmdbBackend::open(const std::filesystem::path& dir, bool create, size_t initial_map) {
-  auto env = locked_env(dir, create, initial_map);
+std::unique_ptr<LmdbBackend> LmdbBackend::open(const std::filesystem::path& dir, bool create,
+                                               const LmdbOptions& options) {
+  auto env = locked_env(dir, create, options);
   env->open_env();
   return std::unique_ptr<LmdbBackend>(new LmdbBackend(std::move(env)));
 }
@@ -383,7 +402,7 @@ std::unique_ptr<LmdbBackend> LmdbBackend::open_salvage_copy(const std::filesyste
   fs::create_directories(scratch, ec);
   fs::copy_file(source / "data.mdb", scratch / "data.mdb", fs::copy_options::overwrite_existing, ec);
   if (ec) throw StorageError("object store: copying " + (source / "data.mdb").string() + ": " + ec.message());
-  auto env = locked_env(scratch, false, kDefaultMap);
+  auto env = locked_env(scratch, false, LmdbOptions{});
   env->pad_short_file = true;
   env->open_env();
   return std::unique_ptr<LmdbBackend>(new LmdbBackend(std::move(env)));
@@ -393,6 +412,8 @@ LmdbBackend::~LmdbBackend() = default;
 
 std::unique_ptr<Transaction> LmdbBackend::begin(bool write) { return std::make_unique<LmdbTransaction>(env_, write); }
 
+unsigned LmdbBackend::max_readers() const { return env_->max_readers(); }
+
 // Copies the database into a fresh environment in key order with MDB_APPEND, which fills
 // each page: LMDB's own compacting copy keeps the half-full pages that random keys
 // (object ids) leave behind.
@@ -400,10 +421,9 @@ int LmdbBackend::rewrite_dense(const std::filesystem::path& target) {
   MDB_env* out = nullptr;
   int rc = mdb_env_create(&out);
   if (rc) return rc;
-  mdb_env_set_maxreaders(out, kMaxReaders);
   std::error_code ec;
   auto size = std::filesystem::file_size(env_->dir / "data.mdb", ec);
-  mdb_env_set_mapsize(out, std::max<size_t>(env_->initial_map, ec ? 0 : size * 2));
+  mdb_env_set_mapsize(out, std::max<size_t>(env_->options.initial_map, ec ? 0 : size * 2));
   // No sync per page while copying; the one sync below makes the copy durable before it
   // replaces the original.
   if ((rc = mdb_env_open(out, target.c_str(), MDB_NOTLS | MDB_NOSYNC, 0644))) {
@@ -448,6 +468,10 @@ bool LmdbBackend::compact() {
     mdb_env_close(env_->env);
     env_->env = nullptr;
     fs::rename(tmp / "data.mdb", env_->dir / "data.mdb", ec);
+    // No other process has the store open (open.lock is exclusive): the reader table
+    // holds nothing, and reopening recreates it at this process's size.
+    std::error_code lock_ec;
+    fs::remove(env_->dir / "lock.mdb", lock_ec);
     env_->open_env();
   }
   fs::remove_all(tmp, ec);

@@ -118,7 +118,7 @@ TEST_P(BackendContract, HoldsMoreThanAnyFixedMap) {
 INSTANTIATE_TEST_SUITE_P(
     AllBackends, BackendContract,
     ::testing::Values(BackendFactory{"lmdb", [](const std::filesystem::path& d) -> std::unique_ptr<Backend> {
-                        return LmdbBackend::open(d, true, size_t(1) << 20);
+                        return LmdbBackend::open(d, true, LmdbOptions{.initial_map = size_t(1) << 20});
                       }},
                       BackendFactory{"memory", [](const std::filesystem::path&) -> std::unique_ptr<Backend> {
                         return std::make_unique<MemoryBackend>();

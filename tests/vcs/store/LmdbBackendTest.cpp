@@ -9,10 +9,12 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <atomic>
 #include <chrono>
 #include <filesystem>
 #include <string>
 #include <thread>
+#include <vector>
 
 #include "vcs/store/LmdbBackend.h"
 #include "tests/TestPath.h"
@@ -21,7 +23,7 @@ namespace mvcs::vcs {
 namespace {
 namespace fs = std::filesystem;
 
-constexpr size_t kTinyMap = size_t(64) << 10;
+constexpr LmdbOptions kTinyMap{.initial_map = size_t(64) << 10};
 
 class LmdbGrowth : public ::testing::Test {
  protected:
@@ -118,6 +120,96 @@ TEST_F(LmdbGrowth, ConcurrentWritersGrowingTheMapLoseNoIncrement) {
     for (int i = 0; i < kEach; ++i)
       EXPECT_EQ(r->get(Table::Objects, "w" + std::to_string(w) + "-" + std::to_string(i))->size(),
                 size_t(16 + 8 * i) << 10);
+}
+
+// Reader slots (lock.mdb): a work-tree command opens with LMDB's default table, a server
+// with kServerReaders; whoever opens first sizes the table, and either order works.
+class LmdbReaders : public LmdbGrowth {
+ protected:
+  static constexpr LmdbOptions kServer{.max_readers = kServerReaders};
+  uintmax_t lock_bytes() const { return fs::file_size(dir_ / "lock.mdb"); }
+};
+
+TEST_F(LmdbReaders, AWorkTreeTableIsSmallAndAServerEnlargesItWhenNobodyHasTheStoreOpen) {
+  {
+    auto b = LmdbBackend::open(dir_, false);
+    EXPECT_EQ(b->max_readers(), kWorkTreeReaders);
+  }
+  EXPECT_LT(lock_bytes(), 9000u) << "a work tree's lock.mdb is LMDB's default size";
+  auto server = LmdbBackend::open(dir_, false, kServer);
+  EXPECT_EQ(server->max_readers(), kServerReaders);
+  EXPECT_GT(lock_bytes(), 32000u);
+  // More readers at once than the work-tree table has slots.
+  std::vector<std::unique_ptr<Transaction>> readers;
+  for (int i = 0; i < 300; ++i) {
+    readers.push_back(server->begin(false));
+    ASSERT_EQ(readers.back()->get(Table::State, "counter"), "0");
+  }
+  // A work-tree command meanwhile adopts the server's table and reads.
+  pid_t wt = child([&] {
+    auto b = LmdbBackend::open(dir_, false);
+    if (b->max_readers() != kServerReaders || b->begin(false)->get(Table::State, "counter") != "0")
+      throw std::runtime_error("wrong table");
+  });
+  EXPECT_EQ(wait_for(wt), 0);
+}
+
+TEST_F(LmdbReaders, AServerOpeningWhileAWorkTreeCommandHoldsTheStoreWaitsForFreeSlots) {
+  int ready[2], go[2];
+  ASSERT_EQ(::pipe(ready), 0);
+  ASSERT_EQ(::pipe(go), 0);
+  pid_t wt = child([&] {
+    auto b = LmdbBackend::open(dir_, false);
+    auto t = b->begin(false);  // holds a slot, and the table at its size, until told
+    if (::write(ready[1], "r", 1) != 1) throw std::runtime_error("no ready");
+    char c;
+    if (::read(go[0], &c, 1) != 1) throw std::runtime_error("no go");
+  });
+  char c;
+  ASSERT_EQ(::read(ready[0], &c, 1), 1);
+  {
+    auto server = LmdbBackend::open(dir_, false, kServer);
+    EXPECT_EQ(server->max_readers(), kWorkTreeReaders) << "a table in use is adopted, not resized";
+    // 200 short readers on 125 free slots: those that find none wait, none fails.
+    std::atomic<int> ok{0};
+    std::vector<std::thread> threads;
+    for (int i = 0; i < 200; ++i)
+      threads.emplace_back([&] {
+        try {
+          auto t = server->begin(false);
+          if (t->get(Table::State, "counter") == "0") ++ok;
+          std::this_thread::sleep_for(std::chrono::milliseconds(20));
+        } catch (const StorageError&) {
+        }
+      });
+    for (auto& t : threads) t.join();
+    EXPECT_EQ(ok.load(), 200);
+  }
+  // Slots held without end: the wait is bounded and the error says what ran out.
+  LmdbOptions impatient = kServer;
+  impatient.reader_wait = std::chrono::milliseconds(100);
+  auto server = LmdbBackend::open(dir_, false, impatient);
+  std::vector<std::unique_ptr<Transaction>> held;
+  try {
+    for (int i = 0; i < 200; ++i) held.push_back(server->begin(false));
+    ADD_FAILURE() << "200 readers fit a 126-slot table";
+  } catch (const StorageError& e) {
+    EXPECT_NE(std::string(e.what()).find("reader slots"), std::string::npos) << e.what();
+  }
+  EXPECT_EQ(held.size(), kWorkTreeReaders - 1) << "every slot but the work-tree command's";
+  ASSERT_EQ(::write(go[1], "g", 1), 1);
+  EXPECT_EQ(wait_for(wt), 0);
+}
+
+TEST_F(LmdbReaders, CompactShrinksATableAServerEnlarged) {
+  LmdbBackend::open(dir_, false, kServer).reset();
+  EXPECT_GT(lock_bytes(), 32000u);
+  auto b = LmdbBackend::open(dir_, false);
+  EXPECT_EQ(b->max_readers(), kServerReaders) << "adopted while the file is that size";
+  ASSERT_TRUE(b->compact());
+  EXPECT_EQ(b->max_readers(), kWorkTreeReaders);
+  EXPECT_LT(lock_bytes(), 9000u);
+  EXPECT_EQ(b->begin(false)->get(Table::State, "counter"), "0");
 }
 
 }  // namespace
