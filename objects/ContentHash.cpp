@@ -1,6 +1,6 @@
 #include "objects/ContentHash.h"
 
-#include <cryptopp/sha.h>
+#include <nettle/sha2.h>
 
 #include <string>
 
@@ -12,19 +12,21 @@ ObjectId hash_object(ObjectType type, std::string_view bytes) {
   prefix += ' ';
   prefix += std::to_string(bytes.size());
   prefix.push_back('\0');
-  CryptoPP::SHA256 h;
-  h.Update(reinterpret_cast<const CryptoPP::byte*>(prefix.data()), prefix.size());
-  h.Update(reinterpret_cast<const CryptoPP::byte*>(bytes.data()), bytes.size());
+  sha256_ctx h;
+  sha256_init(&h);
+  sha256_update(&h, prefix.size(), reinterpret_cast<const uint8_t*>(prefix.data()));
+  sha256_update(&h, bytes.size(), reinterpret_cast<const uint8_t*>(bytes.data()));
   ObjectId id;
-  h.Final(id.bytes.data());
+  sha256_digest(&h, id.bytes.size(), id.bytes.data());
   return id;
 }
 
 ObjectId sha256(std::string_view bytes) {
-  CryptoPP::SHA256 h;
-  h.Update(reinterpret_cast<const CryptoPP::byte*>(bytes.data()), bytes.size());
+  sha256_ctx h;
+  sha256_init(&h);
+  sha256_update(&h, bytes.size(), reinterpret_cast<const uint8_t*>(bytes.data()));
   ObjectId id;
-  h.Final(id.bytes.data());
+  sha256_digest(&h, id.bytes.size(), id.bytes.data());
   return id;
 }
 
