@@ -1,5 +1,6 @@
 #include "vcs/ops/Status.h"
 
+#include <future>
 #include <set>
 
 #include "objects/MeshDelta.h"
@@ -62,7 +63,10 @@ Status status(Repository& repo, Progress* progress) {
     bar.advance(++done);
     if (unmerged.count(path)) continue;  // listed as unmerged, not as a local change
     std::optional<WorkFile> loaded;
-    WorkState w = compare_work_file(repo.work_tree(), path, e, &loaded, false);
+    // An entry that knows its file's bytes is compared by their hash alone; a changed mesh
+    // is then parsed below while its staged version loads on the other core.
+    const bool parse_later = e.file && e.kind == objects::EntryKind::Mesh;
+    WorkState w = compare_work_file(repo.work_tree(), path, e, parse_later ? nullptr : &loaded, false);
     if (w == WorkState::Unchanged) {
       if (loaded && racy(e)) verified.emplace_back(path, e);
       continue;
@@ -76,10 +80,14 @@ Status status(Repository& repo, Progress* progress) {
       if (c.mesh) c.faces_deleted = stored_face_count(t.store, e.id);
     } else {
       c.kind = PathChange::Kind::Modified;
+      std::future<std::shared_ptr<const core::Mesh>> staged_mesh;
+      if (!loaded && e.kind == objects::EntryKind::Mesh && is_mesh_path(path))
+        staged_mesh = std::async(std::launch::async, [&t, &e] { return t.chain.load(e.id); });
       if (!loaded) {
         try {
           loaded = read_work_file(repo.work_tree(), path, false);
         } catch (const Error& err) {
+          if (staged_mesh.valid()) staged_mesh.wait();
           if (err.code() != ErrorCode::BadInput) throw;
           c.unreadable = err.what();
           s.unstaged.push_back(std::move(c));
@@ -90,11 +98,11 @@ Status status(Repository& repo, Progress* progress) {
       if (loaded->mesh) {
         c.mesh = true;
         if (e.kind == objects::EntryKind::Mesh) {
-          auto staged_mesh = t.chain.load(e.id);
-          auto d = objects::compute_delta(staged_mesh.get(), *loaded->mesh, std::nullopt, 0);
+          auto staged = staged_mesh.valid() ? staged_mesh.get() : t.chain.load(e.id);
+          auto d = objects::compute_delta(staged.get(), *loaded->mesh, std::nullopt, 0);
           c.faces_added = d.faces_added;
           c.faces_deleted = d.faces_deleted;
-          if (!d.faces_added && !d.faces_deleted) c.same_mesh = same_mesh_kind(*staged_mesh, *loaded->mesh);
+          if (!d.faces_added && !d.faces_deleted) c.same_mesh = same_mesh_kind(*staged, *loaded->mesh);
         } else {
           c.faces_added = loaded->mesh->face_count();
         }
