@@ -1,6 +1,6 @@
 #include "objects/ContentHash.h"
 
-#include <nettle/sha2.h>
+#include <cryptopp/sha.h>
 
 #include <string>
 
@@ -12,21 +12,19 @@ ObjectId hash_object(ObjectType type, std::string_view bytes) {
   prefix += ' ';
   prefix += std::to_string(bytes.size());
   prefix.push_back('\0');
-  sha256_ctx h;
-  sha256_init(&h);
-  sha256_update(&h, prefix.size(), reinterpret_cast<const uint8_t*>(prefix.data()));
-  sha256_update(&h, bytes.size(), reinterpret_cast<const uint8_t*>(bytes.data()));
+  CryptoPP::SHA256 h;
+  h.Update(reinterpret_cast<const CryptoPP::byte*>(prefix.data()), prefix.size());
+  h.Update(reinterpret_cast<const CryptoPP::byte*>(bytes.data()), bytes.size());
   ObjectId id;
-  sha256_digest(&h, id.bytes.size(), id.bytes.data());
+  h.Final(id.bytes.data());
   return id;
 }
 
 ObjectId sha256(std::string_view bytes) {
-  sha256_ctx h;
-  sha256_init(&h);
-  sha256_update(&h, bytes.size(), reinterpret_cast<const uint8_t*>(bytes.data()));
+  CryptoPP::SHA256 h;
+  h.Update(reinterpret_cast<const CryptoPP::byte*>(bytes.data()), bytes.size());
   ObjectId id;
-  sha256_digest(&h, id.bytes.size(), id.bytes.data());
+  h.Final(id.bytes.data());
   return id;
 }
 

@@ -4,7 +4,7 @@
 set -euo pipefail
 packages=(
   build-essential cmake pkg-config
-  liblmdb-dev libzstd-dev nettle-dev libxxhash-dev
+  liblmdb-dev libzstd-dev libcrypto++-dev libxxhash-dev
   libopenmesh-dev libnanoflann-dev libeigen3-dev
   libcli11-dev libosmesa6-dev libpng-dev libgtest-dev
   git zstd python3 python3-numpy strace
