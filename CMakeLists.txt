@@ -12,7 +12,13 @@ add_compile_options(-Wall -Wextra -Wno-unused-parameter)
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(LMDB REQUIRED IMPORTED_TARGET lmdb)
 pkg_check_modules(ZSTD REQUIRED IMPORTED_TARGET libzstd)
-pkg_check_modules(CRYPTOPP REQUIRED IMPORTED_TARGET libcrypto++)
+pkg_check_modules(CRYPTOPP REQUIRED libcrypto++)
+# Crypto++ linked statically: as a shared library its ~30,000 symbol relocations cost
+# every command about 5 ms of start-up (docs/benchmarks.md, issue 13's status figures).
+find_library(CRYPTOPP_ARCHIVE NAMES libcryptopp.a libcrypto++.a HINTS ${CRYPTOPP_LIBRARY_DIRS} REQUIRED)
+add_library(cryptopp_static STATIC IMPORTED)
+set_target_properties(cryptopp_static PROPERTIES IMPORTED_LOCATION ${CRYPTOPP_ARCHIVE}
+  INTERFACE_INCLUDE_DIRECTORIES "${CRYPTOPP_INCLUDE_DIRS}")
 pkg_check_modules(XXHASH REQUIRED IMPORTED_TARGET libxxhash)
 # OSMesa for its headers only: core/render loads the library itself when it first draws.
 pkg_check_modules(OSMESA REQUIRED osmesa)
@@ -79,7 +85,7 @@ mvcs_layer(mvcs_halfedge DIRS core/halfedge MAY_INCLUDE ${CORE_DIRS}
   LINKS mvcs_core OpenMeshCore)
 # Object kinds, encodings and hashes.
 mvcs_layer(mvcs_objects DIRS objects MAY_INCLUDE ${CORE_DIRS}
-  LINKS mvcs_core PkgConfig::CRYPTOPP PkgConfig::ZSTD PkgConfig::XXHASH)
+  LINKS mvcs_core cryptopp_static PkgConfig::ZSTD PkgConfig::XXHASH)
 
 set(VCS_BELOW ${CORE_DIRS} objects)
 mvcs_layer(mvcs_vcs_base DIRS vcs/base MAY_INCLUDE ${VCS_BELOW}
