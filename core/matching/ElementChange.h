@@ -15,6 +15,13 @@
 //   `status` reports by the file, not a change of each element.
 // - Colour columns (red, green, blue, alpha, r, g, b, a, color, diffuse_red, ...) are
 //   told apart from other columns.
+// - AttributeTolerance (default: none, exact) lets normals and texcoords differ a little
+//   and still be the same: per corner through the pools, and in vertex columns named as
+//   normals (nx, ny, nz, normal_x, ...) or texcoords (u, v, s, t, texture_u, ...). A
+//   component is the same when |a - b| <= the tolerance (absolute, per component, in the
+//   attribute's own units) or by value as above. Positions and all other values stay
+//   exact. Merge (MergeOptions) and the diff's region count use a tolerance, so that an
+//   exporter's rounding of normals is no edit there; status and identity never do.
 // - Face comparisons pair corner k of face fa with corner (k + rotation) % n of face fb;
 //   the faces must have the same number of corners n (callers match corners first).
 // This is not file identity: `status` and the object store go by bytes and records
@@ -34,6 +41,15 @@ namespace mvcs::core::matching {
 
 // The same value: equal, or the same bits.
 bool same_value(double a, double b);
+// The same value, or finite and at most `tolerance` apart (tolerance >= 0).
+bool same_value(double a, double b, double tolerance);
+
+// How far normals and texcoords may differ and still be the same (absolute, per
+// component). 0: exact, by value.
+struct AttributeTolerance {
+  double normal = 0;
+  double texcoord = 0;
+};
 
 struct VertexChange {
   bool position = false;
@@ -54,7 +70,7 @@ struct FaceChange {
 
 class ElementChange {
  public:
-  ElementChange(const Mesh& a, const Mesh& b);
+  ElementChange(const Mesh& a, const Mesh& b, AttributeTolerance tolerance = {});
 
   // What differs between vertex va of a and vertex vb of b.
   VertexChange vertex(uint32_t va, uint32_t vb) const;
@@ -66,11 +82,14 @@ class ElementChange {
     const Column* a;
     const Column* b;
     bool colour;
+    double tolerance;  // the normal or texcoord tolerance for such a column, else 0
   };
-  static std::vector<ColumnPair> pair_columns(const std::vector<Column>& a, const std::vector<Column>& b);
+  static std::vector<ColumnPair> pair_columns(const std::vector<Column>& a, const std::vector<Column>& b,
+                                              AttributeTolerance tolerance);
 
   const Mesh& a_;
   const Mesh& b_;
+  AttributeTolerance tolerance_;
   std::vector<ColumnPair> vertex_columns_, face_columns_;
 };
 

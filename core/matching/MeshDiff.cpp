@@ -28,15 +28,16 @@ std::optional<uint32_t> corner_rotation(const MeshGraph& a, const MeshGraph& b, 
 
 }  // namespace
 
-MeshDiff describe_matching(const MeshGraph& a, const MeshGraph& b, const Matching& m) {
+MeshDiff describe_matching(const MeshGraph& a, const MeshGraph& b, const Matching& m, const DiffOptions& diff) {
   MeshDiff d;
   d.a_vertices = a.vertex_count();
   d.a_faces = a.face_count();
   d.b_vertices = b.vertex_count();
   d.b_faces = b.face_count();
   d.cost = m.cost;
-  const ElementChange change(*a.mesh, *b.mesh);
-  std::vector<uint8_t> moved_a(a.vertex_count(), 0);  // moved or with changed attributes
+  const ElementChange change(*a.mesh, *b.mesh), tolerant(*a.mesh, *b.mesh, diff.tolerance);
+  const bool attributes = !diff.ignore_attributes;
+  std::vector<uint8_t> moved_a(a.vertex_count(), 0);  // moved or with changed attributes, for regions
   for (uint32_t u = 0; u < a.vertex_count(); ++u) {
     int32_t w = m.vertex_a_to_b[u];
     if (w == kUnmatched) {
@@ -50,8 +51,12 @@ MeshDiff describe_matching(const MeshGraph& a, const MeshGraph& b, const Matchin
       d.vertices_moved.push_back({u, static_cast<uint32_t>(w), dist});
       if (std::isfinite(dist)) d.max_move = std::max(d.max_move, dist);
     }
+    if (!attributes) {
+      moved_a[u] = c.position;
+      continue;
+    }
     if (c.attributes()) d.vertices_attributes_changed.emplace_back(u, static_cast<uint32_t>(w));
-    moved_a[u] = c.any();
+    moved_a[u] = c.position || (c.attributes() && tolerant.vertex(u, static_cast<uint32_t>(w)).attributes());
   }
   for (uint32_t w = 0; w < b.vertex_count(); ++w)
     if (m.vertex_b_to_a[w] == kUnmatched) d.vertices_added.push_back(w);
@@ -69,9 +74,9 @@ MeshDiff describe_matching(const MeshGraph& a, const MeshGraph& b, const Matchin
       changed_a[f] = changed_b[g] = 1;
       continue;
     }
-    if (change.face(f, static_cast<uint32_t>(g), *rot).any()) {
+    if (attributes && change.face(f, static_cast<uint32_t>(g), *rot).any()) {
       d.faces_attributes_changed.emplace_back(f, static_cast<uint32_t>(g));
-      changed_a[f] = 2;
+      if (tolerant.face(f, static_cast<uint32_t>(g), *rot).any()) changed_a[f] = 2;
     }
   }
   for (uint32_t g = 0; g < b.face_count(); ++g)
@@ -116,9 +121,9 @@ MeshDiff describe_matching(const MeshGraph& a, const MeshGraph& b, const Matchin
   return d;
 }
 
-MeshDiff diff_meshes(const Mesh& a, const Mesh& b, const MatchOptions& options) {
+MeshDiff diff_meshes(const Mesh& a, const Mesh& b, const MatchOptions& options, const DiffOptions& diff) {
   auto [ga, gb] = build_mesh_graphs(a, b, options.threads);
-  return describe_matching(ga, gb, match_graphs(ga, gb, options));
+  return describe_matching(ga, gb, match_graphs(ga, gb, options), diff);
 }
 
 }  // namespace mvcs::core::matching

@@ -11,6 +11,10 @@
 //   column values (colours, ...), material, group, object or smoothing group changed has
 //   changed attributes. Both by value, as core/matching/ElementChange.h compares them
 //   (-0 equals 0; only columns both meshes have).
+// - DiffOptions: `tolerance` lets the region count pass over normals and texcoords that
+//   moved less than it (an exporter's rounding), while the lists above stay exact;
+//   `ignore_attributes` reports geometry and topology only (like `git diff -w`): no
+//   vertex or face has changed attributes, and attribute changes make no region.
 // All index lists are 0-based in each mesh's own order and sorted.
 #pragma once
 
@@ -20,6 +24,7 @@
 
 #include "core/Mesh.h"
 #include "core/distance/MeshGraph.h"
+#include "core/matching/ElementChange.h"
 #include "core/matching/MeshMatching.h"
 
 namespace mvcs::core::matching {
@@ -50,10 +55,17 @@ struct MeshDiff {
   }
 };
 
+struct DiffOptions {
+  AttributeTolerance tolerance;    // for MeshDiff::regions only (default exact)
+  bool ignore_attributes = false;  // positions and adjacency only
+};
+
 // Matches the meshes and describes the edits. Corner indices must be valid.
-MeshDiff diff_meshes(const Mesh& a, const Mesh& b, const MatchOptions& options = {});
+MeshDiff diff_meshes(const Mesh& a, const Mesh& b, const MatchOptions& options = {},
+                     const DiffOptions& diff = {});
 
 // The edits a given matching implies.
-MeshDiff describe_matching(const MeshGraph& a, const MeshGraph& b, const Matching& m);
+MeshDiff describe_matching(const MeshGraph& a, const MeshGraph& b, const Matching& m,
+                           const DiffOptions& diff = {});
 
 }  // namespace mvcs::core::matching

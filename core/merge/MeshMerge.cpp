@@ -32,36 +32,77 @@ struct SideEdits {
   std::vector<int32_t> base_face_group;  // per edited base face
   std::vector<int32_t> side_face_group;  // per added side face
   std::vector<int32_t> side_vertex_group;  // per unmatched side vertex
+  std::vector<uint8_t> face_attributes;    // per base face: kept, with changed values
   size_t groups = 0;
 };
 
-// Whether base face f's matched partner keeps its corners in cyclic order, with the same
-// attributes: then the face is unchanged by this side (up to vertex moves).
-bool face_kept(const Mesh& base, const Mesh& side, const Matching& m, const ElementChange& change, uint32_t f) {
-  int32_t g = m.face_a_to_b[f];
-  if (g == kUnmatched) return false;
-  const uint32_t n = base.face_size(f);
-  if (side.face_size(g) != n) return false;
-  const uint32_t bo = base.face_offsets[f], so = side.face_offsets[g];
-  for (uint32_t r = 0; r < n; ++r) {
-    bool ok = true;
-    for (uint32_t k = 0; k < n && ok; ++k)
-      ok = m.vertex_b_to_a[side.corner_vertices[so + (k + r) % n]] == int32_t(base.corner_vertices[bo + k]);
-    if (ok && !change.face(f, uint32_t(g), r).any()) return true;
+// How one side has each base face: kept when its partner has the same corners in cyclic
+// order (up to vertex moves). A kept face whose values changed (texcoords, normals, face
+// columns, object, group, material, smoothing) is an attribute edit of that side, which
+// merges with the other side's geometry edits (see settle_attributes).
+struct FaceKeep {
+  std::vector<int32_t> rotation;    // per base face: the partner's corner offset, or -1
+  std::vector<uint8_t> attributes;  // per kept base face: a value changed
+};
+
+FaceKeep keep_faces(const Mesh& base, const Mesh& side, const Matching& m, const ElementChange& change) {
+  const uint32_t nbf = uint32_t(base.face_count());
+  FaceKeep keep{std::vector<int32_t>(nbf, -1), std::vector<uint8_t>(nbf, 0)};
+  for (uint32_t f = 0; f < nbf; ++f) {
+    int32_t g = m.face_a_to_b[f];
+    const uint32_t n = base.face_size(f);
+    if (g == kUnmatched || side.face_size(g) != n) continue;
+    const uint32_t bo = base.face_offsets[f], so = side.face_offsets[g];
+    for (uint32_t r = 0; r < n; ++r) {
+      bool ok = true;
+      for (uint32_t k = 0; k < n && ok; ++k)
+        ok = m.vertex_b_to_a[side.corner_vertices[so + (k + r) % n]] == int32_t(base.corner_vertices[bo + k]);
+      if (!ok) continue;
+      const bool attributes = change.face(f, uint32_t(g), r).any();
+      // Of several rotations (repeated corners), one without an attribute change wins.
+      if (keep.rotation[f] < 0 || (keep.attributes[f] && !attributes)) {
+        keep.rotation[f] = int32_t(r);
+        keep.attributes[f] = attributes;
+      }
+      if (!attributes) break;
+    }
   }
-  return false;
+  return keep;
 }
 
-SideEdits find_edits(const Mesh& base, const Mesh& side, Matching matching) {
+// Attribute edits of kept faces merge with the other side's geometry edits. They overlap
+// where the other side does not keep the face, or changed its attributes too and
+// differently: such a face is taken as replaced (not kept) by the sides involved, so that
+// the regions of step 4 settle it as any other overlap.
+void settle_attributes(const Mesh& base, FaceKeep (&keep)[2], const Matching& ours, const Matching& theirs,
+                       const ElementChange& sides_change) {
+  for (uint32_t f = 0; f < base.face_count(); ++f) {
+    const int32_t ro = keep[0].rotation[f], rt = keep[1].rotation[f];
+    bool drop[2] = {ro >= 0 && keep[0].attributes[f] && rt < 0, rt >= 0 && keep[1].attributes[f] && ro < 0};
+    if (ro >= 0 && rt >= 0 && keep[0].attributes[f] && keep[1].attributes[f]) {
+      const uint32_t n = base.face_size(f);
+      drop[0] = drop[1] = sides_change.face(uint32_t(ours.face_a_to_b[f]), uint32_t(theirs.face_a_to_b[f]),
+                                            uint32_t(rt - ro + int32_t(n)) % n).any();
+    }
+    for (int s = 0; s < 2; ++s)
+      if (drop[s]) keep[s].rotation[f] = -1;
+  }
+}
+
+SideEdits find_edits(const Mesh& base, const Mesh& side, Matching matching, const FaceKeep& keep,
+                     const ElementChange& change) {
   SideEdits e;
   e.side = &side;
   e.match = std::move(matching);
   Matching& m = e.match;
   const uint32_t nbv = uint32_t(base.vertex_count()), nbf = uint32_t(base.face_count());
   const uint32_t nsv = uint32_t(side.vertex_count()), nsf = uint32_t(side.face_count());
-  const ElementChange change(base, side);
   std::vector<uint8_t> kept(nbf, 0);
-  for (uint32_t f = 0; f < nbf; ++f) kept[f] = face_kept(base, side, m, change, f);
+  e.face_attributes.assign(nbf, 0);
+  for (uint32_t f = 0; f < nbf; ++f) {
+    kept[f] = keep.rotation[f] >= 0;
+    e.face_attributes[f] = kept[f] && keep.attributes[f];
+  }
   // A vertex match that no kept face carries (every base face of the vertex deleted,
   // every side face of its partner added) says nothing about identity, only about
   // position: the matcher may pair leftovers far apart. Such a vertex is deleted and its
@@ -158,10 +199,11 @@ using Cycle = std::vector<Vec3>;
 struct FaceOutcome {
   Cycle cycle;
   uint32_t face, start;
+  bool kept;  // a kept partner of a base face: its values are an attribute edit, merged apart
   bool operator<(const FaceOutcome& o) const { return cycle < o.cycle || (cycle == o.cycle && face < o.face); }
 };
-FaceOutcome outcome_of(const Mesh& m, uint32_t f) {
-  FaceOutcome o{{}, f, 0};
+FaceOutcome outcome_of(const Mesh& m, uint32_t f, bool kept = false) {
+  FaceOutcome o{{}, f, 0, kept};
   for (uint32_t k = m.face_offsets[f]; k < m.face_offsets[f + 1]; ++k) {
     Vec3 p = position(m, m.corner_vertices[k]);
     for (double& x : p) x += 0.0;  // -0 becomes 0, so ties rotate alike
@@ -175,7 +217,8 @@ FaceOutcome outcome_of(const Mesh& m, uint32_t f) {
 }
 
 // Whether ours' and theirs' faces (each sorted) are the same: the same corner positions
-// and, corner by corner, the same attributes.
+// and, corner by corner, the same attributes (but for two kept partners of one base face,
+// whose attribute edits settle_attributes and apply_attributes merge).
 bool same_outcome(const std::vector<FaceOutcome>& ours, const std::vector<FaceOutcome>& theirs,
                   const ElementChange& change) {
   if (ours.size() != theirs.size()) return false;
@@ -183,7 +226,7 @@ bool same_outcome(const std::vector<FaceOutcome>& ours, const std::vector<FaceOu
     const FaceOutcome &o = ours[i], &t = theirs[i];
     if (o.cycle != t.cycle) return false;
     const uint32_t n = uint32_t(o.cycle.size());
-    if (n && change.face(o.face, t.face, (t.start + n - o.start) % n).any()) return false;
+    if (n && !(o.kept && t.kept) && change.face(o.face, t.face, (t.start + n - o.start) % n).any()) return false;
   }
   return true;
 }
@@ -269,7 +312,7 @@ RegionOutcomes region_outcomes(const Mesh& base, const SideEdits (&edits)[2], Re
       if (edits[s].face_deleted[f]) continue;
       int64_t r = regions.of_base_face(f);
       if (r < 0 || !regions.mixed(uint32_t(r)) || o.differs[r]) continue;
-      o.faces[s][r].push_back(outcome_of(side, uint32_t(m.face_a_to_b[f])));
+      o.faces[s][r].push_back(outcome_of(side, uint32_t(m.face_a_to_b[f]), true));
     }
     for (uint32_t g = 0; g < side.face_count(); ++g) {
       if (!edits[s].face_added[g] || edits[s].side_face_group[g] < 0) continue;
@@ -379,6 +422,26 @@ struct MergedSources {
   std::vector<uint32_t> merged_vertex;                   // per base vertex: in the merged mesh, or kNone
 };
 
+// A kept base face takes the values (texcoords, normals, face columns, object, group,
+// material, smoothing) of the side whose attribute edit changed them, on its base
+// vertices, unless it lies in a conflict taken from the other side. Both sides' edits
+// of one face are the same here (settle_attributes), so ours' serves.
+void apply_attributes(geometry::MeshBuilder& out, const SideEdits (&edits)[2], Regions& regions,
+                      const RegionChoice& choice, uint32_t f) {
+  const int64_t r = regions.of_base_face(f);
+  for (int s = 0; s < 2; ++s) {
+    if (!edits[s].face_attributes[f] || (choice.conflicted(r) && choice.side[r] != s)) continue;
+    const Mesh& side = *edits[s].side;
+    const Matching& m = edits[s].match;
+    const uint32_t g = uint32_t(m.face_a_to_b[f]);
+    std::vector<uint32_t> corners;
+    for (uint32_t k = side.face_offsets[g]; k < side.face_offsets[g + 1]; ++k)
+      corners.push_back(uint32_t(m.vertex_b_to_a[side.corner_vertices[k]]));
+    out.replace_face(f, side, g, corners);
+    return;
+  }
+}
+
 // Step 5: base's kept faces in base order (moved vertices where applied edits put them),
 // then the faces the applied groups added, ours' first.
 MergedSources build_merged(const Mesh& base, const Mesh& ours, const Mesh& theirs, const SideEdits (&edits)[2],
@@ -405,8 +468,12 @@ MergedSources build_merged(const Mesh& base, const Mesh& ours, const Mesh& their
   for (uint32_t f = 0; f < nbf; ++f) {
     bool gone = false;
     for (int s = 0; s < 2; ++s) gone = gone || (edits[s].face_deleted[f] && applied(s, edits[s].base_face_group[f]));
-    if (gone) out.remove_face(f);
-    else src.faces.push_back({f, -1});
+    if (gone) {
+      out.remove_face(f);
+    } else {
+      src.faces.push_back({f, -1});
+      apply_attributes(out, edits, regions, choice, f);
+    }
   }
   std::vector<uint32_t> corners;
   for (int s = 0; s < 2; ++s) {
@@ -535,12 +602,17 @@ MergeResult merge_meshes(const Mesh& base, const Mesh& ours, const Mesh& theirs,
   Matching mo = matching::match_graphs(gb, go, options.match);
   Matching mt = matching::match_graphs(gb, gt, options.match);
   // 2-3. Edits and groups per side.
-  const SideEdits edits[2] = {find_edits(base, ours, std::move(mo)), find_edits(base, theirs, std::move(mt))};
+  const ElementChange changes[2] = {ElementChange(base, ours, options.tolerance),
+                                    ElementChange(base, theirs, options.tolerance)};
+  const ElementChange sides_change(ours, theirs, options.tolerance);
+  FaceKeep keep[2] = {keep_faces(base, ours, mo, changes[0]), keep_faces(base, theirs, mt, changes[1])};
+  settle_attributes(base, keep, mo, mt, sides_change);
+  const SideEdits edits[2] = {find_edits(base, ours, std::move(mo), keep[0], changes[0]),
+                              find_edits(base, theirs, std::move(mt), keep[1], changes[1])};
   result.ours_groups = edits[0].groups;
   result.theirs_groups = edits[1].groups;
   // 4. Regions, identical outcomes and conflicts.
   Regions regions(edits, uint32_t(base.vertex_count()), uint32_t(base.face_count()));
-  const ElementChange sides_change(ours, theirs);
   const RegionChoice choice =
       choose_sides(regions, region_outcomes(base, edits, regions, sides_change), sides_change, options, result);
   measure_conflicts(base, edits, regions, choice, result);

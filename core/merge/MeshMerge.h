@@ -3,13 +3,17 @@
 //
 // The pipeline, all deterministic:
 //  1. Match base->ours and base->theirs (core/matching/MeshMatching.h).
-//  2. Each side's edits, in base terms: base faces deleted (unmatched, matched with
-//     corners out of cyclic order, or with changed attributes: texcoords, normals, face
-//     columns such as a colour, object, group, material, smoothing), side faces added
-//     (the same, seen from the side), base vertices deleted (unmatched) and moved
-//     (matched, with a changed position or vertex column value). "Changed" is the one
-//     notion of core/matching/ElementChange.h (by value, 0 and -0 alike). A base face
-//     with a moved corner is edited.
+//  2. Each side's edits, in base terms: base faces deleted (unmatched, or matched with
+//     corners out of cyclic order), side faces added (the same, seen from the side), base
+//     vertices deleted (unmatched) and moved (matched, with a changed position or vertex
+//     column value). "Changed" is the one notion of core/matching/ElementChange.h (by
+//     value, 0 and -0 alike, normals and texcoords within MergeOptions::tolerance). A
+//     base face with a moved corner is edited. A kept face whose values changed
+//     (texcoords, normals, face columns such as a colour, object, group, material,
+//     smoothing) is an attribute edit: it joins no group and merges with the other
+//     side's moves of its corners (positions from one side, face values from the other),
+//     unless the other side deletes the face or changed its values too, differently;
+//     then the face counts as deleted by the sides involved, so it conflicts below.
 //  3. Groups: the edited elements of one side joined through shared vertices (a side
 //     vertex matched to a base vertex counts as that vertex). A group uses the base
 //     vertices of its elements and changes the ones it moves or deletes.
@@ -18,12 +22,15 @@
 //     both edits' faces reach, is no overlap: both keep it where it is).
 //     A region with groups of one side only is applied. A region with groups of both
 //     sides is applied from ours without conflict when both sides have the identical
-//     outcome there (the same faces by corner positions with the same attributes, each
+//     outcome there (the same faces by corner positions with the same attributes, those
+//     of kept faces merged as attribute edits instead, each
 //     base vertex deleted by both or at the same place with the same vertex values);
 //     otherwise it is a conflict, applied from the side `MergeOptions` chooses for it
 //     (ours by default) and reported. A part that both sides added apart from base
 //     (touching no base vertex) with the same faces, so compared, is added once.
-//  5. Output: base's kept faces in base order (positions updated by applied moves),
+//  5. Output: base's kept faces in base order (positions updated by applied moves, face
+//     values from the side whose attribute edit changed them, unless the face is in a
+//     conflict taken from the other side),
 //     then the faces added by applied groups, ours' first, each side's in its own order.
 //     Vertices: base vertices in base order that some output face or polyline uses (or
 //     that no base face used and no applied group deleted), then the new vertices in
@@ -44,6 +51,7 @@
 
 #include "core/Mesh.h"
 #include "core/geometry/Box.h"
+#include "core/matching/ElementChange.h"
 #include "core/matching/MeshMatching.h"
 
 namespace mvcs::core::merge {
@@ -52,6 +60,11 @@ enum class Side : uint8_t { Ours = 0, Theirs = 1 };
 
 struct MergeOptions {
   matching::MatchOptions match;  // for both matchings
+  // Normals and texcoords closer than this are the same for every "changed" of the merge
+  // (edits, identical outcomes): an exporter's rounding (Blender writes normals with 4
+  // decimals) is no edit. Absolute, per component; config merge.normalTolerance and
+  // merge.uvTolerance.
+  matching::AttributeTolerance tolerance{1e-3, 1e-5};
   Side conflict_default = Side::Ours;  // which side a conflict takes
   // Per conflict (index = number - 1), overriding conflict_default; may be shorter.
   std::vector<Side> conflict_choices;
@@ -69,8 +82,8 @@ struct MergeConflict {
 
 // Per-face label bits (MergeLabels), for pictures of the merge (core/render/ThreeWayPicture.h).
 // "Edited" means, on a base face: deleted or replaced by that side (unmatched, corners out
-// of cyclic order, or changed attributes); on a face of ours or theirs: added by that side
-// (the same, seen from the side); on a face of the merged mesh: an added face taken from
+// of cyclic order, or attributes changed where they overlap the other side's edit: step
+// 2); on a face of ours or theirs: added by that side (the same, seen from the side); on a face of the merged mesh: an added face taken from
 // that side. "Moved" means the face itself is kept but a corner of it moved (by that
 // side; on the merged mesh, by that side's applied edit).
 inline constexpr uint8_t kFaceEditedByOurs = 1;

@@ -69,5 +69,37 @@ TEST(ElementChange, FaceColumnsAndTexcoordsByValueWithRotation) {
   EXPECT_TRUE(ElementChange(none, s1).face(0, 0, 0).smoothing);
 }
 
+// Issue 13: a tolerance for normals and texcoords (absolute, per component); none by default.
+TEST(ElementChange, NormalsAndTexcoordsWithinTheToleranceAreTheSame) {
+  EXPECT_TRUE(same_value(1.0, 1.0005, 1e-3));
+  EXPECT_FALSE(same_value(1.0, 1.002, 1e-3));
+  EXPECT_FALSE(same_value(std::numeric_limits<double>::quiet_NaN(), 1.0, 1e9)) << "NaN only by value";
+  const std::string tri = "v 0 0 0\nv 1 0 0\nv 0 1 0\n";
+  Mesh a = read_mesh(tri + "vt 0.5 0.5\nvn 0 0 1\nf 1/1/1 2/1/1 3/1/1\n", MeshFormat::Obj, "a.obj");
+  Mesh near = read_mesh(tri + "vt 0.500004 0.5\nvn 0.0004 -0.0009 1\nf 1/1/1 2/1/1 3/1/1\n", MeshFormat::Obj, "b.obj");
+  Mesh far_n = read_mesh(tri + "vt 0.5 0.5\nvn 0.002 0 1\nf 1/1/1 2/1/1 3/1/1\n", MeshFormat::Obj, "c.obj");
+  Mesh far_t = read_mesh(tri + "vt 0.50002 0.5\nvn 0 0 1\nf 1/1/1 2/1/1 3/1/1\n", MeshFormat::Obj, "d.obj");
+  const AttributeTolerance tol{1e-3, 1e-5};
+  FaceChange exact = ElementChange(a, near).face(0, 0, 0);
+  EXPECT_TRUE(exact.normals && exact.texcoords) << "exact by default: every caller unchanged";
+  EXPECT_FALSE(ElementChange(a, near, tol).face(0, 0, 0).any());
+  FaceChange n = ElementChange(a, far_n, tol).face(0, 0, 0);
+  EXPECT_TRUE(n.normals);
+  EXPECT_FALSE(n.texcoords);
+  FaceChange t = ElementChange(a, far_t, tol).face(0, 0, 0);
+  EXPECT_TRUE(t.texcoords);
+  EXPECT_FALSE(t.normals);
+  // Vertex columns named as normals or texcoords take the same tolerances; other columns
+  // and positions stay exact.
+  const std::string props = "property float nx\nproperty float ny\nproperty float nz\nproperty float u\nproperty float quality\n";
+  Mesh pa = ply(props, "", "0 0 0 0 0 1 0.5 1\n1 0 0 0 0 1 0.5 1\n0 1 0 0 0 1 0.5 1\n3 0 1 2\n");
+  Mesh pb = ply(props, "", "0 0 0 0.0005 0 1 0.500005 1\n1 0 0 0.002 0 1 0.5 1\n0 1 0 0 0 1 0.5 1.0001\n3 0 1 2\n");
+  ElementChange pc(pa, pb, tol);
+  EXPECT_FALSE(pc.vertex(0, 0).any());
+  EXPECT_TRUE(pc.vertex(1, 1).columns) << "a normal 2e-3 off";
+  EXPECT_TRUE(pc.vertex(2, 2).columns) << "quality is exact";
+  EXPECT_TRUE(ElementChange(pa, pb).vertex(0, 0).columns);
+}
+
 }  // namespace
 }  // namespace mvcs::core::matching
