@@ -16,6 +16,7 @@
 #include "core/render/ThreeWayPicture.h"
 #include "vcs/base/AtomicFile.h"
 #include "vcs/history/Diff.h"
+#include "vcs/repo/MergeTolerance.h"
 
 namespace mvcs::commands {
 namespace {
@@ -75,7 +76,7 @@ void write_diff_image(const std::string& out, const core::Mesh& a, const core::M
 
 // GIT_EXTERNAL_DIFF: path old-file old-hex old-mode new-file new-hex new-mode. git
 // treats any non-zero exit as a failed driver, so this always exits 0 once it printed.
-int git_driver(const std::vector<std::string>& args) {
+int git_driver(const std::vector<std::string>& args, const core::matching::DiffOptions& options) {
   if (args.size() != 7)
     throw CLI::ValidationError("--git-driver", "expects git's 7 arguments: path old-file old-hex old-mode new-file "
                                                "new-hex new-mode (got " + std::to_string(args.size()) + ")");
@@ -86,7 +87,7 @@ int git_driver(const std::vector<std::string>& args) {
   };
   auto a = load(args[1]), b = load(args[4]);
   core::Mesh empty;
-  auto d = core::matching::diff_meshes(a ? *a : empty, b ? *b : empty);
+  auto d = core::matching::diff_meshes(a ? *a : empty, b ? *b : empty, {}, options);
   std::string line = mesh_diff_summary(path, d);
   if (!a) line += " (new mesh)";
   if (!b) line += " (mesh deleted)";
@@ -103,7 +104,9 @@ int three_way(const std::vector<std::string>& files, const std::string& image_pa
   core::Mesh base = core::load_mesh_file(files[0]);
   core::Mesh ours = core::load_mesh_file(files[1]);
   core::Mesh theirs = core::load_mesh_file(files[2]);
-  auto r = core::merge::merge_meshes(base, ours, theirs);
+  core::merge::MergeOptions options;
+  options.tolerance = vcs::merge_tolerance_at(std::filesystem::current_path());
+  auto r = core::merge::merge_meshes(base, ours, theirs, options);
   if (!image_path.empty()) {
     write_image(image_path, core::render::render_three_way(base, ours, theirs, r, render));
   }
@@ -130,10 +133,12 @@ int cmd_diff(Args& a) {
                "  mvcs diff --three-way BASE OURS THEIRS [--image out.png]\n"
                "                             three mesh files, no repository: what a merge of\n"
                "                             OURS and THEIRS into BASE does; exit 1 on conflicts\n"
+               "With --ignore-attributes (like git diff -w) only geometry and topology count.\n"
                "Exit status: 0 no differences (no conflicts), 1 differences (conflicts), 2 error.",
                "diff"};
   std::vector<std::string> operands;
   bool json = false, no_index = false, three_way_files = false, cached = false, quiet = false, driver = false, exit_code = false;
+  bool ignore_attributes = false;
   std::string image_path;
   ImageOptions image;
   app.add_option("operands", operands, "Revisions, or with --no-index the two files, or with --three-way the three");
@@ -143,6 +148,10 @@ int cmd_diff(Args& a) {
                "Three-way diff of BASE OURS THEIRS (any supported formats), no repository: edit groups per "
                "side, identical regions and conflicts; with --image, the picture (ours light, theirs dark, "
                "conflicts yellow, merged result beside)");
+  app.add_flag("--ignore-attributes", ignore_attributes,
+               "Geometry and topology only (like git diff -w): texcoords, normals, colours and other vertex "
+               "and face values, materials, groups, objects and smoothing are not compared; a mesh that "
+               "differs only in those (or in formatting or element order) is no difference");
   app.add_flag("--json", json, "Print the machine-readable form (docs/json.md)");
   app.add_option("--image", image_path, "Render the diff of the (one) mesh, or the three-way diff, to this PNG");
   add_image_options(app, image);
@@ -152,22 +161,27 @@ int cmd_diff(Args& a) {
   return run_command(app, a, [&] {
     if (!image_path.empty()) check_image_path(image_path);
     if (three_way_files) {
-      if (no_index || cached || json || driver || !a.after_dashdash.empty())
+      if (no_index || cached || json || driver || ignore_attributes || !a.after_dashdash.empty())
         throw CLI::ValidationError("--three-way", "takes three files and only --image, --size, --view, -q");
       return three_way(operands, image_path, image, quiet);
     }
+    // Outside a repository (files, git's driver) the tolerance is the default one.
+    auto file_options = [&] {
+      return core::matching::DiffOptions{vcs::merge_tolerance_at(std::filesystem::current_path()), ignore_attributes};
+    };
     if (driver) {
       std::vector<std::string> args = operands;
       args.insert(args.end(), a.after_dashdash.begin(), a.after_dashdash.end());
-      return git_driver(args);
+      return git_driver(args, file_options());
     }
     if (no_index) {
       if (operands.size() != 2) throw CLI::ValidationError("--no-index", "needs exactly two files");
       auto ma = core::load_mesh_file(operands[0]);
       auto mb = core::load_mesh_file(operands[1]);
-      auto d = core::matching::diff_meshes(ma, mb);
+      auto d = core::matching::diff_meshes(ma, mb, {}, file_options());
       auto same = vcs::SameMesh::No;
-      if (d.unchanged() && vcs::read_file(operands[0]) != vcs::read_file(operands[1])) same = vcs::same_mesh_kind(ma, mb);
+      if (d.unchanged() && !ignore_attributes && vcs::read_file(operands[0]) != vcs::read_file(operands[1]))
+        same = vcs::same_mesh_kind(ma, mb);
       if (!image_path.empty()) write_diff_image(image_path, ma, mb, d, image);
       if (json) {
         JsonWriter w;
@@ -207,6 +221,7 @@ int cmd_diff(Args& a) {
       req.new_side = {K::Commit, revs[1]};
     }
     req.paths = repo_paths(repo, a.after_dashdash);
+    req.ignore_attributes = ignore_attributes;
     TerminalProgress progress(quiet || json);
     auto diffs = vcs::diff(repo, req, progress.get());
     if (!image_path.empty()) {

@@ -8,6 +8,7 @@
 #include "core/MeshFile.h"
 #include "core/merge/MeshMerge.h"
 #include "vcs/base/AtomicFile.h"
+#include "vcs/repo/MergeTolerance.h"
 
 namespace mvcs::commands {
 namespace {
@@ -88,6 +89,7 @@ int cmd_merge_file(Args& a) {
     core::Mesh ours = core::load_mesh_file(args[1], std::nullopt, name_for_format);
     core::Mesh theirs = core::load_mesh_file(args[2], std::nullopt, name_for_format);
     core::merge::MergeOptions options;
+    options.tolerance = vcs::merge_tolerance_at(fs::current_path());  // defaults outside an mvcs repository
     if (take_theirs) options.conflict_default = core::merge::Side::Theirs;
     core::merge::MergeResult r = core::merge::merge_meshes(base, ours, theirs, options);
     if (!driver)

@@ -2,6 +2,7 @@
 
 #include "vcs/base/Error.h"
 #include "vcs/store/FlatTree.h"
+#include "vcs/repo/MergeTolerance.h"
 #include "vcs/repo/RepoTransaction.h"
 #include "vcs/repo/Revision.h"
 #include "vcs/worktree/PathSpec.h"
@@ -169,20 +170,27 @@ std::vector<PathDiff> diff(Repository& repo, const DiffRequest& request, Progres
     }
   }
   // Matching runs after the read transaction is closed: it needs only the meshes.
+  const core::matching::DiffOptions options{merge_tolerance(repo.config()), request.ignore_attributes};
   ProgressScope bar(progress, "Matching meshes", out.size());
   uint64_t done = 0;
+  std::vector<PathDiff> listed;
   for (PathDiff& d : out) {
     bar.advance(++done);
-    if (!d.unreadable.empty()) continue;
+    if (!d.unreadable.empty()) {
+      listed.push_back(std::move(d));
+      continue;
+    }
     const core::Mesh* a = d.old_file && d.old_file->mesh ? d.old_file->mesh_data.get() : nullptr;
     const core::Mesh* b = d.new_file && d.new_file->mesh ? d.new_file->mesh_data.get() : nullptr;
     if (a && b) {
-      d.mesh_diff = core::matching::diff_meshes(*a, *b, request.matching);
+      d.mesh_diff = core::matching::diff_meshes(*a, *b, request.matching, options);
+      if (request.ignore_attributes && d.mesh_diff->unchanged()) continue;
       if (d.same_mesh == SameMesh::No && d.mesh_diff->unchanged()) d.same_mesh = same_mesh_kind(*a, *b);
     } else if (a || b)
       d.mesh_diff = one_sided(a, b);
+    listed.push_back(std::move(d));
   }
-  return out;
+  return listed;
 }
 
 }  // namespace mvcs::vcs

@@ -34,6 +34,9 @@ struct DiffRequest {
   DiffSide new_side{DiffSide::Kind::WorkTree, {}};
   std::vector<std::string> paths;  // specs as vcs/worktree/PathSpec.h matches them; empty: all
   core::matching::MatchOptions matching;
+  // Geometry and topology only (core::matching::DiffOptions): a mesh whose diff is then
+  // empty (attributes, formatting or element order changed) is not listed.
+  bool ignore_attributes = false;
 };
 
 // One side of one path.
@@ -56,7 +59,8 @@ struct PathDiff {
   SameMesh same_mesh = SameMesh::No;
 };
 
-// The differing paths, in path order. Raises Error(BadRevision) for revisions that name
+// The differing paths, in path order. The region counts pass over normals and texcoords
+// within the repository's merge tolerance (vcs/repo/MergeTolerance.h). Raises Error(BadRevision) for revisions that name
 // no commit, Error(NotFound) for a path limit that matches nothing on either side.
 // Reads only; the repository is unchanged.
 std::vector<PathDiff> diff(Repository& repo, const DiffRequest& request, Progress* progress = nullptr);

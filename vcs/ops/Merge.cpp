@@ -8,6 +8,7 @@
 #include "vcs/base/Error.h"
 #include "vcs/store/FlatTree.h"
 #include "vcs/repo/Hooks.h"
+#include "vcs/repo/MergeTolerance.h"
 #include "vcs/history/MergeBase.h"
 #include "vcs/history/RenameDetection.h"
 #include "vcs/repo/RepoTransaction.h"
@@ -218,10 +219,8 @@ struct PathOutcome {
 
 // Both sides changed a mesh: region by region (core::merge), conflicts settled by
 // o.favour when given.
-void merge_mesh_path(MeshChain& chain, const Triple& x, const MergeOptions& o, PathOutcome& out) {
-  core::merge::MergeOptions mo;
-  mo.match = o.match;
-  if (o.favour) mo.conflict_default = *o.favour;
+void merge_mesh_path(MeshChain& chain, const Triple& x, const MergeOptions& o, const core::merge::MergeOptions& mo,
+                     PathOutcome& out) {
   auto bm = chain.load(x.base->id);
   auto om = chain.load(x.ours->id);
   auto tm = chain.load(x.theirs->id);
@@ -243,7 +242,7 @@ void merge_mesh_path(MeshChain& chain, const Triple& x, const MergeOptions& o, P
 }
 
 // git's three-way rule for one path, with meshes merged region by region.
-PathOutcome merge_path(MeshChain& chain, const Triple& x, const MergeOptions& o) {
+PathOutcome merge_path(MeshChain& chain, const Triple& x, const MergeOptions& o, const core::merge::MergeOptions& mo) {
   PathOutcome out;
   out.merged.path = x.path;
   out.merged.renamed_from = x.renamed_from;
@@ -265,7 +264,7 @@ PathOutcome merge_path(MeshChain& chain, const Triple& x, const MergeOptions& o)
     bool meshes = x.ours->kind == EntryKind::Mesh && x.theirs->kind == EntryKind::Mesh && x.base &&
                   x.base->kind == EntryKind::Mesh;
     if (meshes) {
-      merge_mesh_path(chain, x, o, out);
+      merge_mesh_path(chain, x, o, mo, out);
     } else if (o.favour) {
       out.merged.how = PathMerge::How::Favoured;
       out.result = *o.favour == Side::Ours ? x.ours : x.theirs;
@@ -407,6 +406,14 @@ MergeResult finish(Repository& repo, RepoTransaction& t, const MergeState& state
 
 }  // namespace
 
+core::merge::MergeOptions mesh_merge_options(Repository& repo, const MergeOptions& o) {
+  core::merge::MergeOptions mo;
+  mo.match = o.match;
+  if (o.favour) mo.conflict_default = *o.favour;
+  mo.tolerance = merge_tolerance(repo.config());
+  return mo;
+}
+
 MergeResult merge(Repository& repo, const std::string& rev, const MergeOptions& o, Progress* progress) {
   ObjectId theirs;
   std::string label;
@@ -450,11 +457,12 @@ MergeResult merge(Repository& repo, const ObjectId& theirs, const std::string& l
   MergePlan plan;
   plan.result_index = ours_files;
   std::vector<Triple> triples = pair_files(t.chain, base_files, ours_files, theirs_files);
+  const core::merge::MergeOptions mesh_options = mesh_merge_options(repo, o);
   ProgressScope bar(progress, "Merging", triples.size());
   uint64_t done = 0;
   for (const Triple& x : triples) {
     bar.advance(++done);
-    plan_path(x, merge_path(t.chain, x, o), ours_files, plan, state, r);
+    plan_path(x, merge_path(t.chain, x, o, mesh_options), ours_files, plan, state, r);
   }
   refuse_overwrites(repo, index, plan);
   write_plan(repo, t, index, plan, state, r);
@@ -548,6 +556,7 @@ ResolveResult resolve(Repository& repo, const std::string& path, const ResolveCh
       u.conflicts[n - 1].choice = side;
     }
     core::merge::MergeOptions mo;
+    mo.tolerance = merge_tolerance(repo.config());  // as the merge that recorded the conflicts
     for (const auto& c : u.conflicts) {
       mo.conflict_choices.push_back(c.choice ? *c.choice : Side::Ours);
       if (!c.choice) r.pending.push_back(c.number);

@@ -84,6 +84,11 @@ struct MergeResult {
   size_t files_written = 0, files_removed = 0;
 };
 
+// The options of the mesh merges `options` asks for: its matching and favour, and the
+// attribute tolerance of the repository's config (vcs/repo/MergeTolerance.h, which
+// raises Error(BadInput) for a bad value).
+core::merge::MergeOptions mesh_merge_options(Repository& repo, const MergeOptions& options);
+
 // Merges commit `theirs`; `label` names it in the message ("branch 'feature'",
 // "remote-tracking branch 'origin/main'", "commit '1a2b3c4'"). Raises
 // Error(BadRevision) on an unborn HEAD with no commit to fast-forward from, Error(Refused)

@@ -45,10 +45,7 @@ MergeImage merge_image(Repository& repo, const MergeResult& result, const std::o
   auto base = read_either(repo, *result.base, *chosen);
   auto ours = read_either(repo, *result.old_head, *chosen);
   auto theirs = read_either(repo, result.theirs, *chosen);
-  core::merge::MergeOptions mo;
-  mo.match = options.match;
-  if (options.favour) mo.conflict_default = *options.favour;
-  core::merge::MergeResult merged = core::merge::merge_meshes(*base, *ours, *theirs, mo);
+  core::merge::MergeResult merged = core::merge::merge_meshes(*base, *ours, *theirs, mesh_merge_options(repo, options));
   out.image = core::render::render_three_way(*base, *ours, *theirs, merged, render);
   return out;
 }
