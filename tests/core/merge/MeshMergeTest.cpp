@@ -14,22 +14,17 @@
 #include "core/geometry/MeshBuilder.h"
 #include "core/merge/MeshMerge.h"
 #include "tests/SharedData.h"
+#include "tests/core/merge/MergeTestMesh.h"
 
 namespace mvcs::core::merge {
 namespace {
 
 using test::load_mesh;
-using P = std::array<double, 3>;
+using test_mesh::centroid;
+using test_mesh::P;
+using test_mesh::pos;
 
-P pos(const Mesh& m, uint32_t v) { return {m.positions[3 * v], m.positions[3 * v + 1], m.positions[3 * v + 2]}; }
 double dist(const P& a, const P& b) { return std::hypot(a[0] - b[0], a[1] - b[1], a[2] - b[2]); }
-P centroid(const Mesh& m, uint32_t f) {
-  P c{0, 0, 0};
-  for (uint32_t k = m.face_offsets[f]; k < m.face_offsets[f + 1]; ++k)
-    for (int i = 0; i < 3; ++i) c[i] += m.positions[3 * m.corner_vertices[k] + i];
-  for (double& x : c) x /= m.face_size(f);
-  return c;
-}
 double diagonal(const Mesh& m) {
   P lo = pos(m, 0), hi = lo;
   for (uint32_t v = 0; v < m.vertex_count(); ++v)
