@@ -106,7 +106,10 @@ SideEdits find_edits(const Mesh& base, const Mesh& side, Matching matching, cons
   // A vertex match that no kept face carries (every base face of the vertex deleted,
   // every side face of its partner added) says nothing about identity, only about
   // position: the matcher may pair leftovers far apart. Such a vertex is deleted and its
-  // partner added, so an edit here and one elsewhere stay apart.
+  // partner added, so an edit here and one elsewhere stay apart. The two stay one edit of
+  // this side, though (joined below): what replaced the faces goes where they go, so a
+  // region both sides replaced differently conflicts instead of getting both versions.
+  std::vector<std::pair<uint32_t, uint32_t>> dropped;
   {
     std::vector<uint8_t> base_has_kept(nbv, 0), side_has_kept(nsv, 0), base_has_face(nbv, 0), side_has_face(nsv, 0);
     for (uint32_t f = 0; f < nbf; ++f)
@@ -127,6 +130,7 @@ SideEdits find_edits(const Mesh& base, const Mesh& side, Matching matching, cons
       if (w == kUnmatched || base_has_kept[v] || side_has_kept[w] || !base_has_face[v] || !side_has_face[w]) continue;
       m.vertex_a_to_b[v] = kUnmatched;
       m.vertex_b_to_a[w] = kUnmatched;
+      dropped.emplace_back(v, uint32_t(w));
     }
   }
   // moved: position or vertex values (a vertex whose colour alone changed is edited too)
@@ -142,6 +146,7 @@ SideEdits find_edits(const Mesh& base, const Mesh& side, Matching matching, cons
     return v == kUnmatched ? nbv + w : uint32_t(v);
   };
   UnionFind uf(size_t(nbv) + nsv);
+  for (auto [v, w] : dropped) uf.unite(v, nbv + w);
   std::vector<uint8_t> touched(size_t(nbv) + nsv, 0);
   e.face_deleted.assign(nbf, 0);
   e.face_edited.assign(nbf, 0);

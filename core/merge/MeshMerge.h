@@ -37,7 +37,7 @@
 //     order of first use. Nothing is welded by position: a side's distinct vertices stay
 //     distinct (seams, split normals). A vertex match that no kept face carries (all of
 //     the vertex's base faces deleted, all its partner's faces added) is taken as a
-//     deletion and an addition. Added faces carry their side's per-corner
+//     deletion and an addition, both in one group of that side. Added faces carry their side's per-corner
 //     texcoord and normal values, group, material, object, smoothing and face columns.
 //     Vertices in applied edits take their side's vertex columns (colours, normals).
 //     File-level fields (format, encoding, header, comments, PLY layout) are base's.

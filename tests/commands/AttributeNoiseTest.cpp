@@ -56,6 +56,9 @@ TEST(AttributeNoise, MergeToleranceComesFromTheRepositoryConfig) {
   CliResult inside = h.run(merge_file_args(h.io(), h.io() / "out.obj"));
   EXPECT_EQ(inside.exit, kExitNo) << inside.describe();
   EXPECT_TRUE(contains(inside.out, "CONFLICT 1")) << inside.out;
+  size_t faces = 0;  // every face replaced by both sides, differently: one version, not both
+  for (const std::string& l : split_lines(read_whole_file(h.io() / "out.obj"))) faces += l.rfind("f ", 0) == 0;
+  EXPECT_EQ(faces, 2u);
   h.must({"config", "merge.normalTolerance", "0.01"});
   EXPECT_EQ(h.run(merge_file_args(h.io(), h.io() / "out.obj")).exit, kExitOk);
   h.must({"config", "merge.uvTolerance", "-1"});

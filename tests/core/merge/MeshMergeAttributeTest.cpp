@@ -163,7 +163,11 @@ TEST(MeshMergeAttributes, NormalsChangedByBothSidesDifferentlyConflict) {
   MergeResult m = merge_meshes(base, up, down);
   ASSERT_EQ(m.conflicts.size(), 1u);
   EXPECT_EQ(m.conflicts[0].base_faces, faces_near(base, c, r));
-  EXPECT_EQ(faces_with_normals(m.mesh), faces_with_normals(up)) << "the conflict took ours";
+  auto sorted = [](std::vector<std::vector<double>> faces) {
+    std::sort(faces.begin(), faces.end());
+    return faces;
+  };
+  EXPECT_EQ(sorted(faces_with_normals(m.mesh)), sorted(faces_with_normals(up))) << "the conflict took ours";
   expect_well_formed(m.mesh);
   // The same change on both sides is no conflict, and one within the tolerance no edit.
   EXPECT_TRUE(merge_meshes(base, up, up).clean());
