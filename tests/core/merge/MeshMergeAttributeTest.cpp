@@ -18,10 +18,8 @@
 namespace mvcs::core::merge {
 namespace {
 
+using namespace test_mesh;  // P, pos, centroid
 using test::load_mesh;
-using test_mesh::centroid;
-using test_mesh::P;
-using test_mesh::pos;
 
 
 
