@@ -102,9 +102,19 @@ MeshBuilder::FaceFrom MeshBuilder::face_from(uint32_t source, uint32_t g, std::s
   return f;
 }
 
-void MeshBuilder::replace_face(uint32_t f, const Mesh& src, uint32_t g, std::span<const uint32_t> corners) {
+void MeshBuilder::replace_face(uint32_t f, const Mesh& src, uint32_t g, std::span<const uint32_t> corners,
+                               KeptValues keep) {
   start_face_[f] = uint32_t(faces_.size());
-  faces_.push_back(face_from(source_of(src), g, corners));
+  FaceFrom face = face_from(source_of(src), g, corners);
+  face.start_face = f;
+  face.keep = keep;
+  faces_.push_back(face);
+}
+
+uint32_t MeshBuilder::start_corner(uint32_t start_face, uint32_t v) const {
+  for (uint32_t k = start_.face_offsets[start_face]; k < start_.face_offsets[start_face + 1]; ++k)
+    if (start_.corner_vertices[k] == v) return k;
+  return kNone;
 }
 
 void MeshBuilder::add_face(const Mesh& src, uint32_t g, std::span<const uint32_t> corners) {
@@ -250,8 +260,15 @@ void MeshBuilder::write_corners(Mesh& out, const std::vector<FaceFrom>& faces) {
       }
       Source& s = sources_[f.source];
       const std::vector<uint32_t>& src = texcoord ? s.mesh->corner_texcoords : s.mesh->corner_normals;
+      const std::vector<uint32_t>& own = texcoord ? start_.corner_texcoords : start_.corner_normals;
+      const bool keep = f.start_face != kNone && (texcoord ? f.keep.texcoords : f.keep.normals);
       const uint32_t first = s.mesh->face_offsets[f.face];
       for (uint32_t k = first; k < first + f.count; ++k) {
+        const uint32_t c = keep ? start_corner(f.start_face, corners_of(f)[k - first]) : kNone;
+        if (c != kNone) {
+          dst.push_back(own.empty() ? kNone : own[c]);
+          continue;
+        }
         uint32_t i = src.empty() ? kNone : src[k];
         dst.push_back(i == kNone || f.source == kStart ? i : pooled(s, texcoord, i, out));
       }
@@ -267,6 +284,10 @@ void MeshBuilder::write_face_columns(Mesh& out, const std::vector<FaceFrom>& fac
     const Column& own = start_.face_columns[k];
     Column col = empty_like(own);
     for (const FaceFrom& f : faces) {
+      if (f.start_face != kNone && f.keep.columns) {
+        append_value(col, &own, f.start_face);
+        continue;
+      }
       const Column* src = f.source == kBare ? nullptr : f.source == kStart ? &own : sources_[f.source].face_columns[k];
       append_value(col, src, f.face);
     }
@@ -285,7 +306,9 @@ void MeshBuilder::write_states(Mesh& out, const std::vector<FaceFrom>& faces) co
   auto fill = [&](std::vector<uint32_t>& dst, auto&& value_of) {
     uint32_t last = kNone;
     for (const FaceFrom& f : faces) {
-      uint32_t v = f.source == kBare ? kNone : value_of(*sources_[f.source].mesh, f.face);
+      uint32_t v = f.start_face != kNone && f.keep.states ? value_of(start_, f.start_face)
+                   : f.source == kBare                    ? kNone
+                                                          : value_of(*sources_[f.source].mesh, f.face);
       dst.push_back(last = v == kNone ? last : v);
     }
   };

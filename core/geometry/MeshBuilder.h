@@ -43,6 +43,14 @@
 
 namespace mvcs::core::geometry {
 
+// Which values a replaced face keeps from the start face it replaces (the rest, and
+// always its corner order and vertices, come from the source face).
+struct KeptValues {
+  bool texcoords = false, normals = false;  // per corner: the start corner on the same vertex
+  bool columns = false;                     // face column values
+  bool states = false;                      // object, group, material, smoothing
+};
+
 class MeshBuilder {
  public:
   explicit MeshBuilder(const Mesh& start);
@@ -63,8 +71,11 @@ class MeshBuilder {
   // --- faces ----------------------------------------------------------------------
   // Start face f is left out.
   void remove_face(uint32_t f);
-  // Start face f becomes face g of `src`, in f's place, on builder vertices `corners`.
-  void replace_face(uint32_t f, const Mesh& src, uint32_t g, std::span<const uint32_t> corners);
+  // Start face f becomes face g of `src`, in f's place, on builder vertices `corners`,
+  // keeping the start face's values `keep` names. A corner whose vertex the start face
+  // does not have takes `src`'s values.
+  void replace_face(uint32_t f, const Mesh& src, uint32_t g, std::span<const uint32_t> corners,
+                    KeptValues keep = {});
   // Appends face g of `src` on builder vertices `corners` (one per corner of g).
   void add_face(const Mesh& src, uint32_t g, std::span<const uint32_t> corners);
   // Appends a face with these corners and no attributes.
@@ -106,6 +117,8 @@ class MeshBuilder {
     uint32_t face;    // in the source
     uint32_t first, count;  // its corners: in corners_, or for a kept start face in the start's
     bool kept_start = false;  // a start face as it was
+    uint32_t start_face = kNone;  // replacing this start face, whose values `keep` names
+    KeptValues keep;
   };
   // A source mesh with its columns matched to the start's, and its pool entries' indices
   // in the result once copied.
@@ -125,6 +138,8 @@ class MeshBuilder {
   void write_face_columns(Mesh& out, const std::vector<FaceFrom>& faces) const;
   void write_states(Mesh& out, const std::vector<FaceFrom>& faces) const;
   uint32_t pooled(Source& s, bool texcoord, uint32_t index, Mesh& out);
+  // The start's corner of face `start_face` on builder vertex v, or kNone.
+  uint32_t start_corner(uint32_t start_face, uint32_t v) const;
   uint32_t pool_entry(bool texcoord, const double* values, Mesh& out);
 
   const Mesh& start_;

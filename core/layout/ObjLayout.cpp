@@ -114,7 +114,7 @@ void put_record(OutputBuffer& out, const Mesh& m, uint8_t kind, uint32_t i, cons
 // written so far set it (nullopt: never stated) and as the writer adds to it.
 struct FaceState {
   std::optional<std::string> names[3];  // object, group, material
-  uint32_t smoothing = 0;
+  uint32_t smoothing = kNone;  // never set: a face that wants a group, even 0, gets its statement
   std::string smoothing_off = "0";  // how the file spells smoothing group 0
 
   void apply(std::string_view literal) {

@@ -3,13 +3,17 @@
 //
 // The pipeline, all deterministic:
 //  1. Match base->ours and base->theirs (core/matching/MeshMatching.h).
-//  2. Each side's edits, in base terms: base faces deleted (unmatched, matched with
-//     corners out of cyclic order, or with changed attributes: texcoords, normals, face
-//     columns such as a colour, object, group, material, smoothing), side faces added
-//     (the same, seen from the side), base vertices deleted (unmatched) and moved
-//     (matched, with a changed position or vertex column value). "Changed" is the one
-//     notion of core/matching/ElementChange.h (by value, 0 and -0 alike). A base face
-//     with a moved corner is edited.
+//  2. Each side's edits, in base terms: base faces deleted (unmatched, or matched with
+//     corners out of cyclic order), side faces added (the same, seen from the side), base
+//     vertices deleted (unmatched) and moved (matched, with a changed position or vertex
+//     column value). "Changed" is the one notion of core/matching/ElementChange.h (by
+//     value, 0 and -0 alike, normals and texcoords within MergeOptions::tolerance). A
+//     base face with a moved corner is edited. A kept face whose values changed
+//     (texcoords, normals, face columns such as a colour, object, group, material,
+//     smoothing) is an attribute edit: it joins no group and merges with the other
+//     side's moves of its corners (positions from one side, face values from the other),
+//     unless the other side deletes the face or changed its values too, differently;
+//     then the face counts as deleted by the sides involved, so it conflicts below.
 //  3. Groups: the edited elements of one side joined through shared vertices (a side
 //     vertex matched to a base vertex counts as that vertex). A group uses the base
 //     vertices of its elements and changes the ones it moves or deletes.
@@ -18,7 +22,8 @@
 //     both edits' faces reach, is no overlap: both keep it where it is).
 //     A region with groups of one side only is applied. A region with groups of both
 //     sides is applied from ours without conflict when both sides have the identical
-//     outcome there (the same faces by corner positions with the same attributes, each
+//     outcome there (the same faces by corner positions with the same attributes, those
+//     of kept faces merged as attribute edits instead, each
 //     base vertex deleted by both or at the same place with the same vertex values);
 //     otherwise it is a conflict, applied from the side `MergeOptions` chooses for it
 //     (ours by default) and reported. A part that both sides added apart from base
@@ -30,12 +35,14 @@
 //     Vertices: ours' vertices in ours' order (dropped only when the merge leaves them
 //     unused, or theirs' applied edit deleted them), then the new ones in order of first
 //     use. A vertex takes theirs' values where theirs' edit is applied, base's where
-//     ours' edit of it is not, and keeps ours' otherwise. Texcoord and normal pools are
+//     ours' edit of it is not, and keeps ours' otherwise. A kept face takes the values
+//     of the side whose attribute edit changed them, unless it is in a conflict taken
+//     from the other side. Texcoord and normal pools are
 //     ours', with theirs' values appended only where ours has no equal entry. Nothing is
 //     welded by position: a side's distinct vertices stay
 //     distinct (seams, split normals). A vertex match that no kept face carries (all of
 //     the vertex's base faces deleted, all its partner's faces added) is taken as a
-//     deletion and an addition. Added faces carry their side's per-corner
+//     deletion and an addition, both in one group of that side. Added faces carry their side's per-corner
 //     texcoord and normal values, group, material, object, smoothing and face columns.
 //     Vertices in applied edits take their side's vertex columns (colours, normals).
 //     File-level fields (format, encoding, header, comments, PLY layout) are ours'.
@@ -49,6 +56,7 @@
 
 #include "core/Mesh.h"
 #include "core/geometry/Box.h"
+#include "core/matching/ElementChange.h"
 #include "core/matching/MeshMatching.h"
 
 namespace mvcs::core::merge {
@@ -57,6 +65,11 @@ enum class Side : uint8_t { Ours = 0, Theirs = 1 };
 
 struct MergeOptions {
   matching::MatchOptions match;  // for both matchings
+  // Normals and texcoords closer than this are the same for every "changed" of the merge
+  // (edits, identical outcomes): an exporter's rounding (Blender writes normals with 4
+  // decimals) is no edit. Absolute, per component; config merge.normalTolerance and
+  // merge.uvTolerance.
+  matching::AttributeTolerance tolerance{1e-3, 1e-5};
   Side conflict_default = Side::Ours;  // which side a conflict takes
   // Per conflict (index = number - 1), overriding conflict_default; may be shorter.
   std::vector<Side> conflict_choices;
@@ -74,8 +87,8 @@ struct MergeConflict {
 
 // Per-face label bits (MergeLabels), for pictures of the merge (core/render/ThreeWayPicture.h).
 // "Edited" means, on a base face: deleted or replaced by that side (unmatched, corners out
-// of cyclic order, or changed attributes); on a face of ours or theirs: added by that side
-// (the same, seen from the side); on a face of the merged mesh: an added face taken from
+// of cyclic order, or attributes changed where they overlap the other side's edit: step
+// 2); on a face of ours or theirs: added by that side (the same, seen from the side); on a face of the merged mesh: an added face taken from
 // that side. "Moved" means the face itself is kept but a corner of it moved (by that
 // side; on the merged mesh, by that side's applied edit).
 inline constexpr uint8_t kFaceEditedByOurs = 1;

@@ -6,8 +6,12 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <array>
+#include <cmath>
+#include <map>
 #include <cstdio>
 #include <set>
+#include <sstream>
 
 #include "tests/commands/CliHarness.h"
 
@@ -173,6 +177,140 @@ TEST(MergeLayout, ConflictTakenFromTheirsKeepsOursOrderAndPools) {
   for (size_t k = 0; k < ours.vertex_lines.size(); ++k)
     differ += out.lines[out.vertex_lines[k]] != ours.lines[ours.vertex_lines[k]];
   EXPECT_LE(differ, changed.size());
+}
+
+// The lines `after` has that `before` does not, by diff(1)'s longest common subsequence.
+std::vector<std::string> added_lines(CliHarness& h, const fs::path& before, const fs::path& after) {
+  CliResult d = h.run_program({"/usr/bin/diff", before.string(), after.string()});
+  EXPECT_LE(d.exit, 1) << d.describe();
+  std::vector<std::string> out;
+  for (const std::string& l : split_lines(d.out))
+    if (l.rfind("> ", 0) == 0) out.push_back(l.substr(2));
+  return out;
+}
+
+// Issue 13's "done when": both Blender-edited merges of ../shared/data/merges merge
+// cleanly through the repository, and the merge changes no line outside the edited
+// regions: a changed `v` line is a vertex theirs moved (ours' order kept, so at its own
+// line), a changed `f` line a face at such a vertex or next to one (where Blender's
+// normals changed with the move), at a vertex ours moved, or one whose normals theirs
+// changed beyond the tolerance; `vn` lines only the new normals of those faces, appended.
+TEST(MergeLayout, BlenderMergesChangeOnlyTheEditedRegions) {
+  for (const char* name : {"blender-spot", "blender-noise-spot"}) {
+    SCOPED_TRACE(name);
+    const fs::path d = shared_data(std::string("merges/") + name);
+    CliHarness h;
+    h.init();
+    h.copy_in(d / "base.obj", "spot.obj");
+    h.must({"add", "spot.obj"});
+    h.must({"commit", "-q", "-m", "base"});
+    h.must({"branch", "other"});
+    h.copy_in(d / "ours.obj", "spot.obj");
+    h.must({"commit", "-q", "-a", "-m", "ours"});
+    h.must({"switch", "-q", "other"});
+    h.copy_in(d / "theirs.obj", "spot.obj");
+    h.must({"commit", "-q", "-a", "-m", "theirs"});
+    h.must({"switch", "-q", "main"});
+    CliResult m = h.run({"merge", "other"});
+    ASSERT_EQ(m.exit, kExitOk) << m.describe();
+
+    const ObjText base = obj_text(read_whole_file(d / "base.obj")), theirs = obj_text(read_whole_file(d / "theirs.obj"));
+    const ObjText ours = obj_text(read_whole_file(d / "ours.obj")), merged = obj_text(h.read("spot.obj"));
+    std::set<std::string> moved;  // theirs' moved vertices, as theirs writes them
+    ASSERT_EQ(base.vertex_lines.size(), theirs.vertex_lines.size());
+    for (size_t k = 0; k < base.vertex_lines.size(); ++k)
+      if (base.lines[base.vertex_lines[k]] != theirs.lines[theirs.vertex_lines[k]])
+        moved.insert(theirs.lines[theirs.vertex_lines[k]]);
+    ASSERT_GT(moved.size(), 100u);
+    ASSERT_EQ(merged.vertex_lines.size(), ours.vertex_lines.size());
+    auto corners_of = [](const std::string& f_line) {
+      std::vector<size_t> c;
+      std::istringstream in(f_line.substr(2));
+      for (std::string t; in >> t;) c.push_back(std::stoul(t) - 1);
+      return c;
+    };
+    std::set<size_t> near;  // merged vertices theirs moved, and their neighbours
+    for (const std::string& l : merged.lines) {
+      if (l.rfind("f ", 0) != 0) continue;
+      std::vector<size_t> c = corners_of(l);
+      bool at_moved = false;
+      for (size_t x : c) at_moved = at_moved || moved.count(merged.lines[merged.vertex_lines[x]]);
+      if (at_moved) near.insert(c.begin(), c.end());
+    }
+    // Faces of base whose corner normals theirs changed beyond merge.normalTolerance,
+    // by their corners' positions.
+    auto vn_lines = [](const ObjText& t) {
+      std::vector<std::string> normals;
+      for (const std::string& l : t.lines)
+        if (l.rfind("vn ", 0) == 0) normals.push_back(l);
+      return normals;
+    };
+    const std::vector<std::string> base_vn = vn_lines(base), theirs_vn = vn_lines(theirs);
+    auto face_key = [&](const ObjText& t, const std::vector<size_t>& c) {
+      std::vector<std::string> k;
+      for (size_t x : c) k.push_back(t.lines[t.vertex_lines[x]]);
+      std::sort(k.begin(), k.end());
+      return k;
+    };
+    auto normals_of = [](const std::string& f_line, const std::vector<std::string>& vn) {
+      std::vector<std::array<double, 3>> out;
+      std::istringstream in(f_line.substr(2));
+      for (std::string t; in >> t;) {
+        std::array<double, 3> n{0, 0, 0};
+        if (size_t slash = t.rfind('/'); slash != std::string::npos)
+          std::sscanf(vn[std::stoul(t.substr(slash + 1)) - 1].c_str(), "vn %lf %lf %lf", &n[0], &n[1], &n[2]);
+        out.push_back(n);
+      }
+      return out;
+    };
+    std::map<std::vector<std::string>, std::vector<std::array<double, 3>>> base_faces;
+    for (const std::string& l : base.lines)
+      if (l.rfind("f ", 0) == 0) base_faces[face_key(base, corners_of(l))] = normals_of(l, base_vn);
+    std::set<std::vector<std::string>> renormalled;
+    for (const std::string& l : theirs.lines) {
+      if (l.rfind("f ", 0) != 0) continue;
+      const auto key = face_key(theirs, corners_of(l));
+      auto b = base_faces.find(key);
+      if (b == base_faces.end()) continue;
+      auto n = normals_of(l, theirs_vn);
+      std::sort(n.begin(), n.end());
+      auto m = b->second;
+      std::sort(m.begin(), m.end());
+      for (size_t k = 0; k < n.size() && k < m.size(); ++k)
+        for (int i = 0; i < 3; ++i)
+          if (std::abs(n[k][i] - m[k][i]) > 1e-3) renormalled.insert(key);
+    }
+    // A face at a vertex ours moved takes theirs' new normals there: ours' edit region.
+    std::set<std::string> base_positions;
+    for (size_t i : base.vertex_lines) base_positions.insert(base.lines[i]);
+    size_t v = 0, f = 0, vn = 0, other = 0;
+    for (const std::string& l : added_lines(h, d / "ours.obj", h.path("spot.obj"))) {
+      if (l.rfind("v ", 0) == 0) {
+        ++v;
+        EXPECT_TRUE(moved.count(l)) << "a vertex neither side moved was rewritten: " << l;
+      } else if (l.rfind("f ", 0) == 0) {
+        ++f;
+        bool touches = renormalled.count(face_key(merged, corners_of(l))) > 0;
+        for (size_t x : corners_of(l)) touches = touches || near.count(x);
+        for (size_t x : corners_of(l)) touches = touches || !base_positions.count(merged.lines[merged.vertex_lines[x]]);
+        EXPECT_TRUE(touches) << "a face away from both sides' edits was rewritten: " << l;
+      } else if (l.rfind("vn ", 0) == 0) {
+        ++vn;
+      } else {
+        ++other;  // statements the faces theirs changed need (Blender's `o`, `s`)
+      }
+    }
+    EXPECT_GE(v + 10, moved.size());
+    EXPECT_LE(vn, 3 * f) << "normals appended beyond the changed faces' corners";
+    EXPECT_LE(other, 2u);
+    // Ours' vertex order: every `v` line of ours is at its index, moved or not.
+    size_t same = 0;
+    for (size_t k = 0; k < ours.vertex_lines.size(); ++k)
+      same += merged.lines[merged.vertex_lines[k]] == ours.lines[ours.vertex_lines[k]];
+    EXPECT_EQ(same + v, ours.vertex_lines.size());
+    EXPECT_TRUE(h.status_clean());
+    EXPECT_EQ(h.run({"fsck", "-q"}).exit, 0);
+  }
 }
 
 }  // namespace
