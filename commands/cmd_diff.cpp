@@ -37,9 +37,13 @@ std::string same_mesh_line(const std::string& path, vcs::SameMesh s) {
 
 std::string summary_line(const vcs::PathDiff& d) {
   if (!d.unreadable.empty()) return d.path + ": does not parse: " + d.unreadable;
-  if (d.same_mesh != vcs::SameMesh::No) return same_mesh_line(d.path, d.same_mesh);
+  const bool renamed = d.kind == vcs::PathChange::Kind::Renamed;
+  const std::string path = renamed ? d.from + " => " + d.path : d.path;
+  if (d.same_mesh != vcs::SameMesh::No) return same_mesh_line(path, d.same_mesh) + (renamed ? " (renamed)" : "");
+  if (renamed && d.mesh_diff && d.mesh_diff->unchanged()) return path + ": renamed, the same mesh";
   if (d.mesh_diff) {
-    std::string s = mesh_diff_summary(d.path, *d.mesh_diff);
+    std::string s = mesh_diff_summary(path, *d.mesh_diff);
+    if (d.kind == vcs::PathChange::Kind::Renamed) s += " (renamed)";
     if (d.kind == vcs::PathChange::Kind::Added) s += " (new mesh)";
     if (d.kind == vcs::PathChange::Kind::Deleted) s += " (mesh deleted)";
     bool kind_changed = d.old_file && d.new_file && d.old_file->mesh != d.new_file->mesh;
@@ -47,7 +51,7 @@ std::string summary_line(const vcs::PathDiff& d) {
     return s;
   }
   auto bytes = [](const std::optional<vcs::DiffFile>& f) { return f ? std::to_string(f->bytes.size()) : "0"; };
-  return d.path + ": " + status_name(d.kind) + " file (" + bytes(d.old_file) + " -> " + bytes(d.new_file) + " bytes)";
+  return path + ": " + status_name(d.kind) + " file (" + bytes(d.old_file) + " -> " + bytes(d.new_file) + " bytes)";
 }
 
 void write_json(const std::vector<vcs::PathDiff>& diffs) {
@@ -55,6 +59,7 @@ void write_json(const std::vector<vcs::PathDiff>& diffs) {
   w.begin_object().key("files").begin_array();
   for (const auto& d : diffs) {
     w.begin_object().path_field("path", d.path).field("status", status_name(d.kind)).field("mesh", d.mesh_diff.has_value());
+    if (d.kind == vcs::PathChange::Kind::Renamed) w.path_field("from", d.from);
     if (!d.unreadable.empty()) w.field("unreadable", d.unreadable);
     if (d.same_mesh != vcs::SameMesh::No) w.field("same_mesh", same_mesh_name(d.same_mesh));
     if (d.mesh_diff) {

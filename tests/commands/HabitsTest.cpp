@@ -195,6 +195,17 @@ TEST_F(Habits, FollowDetectsARenameWithEditsByFaceIdentity) {
   h.must({"commit", "-q", "-m", "renamed and edited"});
   auto follow = split_lines(h.must({"log", "--oneline", "--follow", "--", "hull.obj"}).out);
   EXPECT_EQ(follow.size(), 4u);
+  // The diff across the rename is the mesh diff, not a deletion and a new mesh.
+  CliResult d = h.run({"diff", "HEAD~1", "HEAD"});
+  EXPECT_EQ(d.exit, kExitNo) << d.describe();
+  EXPECT_TRUE(contains(d.out, "ship.obj => hull.obj: ")) << d.out;
+  EXPECT_TRUE(contains(d.out, "(renamed)")) << d.out;
+  EXPECT_FALSE(contains(d.out, "new mesh")) << d.out;
+  Json j = Json::parse(h.run({"diff", "--json", "HEAD~1", "HEAD"}).out);
+  ASSERT_EQ(j.at("files").size(), 1u) << j.dump();
+  EXPECT_EQ(j.at("files").at(0).at("status").get<std::string>(), "renamed");
+  EXPECT_EQ(j.at("files").at(0).at("from").get<std::string>(), "ship.obj");
+  EXPECT_LT(j.at("files").at(0).at("faces_added").size(), 200u) << "matched across the rename";
   // An unrelated mesh is no rename.
   h.must({"rm", "-q", "hull.obj"});
   h.copy_shared("meshes/c3d_suzanne.obj", "monkey.obj");

@@ -1,6 +1,10 @@
 #include "vcs/history/Diff.h"
 
+#include <map>
+#include <set>
+
 #include "vcs/base/Error.h"
+#include "vcs/history/RenameDetection.h"
 #include "vcs/store/FlatTree.h"
 #include "vcs/repo/MergeTolerance.h"
 #include "vcs/repo/RepoTransaction.h"
@@ -117,6 +121,30 @@ core::matching::MeshDiff one_sided(const core::Mesh* a, const core::Mesh* b) {
   return d;
 }
 
+// Each added path renamed from a deleted one becomes one Renamed diff (both listed).
+void pair_renames(RepoTransaction& t, const FlatTree& a, const FlatTree& b, std::vector<PathDiff>& out) {
+  std::map<std::string, size_t> deleted;
+  for (size_t i = 0; i < out.size(); ++i)
+    if (out[i].kind == PathChange::Kind::Deleted && out[i].unreadable.empty()) deleted.emplace(out[i].path, i);
+  if (deleted.empty()) return;
+  std::set<size_t> taken;
+  for (PathDiff& d : out) {
+    if (d.kind != PathChange::Kind::Added || !d.unreadable.empty()) continue;
+    std::optional<std::string> from = rename_source(t.chain, a, b, d.path);
+    auto it = from ? deleted.find(*from) : deleted.end();
+    if (it == deleted.end() || !taken.insert(it->second).second) continue;
+    d.kind = PathChange::Kind::Renamed;
+    d.from = *from;
+    d.old_file = std::move(out[it->second].old_file);
+    const FileEntry &ea = a.at(*from), &eb = b.at(d.path);
+    if (ea.kind == objects::EntryKind::Mesh && eb.kind == ea.kind && ea.content == eb.content &&
+        !t.chain.same_bytes(ea.id, eb.id))
+      d.same_mesh = same_mesh_kind(*d.old_file->mesh_data, *d.new_file->mesh_data);
+  }
+  size_t i = 0;
+  std::erase_if(out, [&](const PathDiff&) { return taken.count(i++) > 0; });
+}
+
 }  // namespace
 
 std::vector<PathDiff> diff(Repository& repo, const DiffRequest& request, Progress* progress) {
@@ -168,6 +196,8 @@ std::vector<PathDiff> diff(Repository& repo, const DiffRequest& request, Progres
       if (sides & 2) d.new_file = load_file(t, new_side, path);
       out.push_back(std::move(d));
     }
+    if (request.old_side.kind != DiffSide::Kind::WorkTree && request.new_side.kind != DiffSide::Kind::WorkTree)
+      pair_renames(t, old_side.entries, new_side.entries, out);
   }
   // Matching runs after the read transaction is closed: it needs only the meshes.
   const core::matching::DiffOptions options{merge_tolerance(repo.config()), request.ignore_attributes};
@@ -185,7 +215,8 @@ std::vector<PathDiff> diff(Repository& repo, const DiffRequest& request, Progres
     if (a && b) {
       d.mesh_diff = core::matching::diff_meshes(*a, *b, request.matching, options);
       if (request.ignore_attributes && d.mesh_diff->unchanged()) continue;
-      if (d.same_mesh == SameMesh::No && d.mesh_diff->unchanged()) d.same_mesh = same_mesh_kind(*a, *b);
+      const bool identical = d.old_file->content == d.new_file->content;  // a rename: set above
+      if (d.same_mesh == SameMesh::No && d.mesh_diff->unchanged() && !identical) d.same_mesh = same_mesh_kind(*a, *b);
     } else if (a || b)
       d.mesh_diff = one_sided(a, b);
     listed.push_back(std::move(d));

@@ -50,6 +50,7 @@ struct DiffFile {
 struct PathDiff {
   std::string path;
   PathChange::Kind kind = PathChange::Kind::Modified;
+  std::string from;  // Renamed: the path it had on the old side (old_file is that file)
   std::optional<DiffFile> old_file, new_file;
   // Both sides meshes: the matched diff. One side a mesh: every face added or deleted.
   std::optional<core::matching::MeshDiff> mesh_diff;
@@ -59,7 +60,9 @@ struct PathDiff {
   SameMesh same_mesh = SameMesh::No;
 };
 
-// The differing paths, in path order. The region counts pass over normals and texcoords
+// The differing paths, in path order. Between two stored sides (index, commits), a path
+// added that was renamed from one deleted (vcs/history/RenameDetection.h, as status and
+// log pair them) is one Renamed diff at the new path: the mesh diff across the rename. The region counts pass over normals and texcoords
 // within the repository's merge tolerance (vcs/repo/MergeTolerance.h). Raises Error(BadRevision) for revisions that name
 // no commit, Error(NotFound) for a path limit that matches nothing on either side.
 // Reads only; the repository is unchanged.
