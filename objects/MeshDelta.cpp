@@ -111,10 +111,14 @@ bool copies_exactly(const Mesh& parent, uint32_t p, const Mesh& child, uint32_t 
 
 // Matching only makes sense where records of both meshes have the same layout, and
 // costs nothing where one side is empty (a first version).
+// Records still in place are recognised by a direct comparison; only the others are hashed.
 std::vector<uint32_t> match_table(bool comparable, const Mesh& parent, const Mesh& child, size_t parent_count,
-                                  size_t child_count, std::vector<RecordKey> (*keys)(const Mesh&)) {
+                                  size_t child_count, RecordKey (*key)(const Mesh&, size_t),
+                                  bool (*same)(const Mesh&, size_t, const Mesh&, size_t)) {
   if (!comparable || parent_count == 0 || child_count == 0) return std::vector<uint32_t>(child_count, kUnmatched);
-  return match_records(keys(parent), keys(child));
+  return match_records(
+      parent_count, child_count, [&](uint32_t c, uint32_t p) { return same(child, c, parent, p); },
+      [&](uint32_t p) { return key(parent, p); }, [&](uint32_t c) { return key(child, c); });
 }
 
 // Appends records [first, first+count) of a column.
@@ -326,10 +330,11 @@ MeshDelta compute_delta(const Mesh* parent, const Mesh& child, std::optional<Obj
   d.added = header_of(child);
 
   bool vertices_comparable = same_schema(p.vertex_columns, child.vertex_columns);
-  auto vmatch = match_table(vertices_comparable, p, child, p.vertex_count(), child.vertex_count(), vertex_keys);
+  auto vmatch = match_table(vertices_comparable, p, child, p.vertex_count(), child.vertex_count(), vertex_key,
+                            same_vertex_record);
   auto tmatch = match_table(p.texcoord_dim == child.texcoord_dim, p, child, p.texcoord_count(),
-                            child.texcoord_count(), texcoord_keys);
-  auto nmatch = match_table(true, p, child, p.normal_count(), child.normal_count(), normal_keys);
+                            child.texcoord_count(), texcoord_key, same_texcoord_entry);
+  auto nmatch = match_table(true, p, child, p.normal_count(), child.normal_count(), normal_key, same_normal_entry);
   d.vertex_runs = runs_of(vmatch);
   d.texcoord_runs = runs_of(tmatch);
   d.normal_runs = runs_of(nmatch);
@@ -338,7 +343,8 @@ MeshDelta compute_delta(const Mesh* parent, const Mesh& child, std::optional<Obj
   auto nmap = parent_to_child(d.normal_runs, p.normal_count());
 
   bool faces_comparable = same_schema(p.face_columns, child.face_columns);
-  auto fmatch = match_table(faces_comparable, p, child, p.face_count(), child.face_count(), face_keys);
+  auto fmatch = match_table(faces_comparable, p, child, p.face_count(), child.face_count(), face_key,
+                            same_face_as_stored);
   d.face_runs = runs_of(fmatch);
   size_t kept = 0;
   for (uint32_t c = 0; c < fmatch.size(); ++c) {

@@ -158,31 +158,110 @@ std::vector<RecordKey> face_keys(const Mesh& m) {
   return keys;
 }
 
+RecordKey face_key(const Mesh& m, size_t f) { return record_key(face_record(m, f)); }
+
 uint32_t canonical_rotation(const Mesh& m, size_t f) { return FaceRecordBuilder(m).rotation(f); }
+
+namespace {
+void put_vertex(std::string& record, const Mesh& m, size_t v) {
+  for (int k = 0; k < 3; ++k) put_f64(record, m.positions[3 * v + k]);
+  for (const auto& col : m.vertex_columns) put_column_value(record, col, v);
+}
+}  // namespace
 
 std::vector<RecordKey> vertex_keys(const Mesh& m) {
   std::vector<RecordKey> keys(m.vertex_count());
   std::string record;
   for (size_t v = 0; v < keys.size(); ++v) {
     record.clear();
-    for (int k = 0; k < 3; ++k) put_f64(record, m.positions[3 * v + k]);
-    for (const auto& col : m.vertex_columns) put_column_value(record, col, v);
+    put_vertex(record, m, v);
     keys[v] = record_key(record);
   }
   return keys;
 }
 
+RecordKey vertex_key(const Mesh& m, size_t v) {
+  std::string record;
+  put_vertex(record, m, v);
+  return record_key(record);
+}
+
 namespace {
+RecordKey pool_key(const std::vector<double>& values, size_t dim, size_t i) {
+  return record_key(std::string_view(reinterpret_cast<const char*>(values.data() + i * dim), dim * sizeof(double)));
+}
 std::vector<RecordKey> pool_keys(const std::vector<double>& values, size_t dim) {
   std::vector<RecordKey> keys(dim ? values.size() / dim : 0);
-  for (size_t i = 0; i < keys.size(); ++i)
-    keys[i] = record_key(std::string_view(reinterpret_cast<const char*>(values.data() + i * dim), dim * sizeof(double)));
+  for (size_t i = 0; i < keys.size(); ++i) keys[i] = pool_key(values, dim, i);
   return keys;
+}
+
+bool same_bits(const double* a, const double* b, size_t n) { return std::memcmp(a, b, n * sizeof(double)) == 0; }
+
+bool same_column_value(const core::Column& a, size_t i, const core::Column& b, size_t j) {
+  if (!a.is_list) return same_bits(&a.values[i], &b.values[j], 1);
+  const uint32_t n = a.offsets[i + 1] - a.offsets[i];
+  return n == b.offsets[j + 1] - b.offsets[j] && same_bits(a.values.data() + a.offsets[i], b.values.data() + b.offsets[j], n);
+}
+
+bool same_columns(const std::vector<core::Column>& a, size_t i, const std::vector<core::Column>& b, size_t j) {
+  if (a.size() != b.size()) return false;
+  for (size_t k = 0; k < a.size(); ++k)
+    if (a[k].is_list != b[k].is_list) return false;
+  for (size_t k = 0; k < a.size(); ++k)
+    if (!same_column_value(a[k], i, b[k], j)) return false;
+  return true;
+}
+
+// Two optional pool entries (kNone: absent) with the same value bits.
+bool same_entry(const std::vector<uint32_t>& ca, const std::vector<double>& pa, size_t ka, const std::vector<uint32_t>& cb,
+                const std::vector<double>& pb, size_t kb, size_t dim) {
+  const uint32_t ia = ca.empty() ? kNone : ca[ka], ib = cb.empty() ? kNone : cb[kb];
+  if (ia == kNone || ib == kNone) return ia == ib;
+  return same_bits(&pa[ia * dim], &pb[ib * dim], dim);
+}
+
+bool same_name(const Mesh& a, const std::vector<uint32_t>& sa, size_t fa, const Mesh& b, const std::vector<uint32_t>& sb,
+               size_t fb) {
+  const uint32_t na = sa.empty() ? kNone : sa[fa], nb = sb.empty() ? kNone : sb[fb];
+  if (na == kNone || nb == kNone) return na == nb;
+  return a.names[na] == b.names[nb];
 }
 }  // namespace
 
 std::vector<RecordKey> texcoord_keys(const Mesh& m) { return pool_keys(m.texcoords, m.texcoord_dim); }
 std::vector<RecordKey> normal_keys(const Mesh& m) { return pool_keys(m.normals, 3); }
+RecordKey texcoord_key(const Mesh& m, size_t i) { return pool_key(m.texcoords, m.texcoord_dim, i); }
+RecordKey normal_key(const Mesh& m, size_t i) { return pool_key(m.normals, 3, i); }
+
+bool same_vertex_record(const Mesh& a, size_t va, const Mesh& b, size_t vb) {
+  return same_bits(&a.positions[3 * va], &b.positions[3 * vb], 3) && same_columns(a.vertex_columns, va, b.vertex_columns, vb);
+}
+
+bool same_texcoord_entry(const Mesh& a, size_t ia, const Mesh& b, size_t ib) {
+  return a.texcoord_dim == b.texcoord_dim && same_bits(&a.texcoords[ia * a.texcoord_dim], &b.texcoords[ib * b.texcoord_dim], a.texcoord_dim);
+}
+
+bool same_normal_entry(const Mesh& a, size_t ia, const Mesh& b, size_t ib) {
+  return same_bits(&a.normals[3 * ia], &b.normals[3 * ib], 3);
+}
+
+bool same_face_as_stored(const Mesh& a, size_t fa, const Mesh& b, size_t fb) {
+  const uint32_t n = a.face_size(fa);
+  if (n != b.face_size(fb) || a.texcoord_dim != b.texcoord_dim) return false;
+  const uint32_t oa = a.face_offsets[fa], ob = b.face_offsets[fb];
+  for (uint32_t k = 0; k < n; ++k) {
+    if (!same_vertex_record(a, a.corner_vertices[oa + k], b, b.corner_vertices[ob + k])) return false;
+    if (!same_entry(a.corner_texcoords, a.texcoords, oa + k, b.corner_texcoords, b.texcoords, ob + k, a.texcoord_dim) ||
+        !same_entry(a.corner_normals, a.normals, oa + k, b.corner_normals, b.normals, ob + k, 3))
+      return false;
+  }
+  const uint32_t sa = a.face_smoothing.empty() ? 0 : a.face_smoothing[fa];
+  const uint32_t sb = b.face_smoothing.empty() ? 0 : b.face_smoothing[fb];
+  return sa == sb && same_columns(a.face_columns, fa, b.face_columns, fb) &&
+         same_name(a, a.face_objects, fa, b, b.face_objects, fb) && same_name(a, a.face_groups, fa, b, b.face_groups, fb) &&
+         same_name(a, a.face_materials, fa, b, b.face_materials, fb);
+}
 
 FaceHash face_hash(std::string_view face_record) {
   ObjectId full = sha256(face_record);

@@ -27,6 +27,19 @@ std::string face_record(const core::Mesh& m, size_t f);
 
 // Keys of every face's record, in face order.
 std::vector<RecordKey> face_keys(const core::Mesh& m);
+// The key of one record: face f, vertex v, texcoord or normal entry i.
+RecordKey face_key(const core::Mesh& m, size_t f);
+RecordKey vertex_key(const core::Mesh& m, size_t v);
+RecordKey texcoord_key(const core::Mesh& m, size_t i);
+RecordKey normal_key(const core::Mesh& m, size_t i);
+
+// Direct checks that records are equal, cheaper than their keys, for match_records():
+// yes only for equal records. Faces are compared corner by corner as stored (a rotated
+// copy says no).
+bool same_face_as_stored(const core::Mesh& a, size_t fa, const core::Mesh& b, size_t fb);
+bool same_vertex_record(const core::Mesh& a, size_t va, const core::Mesh& b, size_t vb);
+bool same_texcoord_entry(const core::Mesh& a, size_t ia, const core::Mesh& b, size_t ib);
+bool same_normal_entry(const core::Mesh& a, size_t ia, const core::Mesh& b, size_t ib);
 // Keys of every vertex's record (position bits, then vertex column values).
 std::vector<RecordKey> vertex_keys(const core::Mesh& m);
 // Keys of every texcoord / normal pool entry (the value bits).

@@ -4,6 +4,7 @@
 #include <set>
 
 #include "objects/MeshDelta.h"
+#include "objects/MeshSnapshot.h"
 #include "vcs/base/Error.h"
 #include "vcs/store/FlatTree.h"
 #include "vcs/worktree/IgnoreRules.h"
@@ -16,17 +17,26 @@ namespace mvcs::vcs {
 
 namespace {
 
-// Re-stamps entries whose content was just verified, if their stat data then stops being
-// racy and nobody changed them meanwhile (compare-and-swap on the stored entry).
-void refresh(Repository& repo, const std::vector<std::pair<std::string, IndexEntry>>& verified) {
+// A work file read and found to match its entry, with the stat data taken before the read.
+struct Verified {
+  std::string path;
+  IndexEntry entry;
+  FileStat seen;
+};
+
+// Re-stamps entries whose content was just verified with the stat data then seen, if the
+// file still has it, it stops being racy, and nobody changed the entry meanwhile
+// (compare-and-swap on the stored entry).
+void refresh(Repository& repo, const std::vector<Verified>& verified) {
   if (verified.empty()) return;
   RepoTransaction t(repo, true);
   bool any = false;
-  for (const auto& [path, old] : verified) {
+  for (const auto& [path, old, seen] : verified) {
     IndexEntry e = old;
     FileStat st;
     bool exec = false;
-    if (!stat_file(repo.work_tree() / path, st, exec) || st != old.stat) continue;
+    if (!stat_file(repo.work_tree() / path, st, exec) || st != seen) continue;
+    e.stat = seen;
     e.staged_ns = now_ns();
     auto current = t.index.get(path);
     if (racy(e) || !current || encode_index_entry(*current) != encode_index_entry(old)) continue;
@@ -58,17 +68,26 @@ Status status(Repository& repo, Progress* progress) {
 
   ProgressScope bar(progress, "Checking work tree", index.size());
   uint64_t done = 0;
-  std::vector<std::pair<std::string, IndexEntry>> verified;  // racy entries found unchanged
+  std::vector<Verified> verified;  // entries read and found unchanged
   for (const auto& [path, e] : index) {
     bar.advance(++done);
     if (unmerged.count(path)) continue;  // listed as unmerged, not as a local change
-    std::optional<WorkFile> loaded;
     // An entry that knows its file's bytes is compared by their hash alone; a changed mesh
-    // is then parsed below while its staged version loads on the other core.
-    const bool parse_later = e.file && e.kind == objects::EntryKind::Mesh;
-    WorkState w = compare_work_file(repo.work_tree(), path, e, parse_later ? nullptr : &loaded, false);
+    // is then parsed while its staged version loads on the other core.
+    std::optional<WorkFile> loaded;
+    std::string unreadable;
+    WorkState w = WorkState::Modified;
+    try {
+      w = e.file ? compare_work_bytes(repo.work_tree(), path, e, &loaded)
+                 : compare_work_file(repo.work_tree(), path, e, &loaded, false);
+    } catch (const Error& err) {
+      if (err.code() != ErrorCode::BadInput) throw;
+      unreadable = err.what();
+    }
     if (w == WorkState::Unchanged) {
-      if (loaded && racy(e)) verified.emplace_back(path, e);
+      // Read and found the same (touched, or racy): re-stamped with the stat data taken
+      // before the read, so the next status trusts it again.
+      if (loaded) verified.push_back({path, e, loaded->stat});
       continue;
     }
     PathChange c;
@@ -78,36 +97,43 @@ Status status(Repository& repo, Progress* progress) {
     if (w == WorkState::Deleted) {
       c.kind = PathChange::Kind::Deleted;
       if (c.mesh) c.faces_deleted = stored_face_count(t.store, e.id);
-    } else {
-      c.kind = PathChange::Kind::Modified;
-      std::future<std::shared_ptr<const core::Mesh>> staged_mesh;
-      if (!loaded && e.kind == objects::EntryKind::Mesh && is_mesh_path(path))
-        staged_mesh = std::async(std::launch::async, [&t, &e] { return t.chain.load(e.id); });
-      if (!loaded) {
-        try {
-          loaded = read_work_file(repo.work_tree(), path, false);
-        } catch (const Error& err) {
-          if (staged_mesh.valid()) staged_mesh.wait();
-          if (err.code() != ErrorCode::BadInput) throw;
-          c.unreadable = err.what();
-          s.unstaged.push_back(std::move(c));
-          continue;
-        }
-      }
-      c.new_entry = FileEntry{loaded->kind, loaded->executable, loaded->content, loaded->content};
-      if (loaded->mesh) {
-        c.mesh = true;
-        if (e.kind == objects::EntryKind::Mesh) {
-          auto staged = staged_mesh.valid() ? staged_mesh.get() : t.chain.load(e.id);
-          auto d = objects::compute_delta(staged.get(), *loaded->mesh, std::nullopt, 0);
-          c.faces_added = d.faces_added;
-          c.faces_deleted = d.faces_deleted;
-          if (!d.faces_added && !d.faces_deleted) c.same_mesh = same_mesh_kind(*staged, *loaded->mesh);
-        } else {
-          c.faces_added = loaded->mesh->face_count();
-        }
-      }
+      s.unstaged.push_back(std::move(c));
+      continue;
     }
+    c.kind = PathChange::Kind::Modified;
+    std::future<std::shared_ptr<const core::Mesh>> staged_mesh;
+    if (unreadable.empty() && e.kind == objects::EntryKind::Mesh && is_mesh_path(path) && !(loaded && loaded->mesh))
+      staged_mesh = std::async(std::launch::async, [&t, &e] { return t.chain.load(e.id); });
+    const bool content_due = !(loaded && loaded->mesh);  // a format-1 comparison computed it
+    try {
+      if (!unreadable.empty()) throw Error(ErrorCode::BadInput, unreadable);
+      if (!loaded) loaded = read_work_bytes(repo.work_tree(), path);  // did not parse above
+      parse_work_mesh(*loaded, path);
+    } catch (const Error& err) {
+      if (staged_mesh.valid()) staged_mesh.wait();
+      if (err.code() != ErrorCode::BadInput) throw;
+      c.unreadable = err.what();
+      s.unstaged.push_back(std::move(c));
+      continue;
+    }
+    if (loaded->mesh) {
+      c.mesh = true;
+      std::future<objects::ObjectId> content;  // beside the delta, on the other core
+      if (content_due)
+        content = std::async(std::launch::async, [&loaded] { return objects::mesh_content_id(*loaded->mesh); });
+      if (e.kind == objects::EntryKind::Mesh) {
+        auto staged = staged_mesh.valid() ? staged_mesh.get() : t.chain.load(e.id);
+        auto d = objects::compute_delta(staged.get(), *loaded->mesh, std::nullopt, 0);
+        c.faces_added = d.faces_added;
+        c.faces_deleted = d.faces_deleted;
+        if (!d.faces_added && !d.faces_deleted) c.same_mesh = same_mesh_kind(*staged, *loaded->mesh);
+      } else {
+        c.faces_added = loaded->mesh->face_count();
+      }
+      if (content.valid()) loaded->content = content.get();
+    }
+    if (!loaded->mesh && loaded->content == objects::ObjectId{}) loaded->file = loaded->content = file_id(loaded->bytes);
+    c.new_entry = FileEntry{loaded->kind, loaded->executable, loaded->content, loaded->content};
     s.unstaged.push_back(std::move(c));
   }
   std::vector<std::string> listing = list_work_files(repo.work_tree());

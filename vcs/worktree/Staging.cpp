@@ -53,6 +53,21 @@ WorkState compare_work_file(const std::filesystem::path& work_tree, const std::s
   return same ? WorkState::Unchanged : WorkState::Modified;
 }
 
+WorkState compare_work_bytes(const std::filesystem::path& work_tree, const std::string& path,
+                             const IndexEntry& entry, std::optional<WorkFile>* read) {
+  FileStat st;
+  bool exec = false;
+  if (!stat_file(work_tree / path, st, exec)) return WorkState::Deleted;
+  if (st == entry.stat && exec == entry.executable && !racy(entry)) return WorkState::Unchanged;
+  // Another size is other bytes: read, not hashed (a status of an edit has no use for it).
+  const bool resized = st.size != entry.stat.size && entry.stat.size != 0;
+  *read = read_work_bytes(work_tree, path, !resized);
+  if (resized) return WorkState::Modified;
+  const WorkFile& f = **read;
+  const bool same = entry.file && f.file == *entry.file && f.kind == entry.kind && f.executable == entry.executable;
+  return same ? WorkState::Unchanged : WorkState::Modified;
+}
+
 IndexEntry stage_file(ObjectStore& store, MeshChain& chain, const WorkFile& file,
                       const std::optional<FileEntry>& head, const std::optional<IndexEntry>& current) {
   IndexEntry e;

@@ -29,6 +29,15 @@ WorkState compare_work_file(const std::filesystem::path& work_tree, const std::s
                             const IndexEntry& entry, std::optional<WorkFile>* loaded = nullptr,
                             bool with_layout = true);
 
+// For an entry that knows its file's bytes (entry.file): the same comparison by stat data
+// and then the bytes' hash alone, never parsing. When the file had to be read, `*read`
+// receives it unparsed (parse_work_mesh() parses it; a file whose size changed is not
+// hashed: its `file` and `content` are zero ids): Modified, or Unchanged with stat
+// data that no longer vouches for it (touched, or racy), whose entry the caller may then
+// re-stamp with `read->stat`, taken before the bytes were read.
+WorkState compare_work_bytes(const std::filesystem::path& work_tree, const std::string& path,
+                             const IndexEntry& entry, std::optional<WorkFile>* read);
+
 // The index entry for `file`, storing its blob or mesh delta. A mesh is stored as a delta
 // against `head` (the path's entry in HEAD) when that is a mesh, and not stored again
 // when its content equals `head`'s or `current`'s.

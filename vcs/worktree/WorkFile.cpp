@@ -53,14 +53,13 @@ WorkFile read_unhashed(const fs::path& work_tree, const std::string& repo_path) 
 
 }  // namespace
 
-WorkFile read_work_bytes(const fs::path& work_tree, const std::string& repo_path) {
+WorkFile read_work_bytes(const fs::path& work_tree, const std::string& repo_path, bool hashed) {
   WorkFile f = read_unhashed(work_tree, repo_path);
-  f.file = file_id(f.bytes);
-  f.content = f.file;
+  if (hashed) f.file = f.content = file_id(f.bytes);
   return f;
 }
 
-void parse_work_file(WorkFile& f, const std::string& repo_path, bool with_layout) {
+void parse_work_mesh(WorkFile& f, const std::string& repo_path) {
   if (f.kind != objects::EntryKind::Mesh || f.mesh) return;
   try {
     f.mesh = core::read_mesh(f.bytes, *core::format_from_path(repo_path), repo_path);
@@ -68,6 +67,11 @@ void parse_work_file(WorkFile& f, const std::string& repo_path, bool with_layout
     throw Error(ErrorCode::BadInput, e.what());
   }
   check_material_libraries(*f.mesh, repo_path);
+}
+
+void parse_work_file(WorkFile& f, const std::string& repo_path, bool with_layout) {
+  if (f.kind != objects::EntryKind::Mesh || f.mesh) return;
+  parse_work_mesh(f, repo_path);
   if (!with_layout) {
     f.content = objects::mesh_content_id(*f.mesh);
     return;

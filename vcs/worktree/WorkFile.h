@@ -38,7 +38,12 @@ WorkFile read_work_file(const std::filesystem::path& work_tree, const std::strin
                         bool with_layout = true);
 
 // The first half of read_work_file(): the bytes, stat data and file id, not parsed.
-WorkFile read_work_bytes(const std::filesystem::path& work_tree, const std::string& repo_path);
+// Without `hashed`, `file` and `content` are left zero ids.
+WorkFile read_work_bytes(const std::filesystem::path& work_tree, const std::string& repo_path, bool hashed = true);
+// Parses a mesh's bytes and checks its material libraries, leaving `content` (still the
+// bytes' id) for the caller: for comparisons that need the mesh, not its content id.
+// Raises as read_work_file() does. Nothing to do for a blob.
+void parse_work_mesh(WorkFile& f, const std::string& repo_path);
 // The second half: parses a mesh's bytes (nothing to do for a blob). Uses one extra
 // thread while it runs (the layout is extracted beside the content hash).
 void parse_work_file(WorkFile& f, const std::string& repo_path, bool with_layout = true);

@@ -2,6 +2,7 @@
 // in-memory store alike.
 #include <gtest/gtest.h>
 
+#include <chrono>
 #include <filesystem>
 #include <fstream>
 #include <iterator>
@@ -18,6 +19,9 @@
 #include "vcs/ops/Remove.h"
 #include "vcs/repo/Repository.h"
 #include "vcs/ops/Status.h"
+#include "vcs/repo/RepoTransaction.h"
+#include "vcs/worktree/WorkTree.h"
+#include "objects/MeshSnapshot.h"
 #include "tests/SharedData.h"
 #include "tests/vcs/StoreTest.h"
 
@@ -63,6 +67,38 @@ TEST_P(RepositoryFlow, CommitsCountFacesByIdentityAndLogShowsThem) {
   EXPECT_EQ(entries[0].changes[0].faces_added, s.unstaged[0].faces_added);
   EXPECT_EQ(entries[0].changes[0].faces_deleted, s.unstaged[0].faces_deleted);
   EXPECT_TRUE(status(*repo_).clean());
+}
+
+// A file whose stat data changed but whose bytes did not (touched) is read by the next
+// status, found the same and re-stamped, as git refreshes its index: the one after trusts
+// its stat data again. One whose size changed is a change, read but never hashed.
+TEST_P(RepositoryFlow, StatusRestampsATouchedFileAndSeesAnEdit) {
+  put("part.obj", test::shared_data() / "meshes" / "c3d_spot.obj");
+  add(*repo_, {"part.obj"});
+  commit("v1");
+  // Touched a minute ago: outside any racy window once re-stamped now.
+  const fs::path file = work_ / "part.obj";
+  fs::last_write_time(file, fs::file_time_type::clock::now() - std::chrono::minutes(1));
+  auto entry = [&] {
+    RepoTransaction t(*repo_, false);
+    return *t.index.get("part.obj");
+  };
+  FileStat on_disk;
+  bool exec = false;
+  ASSERT_TRUE(stat_file(file, on_disk, exec));
+  ASSERT_NE(entry().stat, on_disk);
+  EXPECT_TRUE(status(*repo_).clean());
+  EXPECT_EQ(entry().stat, on_disk) << "the touched file was verified and re-stamped";
+  EXPECT_TRUE(status(*repo_).clean());
+  // An edit of another size: modified, with the face counts of its change.
+  std::string bytes = read_file(file);
+  bytes.insert(bytes.find("\nv ") + 1, "v 9 9 9\n");
+  std::ofstream(file, std::ios::binary) << bytes;
+  Status s = status(*repo_);
+  ASSERT_EQ(s.unstaged.size(), 1u);
+  EXPECT_EQ(s.unstaged[0].kind, PathChange::Kind::Modified);
+  EXPECT_GT(s.unstaged[0].faces_added, 0u);
+  EXPECT_EQ(s.unstaged[0].new_entry->content, objects::mesh_content_id(load_mesh(file)));
 }
 
 TEST_P(RepositoryFlow, SwitchRestoresEachBranchExactly) {
