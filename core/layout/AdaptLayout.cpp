@@ -95,7 +95,7 @@ class Carrier {
     }
     for (uint8_t k = 0; k < kinds_.size(); ++k)  // records no run reached: written at the end, as walk() does
       if (!carry(k, uint32_t(kinds_[k].to.size()))) return std::nullopt;
-    finish();
+    end_runs(out_, kinds_.size());  // the last run of a kind also takes the records `to` adds
     return std::move(out_);
   }
 
@@ -125,20 +125,6 @@ class Carrier {
     else
       items.push_back({Item::Kind::Elements, k, kept});
     return true;
-  }
-
-  // As LayoutBuilder::finish: the last run of a kind takes the rest, here the records
-  // `to` adds.
-  void finish() {
-    std::vector<bool> seen(kinds_.size(), false);
-    for (auto it = out_.items.rbegin(); it != out_.items.rend(); ++it) {
-      if (it->kind != Item::Kind::Elements || seen[it->element]) continue;
-      seen[it->element] = true;
-      it->value = kRest;
-    }
-    std::stable_sort(out_.exceptions.begin(), out_.exceptions.end(), [](const Exception& a, const Exception& b) {
-      return a.element != b.element ? a.element < b.element : a.index < b.index;
-    });
   }
 
   const FileLayout& from_;

@@ -26,19 +26,23 @@ void LayoutBuilder::element(uint8_t element, std::string_view actual, std::strin
     items.push_back({Item::Kind::Elements, element, 1});
 }
 
-FileLayout LayoutBuilder::finish(std::vector<NumberStyle> styles, std::string eol, std::vector<std::string> texts) {
-  flush();
+void end_runs(FileLayout& layout, size_t kinds) {
   // The last run of a kind covers the rest of its records: later records of the kind
   // can only come from runs, so the run that ends the kind may say "the rest".
-  std::vector<bool> seen(next_.size(), false);
-  for (auto it = layout_.items.rbegin(); it != layout_.items.rend(); ++it) {
-    if (it->kind != Item::Kind::Elements || seen[it->element]) continue;
+  std::vector<bool> seen(kinds, false);
+  for (auto it = layout.items.rbegin(); it != layout.items.rend(); ++it) {
+    if (it->kind != Item::Kind::Elements || it->element >= kinds || seen[it->element]) continue;
     seen[it->element] = true;
     it->value = kRest;
   }
-  std::stable_sort(layout_.exceptions.begin(), layout_.exceptions.end(), [](const Exception& a, const Exception& b) {
+  std::stable_sort(layout.exceptions.begin(), layout.exceptions.end(), [](const Exception& a, const Exception& b) {
     return a.element != b.element ? a.element < b.element : a.index < b.index;
   });
+}
+
+FileLayout LayoutBuilder::finish(std::vector<NumberStyle> styles, std::string eol, std::vector<std::string> texts) {
+  flush();
+  end_runs(layout_, next_.size());
   layout_.styles = std::move(styles);
   layout_.eol = std::move(eol);
   layout_.texts = std::move(texts);

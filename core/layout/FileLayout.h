@@ -66,6 +66,11 @@ struct FileLayout {
 // layout): a value the style cannot spell exactly is written in its shortest form.
 enum class LayoutFit : uint8_t { Own, Adapted };
 
+// Ends a layout's runs: the last run of each kind says kRest (so a layout does not change
+// when only counts do, and records a mesh adds come after its kind's last), and the
+// exceptions are sorted by (element, index).
+void end_runs(FileLayout& layout, size_t kinds);
+
 // Builds a layout while a format's extractor walks a file record by record.
 class LayoutBuilder {
  public:

@@ -23,11 +23,13 @@ inline std::string without_side(const std::string& obj, const std::string& side)
   return out;
 }
 
-// Positions and faces only, without the vertices no face uses (what an artist's tool
-// drops with the faces they delete).
-inline std::string used_geometry(const std::string& obj) {
-  std::vector<std::string> v;
-  std::vector<std::vector<size_t>> f;
+// An OBJ's `v` lines and its faces' vertex indices (0-based), nothing else.
+struct ObjGeometry {
+  std::vector<std::string> vertex_lines;
+  std::vector<std::vector<size_t>> faces;
+};
+inline ObjGeometry obj_geometry(const std::string& obj) {
+  ObjGeometry g;
   std::istringstream in(obj);
   std::string line;
   while (std::getline(in, line)) {
@@ -35,24 +37,31 @@ inline std::string used_geometry(const std::string& obj) {
     std::string key;
     l >> key;
     if (key == "v") {
-      v.push_back(line);
+      g.vertex_lines.push_back(line);
     } else if (key == "f") {
-      f.emplace_back();
-      for (std::string t; l >> t;) f.back().push_back(std::stoul(t.substr(0, t.find('/'))) - 1);
+      g.faces.emplace_back();
+      for (std::string t; l >> t;) g.faces.back().push_back(std::stoul(t.substr(0, t.find('/'))) - 1);
     }
   }
-  std::vector<size_t> id(v.size(), 0);
+  return g;
+}
+
+// Positions and faces only, without the vertices no face uses (what an artist's tool
+// drops with the faces they delete).
+inline std::string used_geometry(const std::string& obj) {
+  ObjGeometry g = obj_geometry(obj);
+  std::vector<size_t> id(g.vertex_lines.size(), 0);
   std::string out;
   size_t next = 0;
-  for (auto& face : f)
+  for (auto& face : g.faces)
     for (size_t& c : face) {
       if (!id[c]) {
         id[c] = ++next;
-        out += v[c] + "\n";
+        out += g.vertex_lines[c] + "\n";
       }
       c = id[c];
     }
-  for (const auto& face : f) {
+  for (const auto& face : g.faces) {
     out += "f";
     for (size_t c : face) out += " " + std::to_string(c);
     out += "\n";

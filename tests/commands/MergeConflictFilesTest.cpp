@@ -45,40 +45,33 @@ size_t count_lines(const std::string& text, const std::string& line) {
 
 // An OBJ of positions and faces as OFF.
 std::string as_off(const std::string& obj) {
-  std::vector<std::string> v, f;
-  std::istringstream in(obj);
-  std::string line;
-  while (std::getline(in, line)) {
-    std::istringstream l(line);
-    std::string key;
-    l >> key;
-    if (key == "v") {
-      double x, y, z;
-      l >> x >> y >> z;
-      std::ostringstream s;
-      s << x << " " << y << " " << z;
-      v.push_back(s.str());
-    } else if (key == "f") {
-      std::vector<std::string> c;
-      for (std::string t; l >> t;) c.push_back(std::to_string(std::stoul(t.substr(0, t.find('/'))) - 1));
-      std::string s = std::to_string(c.size());
-      for (const auto& i : c) s += " " + i;
-      f.push_back(s);
-    }
+  ObjGeometry g = obj_geometry(obj);
+  std::string out = "OFF\n" + std::to_string(g.vertex_lines.size()) + " " + std::to_string(g.faces.size()) + " 0\n";
+  for (const auto& v : g.vertex_lines) out += v.substr(2) + "\n";
+  for (const auto& f : g.faces) {
+    out += std::to_string(f.size());
+    for (size_t c : f) out += " " + std::to_string(c);
+    out += "\n";
   }
-  std::string out = "OFF\n" + std::to_string(v.size()) + " " + std::to_string(f.size()) + " 0\n";
-  for (const auto& s : v) out += s + "\n";
-  for (const auto& s : f) out += s + "\n";
   return out;
+}
+
+// The overlap at `path` (as OFF files when `off`), merged in a new repository: stopped on
+// its conflict, with the merge's result in *merge.
+Overlap conflicted(CliHarness& h, const std::string& path, bool off, CliResult* merge) {
+  h.init();
+  Overlap x = overlap_case(h);
+  auto file = [&](const std::string& obj) { return off ? as_off(obj) : obj; };
+  commit_triple(h, file(x.base), file(x.ours), file(x.theirs), path);
+  *merge = h.run({"merge", "other"});
+  EXPECT_EQ(merge->exit, kExitNo) << merge->describe();
+  return x;
 }
 
 TEST(MergeConflictFiles, AConflictedObjShowsBothSidesAndAddWaitsForOneToGo) {
   CliHarness h;
-  h.init();
-  Overlap x = overlap_case(h);
-  commit_triple(h, x.base, x.ours, x.theirs, "spot.obj");
-  CliResult m = h.run({"merge", "other"});
-  ASSERT_EQ(m.exit, kExitNo) << m.describe();
+  CliResult m;
+  conflicted(h, "spot.obj", false, &m);
   EXPECT_TRUE(contains(m.out, "mvcs-conflict-N-ours")) << m.out;
   const std::string conflicted = h.read("spot.obj");
   EXPECT_EQ(count_lines(conflicted, "g mvcs-conflict-1-ours"), 1u) << "ours' side of conflict 1 is one group";
@@ -103,10 +96,8 @@ TEST(MergeConflictFiles, AConflictedObjShowsBothSidesAndAddWaitsForOneToGo) {
 
 TEST(MergeConflictFiles, KeepingTheirsSideLeavesItAttached) {
   CliHarness h;
-  h.init();
-  Overlap x = overlap_case(h);
-  commit_triple(h, x.base, x.ours, x.theirs, "spot.obj");
-  ASSERT_EQ(h.run({"merge", "other"}).exit, kExitNo);
+  CliResult m;
+  conflicted(h, "spot.obj", false, &m);
   const std::string kept_theirs = without_side(h.read("spot.obj"), "ours");
   // The same choice through resolve, for comparison.
   h.must({"resolve", "spot.obj", "--theirs"});
@@ -120,10 +111,8 @@ TEST(MergeConflictFiles, KeepingTheirsSideLeavesItAttached) {
 
 TEST(MergeConflictFiles, CheckoutMergeRecreatesAResolvedConflict) {
   CliHarness h;
-  h.init();
-  Overlap x = overlap_case(h);
-  commit_triple(h, x.base, x.ours, x.theirs, "spot.obj");
-  ASSERT_EQ(h.run({"merge", "other"}).exit, kExitNo);
+  CliResult m;
+  conflicted(h, "spot.obj", false, &m);
   const std::string conflicted = h.read("spot.obj");
   h.must({"resolve", "spot.obj", "--conflict", "1=theirs"});
   EXPECT_TRUE(h.status_json().at("merge").at("unmerged").empty());
@@ -141,11 +130,8 @@ TEST(MergeConflictFiles, CheckoutMergeRecreatesAResolvedConflict) {
 
 TEST(MergeConflictFiles, FormatsWithoutGroupsGetTheirsRegionBesideTheFile) {
   CliHarness h;
-  h.init();
-  Overlap x = overlap_case(h);
-  commit_triple(h, as_off(x.base), as_off(x.ours), as_off(x.theirs), "models/spot.off");
-  CliResult m = h.run({"merge", "other"});
-  ASSERT_EQ(m.exit, kExitNo) << m.describe();
+  CliResult m;
+  Overlap x = conflicted(h, "models/spot.off", true, &m);
   const std::string side = "models/spot.conflict-1-theirs.off";
   ASSERT_TRUE(h.exists(side)) << m.out;
   EXPECT_TRUE(contains(m.out, side)) << m.out;
@@ -175,10 +161,8 @@ TEST(MergeConflictFiles, FormatsWithoutGroupsGetTheirsRegionBesideTheFile) {
 
 TEST(MergeConflictFiles, ResolveRemovesTheConflictFiles) {
   CliHarness h;
-  h.init();
-  Overlap x = overlap_case(h);
-  commit_triple(h, as_off(x.base), as_off(x.ours), as_off(x.theirs), "spot.off");
-  ASSERT_EQ(h.run({"merge", "other"}).exit, kExitNo);
+  CliResult m;
+  conflicted(h, "spot.off", true, &m);
   ASSERT_TRUE(h.exists("spot.conflict-1-theirs.off"));
   h.must({"resolve", "spot.off", "--theirs"});
   EXPECT_FALSE(h.exists("spot.conflict-1-theirs.off"));

@@ -2,6 +2,8 @@
 
 #include <gtest/gtest.h>
 
+#include <deque>
+
 #include "core/MeshFile.h"
 #include "core/geometry/MeshBuilder.h"
 
@@ -45,13 +47,19 @@ std::string adapted(const std::string& bytes, const Built& to) {
   return out;
 }
 
+// Vertex v of `from` takes coordinate `axis` = value.
+void move_vertex(geometry::MeshBuilder& b, const Mesh& from, uint32_t v, int axis, double value) {
+  static thread_local std::deque<Mesh> keep;  // the builder reads its sources at finish()
+  keep.push_back(from);
+  keep.back().positions[3 * v + axis] = value;
+  b.set_vertex(v, keep.back(), v);
+}
+
 TEST(AdaptLayout, KeptRecordsKeepTheirBytesAndPlace) {
   Mesh from = read(kObj);
   // A moved vertex, a removed face, an appended face on a new vertex.
   Built to = build(from, [&](geometry::MeshBuilder& b) {
-    Mesh moved = from;
-    moved.positions[3 * 3 + 2] = 0.5;
-    b.set_vertex(3, moved, 3);
+    move_vertex(b, from, 3, 2, 0.5);
     b.remove_face(0);
     uint32_t v = b.add_vertex(geometry::Vec3{2, 0, 0});
     const uint32_t corners[3] = {1, v, 2};
@@ -71,11 +79,7 @@ TEST(AdaptLayout, KeptRecordsKeepTheirBytesAndPlace) {
 
 TEST(AdaptLayout, AnExceptionOfAChangedRecordIsWrittenRegularly) {
   Mesh from = read(kObj);
-  Built to = build(from, [&](geometry::MeshBuilder& b) {
-    Mesh moved = from;
-    moved.positions[3 * 1 + 1] = 0.25;
-    b.set_vertex(1, moved, 1);
-  });
+  Built to = build(from, [&](geometry::MeshBuilder& b) { move_vertex(b, from, 1, 1, 0.25); });
   std::string out = adapted(kObj, to);
   EXPECT_NE(out.find("\r\nv 1.000000 0.250000 0.000000\r\n"), std::string::npos) << out;
 }
@@ -95,11 +99,7 @@ TEST(AdaptLayout, CountedHeadersAndVerbatimFilesAreNotCarriedOver) {
   Mesh from = read(off, MeshFormat::Off);
   Built fewer = build(from, [](geometry::MeshBuilder& b) { b.remove_face(0); });
   EXPECT_FALSE(adapt_layout(extract_layout(off, from), from, fewer.mesh, fewer.map));
-  Built same = build(from, [&](geometry::MeshBuilder& b) {
-    Mesh moved = from;
-    moved.positions[0] = 0.5;
-    b.set_vertex(0, moved, 0);
-  });
+  Built same = build(from, [&](geometry::MeshBuilder& b) { move_vertex(b, from, 0, 0, 0.5); });
   auto l = adapt_layout(extract_layout(off, from), from, same.mesh, same.map);
   ASSERT_TRUE(l);
   EXPECT_EQ(write_mesh(same.mesh, *l, LayoutFit::Adapted), "OFF\n4 1 0\n0.5 0 0\n1 0 0\n1 1 0\n0 1 0\n4 0 1 2 3\n");
