@@ -228,7 +228,7 @@ FaceOutcome outcome_of(const Mesh& m, uint32_t f, bool kept = false) {
 
 // Whether ours' and theirs' faces (each sorted) are the same: the same corner positions
 // and, corner by corner, the same attributes (but for two kept partners of one base face,
-// whose attribute edits settle_attributes and apply_attributes merge).
+// whose attribute edits settle_attributes and the output's takes_theirs_values merge).
 bool same_outcome(const std::vector<FaceOutcome>& ours, const std::vector<FaceOutcome>& theirs,
                   const ElementChange& change) {
   if (ours.size() != theirs.size()) return false;
@@ -527,7 +527,7 @@ MergedSources build_merged(const Mesh& base, const Mesh& ours, const Mesh& their
                                         : !(et.face_deleted[f] && applied(1, et.base_face_group[f]));
     if (!keep) {
       out.remove_face(g);
-    } else if (!eo.face_added[g] && takes_theirs_values(edits, regions, choice, f)) {
+    } else if (!eo.face_added[g] && ours.face_size(g) && takes_theirs_values(edits, regions, choice, f)) {
       // Theirs keeps it: its values, in ours' place. Values within the tolerance of ours'
       // stay ours' (their text too), so a re-export's rounding does not rewrite them.
       const uint32_t gt = uint32_t(mt.face_a_to_b[f]);
