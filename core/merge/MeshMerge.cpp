@@ -9,9 +9,12 @@
 #include "core/geometry/Vec3.h"
 #include "core/matching/ElementChange.h"
 #include "core/distance/MeshGraph.h"
+#include "core/merge/MergeSteps.h"
 
 namespace mvcs::core::merge {
 namespace {
+
+using namespace detail;
 
 using distance::kUnmatched;
 using matching::ElementChange;
@@ -20,24 +23,6 @@ using matching::Matching;
 using geometry::Vec3;
 using geometry::position;
 
-// One side's edits of base, grouped.
-struct SideEdits {
-  const Mesh* side = nullptr;
-  Matching match;  // the matching as the merge uses it (see find_edits)
-  std::vector<uint8_t> face_deleted;   // per base face
-  std::vector<uint8_t> face_edited;    // per base face: deleted or with a moved corner
-  std::vector<uint8_t> face_added;     // per side face
-  std::vector<int32_t> vertex_group;   // per base vertex: the group using it, or -1
-  std::vector<uint8_t> vertex_changed; // per base vertex: moved or deleted
-  std::vector<int32_t> base_face_group;  // per edited base face
-  std::vector<int32_t> side_face_group;  // per added side face
-  std::vector<int32_t> side_vertex_group;  // per unmatched side vertex
-  std::vector<uint8_t> face_attributes;    // per base face: kept, with changed values
-  // Per base vertex: the side vertex the matcher paired it with where the merge takes the
-  // pair as a deletion and an addition (see find_edits), else kUnmatched.
-  std::vector<int32_t> unpaired;
-  size_t groups = 0;
-};
 
 // How one side has each base face: kept when its partner has the same corners in cyclic
 // order (up to vertex moves). A kept face whose values changed (texcoords, normals, face
@@ -241,45 +226,6 @@ bool same_outcome(const std::vector<FaceOutcome>& ours, const std::vector<FaceOu
   return true;
 }
 
-// Step 4's regions: groups of both sides joined when they edit the same base face, or
-// where one side moves or deletes a vertex the other uses. Merely sharing an unchanged
-// vertex (a pole both edits' faces reach) is no conflict: both edits keep it where it is.
-// One node per group, ours' first; a region is named by its root node.
-class Regions {
- public:
-  Regions(const SideEdits (&edits)[2], uint32_t nbv, uint32_t nbf)
-      : edits_(edits), n_o_(uint32_t(edits[0].groups)), uf_(edits[0].groups + edits[1].groups) {
-    for (uint32_t v = 0; v < nbv; ++v)
-      if (edits[0].vertex_group[v] >= 0 && edits[1].vertex_group[v] >= 0 &&
-          (edits[0].vertex_changed[v] || edits[1].vertex_changed[v]))
-        uf_.unite(uint32_t(edits[0].vertex_group[v]), n_o_ + uint32_t(edits[1].vertex_group[v]));
-    for (uint32_t f = 0; f < nbf; ++f)
-      if (edits[0].base_face_group[f] >= 0 && edits[1].base_face_group[f] >= 0)
-        uf_.unite(uint32_t(edits[0].base_face_group[f]), n_o_ + uint32_t(edits[1].base_face_group[f]));
-    for (int s = 0; s < 2; ++s) {
-      has_side_[s].assign(size(), 0);
-      for (uint32_t g = 0; g < edits[s].groups; ++g) has_side_[s][of(s, int32_t(g))] = 1;
-    }
-  }
-  size_t size() const { return edits_[0].groups + edits_[1].groups; }
-  uint32_t of(int side, int32_t group) { return uf_.find(side == 0 ? uint32_t(group) : n_o_ + uint32_t(group)); }
-  // The region of a base face either side edited, or -1.
-  int64_t of_base_face(uint32_t f) {
-    for (int s = 0; s < 2; ++s)
-      if (edits_[s].base_face_group[f] >= 0) return of(s, edits_[s].base_face_group[f]);
-    return -1;
-  }
-  bool is_root(uint32_t r) { return uf_.find(r) == r; }
-  bool has(int side, uint32_t r) const { return has_side_[side][r] != 0; }
-  bool mixed(uint32_t r) const { return has(0, r) && has(1, r); }
-
- private:
-  const SideEdits (&edits_)[2];
-  uint32_t n_o_;
-  UnionFind uf_;
-  std::vector<uint8_t> has_side_[2];
-};
-
 constexpr uint32_t kNoVertex = std::numeric_limits<uint32_t>::max();
 
 // What each side has in each region, for telling identical outcomes from conflicts.
@@ -339,19 +285,6 @@ RegionOutcomes region_outcomes(const Mesh& base, const SideEdits (&edits)[2], Re
   return o;
 }
 
-// Which side each region takes (-1 for non-root nodes) and, for conflicts, the index of
-// its MergeConflict.
-struct RegionChoice {
-  std::vector<int8_t> side;
-  std::vector<int32_t> conflict_of;
-  // Whether `group` of side s is applied.
-  bool applied(Regions& regions, int s, int32_t group) const {
-    return group >= 0 && side[regions.of(s, group)] == s;
-  }
-  bool conflicted(int64_t r) const { return r >= 0 && conflict_of[r] >= 0; }
-  // The number of region r's conflict, or 0.
-  uint32_t number(int64_t r) const { return conflicted(r) ? uint32_t(conflict_of[r] + 1) : 0; }
-};
 
 // Chooses each region's side; conflicts are numbered by their region's first base vertex.
 RegionChoice choose_sides(Regions& regions, const RegionOutcomes& o, const ElementChange& sides_change,
@@ -422,17 +355,6 @@ void measure_conflicts(const Mesh& base, const SideEdits (&edits)[2], Regions& r
     }
   }
 }
-
-// Where the merged mesh's elements come from, for its labels.
-struct MergedSources {
-  struct Face {
-    uint32_t face;
-    int side;  // -1: base
-  };
-  std::vector<Face> faces;                               // per merged face
-  std::vector<std::pair<int8_t, int32_t>> vertex_source;  // per base vertex: (side, its vertex) in applied edits
-  std::vector<uint32_t> merged_vertex;                   // per base vertex: in the merged mesh, or kNone
-};
 
 // Whether kept base face f, which starts with ours' values, takes theirs': where theirs'
 // attribute edit changed them, unless ours' edit of them stands or the face lies in a
@@ -583,105 +505,6 @@ MergedSources build_merged(const Mesh& base, const Mesh& ours, const Mesh& their
   result.from_ours.faces.resize(ours.face_count());
   for (uint32_t g = 0; g < ours.face_count(); ++g) result.from_ours.faces[g] = out.result_face(g);
   return src;
-}
-
-constexpr uint8_t kEditedBit[2] = {kFaceEditedByOurs, kFaceEditedByTheirs};
-constexpr uint8_t kMovedBit[2] = {kFaceMovedByOurs, kFaceMovedByTheirs};
-constexpr double VertexMove::*kMoveOf[2] = {&VertexMove::ours, &VertexMove::theirs};
-
-double move_distance(const Mesh& a, uint32_t va, const Mesh& b, uint32_t vb) {
-  return geometry::distance(position(a, va), position(b, vb));
-}
-
-// Labels of base's, ours' and theirs' faces and vertices.
-void label_inputs(const Mesh& base, const SideEdits (&edits)[2], Regions& regions, const RegionChoice& choice,
-                  MergeLabels& labels) {
-  const uint32_t nbv = uint32_t(base.vertex_count()), nbf = uint32_t(base.face_count());
-  labels.base_faces.assign(nbf, 0);
-  labels.base_conflicts.assign(nbf, 0);
-  for (uint32_t f = 0; f < nbf; ++f) {
-    uint8_t bits = 0;
-    for (int s = 0; s < 2; ++s)
-      if (edits[s].face_deleted[f]) bits |= kEditedBit[s];
-      else if (edits[s].face_edited[f]) bits |= kMovedBit[s];
-    labels.base_conflicts[f] = choice.number(regions.of_base_face(f));
-    if (labels.base_conflicts[f]) bits |= kFaceInConflict;
-    labels.base_faces[f] = bits;
-  }
-  std::vector<uint8_t>* side_faces[2] = {&labels.ours_faces, &labels.theirs_faces};
-  std::vector<uint32_t>* side_conflicts[2] = {&labels.ours_conflicts, &labels.theirs_conflicts};
-  for (int s = 0; s < 2; ++s) {
-    const Mesh& side = *edits[s].side;
-    const Matching& m = edits[s].match;
-    std::vector<uint8_t>& bits = *side_faces[s];
-    std::vector<uint32_t>& conflicts = *side_conflicts[s];
-    bits.assign(side.face_count(), 0);
-    conflicts.assign(side.face_count(), 0);
-    for (uint32_t g = 0; g < side.face_count(); ++g) {
-      if (edits[s].face_added[g]) {
-        bits[g] = kEditedBit[s];
-        int32_t group = edits[s].side_face_group[g];
-        if (group >= 0) conflicts[g] = choice.number(regions.of(s, group));
-      } else {
-        int32_t f = m.face_b_to_a[g];  // matched and kept, since not added
-        if (edits[s].face_edited[f]) bits[g] |= kMovedBit[s];
-        conflicts[g] = labels.base_conflicts[f];
-      }
-      if (conflicts[g]) bits[g] |= kFaceInConflict;
-    }
-  }
-  labels.base_vertices.assign(nbv, {});
-  labels.ours_vertices.assign(edits[0].side->vertex_count(), {});
-  labels.theirs_vertices.assign(edits[1].side->vertex_count(), {});
-  std::vector<VertexMove>* side_vertices[2] = {&labels.ours_vertices, &labels.theirs_vertices};
-  for (uint32_t v = 0; v < nbv; ++v)
-    for (int s = 0; s < 2; ++s) {
-      int32_t w = edits[s].match.vertex_a_to_b[v];
-      if (w == kUnmatched || !edits[s].vertex_changed[v]) continue;  // changed and matched: moved
-      double d = move_distance(base, v, *edits[s].side, uint32_t(w));
-      labels.base_vertices[v].*kMoveOf[s] = d;
-      (*side_vertices[s])[w].*kMoveOf[s] = d;
-    }
-}
-
-// Labels of the merged mesh's faces and vertices.
-void label_merged(const Mesh& base, const SideEdits (&edits)[2], Regions& regions, const RegionChoice& choice,
-                  const MergedSources& src, size_t merged_vertices, MergeLabels& labels) {
-  labels.merged_faces.assign(src.faces.size(), 0);
-  labels.merged_conflicts.assign(src.faces.size(), 0);
-  labels.merged_origins.assign(src.faces.size(), FaceOrigin::Base);
-  for (size_t i = 0; i < src.faces.size(); ++i) {
-    const MergedSources::Face& face = src.faces[i];
-    uint8_t bits = 0;
-    int64_t r;
-    int from = -1;  // the side whose applied edit made or moved the face
-    if (face.side < 0) {
-      for (int s = 0; s < 2; ++s)
-        if (edits[s].face_edited[face.face] && choice.applied(regions, s, edits[s].base_face_group[face.face])) {
-          bits |= kMovedBit[s];
-          from = s;
-        }
-      r = regions.of_base_face(face.face);
-    } else {
-      from = face.side;
-      bits = kEditedBit[from];
-      r = regions.of(from, edits[from].side_face_group[face.face]);
-    }
-    FaceOrigin origin = from < 0 ? FaceOrigin::Base : from == 0 ? FaceOrigin::Ours : FaceOrigin::Theirs;
-    if (choice.conflicted(r)) {
-      bits |= kFaceInConflict;
-      origin = choice.side[r] == 0 ? FaceOrigin::ConflictOurs : FaceOrigin::ConflictTheirs;
-      labels.merged_conflicts[i] = choice.number(r);
-    }
-    labels.merged_faces[i] = bits;
-    labels.merged_origins[i] = origin;
-  }
-  labels.merged_vertices.assign(merged_vertices, {});
-  for (uint32_t v = 0; v < base.vertex_count(); ++v) {
-    auto [s, w] = src.vertex_source[v];
-    if (src.merged_vertex[v] == kNone || s < 0 || !edits[s].vertex_changed[v]) continue;
-    labels.merged_vertices[src.merged_vertex[v]].*kMoveOf[s] = move_distance(base, v, *edits[s].side, uint32_t(w));
-  }
 }
 
 }  // namespace
