@@ -4,6 +4,7 @@
 #include <string>
 #include <vector>
 
+#include "core/ElementValues.h"
 #include "objects/ContentHash.h"
 
 namespace mvcs::objects {
@@ -196,29 +197,12 @@ std::vector<RecordKey> pool_keys(const std::vector<double>& values, size_t dim) 
   return keys;
 }
 
-bool same_bits(const double* a, const double* b, size_t n) { return std::memcmp(a, b, n * sizeof(double)) == 0; }
-
-bool same_column_value(const core::Column& a, size_t i, const core::Column& b, size_t j) {
-  if (!a.is_list) return same_bits(&a.values[i], &b.values[j], 1);
-  const uint32_t n = a.offsets[i + 1] - a.offsets[i];
-  return n == b.offsets[j + 1] - b.offsets[j] && same_bits(a.values.data() + a.offsets[i], b.values.data() + b.offsets[j], n);
-}
-
-bool same_columns(const std::vector<core::Column>& a, size_t i, const std::vector<core::Column>& b, size_t j) {
-  if (a.size() != b.size()) return false;
-  for (size_t k = 0; k < a.size(); ++k)
-    if (a[k].is_list != b[k].is_list) return false;
-  for (size_t k = 0; k < a.size(); ++k)
-    if (!same_column_value(a[k], i, b[k], j)) return false;
-  return true;
-}
-
 // Two optional pool entries (kNone: absent) with the same value bits.
 bool same_entry(const std::vector<uint32_t>& ca, const std::vector<double>& pa, size_t ka, const std::vector<uint32_t>& cb,
                 const std::vector<double>& pb, size_t kb, size_t dim) {
   const uint32_t ia = ca.empty() ? kNone : ca[ka], ib = cb.empty() ? kNone : cb[kb];
   if (ia == kNone || ib == kNone) return ia == ib;
-  return same_bits(&pa[ia * dim], &pb[ib * dim], dim);
+  return core::same_bits(&pa[ia * dim], &pb[ib * dim], dim);
 }
 
 bool same_name(const Mesh& a, const std::vector<uint32_t>& sa, size_t fa, const Mesh& b, const std::vector<uint32_t>& sb,
@@ -234,16 +218,14 @@ std::vector<RecordKey> normal_keys(const Mesh& m) { return pool_keys(m.normals, 
 RecordKey texcoord_key(const Mesh& m, size_t i) { return pool_key(m.texcoords, m.texcoord_dim, i); }
 RecordKey normal_key(const Mesh& m, size_t i) { return pool_key(m.normals, 3, i); }
 
-bool same_vertex_record(const Mesh& a, size_t va, const Mesh& b, size_t vb) {
-  return same_bits(&a.positions[3 * va], &b.positions[3 * vb], 3) && same_columns(a.vertex_columns, va, b.vertex_columns, vb);
-}
+bool same_vertex_record(const Mesh& a, size_t va, const Mesh& b, size_t vb) { return core::same_vertex_values(a, va, b, vb); }
 
 bool same_texcoord_entry(const Mesh& a, size_t ia, const Mesh& b, size_t ib) {
-  return a.texcoord_dim == b.texcoord_dim && same_bits(&a.texcoords[ia * a.texcoord_dim], &b.texcoords[ib * b.texcoord_dim], a.texcoord_dim);
+  return a.texcoord_dim == b.texcoord_dim && core::same_bits(&a.texcoords[ia * a.texcoord_dim], &b.texcoords[ib * b.texcoord_dim], a.texcoord_dim);
 }
 
 bool same_normal_entry(const Mesh& a, size_t ia, const Mesh& b, size_t ib) {
-  return same_bits(&a.normals[3 * ia], &b.normals[3 * ib], 3);
+  return core::same_bits(&a.normals[3 * ia], &b.normals[3 * ib], 3);
 }
 
 bool same_face_as_stored(const Mesh& a, size_t fa, const Mesh& b, size_t fb) {
@@ -258,7 +240,7 @@ bool same_face_as_stored(const Mesh& a, size_t fa, const Mesh& b, size_t fb) {
   }
   const uint32_t sa = a.face_smoothing.empty() ? 0 : a.face_smoothing[fa];
   const uint32_t sb = b.face_smoothing.empty() ? 0 : b.face_smoothing[fb];
-  return sa == sb && same_columns(a.face_columns, fa, b.face_columns, fb) &&
+  return sa == sb && core::same_column_values(a.face_columns, fa, b.face_columns, fb) &&
          same_name(a, a.face_objects, fa, b, b.face_objects, fb) && same_name(a, a.face_groups, fa, b, b.face_groups, fb) &&
          same_name(a, a.face_materials, fa, b, b.face_materials, fb);
 }

@@ -1,9 +1,9 @@
 #include "core/layout/AdaptLayout.h"
 
 #include <algorithm>
-#include <cstring>
 #include <functional>
 
+#include "core/ElementValues.h"
 #include "core/PlyWriter.h"
 #include "core/layout/ObjLayout.h"
 #include "core/layout/OffLayout.h"
@@ -13,27 +13,6 @@
 namespace mvcs::core::layout {
 namespace {
 
-bool same_bits(const double* a, const double* b, size_t n) { return std::memcmp(a, b, n * sizeof(double)) == 0; }
-
-bool same_value(const Column& a, uint32_t i, const Column& b, uint32_t j) {
-  if (a.is_list != b.is_list || a.name != b.name) return false;
-  if (!a.is_list) return same_bits(&a.values[i], &b.values[j], 1);
-  const uint32_t n = a.offsets[i + 1] - a.offsets[i];
-  return n == b.offsets[j + 1] - b.offsets[j] && same_bits(a.values.data() + a.offsets[i], b.values.data() + b.offsets[j], n);
-}
-
-bool same_columns(const std::vector<Column>& a, uint32_t i, const std::vector<Column>& b, uint32_t j) {
-  if (a.size() != b.size()) return false;
-  for (size_t k = 0; k < a.size(); ++k)
-    if (!same_value(a[k], i, b[k], j)) return false;
-  return true;
-}
-
-bool same_vertex(const Mesh& a, uint32_t u, const Mesh& b, uint32_t v) {
-  return same_bits(&a.positions[3 * size_t(u)], &b.positions[3 * size_t(v)], 3) &&
-         same_columns(a.vertex_columns, u, b.vertex_columns, v);
-}
-
 uint32_t at(const std::vector<uint32_t>& v, uint32_t k) { return v.empty() ? kNone : v[k]; }
 
 // Whether face f of a and face g of b have the same record: the same corner indices
@@ -41,7 +20,7 @@ uint32_t at(const std::vector<uint32_t>& v, uint32_t k) { return v.empty() ? kNo
 // indices and face values.
 bool same_face(const Mesh& a, uint32_t f, const Mesh& b, uint32_t g, bool by_position) {
   const uint32_t n = a.face_size(f);
-  if (n != b.face_size(g) || !same_columns(a.face_columns, f, b.face_columns, g)) return false;
+  if (n != b.face_size(g) || !same_column_values(a.face_columns, f, b.face_columns, g)) return false;
   const uint32_t ao = a.face_offsets[f], bo = b.face_offsets[g];
   for (uint32_t k = 0; k < n; ++k) {
     const uint32_t va = a.corner_vertices[ao + k], vb = b.corner_vertices[bo + k];
@@ -138,7 +117,7 @@ std::vector<KindMap> obj_kinds(const Mesh& from, const Mesh& to, const RecordMap
   const size_t dim = from.texcoord_dim;
   const bool same_dim = from.texcoord_dim == to.texcoord_dim;
   std::vector<KindMap> k(5);
-  k[kObjVertex] = {map.vertices, [&](uint32_t i, uint32_t j) { return same_vertex(from, i, to, j); }};
+  k[kObjVertex] = {map.vertices, [&](uint32_t i, uint32_t j) { return same_vertex_values(from, i, to, j); }};
   k[kObjTexcoord] = identity(from.texcoord_count(), to.texcoord_count(), [&, dim, same_dim](uint32_t i, uint32_t j) {
     return same_dim && same_bits(&from.texcoords[i * dim], &to.texcoords[j * dim], dim);
   });
@@ -156,7 +135,7 @@ std::optional<std::vector<KindMap>> counted_kinds(const FileLayout& layout, cons
                                                   const RecordMap& map) {
   if (from.vertex_count() != to.vertex_count() || from.face_count() != to.face_count()) return std::nullopt;
   std::vector<KindMap> k(2);
-  k[0] = {map.vertices, [&](uint32_t i, uint32_t j) { return same_vertex(from, i, to, j); }};
+  k[0] = {map.vertices, [&](uint32_t i, uint32_t j) { return same_vertex_values(from, i, to, j); }};
   k[1] = {map.faces, [&](uint32_t i, uint32_t j) { return same_face(from, i, to, j, false); }};
   if (layout.strips.empty()) return k;
   // Tristrips rows stand for runs of faces: they carry over only when every face does.
