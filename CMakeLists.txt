@@ -28,6 +28,7 @@ find_package(PNG REQUIRED)
 find_package(Threads REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
 find_package(OpenMesh REQUIRED CONFIG)
+find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 
 # ---------------------------------------------------------------------------------
 # Layers. Each folder below is one static library, and it sees only the headers of the
@@ -73,7 +74,7 @@ set(CORE_DIRS core core/layout core/geometry core/spatial core/distance core/mat
 
 # Mesh I/O, geometry and the algorithm cores: pure functions over plain data.
 mvcs_layer(mvcs_core DIRS ${CORE_DIRS}
-  LINKS PkgConfig::NANOFLANN Threads::Threads)
+  LINKS PkgConfig::NANOFLANN Threads::Threads Eigen3::Eigen)
 # Offscreen pictures (libpng; OSMesa and GL are dlopened on the first picture, so that
 # commands that draw nothing do not load LLVM: core/render/OsMesaLibrary.h).
 mvcs_layer(mvcs_render DIRS core/render MAY_INCLUDE ${CORE_DIRS}

@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <cstdio>
+#include <vector>
 
 namespace mvcs::commands {
 namespace {
@@ -30,11 +31,58 @@ void pair_array(JsonWriter& w, std::string_view key, const Pairs& pairs) {
   w.end_array();
 }
 
+std::string axis_name(const core::geometry::Vec3& axis) {
+  static const char* names[] = {"x", "y", "z"};
+  for (int k = 0; k < 3; ++k)
+    if (std::abs(std::abs(axis[k]) - 1) < 1e-9) return std::string(axis[k] < 0 ? "-" : "") + names[k];
+  char buf[96];
+  std::snprintf(buf, sizeof buf, "(%.3g, %.3g, %.3g)", axis[0], axis[1], axis[2]);
+  return buf;
+}
+
+std::string alignment_summary(const core::matching::Alignment& al) {
+  if (al.whole) return "whole mesh " + transform_reading(al.transforms[0].transform);
+  std::string s;
+  for (const auto& t : al.transforms) {
+    if (!s.empty()) s += "; ";
+    s += plural(t.parts, "part", "parts") + " (" + plural(t.vertices, "vertex", "vertices") + ") " +
+         transform_reading(t.transform);
+  }
+  return s;
+}
+
+void write_transform(JsonWriter& w, const core::geometry::Similarity& s) {
+  w.key("matrix").begin_array();
+  for (double x : s.matrix()) w.value(x);
+  w.end_array();
+  w.field("reading", transform_reading(s));
+}
+
 }  // namespace
+
+std::string transform_reading(const core::geometry::Similarity& s) {
+  const auto r = core::geometry::read_similarity(s);
+  std::vector<std::string> parts;
+  if (r.mirror_axis >= 0) parts.push_back(std::string("mirrored in ") + "xyz"[r.mirror_axis]);
+  if (r.degrees > 1e-6) parts.push_back("turned " + short_number(r.degrees) + "\u00b0 about " + axis_name(r.axis));
+  if (std::abs(r.scale - 1) > 1e-9) parts.push_back("scaled \u00d7" + short_number(r.scale));
+  if (parts.empty())
+    parts.push_back("moved by (" + short_number(r.translation[0]) + ", " + short_number(r.translation[1]) + ", " +
+                    short_number(r.translation[2]) + ")");
+  std::string out;
+  for (const auto& p : parts) out += (out.empty() ? "" : ", ") + p;
+  return out;
+}
 
 std::string mesh_diff_summary(const std::string& path, const core::matching::MeshDiff& d) {
   if (d.unchanged()) return path + ": unchanged";
-  std::string s = path + ": +" + plural(d.faces_added.size(), "face", "faces") + ", -" +
+  std::string s = path + ": ";
+  if (!d.alignment.empty()) {
+    s += alignment_summary(d.alignment);
+    if (d.no_edits()) return s + "; otherwise unchanged";
+    s += "; then ";
+  }
+  s += "+" + plural(d.faces_added.size(), "face", "faces") + ", -" +
                   plural(d.faces_deleted.size(), "face", "faces");
   if (!d.vertices_moved.empty())
     s += ", " + plural(d.vertices_moved.size(), "vertex", "vertices") + " moved (max " + short_number(d.max_move) + ")";
@@ -65,6 +113,20 @@ void write_mesh_diff_fields(JsonWriter& w, const core::matching::MeshDiff& d) {
   index_array(w, "faces_deleted", d.faces_deleted);
   pair_array(w, "faces_attributes_changed", d.faces_attributes_changed);
   w.field("regions", uint64_t(d.regions));
+  if (d.alignment.empty()) {
+    w.key("transform").null();
+  } else {
+    w.key("transform").begin_object().field("whole", d.alignment.whole);
+    if (d.alignment.whole) write_transform(w, d.alignment.transforms[0].transform);
+    w.key("parts").begin_array();
+    for (const auto& t : d.alignment.transforms) {
+      w.begin_object();
+      write_transform(w, t.transform);
+      w.field("parts", uint64_t(t.parts)).field("vertices", uint64_t(t.vertices)).field("coverage", t.coverage);
+      w.end_object();
+    }
+    w.end_array().end_object();
+  }
   w.key("cost")
       .begin_object()
       .field("unmatched", d.cost.unmatched)

@@ -9,8 +9,13 @@
 
 namespace mvcs::commands {
 
-// "ship.obj: +212 faces, -180 faces, 96 vertices moved (max 0.31), 5 vertices with new
-// attributes, 14 faces with new attributes, 3 regions", or "ship.obj: unchanged".
+// How a transform of the alignment reads: "turned 90° about x, scaled ×0.01",
+// "mirrored in x", "moved by (1, 0, 0)".
+std::string transform_reading(const core::geometry::Similarity& s);
+
+// "ship.obj: whole mesh turned 90° about x; then +212 faces, -180 faces, 96 vertices moved (max 0.31), 5 vertices with new
+// attributes, 14 faces with new attributes, 3 regions", or "ship.obj: unchanged" (after a
+// transform: "...; otherwise unchanged").
 std::string mesh_diff_summary(const std::string& path, const core::matching::MeshDiff& d);
 
 // The schema's fields (a, b, vertex_matches, ..., cost), written into the open object.

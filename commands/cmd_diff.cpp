@@ -81,7 +81,8 @@ void write_diff_image(const std::string& out, const core::Mesh& a, const core::M
 
 // GIT_EXTERNAL_DIFF: path old-file old-hex old-mode new-file new-hex new-mode. git
 // treats any non-zero exit as a failed driver, so this always exits 0 once it printed.
-int git_driver(const std::vector<std::string>& args, const core::matching::DiffOptions& options) {
+int git_driver(const std::vector<std::string>& args, const core::matching::MatchOptions& matching,
+               const core::matching::DiffOptions& options) {
   if (args.size() != 7)
     throw CLI::ValidationError("--git-driver", "expects git's 7 arguments: path old-file old-hex old-mode new-file "
                                                "new-hex new-mode (got " + std::to_string(args.size()) + ")");
@@ -92,7 +93,7 @@ int git_driver(const std::vector<std::string>& args, const core::matching::DiffO
   };
   auto a = load(args[1]), b = load(args[4]);
   core::Mesh empty;
-  auto d = core::matching::diff_meshes(a ? *a : empty, b ? *b : empty, {}, options);
+  auto d = core::matching::diff_meshes(a ? *a : empty, b ? *b : empty, matching, options);
   std::string line = mesh_diff_summary(path, d);
   if (!a) line += " (new mesh)";
   if (!b) line += " (mesh deleted)";
@@ -139,11 +140,13 @@ int cmd_diff(Args& a) {
                "                             three mesh files, no repository: what a merge of\n"
                "                             OURS and THEIRS into BASE does; exit 1 on conflicts\n"
                "With --ignore-attributes (like git diff -w) only geometry and topology count.\n"
+               "A mesh turned, rescaled, mirrored or moved as a whole (or part by part) is aligned first;\n"
+               "the transform is stated once and moves are measured in the aligned frame (--no-align: not).\n"
                "Exit status: 0 no differences (no conflicts), 1 differences (conflicts), 2 error.",
                "diff"};
   std::vector<std::string> operands;
   bool json = false, no_index = false, three_way_files = false, cached = false, quiet = false, driver = false, exit_code = false;
-  bool ignore_attributes = false;
+  bool ignore_attributes = false, no_align = false;
   std::string image_path;
   ImageOptions image;
   app.add_option("operands", operands, "Revisions, or with --no-index the two files, or with --three-way the three");
@@ -157,6 +160,9 @@ int cmd_diff(Args& a) {
                "Geometry and topology only (like git diff -w): texcoords, normals, colours and other vertex "
                "and face values, materials, groups, objects and smoothing are not compared; a mesh that "
                "differs only in those (or in formatting or element order) is no difference");
+  app.add_flag("--no-align", no_align,
+               "Match in the meshes' own frames: do not look for a turn, scale, mirror or move of the whole "
+               "mesh or of its parts before matching");
   app.add_flag("--json", json, "Print the machine-readable form (docs/json.md)");
   app.add_option("--image", image_path, "Render the diff of the (one) mesh, or the three-way diff, to this PNG");
   add_image_options(app, image);
@@ -166,10 +172,12 @@ int cmd_diff(Args& a) {
   return run_command(app, a, [&] {
     if (!image_path.empty()) check_image_path(image_path);
     if (three_way_files) {
-      if (no_index || cached || json || driver || ignore_attributes || !a.after_dashdash.empty())
+      if (no_index || cached || json || driver || ignore_attributes || no_align || !a.after_dashdash.empty())
         throw CLI::ValidationError("--three-way", "takes three files and only --image, --size, --view, -q");
       return three_way(operands, image_path, image, quiet);
     }
+    core::matching::MatchOptions matching;
+    matching.align.enabled = !no_align;
     // Outside a repository (files, git's driver) the tolerance is the default one.
     auto file_options = [&] {
       return core::matching::DiffOptions{vcs::merge_tolerance_at(std::filesystem::current_path()), ignore_attributes};
@@ -177,13 +185,13 @@ int cmd_diff(Args& a) {
     if (driver) {
       std::vector<std::string> args = operands;
       args.insert(args.end(), a.after_dashdash.begin(), a.after_dashdash.end());
-      return git_driver(args, file_options());
+      return git_driver(args, matching, file_options());
     }
     if (no_index) {
       if (operands.size() != 2) throw CLI::ValidationError("--no-index", "needs exactly two files");
       auto ma = core::load_mesh_file(operands[0]);
       auto mb = core::load_mesh_file(operands[1]);
-      auto d = core::matching::diff_meshes(ma, mb, {}, file_options());
+      auto d = core::matching::diff_meshes(ma, mb, matching, file_options());
       auto same = vcs::SameMesh::No;
       if (d.unchanged() && !ignore_attributes && vcs::read_file(operands[0]) != vcs::read_file(operands[1]))
         same = vcs::same_mesh_kind(ma, mb);
@@ -227,6 +235,7 @@ int cmd_diff(Args& a) {
     }
     req.paths = repo_paths(repo, a.after_dashdash);
     req.ignore_attributes = ignore_attributes;
+    req.matching = matching;
     TerminalProgress progress(quiet || json);
     auto diffs = vcs::diff(repo, req, progress.get());
     if (!image_path.empty()) {

@@ -123,7 +123,13 @@ MeshDiff describe_matching(const MeshGraph& a, const MeshGraph& b, const Matchin
 
 MeshDiff diff_meshes(const Mesh& a, const Mesh& b, const MatchOptions& options, const DiffOptions& diff) {
   auto [ga, gb] = build_mesh_graphs(a, b, options.threads);
-  return describe_matching(ga, gb, match_graphs(ga, gb, options), diff);
+  Alignment alignment = find_alignment(ga, gb, options.align);
+  if (alignment.empty()) return describe_matching(ga, gb, match_graphs(ga, gb, options), diff);
+  const Mesh aligned = aligned_mesh(ga, gb, alignment, options.align);
+  const MeshGraph g = build_mesh_graph(aligned);
+  MeshDiff d = describe_matching(g, gb, match_graphs(g, gb, options), diff);
+  d.alignment = std::move(alignment);
+  return d;
 }
 
 }  // namespace mvcs::core::matching

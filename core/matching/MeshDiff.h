@@ -47,8 +47,14 @@ struct MeshDiff {
   // with a moved or attribute-changed corner, joined through shared (or matched) vertices.
   size_t regions = 0;
   distance::EditCost cost;
+  // The similarity transforms a was aligned by before matching (empty: none); moves
+  // above are measured from a's aligned positions.
+  Alignment alignment;
 
-  bool unchanged() const {
+  // Nothing changed: no transform and no edit.
+  bool unchanged() const { return alignment.empty() && no_edits(); }
+  // No edit in the aligned frame (the transform, if any, aside).
+  bool no_edits() const {
     return vertices_added.empty() && vertices_deleted.empty() && vertices_moved.empty() &&
            vertices_attributes_changed.empty() && faces_added.empty() && faces_deleted.empty() &&
            faces_attributes_changed.empty();
@@ -60,7 +66,8 @@ struct DiffOptions {
   bool ignore_attributes = false;  // positions and adjacency only
 };
 
-// Matches the meshes and describes the edits. Corner indices must be valid.
+// Aligns a to b (options.align, core/matching/Alignment.h), matches the meshes in the
+// aligned frame and describes the edits. Corner indices must be valid.
 MeshDiff diff_meshes(const Mesh& a, const Mesh& b, const MatchOptions& options = {},
                      const DiffOptions& diff = {});
 

@@ -41,6 +41,7 @@
 #include <vector>
 
 #include "core/Mesh.h"
+#include "core/matching/Alignment.h"
 #include "core/distance/EditDistance.h"
 #include "core/distance/MeshGraph.h"
 
@@ -70,6 +71,9 @@ struct MatchOptions {
   // corner deviation, relative to the face's mean edge.
   double translation_tolerance = 1e-6;
   unsigned threads = 2;           // for graph builds and seed costs; results do not depend on it
+  // The frame search that diff_meshes and the merge run before matching (Alignment.h);
+  // match_graphs itself matches in the frames it is given.
+  AlignOptions align;
 };
 
 // The correspondence found (vertex_a_to_b ... face_b_to_a, distance::Correspondence) and

@@ -1,0 +1,385 @@
+#include "core/matching/Alignment.h"
+
+#include <algorithm>
+#include <unordered_set>
+
+#include "core/UnionFind.h"
+#include "core/geometry/Box.h"
+#include "core/matching/ColourRefinement.h"
+#include "core/matching/FaceKey.h"
+#include "core/spatial/PointIndex.h"
+
+namespace mvcs::core::matching {
+namespace {
+
+using distance::MeshGraph;
+using distance::sorted_contains;
+using geometry::Similarity;
+using geometry::Vec3;
+
+// Enough pairs to fix a similarity and outvote a near-degenerate (flat) start.
+constexpr size_t kLocalPairs = 16;
+constexpr size_t kAnchorSample = 64;
+constexpr size_t kRefineSample = 20000;
+
+struct Rng {
+  uint64_t state;
+  uint64_t next() {
+    uint64_t z = (state += 0x9e3779b97f4a7c15ULL);
+    z = (z ^ (z >> 30)) * 0xbf58476d1ce4e5b9ULL;
+    z = (z ^ (z >> 27)) * 0x94d049bb133111ebULL;
+    return z ^ (z >> 31);
+  }
+  size_t below(size_t n) { return static_cast<size_t>(next() % n); }
+};
+
+// Whether g has a face with exactly these corners in this cyclic order.
+bool has_face(const MeshGraph& g, const std::vector<uint32_t>& cycle) {
+  const size_t n = cycle.size();
+  for (uint32_t f : g.faces_of(cycle[0])) {
+    auto c = g.corners(f);
+    if (c.size() != n) continue;
+    for (size_t r = 0; r < n; ++r) {
+      bool same = true;
+      for (size_t k = 0; k < n && same; ++k) same = c[(k + r) % n] == cycle[k];
+      if (same) return true;
+    }
+  }
+  return false;
+}
+
+struct Part {
+  std::vector<uint32_t> vertices, faces;
+};
+
+// Connected parts of a (vertices joined by faces), numbered by their lowest vertex.
+std::vector<Part> connected_parts(const MeshGraph& g) {
+  UnionFind uf(g.vertex_count());
+  for (uint32_t f = 0; f < g.face_count(); ++f) {
+    auto c = g.corners(f);
+    for (uint32_t v : c) uf.unite(c[0], v);
+  }
+  std::vector<int32_t> id(g.vertex_count(), -1);
+  std::vector<Part> parts;
+  for (uint32_t v = 0; v < g.vertex_count(); ++v) {
+    uint32_t r = uf.find(v);
+    if (id[r] < 0) {
+      id[r] = static_cast<int32_t>(parts.size());
+      parts.emplace_back();
+    }
+    parts[static_cast<size_t>(id[r])].vertices.push_back(v);
+  }
+  for (uint32_t f = 0; f < g.face_count(); ++f)
+    if (g.mesh->face_size(f) > 0) parts[static_cast<size_t>(id[uf.find(g.corners(f)[0])])].faces.push_back(f);
+  return parts;
+}
+
+// Up to n members of `all`, evenly spread.
+std::vector<uint32_t> spread_sample(const std::vector<uint32_t>& all, size_t n) {
+  if (all.size() <= n) return all;
+  std::vector<uint32_t> s;
+  for (size_t i = 0; i < n; ++i) s.push_back(all[i * all.size() / n]);
+  return s;
+}
+
+// The state of one search: both graphs' colours and b's index, shared by all parts.
+class Search {
+ public:
+  Search(const MeshGraph& a, const MeshGraph& b, const AlignOptions& o)
+      : a_(a), b_(b), o_(o), index_(positions(b), ids(b.vertex_count())) {
+    geometry::Box box;
+    for (uint32_t v = 0; v < b.vertex_count(); ++v)
+      if (geometry::is_finite(b.position(v))) box.add(b.position(v));
+    diagonal_ = box.diagonal();
+    colour_a_ = refine_colours(a, o.colour_rounds, o.threads);
+    colour_b_ = refine_colours(b, o.colour_rounds, o.threads);
+    for (uint32_t v = 0; v < b.vertex_count(); ++v) class_b_.push_back({colour_b_[v], v});
+    std::sort(class_b_.begin(), class_b_.end());
+    for (uint32_t v = 0; v < a.vertex_count(); ++v) class_a_.push_back({colour_a_[v], v});
+    std::sort(class_a_.begin(), class_a_.end());
+  }
+
+  // The best transform carrying the part onto b, with its coverage (snap tolerance).
+  std::optional<PartTransform> fit(const Part& part, uint64_t seed) const {
+    const auto& vertices = part.vertices;
+    if (vertices.size() < 3 || part.faces.empty() || !(diagonal_ > 0)) return std::nullopt;
+    Rng rng{seed};
+    std::vector<uint32_t> unique;
+    for (uint32_t u : vertices)
+      if (class_size(class_a_, colour_a_[u]) == 1 && class_size(class_b_, colour_a_[u]) == 1) unique.push_back(u);
+    const std::vector<uint32_t> vote = spread_sample(part.faces, o_.vote_sample);
+    const int tries = static_cast<int>(std::min<size_t>(static_cast<size_t>(o_.hypotheses), 8 * vertices.size()));
+    std::optional<Similarity> best;
+    size_t best_votes = 0;
+    for (int t = 0; t < tries && best_votes < vote.size(); ++t) {
+      const auto& from = unique.size() >= 4 ? unique : vertices;
+      auto h = hypothesis(from[rng.below(from.size())], rng);
+      if (!h) continue;
+      size_t votes = carried_faces(*h, vote);
+      if (votes > best_votes) best_votes = votes, best = h;
+    }
+    if (!best || best_votes == 0) return std::nullopt;
+    const std::vector<uint32_t> refine = spread_sample(vertices, kRefineSample);
+    for (int round = 0; round < 2; ++round) {
+      auto pairs = carried(*best, refine, o_.inlier_tolerance);
+      std::vector<Vec3> p, q;
+      for (auto [u, w] : pairs) p.push_back(a_.position(u)), q.push_back(b_.position(w));
+      if (auto s = geometry::fit_similarity(p, q)) best = s;
+    }
+    PartTransform out;
+    out.transform = *best;
+    out.vertices = static_cast<uint32_t>(vertices.size());
+    out.coverage = static_cast<double>(carried(*best, refine, o_.snap_tolerance).size()) / refine.size();
+    return out;
+  }
+
+  // Which of `vertices` the transform carries to within tolerance (of the diagonal) of
+  // a vertex of b: (a vertex, b vertex) pairs.
+  std::vector<std::pair<uint32_t, uint32_t>> carried(const Similarity& s, const std::vector<uint32_t>& vertices,
+                                                     double tolerance) const {
+    std::vector<std::pair<uint32_t, uint32_t>> out;
+    const double reach = tolerance * diagonal_;
+    for (uint32_t u : vertices) {
+      auto hit = index_.nearest(s.apply(a_.position(u)), 1);
+      if (!hit.empty() && hit[0].distance <= reach) out.emplace_back(u, hit[0].id);
+    }
+    return out;
+  }
+
+  // How many of `faces` the transform carries onto a face of b with the same corners in
+  // the same cyclic order (so a mirror image of a symmetric mesh is not its identity).
+  size_t carried_faces(const Similarity& s, const std::vector<uint32_t>& faces) const {
+    const double reach = o_.inlier_tolerance * diagonal_;
+    size_t count = 0;
+    std::vector<uint32_t> image;
+    for (uint32_t f : faces) {
+      image.clear();
+      for (uint32_t u : a_.corners(f)) {
+        auto hit = index_.nearest(s.apply(a_.position(u)), 1);
+        if (hit.empty() || hit[0].distance > reach) break;
+        image.push_back(hit[0].id);
+      }
+      count += image.size() == a_.mesh->face_size(f) && has_face(b_, image);
+    }
+    return count;
+  }
+
+  double diagonal() const { return diagonal_; }
+
+ private:
+  using Class = std::vector<std::pair<uint64_t, uint32_t>>;
+
+  static std::vector<Vec3> positions(const MeshGraph& g) {
+    std::vector<Vec3> p;
+    for (uint32_t v = 0; v < g.vertex_count(); ++v) p.push_back(g.position(v));
+    return p;
+  }
+  static std::vector<uint32_t> ids(uint32_t n) {
+    std::vector<uint32_t> i(n);
+    for (uint32_t v = 0; v < n; ++v) i[v] = v;
+    return i;
+  }
+  static std::pair<Class::const_iterator, Class::const_iterator> members(const Class& c, uint64_t colour) {
+    return std::equal_range(c.begin(), c.end(), std::pair<uint64_t, uint32_t>{colour, 0},
+                            [](auto& x, auto& y) { return x.first < y.first; });
+  }
+  static size_t class_size(const Class& c, uint64_t colour) {
+    auto [lo, hi] = members(c, colour);
+    return static_cast<size_t>(hi - lo);
+  }
+
+  // A local correspondence grown from u and a random b vertex of its colour, and the
+  // similarity that fits it.
+  std::optional<Similarity> hypothesis(uint32_t u, Rng& rng) const {
+    auto [lo, hi] = members(class_b_, colour_a_[u]);
+    if (lo == hi) return std::nullopt;
+    uint32_t w = (lo + static_cast<ptrdiff_t>(rng.below(static_cast<size_t>(hi - lo))))->second;
+    std::vector<std::pair<uint32_t, uint32_t>> pairs{{u, w}};
+    for (size_t next = 0; next < pairs.size() && pairs.size() < kLocalPairs; ++next) {
+      auto [x, y] = pairs[next];
+      for (uint32_t n : a_.neighbors_of_vertex(x)) {
+        if (pairs.size() >= kLocalPairs) break;
+        if (std::any_of(pairs.begin(), pairs.end(), [&](auto& p) { return p.first == n; })) continue;
+        std::vector<uint32_t> options;
+        for (uint32_t m : b_.neighbors_of_vertex(y)) {
+          if (colour_b_[m] != colour_a_[n]) continue;
+          bool fits = true;
+          for (auto [k, l] : pairs) {
+            if (l == m) fits = false;
+            else if (sorted_contains(a_.neighbors_of_vertex(n), k) != sorted_contains(b_.neighbors_of_vertex(m), l))
+              fits = false;
+            if (!fits) break;
+          }
+          if (fits) options.push_back(m);
+        }
+        if (!options.empty()) pairs.emplace_back(n, options[rng.below(options.size())]);
+      }
+    }
+    if (pairs.size() < 4) return std::nullopt;
+    std::vector<Vec3> p, q;
+    for (auto [x, y] : pairs) p.push_back(a_.position(x)), q.push_back(b_.position(y));
+    for (const Vec3& v : p)
+      if (!geometry::is_finite(v)) return std::nullopt;
+    for (const Vec3& v : q)
+      if (!geometry::is_finite(v)) return std::nullopt;
+    return geometry::fit_similarity(p, q);
+  }
+
+  const MeshGraph& a_;
+  const MeshGraph& b_;
+  const AlignOptions& o_;
+  spatial::PointIndex index_;
+  double diagonal_ = 0;
+  std::vector<uint64_t> colour_a_, colour_b_;
+  Class class_a_, class_b_;
+};
+
+// Whether each part has enough faces at bit-identical positions in b (corners in the
+// same cyclic order) to stay where it is.
+std::vector<uint8_t> anchored_parts(const MeshGraph& a, const MeshGraph& b, const std::vector<Part>& parts,
+                                    double share) {
+  std::unordered_set<uint64_t> at;
+  at.reserve(b.face_count());
+  for (uint32_t g = 0; g < b.face_count(); ++g) at.insert(detail::face_key(b, g).hash);
+  std::vector<uint8_t> anchored(parts.size(), 0);
+  for (size_t i = 0; i < parts.size(); ++i) {
+    auto sample = spread_sample(parts[i].faces, kAnchorSample);
+    size_t hits = 0;
+    for (uint32_t f : sample) hits += at.count(detail::face_key(a, f).hash);
+    anchored[i] = parts[i].vertices.size() < 3 || sample.empty() ||
+                  static_cast<double>(hits) >= share * static_cast<double>(sample.size());
+  }
+  return anchored;
+}
+
+// Whether two transforms place the points of `box` within `reach` of each other.
+bool same_transform(const Similarity& s, const Similarity& t, const geometry::Box& box, double reach) {
+  for (int corner = 0; corner < 8; ++corner) {
+    Vec3 p{corner & 1 ? box.hi[0] : box.lo[0], corner & 2 ? box.hi[1] : box.lo[1], corner & 4 ? box.hi[2] : box.lo[2]};
+    if (geometry::distance(s.apply(p), t.apply(p)) > reach) return false;
+  }
+  return true;
+}
+
+}  // namespace
+
+Alignment find_alignment(const MeshGraph& a, const MeshGraph& b, const AlignOptions& o) {
+  Alignment out;
+  out.vertex_transform.assign(a.vertex_count(), -1);
+  if (!o.enabled || a.vertex_count() < 3 || b.vertex_count() < 3) return out;
+  const auto parts = connected_parts(a);
+  const auto anchored = anchored_parts(a, b, parts, o.anchored_share);
+  Part moving;
+  for (size_t i = 0; i < parts.size(); ++i)
+    if (!anchored[i]) {
+      moving.vertices.insert(moving.vertices.end(), parts[i].vertices.begin(), parts[i].vertices.end());
+      moving.faces.insert(moving.faces.end(), parts[i].faces.begin(), parts[i].faces.end());
+    }
+  if (moving.vertices.empty()) return out;
+
+  const Search search(a, b, o);
+  geometry::Box box_a;
+  for (uint32_t u : moving.vertices)
+    if (geometry::is_finite(a.position(u))) box_a.add(a.position(u));
+  std::vector<PartTransform> found;
+  std::vector<uint8_t> placed(parts.size(), 0);
+  // One transform for everything that moved, then one per part it does not carry.
+  if (auto whole = search.fit(moving, 1); whole && whole->coverage >= o.min_coverage &&
+                                          !geometry::is_identity(whole->transform, box_a.diagonal(), o.snap_tolerance * search.diagonal())) {
+    found.push_back({whole->transform, 0, 0, 0});
+    for (size_t i = 0; i < parts.size(); ++i) {
+      if (anchored[i]) continue;
+      auto sample = spread_sample(parts[i].vertices, kRefineSample);
+      double share = static_cast<double>(search.carried(whole->transform, sample, o.snap_tolerance).size()) /
+                     static_cast<double>(sample.size());
+      if (share >= o.min_coverage) placed[i] = 1;
+    }
+  }
+  std::vector<int32_t> part_transform(parts.size(), -1);
+  for (size_t i = 0; i < parts.size(); ++i) {
+    if (anchored[i]) continue;
+    if (placed[i]) {
+      part_transform[i] = 0;
+      continue;
+    }
+    auto fit = search.fit(parts[i], 1000 + i);
+    if (!fit || fit->coverage < o.min_coverage) continue;
+    geometry::Box box;
+    for (uint32_t u : parts[i].vertices)
+      if (geometry::is_finite(a.position(u))) box.add(a.position(u));
+    if (geometry::is_identity(fit->transform, box.diagonal(), o.snap_tolerance * search.diagonal())) continue;
+    const double reach = o.inlier_tolerance * search.diagonal();
+    size_t k = 0;
+    while (k < found.size() && !same_transform(found[k].transform, fit->transform, box, reach)) ++k;
+    if (k == found.size()) found.push_back({fit->transform, 0, 0, 0});
+    part_transform[i] = static_cast<int32_t>(k);
+  }
+  // Tally, order by size, and renumber.
+  std::vector<double> carried(found.size(), 0);
+  for (size_t i = 0; i < parts.size(); ++i) {
+    int32_t k = part_transform[i];
+    if (k < 0) continue;
+    auto& t = found[static_cast<size_t>(k)];
+    ++t.parts;
+    t.vertices += static_cast<uint32_t>(parts[i].vertices.size());
+    auto sample = spread_sample(parts[i].vertices, kRefineSample);
+    carried[static_cast<size_t>(k)] += static_cast<double>(search.carried(t.transform, sample, o.snap_tolerance).size()) *
+                                        static_cast<double>(parts[i].vertices.size()) / static_cast<double>(sample.size());
+  }
+  std::vector<size_t> order;
+  for (size_t k = 0; k < found.size(); ++k)
+    if (found[k].vertices > 0) {
+      found[k].coverage = carried[k] / found[k].vertices;
+      order.push_back(k);
+    }
+  std::stable_sort(order.begin(), order.end(), [&](size_t x, size_t y) { return found[x].vertices > found[y].vertices; });
+  std::vector<int32_t> renumber(found.size(), -1);
+  for (size_t k = 0; k < order.size(); ++k) {
+    renumber[order[k]] = static_cast<int32_t>(k);
+    out.transforms.push_back(found[order[k]]);
+  }
+  for (size_t i = 0; i < parts.size(); ++i)
+    if (part_transform[i] >= 0)
+      for (uint32_t u : parts[i].vertices) out.vertex_transform[u] = renumber[static_cast<size_t>(part_transform[i])];
+  out.whole = out.transforms.size() == 1 &&
+              std::all_of(out.vertex_transform.begin(), out.vertex_transform.end(), [](int32_t k) { return k == 0; });
+  return out;
+}
+
+Mesh aligned_mesh(const MeshGraph& ga, const MeshGraph& b, const Alignment& alignment, const AlignOptions& o) {
+  Mesh m = *ga.mesh;
+  if (alignment.empty()) return m;
+  std::vector<Vec3> points;
+  std::vector<uint32_t> ids;
+  geometry::Box box;
+  for (uint32_t v = 0; v < b.vertex_count(); ++v) {
+    points.push_back(b.position(v));
+    ids.push_back(v);
+    if (geometry::is_finite(points.back())) box.add(points.back());
+  }
+  const spatial::PointIndex index(std::move(points), std::move(ids));
+  const double reach = o.snap_tolerance * box.diagonal();
+  for (uint32_t v = 0; v < ga.vertex_count(); ++v) {
+    int32_t k = alignment.vertex_transform[v];
+    if (k < 0) continue;
+    Vec3 p = alignment.transforms[static_cast<size_t>(k)].transform.apply(ga.position(v));
+    auto hit = index.nearest(p, 1);
+    if (!hit.empty() && hit[0].distance <= reach) p = b.position(hit[0].id);
+    for (int c = 0; c < 3; ++c) m.positions[3 * size_t(v) + c] = p[c];
+  }
+  // A normal pool entry turns with the first corner that uses it.
+  std::vector<uint8_t> turned(m.normals.size() / 3, 0);
+  for (size_t corner = 0; corner < m.corner_normals.size(); ++corner) {
+    uint32_t n = m.corner_normals[corner];
+    if (n == kNone || n >= turned.size() || turned[n]) continue;
+    int32_t k = alignment.vertex_transform[m.corner_vertices[corner]];
+    if (k < 0) continue;
+    turned[n] = 1;
+    Vec3 t = alignment.transforms[static_cast<size_t>(k)].transform.turn(
+        {m.normals[3 * size_t(n)], m.normals[3 * size_t(n) + 1], m.normals[3 * size_t(n) + 2]});
+    for (int c = 0; c < 3; ++c) m.normals[3 * size_t(n) + c] = t[c];
+  }
+  return m;
+}
+
+}  // namespace mvcs::core::matching
