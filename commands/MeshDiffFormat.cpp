@@ -66,9 +66,14 @@ std::string transform_reading(const core::geometry::Similarity& s) {
   if (r.mirror_axis >= 0) parts.push_back(std::string("mirrored in ") + "xyz"[r.mirror_axis]);
   if (r.degrees > 1e-6) parts.push_back("turned " + short_number(r.degrees) + "\u00b0 about " + axis_name(r.axis));
   if (std::abs(r.scale - 1) > 1e-9) parts.push_back("scaled \u00d7" + short_number(r.scale));
-  if (parts.empty())
-    parts.push_back("moved by (" + short_number(r.translation[0]) + ", " + short_number(r.translation[1]) + ", " +
-                    short_number(r.translation[2]) + ")");
+  if (parts.empty()) {
+    // Round-off of a coordinate the move left alone reads as 0, not 6.94e-18.
+    auto coordinate = [&](int k) {
+      double t = r.translation[k];
+      return short_number(std::abs(t) <= 1e-12 * core::geometry::norm(r.translation) ? 0.0 : t);
+    };
+    parts.push_back("moved by (" + coordinate(0) + ", " + coordinate(1) + ", " + coordinate(2) + ")");
+  }
   std::string out;
   for (const auto& p : parts) out += (out.empty() ? "" : ", ") + p;
   return out;

@@ -1,7 +1,8 @@
 #include "core/matching/Alignment.h"
 
 #include <algorithm>
-#include <unordered_set>
+#include <cmath>
+#include <thread>
 
 #include "core/UnionFind.h"
 #include "core/geometry/Box.h"
@@ -20,6 +21,7 @@ using geometry::Vec3;
 // Enough pairs to fix a similarity and outvote a near-degenerate (flat) start.
 constexpr size_t kLocalPairs = 16;
 constexpr size_t kAnchorSample = 64;
+constexpr size_t kQuickVote = 16;
 constexpr size_t kRefineSample = 20000;
 
 struct Rng {
@@ -82,21 +84,45 @@ std::vector<uint32_t> spread_sample(const std::vector<uint32_t>& all, size_t n) 
   return s;
 }
 
+struct Votes {
+  size_t loose = 0, tight = 0;
+  double simplicity = 0;  // higher is simpler
+  bool operator<(const Votes& o) const {
+    if (loose != o.loose) return loose < o.loose;
+    if (tight != o.tight) return tight < o.tight;
+    return simplicity < o.simplicity;
+  }
+};
+
+// How simple a transform reads: a turn of fewer degrees, and no mirror, is simpler.
+double simplicity(const Similarity& s) {
+  auto r = geometry::read_similarity(s);
+  return -(r.degrees + (r.mirror_axis >= 0 ? 360 : 0));
+}
+
 // The state of one search: both graphs' colours and b's index, shared by all parts.
 class Search {
  public:
-  Search(const MeshGraph& a, const MeshGraph& b, const AlignOptions& o)
-      : a_(a), b_(b), o_(o), index_(positions(b), ids(b.vertex_count())) {
+  Search(const MeshGraph& a, const MeshGraph& b, const AlignOptions& o) : a_(a), b_(b), o_(o) {
     geometry::Box box;
     for (uint32_t v = 0; v < b.vertex_count(); ++v)
       if (geometry::is_finite(b.position(v))) box.add(b.position(v));
     diagonal_ = box.diagonal();
-    colour_a_ = refine_colours(a, o.colour_rounds, o.threads);
-    colour_b_ = refine_colours(b, o.colour_rounds, o.threads);
-    for (uint32_t v = 0; v < b.vertex_count(); ++v) class_b_.push_back({colour_b_[v], v});
-    std::sort(class_b_.begin(), class_b_.end());
-    for (uint32_t v = 0; v < a.vertex_count(); ++v) class_a_.push_back({colour_a_[v], v});
-    std::sort(class_a_.begin(), class_a_.end());
+    auto classes = [&](const MeshGraph& g, std::vector<uint64_t>& colour, Class& members) {
+      colour = refine_colours(g, o.colour_rounds, 1);
+      members.reserve(colour.size());
+      for (uint32_t v = 0; v < g.vertex_count(); ++v) members.push_back({colour[v], v});
+      std::sort(members.begin(), members.end());
+    };
+    if (o.threads < 2) {
+      classes(a, colour_a_, class_a_);
+      classes(b, colour_b_, class_b_);
+      index_.emplace(positions(b), ids(b.vertex_count()));
+      return;
+    }
+    std::jthread other([&] { classes(a, colour_a_, class_a_); });
+    index_.emplace(positions(b), ids(b.vertex_count()));
+    classes(b, colour_b_, class_b_);
   }
 
   // The best transform carrying the part onto b, with its coverage (snap tolerance).
@@ -108,20 +134,50 @@ class Search {
     for (uint32_t u : vertices)
       if (class_size(class_a_, colour_a_[u]) == 1 && class_size(class_b_, colour_a_[u]) == 1) unique.push_back(u);
     const std::vector<uint32_t> vote = spread_sample(part.faces, o_.vote_sample);
-    const int tries = static_cast<int>(std::min<size_t>(static_cast<size_t>(o_.hypotheses), 8 * vertices.size()));
+    int tries = static_cast<int>(std::min<size_t>(static_cast<size_t>(o_.hypotheses), 8 * vertices.size()));
+    // Ranked by faces carried, then by faces carried within round-off, then the simpler
+    // reading (no mirror, the smaller turn): a symmetric part is carried onto itself by
+    // several transforms, and the one that reads as what the user did should win.
     std::optional<Similarity> best;
-    size_t best_votes = 0;
-    for (int t = 0; t < tries && best_votes < vote.size(); ++t) {
-      const auto& from = unique.size() >= 4 ? unique : vertices;
-      auto h = hypothesis(from[rng.below(from.size())], rng);
-      if (!h) continue;
-      size_t votes = carried_faces(*h, vote);
-      if (votes > best_votes) best_votes = votes, best = h;
+    Votes best_votes;
+    auto consider = [&](std::optional<Similarity> h) {
+      if (!h) return;
+      // Most hypotheses of a part that did not move rigidly carry nothing: a few faces tell.
+      if (vote.size() > kQuickVote && carried_faces(*h, spread_sample(vote, kQuickVote)).loose == 0) return;
+      Votes votes = carried_faces(*h, vote);
+      votes.simplicity = simplicity(*h);
+      if (!best || best_votes < votes) best_votes = votes, best = h;
+    };
+    if (unique.size() >= 4) {
+      // Colours single out vertices: a random unique one and its partner fix the transform.
+      for (int t = 0; t < tries && best_votes.tight < vote.size(); ++t) {
+        uint32_t u = unique[rng.below(unique.size())];
+        consider(hypothesis(u, members(class_b_, colour_a_[u]).first->second, 0, rng));
+      }
+    } else {
+      // A symmetric part: every partner of the vertex with the rarest colour, and every
+      // first neighbour's partner, so that each of the part's symmetries is tried once.
+      uint32_t u = vertices[0];
+      size_t rarest = SIZE_MAX;
+      for (uint32_t v : vertices) {
+        size_t k = class_size(class_b_, colour_a_[v]);
+        if (k > 0 && k < rarest) rarest = k, u = v;
+      }
+      auto [lo, hi] = members(class_b_, colour_a_[u]);
+      const size_t valence = a_.neighbors_of_vertex(u).size();
+      for (auto it = lo; it != hi && tries > 0; ++it)
+        for (size_t first = 0; first < std::max<size_t>(valence, 1); ++first, --tries)
+          consider(hypothesis(u, it->second, first, rng));
     }
-    if (!best || best_votes == 0) return std::nullopt;
+    if (!best || best_votes.loose == 0) return std::nullopt;
     const std::vector<uint32_t> refine = spread_sample(vertices, kRefineSample);
-    for (int round = 0; round < 2; ++round) {
-      auto pairs = carried(*best, refine, o_.inlier_tolerance);
+    // Refit on the pairs carried ever closer: slightly moved vertices (a sculpt's falloff)
+    // pull a least-squares fit off by more than round-off, exact ones do not.
+    const double tolerances[] = {o_.inlier_tolerance, std::sqrt(o_.inlier_tolerance * o_.snap_tolerance),
+                                 o_.snap_tolerance};
+    for (double tolerance : tolerances) {
+      auto pairs = carried(*best, refine, tolerance);
+      if (pairs.size() < 4) break;
       std::vector<Vec3> p, q;
       for (auto [u, w] : pairs) p.push_back(a_.position(u)), q.push_back(b_.position(w));
       if (auto s = geometry::fit_similarity(p, q)) best = s;
@@ -140,28 +196,33 @@ class Search {
     std::vector<std::pair<uint32_t, uint32_t>> out;
     const double reach = tolerance * diagonal_;
     for (uint32_t u : vertices) {
-      auto hit = index_.nearest(s.apply(a_.position(u)), 1);
+      auto hit = index_->nearest(s.apply(a_.position(u)), 1);
       if (!hit.empty() && hit[0].distance <= reach) out.emplace_back(u, hit[0].id);
     }
     return out;
   }
 
   // How many of `faces` the transform carries onto a face of b with the same corners in
-  // the same cyclic order (so a mirror image of a symmetric mesh is not its identity).
-  size_t carried_faces(const Similarity& s, const std::vector<uint32_t>& faces) const {
-    const double reach = o_.inlier_tolerance * diagonal_;
-    size_t count = 0;
+  // the same cyclic order (so a mirror image of a symmetric mesh is not its identity):
+  // within the inlier tolerance, and within the snap tolerance.
+  Votes carried_faces(const Similarity& s, const std::vector<uint32_t>& faces) const {
+    const double reach = o_.inlier_tolerance * diagonal_, exact = o_.snap_tolerance * diagonal_;
+    Votes votes;
     std::vector<uint32_t> image;
     for (uint32_t f : faces) {
       image.clear();
+      bool tight = true;
       for (uint32_t u : a_.corners(f)) {
-        auto hit = index_.nearest(s.apply(a_.position(u)), 1);
+        auto hit = index_->nearest(s.apply(a_.position(u)), 1);
         if (hit.empty() || hit[0].distance > reach) break;
+        tight = tight && hit[0].distance <= exact;
         image.push_back(hit[0].id);
       }
-      count += image.size() == a_.mesh->face_size(f) && has_face(b_, image);
+      if (image.size() != a_.mesh->face_size(f) || !has_face(b_, image)) continue;
+      ++votes.loose;
+      votes.tight += tight;
     }
-    return count;
+    return votes;
   }
 
   double diagonal() const { return diagonal_; }
@@ -188,31 +249,33 @@ class Search {
     return static_cast<size_t>(hi - lo);
   }
 
-  // A local correspondence grown from u and a random b vertex of its colour, and the
-  // similarity that fits it.
-  std::optional<Similarity> hypothesis(uint32_t u, Rng& rng) const {
-    auto [lo, hi] = members(class_b_, colour_a_[u]);
-    if (lo == hi) return std::nullopt;
-    uint32_t w = (lo + static_cast<ptrdiff_t>(rng.below(static_cast<size_t>(hi - lo))))->second;
+  // A local correspondence grown from the pair u -> w, and the similarity that fits it. Among a neighbour's possible partners (equal colour, agreeing
+  // adjacency) the one that best keeps its distances to the pairs so far, scaled as the
+  // first pair of edges was, is taken: a similarity keeps distance ratios, so on a
+  // symmetric part this picks one of the part's symmetries rather than a scramble.
+  std::optional<Similarity> hypothesis(uint32_t u, uint32_t w, size_t first, Rng& rng) const {
     std::vector<std::pair<uint32_t, uint32_t>> pairs{{u, w}};
+    double scale = 0;
+    std::vector<std::pair<double, uint32_t>> options;
     for (size_t next = 0; next < pairs.size() && pairs.size() < kLocalPairs; ++next) {
       auto [x, y] = pairs[next];
       for (uint32_t n : a_.neighbors_of_vertex(x)) {
         if (pairs.size() >= kLocalPairs) break;
         if (std::any_of(pairs.begin(), pairs.end(), [&](auto& p) { return p.first == n; })) continue;
-        std::vector<uint32_t> options;
-        for (uint32_t m : b_.neighbors_of_vertex(y)) {
-          if (colour_b_[m] != colour_a_[n]) continue;
-          bool fits = true;
-          for (auto [k, l] : pairs) {
-            if (l == m) fits = false;
-            else if (sorted_contains(a_.neighbors_of_vertex(n), k) != sorted_contains(b_.neighbors_of_vertex(m), l))
-              fits = false;
-            if (!fits) break;
-          }
-          if (fits) options.push_back(m);
+        options.clear();
+        for (uint32_t m : b_.neighbors_of_vertex(y))
+          if (colour_b_[m] == colour_a_[n] && adjacency_agrees(pairs, n, m)) options.push_back({distortion(pairs, n, m, scale), m});
+        if (options.empty()) continue;
+        double least = std::min_element(options.begin(), options.end())->first;
+        std::erase_if(options, [&](auto& o) { return o.first > least + 1e-6; });
+        // The first neighbour's partner sets the turn about the first pair: the caller's
+        // pick; later ties (a symmetric neighbourhood) at random.
+        uint32_t m = options[scale == 0 ? first % options.size() : rng.below(options.size())].second;
+        if (scale == 0) {
+          double da = geometry::distance(a_.position(n), a_.position(x));
+          if (da > 0) scale = geometry::distance(b_.position(m), b_.position(y)) / da;
         }
-        if (!options.empty()) pairs.emplace_back(n, options[rng.below(options.size())]);
+        pairs.emplace_back(n, m);
       }
     }
     if (pairs.size() < 4) return std::nullopt;
@@ -225,27 +288,72 @@ class Search {
     return geometry::fit_similarity(p, q);
   }
 
+  // Whether n -> m keeps every pair's adjacency to n and uses no b vertex twice.
+  bool adjacency_agrees(const std::vector<std::pair<uint32_t, uint32_t>>& pairs, uint32_t n, uint32_t m) const {
+    for (auto [k, l] : pairs)
+      if (l == m || sorted_contains(a_.neighbors_of_vertex(n), k) != sorted_contains(b_.neighbors_of_vertex(m), l))
+        return false;
+    return true;
+  }
+
+  // How far n -> m bends the distances to the pairs so far, relative to their length
+  // (0 while the scale is unknown).
+  double distortion(const std::vector<std::pair<uint32_t, uint32_t>>& pairs, uint32_t n, uint32_t m,
+                    double scale) const {
+    if (scale == 0) return 0;
+    double sum = 0;
+    for (auto [k, l] : pairs) {
+      double da = scale * geometry::distance(a_.position(n), a_.position(k));
+      double db = geometry::distance(b_.position(m), b_.position(l));
+      sum += std::abs(da - db) / (da + db + 1e-300);
+    }
+    return sum;
+  }
+
   const MeshGraph& a_;
   const MeshGraph& b_;
   const AlignOptions& o_;
-  spatial::PointIndex index_;
+  std::optional<spatial::PointIndex> index_;
   double diagonal_ = 0;
   std::vector<uint64_t> colour_a_, colour_b_;
   Class class_a_, class_b_;
 };
 
 // Whether each part has enough faces at bit-identical positions in b (corners in the
-// same cyclic order) to stay where it is.
+// same cyclic order, so the mirror image of a symmetric part is no anchor) to stay where
+// it is.
 std::vector<uint8_t> anchored_parts(const MeshGraph& a, const MeshGraph& b, const std::vector<Part>& parts,
                                     double share) {
-  std::unordered_set<uint64_t> at;
-  at.reserve(b.face_count());
-  for (uint32_t g = 0; g < b.face_count(); ++g) at.insert(detail::face_key(b, g).hash);
+  std::vector<std::pair<detail::PositionBits, uint32_t>> at;
+  at.reserve(b.vertex_count());
+  for (uint32_t v = 0; v < b.vertex_count(); ++v) at.push_back({detail::position_bits(b, v), v});
+  std::sort(at.begin(), at.end());
+  // Some b face with the face's corner positions in order; twins at one position tried.
+  auto kept = [&](uint32_t f) {
+    auto c = a.corners(f);
+    auto twins = [&](uint32_t u) {
+      return std::equal_range(at.begin(), at.end(), std::pair<detail::PositionBits, uint32_t>{detail::position_bits(a, u), 0},
+                              [](auto& x, auto& y) { return x.first < y.first; });
+    };
+    auto [lo, hi] = twins(c[0]);
+    for (auto it = lo; it != hi; ++it)
+      for (uint32_t g : b.faces_of(it->second)) {
+        auto d = b.corners(g);
+        if (d.size() != c.size()) continue;
+        for (size_t r = 0; r < d.size(); ++r) {
+          bool same = true;
+          for (size_t k = 0; k < c.size() && same; ++k)
+            same = detail::position_bits(b, d[(k + r) % d.size()]) == detail::position_bits(a, c[k]);
+          if (same) return true;
+        }
+      }
+    return false;
+  };
   std::vector<uint8_t> anchored(parts.size(), 0);
   for (size_t i = 0; i < parts.size(); ++i) {
     auto sample = spread_sample(parts[i].faces, kAnchorSample);
     size_t hits = 0;
-    for (uint32_t f : sample) hits += at.count(detail::face_key(a, f).hash);
+    for (uint32_t f : sample) hits += kept(f);
     anchored[i] = parts[i].vertices.size() < 3 || sample.empty() ||
                   static_cast<double>(hits) >= share * static_cast<double>(sample.size());
   }
@@ -283,6 +391,7 @@ Alignment find_alignment(const MeshGraph& a, const MeshGraph& b, const AlignOpti
     if (geometry::is_finite(a.position(u))) box_a.add(a.position(u));
   std::vector<PartTransform> found;
   std::vector<uint8_t> placed(parts.size(), 0);
+  bool placed_any = false;
   // One transform for everything that moved, then one per part it does not carry.
   if (auto whole = search.fit(moving, 1); whole && whole->coverage >= o.min_coverage &&
                                           !geometry::is_identity(whole->transform, box_a.diagonal(), o.snap_tolerance * search.diagonal())) {
@@ -292,7 +401,7 @@ Alignment find_alignment(const MeshGraph& a, const MeshGraph& b, const AlignOpti
       auto sample = spread_sample(parts[i].vertices, kRefineSample);
       double share = static_cast<double>(search.carried(whole->transform, sample, o.snap_tolerance).size()) /
                      static_cast<double>(sample.size());
-      if (share >= o.min_coverage) placed[i] = 1;
+      if (share >= o.min_coverage) placed[i] = 1, placed_any = true;
     }
   }
   std::vector<int32_t> part_transform(parts.size(), -1);
@@ -302,8 +411,13 @@ Alignment find_alignment(const MeshGraph& a, const MeshGraph& b, const AlignOpti
       part_transform[i] = 0;
       continue;
     }
+    // A part that moved but fits no transform of its own (sculpted beyond recognition)
+    // is still best seen in the frame everything else moved to.
     auto fit = search.fit(parts[i], 1000 + i);
-    if (!fit || fit->coverage < o.min_coverage) continue;
+    if (!fit || fit->coverage < o.min_coverage) {
+      if (!found.empty() && placed_any) part_transform[i] = 0;
+      continue;
+    }
     geometry::Box box;
     for (uint32_t u : parts[i].vertices)
       if (geometry::is_finite(a.position(u))) box.add(a.position(u));

@@ -45,7 +45,7 @@ struct AlignOptions {
   double inlier_tolerance = 1e-4;  // of b's diagonal: a vertex carried this close to one of b's
   // Of b's diagonal: an aligned vertex this close to one of b's takes that vertex's
   // position, so floating-point round-off of the transform is no move.
-  double snap_tolerance = 1e-6;
+  double snap_tolerance = 1e-7;
   double min_coverage = 0.5;    // share of a part's vertices the transform must carry onto b's
   double anchored_share = 0.2;  // share of bit-identical vertices that leaves a part in place
   unsigned threads = 2;

@@ -10,6 +10,7 @@
 #include <functional>
 #include <optional>
 #include <queue>
+#include <thread>
 #include <vector>
 
 #include "core/matching/MeshMatching.h"
@@ -40,6 +41,18 @@ constexpr double kSupportTier = 16;
 // How far (in average edges) a vertex whose faces all changed may have moved.
 constexpr double kLeftoverReach = 3;
 
+// Runs fa(), fb() on two threads when allowed; both finish before it returns.
+template <class A, class B>
+void run_pair(unsigned threads, A&& fa, B&& fb) {
+  if (threads < 2) {
+    fa();
+    fb();
+    return;
+  }
+  std::jthread t(std::forward<B>(fb));  // joins even when fa() throws
+  fa();
+}
+
 using CandidateHeap = std::priority_queue<Candidate, std::vector<Candidate>, std::greater<Candidate>>;
 
 class Matcher {
@@ -59,6 +72,12 @@ class Matcher {
   // Vertices no matched face placed, matched by bit-identical position; among twins at
   // one position the one whose neighbours' partners are its partner's neighbours wins.
   void exact_vertices();
+
+  // Faces of a whose corners all have connectivity colours (ColourRefinement.h) unique
+  // on both sides, matched to the face of b those colours name, corners in cyclic order:
+  // anchors that need no geometry, for parts that moved, bent or were sculpted away from
+  // every bit-identical position.
+  void topology_seeds();
 
   // ---- greedy step ------------------------------------------------------------------
 

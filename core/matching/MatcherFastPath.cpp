@@ -7,21 +7,6 @@
 
 namespace mvcs::core::matching::detail {
 
-namespace {
-
-// Runs fa(), fb() on two threads when allowed; both finish before it returns.
-template <class A, class B>
-void run_pair(unsigned threads, A&& fa, B&& fb) {
-  if (threads < 2) {
-    fa();
-    fb();
-    return;
-  }
-  std::jthread t(std::forward<B>(fb));  // joins even when fa() throws
-  fa();
-}
-
-}  // namespace
 
 std::vector<uint32_t> Matcher::position_rotations(uint32_t fa, uint32_t fb, uint32_t hint) const {
   auto ca = a_.corners(fa), cb = b_.corners(fb);

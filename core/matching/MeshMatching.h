@@ -70,6 +70,11 @@ struct MatchOptions {
   // are seeded first, the most shared translation first; "one translation" allows this much
   // corner deviation, relative to the face's mean edge.
   double translation_tolerance = 1e-6;
+  // Topology seeds: faces whose corners' connectivity colours (ColourRefinement.h, this
+  // many rings) are unique in both meshes and name a face of b are matched before the
+  // greedy step, however far they moved.
+  bool topology_seeds = true;
+  int colour_rounds = 4;
   unsigned threads = 2;           // for graph builds and seed costs; results do not depend on it
   // The frame search that diff_meshes and the merge run before matching (Alignment.h);
   // match_graphs itself matches in the frames it is given.
@@ -79,8 +84,8 @@ struct MatchOptions {
 // The correspondence found (vertex_a_to_b ... face_b_to_a, distance::Correspondence) and
 // how it was found.
 struct Matching : distance::Correspondence {
-  // Fast-path matches (bit-identical positions) and rigid-move seeds; the rest came from
-  // the greedy step's growth and geometric seeds.
+  // Fast-path matches (bit-identical positions), rigid-move seeds and topology seeds; the
+  // rest came from the greedy step's growth and geometric seeds.
   std::vector<uint8_t> face_exact_a;
   double scale = 1;  // distances in the cost are input distance * scale (distance::unit_edge_scale)
   distance::EditCost cost;  // distance::edit_cost with the thesis's weights
