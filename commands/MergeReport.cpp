@@ -5,6 +5,7 @@
 
 #include "commands/ChangeFormat.h"
 #include "commands/CommandRunner.h"
+#include "commands/MeshDiffFormat.h"
 
 namespace mvcs::commands {
 using vcs::UnmergedPath;
@@ -60,6 +61,8 @@ int print_merge(const vcs::MergeResult& r, bool quiet) {
       std::cout << "Auto-merging " << p.path << " (mesh regions";
       if (p.identical_regions) std::cout << "; " << p.identical_regions << " edited alike on both sides";
       if (p.conflicts_favoured) std::cout << "; " << p.conflicts_favoured << " conflicts settled by -X";
+      if (p.ours_transform) std::cout << "; ours " << transform_reading(*p.ours_transform) << " as a whole";
+      if (p.theirs_transform) std::cout << "; theirs " << transform_reading(*p.theirs_transform) << " as a whole";
       std::cout << ")\n";
     }
     if (p.how == vcs::PathMerge::How::Favoured && !quiet)
@@ -68,6 +71,10 @@ int print_merge(const vcs::MergeResult& r, bool quiet) {
   for (const UnmergedPath& u : r.unmerged) {
     switch (u.kind) {
       case UnmergedPath::Kind::Mesh:
+        for (const auto& p : r.paths)
+          if (p.path == u.path && p.ours_transform && p.theirs_transform)
+            std::cout << "CONFLICT (transform): " << u.path << ": ours " << transform_reading(*p.ours_transform)
+                      << ", theirs " << transform_reading(*p.theirs_transform) << "\n";
         std::cout << "CONFLICT (mesh): " << u.conflicts.size() << " region conflict" << (u.conflicts.size() == 1 ? "" : "s")
                   << " in " << u.path << "; every other change is merged, and "
                   << (u.conflict_files.empty() ? "the file shows both sides of each conflict (groups mvcs-conflict-N-ours "

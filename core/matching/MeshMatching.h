@@ -10,6 +10,11 @@
 //     adjacency decides. Remaining vertices with a unique bit-identical position are
 //     matched too. A small edit of a huge mesh costs O(n) here plus work proportional
 //     to the edit below.
+//  1b. Topology seeds. Faces whose corners' connectivity colours (ColourRefinement.h)
+//     are each unique in both meshes and name a face of b, corners in cyclic order, are
+//     matched whatever their geometry: a part that bent, was posed or sculpted away from
+//     every bit-identical position still has anchors. (A turned, scaled or mirrored part
+//     is aligned before matching instead: Alignment.h, run by diff_meshes and the merge.)
 //  2. Greedy step. Faces that moved rigidly (every corner by the same translation) are
 //     seeded first, the translation most faces share first. Candidate face pairs then
 //     come from the adjacency of matched elements (faces around a matched vertex,
@@ -21,7 +26,7 @@
 //     matched in cyclic order, so every matched face keeps its orientation and adjacency.
 //  3. Backtracking. Matched regions (faces joined by adjacencies preserved on both
 //     sides) smaller than `backtrack_ratio` of their connected component are unmatched,
-//     unless they hold fast-path matches or rigid-move seeds. Steps 2-3 run
+//     unless they hold fast-path matches, rigid-move seeds or topology seeds. Steps 2-3 run
 //     `iterations` times, halving the ratio and scaling the geometric weight by
 //     `geometric_decay` each time.
 //  4. Leftover vertices (all of whose faces changed) pair with their cheapest nearby

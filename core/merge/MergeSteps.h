@@ -9,12 +9,18 @@
 
 #include "core/Mesh.h"
 #include "core/UnionFind.h"
+#include "core/distance/MeshGraph.h"
 #include "core/matching/MeshMatching.h"
 #include "core/merge/MeshMerge.h"
 
 namespace mvcs::core::merge::detail {
 
 using matching::Matching;
+
+// Steps 1-5 of MeshMerge.h on the graphs of three meshes in one frame (no alignment):
+// merge_meshes after it has brought them into one (MergeAcrossTransforms.cpp).
+MergeResult merge_in_one_frame(const distance::MeshGraph& base, const distance::MeshGraph& ours,
+                               const distance::MeshGraph& theirs, const MergeOptions& options);
 
 // One side's edits of base, grouped.
 struct SideEdits {

@@ -509,11 +509,11 @@ MergedSources build_merged(const Mesh& base, const Mesh& ours, const Mesh& their
 
 }  // namespace
 
-MergeResult merge_meshes(const Mesh& base, const Mesh& ours, const Mesh& theirs, const MergeOptions& options) {
+MergeResult detail::merge_in_one_frame(const distance::MeshGraph& gb, const distance::MeshGraph& go,
+                                       const distance::MeshGraph& gt, const MergeOptions& options) {
+  const Mesh &base = *gb.mesh, &ours = *go.mesh, &theirs = *gt.mesh;
   MergeResult result;
   // 1. Matchings, sharing base's graph.
-  distance::MeshGraph gb = distance::build_mesh_graph(base);
-  auto [go, gt] = distance::build_mesh_graphs(ours, theirs, options.match.threads);
   Matching mo = matching::match_graphs(gb, go, options.match);
   Matching mt = matching::match_graphs(gb, gt, options.match);
   // 2-3. Edits and groups per side.

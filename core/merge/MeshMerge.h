@@ -2,6 +2,14 @@
 // and to `theirs`, found with the matching core, applied together to `base`.
 //
 // The pipeline, all deterministic:
+//  0. Frames (core/matching/Alignment.h, unless match.align.enabled is false). When one
+//     side turned, rescaled, mirrored or moved the whole mesh and the other did not,
+//     base and the other side are carried into that side's frame first (positions the
+//     transform lands within round-off of that side's vertices take those exact
+//     positions), so the other side's edit comes out under the transform and the merge
+//     is clean where the edits are apart. Both sides transforming alike: base is carried
+//     into their frame. Both transforming differently: merged in base's frame, which
+//     conflicts, and MergeResult::transforms names both.
 //  1. Match base->ours and base->theirs (core/matching/MeshMatching.h).
 //  2. Each side's edits, in base terms: base faces deleted (unmatched, or matched with
 //     corners out of cyclic order), side faces added (the same, seen from the side), base
@@ -52,6 +60,7 @@
 #pragma once
 
 #include <cstdint>
+#include <optional>
 #include <vector>
 
 #include "core/Mesh.h"
@@ -147,6 +156,8 @@ struct MergeResult {
   size_t ours_groups = 0, theirs_groups = 0;  // edit groups found on each side
   size_t identical_regions = 0;               // regions both sides edited identically
   MergeLabels labels;                         // always filled by merge_meshes
+  // Whole-mesh transforms of base found on each side (step 0); empty where none.
+  std::optional<geometry::Similarity> ours_transform, theirs_transform;
   bool clean() const { return conflicts.empty(); }
 };
 

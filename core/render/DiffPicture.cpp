@@ -2,11 +2,18 @@
 
 #include <algorithm>
 #include <cmath>
+#include <optional>
 
 namespace mvcs::core::render {
 
-Image render_two_way(const Mesh& a, const Mesh& b, const matching::MeshDiff& d, const RenderOptions& options,
+Image render_two_way(const Mesh& original, const Mesh& b, const matching::MeshDiff& d, const RenderOptions& options,
                      const std::string& caption_a, const std::string& caption_b) {
+  // A transformed mesh is drawn with the original in the derivative's frame, so that the
+  // colours and the camera show the edit, not the turn or the unit change.
+  std::optional<Mesh> aligned;
+  if (!d.alignment.empty())
+    aligned = matching::aligned_mesh(distance::build_mesh_graph(original), distance::build_mesh_graph(b), d.alignment);
+  const Mesh& a = aligned ? *aligned : original;
   Panel pa{&a, std::vector<Rgba>(a.face_count(), kUseVertexColors), std::vector<Rgba>(a.vertex_count(), kNeutralGray),
            caption_a};
   Panel pb{&b, std::vector<Rgba>(b.face_count(), kUseVertexColors), std::vector<Rgba>(b.vertex_count(), kNeutralGray),

@@ -14,7 +14,9 @@
 
 namespace mvcs::core::render {
 
-// Renders `d` (the diff of a to b). Captions name the sides. Throws RenderError.
+// Renders `d` (the diff of a to b). Captions name the sides. When d has an alignment, a
+// is drawn carried into b's frame (core/matching/Alignment.h); the caption should say so.
+// Throws RenderError.
 Image render_two_way(const Mesh& a, const Mesh& b, const matching::MeshDiff& d, const RenderOptions& options,
                      const std::string& caption_a = "original", const std::string& caption_b = "derivative");
 

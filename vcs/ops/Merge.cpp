@@ -238,6 +238,8 @@ void merge_mesh_path(MeshChain& chain, const Triple& x, const MergeOptions& o, c
   auto tm = chain.load(x.theirs->id);
   core::merge::MergeResult m = core::merge::merge_meshes(*bm, *om, *tm, mo);
   out.merged.identical_regions = m.identical_regions;
+  out.merged.ours_transform = m.ours_transform;
+  out.merged.theirs_transform = m.theirs_transform;
   if (m.clean() || o.favour) {
     out.merged.how = PathMerge::How::MeshMerged;
     out.merged.conflicts_favoured = m.conflicts.size();

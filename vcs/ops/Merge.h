@@ -68,6 +68,9 @@ struct PathMerge {
   std::optional<std::string> renamed_from;  // the base path, when a side renamed it
   size_t identical_regions = 0;              // MeshMerged: regions both sides edited alike
   size_t conflicts_favoured = 0;             // MeshMerged with favour: conflicts settled
+  // Both changed a mesh: the whole-mesh transform each side made, if any
+  // (core::merge::MergeResult); the merge ran in the transformed frame.
+  std::optional<core::geometry::Similarity> ours_transform, theirs_transform;
 };
 
 struct MergeResult {
