@@ -19,7 +19,7 @@ of one part, so that a bench can list it as skipped.
 
 The shared tools are found at --shared DIR, else $MVCS_SHARED, else ../shared from the repo root.
 """
-import argparse, json, os, sys
+import argparse, copy, json, os, sys
 import numpy as np
 
 HERE = os.path.dirname(os.path.abspath(__file__))
@@ -234,6 +234,24 @@ def heavy_sculpt(V, F, rng, ep):
     return V + (h * w)[:, None] * ep.vertex_normals(V, F)
 
 
+MAX_EXTRUDED_FACES = 6000
+
+
+def small_region(V, F, rng, ep, edit):
+    """edit_pair.py's region size for the edit, shrunk until an extrusion lifts at most
+    MAX_EXTRUDED_FACES faces: its rim search takes time quadratic in the region (an 8% region of
+    derived_ogre_subdiv1.obj can hold 200k faces and take hours)."""
+    frac = edit.__defaults__[0]
+    if edit is not ep.extrude:
+        return frac
+    while frac > 1e-4:
+        probe = copy.deepcopy(rng)  # the same centre as the edit will draw
+        if len(ep.region(V, F, probe, frac)[0]) <= MAX_EXTRUDED_FACES:
+            break
+        frac *= 0.8
+    return frac
+
+
 # ---- the pair ---------------------------------------------------------------------------------
 def make(kind, V, F, rng, seed, ep):
     """b before shuffling: V2, F2, vertex_map, face_map, and the truth's extra fields."""
@@ -248,7 +266,7 @@ def make(kind, V, F, rng, seed, ep):
         if kind == "similarity+edit":
             edit = ep.delete if rng.random() < 0.5 else ep.extrude
             extra["edit"] = edit.__name__
-            V2, F2, vmap, fmap = edit(V2, F, rng)
+            V2, F2, vmap, fmap = edit(V2, F, rng, small_region(V2, F, rng, ep, edit))
             return V2, F2, vmap, fmap, extra
         extra["symmetric_ok"] = True
         return V2, [list(f) for f in F], ident_v, ident_f, extra
