@@ -94,6 +94,29 @@ struct Votes {
   }
 };
 
+// s with a rotation within 1e-9 of a signed permutation made that permutation, a scale
+// within 1e-9 (relative) of a number of 6 significant digits made that number, and
+// translation components within 1e-12 of `extent` (the meshes' size) made 0.
+Similarity tidied(Similarity s, double extent) {
+  bool permutation = true;
+  auto rotation = s.rotation;
+  for (auto& row : rotation)
+    for (double& r : row) {
+      double n = std::round(r);
+      if (std::abs(r - n) > 1e-9) permutation = false;
+      r = n;
+    }
+  if (permutation) s.rotation = rotation;
+  if (s.scale > 0) {
+    double digits = std::pow(10.0, 5 - std::floor(std::log10(s.scale)));
+    double nice = std::round(s.scale * digits) / digits;
+    if (std::abs(nice - s.scale) <= 1e-9 * s.scale) s.scale = nice;
+  }
+  for (double& t : s.translation)
+    if (std::abs(t) <= 1e-12 * extent) t = 0;
+  return s;
+}
+
 // How simple a transform reads: a turn of fewer degrees, and no mirror, is simpler.
 double simplicity(const Similarity& s) {
   auto r = geometry::read_similarity(s);
@@ -182,6 +205,12 @@ class Search {
       for (auto [u, w] : pairs) p.push_back(a_.position(u)), q.push_back(b_.position(w));
       if (auto s = geometry::fit_similarity(p, q)) best = s;
     }
+    // An axis swap or unit change fitted in floating point is 1e-16 off its exact
+    // matrix; the exact one, when it carries as many vertices, is what the user did
+    // (and turns 1.5 into 1.5, not 1.4999999999999998).
+    const Similarity exact = tidied(*best, diagonal_);
+    if (carried(exact, refine, o_.snap_tolerance).size() >= carried(*best, refine, o_.snap_tolerance).size())
+      best = exact;
     PartTransform out;
     out.transform = *best;
     out.vertices = static_cast<uint32_t>(vertices.size());
