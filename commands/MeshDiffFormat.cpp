@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <cstdio>
+#include <utility>
 #include <vector>
 
 namespace mvcs::commands {
@@ -40,7 +41,9 @@ std::string axis_name(const core::geometry::Vec3& axis) {
   return buf;
 }
 
-std::string alignment_summary(const core::matching::Alignment& al) {
+}  // namespace
+
+std::string transform_summary(const core::matching::Alignment& al) {
   if (al.whole) return "whole mesh " + transform_reading(al.transforms[0].transform);
   std::string s;
   for (const auto& t : al.transforms) {
@@ -51,6 +54,8 @@ std::string alignment_summary(const core::matching::Alignment& al) {
   return s;
 }
 
+namespace {
+
 void write_transform(JsonWriter& w, const core::geometry::Similarity& s) {
   w.key("matrix").begin_array();
   for (double x : s.matrix()) w.value(x);
@@ -59,6 +64,12 @@ void write_transform(JsonWriter& w, const core::geometry::Similarity& s) {
 }
 
 }  // namespace
+
+std::string ascii(std::string s) {
+  for (auto [from, to] : {std::pair<std::string, std::string>{"\u00b0", " deg"}, {"\u00d7", "x"}})
+    for (size_t at; (at = s.find(from)) != std::string::npos;) s.replace(at, from.size(), to);
+  return s;
+}
 
 std::string transform_reading(const core::geometry::Similarity& s) {
   const auto r = core::geometry::read_similarity(s);
@@ -83,7 +94,7 @@ std::string mesh_diff_summary(const std::string& path, const core::matching::Mes
   if (d.unchanged()) return path + ": unchanged";
   std::string s = path + ": ";
   if (!d.alignment.empty()) {
-    s += alignment_summary(d.alignment);
+    s += transform_summary(d.alignment);
     if (d.no_edits()) return s + "; otherwise unchanged";
     s += "; then ";
   }

@@ -76,11 +76,13 @@ void write_json(const std::vector<vcs::PathDiff>& diffs) {
 
 void write_diff_image(const std::string& out, const core::Mesh& a, const core::Mesh& b,
                       const core::matching::MeshDiff& d, const ImageOptions& image) {
-  std::string original = "original";
-  if (!d.alignment.empty())
-    original += d.alignment.whole ? ", aligned (" + transform_reading(d.alignment.transforms[0].transform) + ")"
-                                  : ", aligned part by part";
-  write_image(out, core::render::render_two_way(a, b, d, render_options(image), original));
+  std::string original = "original", note;
+  if (!d.alignment.empty()) {
+    original = "original, aligned";
+    note = "aligned: " + ascii(d.alignment.whole ? transform_reading(d.alignment.transforms[0].transform)
+                                                 : transform_summary(d.alignment));
+  }
+  write_image(out, core::render::render_two_way(a, b, d, render_options(image), original, "derivative", note));
 }
 
 // GIT_EXTERNAL_DIFF: path old-file old-hex old-mode new-file new-hex new-mode. git

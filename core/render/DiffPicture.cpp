@@ -7,7 +7,7 @@
 namespace mvcs::core::render {
 
 Image render_two_way(const Mesh& original, const Mesh& b, const matching::MeshDiff& d, const RenderOptions& options,
-                     const std::string& caption_a, const std::string& caption_b) {
+                     const std::string& caption_a, const std::string& caption_b, const std::string& alignment) {
   // A transformed mesh is drawn with the original in the derivative's frame, so that the
   // colours and the camera show the edit, not the turn or the unit change.
   std::optional<Mesh> aligned;
@@ -43,6 +43,7 @@ Image render_two_way(const Mesh& original, const Mesh& b, const matching::MeshDi
                                     legend_number(d.max_move) + ")"});
   if (!d.faces_attributes_changed.empty())
     legend.push_back({kAttributeOrange, "attributes: " + std::to_string(d.faces_attributes_changed.size()) + " faces"});
+  if (!alignment.empty()) legend.push_back({kNeutralGray, alignment});
   return render({pa, pb}, legend, options);
 }
 

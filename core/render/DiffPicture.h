@@ -15,9 +15,10 @@
 namespace mvcs::core::render {
 
 // Renders `d` (the diff of a to b). Captions name the sides. When d has an alignment, a
-// is drawn carried into b's frame (core/matching/Alignment.h); the caption should say so.
-// Throws RenderError.
+// is drawn carried into b's frame (core/matching/Alignment.h), and `alignment` (printable
+// ASCII, how the transform reads) is the legend's last line. Throws RenderError.
 Image render_two_way(const Mesh& a, const Mesh& b, const matching::MeshDiff& d, const RenderOptions& options,
-                     const std::string& caption_a = "original", const std::string& caption_b = "derivative");
+                     const std::string& caption_a = "original", const std::string& caption_b = "derivative",
+                     const std::string& alignment = "");
 
 }  // namespace mvcs::core::render
