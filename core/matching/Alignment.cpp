@@ -435,6 +435,12 @@ Alignment find_alignment(const MeshGraph& a, const MeshGraph& b, const AlignOpti
   }
   std::vector<int32_t> part_transform(parts.size(), -1);
   for (size_t i = 0; i < parts.size(); ++i) {
+    // A vertex no face uses (or a part too small to fit) goes with the whole mesh when
+    // the whole mesh's transform lands it on a vertex of b.
+    const bool tiny = parts[i].faces.empty() || parts[i].vertices.size() < 3;
+    if (tiny && placed_any &&
+        search.carried(found[0].transform, parts[i].vertices, o.snap_tolerance).size() == parts[i].vertices.size())
+      part_transform[i] = 0;
     if (anchored[i]) continue;
     if (placed[i]) {
       part_transform[i] = 0;

@@ -73,10 +73,12 @@ class Matcher {
   // one position the one whose neighbours' partners are its partner's neighbours wins.
   void exact_vertices();
 
-  // Faces of a whose corners all have connectivity colours (ColourRefinement.h) unique
-  // on both sides, matched to the face of b those colours name, corners in cyclic order:
-  // anchors that need no geometry, for parts that moved, bent or were sculpted away from
-  // every bit-identical position.
+  // Faces of a matched by the connectivity colours of their corners (ColourRefinement.h)
+  // to the face of b whose corners have the same colours in the same cyclic order: where
+  // that face is the only one, and, in parts of a with no anchor at all, the nearest of
+  // a few (a symmetric mesh's mirror images) when it is clearly the nearest. Anchors that
+  // need no geometry, for parts that moved, bent or were sculpted away from every
+  // bit-identical position.
   void topology_seeds();
 
   // ---- greedy step ------------------------------------------------------------------

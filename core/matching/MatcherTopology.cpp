@@ -1,5 +1,6 @@
 // Step 1b of the matching: topology seeds (core/matching/MeshMatching.h).
 #include <algorithm>
+#include <cmath>
 
 #include "core/matching/ColourRefinement.h"
 #include "core/matching/Matcher.h"
@@ -8,19 +9,17 @@ namespace mvcs::core::matching::detail {
 
 namespace {
 
-// For each vertex of `g`, whether its colour occurs once in g: (colour, vertex), sorted by
-// colour, holding only colours that occur once.
-std::vector<std::pair<uint64_t, uint32_t>> unique_colours(const std::vector<uint64_t>& colour) {
-  std::vector<std::pair<uint64_t, uint32_t>> all;
-  all.reserve(colour.size());
-  for (uint32_t v = 0; v < colour.size(); ++v) all.push_back({colour[v], v});
-  std::sort(all.begin(), all.end());
-  std::vector<std::pair<uint64_t, uint32_t>> once;
-  for (size_t i = 0; i < all.size(); ++i)
-    if ((i == 0 || all[i - 1].first != all[i].first) && (i + 1 == all.size() || all[i + 1].first != all[i].first))
-      once.push_back(all[i]);
-  return once;
-}
+// A colour class larger than this (a regular grid's interior) names no face.
+constexpr size_t kMaxClass = 64;
+// Only between mirror twins is the nearest candidate a guess worth making: in a larger
+// class (a surface of revolution, a UV sphere) a neighbour one step round is as near.
+constexpr size_t kMaxTwins = 2;
+
+struct Seed {
+  double ambiguity;  // nearest candidate's centroid distance over the second's (0: the only one)
+  uint32_t fa, fb, rot;
+  bool operator<(const Seed& o) const { return ambiguity != o.ambiguity ? ambiguity < o.ambiguity : fa < o.fa; }
+};
 
 }  // namespace
 
@@ -30,38 +29,62 @@ void Matcher::topology_seeds() {
   std::vector<uint64_t> ca, cb;
   run_pair(
       o_.threads, [&] { ca = refine_colours(a_, o_.colour_rounds); }, [&] { cb = refine_colours(b_, o_.colour_rounds); });
-  const auto once_a = unique_colours(ca), once_b = unique_colours(cb);
-  // Partner by colour: a vertex whose colour is unique on both sides.
-  std::vector<int32_t> partner(a_.vertex_count(), kUnmatched);
-  for (size_t i = 0, j = 0; i < once_a.size() && j < once_b.size();) {
-    if (once_a[i].first < once_b[j].first) ++i;
-    else if (once_b[j].first < once_a[i].first) ++j;
-    else partner[once_a[i++].second] = static_cast<int32_t>(once_b[j++].second);
-  }
-  std::vector<uint32_t> image;
+  std::vector<std::pair<uint64_t, uint32_t>> class_b;
+  class_b.reserve(cb.size());
+  for (uint32_t v = 0; v < cb.size(); ++v) class_b.push_back({cb[v], v});
+  std::sort(class_b.begin(), class_b.end());
+  // Candidates for fa: faces of b whose corners have fa's colours in fa's cyclic order.
+  // One is a seed; among several (a symmetric mesh's mirror images) the nearest may be,
+  // when it is at most half as far as the next.
+  std::vector<Seed> seeds;
   for (uint32_t fa = 0; fa < a_.face_count(); ++fa) {
     if (fa_[fa] != kUnmatched) continue;
     auto c = a_.corners(fa);
-    image.clear();
-    for (uint32_t u : c) {
-      if (partner[u] == kUnmatched) break;
-      image.push_back(static_cast<uint32_t>(partner[u]));
-    }
-    if (image.empty() || image.size() != c.size()) continue;
     const uint32_t n = static_cast<uint32_t>(c.size());
-    for (uint32_t fb : b_.faces_of(image[0])) {
-      auto d = b_.corners(fb);
-      if (d.size() != n || fb_[fb] != kUnmatched) continue;
-      uint32_t rot = static_cast<uint32_t>(std::find(d.begin(), d.end(), image[0]) - d.begin());
-      bool same = true;
-      for (uint32_t k = 0; k < n && same; ++k) same = d[(k + rot) % n] == image[k];
-      if (same && consistent(fa, fb, rot)) {
-        assign(fa, fb, rot, nullptr);
-        face_exact_[fa] = 1;
-        break;
+    if (n == 0) continue;
+    auto [lo, hi] = std::equal_range(class_b.begin(), class_b.end(), std::pair<uint64_t, uint32_t>{ca[c[0]], 0},
+                                     [](auto& x, auto& y) { return x.first < y.first; });
+    if (lo == hi || static_cast<size_t>(hi - lo) > kMaxClass) continue;
+    double best = INFINITY, second = INFINITY;
+    uint32_t best_fb = 0, best_rot = 0;
+    for (auto it = lo; it != hi; ++it)
+      for (uint32_t fb : b_.faces_of(it->second)) {
+        auto d = b_.corners(fb);
+        if (d.size() != n || fb_[fb] != kUnmatched) continue;
+        for (uint32_t rot = 0; rot < n; ++rot) {
+          if (d[rot] != it->second) continue;
+          bool same = true;
+          for (uint32_t k = 1; k < n && same; ++k) same = cb[d[(k + rot) % n]] == ca[c[k]];
+          if (!same) continue;
+          double dist = distance(a_.face_centroids[fa], b_.face_centroids[fb]);
+          if (dist < best) second = best, best = dist, best_fb = fb, best_rot = rot;
+          else second = std::min(second, dist);
+        }
       }
-    }
+    if (!std::isfinite(best)) continue;
+    double ambiguity = std::isfinite(second) ? (second > 0 ? best / second : 1) : 0;
+    if (ambiguity == 0 || (ambiguity <= 0.5 && static_cast<size_t>(hi - lo) <= kMaxTwins))
+      seeds.push_back({ambiguity, fa, best_fb, best_rot});
   }
+  std::sort(seeds.begin(), seeds.end());
+  auto plant = [&](const Seed& s) {
+    if (!consistent(s.fa, s.fb, s.rot)) return;
+    assign(s.fa, s.fb, s.rot, nullptr);
+    face_exact_[s.fa] = 1;
+  };
+  // Certain seeds first. The nearest of several only in a part that has no anchor at all
+  // (moved everywhere, and symmetric): where the part has one, growth from it is surer
+  // than a guess between mirror images a twist may have swapped.
+  for (const Seed& s : seeds)
+    if (s.ambiguity == 0) plant(s);
+  const std::vector<uint32_t> part = connected_components(a_);
+  std::vector<uint8_t> anchored;
+  for (uint32_t f = 0; f < a_.face_count(); ++f) {
+    if (part[f] >= anchored.size()) anchored.resize(part[f] + 1, 0);
+    anchored[part[f]] |= fa_[f] != kUnmatched;
+  }
+  for (const Seed& s : seeds)
+    if (s.ambiguity > 0 && !anchored[part[s.fa]]) plant(s);
 }
 
 }  // namespace mvcs::core::matching::detail
