@@ -6,6 +6,7 @@
 
 #include "core/UnionFind.h"
 #include "core/geometry/Box.h"
+#include "core/geometry/SimilarityAgreement.h"
 #include "core/matching/ColourRefinement.h"
 #include "core/matching/FaceKey.h"
 #include "core/spatial/PointIndex.h"
@@ -389,15 +390,6 @@ std::vector<uint8_t> anchored_parts(const MeshGraph& a, const MeshGraph& b, cons
   return anchored;
 }
 
-// Whether two transforms place the points of `box` within `reach` of each other.
-bool same_transform(const Similarity& s, const Similarity& t, const geometry::Box& box, double reach) {
-  for (int corner = 0; corner < 8; ++corner) {
-    Vec3 p{corner & 1 ? box.hi[0] : box.lo[0], corner & 2 ? box.hi[1] : box.lo[1], corner & 4 ? box.hi[2] : box.lo[2]};
-    if (geometry::distance(s.apply(p), t.apply(p)) > reach) return false;
-  }
-  return true;
-}
-
 }  // namespace
 
 Alignment find_alignment(const MeshGraph& a, const MeshGraph& b, const AlignOptions& o) {
@@ -459,7 +451,7 @@ Alignment find_alignment(const MeshGraph& a, const MeshGraph& b, const AlignOpti
     if (geometry::is_identity(fit->transform, box.diagonal(), o.snap_tolerance * search.diagonal())) continue;
     const double reach = o.inlier_tolerance * search.diagonal();
     size_t k = 0;
-    while (k < found.size() && !same_transform(found[k].transform, fit->transform, box, reach)) ++k;
+    while (k < found.size() && !geometry::agree_on(found[k].transform, fit->transform, box, reach)) ++k;
     if (k == found.size()) found.push_back({fit->transform, 0, 0, 0});
     part_transform[i] = static_cast<int32_t>(k);
   }

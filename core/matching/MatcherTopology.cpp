@@ -77,7 +77,7 @@ void Matcher::topology_seeds() {
   // than a guess between mirror images a twist may have swapped.
   for (const Seed& s : seeds)
     if (s.ambiguity == 0) plant(s);
-  const std::vector<uint32_t> part = connected_components(a_);
+  const std::vector<uint32_t>& part = components_;
   std::vector<uint8_t> anchored;
   for (uint32_t f = 0; f < a_.face_count(); ++f) {
     if (part[f] >= anchored.size()) anchored.resize(part[f] + 1, 0);

@@ -23,8 +23,8 @@ Matcher::Matcher(const MeshGraph& a, const MeshGraph& b, const MatchOptions& o) 
 Matching Matcher::run() {
   exact_faces();
   exact_vertices();
-  if (o_.topology_seeds) topology_seeds();
   components_ = connected_components(a_);
+  if (o_.topology_seeds) topology_seeds();
   double wg = o_.geometric_weight, ratio = o_.backtrack_ratio;
   for (int it = 0; it < o_.iterations; ++it) {
     greedy(wg);

@@ -1,5 +1,6 @@
 // Step 0 of the merge (core/merge/MeshMerge.h): bringing the three meshes into one frame
 // when a side turned, rescaled, mirrored or moved the whole mesh.
+#include "core/geometry/SimilarityAgreement.h"
 #include "core/matching/Alignment.h"
 #include "core/merge/MergeSteps.h"
 #include "core/merge/MeshMerge.h"
@@ -34,13 +35,7 @@ bool alike(const Similarity& x, const Similarity& y, const Mesh& base, const Mes
     if (geometry::is_finite(geometry::position(base, v))) box.add(geometry::position(base, v));
   for (uint32_t v = 0; v < frame.vertex_count(); ++v)
     if (geometry::is_finite(frame.position(v))) fbox.add(frame.position(v));
-  const double reach = o.inlier_tolerance * fbox.diagonal();
-  for (int corner = 0; corner < 8; ++corner) {
-    geometry::Vec3 p{corner & 1 ? box.hi[0] : box.lo[0], corner & 2 ? box.hi[1] : box.lo[1],
-                     corner & 4 ? box.hi[2] : box.lo[2]};
-    if (geometry::distance(x.apply(p), y.apply(p)) > reach) return false;
-  }
-  return true;
+  return geometry::agree_on(x, y, box, o.inlier_tolerance * fbox.diagonal());
 }
 
 }  // namespace
