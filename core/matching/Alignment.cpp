@@ -24,6 +24,8 @@ constexpr size_t kLocalPairs = 16;
 constexpr size_t kAnchorSample = 64;
 constexpr size_t kQuickVote = 16;
 constexpr size_t kRefineSample = 20000;
+// Identical copies of a part (teeth, bolts) each get the whole budget, up to this many.
+constexpr size_t kMaxCopies = 64;
 
 struct Rng {
   uint64_t state;
@@ -87,10 +89,15 @@ std::vector<uint32_t> spread_sample(const std::vector<uint32_t>& all, size_t n) 
 
 struct Votes {
   size_t loose = 0, tight = 0;
+  // How far the part's centre moves, in thousandths of its size: of identical copies of a
+  // part that each moved, the nearest is the part's own (every symmetry of one copy moves
+  // the centre alike, so the simplicity still decides between those).
+  double shift = 0;
   double simplicity = 0;  // higher is simpler
   bool operator<(const Votes& o) const {
     if (loose != o.loose) return loose < o.loose;
     if (tight != o.tight) return tight < o.tight;
+    if (shift != o.shift) return shift > o.shift;
     return simplicity < o.simplicity;
   }
 };
@@ -150,7 +157,9 @@ class Search {
   }
 
   // The best transform carrying the part onto b, with its coverage (snap tolerance).
-  std::optional<PartTransform> fit(const Part& part, uint64_t seed) const {
+  // Faces landing on a vertex of `taken` (b's vertices, or empty) carry no vote: those are
+  // another part's image, so identical copies of a part find one image each.
+  std::optional<PartTransform> fit(const Part& part, uint64_t seed, const std::vector<uint8_t>& taken = {}) const {
     const auto& vertices = part.vertices;
     if (vertices.size() < 3 || part.faces.empty() || !(diagonal_ > 0)) return std::nullopt;
     Rng rng{seed};
@@ -162,13 +171,25 @@ class Search {
     // Ranked by faces carried, then by faces carried within round-off, then the simpler
     // reading (no mirror, the smaller turn): a symmetric part is carried onto itself by
     // several transforms, and the one that reads as what the user did should win.
+    geometry::Box box;
+    Vec3 centre{0, 0, 0};
+    size_t finite = 0;
+    for (uint32_t u : vertices)
+      if (geometry::is_finite(a_.position(u))) {
+        box.add(a_.position(u));
+        for (int k = 0; k < 3; ++k) centre[k] += a_.position(u)[k];
+        ++finite;
+      }
+    for (int k = 0; k < 3; ++k) centre[k] /= static_cast<double>(std::max<size_t>(finite, 1));
+    const double size = box.diagonal() > 0 ? box.diagonal() : 1;
     std::optional<Similarity> best;
     Votes best_votes;
     auto consider = [&](std::optional<Similarity> h) {
       if (!h) return;
       // Most hypotheses of a part that did not move rigidly carry nothing: a few faces tell.
-      if (vote.size() > kQuickVote && carried_faces(*h, spread_sample(vote, kQuickVote)).loose == 0) return;
-      Votes votes = carried_faces(*h, vote);
+      if (vote.size() > kQuickVote && carried_faces(*h, spread_sample(vote, kQuickVote), taken).loose == 0) return;
+      Votes votes = carried_faces(*h, vote, taken);
+      votes.shift = std::round(1000 * geometry::distance(h->apply(centre), centre) / size);
       votes.simplicity = simplicity(*h);
       if (!best || best_votes < votes) best_votes = votes, best = h;
     };
@@ -187,11 +208,22 @@ class Search {
         size_t k = class_size(class_b_, colour_a_[v]);
         if (k > 0 && k < rarest) rarest = k, u = v;
       }
+      // Partners nearest the part first: when identical copies of the part share the
+      // colours, the budget goes to the copies that can be this part's image.
       auto [lo, hi] = members(class_b_, colour_a_[u]);
+      std::vector<std::pair<double, uint32_t>> partners;
+      for (auto it = lo; it != hi; ++it)
+        if (taken.empty() || !taken[it->second])
+          partners.push_back({geometry::distance(b_.position(it->second), centre), it->second});
+      std::sort(partners.begin(), partners.end());
+      // The budget is per copy: b holds rarest / (the part's own members) images of it.
+      size_t own = 0;
+      for (uint32_t v : vertices) own += colour_a_[v] == colour_a_[u];
+      tries *= static_cast<int>(std::clamp<size_t>(rarest / std::max<size_t>(own, 1), 1, kMaxCopies));
       const size_t valence = a_.neighbors_of_vertex(u).size();
-      for (auto it = lo; it != hi && tries > 0; ++it)
+      for (size_t i = 0; i < partners.size() && tries > 0; ++i)
         for (size_t first = 0; first < std::max<size_t>(valence, 1); ++first, --tries)
-          consider(hypothesis(u, it->second, first, rng));
+          consider(hypothesis(u, partners[i].second, first, rng));
     }
     if (!best || best_votes.loose == 0) return std::nullopt;
     const std::vector<uint32_t> refine = spread_sample(vertices, kRefineSample);
@@ -235,7 +267,8 @@ class Search {
   // How many of `faces` the transform carries onto a face of b with the same corners in
   // the same cyclic order (so a mirror image of a symmetric mesh is not its identity):
   // within the inlier tolerance, and within the snap tolerance.
-  Votes carried_faces(const Similarity& s, const std::vector<uint32_t>& faces) const {
+  Votes carried_faces(const Similarity& s, const std::vector<uint32_t>& faces,
+                      const std::vector<uint8_t>& taken = {}) const {
     const double reach = o_.inlier_tolerance * diagonal_, exact = o_.snap_tolerance * diagonal_;
     Votes votes;
     std::vector<uint32_t> image;
@@ -246,6 +279,7 @@ class Search {
         auto hit = index_->nearest(s.apply(a_.position(u)), 1);
         if (hit.empty() || hit[0].distance > reach) break;
         tight = tight && hit[0].distance <= exact;
+        if (!taken.empty() && taken[hit[0].id]) break;
         image.push_back(hit[0].id);
       }
       if (image.size() != a_.mesh->face_size(f) || !has_face(b_, image)) continue;
@@ -426,6 +460,7 @@ Alignment find_alignment(const MeshGraph& a, const MeshGraph& b, const AlignOpti
     }
   }
   std::vector<int32_t> part_transform(parts.size(), -1);
+  std::vector<uint8_t> taken(b.vertex_count(), 0);
   for (size_t i = 0; i < parts.size(); ++i) {
     // A vertex no face uses (or a part too small to fit) goes with the whole mesh when
     // the whole mesh's transform lands it on a vertex of b.
@@ -440,7 +475,7 @@ Alignment find_alignment(const MeshGraph& a, const MeshGraph& b, const AlignOpti
     }
     // A part that moved but fits no transform of its own (sculpted beyond recognition)
     // is still best seen in the frame everything else moved to.
-    auto fit = search.fit(parts[i], 1000 + i);
+    auto fit = search.fit(parts[i], 1000 + i, taken);
     if (!fit || fit->coverage < o.min_coverage) {
       if (!found.empty() && placed_any) part_transform[i] = 0;
       continue;
@@ -454,6 +489,7 @@ Alignment find_alignment(const MeshGraph& a, const MeshGraph& b, const AlignOpti
     while (k < found.size() && !geometry::agree_on(found[k].transform, fit->transform, box, reach)) ++k;
     if (k == found.size()) found.push_back({fit->transform, 0, 0, 0});
     part_transform[i] = static_cast<int32_t>(k);
+    for (auto [u, w] : search.carried(fit->transform, parts[i].vertices, o.snap_tolerance)) taken[w] = 1;
   }
   // Tally, order by size, and renumber.
   std::vector<double> carried(found.size(), 0);

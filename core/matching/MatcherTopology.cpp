@@ -37,6 +37,9 @@ void Matcher::topology_seeds() {
   // One is a seed; among several (a symmetric mesh's mirror images) the nearest may be,
   // when it is at most half as far as the next.
   std::vector<Seed> seeds;
+  // How many faces of a name each face of b: a certain seed must be certain both ways, or
+  // two mirror twins of a, one of whose neighbourhoods an edit changed, both name the other.
+  std::vector<uint32_t> named(b_.face_count(), 0);
   for (uint32_t fa = 0; fa < a_.face_count(); ++fa) {
     if (fa_[fa] != kUnmatched) continue;
     auto c = a_.corners(fa);
@@ -56,6 +59,7 @@ void Matcher::topology_seeds() {
           bool same = true;
           for (uint32_t k = 1; k < n && same; ++k) same = cb[d[(k + rot) % n]] == ca[c[k]];
           if (!same) continue;
+          ++named[fb];
           double dist = distance(a_.face_centroids[fa], b_.face_centroids[fb]);
           if (dist < best) second = best, best = dist, best_fb = fb, best_rot = rot;
           else second = std::min(second, dist);
@@ -76,7 +80,7 @@ void Matcher::topology_seeds() {
   // (moved everywhere, and symmetric): where the part has one, growth from it is surer
   // than a guess between mirror images a twist may have swapped.
   for (const Seed& s : seeds)
-    if (s.ambiguity == 0) plant(s);
+    if (s.ambiguity == 0 && named[s.fb] == 1) plant(s);
   const std::vector<uint32_t>& part = components_;
   std::vector<uint8_t> anchored;
   for (uint32_t f = 0; f < a_.face_count(); ++f) {

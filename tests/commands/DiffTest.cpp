@@ -44,6 +44,9 @@ TEST(DiffQuality, EditPairsMeetTheTargets) {
       } else {
         EXPECT_EQ(d.exit, kExitNo);
       }
+      // The deletion changes the colours round one of fandisk's mirror twins, so the other
+      // twin's colours name one face of b from two faces of a: no seed.
+      if (kind == "sculpt+delete") EXPECT_EQ(r.at("missed").get<double>(), 0.0);
     }
 }
 

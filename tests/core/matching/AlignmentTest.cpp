@@ -4,7 +4,9 @@
 
 #include <gtest/gtest.h>
 
+#include <array>
 #include <cmath>
+#include <map>
 
 #include "core/matching/MeshDiff.h"
 #include "tests/SharedData.h"
@@ -162,6 +164,60 @@ TEST(Alignment, AMirroredSymmetricMeshIsAMirrorNotAnInsideOutCopy) {
   EXPECT_TRUE(d.no_edits());
   EXPECT_EQ(geometry::read_similarity(d.alignment.transforms[0].transform).mirror_axis, 0)
       << "of the cube's symmetries, the plain mirror in x reads as what was done";
+}
+
+// n x n quads on each side of the unit cube at `at`: a part every one of whose 48
+// symmetries keeps its connectivity, so colours single out none of its vertices.
+void add_grid_cube(Mesh& m, int n, Vec3 at) {
+  std::map<std::array<int, 3>, uint32_t> index;
+  auto vertex = [&](std::array<int, 3> g) {
+    auto [it, fresh] = index.try_emplace(g, static_cast<uint32_t>(m.vertex_count()));
+    if (fresh)
+      for (int k = 0; k < 3; ++k) m.positions.push_back(at[k] + static_cast<double>(g[k]) / n);
+    return it->second;
+  };
+  for (int axis = 0; axis < 3; ++axis)
+    for (int side = 0; side <= n; side += n)
+      for (int i = 0; i < n; ++i)
+        for (int j = 0; j < n; ++j) {
+          const int u = (axis + 1) % 3, w = (axis + 2) % 3;
+          std::array<std::array<int, 2>, 4> quad{{{i, j}, {i + 1, j}, {i + 1, j + 1}, {i, j + 1}}};
+          if (side == 0) std::swap(quad[1], quad[3]);  // outward on both sides
+          for (auto [x, y] : quad) {
+            std::array<int, 3> g{};
+            g[axis] = side, g[u] = x, g[w] = y;
+            m.corner_vertices.push_back(vertex(g));
+          }
+          m.face_offsets.push_back(static_cast<uint32_t>(m.corner_vertices.size()));
+        }
+}
+
+TEST(Alignment, IdenticalCopiesMovedFartherThanTheirSpacingEachFindAnImage) {
+  // Twelve identical symmetric parts in a row (teeth, bolts), each turned and moved by
+  // more than the spacing: each is carried onto one copy in b, none is rebuilt.
+  Mesh a;
+  for (int c = 0; c < 12; ++c) add_grid_cube(a, 4, {1.5 * c, 0, 0});
+  const uint32_t per = a.vertex_count() / 12;
+  Mesh moved = a;
+  for (uint32_t c = 0; c < 12; ++c) {
+    const Vec3 centre{1.5 * c + 0.5, 0.5, 0.5};
+    const Similarity spin = turn(15.0 + 6 * c, {1.0 + c % 3, 1, 2.0 - c % 2}, 1, {0, 0, 0});
+    const Vec3 shift{2.0 * std::cos(c), 1.0 * std::sin(2.0 * c), 0.5};
+    for (uint32_t v = c * per; v < (c + 1) * per; ++v) {
+      Vec3 p = geometry::position(a, v);
+      for (int k = 0; k < 3; ++k) p[k] -= centre[k];
+      p = spin.apply(p);
+      for (int k = 0; k < 3; ++k) moved.positions[3 * v + k] = p[k] + centre[k] + shift[k];
+    }
+  }
+  Shuffled b = shuffle(moved, 4);
+  MeshDiff d = diff_meshes(a, b.mesh);
+  EXPECT_FALSE(d.alignment.whole);
+  EXPECT_EQ(d.alignment.transforms.size(), 12u);
+  EXPECT_TRUE(d.faces_added.empty());
+  EXPECT_TRUE(d.faces_deleted.empty());
+  EXPECT_TRUE(d.no_edits()) << "each copy lands on a copy in b within round-off";
+  EXPECT_EQ(d.vertex_matches.size(), a.vertex_count());
 }
 
 TEST(Alignment, TopologySeedsMatchAPartThatMovedAndBentEverywhere) {
