@@ -1,6 +1,10 @@
 // Step 1b of the matching: topology seeds (core/matching/MeshMatching.h).
 #include <algorithm>
+#include <array>
 #include <cmath>
+#include <optional>
+#include <unordered_map>
+#include <unordered_set>
 
 #include "core/matching/ColourRefinement.h"
 #include "core/matching/Matcher.h"
@@ -15,11 +19,91 @@ constexpr size_t kMaxClass = 64;
 // class (a surface of revolution, a UV sphere) a neighbour one step round is as near.
 constexpr size_t kMaxTwins = 2;
 
+// A part whose colours name no face alone (a symmetric cage, identical copies) is matched
+// through the image of one face: each candidate image is carried across every edge whose
+// faces agree in colour, and the one that moves the part least is the part's own.
+constexpr size_t kMaxImages = 64;
+// A part all of whose faces are in larger classes (a dozen identical copies, each
+// symmetric) still gets its images tried, within a budget of faces carried.
+constexpr size_t kMaxImagesWide = 1024;
+constexpr size_t kPropagationBudget = size_t{1} << 24;
+
 struct Seed {
   double ambiguity;  // nearest candidate's centroid distance over the second's (0: the only one)
   uint32_t fa, fb, rot;
   bool operator<(const Seed& o) const { return ambiguity != o.ambiguity ? ambiguity < o.ambiguity : fa < o.fa; }
 };
+
+// The faces of a reached from the pair (fa, fb, rot) by crossing edges: the face across an
+// edge of a goes to the face across its image in b, when each edge has exactly those two
+// faces, both are free, and their corners have the same colours in the same order.
+struct Propagation {
+  std::vector<std::array<uint32_t, 3>> pairs;  // (fa, fb, rot)
+  double displacement = 0;                     // sum of the pairs' centroid distances
+};
+
+// The face other than f on the edge (u, v), if the edge has exactly two faces.
+std::optional<uint32_t> across(const MeshGraph& g, uint32_t f, uint32_t u, uint32_t v) {
+  std::optional<uint32_t> other;
+  int faces = 0;
+  for (uint32_t x : g.faces_of(u)) {
+    if (!sorted_contains(g.faces_of(v), x)) continue;
+    ++faces;
+    if (x != f) other = x;
+  }
+  return faces == 2 ? other : std::nullopt;
+}
+
+// Where u is followed by v in f's corners (f traverses the edge v -> u's other way).
+std::optional<uint32_t> corner_of_edge(const MeshGraph& g, uint32_t f, uint32_t u, uint32_t v) {
+  auto c = g.corners(f);
+  for (uint32_t i = 0; i < c.size(); ++i)
+    if (c[i] == u && c[(i + 1) % c.size()] == v) return i;
+  return std::nullopt;
+}
+
+Propagation propagate(const MeshGraph& a, const MeshGraph& b, const std::vector<uint64_t>& ca,
+                      const std::vector<uint64_t>& cb, std::array<uint32_t, 3> start,
+                      const std::vector<int32_t>& taken_a, const std::vector<int32_t>& taken_b) {
+  Propagation out;
+  std::unordered_map<uint32_t, uint32_t> face_b, vertex_ab, vertex_ba;
+  std::unordered_set<uint32_t> used_b;
+  auto accept = [&](uint32_t fa, uint32_t fb, uint32_t rot) {
+    auto c = a.corners(fa), d = b.corners(fb);
+    if (c.size() != d.size() || taken_a[fa] != kUnmatched || taken_b[fb] != kUnmatched || face_b.count(fa) ||
+        used_b.count(fb))
+      return false;
+    const size_t n = c.size();
+    for (size_t k = 0; k < n; ++k) {
+      uint32_t u = c[k], w = d[(k + rot) % n];
+      if (ca[u] != cb[w]) return false;
+      auto x = vertex_ab.find(u), y = vertex_ba.find(w);
+      if ((x != vertex_ab.end() && x->second != w) || (y != vertex_ba.end() && y->second != u)) return false;
+    }
+    for (size_t k = 0; k < n; ++k) vertex_ab[c[k]] = d[(k + rot) % n], vertex_ba[d[(k + rot) % n]] = c[k];
+    face_b[fa] = fb;
+    used_b.insert(fb);
+    out.pairs.push_back({fa, fb, rot});
+    out.displacement += distance(a.face_centroids[fa], b.face_centroids[fb]);
+    return true;
+  };
+  if (!accept(start[0], start[1], start[2])) return out;
+  for (size_t next = 0; next < out.pairs.size(); ++next) {
+    auto [fa, fb, rot] = out.pairs[next];
+    auto c = a.corners(fa), d = b.corners(fb);
+    const size_t n = c.size();
+    for (size_t k = 0; k < n; ++k) {
+      uint32_t u = c[k], v = c[(k + 1) % n], w = d[(k + rot) % n], x = d[(k + 1 + rot) % n];
+      auto ga = across(a, fa, u, v), gb = across(b, fb, w, x);
+      if (!ga || !gb || face_b.count(*ga)) continue;
+      auto i = corner_of_edge(a, *ga, v, u), j = corner_of_edge(b, *gb, x, w);
+      if (!i || !j || a.corners(*ga).size() != b.corners(*gb).size()) continue;
+      const uint32_t m = static_cast<uint32_t>(a.corners(*ga).size());
+      accept(*ga, *gb, (*j + m - *i) % m);
+    }
+  }
+  return out;
+}
 
 }  // namespace
 
@@ -33,23 +117,15 @@ void Matcher::topology_seeds() {
   class_b.reserve(cb.size());
   for (uint32_t v = 0; v < cb.size(); ++v) class_b.push_back({cb[v], v});
   std::sort(class_b.begin(), class_b.end());
-  // Candidates for fa: faces of b whose corners have fa's colours in fa's cyclic order.
-  // One is a seed; among several (a symmetric mesh's mirror images) the nearest may be,
-  // when it is at most half as far as the next.
-  std::vector<Seed> seeds;
-  // How many faces of a name each face of b: a certain seed must be certain both ways, or
-  // two mirror twins of a, one of whose neighbourhoods an edit changed, both name the other.
-  std::vector<uint32_t> named(b_.face_count(), 0);
-  for (uint32_t fa = 0; fa < a_.face_count(); ++fa) {
-    if (fa_[fa] != kUnmatched) continue;
+  // The images of fa: free faces of b whose corners have fa's colours in fa's cyclic order.
+  auto images = [&](uint32_t fa, size_t limit) {
+    std::vector<std::array<uint32_t, 2>> out;  // (fb, rot)
     auto c = a_.corners(fa);
     const uint32_t n = static_cast<uint32_t>(c.size());
-    if (n == 0) continue;
+    if (n == 0) return out;
     auto [lo, hi] = std::equal_range(class_b.begin(), class_b.end(), std::pair<uint64_t, uint32_t>{ca[c[0]], 0},
                                      [](auto& x, auto& y) { return x.first < y.first; });
-    if (lo == hi || static_cast<size_t>(hi - lo) > kMaxClass) continue;
-    double best = INFINITY, second = INFINITY;
-    uint32_t best_fb = 0, best_rot = 0;
+    if (static_cast<size_t>(hi - lo) > limit) return out;
     for (auto it = lo; it != hi; ++it)
       for (uint32_t fb : b_.faces_of(it->second)) {
         auto d = b_.corners(fb);
@@ -58,37 +134,97 @@ void Matcher::topology_seeds() {
           if (d[rot] != it->second) continue;
           bool same = true;
           for (uint32_t k = 1; k < n && same; ++k) same = cb[d[(k + rot) % n]] == ca[c[k]];
-          if (!same) continue;
-          ++named[fb];
-          double dist = distance(a_.face_centroids[fa], b_.face_centroids[fb]);
-          if (dist < best) second = best, best = dist, best_fb = fb, best_rot = rot;
-          else second = std::min(second, dist);
+          if (same) out.push_back({fb, rot});
         }
       }
-    if (!std::isfinite(best)) continue;
+    return out;
+  };
+  // One is a seed; among several (a symmetric mesh's mirror images) the nearest may be,
+  // when it is at most half as far as the next. How many faces of a name each face of b:
+  // a certain seed must be certain both ways, or two mirror twins of a, one of whose
+  // neighbourhoods an edit changed, both name the other.
+  std::vector<Seed> seeds;
+  std::vector<uint32_t> named(b_.face_count(), 0);
+  std::unordered_map<uint32_t, std::pair<size_t, uint32_t>> pivot;  // part -> (images, fa)
+  for (uint32_t fa = 0; fa < a_.face_count(); ++fa) {
+    if (fa_[fa] != kUnmatched) continue;
+    const auto found = images(fa, kMaxClass);
+    if (found.empty()) continue;
+    double best = INFINITY, second = INFINITY;
+    uint32_t best_fb = 0, best_rot = 0;
+    std::unordered_set<uint32_t> classes;
+    for (auto [fb, rot] : found) {
+      ++named[fb];
+      double dist = distance(a_.face_centroids[fa], b_.face_centroids[fb]);
+      if (dist < best) second = best, best = dist, best_fb = fb, best_rot = rot;
+      else second = std::min(second, dist);
+    }
+    if (found.size() >= 2 && found.size() <= kMaxImages) {
+      auto [it, fresh] = pivot.try_emplace(components_[fa], found.size(), fa);
+      if (!fresh && found.size() < it->second.first) it->second = {found.size(), fa};
+    }
     double ambiguity = std::isfinite(second) ? (second > 0 ? best / second : 1) : 0;
-    if (ambiguity == 0 || (ambiguity <= 0.5 && static_cast<size_t>(hi - lo) <= kMaxTwins))
+    if (ambiguity == 0 || (ambiguity <= 0.5 && found.size() <= kMaxTwins))
       seeds.push_back({ambiguity, fa, best_fb, best_rot});
   }
   std::sort(seeds.begin(), seeds.end());
-  auto plant = [&](const Seed& s) {
-    if (!consistent(s.fa, s.fb, s.rot)) return;
-    assign(s.fa, s.fb, s.rot, nullptr);
-    face_exact_[s.fa] = 1;
+  auto plant = [&](uint32_t fa, uint32_t fb, uint32_t rot) {
+    if (!consistent(fa, fb, rot)) return;
+    assign(fa, fb, rot, nullptr);
+    face_exact_[fa] = 1;
   };
-  // Certain seeds first. The nearest of several only in a part that has no anchor at all
-  // (moved everywhere, and symmetric): where the part has one, growth from it is surer
-  // than a guess between mirror images a twist may have swapped.
   for (const Seed& s : seeds)
-    if (s.ambiguity == 0 && named[s.fb] == 1) plant(s);
-  const std::vector<uint32_t>& part = components_;
+    if (s.ambiguity == 0 && named[s.fb] == 1) plant(s.fa, s.fb, s.rot);
+  // Parts that have no anchor now moved everywhere and are symmetric (or copies): the
+  // image of the part's rarest face that moves the whole part least, carried across its
+  // edges; then, where that reached nothing, the nearest of mirror twins. Where the part
+  // has an anchor, growth from it is surer than a guess between mirror images a twist
+  // may have swapped.
   std::vector<uint8_t> anchored;
+  auto find_anchored = [&] {
+    anchored.assign(anchored.size(), 0);
+    for (uint32_t f = 0; f < a_.face_count(); ++f) {
+      if (components_[f] >= anchored.size()) anchored.resize(components_[f] + 1, 0);
+      anchored[components_[f]] |= fa_[f] != kUnmatched;
+    }
+  };
+  find_anchored();
+  std::vector<std::pair<uint32_t, uint32_t>> pivots;  // (part, fa), in part order: deterministic
+  for (auto& [part, choice] : pivot) pivots.push_back({part, choice.second});
+  std::vector<uint32_t> part_faces(anchored.size(), 0), rarest(anchored.size(), UINT32_MAX);
+  std::vector<size_t> rarest_class(anchored.size(), SIZE_MAX);
   for (uint32_t f = 0; f < a_.face_count(); ++f) {
-    if (part[f] >= anchored.size()) anchored.resize(part[f] + 1, 0);
-    anchored[part[f]] |= fa_[f] != kUnmatched;
+    const uint32_t part = components_[f];
+    ++part_faces[part];
+    if (anchored[part] || pivot.count(part) || a_.corners(f).empty()) continue;
+    auto [lo, hi] = std::equal_range(class_b.begin(), class_b.end(), std::pair<uint64_t, uint32_t>{ca[a_.corners(f)[0]], 0},
+                                     [](auto& x, auto& y) { return x.first < y.first; });
+    const size_t k = static_cast<size_t>(hi - lo);
+    if (k > 0 && k < rarest_class[part]) rarest_class[part] = k, rarest[part] = f;
   }
+  for (uint32_t part = 0; part < anchored.size(); ++part)
+    if (rarest[part] != UINT32_MAX && rarest_class[part] <= kMaxImagesWide &&
+        rarest_class[part] * part_faces[part] <= kPropagationBudget)
+      pivots.push_back({part, rarest[part]});
+  std::sort(pivots.begin(), pivots.end());
+  for (auto [part, face] : pivots) {
+    if (anchored[part]) continue;
+    std::optional<Propagation> best;
+    for (auto [fb, rot] : images(face, kMaxImagesWide)) {
+      Propagation p = propagate(a_, b_, ca, cb, {face, fb, rot}, fa_, fb_);
+      if (p.pairs.empty()) continue;
+      // Most faces reached, then least moved (per face): a symmetry reaches as many.
+      auto key = [](const Propagation& q) {
+        return std::pair{-static_cast<double>(q.pairs.size()), q.displacement / static_cast<double>(q.pairs.size())};
+      };
+      if (!best || key(p) < key(*best)) best = std::move(p);
+    }
+    if (best)
+      for (auto [fa, fb, rot] : best->pairs) plant(fa, fb, rot);
+  }
+  find_anchored();
   for (const Seed& s : seeds)
-    if (s.ambiguity > 0 && !anchored[part[s.fa]]) plant(s);
+    if (s.ambiguity > 0 && !anchored[components_[s.fa]]) plant(s.fa, s.fb, s.rot);
 }
 
 }  // namespace mvcs::core::matching::detail
