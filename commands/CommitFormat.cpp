@@ -35,10 +35,11 @@ void print_commit(std::ostream& out, const vcs::LogEntry& e, const Decorations& 
   }
 }
 
-void print_stat(std::ostream& out, const std::vector<vcs::PathChange>& changes, const std::string& prefix) {
+void print_stat(std::ostream& out, const std::vector<vcs::PathChange>& changes, const std::string& prefix,
+                bool note) {
   std::istringstream block(stat_block(changes));
   for (std::string line; std::getline(block, line);) out << prefix << line << "\n";
-  if (any_mesh(changes)) out << prefix << " " << kExactIdentityNote << "\n";
+  if (note && any_mesh(changes)) out << prefix << " " << kExactIdentityNote << "\n";
 }
 
 void print_oneline(std::ostream& out, const vcs::LogEntry& e, const Decorations& d, const std::string& prefix) {

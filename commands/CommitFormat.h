@@ -18,8 +18,10 @@ std::string decoration(const Decorations& d, const objects::ObjectId& id);  // "
 // The medium form (commit/Merge/Author/Date/message), every line after `prefix`.
 void print_commit(std::ostream& out, const vcs::LogEntry& e, const Decorations& d, const std::string& first_prefix,
                   const std::string& prefix, bool stat);
-// The --stat block and the identity note, each line after `prefix`.
-void print_stat(std::ostream& out, const std::vector<vcs::PathChange>& changes, const std::string& prefix);
+// The --stat block and (with `note`, when a mesh changed) the identity note, each line
+// after `prefix`. `log` prints the note once, under the last commit.
+void print_stat(std::ostream& out, const std::vector<vcs::PathChange>& changes, const std::string& prefix,
+                bool note = true);
 void print_oneline(std::ostream& out, const vcs::LogEntry& e, const Decorations& d, const std::string& prefix);
 
 // {"id","parents","author":{name,email,time,tz},"committer":{..},"message","operations":[..]

@@ -42,7 +42,7 @@ std::string conflict_line(const vcs::ConflictRecord& c) {
   return s;
 }
 
-int print_merge(const vcs::MergeResult& r, bool quiet) {
+int print_merge(const vcs::MergeResult& r, bool quiet, bool stat) {
   using Kind = vcs::MergeResult::Kind;
   if (r.kind == Kind::UpToDate) {
     if (!quiet) std::cout << "Already up to date.\n";
@@ -52,7 +52,7 @@ int print_merge(const vcs::MergeResult& r, bool quiet) {
     if (quiet) return kOk;
     std::cout << "Updating " << (r.old_head ? r.old_head->short_hex(7) : std::string("(unborn)")) << ".."
               << r.theirs.short_hex(7) << "\nFast-forward\n"
-              << stat_block(r.changes);
+              << (stat ? stat_block(r.changes) : "");
     return kOk;
   }
   for (const auto& p : r.paths) {
@@ -108,7 +108,7 @@ int print_merge(const vcs::MergeResult& r, bool quiet) {
   if (!quiet) {
     std::cout << "[" << (r.branch ? *r.branch : "detached HEAD") << " " << r.commit->short_hex(7) << "] "
               << r.message.substr(0, r.message.find('\n')) << "\n"
-              << stat_block(r.changes);
+              << (stat ? stat_block(r.changes) : "");
   }
   return kOk;
 }

@@ -17,8 +17,9 @@ std::string box_text(const core::geometry::Box& box);
 std::string conflict_line(const vcs::ConflictRecord& c);
 
 // What `merge` and `pull` print for a merge result, to stdout. Returns the exit code:
-// kOk when the merge is done (or nothing was to do), kNo when it stopped.
-int print_merge(const vcs::MergeResult& r, bool quiet);
+// kOk when the merge is done (or nothing was to do), kNo when it stopped. `stat` false
+// (merge -n/--no-stat): no diffstat after a fast-forward or a merge commit.
+int print_merge(const vcs::MergeResult& r, bool quiet, bool stat = true);
 
 // The fields every JSON form of a conflict has, written into an open object:
 // "number","base_faces","ours_faces","theirs_faces","box_min","box_max". For

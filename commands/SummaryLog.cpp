@@ -68,37 +68,38 @@ size_t summary_steps(const std::string& text) {
   return size_t(v);
 }
 
-int summarized_log(vcs::Repository& repo, const std::string& revision, const std::string& path_in,
-                   std::optional<size_t> steps, const std::string& touching, bool quiet) {
+int summarized_log(vcs::Repository& repo, const std::string& revision, const std::string& path_in, size_t steps,
+                   const std::string& touching, bool quiet) {
   std::string path = path_in.empty() ? vcs::only_mesh_path(repo, revision) : path_in;
   std::optional<Touch> touch;
   if (!touching.empty()) touch = parse_touching(touching);
-  if (steps && *steps == 0) throw vcs::Error(vcs::ErrorCode::BadInput, "--summarize wants at least 1 step");
-  vcs::PathSummary s = steps ? vcs::summarize_path(repo, path, revision) : vcs::path_deltas(repo, path, revision);
+  if (steps == 0) throw vcs::Error(vcs::ErrorCode::BadInput, "--summarize wants at least 1 step");
+  vcs::PathSummary s = vcs::summarize_path(repo, path, revision);
   double radius = touch ? touch->radius.value_or(s.default_radius()) : 0;
   const std::vector<uint32_t> near = touch ? s.faces_near(touch->point, radius) : std::vector<uint32_t>{};
   std::vector<std::vector<uint32_t>> shown;
-  size_t level_steps = 0;
-  if (steps) {
-    auto all = s.level(*steps);
-    level_steps = all.size();
-    for (auto& step : all)
-      if (!touch || s.touches(step, near)) shown.push_back(std::move(step));
-  } else {
-    for (uint32_t i = uint32_t(s.commits.size()); i-- > 0;)  // newest first, as log
-      if (s.touches({i}, near)) shown.push_back({i});
-  }
+  auto all = s.level(steps);
+  const size_t level_steps = all.size();
+  for (auto& step : all)
+    if (!touch || s.touches(step, near)) shown.push_back(std::move(step));
   if (quiet) return kOk;
-  if (steps) {
-    if (touch)
-      std::cout << "the " << shown.size() << " of " << level_steps << " steps that change faces within " << radius
-                << " of (" << touch->point[0] << ", " << touch->point[1] << ", " << touch->point[2] << "):\n";
-    print_summary(std::cout, s, shown);
-  } else {
-    for (const auto& step : shown)
-      std::cout << s.commits[step[0]].short_hex() << " " << s.subjects[step[0]] << "\n";
-  }
+  if (touch)
+    std::cout << "the " << shown.size() << " of " << level_steps << " steps that change faces within " << radius
+              << " of (" << touch->point[0] << ", " << touch->point[1] << ", " << touch->point[2] << "):\n";
+  print_summary(std::cout, s, shown);
   return kOk;
+}
+
+std::set<objects::ObjectId> touching_commits(vcs::Repository& repo, const std::string& revision,
+                                             const std::string& path_in, const std::string& touching) {
+  std::string path = path_in.empty() ? vcs::only_mesh_path(repo, revision) : path_in;
+  Touch touch = parse_touching(touching);
+  vcs::PathSummary s = vcs::path_deltas(repo, path, revision);
+  const std::vector<uint32_t> near = s.faces_near(touch.point, touch.radius.value_or(s.default_radius()));
+  std::set<objects::ObjectId> out;
+  for (uint32_t i = 0; i < s.commits.size(); ++i)
+    if (s.touches({i}, near)) out.insert(s.commits[i]);
+  return out;
 }
 
 }  // namespace mvcs::commands

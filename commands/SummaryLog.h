@@ -4,7 +4,10 @@
 #pragma once
 
 #include <optional>
+#include <set>
 #include <string>
+
+#include "objects/ObjectId.h"
 
 #include "vcs/repo/Repository.h"
 
@@ -16,9 +19,14 @@ inline constexpr size_t kDefaultSummarySteps = 8;
 // (Error(BadInput) otherwise).
 size_t summary_steps(const std::string& text);
 
-// `path` "" means the revision's only mesh. `steps` nullopt: plain log of the touching
-// commits. Returns the exit code.
-int summarized_log(vcs::Repository& repo, const std::string& revision, const std::string& path,
-                   std::optional<size_t> steps, const std::string& touching, bool quiet);
+// `path` "" means the revision's only mesh. `touching` "" means every step. Returns the
+// exit code.
+int summarized_log(vcs::Repository& repo, const std::string& revision, const std::string& path, size_t steps,
+                   const std::string& touching, bool quiet);
+
+// The commits of the path's first-parent history that change faces near the point of
+// `touching` (X,Y,Z[:R]), for the plain log to show in its formats. `path` as above.
+std::set<objects::ObjectId> touching_commits(vcs::Repository& repo, const std::string& revision,
+                                             const std::string& path, const std::string& touching);
 
 }  // namespace mvcs::commands

@@ -7,6 +7,7 @@
 #include "commands/JsonWriter.h"
 #include "commands/MergeReport.h"
 #include "commands/MeshDiffFormat.h"
+#include "commands/PathDiffFormat.h"
 #include "commands/TerminalProgress.h"
 #include "commands/UserPaths.h"
 #include "core/MeshFile.h"
@@ -21,44 +22,11 @@
 namespace mvcs::commands {
 namespace {
 
-const char* status_name(vcs::PathChange::Kind k) {
-  switch (k) {
-    case vcs::PathChange::Kind::Added: return "added";
-    case vcs::PathChange::Kind::Deleted: return "deleted";
-    case vcs::PathChange::Kind::Renamed: return "renamed";
-    default: return "modified";
-  }
-}
-
-std::string same_mesh_line(const std::string& path, vcs::SameMesh s) {
-  if (s == vcs::SameMesh::FormattingOnly) return path + ": formatting only (the same mesh, other bytes)";
-  return path + ": " + same_mesh_name(s) + " (the same mesh)";
-}
-
-std::string summary_line(const vcs::PathDiff& d) {
-  if (!d.unreadable.empty()) return d.path + ": does not parse: " + d.unreadable;
-  const bool renamed = d.kind == vcs::PathChange::Kind::Renamed;
-  const std::string path = renamed ? d.from + " => " + d.path : d.path;
-  if (d.same_mesh != vcs::SameMesh::No) return same_mesh_line(path, d.same_mesh) + (renamed ? " (renamed)" : "");
-  if (renamed && d.mesh_diff && d.mesh_diff->unchanged()) return path + ": renamed, the same mesh";
-  if (d.mesh_diff) {
-    std::string s = mesh_diff_summary(path, *d.mesh_diff);
-    if (d.kind == vcs::PathChange::Kind::Renamed) s += " (renamed)";
-    if (d.kind == vcs::PathChange::Kind::Added) s += " (new mesh)";
-    if (d.kind == vcs::PathChange::Kind::Deleted) s += " (mesh deleted)";
-    bool kind_changed = d.old_file && d.new_file && d.old_file->mesh != d.new_file->mesh;
-    if (kind_changed) s += d.new_file->mesh ? " (was not a mesh)" : " (no longer a mesh)";
-    return s;
-  }
-  auto bytes = [](const std::optional<vcs::DiffFile>& f) { return f ? std::to_string(f->bytes.size()) : "0"; };
-  return path + ": " + status_name(d.kind) + " file (" + bytes(d.old_file) + " -> " + bytes(d.new_file) + " bytes)";
-}
-
 void write_json(const std::vector<vcs::PathDiff>& diffs) {
   JsonWriter w;
   w.begin_object().key("files").begin_array();
   for (const auto& d : diffs) {
-    w.begin_object().path_field("path", d.path).field("status", status_name(d.kind)).field("mesh", d.mesh_diff.has_value());
+    w.begin_object().path_field("path", d.path).field("status", diff_status_name(d.kind)).field("mesh", d.mesh_diff.has_value());
     if (d.kind == vcs::PathChange::Kind::Renamed) w.path_field("from", d.from);
     if (!d.unreadable.empty()) w.field("unreadable", d.unreadable);
     if (d.same_mesh != vcs::SameMesh::No) w.field("same_mesh", same_mesh_name(d.same_mesh));
@@ -86,13 +54,20 @@ void write_diff_image(const std::string& out, const core::Mesh& a, const core::M
 }
 
 // GIT_EXTERNAL_DIFF: path old-file old-hex old-mode new-file new-hex new-mode. git
-// treats any non-zero exit as a failed driver, so this always exits 0 once it printed.
+// treats any non-zero exit as a failed driver, so this always exits 0 once it printed;
+// a file that is no mesh gets git's own line for files it does not diff.
 int git_driver(const std::vector<std::string>& args, const core::matching::MatchOptions& matching,
                const core::matching::DiffOptions& options) {
   if (args.size() != 7)
     throw CLI::ValidationError("--git-driver", "expects git's 7 arguments: path old-file old-hex old-mode new-file "
                                                "new-hex new-mode (got " + std::to_string(args.size()) + ")");
   const std::string& path = args[0];
+  if (!core::format_from_path(path)) {
+    auto side = [&](const std::string& file, const char* prefix) { return file == "/dev/null" ? file : prefix + path; };
+    std::cout << "diff --git a/" << path << " b/" << path << "\nBinary files " << side(args[1], "a/") << " and "
+              << side(args[4], "b/") << " differ\n";
+    return kOk;
+  }
   auto load = [&](const std::string& file) -> std::optional<core::Mesh> {
     if (file == "/dev/null") return std::nullopt;
     return core::load_mesh_file(file, std::nullopt, path);
@@ -105,6 +80,37 @@ int git_driver(const std::vector<std::string>& args, const core::matching::Match
   if (!b) line += " (mesh deleted)";
   std::cout << "mvcs diff " << path << "\n" << line << "\n";
   return kOk;
+}
+
+// --image with vcs::diff's result: into a directory (a path ending in '/', or one that
+// is a directory; it must exist) one picture per changed mesh, DIR/PATH.png; else the first changed
+// mesh's, saying which when there are more.
+void write_diff_images(const std::string& image_path, const ImageOptions& image,
+                       const std::vector<vcs::PathDiff>& diffs) {
+  std::vector<const vcs::PathDiff*> meshes;
+  for (const auto& d : diffs)
+    if (d.mesh_diff && d.old_file && d.new_file && d.old_file->mesh && d.new_file->mesh) meshes.push_back(&d);
+  if (meshes.empty()) throw CLI::ValidationError("--image", "no mesh differs on both sides");
+  std::error_code ec;
+  const bool into_dir = image_path.back() == '/' || std::filesystem::is_directory(image_path, ec);
+  auto draw = [&](const vcs::PathDiff& d, const std::string& out) {
+    write_diff_image(out, *d.old_file->mesh_data, *d.new_file->mesh_data, *d.mesh_diff, image);
+  };
+  if (!into_dir) {
+    draw(*meshes[0], image_path);
+    if (meshes.size() > 1)
+      std::cerr << "--image: drew " << meshes[0]->path << ", the first of " << meshes.size()
+                << " changed meshes (--image DIR/ draws each, or name one with -- PATH)\n";
+    return;
+  }
+  if (!std::filesystem::is_directory(image_path, ec))
+    throw vcs::Error(vcs::ErrorCode::NotFound, "cannot write pictures into '" + image_path + "': no such directory");
+  for (const auto* d : meshes) {
+    std::filesystem::path out = std::filesystem::path(image_path) / (d->path + ".png");
+    std::filesystem::create_directories(out.parent_path(), ec);
+    if (ec) throw vcs::Error(vcs::ErrorCode::Io, "cannot make '" + out.parent_path().string() + "': " + ec.message());
+    draw(*d, out.string());
+  }
 }
 
 // --three-way BASE OURS THEIRS: the merge's groups, identical regions and conflicts,
@@ -152,7 +158,7 @@ int cmd_diff(Args& a) {
                "diff"};
   std::vector<std::string> operands;
   bool json = false, no_index = false, three_way_files = false, cached = false, quiet = false, driver = false, exit_code = false;
-  bool ignore_attributes = false, no_align = false;
+  bool ignore_attributes = false, no_align = false, stat = false, name_only = false, name_status = false;
   std::string image_path;
   ImageOptions image;
   app.add_option("operands", operands, "Revisions, or with --no-index the two files, or with --three-way the three");
@@ -170,16 +176,24 @@ int cmd_diff(Args& a) {
                "Match in the meshes' own frames: do not look for a turn, scale, mirror or move of the whole "
                "mesh or of its parts before matching");
   app.add_flag("--json", json, "Print the machine-readable form (docs/json.md)");
-  app.add_option("--image", image_path, "Render the diff of the (one) mesh, or the three-way diff, to this PNG");
+  app.add_flag("--stat", stat, "git's diffstat: per path, faces added and deleted (matched), then the totals");
+  app.add_flag("--name-only", name_only, "Only the names of the paths that differ");
+  app.add_flag("--name-status", name_status, "Names with git's status letters: A, D, M, R<score>");
+  app.add_option("--image", image_path,
+                 "Render the diff of a mesh, or the three-way diff, to this PNG; with several changed meshes "
+                 "the first (it says which), or with DIR/ one picture per mesh, DIR/PATH.png");
   add_image_options(app, image);
   app.add_flag("--git-driver", driver, "Run as git's external diff driver (GIT_EXTERNAL_DIFF's 7 arguments)");
   app.add_flag("--exit-code", exit_code, "Accepted for git compatibility: the exit status always tells");
   add_quiet(app, quiet);
   return run_command(app, a, [&] {
-    if (!image_path.empty()) check_image_path(image_path);
+    std::error_code dir_ec;
+    const bool image_dir = !image_path.empty() && (image_path.back() == '/' || std::filesystem::is_directory(image_path, dir_ec));
+    if (!image_path.empty() && !image_dir) check_image_path(image_path);
     if (three_way_files) {
       if (no_index || cached || json || driver || ignore_attributes || no_align || !a.after_dashdash.empty())
         throw CLI::ValidationError("--three-way", "takes three files and only --image, --size, --view, -q");
+      if (image_dir) throw CLI::ValidationError("--image", "with --three-way names one PNG file, not a directory");
       return three_way(operands, image_path, image, quiet);
     }
     core::matching::MatchOptions matching;
@@ -195,6 +209,7 @@ int cmd_diff(Args& a) {
     }
     if (no_index) {
       if (operands.size() != 2) throw CLI::ValidationError("--no-index", "needs exactly two files");
+      if (image_dir) throw CLI::ValidationError("--image", "with --no-index names one PNG file, not a directory");
       auto ma = core::load_mesh_file(operands[0]);
       auto mb = core::load_mesh_file(operands[1]);
       auto d = core::matching::diff_meshes(ma, mb, matching, file_options());
@@ -244,20 +259,19 @@ int cmd_diff(Args& a) {
     req.matching = matching;
     TerminalProgress progress(quiet || json);
     auto diffs = vcs::diff(repo, req, progress.get());
-    if (!image_path.empty()) {
-      const vcs::PathDiff* one = nullptr;
-      for (const auto& d : diffs)
-        if (d.mesh_diff && d.old_file && d.new_file && d.old_file->mesh && d.new_file->mesh) {
-          if (one) throw CLI::ValidationError("--image", "more than one mesh differs; name one with -- PATH");
-          one = &d;
-        }
-      if (!one) throw CLI::ValidationError("--image", "no mesh differs on both sides");
-      write_diff_image(image_path, *one->old_file->mesh_data, *one->new_file->mesh_data, *one->mesh_diff, image);
-    }
+    if (!image_path.empty()) write_diff_images(image_path, image, diffs);
     if (json)
       write_json(diffs);
-    else if (!quiet)
-      for (const auto& d : diffs) std::cout << summary_line(d) << "\n";
+    else if (quiet)
+      ;
+    else if (name_only)
+      for (const auto& d : diffs) std::cout << d.path << "\n";
+    else if (name_status)
+      for (const auto& d : diffs) std::cout << name_status_line(d) << "\n";
+    else if (stat && !diffs.empty())
+      print_diff_stat(std::cout, diffs);
+    else
+      for (const auto& d : diffs) std::cout << diff_summary_line(d) << "\n";
     return diffs.empty() ? kOk : kNo;
   });
 }

@@ -1,43 +1,112 @@
+#include <ctime>
 #include <iostream>
+#include <regex>
 
+#include "commands/ChangeFormat.h"
 #include "commands/CommitFormat.h"
 #include "commands/Commands.h"
+#include "commands/DateArgument.h"
+#include "commands/LogFormat.h"
 #include "commands/LogGraph.h"
-#include "commands/UserPaths.h"
-#include "vcs/ops/Branches.h"
-#include "vcs/base/Error.h"
-#include "vcs/history/Log.h"
+#include "commands/PathDiffFormat.h"
 #include "commands/SummaryLog.h"
+#include "commands/UserPaths.h"
+#include "vcs/base/Error.h"
+#include "vcs/history/Diff.h"
+#include "vcs/history/Log.h"
+#include "vcs/ops/Branches.h"
 
 namespace mvcs::commands {
 
-int cmd_log(Args& a) {
-  CLI::App app{"Show commits reachable from REV (default HEAD), newest first. With -- PATH, only "
-               "commits that change PATH.", "log"};
+namespace {
+
+// `log -p`: each path the commit changed against its first parent, as `diff A B` sees it.
+// Merges show none, as in git.
+void print_commit_patch(std::ostream& out, vcs::Repository& repo, const vcs::LogEntry& e,
+                        const std::vector<std::string>& paths, const std::string& prefix) {
+  if (e.commit.parents.size() > 1) return;
+  vcs::DiffRequest req;
+  using K = vcs::DiffSide::Kind;
+  req.old_side = e.commit.parents.empty() ? vcs::DiffSide{K::Empty, {}} : vcs::DiffSide{K::Commit, e.commit.parents[0].hex()};
+  req.new_side = {K::Commit, e.id.hex()};
+  req.paths = paths;
+  for (const auto& d : vcs::diff(repo, req)) print_patch(out, d, prefix);
+}
+
+// git's `log -5`: "-N" before "--" means "-n N".
+std::vector<std::string> expand_counts(const Args& a) {
+  static const std::regex count("-[0-9]+");
+  std::vector<std::string> out;
+  for (int i = 0; i < a.argc; ++i) {
+    std::string arg = a.argv[i];
+    if (i && std::regex_match(arg, count)) {
+      out.push_back("-n");
+      out.push_back(arg.substr(1));
+    } else {
+      out.push_back(arg);
+    }
+  }
+  return out;
+}
+
+}  // namespace
+
+int cmd_log(Args& given) {
+  std::vector<std::string> words = expand_counts(given);
+  std::vector<char*> argv;
+  for (auto& w : words) argv.push_back(w.data());
+  Args a{int(argv.size()), argv.data(), given.after_dashdash};
+  CLI::App app{"Show commits reachable from REV (default HEAD), newest first: REV..REV2 (in REV2, not REV), "
+               "A...B (in either, not both), ^REV (not in REV). With -- PATH... (files, directories or "
+               "globs like '*.png'), only commits that change them.", "log"};
   vcs::LogOptions o;
-  bool quiet = false, oneline = false, graph = false, stat = false, json = false;
-  std::string rev = "HEAD";
-  app.add_option("revision", rev, "Where to start (branch, tag, id, HEAD~2, ...)");
+  bool quiet = false, oneline = false, graph = false, stat = false, json = false, patch = false, no_decorate = false,
+       decorate = false;
+  std::vector<std::string> revisions;
+  std::string pretty, format, since, until, author, grep;
+  app.add_option("revision", revisions, "Where to start (branch, tag, id, HEAD~2, A..B, A...B, ^A, ...)");
   app.add_flag("--oneline", oneline, "One line per commit: short id and subject");
+  app.add_option("--pretty", pretty, "oneline, short, medium (default), full, format:F or tformat:F")->expected(0, 1);
+  app.add_option("--format", format, "A format of placeholders: %H %h %an %ae %ad %ar %s %d %b %n ... (git's)");
   app.add_flag("--graph", graph, "Draw the history graph beside the commits");
-  app.add_option("-n,--max-count", o.max_count, "Show at most N commits");
+  app.add_option("-n,--max-count", o.max_count, "Show at most N commits (also -N, as log -5)");
   app.add_flag("--stat", stat, "Per path, faces replaced or added and removed (by exact identity)");
+  app.add_flag("-p,-u,--patch", patch, "Per commit, each changed path: the mesh diff's summary, or for other "
+                                       "files \"Binary files ... differ\"");
   app.add_flag("--first-parent", o.first_parent, "Follow only the first parent of merges");
   app.add_flag("--follow", o.follow, "With -- PATH: continue past renames of the file");
+  app.add_option("--author", author, "Only commits whose author (\"Name <email>\") matches this regular expression");
+  app.add_option("--grep", grep, "Only commits whose message matches this regular expression");
+  app.add_flag("-i,--regexp-ignore-case", o.ignore_case, "--author and --grep ignore case");
+  app.add_option("--since,--after", since, "Only commits made at or after DATE (\"2 weeks ago\", 2026-12-01, @SECONDS)");
+  app.add_option("--until,--before", until, "Only commits made at or before DATE");
+  app.add_flag("--decorate", decorate, "Show branch, tag and remote-tracking names beside commits (the default)");
+  app.add_flag("--no-decorate", no_decorate, "Show no names beside commits");
   app.add_flag("--json", json, "Print the machine-readable form (docs/json.md)");
   std::string summarize, touching;
   app.add_option("--summarize", summarize, "Show the path's history as N steps (3DFlow; default 8)")->expected(0, 1);
-  app.add_option("--touching", touching, "Only commits (or steps) changing faces within R of X,Y,Z: X,Y,Z[:R]");
+  app.add_option("--touching", touching, "Only commits (or steps) changing faces within R of X,Y,Z: X,Y,Z[:R]; "
+                                         "in any of the formats above");
   add_quiet(app, quiet);
   return run_command(app, a, [&] {
     auto repo = open_here_any();
-    o.revision = rev;
-    if (a.after_dashdash.size() > 1) throw vcs::Error(vcs::ErrorCode::BadInput, "log takes one path after --");
-    if (!a.after_dashdash.empty()) o.path = repo_paths(repo, a.after_dashdash)[0];
-    if (o.follow && !o.path) throw vcs::Error(vcs::ErrorCode::BadInput, "--follow requires exactly one path (log --follow -- PATH)");
-    if (app.count("--summarize") || !touching.empty())
-      return summarized_log(repo, rev, o.path.value_or(""), app.count("--summarize") ? std::optional(summary_steps(summarize)) : std::nullopt,
-                            touching, quiet);
+    const int64_t now = int64_t(std::time(nullptr));
+    if (!revisions.empty()) o.revisions = revisions;
+    o.paths = repo_paths(repo, a.after_dashdash);
+    if (o.follow && o.paths.size() != 1)
+      throw vcs::Error(vcs::ErrorCode::BadInput, "--follow requires exactly one path (log --follow -- PATH)");
+    if (app.count("--author")) o.author = author;
+    if (app.count("--grep")) o.grep = grep;
+    if (app.count("--since")) o.since = parse_date_argument(since, now);
+    if (app.count("--until")) o.until = parse_date_argument(until, now);
+    LogFormat f = app.count("--format") ? parse_pretty(format.find('%') == std::string::npos ? format : "tformat:" + format)
+                  : app.count("--pretty") ? parse_pretty(pretty)
+                  : oneline ? parse_pretty("oneline") : LogFormat{};
+    const std::string& rev = o.revisions.at(0);
+    const std::string one_path = o.paths.size() == 1 ? o.paths[0] : "";
+    if (app.count("--summarize"))
+      return summarized_log(repo, rev, one_path, summary_steps(summarize), touching, quiet);
+    if (!touching.empty()) o.only = touching_commits(repo, rev, one_path, touching);
     o.with_changes = stat || json;
     auto entries = vcs::log(repo, o);
     if (json) {
@@ -49,23 +118,28 @@ int cmd_log(Args& a) {
       return kOk;
     }
     if (quiet) return kOk;
-    Decorations d = vcs::ref_decorations(repo);
+    const Decorations d = no_decorate ? Decorations{} : vcs::ref_decorations(repo);
+    const bool line_style = f.style == LogFormat::Style::Oneline || f.style == LogFormat::Style::Custom;
     LogGraph g;
+    bool mesh_counted = false;
     for (size_t i = 0; i < entries.size(); ++i) {
       const auto& e = entries[i];
       GraphRow row;
       if (graph) row = g.next(e.id, e.commit.parents);
       for (const auto& l : row.before) std::cout << l << "\n";
-      if (oneline) {
-        print_oneline(std::cout, e, d, row.prefix);
-        if (stat && !e.changes.empty()) print_stat(std::cout, e.changes, row.continuation);
-      } else {
-        if (i && !graph) std::cout << "\n";
-        print_commit(std::cout, e, d, row.prefix, row.continuation, stat);
-        if (graph && i + 1 < entries.size()) std::cout << row.continuation << "\n";
-      }
+      if (!line_style && i && !graph) std::cout << "\n";
+      if (f.style == LogFormat::Style::Custom && !f.terminator && i) std::cout << "\n";
+      print_entry(std::cout, e, d, f, now, row.prefix, row.continuation);
+      const bool shows_stat = stat && !e.changes.empty();
+      // git: a blank line between the commit and its stat or patch, but under --oneline.
+      if ((shows_stat || patch) && f.style != LogFormat::Style::Oneline) std::cout << row.continuation << "\n";
+      if (shows_stat) print_stat(std::cout, e.changes, row.continuation, false);
+      mesh_counted = mesh_counted || (shows_stat && any_mesh(e.changes));
+      if (patch) print_commit_patch(std::cout, repo, e, o.follow ? std::vector<std::string>{} : o.paths, row.continuation);
+      if (graph && !line_style && i + 1 < entries.size()) std::cout << row.continuation << "\n";
       for (const auto& l : row.after) std::cout << l << "\n";
     }
+    if (mesh_counted) std::cout << "\n " << kExactIdentityNote << "\n";
     return kOk;
   });
 }

@@ -22,7 +22,7 @@ int cmd_merge(Args& a) {
                "'--continue' commits and '--abort' undoes.", "merge"};
   std::string rev, message, strategy_option, image_path, image_mesh;
   ImageOptions image;
-  bool no_ff = false, cont = false, abort = false, no_verify = false, quiet = false;
+  bool no_ff = false, cont = false, abort = false, no_verify = false, quiet = false, no_stat = false;
   app.add_option("revision", rev, "The branch or commit to merge");
   app.add_option("-m,--message", message, "The merge commit's message (default: \"Merge branch 'REV'\")");
   app.add_flag("--no-ff", no_ff, "Make a merge commit even when a fast-forward is possible");
@@ -30,7 +30,10 @@ int cmd_merge(Args& a) {
       ->check(CLI::IsMember({"ours", "theirs"}));
   app.add_flag("--continue", cont, "Commit the merge in progress once every path is settled");
   app.add_flag("--abort", abort, "Undo the merge in progress: HEAD, index and work files as before it");
-  app.add_flag("-n,--no-verify", no_verify, "Skip the pre-merge-commit hook");
+  app.add_flag("--no-verify", no_verify, "Skip the pre-merge-commit hook");
+  app.add_flag("-n,--no-stat", no_stat, "No diffstat at the end (as git's -n)");
+  bool with_stat = false;
+  app.add_flag("--stat", with_stat, "A diffstat at the end (the default)");
   app.add_option("--image", image_path,
                  "Also draw the three-way picture of a mesh both sides changed to this PNG: base, ours (light "
                  "tints), theirs (dark tints), merged; conflicts yellow");
@@ -59,7 +62,7 @@ int cmd_merge(Args& a) {
     o.hook_env = hook_environment();
     TerminalProgress progress(quiet);
     vcs::MergeResult r = cont ? vcs::continue_merge(repo, o) : vcs::merge(repo, rev, o, progress.get());
-    int code = print_merge(r, quiet);
+    int code = print_merge(r, quiet, !no_stat);
     if (!image_path.empty()) {
       if (r.kind != vcs::MergeResult::Kind::Merged && r.kind != vcs::MergeResult::Kind::Conflicted &&
           r.kind != vcs::MergeResult::Kind::HookRefused) {

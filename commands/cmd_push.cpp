@@ -13,7 +13,8 @@ namespace mvcs::commands {
 
 int cmd_push(Args& a) {
   CLI::App app{"Send branches (and with --tags, tags) to a remote. Refuses non-fast-forward updates "
-               "unless --force.", "push"};
+               "unless --force. As git's push.default=simple, a branch with no upstream is not pushed to the "
+               "default remote by a bare 'mvcs push': use 'mvcs push -u REMOTE BRANCH'.", "push"};
   std::string remote, branch, token_file;
   bool quiet = false, force = false, tags = false, set_upstream = false, no_verify = false;
   app.add_option("remote", remote, "A remote name or URL (default: the upstream's remote, or origin)");
@@ -27,8 +28,18 @@ int cmd_push(Args& a) {
   return run_command(app, a, [&] {
     auto repo = open_here_any();
     auto connect = connect_options(token_file, &repo);
+    const bool remote_named = !remote.empty();
     if (remote.empty()) remote = vcs::default_remote(repo);
-    std::optional<vcs::PushSpec> spec = vcs::push_spec(branch, vcs::current_branch(repo).branch, tags, force);
+    // git's push.default=simple: to the remote it fetches from, a branch goes only to its
+    // upstream; one without an upstream is named (push REMOTE BRANCH) or given one (-u).
+    vcs::CurrentBranch current = vcs::current_branch(repo);
+    if (branch.empty() && !set_upstream && !tags && current.branch && !current.upstream &&
+        (!remote_named || remote == vcs::default_remote(repo)))
+      throw vcs::Error(vcs::ErrorCode::Refused, "The current branch " + *current.branch +
+                                                    " has no upstream branch.\nTo push the current branch and set the "
+                                                    "remote as upstream, use\n\n    mvcs push --set-upstream " +
+                                                    remote + " " + *current.branch + "\n");
+    std::optional<vcs::PushSpec> spec = vcs::push_spec(branch, current.branch, tags, force);
     std::vector<vcs::PushSpec> specs;
     if (spec) specs.push_back(*spec);
     TerminalProgress progress(quiet);

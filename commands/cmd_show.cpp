@@ -8,11 +8,13 @@
 #include "vcs/ops/Branches.h"
 #include "vcs/history/Log.h"
 #include "vcs/history/ReadMeshAt.h"
+#include "objects/SignatureDate.h"
 
 namespace mvcs::commands {
 
 int cmd_show(Args& a) {
-  CLI::App app{"Show a commit (default HEAD): its header, message and per-path face counts; or REV:PATH, the "
+  CLI::App app{"Show a commit (default HEAD): its header, message and per-path face counts (an annotated tag: "
+               "its tagger and message first); or REV:PATH, the "
                "file's committed bytes (e.g. mvcs show HEAD~2:part.obj > old.obj).", "show"};
   std::string rev = "HEAD";
   bool quiet = false, json = false;
@@ -31,7 +33,7 @@ int cmd_show(Args& a) {
       return kOk;
     }
     vcs::LogOptions o;
-    o.revision = rev;
+    o.revisions = {rev};
     o.max_count = 1;
     o.with_changes = true;
     auto entries = vcs::log(repo, o);
@@ -41,7 +43,14 @@ int cmd_show(Args& a) {
       std::cout << w.str() << "\n";
       return kOk;
     }
-    if (!quiet) print_commit(std::cout, entries.at(0), vcs::ref_decorations(repo), "", "", true);
+    if (quiet) return kOk;
+    if (auto tag = vcs::annotated_tag(repo, rev)) {  // git: the tag's header and message first
+      std::cout << "tag " << tag->name << "\nTagger: " << tag->tagger.name << " <" << tag->tagger.email << ">\nDate:   "
+                << objects::format_date(tag->tagger) << "\n\n" << tag->message;
+      if (!tag->message.empty() && tag->message.back() != '\n') std::cout << "\n";
+      std::cout << "\n";
+    }
+    print_commit(std::cout, entries.at(0), vcs::ref_decorations(repo), "", "", true);
     return kOk;
   });
 }

@@ -4,7 +4,11 @@
 #include "commands/Identity.h"
 #include "commands/UserPaths.h"
 #include "vcs/base/Error.h"
+#include "commands/PathDiffFormat.h"
+#include "commands/StatusReport.h"
+#include "vcs/history/Diff.h"
 #include "vcs/ops/Stash.h"
+#include "vcs/ops/Status.h"
 
 namespace mvcs::commands {
 namespace {
@@ -18,15 +22,34 @@ size_t parse_entry(const std::string& s) {
   return std::stoul(digits);
 }
 
+// stash show [-p]: what entry N changed against the commit it was made on, as git's
+// diffstat (or per path, with -p).
+int show_entry(vcs::Repository& repo, size_t n, bool patch) {
+  auto entries = vcs::stash_list(repo);
+  if (n >= entries.size())
+    throw vcs::Error(vcs::ErrorCode::NotFound, entries.empty() ? "no stash entries found" : "stash@{" + std::to_string(n) + "} does not exist");
+  vcs::DiffRequest req;
+  req.old_side = {vcs::DiffSide::Kind::Commit, entries[n].id.hex() + "^1"};
+  req.new_side = {vcs::DiffSide::Kind::Commit, entries[n].id.hex()};
+  auto diffs = vcs::diff(repo, req);
+  if (patch)
+    for (const auto& d : diffs) print_patch(std::cout, d);
+  else if (!diffs.empty())
+    print_diff_stat(std::cout, diffs);
+  return kOk;
+}
+
 }  // namespace
 
 int cmd_stash(Args& a) {
   CLI::App app{"Set local changes to tracked files aside and bring them back: stash [push [-m MSG]], "
-               "list, pop [ENTRY], apply [ENTRY], drop [ENTRY] (ENTRY: stash@{N} or N, default 0).", "stash"};
+               "list, show [-p] [ENTRY], pop [ENTRY], apply [ENTRY], drop [ENTRY] (ENTRY: stash@{N} or N, default 0). "
+               "pop and apply then print the status, as git does.", "stash"};
   std::vector<std::string> words;
   std::string message;
-  bool quiet = false;
-  app.add_option("action", words, "push (default), list, pop, apply or drop, then an entry");
+  bool quiet = false, patch = false;
+  app.add_option("action", words, "push (default), list, show, pop, apply or drop, then an entry");
+  app.add_flag("-p,--patch", patch, "show: per path, the mesh diff's summary (other files: \"Binary files ... differ\")");
   app.add_option("-m,--message", message, "push: describe the entry");
   add_quiet(app, quiet);
   return run_command(app, a, [&] {
@@ -45,8 +68,11 @@ int cmd_stash(Args& a) {
       for (const auto& e : vcs::stash_list(repo)) std::cout << "stash@{" << e.index << "}: " << e.message << "\n";
       return kOk;
     }
+    if (patch && action != "show") throw vcs::Error(vcs::ErrorCode::BadInput, "-p is for stash show");
+    if (action == "show") return show_entry(repo, n, patch);
     if (action == "pop" || action == "apply") {
       auto e = vcs::stash_apply(repo, n, action == "pop");
+      if (!quiet) print_status(std::cout, vcs::status(repo));
       if (!quiet && action == "pop") std::cout << "Dropped stash@{" << n << "} (" << e.id.short_hex(7) << ")\n";
       return kOk;
     }
@@ -55,7 +81,7 @@ int cmd_stash(Args& a) {
       if (!quiet) std::cout << "Dropped stash@{" << n << "} (" << e.id.short_hex(7) << ")\n";
       return kOk;
     }
-    throw vcs::Error(vcs::ErrorCode::BadInput, "unknown stash action '" + action + "' (push, list, pop, apply, drop)");
+    throw vcs::Error(vcs::ErrorCode::BadInput, "unknown stash action '" + action + "' (push, list, show, pop, apply, drop)");
   });
 }
 

@@ -4,41 +4,43 @@
 #include "commands/Commands.h"
 #include "commands/JsonWriter.h"
 #include "commands/MergeReport.h"
+#include "commands/ShortStatus.h"
+#include "commands/StatusReport.h"
 #include "commands/TerminalProgress.h"
 #include "commands/UserPaths.h"
 #include "objects/Hex.h"
 #include "vcs/ops/Status.h"
 
 namespace mvcs::commands {
-namespace {
-
-void print_section(const char* title, const char* hint, const std::vector<vcs::PathChange>& changes) {
-  if (changes.empty()) return;
-  std::cout << title << "\n  " << hint << "\n";
-  for (const auto& c : changes) {
-    std::string word = change_word(c) + ":";
-    std::cout << "\t" << word << std::string(12 - std::min<size_t>(12, word.size()), ' ')
-              << (c.kind == vcs::PathChange::Kind::Renamed ? c.from + " -> " + c.path : c.path);
-    if (!c.unreadable.empty()) std::cout << " (does not parse: " << c.unreadable << ")";
-    else if (c.same_mesh != vcs::SameMesh::No) std::cout << " (" << same_mesh_name(c.same_mesh) << ")";
-    else if (c.mesh) std::cout << " (" << face_counts(c) << ")";
-    std::cout << "\n";
-  }
-  std::cout << "\n";
-}
-
-}  // namespace
 
 int cmd_status(Args& a) {
   CLI::App app{"Show the branch, staged changes, unstaged changes and untracked files. Mesh face "
-               "counts are by exact face identity.", "status"};
-  bool quiet = false, json = false;
+               "counts are by exact face identity. -s, --porcelain[=v2] and -z print git's short "
+               "forms exactly, without face counts.", "status"};
+  bool quiet = false, json = false, short_form = false, nul = false, branch = false;
+  std::string porcelain;
   app.add_flag("--json", json, "Print the machine-readable form (docs/json.md)");
+  app.add_flag("-s,--short", short_form, "git's short form: XY PATH per path, ?? PATH per untracked file");
+  app.add_option("--porcelain", porcelain, "git's stable forms for scripts: v1 (the default) or v2")->expected(0, 1);
+  app.add_flag("-z", nul, "End entries with NUL, paths unquoted (alone: --porcelain)");
+  app.add_flag("-b,--branch", branch, "In the short forms, the branch first (## main; v2: # branch.head)");
   add_quiet(app, quiet);
   return run_command(app, a, [&] {
+    std::optional<ShortStatusOptions> brief;
+    if (app.count("--porcelain")) {
+      if (porcelain != "" && porcelain != "v1" && porcelain != "1" && porcelain != "v2" && porcelain != "2")
+        throw CLI::ValidationError("--porcelain", "unsupported porcelain version '" + porcelain + "' (v1 or v2)");
+      brief = ShortStatusOptions{porcelain == "v2" || porcelain == "2" ? 2 : 1, nul, branch};
+    } else if (short_form || nul) {
+      brief = ShortStatusOptions{1, nul, branch};
+    }
     auto repo = open_here();
-    TerminalProgress progress(quiet);
+    TerminalProgress progress(quiet || brief.has_value());
     vcs::Status s = vcs::status(repo, progress.get());
+    if (brief && !json) {
+      print_short_status(std::cout, s, *brief);
+      return kOk;
+    }
     if (json) {
       JsonWriter w;
       w.begin_object().key("branch");
@@ -74,24 +76,7 @@ int cmd_status(Args& a) {
       return kOk;
     }
     if (quiet) return kOk;
-    if (s.branch) std::cout << "On branch " << *s.branch << "\n";
-    else if (s.head) std::cout << "HEAD detached at " << s.head->short_hex() << "\n";
-    else std::cout << "HEAD is missing (run mvcs fsck)\n";
-    if (!s.head) std::cout << "\nNo commits yet\n";
-    std::cout << "\n";
-    if (s.merge) print_unmerged(*s.merge);
-    print_section("Changes to be committed:", "(use \"mvcs restore --staged <file>...\" to unstage)", s.staged);
-    print_section("Changes not staged for commit:",
-                  "(use \"mvcs add <file>...\" to stage, \"mvcs restore <file>...\" to discard)", s.unstaged);
-    if (!s.untracked.empty()) {
-      std::cout << "Untracked files:\n  (use \"mvcs add <file>...\" to track)\n";
-      for (const auto& p : s.untracked) std::cout << "\t" << p << "\n";
-      std::cout << "\n";
-    }
-    if (any_mesh(s.staged) || any_mesh(s.unstaged)) std::cout << kExactIdentityNote << "\n";
-    if (s.merge) return kOk;  // the merge block above says what is left
-    if (s.clean()) std::cout << "nothing to commit, working tree clean\n";
-    else if (s.staged.empty()) std::cout << "no changes added to commit\n";
+    print_status(std::cout, s);
     return kOk;
   });
 }

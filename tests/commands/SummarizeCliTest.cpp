@@ -76,7 +76,7 @@ TEST(SummarizeCli, TouchingKeepsOnlyCommitsNearThePoint) {
   CliHarness h;
   import(h, "scout-task/artist1");
   auto all = split_lines(h.must({"log", "--oneline", "--", "artist1.obj"}).out);
-  auto near = split_lines(h.must({"log", "--touching", "1,1,1:0.2", "--", "artist1.obj"}).out);
+  auto near = split_lines(h.must({"log", "--oneline", "--touching", "1,1,1:0.2", "--", "artist1.obj"}).out);
   auto none = split_lines(h.must({"log", "--touching", "100,100,100:1"}).out);
   EXPECT_GT(near.size(), 0u);
   EXPECT_LT(near.size(), all.size());

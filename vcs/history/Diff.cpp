@@ -27,7 +27,7 @@ SideFiles stored_side(RepoTransaction& t, const DiffSide& side) {
   SideFiles s;
   if (side.kind == DiffSide::Kind::Index)
     s.entries = staged_files(t.index.all());
-  else
+  else if (side.kind != DiffSide::Kind::Empty)
     s.entries = read_commit_files(t.store, resolve_commit(t.store, t.refs, side.revision));
   return s;
 }

@@ -24,7 +24,7 @@
 namespace mvcs::vcs {
 
 struct DiffSide {
-  enum class Kind { WorkTree, Index, Commit };
+  enum class Kind { WorkTree, Index, Commit, Empty };  // Empty: no files (a root commit's parent)
   Kind kind = Kind::WorkTree;
   std::string revision;  // for Commit
 };

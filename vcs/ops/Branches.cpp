@@ -1,5 +1,6 @@
 #include "vcs/ops/Branches.h"
 
+#include <algorithm>
 #include <set>
 #include <vector>
 
@@ -60,6 +61,44 @@ ObjectId delete_branch(Repository& repo, const std::string& name, bool force) {
   return *id;
 }
 
+void rename_branch(Repository& repo, const std::string& old_name, const std::string& new_name, bool force) {
+  if (!valid_ref_name(new_name)) throw Error(ErrorCode::BadRevision, "'" + new_name + "' is not a valid branch name");
+  RepoTransaction t(repo, true);
+  const std::string from = std::string(kBranchPrefix) + old_name, to = std::string(kBranchPrefix) + new_name;
+  auto id = t.refs.raw(from) ? t.refs.resolve(from) : std::nullopt;
+  if (!id) throw Error(ErrorCode::NotFound, "no branch named '" + old_name + "'");
+  if (from == to) return;
+  auto existing = t.refs.resolve(to);
+  if (existing && !force) throw Error(ErrorCode::AlreadyExists, "a branch named '" + new_name + "' already exists");
+  if (existing && t.refs.head_branch() == to)
+    throw Error(ErrorCode::Refused, "cannot force update the current branch '" + new_name + "'");
+  t.refs.update(to, *id, existing);
+  t.refs.remove(from, id);
+  if (t.refs.head_branch() == from) t.refs.set_symbolic(kHead, to);
+  t.commit();
+  Config& c = repo.config();
+  const std::string old_prefix = "branch." + old_name + ".";
+  std::vector<std::pair<std::string, std::string>> moved;
+  for (const auto& [key, value] : c.entries())
+    if (key.rfind(old_prefix, 0) == 0) moved.emplace_back(key.substr(old_prefix.size()), value);
+  if (moved.empty()) return;
+  for (const auto& [rest, value] : moved) {
+    c.unset(old_prefix + rest);
+    c.set("branch." + new_name + "." + rest, value);
+  }
+  c.save();
+}
+
+std::optional<objects::Tag> annotated_tag(Repository& repo, const std::string& rev) {
+  RepoTransaction t(repo, false);
+  const std::string ref = rev.rfind(kTagPrefix, 0) == 0 ? rev : std::string(kTagPrefix) + rev;
+  // A branch of the same name wins, as in revisions (vcs/repo/Revision.h).
+  if (ref != rev && t.refs.raw(std::string(kBranchPrefix) + rev)) return std::nullopt;
+  auto id = t.refs.raw(ref) ? t.refs.resolve(ref) : std::nullopt;
+  if (!id || t.store.type_of(*id) != objects::ObjectType::Tag) return std::nullopt;
+  return t.store.tag(*id);
+}
+
 std::vector<TagInfo> list_tags(Repository& repo) {
   RepoTransaction t(repo, false);
   std::vector<TagInfo> out;
@@ -104,18 +143,22 @@ ObjectId delete_tag(Repository& repo, const std::string& name) {
 
 std::map<ObjectId, std::vector<std::string>> ref_decorations(Repository& repo) {
   RepoTransaction t(repo, false);
-  std::map<ObjectId, std::vector<std::string>> out;
+  // git's order: HEAD first, then the refs by full name, last first.
+  std::map<ObjectId, std::vector<std::pair<std::string, std::string>>> named;
   auto head_branch = t.refs.head_branch();
-  if (!head_branch)
-    if (auto head = t.refs.resolve(kHead)) out[*head].push_back("HEAD");
-  for (auto& [ref, id] : t.refs.list(kBranchPrefix)) {
-    std::string name = ref.substr(kBranchPrefix.size());
-    if (head_branch == ref) out[id].insert(out[id].begin(), "HEAD -> " + name);
-    else out[id].push_back(name);
-  }
+  for (auto& [ref, id] : t.refs.list(kBranchPrefix))
+    if (head_branch != ref) named[id].emplace_back(ref, ref.substr(kBranchPrefix.size()));
+  for (auto& [ref, id] : t.refs.list(kRemotePrefix)) named[id].emplace_back(ref, short_ref_name(ref));
   for (auto& [ref, id] : t.refs.list(kTagPrefix)) {
     ObjectId target = t.store.type_of(id) == objects::ObjectType::Tag ? resolve_commit(t.store, t.refs, ref) : id;
-    out[target].push_back("tag: " + ref.substr(kTagPrefix.size()));
+    named[target].emplace_back(ref, "tag: " + ref.substr(kTagPrefix.size()));
+  }
+  std::map<ObjectId, std::vector<std::string>> out;
+  if (auto head = t.refs.resolve(kHead))
+    out[*head].push_back(head_branch ? "HEAD -> " + head_branch->substr(kBranchPrefix.size()) : "HEAD");
+  for (auto& [id, refs] : named) {
+    std::sort(refs.begin(), refs.end(), [](const auto& a, const auto& b) { return a.first > b.first; });
+    for (auto& [ref, label] : refs) out[id].push_back(label);
   }
   return out;
 }

@@ -8,6 +8,7 @@
 
 #include "objects/ObjectId.h"
 #include "objects/Signature.h"
+#include "objects/Tag.h"
 #include "vcs/repo/Repository.h"
 
 namespace mvcs::vcs {
@@ -26,6 +27,11 @@ objects::ObjectId create_branch(Repository& repo, const std::string& name, const
 // Refuses the current branch, and (unless `force`) a branch not merged into HEAD.
 objects::ObjectId delete_branch(Repository& repo, const std::string& name, bool force);
 
+// git branch -m: OLD becomes NEW, HEAD follows when it is on OLD, and OLD's settings
+// (branch.OLD.*, its upstream) move with it. Raises Error(NotFound) for no OLD,
+// Error(AlreadyExists) when NEW exists (unless `force`), Error(BadRevision) for a bad NEW.
+void rename_branch(Repository& repo, const std::string& old_name, const std::string& new_name, bool force);
+
 struct TagInfo {
   std::string name;
   objects::ObjectId target;  // the tag object (annotated) or the commit
@@ -34,12 +40,16 @@ struct TagInfo {
 };
 
 std::vector<TagInfo> list_tags(Repository& repo);
+// The tag object `rev` names when it names an annotated tag (a tag name or refs/tags/...),
+// else nullopt: for `show TAG`.
+std::optional<objects::Tag> annotated_tag(Repository& repo, const std::string& rev);
 // A lightweight tag, or with a message an annotated tag object signed by `tagger`.
 objects::ObjectId create_tag(Repository& repo, const std::string& name, const std::string& rev,
                              const std::optional<std::string>& message, const objects::Signature& tagger);
 objects::ObjectId delete_tag(Repository& repo, const std::string& name);
 
-// Names to show beside commits: "HEAD -> main", "main", "tag: v1", "HEAD" when detached.
+// Names to show beside commits: "HEAD -> main", "main", "tag: v1", "origin/main", "HEAD"
+// when detached.
 std::map<objects::ObjectId, std::vector<std::string>> ref_decorations(Repository& repo);
 
 // Whether `ancestor` is reachable from `descendant` (or equal).

@@ -48,6 +48,31 @@ void refresh(Repository& repo, const std::vector<Verified>& verified) {
 
 }  // namespace
 
+namespace {
+
+// git's "normal" untracked listing: the shallowest directory of each file that holds no
+// tracked path stands for everything below it.
+template <class Index>
+std::vector<std::string> collapse_untracked(const std::vector<std::string>& untracked, const Index& index) {
+  std::set<std::string> tracked_dirs;
+  for (const auto& [path, e] : index)
+    for (size_t slash = path.find('/'); slash != std::string::npos; slash = path.find('/', slash + 1))
+      tracked_dirs.insert(path.substr(0, slash));
+  std::vector<std::string> out;
+  for (const auto& f : untracked) {
+    std::string shown = f;
+    for (size_t slash = f.find('/'); slash != std::string::npos; slash = f.find('/', slash + 1))
+      if (!tracked_dirs.count(f.substr(0, slash))) {
+        shown = f.substr(0, slash + 1);
+        break;
+      }
+    if (out.empty() || out.back() != shown) out.push_back(shown);
+  }
+  return out;
+}
+
+}  // namespace
+
 Status status(Repository& repo, Progress* progress) {
   std::optional<RepoTransaction> tx(std::in_place, repo, false);
   RepoTransaction& t = *tx;
@@ -140,6 +165,7 @@ Status status(Repository& repo, Progress* progress) {
   IgnoreRules ignore = IgnoreRules::load(repo.work_tree(), listing);
   for (const std::string& f : listing)
     if (!index.count(f) && !ignore.ignored(f) && !unmerged.count(f) && !side_files.count(f)) s.untracked.push_back(f);
+  s.untracked_collapsed = collapse_untracked(s.untracked, index);
   tx.reset();
   try {
     refresh(repo, verified);

@@ -20,6 +20,9 @@ struct Status {
   std::vector<PathChange> unstaged;          // index -> work tree (new_entry holds the
                                              // work file's kind and content id)
   std::vector<std::string> untracked;
+  // The same as git lists them by default (its short forms): a directory holding no
+  // tracked file once, as "dir/", instead of the files below it.
+  std::vector<std::string> untracked_collapsed;
   // A merge in progress (vcs/ops/Merge.h): its unmerged paths are listed here rather than as
   // unstaged changes, and their PATH.theirs files rather than as untracked.
   std::optional<MergeState> merge;

@@ -88,7 +88,7 @@ TEST_P(HabitsFlow, MoveKeepsTheStoredObjectAndAmendKeepsTheParent) {
   ASSERT_EQ(log_entries.size(), 3u);
   EXPECT_EQ(log_entries[0].id, r.id);
   EXPECT_EQ(log_entries[0].commit.message, "moved, amended\n");
-  lo.path = "models/boat.obj";
+  lo.paths = {"models/boat.obj"};
   lo.follow = true;
   auto followed = log(*repo_, lo);
   ASSERT_EQ(followed.size(), 3u);

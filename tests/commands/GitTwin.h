@@ -1,0 +1,101 @@
+// End-to-end against git: the same scenario through `git` (on a text file) and `mvcs` (on
+// a mesh from shared/data/meshes), so a test can compare the shape of the two outputs
+// and the exit codes.
+//
+//   GitTwin t;                      // two sandboxes: git's (branch main) and mvcs's
+//   t.commit(1, "first");            // version 1 of shape.txt / shape.obj, in both
+//   auto [g, m] = t.both({"log", "--oneline"});
+//   EXPECT_EQ(shape(g.out), shape(m.out));
+//
+// Both sides get the same author, email and dates, so after shape() (ids and the two file
+// names made alike) many outputs are equal line for line.
+#pragma once
+
+#include <regex>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "tests/commands/CliHarness.h"
+
+namespace mvcs::test {
+
+inline constexpr const char* kGit = "/usr/bin/git";
+
+// `text` with object ids (7 to 64 hex digits) written ID and the two sides' file names
+// (shape.txt, shape.obj; pic.png stays as it is) written shape.F.
+inline std::string shape(const std::string& text) {
+  static const std::regex id("\\b[0-9a-f]{7,64}\\b"), file("shape\\.(txt|obj)");
+  return std::regex_replace(std::regex_replace(text, id, "ID"), file, "shape.F");
+}
+
+class GitTwin {
+ public:
+  GitTwin() {
+    m.init();
+    EXPECT_EQ(git({"init", "-q", "-b", "main"}).exit, 0);
+  }
+
+  // git in its sandbox, with the harness's identity and date (or `date`, Unix seconds).
+  CliResult git(const std::vector<std::string>& args, CliOptions o = {}, int64_t date = 1700000000,
+                const std::string& author = kAuthorName) {
+    std::vector<std::string> argv{kGit};
+    argv.insert(argv.end(), args.begin(), args.end());
+    const std::string when = "@" + std::to_string(date) + " +0000";
+    std::vector<std::pair<std::string, std::string>> env{
+        {"GIT_AUTHOR_NAME", author}, {"GIT_AUTHOR_EMAIL", kAuthorEmail},   {"GIT_AUTHOR_DATE", when},
+        {"GIT_COMMITTER_NAME", author}, {"GIT_COMMITTER_EMAIL", kAuthorEmail}, {"GIT_COMMITTER_DATE", when},
+        {"GIT_CONFIG_NOSYSTEM", "1"},  {"GIT_PAGER", "cat"}, {"GIT_EDITOR", "false"}};
+    o.env.insert(o.env.begin(), env.begin(), env.end());
+    o.unset_env.insert(o.unset_env.end(), {"GIT_DIR", "GIT_WORK_TREE", "GIT_INDEX_FILE", "GIT_EXTERNAL_DIFF"});
+    return g.run_program(argv, o);
+  }
+  CliResult mvcs(const std::vector<std::string>& args, CliOptions o = {}, int64_t date = 1700000000,
+                 const std::string& author = kAuthorName) {
+    o.env.insert(o.env.begin(), {{"MVCS_AUTHOR_NAME", author}, {"MVCS_AUTHOR_DATE", "@" + std::to_string(date) + " +0000"}});
+    return m.run(args, o);
+  }
+  // The same command in both; "git" first.
+  std::pair<CliResult, CliResult> both(const std::vector<std::string>& args, const CliOptions& o = {}) {
+    return {git(args, o), mvcs(args, o)};
+  }
+
+  // Version `v` (0: the original) of the tracked file on both sides: git's text has v+1
+  // lines, the mesh has vertex v moved.
+  void write_version(int v) {
+    std::string text;
+    for (int i = 0; i <= v; ++i) text += "line " + std::to_string(i) + "\n";
+    g.write("shape.txt", text);
+    m.write("shape.obj", mesh_version(v));
+  }
+  static std::string mesh_version(int v) {
+    std::string mesh = read_whole_file(shared_data("meshes/c3d_suzanne.obj")), out;
+    std::istringstream in(mesh);
+    int vertex = 0;
+    for (std::string line; std::getline(in, line);) {
+      if (line.rfind("v ", 0) == 0 && v > 0 && vertex++ == v)
+        line = "v " + std::to_string(v) + ".5 0.25 -1";
+      out += line + "\n";
+    }
+    return out;
+  }
+  // Writes version `v` and commits it in both, by `author` at `date`.
+  void commit(int v, const std::string& message, int64_t date = 1700000000, const std::string& author = kAuthorName) {
+    write_version(v);
+    EXPECT_EQ(git({"add", "shape.txt"}).exit, 0);
+    CliResult r = git({"commit", "-q", "-m", message}, {}, date, author);
+    EXPECT_EQ(r.exit, 0) << r.describe();
+    EXPECT_EQ(mvcs({"add", "shape.obj"}).exit, 0);
+    r = mvcs({"commit", "-q", "-m", message}, {}, date, author);
+    EXPECT_EQ(r.exit, 0) << r.describe();
+  }
+  // The same bytes, under the same name, in both work trees.
+  void write_both(const std::string& rel, const std::string& bytes) {
+    g.write(rel, bytes);
+    m.write(rel, bytes);
+  }
+
+  CliHarness m, g;
+};
+
+}  // namespace mvcs::test
