@@ -2,6 +2,7 @@
 
 #include "commands/ChangeFormat.h"
 #include "commands/Commands.h"
+#include "commands/Editor.h"
 #include "commands/HookEnvironment.h"
 #include "commands/Identity.h"
 #include "commands/TerminalProgress.h"
@@ -11,15 +12,29 @@
 #include "vcs/ops/Status.h"
 
 namespace mvcs::commands {
+namespace {
+
+int nothing_to_commit(vcs::Repository& repo, bool quiet) {
+  if (quiet) return kNo;
+  vcs::Status s = vcs::status(repo);
+  if (!s.unstaged.empty()) std::cout << "no changes added to commit (use \"mvcs add\" and/or \"mvcs commit -a\")\n";
+  else if (!s.untracked.empty()) std::cout << "nothing added to commit but untracked files present (use \"mvcs add\" to track)\n";
+  else std::cout << "nothing to commit, working tree clean\n";
+  return kNo;
+}
+
+}  // namespace
 
 int cmd_commit(Args& a) {
-  CLI::App app{"Record the staged changes as a new commit on the current branch.", "commit"};
+  CLI::App app{"Record the staged changes as a new commit on the current branch. Without -m, the editor "
+               "($MVCS_EDITOR, core.editor, $VISUAL, $EDITOR, else vi) opens git's commented template; an "
+               "empty message aborts (exit 1).", "commit"};
   std::vector<std::string> messages;
   vcs::CommitOptions o;
   bool quiet = false;
   bool no_verify = false;
-  app.add_option("-m,--message", messages, "The commit message (several -m make paragraphs); required "
-                                           "unless --amend keeps the old one")
+  app.add_option("-m,--message", messages, "The commit message (several -m make paragraphs); without it "
+                                           "the editor opens (--amend keeps the old message)")
       ->allow_extra_args(false);  // `-m msg path` must not swallow `path`
   app.add_flag("--amend", o.amend, "Replace the last commit (same parents; its message unless -m)");
   app.add_flag("--reset-author", o.reset_author, "With --amend: make the committer the author too");
@@ -29,21 +44,27 @@ int cmd_commit(Args& a) {
   add_quiet(app, quiet);
   return run_command(app, a, [&] {
     auto repo = open_here();
-    if (messages.empty() && !o.amend) throw vcs::Error(vcs::ErrorCode::BadInput, "commit needs -m MESSAGE");
     o.verify = !no_verify;
     o.hook_env = hook_environment();
     for (size_t i = 0; i < messages.size(); ++i) o.message += (i ? "\n\n" : "") + messages[i];
+    if (messages.empty() && !o.amend) {
+      vcs::Status s = vcs::status(repo);
+      // As git: nothing to commit is said before any editor opens.
+      const bool something = !s.staged.empty() || o.allow_empty || (o.all && !s.unstaged.empty());
+      if (something) {
+        o.message = edit_commit_message(repo, commit_template(s));
+        if (o.message.find_first_not_of(" \t\n") == std::string::npos) {
+          std::cerr << "Aborting commit due to empty commit message.\n";
+          return kNo;
+        }
+      } else {
+        return nothing_to_commit(repo, quiet);
+      }
+    }
     o.author = o.committer = current_identity(repo);
     TerminalProgress progress(quiet);
     vcs::CommitResult r = vcs::create_commit(repo, o, progress.get());
-    if (r.nothing_to_commit) {
-      if (quiet) return kNo;
-      vcs::Status s = vcs::status(repo);
-      if (!s.unstaged.empty()) std::cout << "no changes added to commit (use \"mvcs add\" and/or \"mvcs commit -a\")\n";
-      else if (!s.untracked.empty()) std::cout << "nothing added to commit but untracked files present (use \"mvcs add\" to track)\n";
-      else std::cout << "nothing to commit, working tree clean\n";
-      return kNo;
-    }
+    if (r.nothing_to_commit) return nothing_to_commit(repo, quiet);
     if (quiet) return kOk;
     std::string first_line = r.message.substr(0, r.message.find('\n'));
     std::cout << "[" << (r.branch ? *r.branch : "detached HEAD") << (r.parent ? "" : " (root-commit)") << " "

@@ -459,8 +459,14 @@ TEST_F(BadInputTest, EmptyCommitMessageRefused) {
     EXPECT_EQ(e.exit, kExitError) << e.describe();
     expect_unchanged(before);
   }
-  CliResult none = h.run({"commit"});
-  EXPECT_EQ(none.exit, kExitError) << "-m is required\n" << none.describe();
+  // Without -m the editor opens; one that fails leaves everything as it was.
+  CliOptions failing;
+  failing.env = {{"MVCS_EDITOR", "false"}};
+  Snapshot before = snapshot();
+  CliResult none = h.run({"commit", "--allow-empty"}, failing);
+  EXPECT_EQ(none.exit, kExitError) << none.describe();
+  EXPECT_TRUE(contains(none.err, "problem with the editor 'false'")) << none.describe();
+  expect_unchanged(before);
 }
 
 // A tracked mesh edited into something that does not parse (work in progress) is a

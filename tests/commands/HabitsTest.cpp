@@ -76,9 +76,12 @@ TEST_F(Habits, AmendNeedsACommitAndCommitNeedsAMessage) {
   CliResult r = h.run({"commit", "--amend", "-m", "x"});
   EXPECT_EQ(r.exit, kExitError) << r.describe();
   EXPECT_TRUE(contains(r.err, "nothing to amend")) << r.err;
-  r = h.run({"commit"});
-  EXPECT_EQ(r.exit, kExitError) << r.describe();
-  EXPECT_TRUE(contains(r.err, "-m")) << r.err;
+  // Without -m the editor opens; left as it was (comments only), the commit aborts.
+  CliOptions editor;
+  editor.env = {{"MVCS_EDITOR", "true"}};
+  r = h.run({"commit"}, editor);
+  EXPECT_EQ(r.exit, kExitNo) << r.describe();
+  EXPECT_TRUE(contains(r.err, "Aborting commit due to empty commit message.")) << r.err;
   expect_fsck();
 }
 
