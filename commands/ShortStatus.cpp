@@ -1,5 +1,6 @@
 #include "commands/ShortStatus.h"
 
+#include <cstdio>
 #include <map>
 
 namespace mvcs::commands {
@@ -46,6 +47,29 @@ std::string unmerged_xy(const vcs::UnmergedPath& u) {
   return u.base ? "UU" : "AA";
 }
 
+// git's quote_path: a path with a quote, a backslash, a control or a non-ASCII byte (v1:
+// also a space) goes in double quotes, C-escaped (octal for the bytes).
+std::string quoted(const std::string& path, bool nul, bool space_too = true) {
+  if (nul) return path;
+  bool plain = true;
+  for (unsigned char c : path) plain &= (c > 0x20 || (c == ' ' && !space_too)) && c < 0x7f && c != '"' && c != '\\';
+  if (plain) return path;
+  std::string out = "\"";
+  for (unsigned char c : path) {
+    if (c == '"' || c == '\\') out += std::string("\\") + char(c);
+    else if (c == '\t') out += "\\t";
+    else if (c == '\n') out += "\\n";
+    else if (c < 0x20 || c >= 0x7f) {
+      char buf[8];
+      std::snprintf(buf, sizeof buf, "\\%03o", c);
+      out += buf;
+    } else {
+      out += char(c);
+    }
+  }
+  return out + "\"";
+}
+
 }  // namespace
 
 void print_short_status(std::ostream& out, const vcs::Status& s, const ShortStatusOptions& o) {
@@ -64,19 +88,19 @@ void print_short_status(std::ostream& out, const vcs::Status& s, const ShortStat
   for (const auto& [path, e] : paths) {
     if (const vcs::UnmergedPath* u = e.unmerged) {
       if (o.version == 1)
-        out << unmerged_xy(*u) << ' ' << path << end;
+        out << unmerged_xy(*u) << ' ' << quoted(path, o.nul) << end;
       else
         out << "u " << unmerged_xy(*u) << " N... " << mode(u->base) << ' ' << mode(u->ours) << ' ' << mode(u->theirs)
-            << ' ' << mode(u->ours) << ' ' << id(u->base) << ' ' << id(u->ours) << ' ' << id(u->theirs) << ' ' << path
-            << end;
+            << ' ' << mode(u->ours) << ' ' << id(u->base) << ' ' << id(u->ours) << ' ' << id(u->theirs) << ' '
+            << quoted(path, o.nul, false) << end;
       continue;
     }
     const PathChange* st = e.staged;
     const bool renamed = st && st->kind == PathChange::Kind::Renamed;
     if (o.version == 1) {
       out << xy(e, ' ') << ' ';
-      if (renamed) out << (o.nul ? path + '\0' + st->from : st->from + " -> " + path);
-      else out << path;
+      if (renamed) out << (o.nul ? path + '\0' + st->from : quoted(st->from, false) + " -> " + quoted(path, false));
+      else out << quoted(path, o.nul);
       out << end;
       continue;
     }
@@ -87,13 +111,14 @@ void print_short_status(std::ostream& out, const vcs::Status& s, const ShortStat
     out << (renamed ? "2 " : "1 ") << xy(e, '.') << " N... " << mode(head) << ' ' << mode(index) << ' ' << mode(work)
         << ' ' << id(head) << ' ' << id(index) << ' ';
     if (renamed)
-      out << (st->old_entry->content == st->new_entry->content ? "R100 " : "R50 ") << path << (o.nul ? '\0' : '\t')
-          << st->from;
+      out << (st->old_entry->content == st->new_entry->content ? "R100 " : "R50 ") << quoted(path, o.nul, false)
+          << (o.nul ? '\0' : '\t') << quoted(st->from, o.nul, false);
     else
-      out << path;
+      out << quoted(path, o.nul, false);
     out << end;
   }
-  for (const auto& p : s.untracked_collapsed) out << (o.version == 1 ? "?? " : "? ") << p << end;
+  for (const auto& p : s.untracked_collapsed)
+    out << (o.version == 1 ? "?? " : "? ") << quoted(p, o.nul, o.version == 1) << end;
 }
 
 }  // namespace mvcs::commands

@@ -9,6 +9,8 @@
 // h3 PATH", "? PATH" (XY with '.' for none), -b first "# branch.oid" and "# branch.head".
 // A rename's score is 100 for the same content, else 50: mvcs pairs a rename when at least
 // half the faces are shared (vcs/history/RenameDetection.h) and does not measure more.
+// Without -z a path with a quote, backslash, control or non-ASCII byte (v1: a space too)
+// is quoted as git quotes it ("a b.obj", "\303\251.obj").
 // Modes are git's (100644, 100755, 000000 for none); ids are mvcs's (64 hex digits).
 #pragma once
 

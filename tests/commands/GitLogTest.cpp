@@ -25,25 +25,18 @@ class GitLog : public ::testing::Test {
     ASSERT_EQ(t.git({"branch", "side", "HEAD~1"}).exit, 0);
     ASSERT_EQ(t.mvcs({"branch", "side", "HEAD~1"}).exit, 0);
   }
-  // Runs ARGS in both; expects the same exit code and, after shape(), the same output.
-  void expect_same(const std::vector<std::string>& args) {
-    auto [g, m] = t.both(args);
-    EXPECT_EQ(g.exit, 0) << g.describe();
-    EXPECT_EQ(m.exit, g.exit) << m.describe();
-    EXPECT_EQ(shape(m.out), shape(g.out)) << "git:\n" << g.out << "\nmvcs:\n" << m.out;
-  }
   GitTwin t;
 };
 
 TEST_F(GitLog, CountsAndRanges) {
-  expect_same({"log", "-2", "--oneline", "--decorate"});
-  expect_same({"log", "-1", "--format=%s"});
-  expect_same({"log", "--oneline", "--decorate", "side..main"});
-  expect_same({"log", "--oneline", "--decorate", "main..side"});  // nothing
-  expect_same({"log", "--oneline", "--decorate", "main...side"});
-  expect_same({"log", "--format=%s", "HEAD~2..HEAD"});
-  expect_same({"log", "--format=%s", "..side"});  // HEAD..side
-  expect_same({"log", "--format=%s", "^side", "main"});
+  t.expect_same({"log", "-2", "--oneline", "--decorate"});
+  t.expect_same({"log", "-1", "--format=%s"});
+  t.expect_same({"log", "--oneline", "--decorate", "side..main"});
+  t.expect_same({"log", "--oneline", "--decorate", "main..side"});  // nothing
+  t.expect_same({"log", "--oneline", "--decorate", "main...side"});
+  t.expect_same({"log", "--format=%s", "HEAD~2..HEAD"});
+  t.expect_same({"log", "--format=%s", "..side"});  // HEAD..side
+  t.expect_same({"log", "--format=%s", "^side", "main"});
   EXPECT_EQ(split_lines(t.mvcs({"log", "-1"}).out).size(), 5u);  // commit, Author, Date, blank, message
   // A side that names nothing: an error in both, the usual exit codes.
   auto [g, m] = t.both({"log", "nosuch..main"});
@@ -53,16 +46,16 @@ TEST_F(GitLog, CountsAndRanges) {
 }
 
 TEST_F(GitLog, AuthorGrepAndDates) {
-  expect_same({"log", "--format=%an %s", "--author=Other"});
-  expect_same({"log", "--format=%an %s", "--author=^Test"});
-  expect_same({"log", "--format=%s", "--grep=texture"});
-  expect_same({"log", "--format=%s", "-i", "--grep=TEXTURE"});
-  expect_same({"log", "--format=%s", "--grep=nothing like it"});
-  expect_same({"log", "--format=%s", "--since=@" + std::to_string(kT0 + 400)});
-  expect_same({"log", "--format=%s", "--until=@" + std::to_string(kT0 + 600)});
-  expect_same({"log", "--format=%s", "--after=@" + std::to_string(kT0 + 400), "--before=@" + std::to_string(kT0 + 600)});
-  expect_same({"log", "--format=%s", "--since=2 weeks ago"});  // 2023: nothing
-  expect_same({"log", "--format=%s", "--since=2023-11-01"});
+  t.expect_same({"log", "--format=%an %s", "--author=Other"});
+  t.expect_same({"log", "--format=%an %s", "--author=^Test"});
+  t.expect_same({"log", "--format=%s", "--grep=texture"});
+  t.expect_same({"log", "--format=%s", "-i", "--grep=TEXTURE"});
+  t.expect_same({"log", "--format=%s", "--grep=nothing like it"});
+  t.expect_same({"log", "--format=%s", "--since=@" + std::to_string(kT0 + 400)});
+  t.expect_same({"log", "--format=%s", "--until=@" + std::to_string(kT0 + 600)});
+  t.expect_same({"log", "--format=%s", "--after=@" + std::to_string(kT0 + 400), "--before=@" + std::to_string(kT0 + 600)});
+  t.expect_same({"log", "--format=%s", "--since=2 weeks ago"});  // 2023: nothing
+  t.expect_same({"log", "--format=%s", "--since=2023-11-01"});
   // git reads a date it cannot make out as "now" and shows nothing; mvcs says so.
   CliResult m = t.mvcs({"log", "--since=someday soon"});
   EXPECT_EQ(m.exit, kExitError) << m.describe();
@@ -71,14 +64,14 @@ TEST_F(GitLog, AuthorGrepAndDates) {
 }
 
 TEST_F(GitLog, FormatPlaceholdersAndPrettyStyles) {
-  expect_same({"log", "--format=%H|%h|%an|%ae|%ad|%ar|%at|%s|%d|%p|%cn|%%|%x"});
-  expect_same({"log", "--pretty=format:%h %s"});  // separators: no newline after the last
+  t.expect_same({"log", "--format=%H|%h|%an|%ae|%ad|%ar|%at|%s|%d|%p|%cn|%%|%x"});
+  t.expect_same({"log", "--pretty=format:%h %s"});  // separators: no newline after the last
   EXPECT_NE(t.mvcs({"log", "--pretty=format:%h"}).out.back(), '\n');
-  expect_same({"log", "--pretty=tformat:%h%n%an"});
-  expect_same({"log", "--pretty=oneline", "--decorate"});
-  expect_same({"log", "--pretty=short", "--decorate"});
-  expect_same({"log", "--pretty=medium", "-1", "--decorate"});
-  expect_same({"log", "--format=%s", "--graph"});
+  t.expect_same({"log", "--pretty=tformat:%h%n%an"});
+  t.expect_same({"log", "--pretty=oneline", "--decorate"});
+  t.expect_same({"log", "--pretty=short", "--decorate"});
+  t.expect_same({"log", "--pretty=medium", "-1", "--decorate"});
+  t.expect_same({"log", "--format=%s", "--graph"});
   auto [g, m] = t.both({"log", "--pretty=nosuchstyle"});
   EXPECT_EQ(g.exit, 128);
   EXPECT_EQ(m.exit, kExitError);
@@ -113,17 +106,17 @@ TEST_F(GitLog, PatchShowsEachCommitsChanges) {
 }
 
 TEST_F(GitLog, GlobPathspecs) {
-  expect_same({"log", "--format=%s", "--", "*.png"});
-  expect_same({"log", "--format=%s", "--", "pic.*"});
-  expect_same({"log", "--format=%s", "--", "*.nothing"});
+  t.expect_same({"log", "--format=%s", "--", "*.png"});
+  t.expect_same({"log", "--format=%s", "--", "pic.*"});
+  t.expect_same({"log", "--format=%s", "--", "*.nothing"});
   // A glob reaches into directories, as git's does.
   t.write_both("textures/wood.png", std::string("\x89PNG\0wood", 9));
   ASSERT_EQ(t.git({"add", "textures"}).exit, 0);
   ASSERT_EQ(t.git({"commit", "-q", "-m", "wood"}).exit, 0);
   ASSERT_EQ(t.mvcs({"add", "textures"}).exit, 0);
   ASSERT_EQ(t.mvcs({"commit", "-q", "-m", "wood"}).exit, 0);
-  expect_same({"log", "--format=%s", "--", "*.png"});
-  expect_same({"log", "--format=%s", "--", "textures/*"});
+  t.expect_same({"log", "--format=%s", "--", "*.png"});
+  t.expect_same({"log", "--format=%s", "--", "textures/*"});
 }
 
 TEST_F(GitLog, RemoteTrackingBranchesDecorate) {

@@ -13,13 +13,6 @@ class GitRefs : public ::testing::Test {
     t.commit(0, "first");
     t.commit(1, "second");
   }
-  // Runs ARGS in both; the same exit code and, after shape(), the same output.
-  void expect_same(const std::vector<std::string>& args) {
-    auto [g, m] = t.both(args);
-    EXPECT_EQ(g.exit, 0) << g.describe();
-    EXPECT_EQ(m.exit, g.exit) << m.describe();
-    EXPECT_EQ(shape(m.out), shape(g.out)) << "git:\n" << g.out << "\nmvcs:\n" << m.out;
-  }
   void in_both(const std::vector<std::string>& args) {
     CliResult g = t.git(args), m = t.mvcs(args);
     ASSERT_EQ(g.exit, 0) << g.describe();
@@ -30,13 +23,13 @@ class GitRefs : public ::testing::Test {
 
 TEST_F(GitRefs, BranchVerboseAndRename) {
   in_both({"branch", "feature-long-name", "HEAD~1"});
-  expect_same({"branch", "-v"});
-  expect_same({"branch", "--verbose"});
+  t.expect_same({"branch", "-v"});
+  t.expect_same({"branch", "--verbose"});
   in_both({"branch", "-m", "feature-long-name", "feat"});
-  expect_same({"branch"});
+  t.expect_same({"branch"});
   in_both({"branch", "-m", "trunk"});  // the current branch
-  expect_same({"branch", "-v"});
-  expect_same({"log", "-1", "--format=%d", "--decorate"});
+  t.expect_same({"branch", "-v"});
+  t.expect_same({"log", "-1", "--format=%d", "--decorate"});
   // Over an existing branch: refused, unless -M.
   auto [g, m] = t.both({"branch", "-m", "feat", "trunk"});
   EXPECT_EQ(g.exit, 128);
@@ -51,17 +44,17 @@ TEST_F(GitRefs, BranchVerboseAndRename) {
   EXPECT_EQ(m3.exit, kExitError) << m3.describe();
   in_both({"branch", "other"});
   in_both({"branch", "-M", "feat", "other"});
-  expect_same({"branch", "-v"});
+  t.expect_same({"branch", "-v"});
 }
 
 TEST_F(GitRefs, TagListPatternAndShowAnnotated) {
   in_both({"tag", "v1.0", "HEAD~1"});
   in_both({"tag", "v1.1"});
   in_both({"tag", "beta"});
-  expect_same({"tag", "-l"});
-  expect_same({"tag", "-l", "v1.*"});
-  expect_same({"tag", "--list", "b*"});
-  expect_same({"tag", "-l", "nothing*"});
+  t.expect_same({"tag", "-l"});
+  t.expect_same({"tag", "-l", "v1.*"});
+  t.expect_same({"tag", "--list", "b*"});
+  t.expect_same({"tag", "-l", "nothing*"});
   // An annotated tag: git's header, the tagger and the message, then the commit.
   CliResult g = t.git({"tag", "-a", "-m", "Release one", "r1"}, {}, 1700000600);
   ASSERT_EQ(g.exit, 0) << g.describe();

@@ -35,34 +35,31 @@ class GitStatus : public ::testing::Test {
     t.write_both("loose.txt", "x\n");
     t.write_both("zz/inner.txt", "y\n");
   }
-  void expect_same(const std::vector<std::string>& args) {
-    auto [g, m] = t.both(args);
-    EXPECT_EQ(g.exit, 0) << g.describe();
-    EXPECT_EQ(m.exit, g.exit) << m.describe();
-    EXPECT_EQ(shape(m.out), shape(g.out)) << "git:\n" << g.out << "\nmvcs:\n" << m.out;
-  }
   GitTwin t;
 };
 
 TEST_F(GitStatus, ShortAndPorcelainV1AreGitsLines) {
   make_changes();
-  expect_same({"status", "-s"});
-  expect_same({"status", "--short"});
-  expect_same({"status", "--porcelain"});
-  expect_same({"status", "--porcelain=v1"});
-  expect_same({"status", "-s", "-b"});
-  expect_same({"status", "--porcelain", "--branch"});
+  t.expect_same({"status", "-s"});
+  t.expect_same({"status", "--short"});
+  t.expect_same({"status", "--porcelain"});
+  t.expect_same({"status", "--porcelain=v1"});
+  t.expect_same({"status", "-s", "-b"});
+  t.expect_same({"status", "--porcelain", "--branch"});
   CliResult m = t.mvcs({"status", "-s"});
   EXPECT_EQ(m.out, " D gone.txt\nA  new.txt\nM  notes.txt\n M shape.obj\n?? loose.txt\n?? zz/\n") << m.out;
 }
 
 TEST_F(GitStatus, NulTerminatedAndV2) {
   make_changes();
-  expect_same({"status", "-z"});
-  expect_same({"status", "--porcelain", "-z"});
-  expect_same({"status", "--porcelain=v2"});
-  expect_same({"status", "--porcelain=v2", "-z"});
-  expect_same({"status", "--porcelain=v2", "--branch"});
+  t.write_both("a b.txt", "spaced\n");
+  t.write_both("\xc3\xa9t\xc3\xa9.txt", "accented\n");
+  t.expect_same({"status", "-s"});  // quoted as git quotes them
+  t.expect_same({"status", "-z"});
+  t.expect_same({"status", "--porcelain", "-z"});
+  t.expect_same({"status", "--porcelain=v2"});
+  t.expect_same({"status", "--porcelain=v2", "-z"});
+  t.expect_same({"status", "--porcelain=v2", "--branch"});
   EXPECT_EQ(t.mvcs({"status", "-z"}).out.find('\n'), std::string::npos);
   auto [g, m] = t.both({"status", "--porcelain=v9"});
   EXPECT_EQ(g.exit, 128);
@@ -70,11 +67,11 @@ TEST_F(GitStatus, NulTerminatedAndV2) {
 }
 
 TEST_F(GitStatus, StagedRenameAndClean) {
-  expect_same({"status", "-s"});  // clean: nothing at all
+  t.expect_same({"status", "-s"});  // clean: nothing at all
   ASSERT_EQ(t.git({"mv", "notes.txt", "moved.txt"}).exit, 0);
   ASSERT_EQ(t.mvcs({"mv", "notes.txt", "moved.txt"}).exit, 0);
-  expect_same({"status", "-s"});
-  expect_same({"status", "--porcelain", "-z"});
+  t.expect_same({"status", "-s"});
+  t.expect_same({"status", "--porcelain", "-z"});
   CliResult m = t.mvcs({"status", "--porcelain=v2"});
   EXPECT_TRUE(contains(m.out, "2 R. N... 100644 100644 100644 ")) << m.out;
   EXPECT_TRUE(contains(m.out, " R100 moved.txt\tnotes.txt\n")) << m.out;

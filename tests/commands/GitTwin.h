@@ -60,6 +60,15 @@ class GitTwin {
     return {git(args, o), mvcs(args, o)};
   }
 
+  // Runs ARGS in both: git succeeds, mvcs exits as git did, and the outputs are equal
+  // after shape().
+  void expect_same(const std::vector<std::string>& args) {
+    auto [g, m] = both(args);
+    EXPECT_EQ(g.exit, 0) << g.describe();
+    EXPECT_EQ(m.exit, g.exit) << m.describe();
+    EXPECT_EQ(shape(m.out), shape(g.out)) << "git:\n" << g.out << "\nmvcs:\n" << m.out;
+  }
+
   // Version `v` (0: the original) of the tracked file on both sides: git's text has v+1
   // lines, the mesh has vertex v moved.
   void write_version(int v) {
