@@ -86,21 +86,18 @@ TEST_F(GitRefs, StashShowAndPopPrintsStatus) {
   EXPECT_EQ(p.exit, 0) << p.describe();
   EXPECT_TRUE(contains(p.out, "diff --mvcs a/shape.obj b/shape.obj\nshape.obj: +0 faces, -0 faces, 2 vertices moved")) << p.out;
   EXPECT_EQ(t.mvcs({"stash", "show", "stash@{3}"}).exit, kExitError);
-  // apply, then pop: each prints the status it leaves, as git does.
-  CliResult ga = t.git({"stash", "apply"}), ma = t.mvcs({"stash", "apply"});
-  EXPECT_EQ(ga.exit, 0);
-  ASSERT_EQ(ma.exit, 0) << ma.describe();
-  EXPECT_TRUE(contains(ga.out, "On branch main")) << ga.out;
-  EXPECT_TRUE(contains(ma.out, "On branch main")) << ma.out;
-  EXPECT_TRUE(contains(ma.out, "modified:   shape.obj")) << ma.out;
-  in_both({"checkout", "--", "."});
-  CliResult gp = t.git({"stash", "pop"}), mp = t.mvcs({"stash", "pop"});
-  EXPECT_EQ(gp.exit, 0);
-  ASSERT_EQ(mp.exit, 0) << mp.describe();
-  EXPECT_TRUE(contains(gp.out, "modified:   shape.txt")) << gp.out;
-  EXPECT_TRUE(contains(mp.out, "modified:   shape.obj")) << mp.out;
-  EXPECT_TRUE(contains(gp.out, "Dropped")) << gp.out;
-  EXPECT_TRUE(contains(mp.out, "Dropped stash@{0}")) << mp.out;
+  // apply, then pop: each prints the status it leaves, as git does; pop then drops it.
+  for (const std::string action : {"apply", "pop"}) {
+    SCOPED_TRACE(action);
+    if (action == "pop") in_both({"checkout", "--", "."});
+    auto [g, m] = t.both({"stash", action});
+    EXPECT_EQ(g.exit, 0) << g.describe();
+    ASSERT_EQ(m.exit, 0) << m.describe();
+    EXPECT_TRUE(contains(g.out, "On branch main\n") && contains(g.out, "modified:   shape.txt\n")) << g.out;
+    EXPECT_TRUE(contains(m.out, "On branch main\n") && contains(m.out, "modified:   shape.obj")) << m.out;
+    EXPECT_EQ(contains(g.out, "Dropped"), action == "pop") << g.out;
+    EXPECT_EQ(contains(m.out, "Dropped stash@{0}"), action == "pop") << m.out;
+  }
 }
 
 TEST_F(GitRefs, MergeDashNMeansNoStat) {
