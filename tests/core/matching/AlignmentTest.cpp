@@ -220,6 +220,28 @@ TEST(Alignment, IdenticalCopiesMovedFartherThanTheirSpacingEachFindAnImage) {
   EXPECT_EQ(d.vertex_matches.size(), a.vertex_count());
 }
 
+TEST(Alignment, SymmetricPartsSculptedEverywhereAreMatchedThroughTheirLeastMovedImage) {
+  // A symmetric part (and twelve identical copies of it) deformed everywhere: no
+  // bit-identical anchor, no rigid transform, and colours that name no face alone. Of the
+  // part's symmetric images, the one that moves it least is its own.
+  for (int copies : {1, 12}) {
+    SCOPED_TRACE(copies);
+    Mesh a;
+    for (int c = 0; c < copies; ++c) add_grid_cube(a, 4, {3.0 * c, 0, 0});
+    Mesh sculpted = a;
+    for (uint32_t v = 0; v < a.vertex_count(); ++v) {
+      const double cx = 3.0 * std::floor(a.positions[3 * v] / 3.0) + 0.5;
+      const Vec3 p = geometry::position(a, v), d{p[0] - cx, p[1] - 0.5, p[2] - 0.5};
+      const double swell = 1 + 0.4 * d[2] + 0.2 * d[0] * d[1];
+      for (int k = 0; k < 3; ++k) sculpted.positions[3 * v + k] = (k == 0 ? cx : 0.5) + swell * d[k] + 0.3;
+    }
+    Shuffled b = shuffle(sculpted, 8);
+    MeshDiff d = diff_meshes(a, b.mesh);
+    EXPECT_TRUE(d.alignment.empty());
+    expect_exact_correspondence(d, b);
+  }
+}
+
 TEST(Alignment, TopologySeedsMatchAPartThatMovedAndBentEverywhere) {
   // Every vertex moved by a bend (no bit-identical anchor, no rigid transform): the
   // colours of the unchanged connectivity carry the match.
