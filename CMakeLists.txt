@@ -70,7 +70,7 @@ function(mvcs_layer name)
   target_link_libraries(${name} PUBLIC ${L_LINKS})
 endfunction()
 
-set(CORE_DIRS core core/layout core/geometry core/spatial core/distance core/matching core/merge core/depgraph core/meshflow)
+set(CORE_DIRS core core/layout core/geometry core/spatial core/distance core/matching core/merge core/depgraph core/meshflow core/crosscomp)
 
 # Mesh I/O, geometry and the algorithm cores: pure functions over plain data.
 mvcs_layer(mvcs_core DIRS ${CORE_DIRS}

@@ -34,6 +34,7 @@ int cmd_stash(Args& a);
 int cmd_lint(Args& a);
 int cmd_summarize(Args& a);
 int cmd_import_sequence(Args& a);
+int cmd_compare(Args& a);
 int cmd_render(Args& a);
 int cmd_clone(Args& a);
 int cmd_remote(Args& a);

@@ -11,10 +11,14 @@ int cmd_import_sequence(Args& a) {
   CLI::App app{"Commit a recorded modelling session (DIR/steps.jsonl and its snapshots): one commit per "
                "step that changes the mesh, carrying the operations since the previous one.",
                "import-sequence"};
-  std::string dir, path;
+  std::string dir, path, branch, onto;
   bool quiet = false;
   app.add_option("dir", dir, "The session's folder")->required();
   app.add_option("--path", path, "Repo path of the mesh (default: the folder's name with the snapshots' extension)");
+  app.add_option("--branch", branch,
+                 "Create this branch for the session (one workflow to compare), leaving HEAD, the index and "
+                 "the work tree as they are");
+  app.add_option("--onto", onto, "The branch's start (default: a root commit of its own)")->needs("--branch");
   add_quiet(app, quiet);
   return run_command(app, a, [&] {
     auto repo = open_here();
@@ -22,10 +26,13 @@ int cmd_import_sequence(Args& a) {
     o.dir = dir;
     if (!path.empty()) o.path = repo_paths(repo, {path})[0];
     o.author = o.committer = current_identity(repo);
+    if (!branch.empty()) o.branch = branch;
+    if (!onto.empty()) o.onto = onto;
     auto r = vcs::import_sequence(repo, o);
     if (!quiet)
       std::cout << "imported " << r.operations << " operations into " << r.commits.size() << " commits of "
-                << r.path << " (" << r.mesh_commits << " change the mesh)\n";
+                << r.path << " (" << r.mesh_commits << " change the mesh)"
+                << (branch.empty() ? std::string() : " on branch " + branch) << "\n";
     return kOk;
   });
 }

@@ -42,6 +42,7 @@ constexpr CommandInfo kCommands[] = {
     {"lint", mvcs::commands::cmd_lint, "Check meshes for NaN, non-manifold edges, degenerate faces (plumbing)"},
     {"summarize", mvcs::commands::cmd_summarize, "Summarize a mesh's history as steps (3DFlow) or its operations (MeshFlow)"},
     {"import-sequence", mvcs::commands::cmd_import_sequence, "Commit a recorded modelling session (steps.jsonl)"},
+    {"compare", mvcs::commands::cmd_compare, "Compare workflows of one task (CrossComp): distances, closest snapshots"},
     {"render", mvcs::commands::cmd_render, "Render a mesh (a file or PATH@REV) to a PNG image"},
     {"clone", mvcs::commands::cmd_clone, "Clone a repository into a new directory"},
     {"remote", mvcs::commands::cmd_remote, "Manage the remotes (add, remove, -v)"},

@@ -12,7 +12,7 @@ using geometry::distance;
 // One side's adjacency term: each adjacent pair costs 1/(v1+v2) when its partners are
 // not adjacent (or not both matched), w/(v1+v2) when they are.
 double adjacency_side(const MeshGraph& g, const MeshGraph& h, const std::vector<int32_t>& vmap,
-                      const std::vector<int32_t>& fmap) {
+                      const std::vector<int32_t>& fmap, bool faces_only) {
   double sum = 0;
   for (uint32_t f = 0; f < g.face_count(); ++f) {
     double fv = g.face_valence(f);
@@ -26,6 +26,7 @@ double adjacency_side(const MeshGraph& g, const MeshGraph& h, const std::vector<
                                 distance(h.face_centroids[pf], h.face_centroids[fmap[n]]));
       sum += cost / (fv + g.face_valence(n));
     }
+    if (faces_only) continue;
     auto c = g.corners(f);
     for (size_t k = 0; k < c.size(); ++k) {
       bool repeat = false;
@@ -42,6 +43,7 @@ double adjacency_side(const MeshGraph& g, const MeshGraph& h, const std::vector<
       sum += cost / (fv + g.vertex_valence(c[k]));
     }
   }
+  if (faces_only) return sum;
   for (uint32_t v = 0; v < g.vertex_count(); ++v)
     for (uint32_t n : g.neighbors_of_vertex(v)) {
       if (n < v) continue;
@@ -67,26 +69,35 @@ double unit_edge_scale(const MeshGraph& a, const MeshGraph& b) {
 EditCost edit_cost(const MeshGraph& a, const MeshGraph& b, const Correspondence& m, const EditDistanceOptions& o) {
   const double scale = unit_edge_scale(a, b);
   EditCost c;
-  for (int32_t x : m.vertex_a_to_b) c.unmatched += x == kUnmatched;
-  for (int32_t x : m.vertex_b_to_a) c.unmatched += x == kUnmatched;
   for (int32_t x : m.face_a_to_b) c.unmatched += x == kUnmatched;
   for (int32_t x : m.face_b_to_a) c.unmatched += x == kUnmatched;
-  for (uint32_t v = 0; v < a.vertex_count(); ++v) {
+  if (!o.faces_only) {
+    for (int32_t x : m.vertex_a_to_b) c.unmatched += x == kUnmatched;
+    for (int32_t x : m.vertex_b_to_a) c.unmatched += x == kUnmatched;
+  }
+  for (uint32_t v = 0; !o.faces_only && v < a.vertex_count(); ++v) {
     int32_t w = m.vertex_a_to_b[v];
     if (w == kUnmatched) continue;
     c.geometric += position_term(distance(a.position(v), b.position(static_cast<uint32_t>(w))) * scale) +
-                   normal_term(a.vertex_normals[v], b.vertex_normals[w]);
+                   normal_term(a.vertex_normals[v], b.vertex_normals[w], o.absolute_normals);
   }
   for (uint32_t f = 0; f < a.face_count(); ++f) {
     int32_t g = m.face_a_to_b[f];
     if (g == kUnmatched) continue;
     c.geometric += position_term(distance(a.face_centroids[f], b.face_centroids[g]) * scale) +
-                   normal_term(a.face_normals[f], b.face_normals[g]);
+                   normal_term(a.face_normals[f], b.face_normals[g], o.absolute_normals);
   }
   double side_a = 0, side_b = 0;
-  {
-    std::jthread other([&] { side_b = adjacency_side(b, a, m.vertex_b_to_a, m.face_b_to_a); });  // joins on any exit
-    side_a = adjacency_side(a, b, m.vertex_a_to_b, m.face_a_to_b);
+  auto side = [&](bool of_a) {
+    (of_a ? side_a : side_b) = of_a ? adjacency_side(a, b, m.vertex_a_to_b, m.face_a_to_b, o.faces_only)
+                                    : adjacency_side(b, a, m.vertex_b_to_a, m.face_b_to_a, o.faces_only);
+  };
+  if (o.threads >= 2) {
+    std::jthread other([&] { side(false); });  // joins on any exit
+    side(true);
+  } else {
+    side(true);
+    side(false);
   }
   c.adjacency = side_a + side_b;
   c.total = o.unmatched_weight * c.unmatched + o.geometric_weight * c.geometric + o.adjacency_weight * c.adjacency;

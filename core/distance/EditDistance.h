@@ -20,12 +20,10 @@
 //
 // Snapshot edit distance (thesis ch. 5.5, CrossComp; `mvcs compare`, issue 16). Two
 // snapshots of different workflows are compared by a distance of the same form over
-// faces only, with the correspondence given (face labels carried along each workflow
-// and across the workflows' final states) instead of searched, and with normals compared
-// regardless of orientation (|n.n'|, ch. 5.5 footnote 1). It belongs in this header as
-// another function over two MeshGraphs and a Correspondence whose vertex maps are
-// ignored, taking EditDistanceOptions with those two switches added; it reuses
-// position_term, adjacency_weight and unit_edge_scale as they are.
+// faces only (ch. 5.5 footnote 2), with the correspondence given (face labels carried
+// along each workflow and across the workflows' final states, core/crosscomp) instead
+// of searched, and with normals compared regardless of orientation (|n.n'|, footnote 1):
+// edit_cost with EditDistanceOptions::faces_only and ::absolute_normals.
 #pragma once
 
 #include <cmath>
@@ -54,6 +52,14 @@ struct EditDistanceOptions {
   double unmatched_weight = 1;
   double geometric_weight = 1;
   double adjacency_weight = 1;
+  // Only the face terms (CrossComp's snapshot edit distance): unmatched faces, matched
+  // face pairs, face-face adjacencies; the vertex maps are then not read (may be empty).
+  bool faces_only = false;
+  // The normal term as 1 - |n.n'|: a flipped face costs nothing for its orientation.
+  bool absolute_normals = false;
+  // Threads for the two sides' adjacency terms (1: the caller's thread only, for callers
+  // that run many small costs in parallel themselves).
+  unsigned threads = 2;
 };
 
 // The terms of C(O), unweighted, and their weighted sum.
@@ -71,13 +77,16 @@ inline constexpr double kUnmatchedCost = 1;
 // distant elements can still match at a price. A non-finite distance saturates at 1.
 inline double position_term(double d) { return std::isfinite(d) ? d / (d + 1) : 1.0; }
 
-// Orientation term of eq. 4.2 for unit normals (or zero for "none"): 1 - n.m; two zero
-// normals cost 0, one zero normal costs 1.
-inline double normal_term(const Vec3& n, const Vec3& m) {
+// Orientation term of eq. 4.2 for unit normals (or zero for "none"): 1 - n.m, or
+// 1 - |n.m| when `absolute`; two zero normals cost 0, one zero normal costs 1, equal
+// normals exactly 0 (so identical meshes are at distance 0, not at round-off).
+inline double normal_term(const Vec3& n, const Vec3& m, bool absolute = false) {
   bool zn = geometry::is_zero(n), zm = geometry::is_zero(m);
   if (zn && zm) return 0;
   if (zn || zm) return 1;
-  return 1 - geometry::dot(n, m);
+  if (n == m) return 0;
+  double d = geometry::dot(n, m);
+  return 1 - (absolute ? std::abs(d) : d);
 }
 
 // w of eq. 4.3 for an adjacent pair d apart on one side and e apart on the other: the
@@ -90,8 +99,9 @@ inline double adjacency_weight(double d, double e) {
 // edges of finite, positive mean length).
 double unit_edge_scale(const MeshGraph& a, const MeshGraph& b);
 
-// C(O) for the correspondence `c` between the graphs (its arrays sized to them).
-// Computes the two sides' adjacency terms on two threads.
+// C(O) for the correspondence `c` between the graphs (its arrays sized to them; with
+// faces_only, only the face arrays). Computes the two sides' adjacency terms on two
+// threads when options.threads >= 2.
 EditCost edit_cost(const MeshGraph& a, const MeshGraph& b, const Correspondence& c,
                    const EditDistanceOptions& options = {});
 

@@ -139,6 +139,7 @@ class Matcher {
   const MatchOptions& o_;
   double scale_ = 1;
   double wg_ = 1;
+  bool free_pass_ = false;  // MatchOptions::final_free_pass's pass: no turn limits
   std::vector<int32_t> va_, vb_, fa_, fb_;
   std::vector<uint8_t> face_exact_, vertex_exact_;
   std::vector<uint32_t> components_;

@@ -136,3 +136,13 @@ void Matcher::exact_vertices() {
 }
 
 }  // namespace mvcs::core::matching::detail
+
+namespace mvcs::core::matching {
+
+std::vector<uint64_t> face_position_hashes(const MeshGraph& g) {
+  std::vector<uint64_t> out(g.face_count());
+  for (uint32_t f = 0; f < g.face_count(); ++f) out[f] = detail::face_key(g, f).hash;
+  return out;
+}
+
+}  // namespace mvcs::core::matching

@@ -27,7 +27,7 @@ bool Matcher::consistent(uint32_t fa, uint32_t fb, uint32_t rot) const {
 
 std::optional<double> Matcher::evaluate(uint32_t fa, uint32_t fb, uint32_t rot, double wg) const {
   if (!consistent(fa, fb, rot)) return std::nullopt;
-  double nt = normal_term(a_.face_normals[fa], b_.face_normals[fb]);
+  double nt = normal_term(a_.face_normals[fa], b_.face_normals[fb], o_.absolute_normals);
   double face_geom = position_term(distance(a_.face_centroids[fa], b_.face_centroids[fb]) * scale_) + nt;
   auto ca = a_.corners(fa), cb = b_.corners(fb);
   const size_t n = ca.size();
@@ -45,7 +45,7 @@ std::optional<double> Matcher::evaluate(uint32_t fa, uint32_t fb, uint32_t rot, 
       if (repeat) continue;
       ++fresh;
       corner_geom += position_term(distance(a_.position(u), b_.position(w)) * scale_) +
-                     normal_term(a_.vertex_normals[u], b_.vertex_normals[w]);
+                     normal_term(a_.vertex_normals[u], b_.vertex_normals[w], o_.absolute_normals);
     }
   }
   auto nb = b_.neighbors_of_face(fb);
@@ -55,13 +55,13 @@ std::optional<double> Matcher::evaluate(uint32_t fa, uint32_t fb, uint32_t rot, 
     int32_t gb = fa_[ga];
     if (gb == kUnmatched || !sorted_contains(nb, static_cast<uint32_t>(gb))) continue;
     ++support;
-    neighbor_turn = std::max(neighbor_turn, normal_term(a_.face_normals[ga], b_.face_normals[gb]));
+    neighbor_turn = std::max(neighbor_turn, normal_term(a_.face_normals[ga], b_.face_normals[gb], o_.absolute_normals));
     double da = distance(a_.face_centroids[fa], a_.face_centroids[ga]);
     double db = distance(b_.face_centroids[fb], b_.face_centroids[gb]);
     double w = adjacency_weight(da, db);
     reward += (1 - w) / (fval_a + a_.face_valence(ga)) + (1 - w) / (fval_b + b_.face_valence(gb));
   }
-  if (fresh >= 2 && support > 0 && nt - neighbor_turn > o_.max_turn) return std::nullopt;
+  if (!free_pass_ && fresh >= 2 && support > 0 && nt - neighbor_turn > o_.max_turn) return std::nullopt;
   // Matching the pair and its fresh corners saves two unmatched elements each.
   const double unmatched = 2 * kUnmatchedCost * (1 + fresh);
   double delta = -unmatched + wg * (face_geom + corner_geom) - reward;
@@ -161,7 +161,8 @@ std::vector<Candidate> Matcher::seeds() const {
       std::optional<Candidate> best;
       for (const auto& hit : index.nearest(a_.face_centroids[fa], static_cast<size_t>(o_.knn))) {
         if (b_.mesh->face_size(hit.id) != n) continue;
-        if (normal_term(a_.face_normals[fa], b_.face_normals[hit.id]) > o_.max_seed_normal_term) continue;
+        if (!free_pass_ && normal_term(a_.face_normals[fa], b_.face_normals[hit.id], o_.absolute_normals) > o_.max_seed_normal_term)
+          continue;
         for (uint32_t rot = 0; rot < n; ++rot) {
           auto p = evaluate(fa, hit.id, rot, wg_);
           if (!p) continue;
@@ -217,7 +218,7 @@ std::vector<Candidate> Matcher::translated_seeds() const {
     }
     for (const FaceKey* kb : nearest) {
       if (b_.mesh->face_size(kb->face) != n) continue;
-      if (normal_term(a_.face_normals[fa], b_.face_normals[kb->face]) > o_.translation_tolerance) continue;
+      if (normal_term(a_.face_normals[fa], b_.face_normals[kb->face], o_.absolute_normals) > o_.translation_tolerance) continue;
       uint32_t rot = (kb->start + n - ka.start) % n;
       if (shape_change(fa, kb->face, rot) > o_.translation_tolerance) continue;
       if (!evaluate(fa, kb->face, rot, wg_)) continue;

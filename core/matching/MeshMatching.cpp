@@ -32,6 +32,10 @@ Matching Matcher::run() {
     wg *= o_.geometric_decay;
     ratio /= 2;
   }
+  if (o_.final_free_pass) {
+    free_pass_ = true;
+    greedy(wg / o_.geometric_decay);
+  }
   match_leftover_vertices();
   Matching m;
   m.vertex_a_to_b = std::move(va_);
@@ -162,7 +166,7 @@ void Matcher::match_leftover_vertices() {
       // mesh), however alike their normals.
       double d = hit.distance * scale_;
       if (!(d <= kLeftoverReach)) break;
-      double cost = wg_ * (position_term(d) + normal_term(a_.vertex_normals[u], b_.vertex_normals[hit.id]));
+      double cost = wg_ * (position_term(d) + normal_term(a_.vertex_normals[u], b_.vertex_normals[hit.id], o_.absolute_normals));
       if (cost < kUnmatchedCost) pairs.push_back({cost, u, hit.id});
     }
   }

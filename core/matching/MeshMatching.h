@@ -80,6 +80,12 @@ struct MatchOptions {
   // greedy step, however far they moved.
   bool topology_seeds = true;
   int colour_rounds = 4;
+  // CrossComp's changes for matching different artists' final meshes (thesis ch. 5.5,
+  // footnote 1): normal terms as 1 - |n.n'|, so a flipped face still matches, and one more
+  // greedy pass after the rounds without the turn limits (max_turn, max_seed_normal_term),
+  // so that twisted faces and faces whose adjacency did not carry them match too.
+  bool absolute_normals = false;
+  bool final_free_pass = false;
   unsigned threads = 2;           // for graph builds and seed costs; results do not depend on it
   // The frame search that diff_meshes and the merge run before matching (Alignment.h);
   // match_graphs itself matches in the frames it is given.
@@ -95,6 +101,11 @@ struct Matching : distance::Correspondence {
   double scale = 1;  // distances in the cost are input distance * scale (distance::unit_edge_scale)
   distance::EditCost cost;  // distance::edit_cost with the thesis's weights
 };
+
+// A hash per face of its corners' position bits as a cycle (whatever corner it starts
+// at): the fast path's identity. Equal faces hash equal; different faces collide with a
+// chance of about 2^-64 per pair.
+std::vector<uint64_t> face_position_hashes(const MeshGraph& g);
 
 // Matches two meshes. Corner indices must be valid (core::mesh_problem() is empty).
 Matching match_meshes(const Mesh& a, const Mesh& b, const MatchOptions& options = {});

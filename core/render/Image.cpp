@@ -6,6 +6,7 @@
 #include <cerrno>
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
 #include <cstring>
 #include <memory>
 #include <stdexcept>
@@ -171,6 +172,28 @@ Image contact_sheet(const std::vector<Image>& images, int columns, int cell_widt
     }
   }
   return sheet;
+}
+
+void fill_rect(Image& img, int x0, int y0, int x1, int y1, Rgba c) {
+  for (int y = std::max(0, y0); y < std::min(img.height, y1); ++y)
+    for (int x = std::max(0, x0); x < std::min(img.width, x1); ++x) img.set(x, y, c);
+}
+
+void draw_line(Image& img, int x0, int y0, int x1, int y1, Rgba c) {
+  int dx = std::abs(x1 - x0), dy = -std::abs(y1 - y0), sx = x0 < x1 ? 1 : -1, sy = y0 < y1 ? 1 : -1, err = dx + dy;
+  for (;;) {
+    if (x0 >= 0 && y0 >= 0 && x0 < img.width && y0 < img.height) img.set(x0, y0, c);
+    if (x0 == x1 && y0 == y1) return;
+    int e2 = 2 * err;
+    if (e2 >= dy) {
+      err += dy;
+      x0 += sx;
+    }
+    if (e2 <= dx) {
+      err += dx;
+      y0 += sy;
+    }
+  }
 }
 
 }  // namespace mvcs::core::render

@@ -26,6 +26,11 @@ struct Image {
   void set(int x, int y, Rgba c);
 };
 
+// Fills [x0, x1) x [y0, y1), clipped to the image.
+void fill_rect(Image& image, int x0, int y0, int x1, int y1, Rgba c);
+// A one-pixel line from (x0, y0) to (x1, y1) (Bresenham), clipped to the image.
+void draw_line(Image& image, int x0, int y0, int x1, int y1, Rgba c);
+
 // The bytes of an 8-bit RGBA PNG of `image`. Writing them is the caller's: mvcs replaces
 // files in one place, vcs::write_file_atomic (vcs/base/AtomicFile.h). Throws
 // std::invalid_argument when the pixel array does not match the size, std::runtime_error

@@ -2,6 +2,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
+#include <iterator>
 
 namespace mvcs::core::render {
 
@@ -15,6 +17,31 @@ Rgba age_color(double t) {
   t = std::clamp(t, 0.0, 1.0) * 3;
   int i = std::min(2, int(t));
   return blend(stops[i], stops[i + 1], t - i);
+}
+
+Rgba distance_color(double t) {
+  static constexpr Rgba stops[] = {
+      {0, 0, 0, 255}, {20, 40, 220, 255}, {30, 190, 60, 255}, {230, 40, 30, 255}, {110, 0, 0, 255}};
+  t = std::clamp(t, 0.0, 1.0) * 4;
+  int i = std::min(3, int(t));
+  return blend(stops[i], stops[i + 1], t - i);
+}
+
+Rgba workflow_color(size_t w) {
+  static constexpr Rgba colors[] = {{220, 40, 40, 255},  {40, 170, 60, 255},  {235, 200, 20, 255},
+                                    {40, 90, 230, 255},  {150, 60, 190, 255}, {240, 130, 30, 255},
+                                    {30, 170, 180, 255}, {120, 80, 40, 255}};
+  return colors[w % std::size(colors)];
+}
+
+Rgba label_color(uint64_t label) {
+  uint64_t h = (label + 1) * 0x9e3779b97f4a7c15ULL;
+  h ^= h >> 29;
+  h *= 0xbf58476d1ce4e5b9ULL;
+  h ^= h >> 32;
+  // Bright enough to stand apart from kUnmatchedDarkRed and from the edges.
+  auto channel = [&](int shift) { return static_cast<uint8_t>(70 + ((h >> shift) & 0xff) * 185 / 255); };
+  return {channel(0), channel(8), channel(16), 255};
 }
 
 }  // namespace mvcs::core::render

@@ -14,9 +14,15 @@
 //   ours / theirs      a three-way picture tells the sides apart by brightness: ours'
 //                      edits in light tints of the colours above, theirs' in dark tints
 //   age                blame: dark blue (oldest) through teal and yellow to red (newest)
+//   distance           compare's heat map: black (none) through blue, green, red to dark red
+//   workflow           compare: the thesis's red, green, yellow, blue, purple, then more
+//   label              compare's finals: a fixed colour per face label; unmatched dark red
 //
 // Background, edges and text ink are here too, so that every picture reads alike.
 #pragma once
+
+#include <cstddef>
+#include <cstdint>
 
 #include "core/render/Image.h"
 
@@ -48,5 +54,16 @@ Rgba ink_on(Rgba background);
 
 // Blame's age ramp at t in [0, 1] (clamped): 0 the oldest, 1 the newest.
 Rgba age_color(double t);
+
+// The heat map's ramp at t in [0, 1] (clamped), linear between black, blue, green, red
+// and dark red (thesis ch. 5.6): 0 no distance, 1 the largest.
+Rgba distance_color(double t);
+
+// Workflow w's colour (thesis ch. 5.6: red, green, yellow, blue, purple; then others).
+Rgba workflow_color(size_t w);
+
+// A face label's colour, the same for one label everywhere, never near kUnmatchedDarkRed.
+Rgba label_color(uint64_t label);
+inline constexpr Rgba kUnmatchedDarkRed{110, 0, 0, 255};
 
 }  // namespace mvcs::core::render

@@ -76,11 +76,6 @@ Image downsample(const Image& src, int k) {
   return out;
 }
 
-void fill_rect(Image& img, int x0, int y0, int x1, int y1, Rgba c) {
-  for (int y = std::max(0, y0); y < std::min(img.height, y1); ++y)
-    for (int x = std::max(0, x0); x < std::min(img.width, x1); ++x) img.set(x, y, c);
-}
-
 void frame_rect(Image& img, int x0, int y0, int x1, int y1, Rgba c) {
   fill_rect(img, x0, y0, x1, y0 + 1, c);
   fill_rect(img, x0, y1 - 1, x1, y1, c);

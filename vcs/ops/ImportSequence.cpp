@@ -12,6 +12,7 @@
 #include "vcs/base/Error.h"
 #include "vcs/store/FlatTree.h"
 #include "vcs/repo/RepoTransaction.h"
+#include "vcs/repo/Revision.h"
 #include "vcs/worktree/Staging.h"
 #include "vcs/worktree/WorkFile.h"
 
@@ -115,8 +116,13 @@ ImportResult import_sequence(Repository& repo, const ImportOptions& o) {
     r.path = name.string() + fs::path(steps.front().snapshot).extension().string();
   }
   if (!is_mesh_path(r.path)) throw Error(ErrorCode::BadInput, "'" + r.path + "' is not a mesh path (.obj .ply .off .stl)");
+  const bool to_branch = o.branch.has_value();
+  std::string branch_ref = to_branch ? std::string(kBranchPrefix) + *o.branch : std::string();
+  if (to_branch && !valid_ref_name(*o.branch))
+    throw Error(ErrorCode::BadRevision, "'" + *o.branch + "' is not a valid branch name");
   fs::path work = repo.work_tree() / r.path;
-  if (fs::exists(fs::symlink_status(work))) throw Error(ErrorCode::Refused, "'" + r.path + "' already exists in the work tree");
+  if (!to_branch && fs::exists(fs::symlink_status(work)))
+    throw Error(ErrorCode::Refused, "'" + r.path + "' already exists in the work tree");
 
   // Parse each snapshot file once; content ids decide what changed.
   std::map<std::string, std::pair<std::string, objects::ObjectId>> files;  // name -> bytes, content
@@ -158,7 +164,7 @@ ImportResult import_sequence(Repository& repo, const ImportOptions& o) {
   const std::string* final_snapshot = nullptr;
   for (const auto& g : groups)
     if (g.snapshot) final_snapshot = g.snapshot;
-  {
+  if (!to_branch) {
     fs::create_directories(work.parent_path());
     std::ofstream out(work, std::ios::binary | std::ios::trunc);
     const std::string& bytes = files.at(*final_snapshot).first;
@@ -167,13 +173,21 @@ ImportResult import_sequence(Repository& repo, const ImportOptions& o) {
   }
 
   RepoTransaction t(repo, true);
-  if (t.index.get(r.path)) throw Error(ErrorCode::Refused, "'" + r.path + "' is already tracked");
-  std::optional<objects::ObjectId> parent = t.refs.resolve(kHead);
+  std::optional<objects::ObjectId> parent;
+  if (to_branch) {
+    if (t.refs.raw(branch_ref)) throw Error(ErrorCode::AlreadyExists, "a branch named '" + *o.branch + "' already exists");
+    if (o.onto) parent = resolve_commit(t.store, t.refs, *o.onto);
+  } else {
+    if (t.index.get(r.path)) throw Error(ErrorCode::Refused, "'" + r.path + "' is already tracked");
+    parent = t.refs.resolve(kHead);
+  }
   std::optional<objects::ObjectId> original = parent;
   FlatTree tree = read_commit_files(t.store, parent);
-  if (tree.count(r.path)) throw Error(ErrorCode::Refused, "'" + r.path + "' is already in HEAD");
+  if (tree.count(r.path))
+    throw Error(ErrorCode::Refused, "'" + r.path + "' is already in " + (to_branch ? *o.onto : std::string("HEAD")));
   std::optional<FileEntry> head;
-  WorkFile final_file = read_work_file(repo.work_tree(), r.path);
+  WorkFile final_file;
+  if (!to_branch) final_file = read_work_file(repo.work_tree(), r.path);
   IndexEntry final_entry;
   for (const Group& g : groups) {
     if (g.snapshot) {
@@ -183,7 +197,7 @@ ImportResult import_sequence(Repository& repo, const ImportOptions& o) {
       wf.bytes = bytes;
       wf.mesh = core::read_mesh(bytes, *core::format_from_path(*g.snapshot), (dir / *g.snapshot).string());
       wf.content = id;
-      if (*g.snapshot == *final_snapshot && id == final_file.content) wf.stat = final_file.stat;
+      if (!to_branch && *g.snapshot == *final_snapshot && id == final_file.content) wf.stat = final_file.stat;
       IndexEntry e = stage_file(t.store, t.chain, wf, head, std::nullopt);
       FileEntry fe{e.kind, e.executable, e.id, e.content};
       tree[r.path] = fe;
@@ -202,9 +216,13 @@ ImportResult import_sequence(Repository& repo, const ImportOptions& o) {
     parent = t.store.put(objects::ObjectType::Commit, objects::encode_commit(c));
     r.commits.push_back(*parent);
   }
-  final_entry.stat = final_file.stat;
-  t.index.put(r.path, final_entry);
-  t.refs.update_head(*parent, original);
+  if (to_branch) {
+    t.refs.update(branch_ref, *parent, std::nullopt);
+  } else {
+    final_entry.stat = final_file.stat;
+    t.index.put(r.path, final_entry);
+    t.refs.update_head(*parent, original);
+  }
   t.commit();
   return r;
 }

@@ -13,9 +13,15 @@
 // (left there if the transaction then fails). Refuses (Error(Refused)) when `path`
 // exists in the work tree or the index. Bad input raises Error(BadInput) naming the
 // file and line.
+//
+// With `branch` set (for workflows to compare, issue 16) the work tree, the index and
+// HEAD are left alone: the commits go onto `onto` (a revision; unset: a root commit of
+// their own) and the new branch points at the last. Refuses (Error(AlreadyExists)) an
+// existing branch, Error(BadRevision) a bad name or start.
 #pragma once
 
 #include <filesystem>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -29,6 +35,8 @@ struct ImportOptions {
   std::filesystem::path dir;  // holds steps.jsonl and the snapshots
   std::string path;           // repo path of the mesh; "" = DIR's name + the snapshots' extension
   objects::Signature author, committer;
+  std::optional<std::string> branch;  // create this branch instead of moving HEAD
+  std::optional<std::string> onto;    // its start (only with branch); unset: no parent
 };
 
 struct ImportResult {

@@ -136,6 +136,58 @@ TEST(ImportSequence, BadLineLeavesTheRepositoryUnchanged) {
   EXPECT_FALSE(t.refs.resolve("HEAD"));
 }
 
+TEST(ImportSequence, ToABranchLeavesHeadIndexAndWorkTreeAlone) {
+  Work w;
+  Repository repo = Repository::in_memory(w.dir);
+  fs::path root = test::shared_data() / "workflows" / "scout-task";
+  auto o = options(root / "artist0");
+  o.path = "ship.obj";
+  o.branch = "artist0";
+  auto a = import_sequence(repo, o);
+  o.dir = root / "artist1";
+  o.branch = "artist1";
+  auto b = import_sequence(repo, o);  // the same path again: nothing of the first is in the way
+  EXPECT_FALSE(fs::exists(w.dir / "ship.obj"));
+  {
+    RepoTransaction t(repo, false);
+    EXPECT_FALSE(t.refs.resolve("HEAD"));
+    EXPECT_FALSE(t.index.get("ship.obj"));
+    EXPECT_EQ(t.refs.resolve("refs/heads/artist0"), a.commits.back());
+    EXPECT_EQ(t.refs.resolve("refs/heads/artist1"), b.commits.back());
+    // Each a root commit of its own: workflows need not share history.
+    EXPECT_TRUE(t.store.commit(a.commits.front()).parents.empty());
+    EXPECT_TRUE(t.store.commit(b.commits.front()).parents.empty());
+  }
+  EXPECT_EQ(mesh_history(repo, "ship.obj", "artist1").size(), b.mesh_commits);
+  // Onto a start: the first commit's parent is that start.
+  o.dir = root / "artist2";
+  o.branch = "artist2";
+  o.onto = "artist0~" + std::to_string(a.commits.size() - 1);  // artist0's root commit... which has the path
+  try {
+    import_sequence(repo, o);
+    FAIL() << "imported over a start that already has the path";
+  } catch (const Error& e) {
+    EXPECT_EQ(e.code(), ErrorCode::Refused) << e.what();
+  }
+  o.path = "other.obj";
+  auto c = import_sequence(repo, o);
+  {
+    RepoTransaction t(repo, false);
+    EXPECT_EQ(t.store.commit(c.commits.front()).parents, std::vector<objects::ObjectId>{a.commits.front()});
+  }
+  // An existing branch is refused, and leaves the repository as it was.
+  o.dir = root / "artist3";
+  try {
+    import_sequence(repo, o);
+    FAIL() << "replaced an existing branch";
+  } catch (const Error& e) {
+    EXPECT_EQ(e.code(), ErrorCode::AlreadyExists);
+  }
+  RepoTransaction t(repo, false);
+  EXPECT_EQ(t.refs.resolve("refs/heads/artist2"), c.commits.back());
+  EXPECT_TRUE(fsck(repo).problems.empty());
+}
+
 TEST(PathSummary, EveryDisplayedLevelRebuildsTheFinalMeshFromTheRepository) {
   Work w;
   Repository repo = Repository::in_memory(w.dir);

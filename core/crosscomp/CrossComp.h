@@ -1,0 +1,114 @@
+// CrossComp (thesis ch. 5.5): comparing workflows of several artists who did one task.
+//
+// A workflow is its snapshots in time order. Its faces are labelled:
+//  - intra-correspondence: a face gets a new label where it is created and keeps it
+//    through every snapshot where it survives, as the matching core
+//    (core/matching/MeshMatching.h) pairs each snapshot with the one before (its fast path
+//    is exact face identity; its greedy step carries moved and reshaped faces);
+//  - inter-correspondence: each workflow's final snapshot is matched to the reference's
+//    (workflow 0's) final with the thesis's modified matching (MatchOptions::
+//    absolute_normals, ::final_free_pass), and matched faces' labels become one global
+//    label; so do the labels of faces at bit-identical positions in two workflows
+//    (identical snapshots, such as a shared starting cube, are at distance 0).
+// The snapshot edit distance of any two snapshots is the mesh edit distance's face terms
+// over those labels (distance::edit_cost with faces_only and absolute_normals), divided
+// by the two snapshots' total face count.
+//
+// Pure functions over plain data. Meshes are not owned and must outlive the calls; their
+// corner indices must be valid (core::mesh_problem() is empty). Deterministic: results do
+// not depend on `threads`.
+#pragma once
+
+#include <cstddef>
+#include <cstdint>
+#include <vector>
+
+#include "core/Mesh.h"
+#include "core/distance/EditDistance.h"
+#include "core/matching/MeshMatching.h"
+
+namespace mvcs::core::crosscomp {
+
+struct CrossCompOptions {
+  // Between consecutive snapshots of one workflow: MeshGit's matching as it is.
+  matching::MatchOptions intra = intra_defaults();
+  // Finals to the reference's final: with the thesis's footnote-1 changes.
+  matching::MatchOptions inter = inter_defaults();
+  // The snapshot edit distance: face terms only, |n.n'|, thesis weights (all 1).
+  distance::EditDistanceOptions distance = distance_defaults();
+  unsigned threads = 2;  // for the matchings and the matrix
+
+  static matching::MatchOptions intra_defaults() {
+    matching::MatchOptions o;
+    o.threads = 1;  // workflows run on threads of their own
+    return o;
+  }
+  static matching::MatchOptions inter_defaults() {
+    matching::MatchOptions o = intra_defaults();
+    o.absolute_normals = true;
+    o.final_free_pass = true;
+    return o;
+  }
+  static distance::EditDistanceOptions distance_defaults() {
+    distance::EditDistanceOptions o;
+    o.faces_only = true;
+    o.absolute_normals = true;
+    o.threads = 1;  // the matrix runs pairs in parallel instead
+    return o;
+  }
+};
+
+// One workflow's snapshots, oldest first (not owned). The same pointer twice in a row
+// is an unchanged snapshot (a commit that changed no face), and costs nothing to label.
+struct Workflow {
+  std::vector<const Mesh*> snapshots;
+};
+
+struct Labels {
+  // label[w][s][f]: the label of face f of snapshot s of workflow w. Labels are dense
+  // ids; the first `global` are shared by two or more workflows, the rest are local.
+  std::vector<std::vector<std::vector<uint32_t>>> label;
+  size_t global = 0, local = 0;
+};
+
+// The faces of each snapshot paired with those of the one before: for each face of
+// snapshot s (s >= 1), its face in snapshot s-1 or distance::kUnmatched. step[0] is
+// empty. The intra-correspondence, computable once per workflow and reusable.
+std::vector<std::vector<int32_t>> intra_steps(const Workflow& w, const CrossCompOptions& options);
+
+// For each face of workflow w's final snapshot, the face of the reference's final
+// (workflows[0]'s) it corresponds to, or kUnmatched.
+std::vector<int32_t> inter_final(const Workflow& reference, const Workflow& w, const CrossCompOptions& options);
+
+// Labels from the steps (steps[w] = intra_steps(workflows[w])) and finals
+// (finals[w] = inter_final(workflows[0], workflows[w]); finals[0] is ignored).
+Labels label_faces(const std::vector<Workflow>& workflows, const std::vector<std::vector<std::vector<int32_t>>>& steps,
+                   const std::vector<std::vector<int32_t>>& finals);
+
+// The n x n matrix (row-major, n = all snapshots, workflows concatenated in order) of
+// regularized snapshot edit distances: symmetric, zero on the diagonal, >= 0.
+std::vector<double> distance_matrix(const std::vector<Workflow>& workflows, const Labels& labels,
+                                    const CrossCompOptions& options);
+
+struct Comparison {
+  Labels labels;
+  std::vector<size_t> first;     // row of each workflow's first snapshot, and n at the end
+  std::vector<double> distance;  // distance_matrix
+  size_t size() const { return first.back(); }
+  double at(size_t i, size_t j) const { return distance[i * size() + j]; }
+  size_t workflow_of(size_t row) const;
+  // The row of workflow w's snapshot closest to row i (the thesis's cross-workflow
+  // scrubbing): the lowest distance, the earliest of equals.
+  size_t closest(size_t i, size_t w) const;
+  // For each snapshot of workflow w, the distance to workflow `to`'s closest snapshot.
+  std::vector<double> closest_distances(size_t w, size_t to) const;
+  // The `count` largest spikes of closest_distances(w, to) (indices into workflow w, local
+  // maxima above 0, largest first, the earliest of equals).
+  std::vector<size_t> spikes(size_t w, size_t to, size_t count) const;
+};
+
+// All of the above. Needs at least one workflow, each with at least one snapshot
+// (std::invalid_argument otherwise).
+Comparison compare_workflows(const std::vector<Workflow>& workflows, const CrossCompOptions& options = {});
+
+}  // namespace mvcs::core::crosscomp

@@ -1,0 +1,132 @@
+#include "core/crosscomp/CrossComp.h"
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <filesystem>
+#include <fstream>
+#include <memory>
+
+#include "tests/SharedData.h"
+
+namespace mvcs::core::crosscomp {
+namespace {
+namespace fs = std::filesystem;
+
+// The scout task's five workflows (artist0 the author), every snapshot file in order.
+struct ScoutTask {
+  std::vector<std::vector<Mesh>> meshes;
+  std::vector<Workflow> workflows;
+  std::vector<size_t> undos;  // recorded ed.undo steps per artist
+  Comparison c;
+
+  ScoutTask() {
+    fs::path root = test::shared_data() / "workflows" / "scout-task";
+    for (int a = 0; a < 5; ++a) {
+      fs::path dir = root / ("artist" + std::to_string(a));
+      std::vector<fs::path> files;
+      for (const auto& e : fs::directory_iterator(dir))
+        if (e.path().extension() == ".obj") files.push_back(e.path());
+      std::sort(files.begin(), files.end());
+      auto& m = meshes.emplace_back();
+      for (const auto& f : files) m.push_back(test::load_mesh(f));
+      std::ifstream steps(dir / "steps.jsonl");
+      size_t n = 0;
+      for (std::string line; std::getline(steps, line);) n += line.find("\"ed.undo\"") != std::string::npos;
+      undos.push_back(n);
+    }
+    for (const auto& m : meshes) {
+      auto& w = workflows.emplace_back();
+      for (const auto& mesh : m) w.snapshots.push_back(&mesh);
+    }
+    c = compare_workflows(workflows);
+  }
+  size_t last(size_t w) const { return c.first[w + 1] - 1; }
+};
+
+const ScoutTask& scout() {
+  static const ScoutTask s;
+  return s;
+}
+
+TEST(CrossComp, ScoutMatrixIsSymmetricWithAZeroDiagonal) {
+  const auto& c = scout().c;
+  ASSERT_EQ(c.size(), c.first.back());
+  ASSERT_EQ(c.distance.size(), c.size() * c.size());
+  for (size_t i = 0; i < c.size(); ++i) {
+    EXPECT_EQ(c.at(i, i), 0);
+    for (size_t j = 0; j < i; ++j) {
+      ASSERT_EQ(c.at(i, j), c.at(j, i));
+      ASSERT_GE(c.at(i, j), 0);
+    }
+  }
+  EXPECT_GT(c.labels.global, 0u);
+  EXPECT_GT(c.labels.local, 0u);
+}
+
+TEST(CrossComp, TheSharedStartingCubeIsAtDistanceZeroAcrossWorkflows) {
+  const auto& c = scout().c;
+  for (size_t w = 1; w < 5; ++w) EXPECT_EQ(c.at(c.first[0], c.first[w]), 0) << "artist" << w;
+}
+
+TEST(CrossComp, SnapshotsAdjacentInTimeAreCloserThanRandomPairs) {
+  const auto& c = scout().c;
+  double adjacent = 0, random = 0;
+  size_t na = 0, nr = 0;
+  for (size_t w = 0; w < 5; ++w)
+    for (size_t i = c.first[w]; i + 1 < c.first[w + 1]; ++i, ++na) adjacent += c.at(i, i + 1);
+  uint64_t x = 12345;
+  for (; nr < 20000; ++nr) {
+    x = x * 6364136223846793005ULL + 1442695040888963407ULL;
+    size_t i = (x >> 33) % c.size();
+    x = x * 6364136223846793005ULL + 1442695040888963407ULL;
+    size_t j = (x >> 33) % c.size();
+    random += c.at(i, j);
+  }
+  adjacent /= static_cast<double>(na);
+  random /= static_cast<double>(nr);
+  EXPECT_LT(adjacent * 4, random) << "adjacent " << adjacent << ", random " << random;
+}
+
+TEST(CrossComp, TheArtistWithTheMostUndosIsFurthestFromTheAuthor) {
+  const auto& s = scout();
+  size_t most = size_t(std::max_element(s.undos.begin() + 1, s.undos.end()) - s.undos.begin());
+  std::vector<double> mean(5, 0);
+  for (size_t w = 1; w < 5; ++w) {
+    auto d = s.c.closest_distances(w, 0);
+    for (double x : d) mean[w] += x / static_cast<double>(d.size());
+  }
+  for (size_t w = 1; w < 5; ++w)
+    if (w != most) EXPECT_GT(mean[most], mean[w]) << "artist" << most << " (" << s.undos[most] << " undos) vs artist" << w;
+}
+
+TEST(CrossComp, EachFinalIsCloserToTheAuthorsFinalThanToTheCube) {
+  const auto& s = scout();
+  for (size_t w = 1; w < 5; ++w)
+    EXPECT_LT(s.c.at(s.last(w), s.last(0)), s.c.at(s.last(w), s.c.first[0])) << "artist" << w;
+}
+
+TEST(CrossComp, IdenticalWorkflowsAreAtDistanceZeroEverywhere) {
+  const auto& s = scout();
+  std::vector<Workflow> twice{s.workflows[1], s.workflows[1]};
+  twice[0].snapshots.resize(30);
+  twice[1].snapshots.resize(30);
+  auto c = compare_workflows(twice);
+  for (size_t i = 0; i < 30; ++i) EXPECT_EQ(c.at(i, 30 + i), 0) << i;
+  EXPECT_EQ(c.labels.local, 0u);  // every face has its twin
+}
+
+TEST(CrossComp, ResultsDoNotDependOnThreads) {
+  const auto& s = scout();
+  std::vector<Workflow> w{s.workflows[0], s.workflows[3]};
+  w[0].snapshots.resize(40);
+  w[1].snapshots.resize(40);
+  CrossCompOptions one;
+  one.threads = 1;
+  auto a = compare_workflows(w, one), b = compare_workflows(w);
+  EXPECT_EQ(a.distance, b.distance);
+  EXPECT_EQ(a.labels.label, b.labels.label);
+}
+
+}  // namespace
+}  // namespace mvcs::core::crosscomp
