@@ -11,13 +11,6 @@
 
 namespace mvcs::commands {
 
-namespace {
-
-struct Touch {
-  std::array<double, 3> point{};
-  std::optional<double> radius;
-};
-
 Touch parse_touching(const std::string& text) {
   Touch t;
   std::string pt = text, r;
@@ -51,8 +44,6 @@ Touch parse_touching(const std::string& text) {
   }
   return t;
 }
-
-}  // namespace
 
 size_t summary_steps(const std::string& text) {
   if (text.empty()) return kDefaultSummarySteps;

@@ -3,6 +3,7 @@
 // near a point.
 #pragma once
 
+#include <array>
 #include <optional>
 #include <string>
 
@@ -11,6 +12,13 @@
 namespace mvcs::commands {
 
 inline constexpr size_t kDefaultSummarySteps = 8;
+
+// The region of --touching X,Y,Z[:R] (log and compare); Error(BadInput) for anything else.
+struct Touch {
+  std::array<double, 3> point{};
+  std::optional<double> radius;
+};
+Touch parse_touching(const std::string& text);
 
 // The N of --summarize[=N]: kDefaultSummarySteps for "", else a count of at least 1
 // (Error(BadInput) otherwise).

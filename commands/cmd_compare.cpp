@@ -5,6 +5,7 @@
 #include "commands/Commands.h"
 #include "commands/ImageOptions.h"
 #include "commands/JsonWriter.h"
+#include "commands/SummaryLog.h"
 #include "commands/UserPaths.h"
 #include "core/crosscomp/Isomap.h"
 #include "vcs/base/AtomicFile.h"
@@ -99,6 +100,27 @@ void write_embedding(const WorkflowComparison& c, const std::string& out) {
   vcs::write_file_atomic(out, w.str() + "\n");
 }
 
+void write_touching(const WorkflowComparison& c, bool json) {
+  JsonWriter w;
+  w.begin_object().field("radius", c.touching_radius).key("touching").begin_array();
+  for (size_t k = 0; k < c.workflows.size(); ++k) {
+    const auto& wf = c.workflows[k];
+    if (json) {
+      w.begin_object().field("ref", wf.ref).key("commits").begin_array();
+      for (size_t i : c.touching[k])
+        w.begin_object().field("index", uint64_t(i)).field("commit", wf.commits[i].hex()).end_object();
+      w.end_array().end_object();
+      continue;
+    }
+    std::cout << wf.ref << ": " << c.touching[k].size() << " of " << wf.commits.size()
+              << " commits change faces within " << core::render::legend_number(c.touching_radius) << "\n";
+    for (size_t i : c.touching[k])
+      std::cout << "  " << wf.ref << ":" << i << " (" << wf.commits[i].short_hex() << ")  " << wf.operations[i] << "\n";
+  }
+  w.end_array().end_object();
+  if (json) std::cout << w.str() << "\n";
+}
+
 void write_report(const WorkflowComparison& c) {
   const auto& r = c.result;
   std::cout << c.path << ": " << c.workflows.size() << " workflows, " << r.size() << " snapshots; labels "
@@ -131,13 +153,15 @@ int cmd_compare(Args& a) {
                "import-sequence --branch makes them; the first is the reference (the tutorial's author).",
                "compare"};
   std::vector<std::string> refs;
-  std::string path_arg, closest, heatmap, embed, finals;
+  std::string path_arg, closest, heatmap, embed, finals, touching;
   std::vector<std::string> at;
   ImageOptions image;
   bool json = false, no_cache = false;
   app.add_option("refs", refs, "The workflows' refs, the reference first")->required();
   app.add_option("--path", path_arg, "The mesh path (default: the reference's only mesh)");
   app.add_option("--closest", closest, "REF:N: the closest snapshot of every other workflow to snapshot N of REF");
+  app.add_option("--touching", touching,
+                 "Each workflow's commits changing faces within R of X,Y,Z or corresponding to faces there: X,Y,Z[:R]");
   app.add_option("--heatmap", heatmap, "Draw the distance matrix to OUT.png");
   app.add_option("--at", at, "With --heatmap: time cursors at REF:N[,REF:N...]")->delimiter(',');
   app.add_option("--embed", embed, "The snapshots' Isomap coordinates: OUT.json, or a picture of them, OUT.png");
@@ -159,6 +183,10 @@ int cmd_compare(Args& a) {
     o.refs = refs;
     if (!path_arg.empty()) o.path = repo_paths(repo, {path_arg})[0];
     o.use_cache = !no_cache;
+    if (!touching.empty()) {
+      auto t = parse_touching(touching);
+      o.touching = vcs::CompareOptions::Region{t.point, t.radius};
+    }
     auto c = vcs::compare_workflows(repo, o);
     std::vector<size_t> cursors;
     for (const auto& spec : at) {
@@ -169,7 +197,9 @@ int cmd_compare(Args& a) {
     if (!embed.empty()) write_embedding(c, embed);
     if (!finals.empty()) write_image(finals, vcs::finals_image(repo, c, render_options(image)));
     bool pictures = !heatmap.empty() || !embed.empty() || !finals.empty();
-    if (!closest.empty()) {
+    if (!touching.empty()) {
+      write_touching(c, json);
+    } else if (!closest.empty()) {
       auto [w, n] = snapshot_named(c, closest, "--closest");
       write_closest(c, w, n, json);
     } else if (json) {

@@ -180,5 +180,22 @@ TEST_F(CompareCli, PicturesAndTheEmbeddingAreWritten) {
   EXPECT_EQ(h_->run(args({"--at", "artist0:1"})).exit, kExitError);
 }
 
+TEST_F(CompareCli, TouchingListsCommitsPerWorkflow) {
+  Json j = Json::parse(h_->must(args({"--touching", "1,1,1:0.5", "--json"})).out);
+  EXPECT_EQ(keys_of(j), (std::vector<std::string>{"radius", "touching"}));
+  EXPECT_EQ(j.at("radius").get<double>(), 0.5);
+  ASSERT_EQ(j.at("touching").size(), 5u);
+  for (size_t w = 0; w < 5; ++w) {
+    const Json& t = j.at("touching").at(w);
+    EXPECT_EQ(t.at("ref").get<std::string>(), kArtists[w]);
+    for (const Json& c : t.at("commits")) {
+      EXPECT_EQ(keys_of(c), (std::vector<std::string>{"index", "commit"}));
+      EXPECT_EQ(c.at("commit"), json_->at("workflows").at(w).at("commits").at(size_t(c.at("index").get<double>())));
+    }
+  }
+  EXPECT_TRUE(contains(h_->must(args({"--touching", "1,1,1"})).out, "artist3: ")) ;
+  EXPECT_EQ(h_->run(args({"--touching", "1,1"})).exit, kExitError);
+}
+
 }  // namespace
 }  // namespace mvcs::test

@@ -6,6 +6,7 @@
 #include <sstream>
 
 #include "core/MeshCheck.h"
+#include "core/crosscomp/Touching.h"
 #include "objects/ByteReader.h"
 #include "objects/ByteWriter.h"
 #include "objects/ContentHash.h"
@@ -157,6 +158,35 @@ std::optional<Comparison> decode(std::string_view bytes, const std::vector<Chain
   }
 }
 
+// The meshes, each version loaded once (a commit that kept the mesh repeats it); `keep`
+// owns them.
+std::vector<core::crosscomp::Workflow> load_meshes(RepoTransaction& t, const std::vector<Chain>& chains,
+                                                   const std::string& path,
+                                                   std::vector<std::shared_ptr<const core::Mesh>>& keep) {
+  std::vector<core::crosscomp::Workflow> workflows;
+  for (const auto& c : chains) {
+    auto& wf = workflows.emplace_back();
+    for (size_t s = 0; s < c.entries.size(); ++s) {
+      if (s && c.entries[s].id == c.entries[s - 1].id) {
+        wf.snapshots.push_back(wf.snapshots.back());
+        continue;
+      }
+      auto mesh = t.chain.load(c.entries[s].id);
+      if (std::string p = core::mesh_problem(*mesh); !p.empty())
+        throw Error(ErrorCode::BadInput, "'" + path + "' in commit " + c.workflow.commits[s].hex() + ": " + p);
+      wf.snapshots.push_back(mesh.get());
+      keep.push_back(std::move(mesh));
+    }
+  }
+  return workflows;
+}
+
+void find_touching(WorkflowComparison& out, const std::vector<core::crosscomp::Workflow>& workflows,
+                   const CompareOptions::Region& region) {
+  out.touching_radius = region.radius.value_or(core::crosscomp::default_touch_radius(workflows));
+  out.touching = core::crosscomp::touching_snapshots(workflows, out.result.labels, region.point, out.touching_radius);
+}
+
 }  // namespace
 
 WorkflowComparison compare_workflows(Repository& repo, const CompareOptions& o) {
@@ -173,26 +203,16 @@ WorkflowComparison compare_workflows(Repository& repo, const CompareOptions& o) 
           if (auto cached = decode(stored->bytes, chains)) {
             out.result = std::move(*cached);
             out.from_cache = true;
+            if (o.touching) {
+              std::vector<std::shared_ptr<const core::Mesh>> keep;
+              find_touching(out, load_meshes(t, chains, out.path, keep), *o.touching);
+            }
             return out;
           }
-  // The meshes, each version loaded once (a commit that kept the mesh repeats it).
-  std::vector<core::crosscomp::Workflow> workflows;
   std::vector<std::shared_ptr<const core::Mesh>> keep;
-  for (const auto& c : chains) {
-    auto& wf = workflows.emplace_back();
-    for (size_t s = 0; s < c.entries.size(); ++s) {
-      if (s && c.entries[s].id == c.entries[s - 1].id) {
-        wf.snapshots.push_back(wf.snapshots.back());
-        continue;
-      }
-      auto mesh = t.chain.load(c.entries[s].id);
-      if (std::string p = core::mesh_problem(*mesh); !p.empty())
-        throw Error(ErrorCode::BadInput, "'" + out.path + "' in commit " + c.workflow.commits[s].hex() + ": " + p);
-      wf.snapshots.push_back(mesh.get());
-      keep.push_back(std::move(mesh));
-    }
-  }
+  auto workflows = load_meshes(t, chains, out.path, keep);
   out.result = core::crosscomp::compare_workflows(workflows, o.crosscomp);
+  if (o.touching) find_touching(out, workflows, *o.touching);
   if (o.use_cache) {
     objects::ObjectId id = t.store.put(objects::ObjectType::Blob, encode(out.result));
     t.txn->put(Table::State, key, id.hex());

@@ -17,10 +17,12 @@
 // unknown ref; Error(NotFound) for a ref whose tip lacks the path.
 #pragma once
 
+#include <optional>
 #include <string>
 #include <vector>
 
 #include "core/crosscomp/CrossComp.h"
+#include "core/geometry/Vec3.h"
 #include "objects/ObjectId.h"
 #include "vcs/repo/Repository.h"
 
@@ -31,6 +33,13 @@ struct CompareOptions {
   std::string path;               // repo path of the mesh; "": the reference tip's only mesh
   core::crosscomp::CrossCompOptions crosscomp;
   bool use_cache = true;          // false: compute, and neither read nor write the cache
+  // `--touching X,Y,Z[:R]`: also find each workflow's commits that touch the region
+  // (core/crosscomp/Touching.h); radius unset: default_touch_radius.
+  struct Region {
+    core::geometry::Vec3 point{};
+    std::optional<double> radius;
+  };
+  std::optional<Region> touching;
 };
 
 struct ComparedWorkflow {
@@ -46,6 +55,9 @@ struct WorkflowComparison {
   std::vector<ComparedWorkflow> workflows;
   core::crosscomp::Comparison result;  // rows: the workflows' commits concatenated in order
   bool from_cache = false;
+  // With options.touching: per workflow, indices into its commits, ascending; the radius used.
+  std::vector<std::vector<size_t>> touching;
+  double touching_radius = 0;
 };
 
 WorkflowComparison compare_workflows(Repository& repo, const CompareOptions& options);

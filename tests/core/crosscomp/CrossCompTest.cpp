@@ -1,4 +1,5 @@
 #include "core/crosscomp/CrossComp.h"
+#include "core/crosscomp/Touching.h"
 
 #include <gtest/gtest.h>
 
@@ -126,6 +127,35 @@ TEST(CrossComp, ResultsDoNotDependOnThreads) {
   auto a = compare_workflows(w, one), b = compare_workflows(w);
   EXPECT_EQ(a.distance, b.distance);
   EXPECT_EQ(a.labels.label, b.labels.label);
+}
+
+TEST(CrossCompTouching, AFarRegionTouchesNothingAndTheWholeSpaceEveryChange) {
+  const auto& s = scout();
+  auto none = touching_snapshots(s.workflows, s.c.labels, {1000, 1000, 1000}, 1);
+  for (const auto& w : none) EXPECT_TRUE(w.empty());
+  auto all = touching_snapshots(s.workflows, s.c.labels, {0, 0, 0}, 1e9);
+  for (size_t w = 0; w < 5; ++w) {
+    const auto& snaps = s.workflows[w].snapshots;
+    size_t changed = 0;
+    for (size_t i = 1; i < snaps.size(); ++i) {
+      bool differs = snaps[i]->positions != snaps[i - 1]->positions ||
+                     snaps[i]->corner_vertices != snaps[i - 1]->corner_vertices;
+      changed += differs;
+      bool listed = std::binary_search(all[w].begin(), all[w].end(), i);
+      if (!differs) EXPECT_FALSE(listed) << "artist" << w << " snapshot " << i << " changed nothing";
+    }
+    // Every change of geometry or faces is a change of some labelled face (a change that
+    // only renumbers vertices is none).
+    EXPECT_GE(all[w].size() * 10, changed * 9) << "artist" << w;
+  }
+  // A small region: a subset of the whole, and labels carry it to other workflows.
+  double r = default_touch_radius(s.workflows);
+  EXPECT_GT(r, 0);
+  auto some = touching_snapshots(s.workflows, s.c.labels, {1, 1, 1}, r);
+  for (size_t w = 0; w < 5; ++w) {
+    EXPECT_LT(some[w].size(), all[w].size()) << "artist" << w;
+    for (size_t i : some[w]) EXPECT_TRUE(std::binary_search(all[w].begin(), all[w].end(), i));
+  }
 }
 
 }  // namespace
