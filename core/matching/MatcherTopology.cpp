@@ -48,7 +48,7 @@ std::optional<uint32_t> across(const MeshGraph& g, uint32_t f, uint32_t u, uint3
   int faces = 0;
   for (uint32_t x : g.faces_of(u)) {
     if (!sorted_contains(g.faces_of(v), x)) continue;
-    ++faces;
+    if (++faces > 2) return std::nullopt;
     if (x != f) other = x;
   }
   return faces == 2 ? other : std::nullopt;
@@ -62,27 +62,42 @@ std::optional<uint32_t> corner_of_edge(const MeshGraph& g, uint32_t f, uint32_t 
   return std::nullopt;
 }
 
+// propagate()'s maps, sized to the meshes once and left clear by each call.
+struct Scratch {
+  std::vector<int32_t> face_b, vertex_ab, vertex_ba;  // kUnmatched where unset
+  std::vector<uint8_t> used_b;
+  std::vector<uint32_t> touched;  // vertices of a set in vertex_ab
+  Scratch(const MeshGraph& a, const MeshGraph& b)
+      : face_b(a.face_count(), kUnmatched),
+        vertex_ab(a.vertex_count(), kUnmatched),
+        vertex_ba(b.vertex_count(), kUnmatched),
+        used_b(b.face_count(), 0) {}
+};
+
 Propagation propagate(const MeshGraph& a, const MeshGraph& b, const std::vector<uint64_t>& ca,
                       const std::vector<uint64_t>& cb, std::array<uint32_t, 3> start,
-                      const std::vector<int32_t>& taken_a, const std::vector<int32_t>& taken_b) {
+                      const std::vector<int32_t>& taken_a, const std::vector<int32_t>& taken_b, Scratch& m) {
   Propagation out;
-  std::unordered_map<uint32_t, uint32_t> face_b, vertex_ab, vertex_ba;
-  std::unordered_set<uint32_t> used_b;
   auto accept = [&](uint32_t fa, uint32_t fb, uint32_t rot) {
     auto c = a.corners(fa), d = b.corners(fb);
-    if (c.size() != d.size() || taken_a[fa] != kUnmatched || taken_b[fb] != kUnmatched || face_b.count(fa) ||
-        used_b.count(fb))
+    if (c.size() != d.size() || taken_a[fa] != kUnmatched || taken_b[fb] != kUnmatched ||
+        m.face_b[fa] != kUnmatched || m.used_b[fb])
       return false;
     const size_t n = c.size();
     for (size_t k = 0; k < n; ++k) {
       uint32_t u = c[k], w = d[(k + rot) % n];
       if (ca[u] != cb[w]) return false;
-      auto x = vertex_ab.find(u), y = vertex_ba.find(w);
-      if ((x != vertex_ab.end() && x->second != w) || (y != vertex_ba.end() && y->second != u)) return false;
+      int32_t x = m.vertex_ab[u], y = m.vertex_ba[w];
+      if ((x != kUnmatched && x != static_cast<int32_t>(w)) || (y != kUnmatched && y != static_cast<int32_t>(u)))
+        return false;
     }
-    for (size_t k = 0; k < n; ++k) vertex_ab[c[k]] = d[(k + rot) % n], vertex_ba[d[(k + rot) % n]] = c[k];
-    face_b[fa] = fb;
-    used_b.insert(fb);
+    for (size_t k = 0; k < n; ++k) {
+      uint32_t u = c[k], w = d[(k + rot) % n];
+      if (m.vertex_ab[u] == kUnmatched) m.touched.push_back(u);
+      m.vertex_ab[u] = static_cast<int32_t>(w), m.vertex_ba[w] = static_cast<int32_t>(u);
+    }
+    m.face_b[fa] = static_cast<int32_t>(fb);
+    m.used_b[fb] = 1;
     out.pairs.push_back({fa, fb, rot});
     out.displacement += distance(a.face_centroids[fa], b.face_centroids[fb]);
     return true;
@@ -95,13 +110,16 @@ Propagation propagate(const MeshGraph& a, const MeshGraph& b, const std::vector<
     for (size_t k = 0; k < n; ++k) {
       uint32_t u = c[k], v = c[(k + 1) % n], w = d[(k + rot) % n], x = d[(k + 1 + rot) % n];
       auto ga = across(a, fa, u, v), gb = across(b, fb, w, x);
-      if (!ga || !gb || face_b.count(*ga)) continue;
+      if (!ga || !gb || m.face_b[*ga] != kUnmatched) continue;
       auto i = corner_of_edge(a, *ga, v, u), j = corner_of_edge(b, *gb, x, w);
       if (!i || !j || a.corners(*ga).size() != b.corners(*gb).size()) continue;
-      const uint32_t m = static_cast<uint32_t>(a.corners(*ga).size());
-      accept(*ga, *gb, (*j + m - *i) % m);
+      const uint32_t size = static_cast<uint32_t>(a.corners(*ga).size());
+      accept(*ga, *gb, (*j + size - *i) % size);
     }
   }
+  for (auto [fa, fb, rot] : out.pairs) m.face_b[fa] = kUnmatched, m.used_b[fb] = 0;
+  for (uint32_t u : m.touched) m.vertex_ba[static_cast<uint32_t>(m.vertex_ab[u])] = kUnmatched, m.vertex_ab[u] = kUnmatched;
+  m.touched.clear();
   return out;
 }
 
@@ -207,11 +225,12 @@ void Matcher::topology_seeds() {
         rarest_class[part] * part_faces[part] <= kPropagationBudget)
       pivots.push_back({part, rarest[part]});
   std::sort(pivots.begin(), pivots.end());
+  Scratch scratch(a_, b_);
   for (auto [part, face] : pivots) {
     if (anchored[part]) continue;
     std::optional<Propagation> best;
     for (auto [fb, rot] : images(face, kMaxImagesWide)) {
-      Propagation p = propagate(a_, b_, ca, cb, {face, fb, rot}, fa_, fb_);
+      Propagation p = propagate(a_, b_, ca, cb, {face, fb, rot}, fa_, fb_, scratch);
       if (p.pairs.empty()) continue;
       // Most faces reached, then least moved (per face): a symmetry reaches as many.
       auto key = [](const Propagation& q) {
