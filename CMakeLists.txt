@@ -118,19 +118,28 @@ target_include_directories(mvcs PRIVATE ${CMAKE_SOURCE_DIR})
 target_link_libraries(mvcs PRIVATE mvcs_vcs_remote mvcs_vcs_pictures CLI11::CLI11)
 set(MVCS_ALL_LAYERS mvcs_vcs_remote mvcs_vcs_pictures)
 
+# The test suite needs GoogleTest, which only `scripts/setup.sh --tests` installs: the tool
+# configures and builds without it (`cmake --build build --target mvcs`), and ctest then
+# fails with one test that says what to install rather than finding nothing to run.
 enable_testing()
-find_package(GTest REQUIRED)
-file(GLOB_RECURSE MVCS_TEST_SOURCES CONFIGURE_DEPENDS tests/*.cpp)
-add_executable(mvcs_tests ${MVCS_TEST_SOURCES})
-target_include_directories(mvcs_tests PRIVATE ${CMAKE_SOURCE_DIR})
-target_link_libraries(mvcs_tests PRIVATE ${MVCS_ALL_LAYERS} GTest::gtest GTest::gtest_main)
-target_compile_definitions(mvcs_tests PRIVATE
-  MVCS_SHARED_DIR="${CMAKE_SOURCE_DIR}/../shared"
-  MVCS_BINARY="$<TARGET_FILE:mvcs>"
-  MVCS_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
-add_dependencies(mvcs_tests mvcs)
-include(GoogleTest)
-gtest_discover_tests(mvcs_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
+find_package(GTest QUIET)
+if(GTest_FOUND)
+  file(GLOB_RECURSE MVCS_TEST_SOURCES CONFIGURE_DEPENDS tests/*.cpp)
+  add_executable(mvcs_tests ${MVCS_TEST_SOURCES})
+  target_include_directories(mvcs_tests PRIVATE ${CMAKE_SOURCE_DIR})
+  target_link_libraries(mvcs_tests PRIVATE ${MVCS_ALL_LAYERS} GTest::gtest GTest::gtest_main)
+  target_compile_definitions(mvcs_tests PRIVATE
+    MVCS_SHARED_DIR="${CMAKE_SOURCE_DIR}/../shared"
+    MVCS_BINARY="$<TARGET_FILE:mvcs>"
+    MVCS_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
+  add_dependencies(mvcs_tests mvcs)
+  include(GoogleTest)
+  gtest_discover_tests(mvcs_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
+else()
+  message(STATUS "GoogleTest not found: the test suite is not built (bash scripts/setup.sh --tests installs it)")
+  add_test(NAME googletest_missing COMMAND sh -c
+    "echo 'GoogleTest is not installed: run bash scripts/setup.sh --tests, then cmake again' >&2; exit 1")
+endif()
 
 file(GLOB MVCS_BENCH_SOURCES CONFIGURE_DEPENDS bench/*.cpp)
 foreach(src ${MVCS_BENCH_SOURCES})
