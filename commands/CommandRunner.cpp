@@ -3,10 +3,7 @@
 #include <cstdio>
 #include <iostream>
 
-#include "core/ParseError.h"
-#include "core/render/Renderer.h"
 #include "objects/CorruptObject.h"
-#include "vcs/store/Backend.h"
 
 namespace mvcs::commands {
 
@@ -30,37 +27,37 @@ void add_quiet(CLI::App& app, bool& quiet) { app.add_flag("-q,--quiet", quiet, "
 int run_command(CLI::App& app, Args& args, const std::function<int()>& body) {
   std::string name = "mvcs " + app.get_name();
   app.name(name);  // so that usage reads "mvcs log [OPTIONS]"
+  if (args.describe) {
+    (*args.describe)(app);
+    return kOk;
+  }
   try {
     app.parse(args.argc, args.argv);
   } catch (const CLI::CallForHelp& e) {
     std::cout << app.help();
     return kOk;
   } catch (const CLI::ParseError& e) {
-    std::cerr << name << ": " << e.what() << "\n" << "Run '" << name << " --help' for usage.\n";
+    std::cerr << "mvcs: error: " << e.what() << "\n" << "Run '" << name << " --help' for usage.\n";
     return kError;
   }
   try {
     return body();
   } catch (const CLI::Error& e) {
     // Option values only the command itself can validate (sizes, views, operand counts).
-    std::cerr << name << ": " << e.what() << "\n" << "Run '" << name << " --help' for usage.\n";
+    std::cerr << "mvcs: error: " << e.what() << "\n" << "Run '" << name << " --help' for usage.\n";
   } catch (const vcs::Error& e) {
     int code = exit_code_for(e.code());
     // An answer is not an error: "mvcs: the pre-commit hook failed ...".
     std::cerr << (code == kNo ? "mvcs: " : "mvcs: error: ") << e.what() << "\n";
     return code;
-  } catch (const core::ParseError& e) {
-    std::cerr << "mvcs: error: " << e.what() << "\n";
-  } catch (const core::render::RenderUnavailable& e) {
-    std::cerr << "mvcs: error: " << e.what() << "\n";
   } catch (const objects::CorruptObject& e) {
-    std::cerr << "mvcs: fatal: corrupt repository: " << e.what() << " (run mvcs fsck)\n";
-  } catch (const vcs::StorageError& e) {
-    std::cerr << "mvcs: fatal: " << e.what() << "\n";
+    std::cerr << "mvcs: error: corrupt repository: " << e.what() << " (run mvcs fsck)\n";
   } catch (const std::bad_alloc&) {
-    std::cerr << "mvcs: fatal: out of memory\n";
+    std::cerr << "mvcs: error: out of memory\n";
   } catch (const std::exception& e) {
-    std::cerr << "mvcs: fatal: " << e.what() << "\n";
+    // core::ParseError, render::RenderUnavailable, vcs::StorageError and the rest: one
+    // prefix for every error, as git's "fatal:" is one.
+    std::cerr << "mvcs: error: " << e.what() << "\n";
   }
   return kError;
 }

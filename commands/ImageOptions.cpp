@@ -1,5 +1,6 @@
 #include "commands/ImageOptions.h"
 
+#include <cctype>
 #include <charconv>
 #include <filesystem>
 
@@ -42,6 +43,13 @@ void check_image_path(const std::string& path) {
                      "cannot write '" + path + "': no directory '" + out.parent_path().string() + "'");
   if (std::filesystem::is_directory(out, ec))
     throw vcs::Error(vcs::ErrorCode::BadInput, "cannot write '" + path + "': it is a directory");
+  // The bytes are PNG whatever the name says, so a name that promises another format
+  // would be a lie that image viewers and pipelines trip over later.
+  std::string ext = out.extension().string();
+  for (char& c : ext) c = char(std::tolower(static_cast<unsigned char>(c)));
+  if (ext != ".png")
+    throw vcs::Error(vcs::ErrorCode::BadInput, "cannot write '" + path + "': pictures are PNG only (name it " +
+                                                   std::filesystem::path(out).replace_extension(".png").string() + ")");
 }
 
 void write_image(const std::string& path, const core::render::Image& image) {

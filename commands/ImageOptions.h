@@ -24,7 +24,8 @@ void add_image_options(CLI::App& app, ImageOptions& o);
 core::render::RenderOptions render_options(const ImageOptions& o);
 
 // Before drawing: that a picture can be written to `path`. vcs::Error(NotFound) when its
-// directory does not exist (it is not created), Error(BadInput) when it is a directory.
+// directory does not exist (it is not created), Error(BadInput) when it is a directory
+// or its extension is not .png (any case): pictures are PNG only, so x.jpg is refused.
 void check_image_path(const std::string& path);
 
 // Writes `image` to `path` as a PNG, replacing it atomically (vcs::write_file_atomic).

@@ -1,4 +1,5 @@
 #include <algorithm>
+#include <filesystem>
 #include <iostream>
 #include <limits>
 
@@ -117,6 +118,16 @@ void write_file_json(JsonWriter& w, const vcs::FileLint& f) {
   w.end_array().end_object();
 }
 
+bool inside_repository() {
+  try {
+    vcs::Repository::find_store(std::filesystem::current_path());
+    return true;
+  } catch (const vcs::Error& e) {
+    if (e.code() != vcs::ErrorCode::NotARepository) throw;
+    return false;
+  }
+}
+
 }  // namespace
 
 int cmd_lint(Args& a) {
@@ -127,22 +138,28 @@ int cmd_lint(Args& a) {
   std::vector<std::string> paths;
   vcs::LintOptions o;
   bool quiet = false, strict = false, json = false;
-  app.add_option("paths", paths, "Mesh files or directories (default: every tracked mesh)");
+  app.add_option("paths", paths, "Mesh files or directories (default: every tracked mesh); outside a repository, any mesh files");
   app.add_flag("--cached", o.cached, "Check the staged versions instead of the work files");
   app.add_flag("--changed", o.changed_only, "With --cached: only meshes whose staged version differs from HEAD's");
   app.add_flag("--strict", strict, "Exit 1 on warnings too");
   app.add_flag("--json", json, "Print every finding, machine-readable (docs/json.md)");
   add_quiet(app, quiet);
   return run_command(app, a, [&] {
-    auto repo = open_here();
     for (const auto& p : a.after_dashdash) paths.push_back(p);
     if (o.changed_only && !o.cached) throw vcs::Error(vcs::ErrorCode::BadInput, "--changed goes with --cached");
     size_t shown = o.mesh.max_examples;
     if (json) o.mesh.max_examples = std::numeric_limits<size_t>::max();  // every offender
+    // Outside a repository, named files are linted as they are (a git hook's use).
+    auto findings = [&] {
+      if (!o.cached && !paths.empty() && !inside_repository())
+        return vcs::lint_files(std::vector<std::filesystem::path>(paths.begin(), paths.end()), o.mesh);
+      auto repo = open_here();
+      return vcs::lint(repo, repo_paths(repo, paths), o);
+    }();
     bool errors = false, warnings = false;
     JsonWriter w;
     w.begin_object().key("files").begin_array();
-    for (const auto& f : vcs::lint(repo, repo_paths(repo, paths), o)) {
+    for (const auto& f : findings) {
       errors |= f.has_errors();
       warnings |= f.has_warnings();
       if (json) write_file_json(w, f);

@@ -1,6 +1,10 @@
 #include "vcs/ops/Lint.h"
 
+#include <algorithm>
 #include <set>
+
+#include "core/MeshFile.h"
+#include "core/ParseError.h"
 
 #include "vcs/base/Error.h"
 #include "vcs/store/FlatTree.h"
@@ -10,6 +14,16 @@
 #include "vcs/worktree/WorkTree.h"
 
 namespace mvcs::vcs {
+namespace {
+
+void check_mesh(FileLint& f, const core::Mesh& mesh, const core::LintOptions& o) {
+  f.faces = mesh.face_count();
+  f.vertices = mesh.vertex_count();
+  f.report = core::lint_mesh(mesh, o);
+  f.rejected = core::halfedge::halfedge_rejected_faces(mesh);
+}
+
+}  // namespace
 
 std::vector<FileLint> lint(Repository& repo, const std::vector<std::string>& given, const LintOptions& o) {
   RepoTransaction t(repo, false);
@@ -55,10 +69,39 @@ std::vector<FileLint> lint(Repository& repo, const std::vector<std::string>& giv
         continue;
       }
     }
-    f.faces = mesh->face_count();
-    f.vertices = mesh->vertex_count();
-    f.report = core::lint_mesh(*mesh, o.mesh);
-    f.rejected = core::halfedge::halfedge_rejected_faces(*mesh);
+    check_mesh(f, *mesh, o.mesh);
+    out.push_back(std::move(f));
+  }
+  return out;
+}
+
+std::vector<FileLint> lint_files(const std::vector<std::filesystem::path>& given, const core::LintOptions& o) {
+  namespace fs = std::filesystem;
+  std::vector<fs::path> files;
+  for (const fs::path& p : given) {
+    std::error_code ec;
+    if (fs::is_directory(p, ec)) {
+      std::vector<fs::path> below;
+      for (const auto& e : fs::recursive_directory_iterator(p))
+        if (e.is_regular_file() && is_mesh_path(e.path().filename().string())) below.push_back(e.path());
+      if (below.empty()) throw Error(ErrorCode::NotFound, "'" + p.string() + "' holds no mesh file");
+      std::sort(below.begin(), below.end());
+      files.insert(files.end(), below.begin(), below.end());
+    } else if (fs::exists(p, ec)) {
+      files.push_back(p);
+    } else {
+      throw Error(ErrorCode::NotFound, "'" + p.string() + "' does not exist");
+    }
+  }
+  std::vector<FileLint> out;
+  for (const fs::path& p : files) {
+    FileLint f;
+    f.path = p.string();
+    try {
+      check_mesh(f, core::load_mesh_file(p), o);
+    } catch (const core::ParseError& e) {
+      f.unreadable = e.what();
+    }
     out.push_back(std::move(f));
   }
   return out;

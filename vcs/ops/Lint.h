@@ -2,6 +2,7 @@
 // faces halfedge-based tools would reject (core/halfedge/RejectedFaces.h).
 #pragma once
 
+#include <filesystem>
 #include <string>
 #include <vector>
 
@@ -35,5 +36,12 @@ struct FileLint {
 // cached, every staged mesh). Work-tree paths may be untracked. Raises Error(NotFound)
 // for a path that names no mesh.
 std::vector<FileLint> lint(Repository& repo, const std::vector<std::string>& paths, const LintOptions& options);
+
+// Lints mesh files without a repository (`mvcs lint FILE...` anywhere, e.g. in a git
+// hook): each file as given, each directory's mesh files below it (by extension, sorted).
+// FileLint::path is the path as given (a directory's files joined to it). A file that
+// does not parse is reported as unreadable; Error(NotFound) for a path that does not
+// exist or a directory holding no mesh.
+std::vector<FileLint> lint_files(const std::vector<std::filesystem::path>& paths, const core::LintOptions& options);
 
 }  // namespace mvcs::vcs

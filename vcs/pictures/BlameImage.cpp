@@ -60,7 +60,7 @@ core::render::Image render_blame(const Blame& b, const BlameImageOptions& o) {
   core::render::Panel panel;
   panel.mesh = b.mesh.get();
   panel.face_colors = std::move(colors.face_colors);
-  panel.caption = b.path + " at " + b.revision.short_hex(7);
+  panel.caption = (o.label.empty() ? b.path : o.label) + " at " + b.revision.short_hex(7);
   return core::render::render({panel}, colors.legend, o.render);
 }
 

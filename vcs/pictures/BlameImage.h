@@ -9,6 +9,8 @@
 // reads true.
 #pragma once
 
+#include <string>
+
 #include "core/render/Image.h"
 #include "core/render/Renderer.h"
 #include "vcs/history/Blame.h"
@@ -18,6 +20,8 @@ namespace mvcs::vcs {
 struct BlameImageOptions {
   core::render::RenderOptions render;  // size, view, edges
   size_t max_legend = 10;
+  // The path the caption names, as the user typed it (default: the blame's repo path).
+  std::string label;
 };
 
 // Per face colours and the legend, without rendering (for tests and other renderers).
