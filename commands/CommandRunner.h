@@ -27,6 +27,9 @@ struct Args {
   int argc;
   char** argv;
   std::vector<std::string> after_dashdash;  // what followed a literal "--"
+  // When set, run_command() hands it the command's App instead of parsing and running
+  // (commands/CommandTable.h: describe_command, for help, completion and man pages).
+  const std::function<void(CLI::App&)>* describe = nullptr;
 };
 
 // Splits off what follows "--" (git's path separator), which CLI11 must not see.

@@ -43,5 +43,10 @@ int cmd_push(Args& a);
 int cmd_serve(Args& a);
 int cmd_daemon(Args& a);
 int cmd_merge_file(Args& a);
+int cmd_cherry_pick(Args& a);
+int cmd_clean(Args& a);
+int cmd_bisect(Args& a);
+int cmd_help(Args& a);
+int cmd_completion(Args& a);
 
 }  // namespace mvcs::commands

@@ -42,19 +42,7 @@ std::string conflict_line(const vcs::ConflictRecord& c) {
   return s;
 }
 
-int print_merge(const vcs::MergeResult& r, bool quiet) {
-  using Kind = vcs::MergeResult::Kind;
-  if (r.kind == Kind::UpToDate) {
-    if (!quiet) std::cout << "Already up to date.\n";
-    return kOk;
-  }
-  if (r.kind == Kind::FastForward) {
-    if (quiet) return kOk;
-    std::cout << "Updating " << (r.old_head ? r.old_head->short_hex(7) : std::string("(unborn)")) << ".."
-              << r.theirs.short_hex(7) << "\nFast-forward\n"
-              << stat_block(r.changes);
-    return kOk;
-  }
+void print_merge_paths(const vcs::MergeResult& r, bool quiet) {
   for (const auto& p : r.paths) {
     if (p.renamed_from && !quiet) std::cout << "Following rename " << *p.renamed_from << " -> " << p.path << "\n";
     if (p.how == vcs::PathMerge::How::MeshMerged && !quiet) {
@@ -95,6 +83,22 @@ int print_merge(const vcs::MergeResult& r, bool quiet) {
         break;
     }
   }
+}
+
+int print_merge(const vcs::MergeResult& r, bool quiet) {
+  using Kind = vcs::MergeResult::Kind;
+  if (r.kind == Kind::UpToDate) {
+    if (!quiet) std::cout << "Already up to date.\n";
+    return kOk;
+  }
+  if (r.kind == Kind::FastForward) {
+    if (quiet) return kOk;
+    std::cout << "Updating " << (r.old_head ? r.old_head->short_hex(7) : std::string("(unborn)")) << ".."
+              << r.theirs.short_hex(7) << "\nFast-forward\n"
+              << stat_block(r.changes);
+    return kOk;
+  }
+  print_merge_paths(r, quiet);
   if (r.kind == Kind::Conflicted) {
     std::cout << "Automatic merge failed; settle each path with 'mvcs resolve PATH --ours|--theirs|--conflict N=ours|theirs'\n"
                  "(or edit it and 'mvcs add PATH'), then 'mvcs merge --continue'; 'mvcs merge --abort' undoes the merge.\n";
@@ -132,12 +136,16 @@ void write_unmerged(JsonWriter& w, const UnmergedPath& u) {
 }
 
 void print_unmerged(const vcs::MergeState& s) {
-  std::cout << "You are merging " << s.label << " (" << s.theirs.short_hex(7) << ").\n";
+  // git's wording for the two operations that stop on conflicts.
+  const std::string op = s.pick ? "cherry-pick" : "merge";
+  if (s.pick) std::cout << "You are currently cherry-picking commit " << s.theirs.short_hex(7) << ".\n";
+  else std::cout << "You are merging " << s.label << " (" << s.theirs.short_hex(7) << ").\n";
   if (s.unmerged.empty()) {
-    std::cout << "  All conflicts settled: run \"mvcs merge --continue\" to commit the merge\n\n";
+    std::cout << "  All conflicts settled: run \"mvcs " << op << " --continue\" to commit the " << op << "\n\n";
     return;
   }
-  std::cout << "  (settle conflicts, then run \"mvcs merge --continue\"; \"mvcs merge --abort\" undoes the merge)\n\n"
+  std::cout << "  (settle conflicts, then run \"mvcs " << op << " --continue\"; \"mvcs " << op << " --abort\" undoes the "
+            << op << ")\n\n"
                "Unmerged paths:\n"
                "  (use \"mvcs resolve <file> --ours|--theirs|--conflict N=ours|theirs\", or edit and \"mvcs add <file>\")\n";
   for (const UnmergedPath& u : s.unmerged) {

@@ -16,6 +16,10 @@ std::string box_text(const core::geometry::Box& box);
 // "conflict 2: base 12 faces, ours 10, theirs 14, box (...) - (...)" and the choice if any.
 std::string conflict_line(const vcs::ConflictRecord& c);
 
+// The per-path lines of a three-way merge ("Auto-merging PATH (mesh regions)", the
+// CONFLICT lines with each region conflict), to stdout: for merge and cherry-pick.
+void print_merge_paths(const vcs::MergeResult& r, bool quiet);
+
 // What `merge` and `pull` print for a merge result, to stdout. Returns the exit code:
 // kOk when the merge is done (or nothing was to do), kNo when it stopped.
 int print_merge(const vcs::MergeResult& r, bool quiet);

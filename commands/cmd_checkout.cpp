@@ -23,10 +23,12 @@ int cmd_checkout(Args& a) {
   app.add_flag("-m,--merge", merge,
                "During a merge: put PATH... back in the conflicted state the merge left them in "
                "(a resolution can be redone)");
+  ProgressChoice progress_choice;
+  add_progress_options(app, progress_choice);
   add_quiet(app, quiet);
   return run_command(app, a, [&] {
     auto repo = open_here();
-    TerminalProgress progress(quiet);
+    TerminalProgress progress(quiet, progress_choice);
     if (merge) {
       std::vector<std::string> paths = a.after_dashdash;
       if (!target.empty()) paths.insert(paths.begin(), target);

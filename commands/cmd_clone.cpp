@@ -16,12 +16,14 @@ int cmd_clone(Args& a) {
   app.add_option("dir", dir, "The new directory (default: the source's last path component)");
   app.add_flag("--bare", bare, "Make a bare repository (no work tree), mirroring the remote's branches");
   app.add_option("--token-file", token_file, "File holding the daemon token (default: $MVCS_TOKEN)");
+  ProgressChoice progress_choice;
+  add_progress_options(app, progress_choice);
   add_quiet(app, quiet);
   return run_command(app, a, [&] {
     auto connect = connect_options(token_file);
     if (dir.empty()) dir = vcs::default_clone_dir(src);
     if (!quiet) std::cerr << "Cloning into " << (bare ? "bare repository " : "") << "'" << dir << "'...\n";
-    TerminalProgress progress(quiet);
+    TerminalProgress progress(quiet, progress_choice);
     vcs::CloneResult r = vcs::clone(src, dir, bare, connect, progress.get());
     if (!quiet) {
       print_received(r.fetched);

@@ -26,6 +26,8 @@ int cmd_commit(Args& a) {
   app.add_flag("-n,--no-verify", no_verify, "Skip the pre-commit and commit-msg hooks");
   app.add_flag("-a,--all", o.all, "First stage every modified or deleted tracked file");
   app.add_flag("--allow-empty", o.allow_empty, "Commit even when nothing changed");
+  ProgressChoice progress_choice;
+  add_progress_options(app, progress_choice);
   add_quiet(app, quiet);
   return run_command(app, a, [&] {
     auto repo = open_here();
@@ -34,7 +36,7 @@ int cmd_commit(Args& a) {
     o.hook_env = hook_environment();
     for (size_t i = 0; i < messages.size(); ++i) o.message += (i ? "\n\n" : "") + messages[i];
     o.author = o.committer = current_identity(repo);
-    TerminalProgress progress(quiet);
+    TerminalProgress progress(quiet, progress_choice);
     vcs::CommitResult r = vcs::create_commit(repo, o, progress.get());
     if (r.nothing_to_commit) {
       if (quiet) return kNo;

@@ -174,6 +174,8 @@ int cmd_diff(Args& a) {
   add_image_options(app, image);
   app.add_flag("--git-driver", driver, "Run as git's external diff driver (GIT_EXTERNAL_DIFF's 7 arguments)");
   app.add_flag("--exit-code", exit_code, "Accepted for git compatibility: the exit status always tells");
+  ProgressChoice progress_choice;
+  add_progress_options(app, progress_choice);
   add_quiet(app, quiet);
   return run_command(app, a, [&] {
     if (!image_path.empty()) check_image_path(image_path);
@@ -242,7 +244,7 @@ int cmd_diff(Args& a) {
     req.paths = repo_paths(repo, a.after_dashdash);
     req.ignore_attributes = ignore_attributes;
     req.matching = matching;
-    TerminalProgress progress(quiet || json);
+    TerminalProgress progress(quiet || json, progress_choice);
     auto diffs = vcs::diff(repo, req, progress.get());
     if (!image_path.empty()) {
       const vcs::PathDiff* one = nullptr;

@@ -11,9 +11,11 @@ int cmd_fsck(Args& a) {
   CLI::App app{"Verify the repository: decode and re-hash every reachable object, rebuild every "
                "mesh version from its deltas, check keyframes and refs. Exit 1 on any problem.", "fsck"};
   bool quiet = false;
+  ProgressChoice progress_choice;
+  add_progress_options(app, progress_choice);
   add_quiet(app, quiet);
   return run_command(app, a, [&] {
-    TerminalProgress progress(quiet);
+    TerminalProgress progress(quiet, progress_choice);
     vcs::FsckReport r;
     try {
       auto repo = open_here_any();

@@ -10,10 +10,12 @@ namespace mvcs::commands {
 int cmd_gc(Args& a) {
   CLI::App app{"Drop unreachable objects, refresh mesh keyframes, recompress, and compact the store.", "gc"};
   bool quiet = false;
+  ProgressChoice progress_choice;
+  add_progress_options(app, progress_choice);
   add_quiet(app, quiet);
   return run_command(app, a, [&] {
     auto repo = open_here_any();
-    TerminalProgress progress(quiet);
+    TerminalProgress progress(quiet, progress_choice);
     vcs::GcReport r = vcs::gc(repo, progress.get());
     if (!quiet)
       std::cout << "kept " << r.objects_kept << " objects, removed " << r.objects_removed << "; keyframes +"

@@ -2,6 +2,7 @@
 
 #include "commands/Commands.h"
 #include "commands/Identity.h"
+#include "commands/TerminalProgress.h"
 #include "commands/UserPaths.h"
 #include "vcs/ops/ImportSequence.h"
 
@@ -15,6 +16,8 @@ int cmd_import_sequence(Args& a) {
   bool quiet = false;
   app.add_option("dir", dir, "The session's folder")->required();
   app.add_option("--path", path, "Repo path of the mesh (default: the folder's name with the snapshots' extension)");
+  ProgressChoice progress_choice;
+  add_progress_options(app, progress_choice);
   add_quiet(app, quiet);
   return run_command(app, a, [&] {
     auto repo = open_here();
@@ -22,7 +25,8 @@ int cmd_import_sequence(Args& a) {
     o.dir = dir;
     if (!path.empty()) o.path = repo_paths(repo, {path})[0];
     o.author = o.committer = current_identity(repo);
-    auto r = vcs::import_sequence(repo, o);
+    TerminalProgress progress(quiet, progress_choice);
+    auto r = vcs::import_sequence(repo, o, progress.get());
     if (!quiet)
       std::cout << "imported " << r.operations << " operations into " << r.commits.size() << " commits of "
                 << r.path << " (" << r.mesh_commits << " change the mesh)\n";

@@ -36,6 +36,8 @@ int cmd_merge(Args& a) {
                  "tints), theirs (dark tints), merged; conflicts yellow");
   app.add_option("--image-path", image_mesh, "With --image: which mesh to draw (default: the first merged)");
   add_image_options(app, image);
+  ProgressChoice progress_choice;
+  add_progress_options(app, progress_choice);
   add_quiet(app, quiet);
   return run_command(app, a, [&] {
     if (!image_path.empty() && rev.empty()) throw CLI::ValidationError("--image", "needs REV (a merge to draw)");
@@ -57,7 +59,7 @@ int cmd_merge(Args& a) {
     o.author = o.committer = identity_if_known(repo);
     o.verify = !no_verify;
     o.hook_env = hook_environment();
-    TerminalProgress progress(quiet);
+    TerminalProgress progress(quiet, progress_choice);
     vcs::MergeResult r = cont ? vcs::continue_merge(repo, o) : vcs::merge(repo, rev, o, progress.get());
     int code = print_merge(r, quiet);
     if (!image_path.empty()) {

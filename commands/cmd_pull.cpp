@@ -17,11 +17,13 @@ int cmd_pull(Args& a) {
   app.add_option("remote", remote, "A remote name or URL (default: the current branch's upstream)");
   app.add_option("branch", branch, "The remote branch (default: the upstream's)");
   app.add_option("--token-file", token_file, "File holding the daemon token (default: $MVCS_TOKEN)");
+  ProgressChoice progress_choice;
+  add_progress_options(app, progress_choice);
   add_quiet(app, quiet);
   return run_command(app, a, [&] {
     auto repo = open_here();
     auto connect = connect_options(token_file, &repo);
-    TerminalProgress progress(quiet);
+    TerminalProgress progress(quiet, progress_choice);
     vcs::MergeOptions merge;
     merge.author = merge.committer = identity_if_known(repo);
     merge.hook_env = hook_environment();

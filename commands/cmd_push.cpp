@@ -23,6 +23,8 @@ int cmd_push(Args& a) {
   app.add_flag("-u,--set-upstream", set_upstream, "Make the remote branch the upstream of the local one");
   app.add_flag("--no-verify", no_verify, "Do not run the pre-push hook");
   app.add_option("--token-file", token_file, "File holding the daemon token (default: $MVCS_TOKEN)");
+  ProgressChoice progress_choice;
+  add_progress_options(app, progress_choice);
   add_quiet(app, quiet);
   return run_command(app, a, [&] {
     auto repo = open_here_any();
@@ -31,7 +33,7 @@ int cmd_push(Args& a) {
     std::optional<vcs::PushSpec> spec = vcs::push_spec(branch, vcs::current_branch(repo).branch, tags, force);
     std::vector<vcs::PushSpec> specs;
     if (spec) specs.push_back(*spec);
-    TerminalProgress progress(quiet);
+    TerminalProgress progress(quiet, progress_choice);
     vcs::PushResult r = vcs::push(repo, remote, specs, tags, connect, progress.get(), !no_verify);
     if (set_upstream && spec) {
       std::string local = vcs::short_ref_name(spec->local_ref);

@@ -19,6 +19,8 @@ int cmd_reset(Args& a) {
   app.add_flag("--soft", soft, "Move only the branch: index and work tree stay");
   app.add_flag("--mixed", mixed, "Move the branch and reset the index (the default)");
   app.add_flag("--hard", hard, "Move the branch and reset index and work tree (local changes are lost)");
+  ProgressChoice progress_choice;
+  add_progress_options(app, progress_choice);
   add_quiet(app, quiet);
   return run_command(app, a, [&] {
     auto repo = open_here();
@@ -35,7 +37,7 @@ int cmd_reset(Args& a) {
       if (soft || hard) throw vcs::Error(vcs::ErrorCode::BadInput, "cannot do a soft or hard reset with paths");
       vcs::reset_paths(repo, rev, repo_paths(repo, paths));
     } else {
-      TerminalProgress progress(quiet);
+      TerminalProgress progress(quiet, progress_choice);
       vcs::ResetMode mode = soft ? vcs::ResetMode::Soft : hard ? vcs::ResetMode::Hard : vcs::ResetMode::Mixed;
       vcs::ResetResult r = vcs::reset(repo, rev.value_or("HEAD"), mode, progress.get());
       if (quiet) return kOk;

@@ -19,6 +19,8 @@ int cmd_restore(Args& a) {
   app.add_option("-s,--source", source, "Restore from this revision");
   app.add_flag("-S,--staged", o.staged, "Restore the index");
   app.add_flag("-W,--worktree", worktree, "Restore the work tree (the default without --staged)");
+  ProgressChoice progress_choice;
+  add_progress_options(app, progress_choice);
   add_quiet(app, quiet);
   return run_command(app, a, [&] {
     auto repo = open_here();
@@ -26,7 +28,7 @@ int cmd_restore(Args& a) {
     if (paths.empty()) throw vcs::Error(vcs::ErrorCode::BadInput, "you must name at least one path to restore");
     if (!source.empty()) o.source = source;
     o.worktree = worktree || !o.staged;
-    TerminalProgress progress(quiet);
+    TerminalProgress progress(quiet, progress_choice);
     vcs::restore(repo, repo_paths(repo, paths), o, progress.get());
     return kOk;
   });

@@ -14,9 +14,11 @@ int cmd_salvage(Args& a) {
   std::string dest;
   bool quiet = false;
   app.add_option("dest", dest, "The new bare repository")->required();
+  ProgressChoice progress_choice;
+  add_progress_options(app, progress_choice);
   add_quiet(app, quiet);
   return run_command(app, a, [&] {
-    TerminalProgress progress(quiet);
+    TerminalProgress progress(quiet, progress_choice);
     vcs::SalvageResult r = vcs::salvage(vcs::Repository::find_store(std::filesystem::current_path()), dest,
                                         progress.get());
     for (const auto& u : r.unreadable) std::cout << "could not be read: " << u << "\n";

@@ -1,6 +1,7 @@
 #include <iostream>
 
 #include "commands/Commands.h"
+#include "commands/TerminalProgress.h"
 #include "commands/JsonWriter.h"
 #include "commands/SummaryFormat.h"
 #include "vcs/pictures/SummaryImages.h"
@@ -87,6 +88,8 @@ int cmd_summarize(Args& a) {
   app.add_option("--level", level, "With --meshflow: the level whose clusters are shown (0-10, default 10)")
       ->check(CLI::Range(0, 10));
   app.add_flag("--json", json, "Print the machine-readable form (docs/json.md)");
+  ProgressChoice progress_choice;
+  add_progress_options(app, progress_choice);
   add_quiet(app, quiet);
   return run_command(app, a, [&] {
     auto repo = open_here();
@@ -111,7 +114,8 @@ int cmd_summarize(Args& a) {
       levels = json ? core::depgraph::displayed_levels(n) : clamp_levels({8}, n);
     }
     if (!images.empty()) {
-      auto files = write_summary_images(s, s.level(levels.front()), images);
+      TerminalProgress progress(quiet, progress_choice);
+      auto files = write_summary_images(s, s.level(levels.front()), images, progress.get());
       if (!quiet && !json) std::cerr << "wrote " << files.size() << " images to " << images << "\n";
     }
     if (json) {

@@ -15,10 +15,12 @@ int cmd_switch(Args& a) {
   app.add_option("branch", branch, "The branch to switch to (or the start point with -c)");
   app.add_option("-c,--create", create, "Create branch NEW at the start point (default HEAD) and switch to it");
   app.add_flag("-d,--detach", detach, "Switch to a commit, detaching HEAD");
+  ProgressChoice progress_choice;
+  add_progress_options(app, progress_choice);
   add_quiet(app, quiet);
   return run_command(app, a, [&] {
     auto repo = open_here();
-    TerminalProgress progress(quiet);
+    TerminalProgress progress(quiet, progress_choice);
     vcs::SwitchResult r;
     if (!create.empty()) {
       r = vcs::switch_to(repo, create, false, true, branch.empty() ? std::nullopt : std::optional(branch), progress.get());

@@ -104,7 +104,7 @@ std::string subject(const std::vector<objects::Operation>& ops, bool changes) {
 
 }  // namespace
 
-ImportResult import_sequence(Repository& repo, const ImportOptions& o) {
+ImportResult import_sequence(Repository& repo, const ImportOptions& o, Progress* progress) {
   fs::path dir = o.dir;
   if (!fs::is_directory(dir)) throw Error(ErrorCode::NotFound, dir.string() + ": not a directory");
   auto steps = read_steps(dir / "steps.jsonl");
@@ -142,6 +142,15 @@ ImportResult import_sequence(Repository& repo, const ImportOptions& o) {
   std::vector<Group> groups;
   std::optional<objects::ObjectId> last;
   Group cur;
+  {
+    ProgressScope reading(progress, "Reading snapshots", steps.size());
+    uint64_t read = 0;
+    for (const Step& s : steps) {
+      reading.advance(read++);
+      content(s);
+    }
+    reading.advance(read);
+  }
   for (const Step& s : steps) {
     const auto& c = content(s);
     cur.ops.push_back(s.op);
@@ -175,7 +184,9 @@ ImportResult import_sequence(Repository& repo, const ImportOptions& o) {
   std::optional<FileEntry> head;
   WorkFile final_file = read_work_file(repo.work_tree(), r.path);
   IndexEntry final_entry;
+  ProgressScope bar(progress, "Committing steps", groups.size());
   for (const Group& g : groups) {
+    bar.advance(r.commits.size());
     if (g.snapshot) {
       const auto& [bytes, id] = files.at(*g.snapshot);
       WorkFile wf;
@@ -202,6 +213,7 @@ ImportResult import_sequence(Repository& repo, const ImportOptions& o) {
     parent = t.store.put(objects::ObjectType::Commit, objects::encode_commit(c));
     r.commits.push_back(*parent);
   }
+  bar.advance(r.commits.size());
   final_entry.stat = final_file.stat;
   t.index.put(r.path, final_entry);
   t.refs.update_head(*parent, original);

@@ -23,6 +23,8 @@
 #include "objects/Signature.h"
 #include "vcs/repo/Repository.h"
 
+#include "vcs/base/Progress.h"
+
 namespace mvcs::vcs {
 
 struct ImportOptions {
@@ -38,6 +40,6 @@ struct ImportResult {
   size_t mesh_commits = 0;                 // commits that change the mesh
 };
 
-ImportResult import_sequence(Repository& repo, const ImportOptions& options);
+ImportResult import_sequence(Repository& repo, const ImportOptions& options, Progress* progress = nullptr);
 
 }  // namespace mvcs::vcs

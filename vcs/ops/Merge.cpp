@@ -155,6 +155,10 @@ void commit_merge(RepoTransaction& t, const MergeState& state, const MergeOption
   c.tree = write_flat_tree(t.store, files);
   c.parents = {state.orig_head, state.theirs};
   c.author = o.author;
+  if (state.pick) {
+    c.parents = {state.orig_head};
+    c.author = t.store.commit(state.theirs).author;
+  }
   c.committer = o.committer;
   c.message = o.message ? *o.message : state.message;
   if (c.message.empty()) throw Error(ErrorCode::BadInput, "aborting the merge commit due to an empty message");
@@ -401,7 +405,13 @@ MergeResult finish(Repository& repo, RepoTransaction& t, const MergeState& state
     t.commit();
     return r;
   }
-  if (o.verify && hook_present(repo, "pre-merge-commit")) {
+  if (state.pick && same_files(staged_files(t.index.all()), read_commit_files(t.store, state.orig_head))) {
+    t.commit();  // HEAD has the change already: nothing to commit, as git's "empty" pick
+    r.kind = MergeResult::Kind::UpToDate;
+    return r;
+  }
+  // git runs neither merge hook for a cherry-pick.
+  if (!state.pick && o.verify && hook_present(repo, "pre-merge-commit")) {
     // The hook must see the merge staged, as pre-commit sees a commit: stage it first.
     write_merge_state(*t.txn, state);
     t.commit();
@@ -422,7 +432,7 @@ MergeResult finish(Repository& repo, RepoTransaction& t, const MergeState& state
   }
   commit_merge(t, state, o, r);
   t.commit();
-  run_post_merge(repo, o);
+  if (!state.pick) run_post_merge(repo, o);
   return r;
 }
 
@@ -459,22 +469,28 @@ MergeResult merge(Repository& repo, const ObjectId& theirs, const std::string& l
     return r;
   }
 
-  require_identity(o);  // before anything is written: a three-way merge ends in a commit
-  RepoTransaction t(repo, true);
-  if (t.refs.resolve(kHead) != head) throw Error(ErrorCode::RefConflict, "HEAD moved meanwhile; nothing was changed");
-  FlatTree base_files = read_commit_files(t.store, r.base);
-  FlatTree ours_files = read_commit_files(t.store, head);
-  FlatTree theirs_files = read_commit_files(t.store, theirs);
-  auto index = t.index.all();
-  if (!same_files(staged_files(t.index.all()), ours_files))
-    throw Error(ErrorCode::WouldOverwrite, "your index has staged changes; commit or stash them before you merge");
-
   MergeState state;
   state.theirs = theirs;
   state.orig_head = *head;
   state.base = r.base;
   state.label = label;
   state.message = o.message ? *o.message : default_message(label, r.branch);
+  return merge_three_way(repo, std::move(r), std::move(state), o, progress);
+}
+
+MergeResult merge_three_way(Repository& repo, MergeResult r, MergeState state, const MergeOptions& o,
+                            Progress* progress) {
+  require_identity(o);  // before anything is written: a three-way merge ends in a commit
+  RepoTransaction t(repo, true);
+  if (t.refs.resolve(kHead) != state.orig_head)
+    throw Error(ErrorCode::RefConflict, "HEAD moved meanwhile; nothing was changed");
+  FlatTree base_files = read_commit_files(t.store, state.base);
+  FlatTree ours_files = read_commit_files(t.store, state.orig_head);
+  FlatTree theirs_files = read_commit_files(t.store, state.theirs);
+  auto index = t.index.all();
+  if (!same_files(staged_files(t.index.all()), ours_files))
+    throw Error(ErrorCode::WouldOverwrite, std::string("your index has staged changes; commit or stash them before you ") +
+                                               (state.pick ? "cherry-pick" : "merge"));
 
   MergePlan plan;
   plan.result_index = ours_files;
@@ -505,7 +521,7 @@ MergeResult continue_merge(Repository& repo, const MergeOptions& o) {
     msg += "hint: settle them with 'mvcs resolve PATH --ours|--theirs|--conflict N=SIDE', or edit and 'mvcs add PATH'";
     throw Error(ErrorCode::Conflict, msg);
   }
-  if (o.verify) {
+  if (o.verify && !state.pick) {
     HookRun run;
     run.env = o.hook_env;
     auto status = run_hook(repo, "pre-merge-commit", run);
@@ -522,7 +538,7 @@ MergeResult continue_merge(Repository& repo, const MergeOptions& o) {
   r.branch = t.refs.head_branch_name();
   commit_merge(t, state, o, r);
   t.commit();
-  run_post_merge(repo, o);
+  if (!state.pick) run_post_merge(repo, o);
   return r;
 }
 

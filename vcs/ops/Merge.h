@@ -101,6 +101,15 @@ MergeResult merge(Repository& repo, const objects::ObjectId& theirs, const std::
 // merge() for a revision in git's syntax, with git's label for it.
 MergeResult merge(Repository& repo, const std::string& rev, const MergeOptions& options, Progress* progress = nullptr);
 
+// The three-way part of merge(), for it and cherry-pick (vcs/ops/CherryPick.h): merges
+// state.theirs into HEAD (which must be state.orig_head) against state.base, writes the
+// index and work files, then commits (state.message; with state.pick one parent and
+// theirs' author, no merge hooks, and Kind::UpToDate when HEAD has the change already)
+// or stops with `state` recorded (Kind::Conflicted). `r` carries old_head, base, theirs
+// and branch. Raises as merge() does.
+MergeResult merge_three_way(Repository& repo, MergeResult r, MergeState state, const MergeOptions& options,
+                            Progress* progress = nullptr);
+
 // Commits the merge in progress from the index (options: message, signatures, verify,
 // hook_env). Raises Error(Refused) when no merge is in progress, Error(Conflict) listing
 // the paths still unmerged, Error(HookFailed) when pre-merge-commit says no.

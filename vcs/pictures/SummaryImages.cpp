@@ -16,7 +16,7 @@ namespace fs = std::filesystem;
 namespace rd = core::render;
 
 std::vector<fs::path> write_summary_images(const vcs::PathSummary& s, const std::vector<std::vector<uint32_t>>& steps,
-                                           const fs::path& dir) {
+                                           const fs::path& dir, vcs::Progress* progress) {
   fs::create_directories(dir);
   std::vector<fs::path> written;
   std::vector<rd::Image> sheet;
@@ -24,7 +24,9 @@ std::vector<fs::path> write_summary_images(const vcs::PathSummary& s, const std:
   ro.width = 800;
   ro.height = 600;
   core::depgraph::StepMeshes meshes(s.deltas, s.faces);
+  vcs::ProgressScope bar(progress, "Drawing steps", steps.size() + 1);
   for (size_t k = 0; k < steps.size(); ++k) {
+    bar.advance(k);
     const core::depgraph::StepMesh step = meshes.next(steps[k]);
     const core::Mesh& m = step.mesh;
     std::vector<rd::Rgba> face_colors;
@@ -53,6 +55,7 @@ std::vector<fs::path> write_summary_images(const vcs::PathSummary& s, const std:
     written.push_back(dir / name);
     sheet.push_back(std::move(img));
   }
+  bar.advance(steps.size());
   if (!sheet.empty()) {
     int columns = int(std::ceil(std::sqrt(double(sheet.size()))));
     vcs::write_file_atomic(dir / "summary.png", rd::encode_png(rd::contact_sheet(sheet, columns, 400, 300)));

@@ -8,6 +8,7 @@
 #include <filesystem>
 #include <vector>
 
+#include "vcs/base/Progress.h"
 #include "vcs/history/PathSummary.h"
 
 namespace mvcs::commands {
@@ -15,6 +16,7 @@ namespace mvcs::commands {
 // Returns the files written.
 std::vector<std::filesystem::path> write_summary_images(const vcs::PathSummary& s,
                                                         const std::vector<std::vector<uint32_t>>& steps,
-                                                        const std::filesystem::path& dir);
+                                                        const std::filesystem::path& dir,
+                                                        vcs::Progress* progress = nullptr);
 
 }  // namespace mvcs::commands

@@ -106,6 +106,7 @@ std::optional<MergeState> read_merge_state(Transaction& txn) {
     for (const json& u : j.at("unmerged")) s.unmerged.push_back(unmerged_of(u));
     if (j.contains("settled"))
       for (const json& u : j.at("settled")) s.settled.push_back(unmerged_of(u));
+    if (j.contains("pick")) s.pick = j.at("pick").get<bool>();
     return s;
   } catch (const json::exception& e) {
     throw objects::CorruptObject(std::string("MERGE_STATE does not decode: ") + e.what());
@@ -149,6 +150,7 @@ void write_merge_state(Transaction& txn, const MergeState& s) {
             {"touched", s.touched},
             {"unmerged", unmerged},
             {"settled", settled}};
+  if (s.pick) j["pick"] = true;
   txn.put(Table::State, kMergeHead, s.theirs.hex());
   txn.put(Table::State, kOrigHead, s.orig_head.hex());
   txn.put(Table::State, kMergeState, j.dump());
@@ -161,10 +163,11 @@ void clear_merge_state(Transaction& txn) {
 }
 
 void refuse_during_merge(Transaction& txn, const std::string& what) {
-  if (merge_in_progress(txn))
-    throw Error(ErrorCode::Refused, "cannot " + what + " while a merge is in progress.\n"
-                                    "hint: settle the conflicts ('mvcs status' lists them), then 'mvcs merge --continue'\n"
-                                    "hint: commits the merge; 'mvcs merge --abort' undoes it");
+  if (!merge_in_progress(txn)) return;
+  std::string op = read_merge_state(txn)->pick ? "cherry-pick" : "merge";
+  throw Error(ErrorCode::Refused, "cannot " + what + " while a " + op + " is in progress.\n"
+                                  "hint: settle the conflicts ('mvcs status' lists them), then 'mvcs " + op + " --continue'\n"
+                                  "hint: commits the " + op + "; 'mvcs " + op + " --abort' undoes it");
 }
 
 std::vector<UnmergedPath> drop_unmerged(Transaction& txn, const std::set<std::string>& paths) {

@@ -64,6 +64,9 @@ struct MergeState {
   // brings one back.
   std::vector<UnmergedPath> settled;
   std::vector<std::string> touched;    // paths whose work file the merge wrote or removed
+  // A cherry-pick (vcs/ops/CherryPick.h) rather than a merge: its commit has ORIG_HEAD as
+  // its only parent and MERGE_HEAD's author. Absent from older records: false.
+  bool pick = false;
 };
 
 std::string kind_name(UnmergedPath::Kind kind);  // "mesh", "content", "deleted by them", ...
