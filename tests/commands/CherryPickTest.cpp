@@ -68,12 +68,11 @@ TEST(CherryPickCli, AMeshCommitLandsRegionByRegionAsGitsPickDoes) {
   CliResult m = h.run({"cherry-pick", "other"});
   ASSERT_EQ(g.exit, 0) << g.describe();
   ASSERT_EQ(m.exit, kExitOk) << m.describe();
-  // git: "[main 1a2b3c4] theirs", then " Date: ..." and the stat.
-  EXPECT_EQ(g.out.rfind("[main ", 0), 0u) << g.out;
-  EXPECT_EQ(m.out.rfind("[main ", 0), 0u) << m.out;
+  // git: "Auto-merging a.txt", "[main 1a2b3c4] theirs", then the stat.
+  EXPECT_TRUE(contains(g.out, "Auto-merging a.txt\n[main ")) << g.out;
+  EXPECT_TRUE(contains(m.out, "Auto-merging part.obj (mesh regions)\n[main ")) << m.out;
   EXPECT_TRUE(contains(g.out, "] theirs\n")) << g.out;
   EXPECT_TRUE(contains(m.out, "] theirs\n")) << m.out;
-  EXPECT_TRUE(contains(m.out, "Auto-merging part.obj (mesh regions")) << m.out;
 
   CliResult eq = h.mesh_equal(h.path("part.obj"), dir / "expected.obj", false);
   EXPECT_EQ(eq.exit, 0) << "both edits, as the merge of the two would have them\n" << eq.describe();
@@ -85,7 +84,7 @@ TEST(CherryPickCli, AMeshCommitLandsRegionByRegionAsGitsPickDoes) {
   EXPECT_EQ(c.at("committer").at("name").get<std::string>(), kAuthorName);
   EXPECT_EQ(c.at("message").get<std::string>(), "theirs\n");
   CliResult gl = git.must({"log", "-1", "--format=%P|%an|%cn|%s"});
-  EXPECT_EQ(split_lines(gl.out).at(0).find(' '), std::string::npos) << "git: one parent\n" << gl.out;
+  EXPECT_EQ(gl.out.substr(0, gl.out.find('|')).find(' '), std::string::npos) << "git: one parent\n" << gl.out;
   EXPECT_TRUE(contains(gl.out, "|Other Artist|Test User|theirs")) << gl.out;
 
   // Picking it again: the change is there already. git stops ("empty"), exit 1.
@@ -136,7 +135,7 @@ TEST(CherryPickCli, AnOverlapStopsAsGitStopsThenAbortOrContinue) {
   h.must({"resolve", "part.obj", "--theirs"});
   CliResult c = h.run({"cherry-pick", "--continue"});
   ASSERT_EQ(c.exit, kExitOk) << c.describe();
-  EXPECT_EQ(c.out.rfind("[main ", 0), 0u) << c.out;
+  EXPECT_TRUE(contains(c.out, "[main ")) << c.out;
   Json top = h.log_json({"-n", "1"}).at(0);
   EXPECT_EQ(top.at("parents").size(), 1u);
   EXPECT_EQ(top.at("parents").at(0).get<std::string>(), head);

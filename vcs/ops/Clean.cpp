@@ -1,5 +1,6 @@
 #include "vcs/ops/Clean.h"
 
+#include <algorithm>
 #include <filesystem>
 #include <map>
 #include <set>
@@ -65,12 +66,20 @@ std::vector<std::string> clean(Repository& repo, const CleanOptions& o) {
     if (wanted && !keep) dir.files.push_back(f);
     else dir.keeps = true;
   }
-  if (o.directories)
-    for (auto& [d, dir] : dirs) {
-      if (fs::exists(fs::symlink_status(top / d / ".mvcs"))) continue;  // a repository of its own
-      if (!dir.keeps) out.insert(d + "/");
-      else out.insert(dir.files.begin(), dir.files.end());
+  for (auto& [d, dir] : dirs) {
+    if (fs::exists(fs::symlink_status(top / d / ".mvcs"))) continue;  // a repository of its own
+    // As git: a directory named exactly goes without -d; without -d, only files named
+    // inside it go.
+    bool named = std::find(o.paths.begin(), o.paths.end(), d) != o.paths.end();
+    if (!o.directories && !named) {
+      for (const std::string& f : dir.files)
+        for (const std::string& spec : o.paths)
+          if (path_below(spec, d) && path_matches(f, spec)) out.insert(f);
+      continue;
     }
+    if (!dir.keeps) out.insert(d + "/");
+    else out.insert(dir.files.begin(), dir.files.end());
+  }
   if (o.dry_run) return {out.begin(), out.end()};
   for (const std::string& p : out) {
     std::error_code ec;

@@ -3,7 +3,8 @@
 // Untracked: not in the index. Left alone: ignored files (.mvcsignore) unless
 // `ignored_too` (-x); files inside an untracked directory (one holding no tracked file)
 // unless `directories` (-d), which removes such a directory whole, or only its
-// removable files when it holds ignored ones that stay; a directory holding a repository
+// removable files when it holds ignored ones that stay (a path naming the directory
+// itself, or files inside it, does the same without -d, as in git); a directory holding a repository
 // of its own (.mvcs), always; .mvcs itself, always. `paths` (repo paths, as
 // vcs/worktree/PathSpec.h matches them) limit what is considered.
 #pragma once
