@@ -2,6 +2,7 @@
 
 #include "commands/Commands.h"
 #include "commands/Identity.h"
+#include "commands/TerminalProgress.h"
 #include "commands/UserPaths.h"
 #include "vcs/ops/ImportSequence.h"
 
@@ -19,6 +20,8 @@ int cmd_import_sequence(Args& a) {
                  "Create this branch for the session (one workflow to compare), leaving HEAD, the index and "
                  "the work tree as they are");
   app.add_option("--onto", onto, "The branch's start (default: a root commit of its own)")->needs("--branch");
+  ProgressChoice progress_choice;
+  add_progress_options(app, progress_choice);
   add_quiet(app, quiet);
   return run_command(app, a, [&] {
     auto repo = open_here();
@@ -28,7 +31,8 @@ int cmd_import_sequence(Args& a) {
     o.author = o.committer = current_identity(repo);
     if (!branch.empty()) o.branch = branch;
     if (!onto.empty()) o.onto = onto;
-    auto r = vcs::import_sequence(repo, o);
+    TerminalProgress progress(quiet, progress_choice);
+    auto r = vcs::import_sequence(repo, o, progress.get());
     if (!quiet)
       std::cout << "imported " << r.operations << " operations into " << r.commits.size() << " commits of "
                 << r.path << " (" << r.mesh_commits << " change the mesh)"

@@ -105,7 +105,7 @@ std::string subject(const std::vector<objects::Operation>& ops, bool changes) {
 
 }  // namespace
 
-ImportResult import_sequence(Repository& repo, const ImportOptions& o) {
+ImportResult import_sequence(Repository& repo, const ImportOptions& o, Progress* progress) {
   fs::path dir = o.dir;
   if (!fs::is_directory(dir)) throw Error(ErrorCode::NotFound, dir.string() + ": not a directory");
   auto steps = read_steps(dir / "steps.jsonl");
@@ -148,6 +148,15 @@ ImportResult import_sequence(Repository& repo, const ImportOptions& o) {
   std::vector<Group> groups;
   std::optional<objects::ObjectId> last;
   Group cur;
+  {
+    ProgressScope reading(progress, "Reading snapshots", steps.size());
+    uint64_t read = 0;
+    for (const Step& s : steps) {
+      reading.advance(read++);
+      content(s);
+    }
+    reading.advance(read);
+  }
   for (const Step& s : steps) {
     const auto& c = content(s);
     cur.ops.push_back(s.op);
@@ -189,7 +198,9 @@ ImportResult import_sequence(Repository& repo, const ImportOptions& o) {
   WorkFile final_file;
   if (!to_branch) final_file = read_work_file(repo.work_tree(), r.path);
   IndexEntry final_entry;
+  ProgressScope bar(progress, "Committing steps", groups.size());
   for (const Group& g : groups) {
+    bar.advance(r.commits.size());
     if (g.snapshot) {
       const auto& [bytes, id] = files.at(*g.snapshot);
       WorkFile wf;
@@ -216,6 +227,7 @@ ImportResult import_sequence(Repository& repo, const ImportOptions& o) {
     parent = t.store.put(objects::ObjectType::Commit, objects::encode_commit(c));
     r.commits.push_back(*parent);
   }
+  bar.advance(r.commits.size());
   if (to_branch) {
     t.refs.update(branch_ref, *parent, std::nullopt);
   } else {
