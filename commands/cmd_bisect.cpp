@@ -20,7 +20,7 @@ using vcs::BisectStep;
 
 vcs::LogEntry commit_entry(vcs::Repository& repo, const objects::ObjectId& id, bool with_changes) {
   vcs::LogOptions o;
-  o.revision = id.hex();
+  o.revisions = {id.hex()};
   o.max_count = 1;
   o.with_changes = with_changes;
   return vcs::log(repo, o).at(0);
