@@ -221,9 +221,10 @@ class Search {
       for (uint32_t v : vertices) own += colour_a_[v] == colour_a_[u];
       tries *= static_cast<int>(std::clamp<size_t>(rarest / std::max<size_t>(own, 1), 1, kMaxCopies));
       const size_t valence = a_.neighbors_of_vertex(u).size();
+      tries *= 2;
       for (size_t i = 0; i < partners.size() && tries > 0; ++i)
-        for (size_t first = 0; first < std::max<size_t>(valence, 1); ++first, --tries)
-          consider(hypothesis(u, partners[i].second, first, rng));
+        for (size_t first = 0; first < std::max<size_t>(valence, 1); ++first)
+          for (size_t second = 0; second < 2; ++second, --tries) consider(hypothesis(u, partners[i].second, first, rng, second));
     }
     if (!best || best_votes.loose == 0) return std::nullopt;
     const std::vector<uint32_t> refine = spread_sample(vertices, kRefineSample);
@@ -317,7 +318,7 @@ class Search {
   // adjacency) the one that best keeps its distances to the pairs so far, scaled as the
   // first pair of edges was, is taken: a similarity keeps distance ratios, so on a
   // symmetric part this picks one of the part's symmetries rather than a scramble.
-  std::optional<Similarity> hypothesis(uint32_t u, uint32_t w, size_t first, Rng& rng) const {
+  std::optional<Similarity> hypothesis(uint32_t u, uint32_t w, size_t first, Rng& rng, size_t second = SIZE_MAX) const {
     std::vector<std::pair<uint32_t, uint32_t>> pairs{{u, w}};
     double scale = 0;
     std::vector<std::pair<double, uint32_t>> options;
@@ -332,9 +333,13 @@ class Search {
         if (options.empty()) continue;
         double least = std::min_element(options.begin(), options.end())->first;
         std::erase_if(options, [&](auto& o) { return o.first > least + 1e-6; });
-        // The first neighbour's partner sets the turn about the first pair: the caller's
-        // pick; later ties (a symmetric neighbourhood) at random.
-        uint32_t m = options[scale == 0 ? first % options.size() : rng.below(options.size())].second;
+        // The first neighbour's partner sets the turn about the first pair, the second's
+        // the side (a mirror or not): the caller's picks; later ties (a symmetric
+        // neighbourhood) at random.
+        const size_t pick = scale == 0                                   ? first
+                            : pairs.size() == 2 && second != SIZE_MAX ? second
+                                                                      : rng.below(options.size());
+        uint32_t m = options[pick % options.size()].second;
         if (scale == 0) {
           double da = geometry::distance(a_.position(n), a_.position(x));
           if (da > 0) scale = geometry::distance(b_.position(m), b_.position(y)) / da;
@@ -426,6 +431,31 @@ std::vector<uint8_t> anchored_parts(const MeshGraph& a, const MeshGraph& b, cons
 
 }  // namespace
 
+// A self-symmetric part (a box) fits each of its symmetries alike, so parts that moved
+// together may each have been read differently. Each part goes with the transform that
+// carries the most parts, among those that carry it exactly (one mirror for the whole
+// chest, not two readings of its boxes). Skipped where parts x transforms is large.
+void share_transforms(const Search& search, const std::vector<Part>& parts, const std::vector<PartTransform>& found,
+                      std::vector<int32_t>& part_transform, double tolerance) {
+  constexpr size_t kMaxChecks = 100000;
+  if (found.size() < 2 || parts.size() * found.size() > kMaxChecks) return;
+  std::vector<std::vector<uint8_t>> carries(parts.size(), std::vector<uint8_t>(found.size(), 0));
+  std::vector<size_t> reach(found.size(), 0);
+  for (size_t i = 0; i < parts.size(); ++i) {
+    if (part_transform[i] < 0) continue;
+    const auto sample = spread_sample(parts[i].vertices, kAnchorSample);
+    for (size_t k = 0; k < found.size(); ++k)
+      if (search.carried(found[k].transform, sample, tolerance).size() == sample.size()) carries[i][k] = 1, ++reach[k];
+  }
+  for (size_t i = 0; i < parts.size(); ++i) {
+    if (part_transform[i] < 0) continue;
+    size_t best = static_cast<size_t>(part_transform[i]);
+    for (size_t k = 0; k < found.size(); ++k)
+      if (carries[i][k] && (!carries[i][best] || reach[k] > reach[best])) best = k;
+    part_transform[i] = static_cast<int32_t>(best);
+  }
+}
+
 Alignment find_alignment(const MeshGraph& a, const MeshGraph& b, const AlignOptions& o) {
   Alignment out;
   out.vertex_transform.assign(a.vertex_count(), -1);
@@ -491,6 +521,7 @@ Alignment find_alignment(const MeshGraph& a, const MeshGraph& b, const AlignOpti
     part_transform[i] = static_cast<int32_t>(k);
     for (auto [u, w] : search.carried(fit->transform, parts[i].vertices, o.snap_tolerance)) taken[w] = 1;
   }
+  share_transforms(search, parts, found, part_transform, o.snap_tolerance);
   // Tally, order by size, and renumber.
   std::vector<double> carried(found.size(), 0);
   for (size_t i = 0; i < parts.size(); ++i) {

@@ -220,6 +220,22 @@ TEST(Alignment, IdenticalCopiesMovedFartherThanTheirSpacingEachFindAnImage) {
   EXPECT_EQ(d.vertex_matches.size(), a.vertex_count());
 }
 
+TEST(Alignment, SelfSymmetricPartsMovedTogetherShareOneTransform) {
+  // Two boxes mirrored as a whole: each box alone fits any of its 48 symmetries, but one
+  // mirror carries both, and that is what is reported.
+  Mesh a;
+  add_grid_cube(a, 1, {0, 0, 0});
+  add_grid_cube(a, 1, {0.5, 2, 0.25});
+  Similarity mirror;
+  mirror.rotation = {{{-1, 0, 0}, {0, 1, 0}, {0, 0, 1}}};
+  Shuffled b = shuffle(transformed(a, mirror, [](uint32_t) { return true; }), 3);
+  MeshDiff d = diff_meshes(a, b.mesh);
+  EXPECT_TRUE(d.alignment.whole);
+  ASSERT_EQ(d.alignment.transforms.size(), 1u);
+  EXPECT_TRUE(d.alignment.transforms[0].transform.mirrored());
+  EXPECT_TRUE(d.no_edits());
+}
+
 TEST(Alignment, SymmetricPartsSculptedEverywhereAreMatchedThroughTheirLeastMovedImage) {
   // A symmetric part (and twelve identical copies of it) deformed everywhere: no
   // bit-identical anchor, no rigid transform, and colours that name no face alone. Of the
