@@ -176,7 +176,7 @@ int cmd_compare(Args& a) {
     if (!embed.empty()) {
       if (!ends_with(embed, ".json") && !ends_with(embed, ".png"))
         throw vcs::Error(vcs::ErrorCode::BadInput, "--embed writes OUT.json or OUT.png, not '" + embed + "'");
-      check_image_path(embed);
+      if (ends_with(embed, ".png")) check_image_path(embed);
     }
     if (!at.empty() && heatmap.empty()) throw vcs::Error(vcs::ErrorCode::BadInput, "--at needs --heatmap");
     vcs::CompareOptions o;

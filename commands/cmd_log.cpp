@@ -56,6 +56,7 @@ int cmd_log(Args& given) {
   std::vector<char*> argv;
   for (auto& w : words) argv.push_back(w.data());
   Args a{int(argv.size()), argv.data(), given.after_dashdash};
+  a.describe = given.describe;  // help --man and completion read the options, run nothing
   CLI::App app{"Show commits reachable from REV (default HEAD), newest first: REV..REV2 (in REV2, not REV), "
                "A...B (in either, not both), ^REV (not in REV). With -- PATH... (files, directories or "
                "globs like '*.png'), only commits that change them.", "log"};

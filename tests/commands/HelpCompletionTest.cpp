@@ -44,6 +44,7 @@ class Completion : public ::testing::Test {
     script = h.io() / "mvcs-completion.bash";
     CliResult r = h.run({"completion", "bash"});
     ASSERT_EQ(r.exit, kExitOk) << r.describe();
+    EXPECT_EQ(r.err, "") << "reading the options runs no command";
     write_whole_file(script, r.out);
   }
   // What bash offers after `words` (the last one is being completed), run as bash's
