@@ -4,7 +4,6 @@
 #include <cmath>
 #include <optional>
 #include <unordered_map>
-#include <unordered_set>
 
 #include "core/matching/ColourRefinement.h"
 #include "core/matching/Matcher.h"
@@ -170,7 +169,6 @@ void Matcher::topology_seeds() {
     if (found.empty()) continue;
     double best = INFINITY, second = INFINITY;
     uint32_t best_fb = 0, best_rot = 0;
-    std::unordered_set<uint32_t> classes;
     for (auto [fb, rot] : found) {
       ++named[fb];
       double dist = distance(a_.face_centroids[fa], b_.face_centroids[fb]);
