@@ -6,6 +6,7 @@
 
 #include "core/UnionFind.h"
 #include "core/geometry/Box.h"
+#include "core/geometry/Polygon.h"
 #include "core/geometry/SimilarityAgreement.h"
 #include "core/matching/ColourRefinement.h"
 #include "core/matching/FaceKey.h"
@@ -172,15 +173,10 @@ class Search {
     // reading (no mirror, the smaller turn): a symmetric part is carried onto itself by
     // several transforms, and the one that reads as what the user did should win.
     geometry::Box box;
-    Vec3 centre{0, 0, 0};
-    size_t finite = 0;
+    std::vector<Vec3> finite;
     for (uint32_t u : vertices)
-      if (geometry::is_finite(a_.position(u))) {
-        box.add(a_.position(u));
-        for (int k = 0; k < 3; ++k) centre[k] += a_.position(u)[k];
-        ++finite;
-      }
-    for (int k = 0; k < 3; ++k) centre[k] /= static_cast<double>(std::max<size_t>(finite, 1));
+      if (geometry::is_finite(a_.position(u))) finite.push_back(a_.position(u)), box.add(a_.position(u));
+    const Vec3 centre = geometry::centroid(std::span<const Vec3>(finite));
     const double size = box.diagonal() > 0 ? box.diagonal() : 1;
     std::optional<Similarity> best;
     Votes best_votes;
