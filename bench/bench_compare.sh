@@ -6,12 +6,14 @@
 #   bench/bench_compare.sh [BUILD_DIR] [TASK_DIR] [RUNS]
 #     BUILD_DIR  holds mvcs (default build)
 #     TASK_DIR   a folder of artist*/ sessions (default ../shared/data/workflows/scout-task,
-#                five workflows of about 145 snapshots)
+#                five workflows of about 145 snapshots; bench/record_workflows.sh records
+#                longer ones with Blender)
 #     RUNS       timed runs per figure (default 3); the median is printed
 #
 # Each artist is imported with `import-sequence --branch`; "cold" is `compare --no-cache`
 # (computes everything, writes nothing), "cached" a compare after one that stored the
-# result. Targets (issue 16): 145-snapshot workflows cold <= 5 s, cached <= 0.5 s.
+# result. Targets (issue 16): 145-snapshot workflows cold <= 5 s, cached <= 0.5 s;
+# 1,000-snapshot workflows cold <= 60 s.
 set -euo pipefail
 
 ROOT=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
@@ -31,8 +33,8 @@ for a in "$TASK"/artist*/; do
   "$MVCS" import-sequence "$a" --path ship.obj --branch "$name" -q
   refs+=("$name")
 done
-snapshots=$("$MVCS" compare "${refs[@]}" --path ship.obj --json --no-cache |
-  python3 -c 'import json,sys; print(len(json.load(sys.stdin)["distance"]))')
+# The report's first line: "ship.obj: 5 workflows, 714 snapshots; labels ...".
+snapshots=$("$MVCS" compare "${refs[@]}" --path ship.obj --no-cache | sed -n '1s/.* \([0-9]*\) snapshots.*/\1/p')
 
 # median RUNS ARGS...: median wall seconds and the largest peak RSS (MB) of the runs.
 median() {

@@ -2,11 +2,13 @@
 
 #include <algorithm>
 #include <atomic>
+#include <iterator>
 #include <stdexcept>
 #include <thread>
 #include <unordered_map>
 
 #include "core/UnionFind.h"
+#include "core/crosscomp/TimelineAlignment.h"
 
 namespace mvcs::core::crosscomp {
 namespace {
@@ -54,24 +56,153 @@ std::vector<int32_t> inter_final(const Workflow& reference, const Workflow& w, c
   return matching::match_meshes(*reference.snapshots.back(), *w.snapshots.back(), o.inter).face_b_to_a;
 }
 
-Labels label_faces(const std::vector<Workflow>& workflows, const std::vector<std::vector<std::vector<int32_t>>>& steps,
-                   const std::vector<std::vector<int32_t>>& finals) {
-  // Local labels first, numbered across all workflows (workflow w's from base[w]).
-  Labels out;
+std::vector<AlignedMatch> inter_aligned(const Workflow& reference, const std::vector<std::vector<int32_t>>& reference_steps,
+                                        const Workflow& w, const std::vector<std::vector<int32_t>>& steps,
+                                        const CrossCompOptions& o) {
+  auto shapes = [](const Workflow& wf) {
+    std::vector<ShapeSignature> out;
+    for (size_t s = 0; s < wf.snapshots.size(); ++s)
+      out.push_back(s && wf.snapshots[s] == wf.snapshots[s - 1] ? out.back() : shape_signature(*wf.snapshots[s]));
+    return out;
+  };
+  auto creates = [](const std::vector<std::vector<int32_t>>& st, size_t s) {
+    return s == 0 || std::find(st[s].begin(), st[s].end(), kUnmatched) != st[s].end();
+  };
+  const std::vector<size_t> partner = align_shapes(shapes(reference), shapes(w));
+  std::vector<AlignedMatch> out;
+  bool pending = false;  // either side created faces since the last match
+  for (size_t i = 0, seen = 0; i < partner.size(); ++i) {
+    pending = pending || creates(reference_steps, i);
+    for (; seen <= partner[i]; ++seen) pending = pending || creates(steps, seen);
+    // The finals are matched by inter_final.
+    if (!pending || (i + 1 == partner.size() && partner[i] + 1 == w.snapshots.size())) continue;
+    out.push_back({i, partner[i], matching::match_meshes(*reference.snapshots[i], *w.snapshots[partner[i]], o.inter).face_b_to_a});
+    pending = false;
+  }
+  return out;
+}
+
+namespace {
+
+// hashes[w][s]: face_position_hashes of snapshot s of workflow w (an unchanged snapshot
+// shares its predecessor's, left empty).
+using PositionHashes = std::vector<std::vector<std::vector<uint64_t>>>;
+
+PositionHashes position_hashes(const std::vector<Workflow>& workflows, unsigned threads) {
+  PositionHashes out(workflows.size());
+  std::vector<std::pair<size_t, size_t>> jobs;
+  for (size_t w = 0; w < workflows.size(); ++w) {
+    const auto& snaps = workflows[w].snapshots;
+    out[w].resize(snaps.size());
+    for (size_t s = 0; s < snaps.size(); ++s)
+      if (s == 0 || snaps[s] != snaps[s - 1]) jobs.emplace_back(w, s);
+  }
+  parallel_for(jobs.size(), threads, [&](size_t j) {
+    auto [w, s] = jobs[j];
+    out[w][s] = matching::face_position_hashes(distance::build_mesh_graph(*workflows[w].snapshots[s]));
+  });
+  return out;
+}
+
+// Local labels, numbered across all workflows: a face's label is its predecessor's, or
+// where the intra-correspondence has none, the label of the latest face of the workflow
+// at exactly its position that no face of this snapshot carries (an undo brings back the
+// faces it restores, not new ones), or else a new one.
+uint32_t local_labels(const std::vector<Workflow>& workflows, const Correspondences& c, const PositionHashes& hashes,
+                      Labels& out) {
   out.label.resize(workflows.size());
   uint32_t next = 0;
+  std::vector<uint32_t> in_snapshot;  // label -> the last snapshot (+1) that carries it
   for (size_t w = 0; w < workflows.size(); ++w) {
     const auto& snaps = workflows[w].snapshots;
     auto& lab = out.label[w];
     lab.resize(snaps.size());
+    std::unordered_map<uint64_t, uint32_t> latest;  // position hash -> label
     for (size_t s = 0; s < snaps.size(); ++s) {
-      lab[s].resize(snaps[s]->face_count());
+      lab[s].assign(snaps[s]->face_count(), UINT32_MAX);
+      const bool same = s && snaps[s] == snaps[s - 1];
       for (size_t f = 0; f < lab[s].size(); ++f) {
-        int32_t p = s ? steps[w][s][f] : kUnmatched;
-        lab[s][f] = p == kUnmatched ? next++ : lab[s - 1][static_cast<size_t>(p)];
+        int32_t p = s ? c.steps[w][s][f] : kUnmatched;
+        if (p != kUnmatched) lab[s][f] = lab[s - 1][static_cast<size_t>(p)];
+        if (lab[s][f] != UINT32_MAX) in_snapshot[lab[s][f]] = static_cast<uint32_t>(s + 1);
       }
+      for (size_t f = 0; f < lab[s].size(); ++f) {
+        if (lab[s][f] != UINT32_MAX) continue;
+        auto it = same ? latest.end() : latest.find(hashes[w][s][f]);
+        if (it != latest.end() && in_snapshot[it->second] != s + 1) lab[s][f] = it->second;
+        else {
+          lab[s][f] = next++;
+          in_snapshot.push_back(0);
+        }
+        in_snapshot[lab[s][f]] = static_cast<uint32_t>(s + 1);
+      }
+      if (!same)
+        for (size_t f = 0; f < lab[s].size(); ++f) latest[hashes[w][s][f]] = lab[s][f];
     }
   }
+  return next;
+}
+
+// Joins the labels of faces at bit-identical positions in two workflows (the first
+// label each workflow has at a position).
+void unite_identical(const Labels& labels, const PositionHashes& hashes, UnionFind& sets) {
+  std::unordered_map<uint64_t, std::vector<uint32_t>> at_position;  // hash -> first label per workflow (or UINT32_MAX)
+  for (size_t w = 0; w < hashes.size(); ++w)
+    for (size_t s = 0; s < hashes[w].size(); ++s)
+      for (size_t f = 0; f < hashes[w][s].size(); ++f) {
+        auto& firsts = at_position[hashes[w][s][f]];
+        if (firsts.empty()) firsts.assign(hashes.size(), UINT32_MAX);
+        if (firsts[w] == UINT32_MAX) firsts[w] = labels.label[w][s][f];
+      }
+  for (const auto& [hash, firsts] : at_position) {
+    uint32_t first = UINT32_MAX;
+    for (uint32_t l : firsts)
+      if (l != UINT32_MAX) {
+        if (first == UINT32_MAX) first = l;
+        else sets.unite(first, l);
+      }
+  }
+}
+
+// Joins the labels of the matches along the way, in order, unless the two sets hold
+// labels of one workflow (a face is one face of the task, never two).
+void unite_aligned(const Correspondences& c, const Labels& labels, const std::vector<uint32_t>& owner,
+                   UnionFind& sets) {
+  std::vector<std::vector<uint32_t>> members(owner.size());  // root -> its workflows, sorted
+  for (uint32_t l = 0; l < owner.size(); ++l) {
+    auto& m = members[sets.find(l)];
+    if (std::find(m.begin(), m.end(), owner[l]) == m.end()) m.insert(std::upper_bound(m.begin(), m.end(), owner[l]), owner[l]);
+  }
+  std::vector<uint32_t> both;
+  for (size_t w = 1; w < c.aligned.size(); ++w)
+    for (const AlignedMatch& match : c.aligned[w]) {
+      const auto& ref = labels.label[0][match.reference_snapshot];
+      const auto& own = labels.label[w][match.snapshot];
+      for (size_t f = 0; f < match.face_to_reference.size(); ++f) {
+        if (match.face_to_reference[f] == kUnmatched) continue;
+        uint32_t x = sets.find(ref[static_cast<size_t>(match.face_to_reference[f])]), y = sets.find(own[f]);
+        if (x == y) continue;
+        both.clear();
+        std::set_intersection(members[x].begin(), members[x].end(), members[y].begin(), members[y].end(),
+                              std::back_inserter(both));
+        if (!both.empty()) continue;
+        sets.unite(x, y);
+        uint32_t root = sets.find(x), other = root == x ? y : x;
+        std::vector<uint32_t> joined;
+        std::merge(members[x].begin(), members[x].end(), members[y].begin(), members[y].end(),
+                   std::back_inserter(joined));
+        members[root] = std::move(joined);
+        members[other].clear();
+      }
+    }
+}
+
+}  // namespace
+
+Labels label_faces(const std::vector<Workflow>& workflows, const Correspondences& c, unsigned threads) {
+  Labels out;
+  const PositionHashes hashes = position_hashes(workflows, threads);
+  const uint32_t next = local_labels(workflows, c, hashes, out);
   std::vector<uint32_t> owner(next);  // the workflow a local label belongs to
   for (size_t w = 0; w < workflows.size(); ++w)
     for (const auto& snap : out.label[w])
@@ -82,31 +213,10 @@ Labels label_faces(const std::vector<Workflow>& workflows, const std::vector<std
     const auto& ref_final = out.label[0].back();
     const auto& fin = out.label[w].back();
     for (size_t f = 0; f < fin.size(); ++f)
-      if (finals[w][f] != kUnmatched) sets.unite(ref_final[static_cast<size_t>(finals[w][f])], fin[f]);
+      if (c.finals[w][f] != kUnmatched) sets.unite(ref_final[static_cast<size_t>(c.finals[w][f])], fin[f]);
   }
-  // Exact identity across workflows: the first label each workflow has at a face position.
-  std::unordered_map<uint64_t, std::vector<uint32_t>> at_position;  // hash -> first label per workflow (or UINT32_MAX)
-  for (size_t w = 0; w < workflows.size(); ++w) {
-    const auto& snaps = workflows[w].snapshots;
-    for (size_t s = 0; s < snaps.size(); ++s) {
-      if (s && snaps[s] == snaps[s - 1]) continue;
-      MeshGraph g = distance::build_mesh_graph(*snaps[s]);
-      auto hashes = matching::face_position_hashes(g);
-      for (size_t f = 0; f < hashes.size(); ++f) {
-        auto& firsts = at_position[hashes[f]];
-        if (firsts.empty()) firsts.assign(workflows.size(), UINT32_MAX);
-        if (firsts[w] == UINT32_MAX) firsts[w] = out.label[w][s][f];
-      }
-    }
-  }
-  for (const auto& [hash, firsts] : at_position) {
-    uint32_t first = UINT32_MAX;
-    for (uint32_t l : firsts)
-      if (l != UINT32_MAX) {
-        if (first == UINT32_MAX) first = l;
-        else sets.unite(first, l);
-      }
-  }
+  unite_identical(out, hashes, sets);
+  unite_aligned(c, out, owner, sets);
   // Dense ids: sets spanning two or more workflows first, in order of their roots.
   std::vector<uint32_t> span(next, UINT32_MAX);  // root -> its first owner, or UINT32_MAX - 1 for several
   for (uint32_t l = 0; l < next; ++l) {
@@ -177,16 +287,30 @@ size_t Comparison::workflow_of(size_t row) const {
   return static_cast<size_t>(std::upper_bound(first.begin(), first.end(), row) - first.begin()) - 1;
 }
 
+std::vector<size_t> Comparison::scrub(size_t from, size_t to) const {
+  const size_t n = first[from + 1] - first[from], m = first[to + 1] - first[to];
+  std::vector<size_t> rows(n);
+  if (from == to) {
+    for (size_t i = 0; i < n; ++i) rows[i] = first[from] + i;
+    return rows;
+  }
+  std::vector<double> cost(n * m);
+  for (size_t i = 0; i < n; ++i)
+    for (size_t j = 0; j < m; ++j) cost[i * m + j] = at(first[from] + i, first[to] + j);
+  std::vector<size_t> partner = align_timelines(cost, n, m);
+  for (size_t i = 0; i < n; ++i) rows[i] = first[to] + partner[i];
+  return rows;
+}
+
 size_t Comparison::closest(size_t i, size_t w) const {
-  size_t best = first[w];
-  for (size_t j = first[w] + 1; j < first[w + 1]; ++j)
-    if (at(i, j) < at(i, best)) best = j;
-  return best;
+  const size_t from = workflow_of(i);
+  return scrub(from, w)[i - first[from]];
 }
 
 std::vector<double> Comparison::closest_distances(size_t w, size_t to) const {
+  std::vector<size_t> rows = scrub(w, to);
   std::vector<double> out;
-  for (size_t i = first[w]; i < first[w + 1]; ++i) out.push_back(at(i, closest(i, to)));
+  for (size_t i = first[w]; i < first[w + 1]; ++i) out.push_back(at(i, rows[i - first[w]]));
   return out;
 }
 
@@ -205,15 +329,21 @@ Comparison compare_workflows(const std::vector<Workflow>& workflows, const Cross
   for (const auto& w : workflows)
     if (w.snapshots.empty()) throw std::invalid_argument("compare_workflows: a workflow without snapshots");
   const size_t k = workflows.size();
-  std::vector<std::vector<std::vector<int32_t>>> steps(k);
-  std::vector<std::vector<int32_t>> finals(k);
+  Correspondences cor;
+  cor.steps.resize(k);
+  cor.finals.resize(k);
+  cor.aligned.resize(k);
   // Jobs: each workflow's steps, and each final against the reference's.
   parallel_for(2 * k, o.threads, [&](size_t job) {
-    if (job < k) steps[job] = intra_steps(workflows[job], o);
-    else if (job > k) finals[job - k] = inter_final(workflows[0], workflows[job - k], o);
+    if (job < k) cor.steps[job] = intra_steps(workflows[job], o);
+    else if (job > k) cor.finals[job - k] = inter_final(workflows[0], workflows[job - k], o);
   });
+  if (o.align_timelines)
+    parallel_for(k - 1, o.threads, [&](size_t job) {
+      cor.aligned[job + 1] = inter_aligned(workflows[0], cor.steps[0], workflows[job + 1], cor.steps[job + 1], o);
+    });
   Comparison c;
-  c.labels = label_faces(workflows, steps, finals);
+  c.labels = label_faces(workflows, cor, o.threads);
   c.first.push_back(0);
   for (const auto& w : workflows) c.first.push_back(c.first.back() + w.snapshots.size());
   c.distance = distance_matrix(workflows, c.labels, o);

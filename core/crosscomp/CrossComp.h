@@ -4,12 +4,20 @@
 //  - intra-correspondence: a face gets a new label where it is created and keeps it
 //    through every snapshot where it survives, as the matching core
 //    (core/matching/MeshMatching.h) pairs each snapshot with the one before (its fast path
-//    is exact face identity; its greedy step carries moved and reshaped faces);
+//    is exact face identity; its greedy step carries moved and reshaped faces); a face
+//    the matching leaves new that is exactly where a face of an earlier snapshot was
+//    (an undo, a move back) takes that face's label again;
 //  - inter-correspondence: each workflow's final snapshot is matched to the reference's
 //    (workflow 0's) final with the thesis's modified matching (MatchOptions::
 //    absolute_normals, ::final_free_pass), and matched faces' labels become one global
 //    label; so do the labels of faces at bit-identical positions in two workflows
-//    (identical snapshots, such as a shared starting cube, are at distance 0).
+//    (identical snapshots, such as a shared starting cube, are at distance 0);
+//  - beyond the thesis, along the way: snapshots at the same point of the task
+//    (core/crosscomp/TimelineAlignment.h) are matched the same way wherever either side
+//    has created faces since the last such match, and their faces' labels are joined
+//    unless that would give one global label two faces' labels of one workflow. Faces an
+//    artist creates and later rebuilds or deletes then still correspond midway, which is
+//    what cross-workflow scrubbing and the distances between midway states need.
 // The snapshot edit distance of any two snapshots is the mesh edit distance's face terms
 // over those labels (distance::edit_cost with faces_only and absolute_normals), divided
 // by the two snapshots' total face count.
@@ -36,6 +44,9 @@ struct CrossCompOptions {
   matching::MatchOptions inter = inter_defaults();
   // The snapshot edit distance: face terms only, |n.n'|, thesis weights (all 1).
   distance::EditDistanceOptions distance = distance_defaults();
+  // Match snapshots at the same point of the task, not only the finals (see above);
+  // false is the thesis's CrossComp.
+  bool align_timelines = true;
   unsigned threads = 2;  // for the matchings and the matrix
 
   static matching::MatchOptions intra_defaults() {
@@ -80,10 +91,30 @@ std::vector<std::vector<int32_t>> intra_steps(const Workflow& w, const CrossComp
 // (workflows[0]'s) it corresponds to, or kUnmatched.
 std::vector<int32_t> inter_final(const Workflow& reference, const Workflow& w, const CrossCompOptions& options);
 
-// Labels from the steps (steps[w] = intra_steps(workflows[w])) and finals
-// (finals[w] = inter_final(workflows[0], workflows[w]); finals[0] is ignored).
-Labels label_faces(const std::vector<Workflow>& workflows, const std::vector<std::vector<std::vector<int32_t>>>& steps,
-                   const std::vector<std::vector<int32_t>>& finals);
+// Snapshot `snapshot` of a workflow matched to snapshot `reference_snapshot` of the
+// reference: for each of its faces, the reference's face or kUnmatched.
+struct AlignedMatch {
+  size_t reference_snapshot = 0, snapshot = 0;
+  std::vector<int32_t> face_to_reference;
+};
+
+// The matches along the way between workflow w and the reference (see above), given
+// both workflows' intra_steps, in the reference's time order.
+std::vector<AlignedMatch> inter_aligned(const Workflow& reference, const std::vector<std::vector<int32_t>>& reference_steps,
+                                        const Workflow& w, const std::vector<std::vector<int32_t>>& steps,
+                                        const CrossCompOptions& options);
+
+// What label_faces joins: per workflow, its intra_steps; its final matched to the
+// reference's (inter_final; finals[0] is ignored); and its matches along the way
+// (inter_aligned; may be empty, and aligned[0] is ignored).
+struct Correspondences {
+  std::vector<std::vector<std::vector<int32_t>>> steps;
+  std::vector<std::vector<int32_t>> finals;
+  std::vector<std::vector<AlignedMatch>> aligned;
+};
+
+// The face labels (see above); `threads` for the position hashes.
+Labels label_faces(const std::vector<Workflow>& workflows, const Correspondences& correspondences, unsigned threads = 2);
 
 // The n x n matrix (row-major, n = all snapshots, workflows concatenated in order) of
 // regularized snapshot edit distances: symmetric, zero on the diagonal, >= 0.
@@ -97,10 +128,19 @@ struct Comparison {
   size_t size() const { return first.back(); }
   double at(size_t i, size_t j) const { return distance[i * size() + j]; }
   size_t workflow_of(size_t row) const;
-  // The row of workflow w's snapshot closest to row i (the thesis's cross-workflow
-  // scrubbing): the lowest distance, the earliest of equals.
+  // Cross-workflow scrubbing (thesis ch. 5.6): for each snapshot of workflow `from`, the
+  // row of workflow `to`'s snapshot at the same point of the task. The thesis snaps to
+  // the nearest snapshot (the lowest distance); mvcs takes the nearest among those
+  // aligned with it on the monotone alignment of the two timelines of least summed
+  // distance (align_timelines over this matrix), so scrubbing never runs backwards:
+  // artists' own magnitudes (one scales a part up where the author scaled it down) make
+  // the state before an edit nearer than the state after it, and the plain nearest
+  // snapshot then jumps back and forth. Non-decreasing; O(n m) for workflows of n and
+  // m snapshots.
+  std::vector<size_t> scrub(size_t from, size_t to) const;
+  // scrub() of row i's workflow, for row i.
   size_t closest(size_t i, size_t w) const;
-  // For each snapshot of workflow w, the distance to workflow `to`'s closest snapshot.
+  // For each snapshot of workflow w, the distance to its scrub() partner in `to`.
   std::vector<double> closest_distances(size_t w, size_t to) const;
   // The `count` largest spikes of closest_distances(w, to) (indices into workflow w, local
   // maxima above 0, largest first, the earliest of equals).

@@ -91,12 +91,16 @@ TEST_F(CompareCli, ASecondCompareReadsTheCacheAndGivesTheSameResult) {
   EXPECT_TRUE(h_->must({"fsck"}).ok());
 }
 
-TEST_F(CompareCli, ClosestNamesTheArgminOfEveryOtherWorkflow) {
+TEST_F(CompareCli, ClosestRunsForwardWithTheAuthorsTimeline) {
   const Json& j = *json_;
   const Json& d = j.at("distance");
   std::vector<size_t> first{0};
   for (const Json& wf : j.at("workflows")) first.push_back(first.back() + wf.at("commits").size());
-  for (size_t n : {0u, 40u, 139u}) {
+  std::vector<size_t> last(5, 0);
+  std::vector<size_t> along;  // the author's snapshots every 20, and the final
+  for (size_t n = 0; n + 1 < first[1]; n += 20) along.push_back(n);
+  along.push_back(first[1] - 1);
+  for (size_t n : along) {
     Json c = Json::parse(h_->must(args({"--closest", "artist0:" + std::to_string(n), "--json"})).out);
     EXPECT_EQ(keys_of(c), (std::vector<std::string>{"closest"}));
     ASSERT_EQ(c.at("closest").size(), 4u);
@@ -106,9 +110,10 @@ TEST_F(CompareCli, ClosestNamesTheArgminOfEveryOtherWorkflow) {
       size_t w = k + 1, i = size_t(e.at("index").get<double>());
       EXPECT_EQ(e.at("ref").get<std::string>(), kArtists[w]);
       EXPECT_EQ(e.at("commit"), j.at("workflows").at(w).at("commits").at(i));
-      double best = e.at("distance").get<double>();
-      EXPECT_EQ(best, d.at(n).at(first[w] + i).get<double>());
-      for (size_t x = first[w]; x < first[w + 1]; ++x) EXPECT_LE(best, d.at(n).at(x).get<double>());
+      EXPECT_EQ(e.at("distance").get<double>(), d.at(n).at(first[w] + i).get<double>());
+      if (n == 0) EXPECT_EQ(i, 0u) << "the shared cube";
+      EXPECT_GE(i, last[w]) << kArtists[w] << " ran back at the author's " << n;
+      last[w] = i;
     }
   }
   std::string text = h_->must(args({"--closest", "artist2:5"})).out;

@@ -24,7 +24,7 @@ using core::crosscomp::Comparison;
 using core::crosscomp::CrossCompOptions;
 
 constexpr std::string_view kCachePrefix = "compare/";
-constexpr std::string_view kCacheMagic = "mvcs crosscomp 1";
+constexpr std::string_view kCacheMagic = "mvcs crosscomp 3";
 
 std::string operation_of(const objects::Commit& c) {
   if (!c.operations.empty()) return c.operations.back().op + " (" + c.operations.back().tag + ")";
@@ -99,7 +99,7 @@ std::string cache_key(const std::string& path, const std::vector<Chain>& chains,
       << '\n';
   const auto& d = o.distance;
   s << d.unmatched_weight << ' ' << d.geometric_weight << ' ' << d.adjacency_weight << ' ' << d.faces_only << ' '
-    << d.absolute_normals << '\n';
+    << d.absolute_normals << ' ' << o.align_timelines << '\n';
   return std::string(kCachePrefix) + objects::sha256(s.str()).hex();
 }
 

@@ -107,6 +107,28 @@ TEST(CrossComp, EachFinalIsCloserToTheAuthorsFinalThanToTheCube) {
     EXPECT_LT(s.c.at(s.last(w), s.last(0)), s.c.at(s.last(w), s.c.first[0])) << "artist" << w;
 }
 
+TEST(CrossComp, ScrubbingRunsForwardAlongTheAuthorsTimelineAndStaysNearTheNearest) {
+  const auto& c = scout().c;
+  for (size_t w = 1; w < 5; ++w) {
+    std::vector<size_t> rows = c.scrub(0, w);
+    ASSERT_EQ(rows.size(), c.first[1]);
+    double scrubbed = 0, nearest = 0;
+    for (size_t i = 0; i < rows.size(); ++i) {
+      ASSERT_GE(rows[i], c.first[w]);
+      ASSERT_LT(rows[i], c.first[w + 1]);
+      if (i) EXPECT_GE(rows[i], rows[i - 1]) << "artist" << w << " at the author's " << i;
+      EXPECT_EQ(c.closest(i, w), rows[i]);
+      scrubbed += c.at(i, rows[i]);
+      double best = c.at(i, c.first[w]);
+      for (size_t j = c.first[w]; j < c.first[w + 1]; ++j) best = std::min(best, c.at(i, j));
+      nearest += best;
+    }
+    // The order costs little closeness: within 6% of the unordered nearest, on average.
+    EXPECT_LT(scrubbed, nearest * 1.06) << "artist" << w;
+    EXPECT_EQ(rows.front(), c.first[w]);  // the shared cube
+  }
+}
+
 TEST(CrossComp, IdenticalWorkflowsAreAtDistanceZeroEverywhere) {
   const auto& s = scout();
   std::vector<Workflow> twice{s.workflows[1], s.workflows[1]};
