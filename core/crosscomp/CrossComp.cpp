@@ -2,12 +2,14 @@
 
 #include <algorithm>
 #include <atomic>
+#include <cmath>
 #include <iterator>
 #include <stdexcept>
 #include <thread>
 #include <unordered_map>
 
 #include "core/UnionFind.h"
+#include "core/distance/SnapshotDistance.h"
 #include "core/crosscomp/TimelineAlignment.h"
 
 namespace mvcs::core::crosscomp {
@@ -26,14 +28,6 @@ void parallel_for(size_t n, unsigned threads, const Job& job) {
   std::vector<std::jthread> pool;
   for (unsigned t = 1; t < std::max(1u, threads); ++t) pool.emplace_back(work);
   work();
-}
-
-// A snapshot's faces sorted by label, for pairing two snapshots by a merge.
-std::vector<std::pair<uint32_t, uint32_t>> by_label(const std::vector<uint32_t>& labels) {
-  std::vector<std::pair<uint32_t, uint32_t>> out(labels.size());
-  for (uint32_t f = 0; f < labels.size(); ++f) out[f] = {labels[f], f};
-  std::sort(out.begin(), out.end());
-  return out;
 }
 
 }  // namespace
@@ -143,9 +137,40 @@ uint32_t local_labels(const std::vector<Workflow>& workflows, const Corresponden
   return next;
 }
 
+// Sets of labels that are one face of the task: never two labels of one workflow in a
+// set, so that a snapshot carries each label at most once.
+class TaskFaces {
+ public:
+  explicit TaskFaces(const std::vector<uint32_t>& owner) : sets_(owner.size()), members_(owner.size()) {
+    for (uint32_t l = 0; l < owner.size(); ++l) members_[l] = {owner[l]};
+  }
+  // Joins the sets of x and y unless they share a workflow.
+  void unite(uint32_t x, uint32_t y) {
+    x = sets_.find(x);
+    y = sets_.find(y);
+    if (x == y) return;
+    const auto &mx = members_[x], &my = members_[y];
+    for (size_t i = 0, j = 0; i < mx.size() && j < my.size();) {
+      if (mx[i] == my[j]) return;
+      mx[i] < my[j] ? ++i : ++j;
+    }
+    std::vector<uint32_t> joined;
+    std::merge(mx.begin(), mx.end(), my.begin(), my.end(), std::back_inserter(joined));
+    sets_.unite(x, y);
+    const uint32_t root = sets_.find(x);
+    members_[root] = std::move(joined);
+    members_[root == x ? y : x].clear();
+  }
+  uint32_t find(uint32_t l) { return sets_.find(l); }
+
+ private:
+  UnionFind sets_;
+  std::vector<std::vector<uint32_t>> members_;  // root -> its workflows, sorted
+};
+
 // Joins the labels of faces at bit-identical positions in two workflows (the first
 // label each workflow has at a position).
-void unite_identical(const Labels& labels, const PositionHashes& hashes, UnionFind& sets) {
+void unite_identical(const Labels& labels, const PositionHashes& hashes, TaskFaces& sets) {
   std::unordered_map<uint64_t, std::vector<uint32_t>> at_position;  // hash -> first label per workflow (or UINT32_MAX)
   for (size_t w = 0; w < hashes.size(); ++w)
     for (size_t s = 0; s < hashes[w].size(); ++s)
@@ -164,37 +189,12 @@ void unite_identical(const Labels& labels, const PositionHashes& hashes, UnionFi
   }
 }
 
-// Joins the labels of the matches along the way, in order, unless the two sets hold
-// labels of one workflow (a face is one face of the task, never two).
-void unite_aligned(const Correspondences& c, const Labels& labels, const std::vector<uint32_t>& owner,
-                   UnionFind& sets) {
-  std::vector<std::vector<uint32_t>> members(owner.size());  // root -> its workflows, sorted
-  for (uint32_t l = 0; l < owner.size(); ++l) {
-    auto& m = members[sets.find(l)];
-    if (std::find(m.begin(), m.end(), owner[l]) == m.end()) m.insert(std::upper_bound(m.begin(), m.end(), owner[l]), owner[l]);
-  }
-  std::vector<uint32_t> both;
-  for (size_t w = 1; w < c.aligned.size(); ++w)
-    for (const AlignedMatch& match : c.aligned[w]) {
-      const auto& ref = labels.label[0][match.reference_snapshot];
-      const auto& own = labels.label[w][match.snapshot];
-      for (size_t f = 0; f < match.face_to_reference.size(); ++f) {
-        if (match.face_to_reference[f] == kUnmatched) continue;
-        uint32_t x = sets.find(ref[static_cast<size_t>(match.face_to_reference[f])]), y = sets.find(own[f]);
-        if (x == y) continue;
-        both.clear();
-        std::set_intersection(members[x].begin(), members[x].end(), members[y].begin(), members[y].end(),
-                              std::back_inserter(both));
-        if (!both.empty()) continue;
-        sets.unite(x, y);
-        uint32_t root = sets.find(x), other = root == x ? y : x;
-        std::vector<uint32_t> joined;
-        std::merge(members[x].begin(), members[x].end(), members[y].begin(), members[y].end(),
-                   std::back_inserter(joined));
-        members[root] = std::move(joined);
-        members[other].clear();
-      }
-    }
+// Joins a match's faces' labels: face f of workflow w's snapshot to face map[f] of the
+// reference's.
+void unite_matched(const std::vector<uint32_t>& reference, const std::vector<uint32_t>& own,
+                   const std::vector<int32_t>& map, TaskFaces& sets) {
+  for (size_t f = 0; f < map.size(); ++f)
+    if (map[f] != kUnmatched) sets.unite(reference[static_cast<size_t>(map[f])], own[f]);
 }
 
 }  // namespace
@@ -207,16 +207,14 @@ Labels label_faces(const std::vector<Workflow>& workflows, const Correspondences
   for (size_t w = 0; w < workflows.size(); ++w)
     for (const auto& snap : out.label[w])
       for (uint32_t l : snap) owner[l] = static_cast<uint32_t>(w);
-  UnionFind sets(next);
-  // Inter-correspondence of the finals.
-  for (size_t w = 1; w < workflows.size(); ++w) {
-    const auto& ref_final = out.label[0].back();
-    const auto& fin = out.label[w].back();
-    for (size_t f = 0; f < fin.size(); ++f)
-      if (c.finals[w][f] != kUnmatched) sets.unite(ref_final[static_cast<size_t>(c.finals[w][f])], fin[f]);
-  }
+  // The finals first (the thesis's inter-correspondence), then exact identity, then the
+  // matches along the way in time order: where they disagree, the earlier one holds.
+  TaskFaces sets(owner);
+  for (size_t w = 1; w < workflows.size(); ++w) unite_matched(out.label[0].back(), out.label[w].back(), c.finals[w], sets);
   unite_identical(out, hashes, sets);
-  unite_aligned(c, out, owner, sets);
+  for (size_t w = 1; w < c.aligned.size(); ++w)
+    for (const AlignedMatch& m : c.aligned[w])
+      unite_matched(out.label[0][m.reference_snapshot], out.label[w][m.snapshot], m.face_to_reference, sets);
   // Dense ids: sets spanning two or more workflows first, in order of their roots.
   std::vector<uint32_t> span(next, UINT32_MAX);  // root -> its first owner, or UINT32_MAX - 1 for several
   for (uint32_t l = 0; l < next; ++l) {
@@ -241,46 +239,31 @@ Labels label_faces(const std::vector<Workflow>& workflows, const Correspondences
 
 std::vector<double> distance_matrix(const std::vector<Workflow>& workflows, const Labels& labels,
                                     const CrossCompOptions& o) {
+  // Graphs of the distinct snapshots (an unchanged snapshot shares its predecessor's).
+  std::vector<std::vector<size_t>> graph_of(workflows.size());
   std::vector<const Mesh*> meshes;
-  std::vector<const std::vector<uint32_t>*> mesh_labels;
+  for (size_t w = 0; w < workflows.size(); ++w) {
+    const auto& snaps = workflows[w].snapshots;
+    for (size_t s = 0; s < snaps.size(); ++s) {
+      if (s == 0 || snaps[s] != snaps[s - 1]) meshes.push_back(snaps[s]);
+      graph_of[w].push_back(meshes.size() - 1);
+    }
+  }
+  std::vector<MeshGraph> graphs(meshes.size());
+  parallel_for(meshes.size(), o.threads, [&](size_t i) { graphs[i] = distance::build_mesh_graph(*meshes[i]); });
+  // One unit for the whole matrix: the average edge over all the snapshots.
+  double length = 0;
+  uint64_t edges = 0;
+  for (const auto& g : graphs) length += g.edge_length_sum, edges += g.edge_count;
+  distance::SnapshotDistanceOptions so;
+  so.terms = o.distance;
+  so.scale = edges && length > 0 && std::isfinite(length) ? double(edges) / length : 1;
+  so.threads = o.threads;
+  std::vector<std::vector<distance::LabelledGraph>> sequences(workflows.size());
   for (size_t w = 0; w < workflows.size(); ++w)
-    for (size_t s = 0; s < workflows[w].snapshots.size(); ++s) {
-      meshes.push_back(workflows[w].snapshots[s]);
-      mesh_labels.push_back(&labels.label[w][s]);
-    }
-  const size_t n = meshes.size();
-  std::vector<MeshGraph> graphs(n);
-  std::vector<std::vector<std::pair<uint32_t, uint32_t>>> sorted(n);
-  parallel_for(n, o.threads, [&](size_t i) {
-    graphs[i] = distance::build_mesh_graph(*meshes[i]);
-    sorted[i] = by_label(*mesh_labels[i]);
-  });
-  std::vector<double> d(n * n, 0.0);
-  parallel_for(n, o.threads, [&](size_t i) {
-    distance::Correspondence c;
-    for (size_t j = i + 1; j < n; ++j) {
-      const size_t fa = graphs[i].face_count(), fb = graphs[j].face_count();
-      if (fa + fb == 0) continue;
-      c.face_a_to_b.assign(fa, kUnmatched);
-      c.face_b_to_a.assign(fb, kUnmatched);
-      // Pair faces with equal labels (runs of one label, which unions across workflows
-      // can make, pair up in face order).
-      const auto &x = sorted[i], &y = sorted[j];
-      for (size_t p = 0, q = 0; p < x.size() && q < y.size();) {
-        if (x[p].first < y[q].first) ++p;
-        else if (y[q].first < x[p].first) ++q;
-        else {
-          c.face_a_to_b[x[p].second] = static_cast<int32_t>(y[q].second);
-          c.face_b_to_a[y[q].second] = static_cast<int32_t>(x[p].second);
-          ++p;
-          ++q;
-        }
-      }
-      double v = distance::edit_cost(graphs[i], graphs[j], c, o.distance).total / static_cast<double>(fa + fb);
-      d[i * n + j] = d[j * n + i] = v;
-    }
-  });
-  return d;
+    for (size_t s = 0; s < workflows[w].snapshots.size(); ++s)
+      sequences[w].push_back({&graphs[graph_of[w][s]], &labels.label[w][s]});
+  return distance::snapshot_distances(sequences, static_cast<uint32_t>(labels.global + labels.local), so);
 }
 
 size_t Comparison::workflow_of(size_t row) const {

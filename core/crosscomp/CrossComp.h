@@ -19,8 +19,9 @@
 //    artist creates and later rebuilds or deletes then still correspond midway, which is
 //    what cross-workflow scrubbing and the distances between midway states need.
 // The snapshot edit distance of any two snapshots is the mesh edit distance's face terms
-// over those labels (distance::edit_cost with faces_only and absolute_normals), divided
-// by the two snapshots' total face count.
+// over those labels, divided by the two snapshots' total face count
+// (distance::snapshot_distances, with |n.n'| and one unit edge for all pairs: the average
+// edge over all the snapshots).
 //
 // Pure functions over plain data. Meshes are not owned and must outlive the calls; their
 // corner indices must be valid (core::mesh_problem() is empty). Deterministic: results do
@@ -117,7 +118,8 @@ struct Correspondences {
 Labels label_faces(const std::vector<Workflow>& workflows, const Correspondences& correspondences, unsigned threads = 2);
 
 // The n x n matrix (row-major, n = all snapshots, workflows concatenated in order) of
-// regularized snapshot edit distances: symmetric, zero on the diagonal, >= 0.
+// regularized snapshot edit distances: symmetric, zero on the diagonal, >= 0. Labels
+// must be unique within each snapshot (label_faces' are).
 std::vector<double> distance_matrix(const std::vector<Workflow>& workflows, const Labels& labels,
                                     const CrossCompOptions& options);
 

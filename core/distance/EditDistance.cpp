@@ -67,7 +67,7 @@ double unit_edge_scale(const MeshGraph& a, const MeshGraph& b) {
 }
 
 EditCost edit_cost(const MeshGraph& a, const MeshGraph& b, const Correspondence& m, const EditDistanceOptions& o) {
-  const double scale = unit_edge_scale(a, b);
+  const double scale = o.scale > 0 ? o.scale : unit_edge_scale(a, b);
   EditCost c;
   for (int32_t x : m.face_a_to_b) c.unmatched += x == kUnmatched;
   for (int32_t x : m.face_b_to_a) c.unmatched += x == kUnmatched;

@@ -57,6 +57,9 @@ struct EditDistanceOptions {
   bool faces_only = false;
   // The normal term as 1 - |n.n'|: a flipped face costs nothing for its orientation.
   bool absolute_normals = false;
+  // Distances are multiplied by this before position_term; 0: by unit_edge_scale(a, b),
+  // MeshGit's unit edge of the pair (CrossComp uses one scale for all its pairs).
+  double scale = 0;
   // Threads for the two sides' adjacency terms (1: the caller's thread only, for callers
   // that run many small costs in parallel themselves).
   unsigned threads = 2;

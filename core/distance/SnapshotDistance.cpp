@@ -1,0 +1,225 @@
+#include "core/distance/SnapshotDistance.h"
+
+#include <algorithm>
+#include <atomic>
+#include <cmath>
+#include <stdexcept>
+#include <string>
+#include <thread>
+
+namespace mvcs::core::distance {
+namespace {
+
+using geometry::distance;
+using Fixed = int64_t;
+
+Fixed fixed(double x) { return std::llround(x * kTermUnit); }
+
+// A label whose face differs from one snapshot of a sequence to the next: its face in the
+// next (or kUnmatched where the label is gone), and whether any term reads it differently
+// (or only its index moved).
+struct Change {
+  uint32_t label;
+  int32_t face;
+  bool reads_differently;
+};
+using Changes = std::vector<Change>;
+
+// Whether face p of g and face q of h read the same to every term: position, normal,
+// valence and the labels of their neighbours.
+bool same_face(const LabelledGraph& g, uint32_t p, const LabelledGraph& h, uint32_t q, std::vector<uint32_t>& x,
+               std::vector<uint32_t>& y) {
+  const MeshGraph &a = *g.graph, &b = *h.graph;
+  if (a.face_centroids[p] != b.face_centroids[q] || a.face_normals[p] != b.face_normals[q] ||
+      a.face_valence(p) != b.face_valence(q))
+    return false;
+  auto np = a.neighbors_of_face(p), nq = b.neighbors_of_face(q);
+  if (np.size() != nq.size()) return false;
+  x.clear();
+  y.clear();
+  for (uint32_t n : np) x.push_back((*g.labels)[n]);
+  for (uint32_t n : nq) y.push_back((*h.labels)[n]);
+  std::sort(x.begin(), x.end());
+  std::sort(y.begin(), y.end());
+  return x == y;
+}
+
+// changes[s][j]: from snapshot j-1 to snapshot j of sequence s (changes[s][0] empty).
+std::vector<std::vector<Changes>> sequence_changes(const std::vector<std::vector<LabelledGraph>>& sequences,
+                                                   uint32_t label_count) {
+  std::vector<std::vector<Changes>> out(sequences.size());
+  std::vector<int32_t> face(label_count, kUnmatched);  // label -> face in the previous snapshot
+  std::vector<uint32_t> seen(label_count, 0);
+  std::vector<uint32_t> x, y;
+  uint32_t stamp = 0;
+  for (size_t s = 0; s < sequences.size(); ++s) {
+    const auto& seq = sequences[s];
+    out[s].resize(seq.size());
+    for (size_t j = 0; j < seq.size(); ++j) {
+      ++stamp;
+      const auto& labels = *seq[j].labels;
+      for (uint32_t q = 0; q < labels.size(); ++q) {
+        const uint32_t l = labels[q];
+        if (l >= label_count) throw std::invalid_argument("snapshot_distances: label " + std::to_string(l) + " out of range");
+        if (seen[l] == stamp) throw std::invalid_argument("snapshot_distances: label " + std::to_string(l) + " twice in a snapshot");
+        seen[l] = stamp;
+        if (!j) continue;
+        if (face[l] == kUnmatched || !same_face(seq[j - 1], uint32_t(face[l]), seq[j], q, x, y))
+          out[s][j].push_back({l, int32_t(q), true});
+        else if (face[l] != int32_t(q))
+          out[s][j].push_back({l, int32_t(q), false});
+      }
+      if (j)
+        for (uint32_t l : *seq[j - 1].labels)
+          if (seen[l] != stamp) {
+            out[s][j].push_back({l, kUnmatched, true});
+            face[l] = kUnmatched;
+          }
+      for (uint32_t q = 0; q < labels.size(); ++q) face[labels[q]] = int32_t(q);
+    }
+    for (uint32_t l : *seq.back().labels) face[l] = kUnmatched;
+  }
+  return out;
+}
+
+// One row of the matrix: snapshot a against a moving snapshot b, the terms in fixed point.
+class Row {
+ public:
+  Row(const LabelledGraph& a, uint32_t label_count, const SnapshotDistanceOptions& o)
+      : a_(a), o_(o), in_a_(label_count, kUnmatched), in_b_(label_count, kUnmatched), stamp_(label_count, 0) {
+    for (uint32_t f = 0; f < a.labels->size(); ++f) in_a_[(*a.labels)[f]] = int32_t(f);
+  }
+
+  // Makes b the other snapshot and returns the whole sum.
+  Fixed start(const LabelledGraph& b) {
+    if (b_.labels)
+      for (uint32_t l : *b_.labels) in_b_[l] = kUnmatched;
+    b_ = b;
+    for (uint32_t f = 0; f < b.labels->size(); ++f) in_b_[(*b.labels)[f]] = int32_t(f);
+    Fixed sum = 0;
+    const MeshGraph &ga = *a_.graph, &gb = *b_.graph;
+    for (uint32_t f = 0; f < ga.face_count(); ++f) {
+      sum += node(int32_t(f), in_b_[(*a_.labels)[f]]);
+      for (uint32_t n : ga.neighbors_of_face(f))
+        if (n > f) sum += pair_a(f, n);
+    }
+    for (uint32_t f = 0; f < gb.face_count(); ++f) {
+      if (in_a_[(*b_.labels)[f]] == kUnmatched) sum += node(kUnmatched, int32_t(f));
+      for (uint32_t n : gb.neighbors_of_face(f))
+        if (n > f) sum += pair_b(f, n);
+    }
+    return sum;
+  }
+
+  // Moves b one snapshot on (`next`, `changes` from the current b to it); returns the
+  // change of the sum.
+  Fixed step(const LabelledGraph& next, const Changes& changes) {
+    ++now_;
+    for (const Change& c : changes)
+      if (c.reads_differently) stamp_[c.label] = now_;
+    Fixed delta = -touched(changes);
+    b_ = next;
+    for (const Change& c : changes) in_b_[c.label] = c.face;
+    delta += touched(changes);
+    return delta;
+  }
+
+ private:
+  // The terms that read any of the changed labels: their nodes, and the adjacent pairs
+  // (on either side) they are in, each pair once.
+  Fixed touched(const Changes& changes) const {
+    Fixed sum = 0;
+    const MeshGraph &ga = *a_.graph, &gb = *b_.graph;
+    for (const Change& c : changes) {
+      if (!c.reads_differently) continue;
+      const uint32_t l = c.label;
+      const int32_t fa = in_a_[l], fb = in_b_[l];
+      sum += node(fa, fb);
+      auto once = [&](uint32_t other) { return stamp_[other] != now_ || other > l; };
+      if (fa != kUnmatched)
+        for (uint32_t n : ga.neighbors_of_face(uint32_t(fa)))
+          if (once((*a_.labels)[n])) sum += pair_a(uint32_t(fa), n);
+      if (fb != kUnmatched)
+        for (uint32_t n : gb.neighbors_of_face(uint32_t(fb)))
+          if (once((*b_.labels)[n])) sum += pair_b(uint32_t(fb), n);
+    }
+    return sum;
+  }
+
+  // Unmatched (one side) or matched (both) face term of one label.
+  Fixed node(int32_t fa, int32_t fb) const {
+    if (fa == kUnmatched && fb == kUnmatched) return 0;
+    const auto& w = o_.terms;
+    if (fa == kUnmatched || fb == kUnmatched) return fixed(w.unmatched_weight * kUnmatchedCost);
+    const MeshGraph &ga = *a_.graph, &gb = *b_.graph;
+    return fixed(w.geometric_weight *
+                 (position_term(distance(ga.face_centroids[fa], gb.face_centroids[fb]) * o_.scale) +
+                  normal_term(ga.face_normals[fa], gb.face_normals[fb], w.absolute_normals)));
+  }
+
+  // Adjacent faces f, n of graph g (their labels in `labels`), against the other side h
+  // (faces by label in `in_h`): eq. 4.3's term.
+  Fixed pair(const MeshGraph& g, const std::vector<uint32_t>& labels, uint32_t f, uint32_t n, const MeshGraph& h,
+             const std::vector<int32_t>& in_h) const {
+    const int32_t pf = in_h[labels[f]], pn = in_h[labels[n]];
+    double cost = 1;
+    if (pf != kUnmatched && pn != kUnmatched && sorted_contains(h.neighbors_of_face(uint32_t(pf)), uint32_t(pn)))
+      cost = adjacency_weight(distance(g.face_centroids[f], g.face_centroids[n]),
+                              distance(h.face_centroids[pf], h.face_centroids[pn]));
+    return fixed(o_.terms.adjacency_weight * cost / double(g.face_valence(f) + g.face_valence(n)));
+  }
+  Fixed pair_a(uint32_t f, uint32_t n) const { return pair(*a_.graph, *a_.labels, f, n, *b_.graph, in_b_); }
+  Fixed pair_b(uint32_t f, uint32_t n) const { return pair(*b_.graph, *b_.labels, f, n, *a_.graph, in_a_); }
+
+  LabelledGraph a_, b_;
+  const SnapshotDistanceOptions& o_;
+  std::vector<int32_t> in_a_, in_b_;  // label -> face of a, of b (or kUnmatched)
+  std::vector<uint32_t> stamp_;       // label -> the step that changed it last
+  uint32_t now_ = 0;
+};
+
+}  // namespace
+
+std::vector<double> snapshot_distances(const std::vector<std::vector<LabelledGraph>>& sequences, uint32_t label_count,
+                                       const SnapshotDistanceOptions& o) {
+  const auto changes = sequence_changes(sequences, label_count);
+  std::vector<std::pair<size_t, size_t>> rows;  // (sequence, index) of each row
+  std::vector<size_t> first{0};
+  for (size_t s = 0; s < sequences.size(); ++s) {
+    for (size_t j = 0; j < sequences[s].size(); ++j) rows.emplace_back(s, j);
+    first.push_back(first.back() + sequences[s].size());
+  }
+  const size_t n = rows.size();
+  std::vector<double> d(n * n, 0.0);
+  auto faces = [](const LabelledGraph& g) { return double(g.graph->face_count()); };
+  std::atomic<size_t> next{0};
+  auto work = [&] {
+    for (size_t r; (r = next.fetch_add(1)) < n;) {
+      const auto [s, i] = rows[r];
+      const LabelledGraph& a = sequences[s][i];
+      Row row(a, label_count, o);
+      // The upper triangle: the rest of a's own sequence, then every later one.
+      for (size_t t = s; t < sequences.size(); ++t) {
+        const auto& seq = sequences[t];
+        size_t j = t == s ? i + 1 : 0;
+        if (j >= seq.size()) continue;
+        Fixed sum = row.start(seq[j]);
+        for (;; ++j) {
+          const double count = faces(a) + faces(seq[j]);
+          const double v = count > 0 ? double(sum) / kTermUnit / count : 0;
+          const size_t c = first[t] + j;
+          d[r * n + c] = d[c * n + r] = v;
+          if (j + 1 == seq.size()) break;
+          sum += row.step(seq[j + 1], changes[t][j + 1]);
+        }
+      }
+    }
+  };
+  std::vector<std::jthread> pool;
+  for (unsigned t = 1; t < std::max(1u, o.threads); ++t) pool.emplace_back(work);
+  work();
+  pool.clear();
+  return d;
+}
+
+}  // namespace mvcs::core::distance
