@@ -32,17 +32,17 @@ void parallel_for(size_t n, unsigned threads, const Job& job) {
 
 }  // namespace
 
+std::vector<int32_t> intra_step(const Workflow& w, size_t s, const CrossCompOptions& o) {
+  const Mesh *prev = w.snapshots[s - 1], *cur = w.snapshots[s];
+  if (prev != cur) return matching::match_meshes(*prev, *cur, o.intra).face_b_to_a;
+  std::vector<int32_t> same(cur->face_count());
+  for (size_t f = 0; f < same.size(); ++f) same[f] = static_cast<int32_t>(f);
+  return same;
+}
+
 std::vector<std::vector<int32_t>> intra_steps(const Workflow& w, const CrossCompOptions& o) {
   std::vector<std::vector<int32_t>> steps(w.snapshots.size());
-  for (size_t s = 1; s < w.snapshots.size(); ++s) {
-    const Mesh *prev = w.snapshots[s - 1], *cur = w.snapshots[s];
-    if (prev == cur) {
-      steps[s].resize(cur->face_count());
-      for (size_t f = 0; f < steps[s].size(); ++f) steps[s][f] = static_cast<int32_t>(f);
-      continue;
-    }
-    steps[s] = matching::match_meshes(*prev, *cur, o.intra).face_b_to_a;
-  }
+  for (size_t s = 1; s < w.snapshots.size(); ++s) steps[s] = intra_step(w, s, o);
   return steps;
 }
 
@@ -50,9 +50,10 @@ std::vector<int32_t> inter_final(const Workflow& reference, const Workflow& w, c
   return matching::match_meshes(*reference.snapshots.back(), *w.snapshots.back(), o.inter).face_b_to_a;
 }
 
-std::vector<AlignedMatch> inter_aligned(const Workflow& reference, const std::vector<std::vector<int32_t>>& reference_steps,
-                                        const Workflow& w, const std::vector<std::vector<int32_t>>& steps,
-                                        const CrossCompOptions& o) {
+std::vector<std::pair<size_t, size_t>> aligned_places(const Workflow& reference,
+                                                      const std::vector<std::vector<int32_t>>& reference_steps,
+                                                      const Workflow& w, const std::vector<std::vector<int32_t>>& steps,
+                                                      const CrossCompOptions& o) {
   auto shapes = [](const Workflow& wf) {
     std::vector<ShapeSignature> out;
     for (size_t s = 0; s < wf.snapshots.size(); ++s)
@@ -63,16 +64,22 @@ std::vector<AlignedMatch> inter_aligned(const Workflow& reference, const std::ve
     return s == 0 || std::find(st[s].begin(), st[s].end(), kUnmatched) != st[s].end();
   };
   const std::vector<size_t> partner = align_shapes(shapes(reference), shapes(w));
-  std::vector<AlignedMatch> out;
-  bool pending = false;  // either side created faces since the last match
+  // Where to match: wherever either side created faces since the last such place.
+  std::vector<std::pair<size_t, size_t>> places;
+  bool pending = false;
   for (size_t i = 0, seen = 0; i < partner.size(); ++i) {
     pending = pending || creates(reference_steps, i);
     for (; seen <= partner[i]; ++seen) pending = pending || creates(steps, seen);
     // The finals are matched by inter_final.
     if (!pending || (i + 1 == partner.size() && partner[i] + 1 == w.snapshots.size())) continue;
-    out.push_back({i, partner[i], matching::match_meshes(*reference.snapshots[i], *w.snapshots[partner[i]], o.inter).face_b_to_a});
+    places.emplace_back(i, partner[i]);
     pending = false;
   }
+  // Past the budget, evenly spaced places: faces created in between are matched at the
+  // next one if they live that long.
+  const size_t budget = std::max<size_t>(1, o.max_aligned_matches), count = std::min(places.size(), budget);
+  std::vector<std::pair<size_t, size_t>> out;
+  for (size_t k = 0; k < count; ++k) out.push_back(places[count == places.size() ? k : (k + 1) * places.size() / count - 1]);
   return out;
 }
 
@@ -316,15 +323,29 @@ Comparison compare_workflows(const std::vector<Workflow>& workflows, const Cross
   cor.steps.resize(k);
   cor.finals.resize(k);
   cor.aligned.resize(k);
-  // Jobs: each workflow's steps, and each final against the reference's.
-  parallel_for(2 * k, o.threads, [&](size_t job) {
-    if (job < k) cor.steps[job] = intra_steps(workflows[job], o);
-    else if (job > k) cor.finals[job - k] = inter_final(workflows[0], workflows[job - k], o);
+  // Jobs: every step of every workflow, and each final against the reference's.
+  std::vector<std::pair<size_t, size_t>> steps;
+  for (size_t w = 0; w < k; ++w) {
+    cor.steps[w].resize(workflows[w].snapshots.size());
+    for (size_t s = 1; s < workflows[w].snapshots.size(); ++s) steps.emplace_back(w, s);
+  }
+  parallel_for(steps.size() + k - 1, o.threads, [&](size_t job) {
+    if (job < steps.size()) cor.steps[steps[job].first][steps[job].second] = intra_step(workflows[steps[job].first], steps[job].second, o);
+    else cor.finals[job - steps.size() + 1] = inter_final(workflows[0], workflows[job - steps.size() + 1], o);
   });
-  if (o.align_timelines)
-    parallel_for(k - 1, o.threads, [&](size_t job) {
-      cor.aligned[job + 1] = inter_aligned(workflows[0], cor.steps[0], workflows[job + 1], cor.steps[job + 1], o);
+  if (o.align_timelines) {
+    std::vector<std::pair<size_t, size_t>> matches;  // (workflow, index in cor.aligned[workflow])
+    for (size_t w = 1; w < k; ++w)
+      for (auto [i, j] : aligned_places(workflows[0], cor.steps[0], workflows[w], cor.steps[w], o)) {
+        matches.emplace_back(w, cor.aligned[w].size());
+        cor.aligned[w].push_back({i, j, {}});
+      }
+    parallel_for(matches.size(), o.threads, [&](size_t job) {
+      AlignedMatch& m = cor.aligned[matches[job].first][matches[job].second];
+      const Mesh &ref = *workflows[0].snapshots[m.reference_snapshot], &own = *workflows[matches[job].first].snapshots[m.snapshot];
+      m.face_to_reference = matching::match_meshes(ref, own, o.inter).face_b_to_a;
     });
+  }
   Comparison c;
   c.labels = label_faces(workflows, cor, o.threads);
   c.first.push_back(0);

@@ -48,6 +48,9 @@ struct CrossCompOptions {
   // Match snapshots at the same point of the task, not only the finals (see above);
   // false is the thesis's CrossComp.
   bool align_timelines = true;
+  // At most this many of those matches per workflow, evenly spaced (each is a full
+  // matching of two different meshes: the cost of long workflows).
+  size_t max_aligned_matches = 200;
   unsigned threads = 2;  // for the matchings and the matrix
 
   static matching::MatchOptions intra_defaults() {
@@ -85,8 +88,10 @@ struct Labels {
 
 // The faces of each snapshot paired with those of the one before: for each face of
 // snapshot s (s >= 1), its face in snapshot s-1 or distance::kUnmatched. step[0] is
-// empty. The intra-correspondence, computable once per workflow and reusable.
+// empty. The intra-correspondence, computable once per workflow and reusable;
+// intra_step is one of its steps (1 <= s < the snapshot count).
 std::vector<std::vector<int32_t>> intra_steps(const Workflow& w, const CrossCompOptions& options);
+std::vector<int32_t> intra_step(const Workflow& w, size_t s, const CrossCompOptions& options);
 
 // For each face of workflow w's final snapshot, the face of the reference's final
 // (workflows[0]'s) it corresponds to, or kUnmatched.
@@ -99,15 +104,18 @@ struct AlignedMatch {
   std::vector<int32_t> face_to_reference;
 };
 
-// The matches along the way between workflow w and the reference (see above), given
-// both workflows' intra_steps, in the reference's time order.
-std::vector<AlignedMatch> inter_aligned(const Workflow& reference, const std::vector<std::vector<int32_t>>& reference_steps,
-                                        const Workflow& w, const std::vector<std::vector<int32_t>>& steps,
-                                        const CrossCompOptions& options);
+// Where workflow w is matched to the reference along the way (see above), given both
+// workflows' intra_steps: pairs (reference snapshot, w's snapshot) in time order, at
+// most options.max_aligned_matches. Matching each with options.inter gives the
+// AlignedMatch.
+std::vector<std::pair<size_t, size_t>> aligned_places(const Workflow& reference,
+                                                      const std::vector<std::vector<int32_t>>& reference_steps,
+                                                      const Workflow& w, const std::vector<std::vector<int32_t>>& steps,
+                                                      const CrossCompOptions& options);
 
 // What label_faces joins: per workflow, its intra_steps; its final matched to the
 // reference's (inter_final; finals[0] is ignored); and its matches along the way
-// (inter_aligned; may be empty, and aligned[0] is ignored).
+// (at aligned_places; may be empty, and aligned[0] is ignored).
 struct Correspondences {
   std::vector<std::vector<std::vector<int32_t>>> steps;
   std::vector<std::vector<int32_t>> finals;

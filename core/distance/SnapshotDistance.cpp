@@ -82,31 +82,92 @@ std::vector<std::vector<Changes>> sequence_changes(const std::vector<std::vector
   return out;
 }
 
-// One row of the matrix: snapshot a against a moving snapshot b, the terms in fixed point.
+constexpr uint32_t kShared = UINT32_MAX;
+
+// The one sequence each label appears in, or kShared.
+std::vector<uint32_t> label_owners(const std::vector<std::vector<LabelledGraph>>& sequences, uint32_t label_count) {
+  std::vector<uint32_t> owner(label_count, kShared - 1);  // kShared - 1: seen nowhere yet
+  for (uint32_t s = 0; s < sequences.size(); ++s)
+    for (const auto& g : sequences[s])
+      for (uint32_t l : *g.labels) owner[l] = owner[l] == kShared - 1 || owner[l] == s ? s : kShared;
+  return owner;
+}
+
+// The terms, in fixed point.
+struct Terms {
+  const SnapshotDistanceOptions& o;
+
+  // A label's face term: unmatched (on one side) or matched (fa of a to fb of b).
+  Fixed node(const MeshGraph& a, int32_t fa, const MeshGraph& b, int32_t fb) const {
+    if (fa == kUnmatched && fb == kUnmatched) return 0;
+    if (fa == kUnmatched || fb == kUnmatched) return fixed(o.terms.unmatched_weight * kUnmatchedCost);
+    return fixed(o.terms.geometric_weight *
+                 (position_term(distance(a.face_centroids[fa], b.face_centroids[fb]) * o.scale) +
+                  normal_term(a.face_normals[fa], b.face_normals[fb], o.terms.absolute_normals)));
+  }
+  // Adjacent faces f, n of g (labels `labels`) against the other side h (faces by label
+  // in `in_h`): eq. 4.3's term.
+  Fixed pair(const MeshGraph& g, const std::vector<uint32_t>& labels, uint32_t f, uint32_t n, const MeshGraph& h,
+             const std::vector<int32_t>& in_h) const {
+    const int32_t pf = in_h[labels[f]], pn = in_h[labels[n]];
+    double cost = 1;
+    if (pf != kUnmatched && pn != kUnmatched && sorted_contains(h.neighbors_of_face(uint32_t(pf)), uint32_t(pn)))
+      cost = adjacency_weight(distance(g.face_centroids[f], g.face_centroids[n]),
+                              distance(h.face_centroids[pf], h.face_centroids[pn]));
+    return fixed(o.terms.adjacency_weight * cost / double(g.face_valence(f) + g.face_valence(n)));
+  }
+  // The same with no partner on the other side.
+  Fixed lone_pair(const MeshGraph& g, uint32_t f, uint32_t n) const {
+    return fixed(o.terms.adjacency_weight * 1.0 / double(g.face_valence(f) + g.face_valence(n)));
+  }
+
+  // The terms of snapshot g that no snapshot of another sequence can change: the faces
+  // of labels only g's sequence has (unmatched there) and their adjacent pairs.
+  Fixed own(const LabelledGraph& g, const std::vector<uint32_t>& owner) const {
+    Fixed sum = 0;
+    const auto& labels = *g.labels;
+    for (uint32_t f = 0; f < g.graph->face_count(); ++f) {
+      const bool local = owner[labels[f]] != kShared;
+      if (local) sum += fixed(o.terms.unmatched_weight * kUnmatchedCost);
+      for (uint32_t n : g.graph->neighbors_of_face(f))
+        if (n > f && (local || owner[labels[n]] != kShared)) sum += lone_pair(*g.graph, f, n);
+    }
+    return sum;
+  }
+};
+
+// One row of the matrix: snapshot a against a moving snapshot b. Against another
+// sequence only the terms of shared labels are summed (`shared_only`; the rest is
+// Terms::own of each side).
 class Row {
  public:
-  Row(const LabelledGraph& a, uint32_t label_count, const SnapshotDistanceOptions& o)
-      : a_(a), o_(o), in_a_(label_count, kUnmatched), in_b_(label_count, kUnmatched), stamp_(label_count, 0) {
+  Row(const LabelledGraph& a, uint32_t label_count, const std::vector<uint32_t>& owner, const Terms& terms)
+      : a_(a), owner_(owner), t_(terms), in_a_(label_count, kUnmatched), in_b_(label_count, kUnmatched),
+        stamp_(label_count, 0) {
     for (uint32_t f = 0; f < a.labels->size(); ++f) in_a_[(*a.labels)[f]] = int32_t(f);
   }
 
-  // Makes b the other snapshot and returns the whole sum.
-  Fixed start(const LabelledGraph& b) {
+  // Makes b the other snapshot and returns the sum.
+  Fixed start(const LabelledGraph& b, bool shared_only) {
     if (b_.labels)
       for (uint32_t l : *b_.labels) in_b_[l] = kUnmatched;
     b_ = b;
+    shared_only_ = shared_only;
     for (uint32_t f = 0; f < b.labels->size(); ++f) in_b_[(*b.labels)[f]] = int32_t(f);
     Fixed sum = 0;
     const MeshGraph &ga = *a_.graph, &gb = *b_.graph;
+    const auto &la = *a_.labels, &lb = *b_.labels;
     for (uint32_t f = 0; f < ga.face_count(); ++f) {
-      sum += node(int32_t(f), in_b_[(*a_.labels)[f]]);
+      if (!counted(la[f])) continue;
+      sum += t_.node(ga, int32_t(f), gb, in_b_[la[f]]);
       for (uint32_t n : ga.neighbors_of_face(f))
-        if (n > f) sum += pair_a(f, n);
+        if (n > f && counted(la[n])) sum += t_.pair(ga, la, f, n, gb, in_b_);
     }
     for (uint32_t f = 0; f < gb.face_count(); ++f) {
-      if (in_a_[(*b_.labels)[f]] == kUnmatched) sum += node(kUnmatched, int32_t(f));
+      if (!counted(lb[f])) continue;
+      if (in_a_[lb[f]] == kUnmatched) sum += t_.node(ga, kUnmatched, gb, int32_t(f));
       for (uint32_t n : gb.neighbors_of_face(f))
-        if (n > f) sum += pair_b(f, n);
+        if (n > f && counted(lb[n])) sum += t_.pair(gb, lb, f, n, ga, in_a_);
     }
     return sum;
   }
@@ -125,54 +186,34 @@ class Row {
   }
 
  private:
-  // The terms that read any of the changed labels: their nodes, and the adjacent pairs
-  // (on either side) they are in, each pair once.
+  bool counted(uint32_t label) const { return !shared_only_ || owner_[label] == kShared; }
+
+  // The counted terms that read any of the changed labels: their nodes, and the adjacent
+  // pairs (on either side) they are in, each pair once.
   Fixed touched(const Changes& changes) const {
     Fixed sum = 0;
     const MeshGraph &ga = *a_.graph, &gb = *b_.graph;
+    const auto &la = *a_.labels, &lb = *b_.labels;
     for (const Change& c : changes) {
-      if (!c.reads_differently) continue;
       const uint32_t l = c.label;
+      if (!c.reads_differently || !counted(l)) continue;
       const int32_t fa = in_a_[l], fb = in_b_[l];
-      sum += node(fa, fb);
-      auto once = [&](uint32_t other) { return stamp_[other] != now_ || other > l; };
+      sum += t_.node(ga, fa, gb, fb);
+      auto once = [&](uint32_t other) { return counted(other) && (stamp_[other] != now_ || other > l); };
       if (fa != kUnmatched)
         for (uint32_t n : ga.neighbors_of_face(uint32_t(fa)))
-          if (once((*a_.labels)[n])) sum += pair_a(uint32_t(fa), n);
+          if (once(la[n])) sum += t_.pair(ga, la, uint32_t(fa), n, gb, in_b_);
       if (fb != kUnmatched)
         for (uint32_t n : gb.neighbors_of_face(uint32_t(fb)))
-          if (once((*b_.labels)[n])) sum += pair_b(uint32_t(fb), n);
+          if (once(lb[n])) sum += t_.pair(gb, lb, uint32_t(fb), n, ga, in_a_);
     }
     return sum;
   }
 
-  // Unmatched (one side) or matched (both) face term of one label.
-  Fixed node(int32_t fa, int32_t fb) const {
-    if (fa == kUnmatched && fb == kUnmatched) return 0;
-    const auto& w = o_.terms;
-    if (fa == kUnmatched || fb == kUnmatched) return fixed(w.unmatched_weight * kUnmatchedCost);
-    const MeshGraph &ga = *a_.graph, &gb = *b_.graph;
-    return fixed(w.geometric_weight *
-                 (position_term(distance(ga.face_centroids[fa], gb.face_centroids[fb]) * o_.scale) +
-                  normal_term(ga.face_normals[fa], gb.face_normals[fb], w.absolute_normals)));
-  }
-
-  // Adjacent faces f, n of graph g (their labels in `labels`), against the other side h
-  // (faces by label in `in_h`): eq. 4.3's term.
-  Fixed pair(const MeshGraph& g, const std::vector<uint32_t>& labels, uint32_t f, uint32_t n, const MeshGraph& h,
-             const std::vector<int32_t>& in_h) const {
-    const int32_t pf = in_h[labels[f]], pn = in_h[labels[n]];
-    double cost = 1;
-    if (pf != kUnmatched && pn != kUnmatched && sorted_contains(h.neighbors_of_face(uint32_t(pf)), uint32_t(pn)))
-      cost = adjacency_weight(distance(g.face_centroids[f], g.face_centroids[n]),
-                              distance(h.face_centroids[pf], h.face_centroids[pn]));
-    return fixed(o_.terms.adjacency_weight * cost / double(g.face_valence(f) + g.face_valence(n)));
-  }
-  Fixed pair_a(uint32_t f, uint32_t n) const { return pair(*a_.graph, *a_.labels, f, n, *b_.graph, in_b_); }
-  Fixed pair_b(uint32_t f, uint32_t n) const { return pair(*b_.graph, *b_.labels, f, n, *a_.graph, in_a_); }
-
   LabelledGraph a_, b_;
-  const SnapshotDistanceOptions& o_;
+  const std::vector<uint32_t>& owner_;
+  const Terms& t_;
+  bool shared_only_ = false;
   std::vector<int32_t> in_a_, in_b_;  // label -> face of a, of b (or kUnmatched)
   std::vector<uint32_t> stamp_;       // label -> the step that changed it last
   uint32_t now_ = 0;
@@ -190,6 +231,11 @@ std::vector<double> snapshot_distances(const std::vector<std::vector<LabelledGra
     first.push_back(first.back() + sequences[s].size());
   }
   const size_t n = rows.size();
+  const std::vector<uint32_t> owner = label_owners(sequences, label_count);
+  const Terms terms{o};
+  std::vector<std::vector<Fixed>> own(sequences.size());
+  for (size_t s = 0; s < sequences.size(); ++s)
+    for (const auto& g : sequences[s]) own[s].push_back(terms.own(g, owner));
   std::vector<double> d(n * n, 0.0);
   auto faces = [](const LabelledGraph& g) { return double(g.graph->face_count()); };
   std::atomic<size_t> next{0};
@@ -197,16 +243,17 @@ std::vector<double> snapshot_distances(const std::vector<std::vector<LabelledGra
     for (size_t r; (r = next.fetch_add(1)) < n;) {
       const auto [s, i] = rows[r];
       const LabelledGraph& a = sequences[s][i];
-      Row row(a, label_count, o);
+      Row row(a, label_count, owner, terms);
       // The upper triangle: the rest of a's own sequence, then every later one.
       for (size_t t = s; t < sequences.size(); ++t) {
         const auto& seq = sequences[t];
         size_t j = t == s ? i + 1 : 0;
         if (j >= seq.size()) continue;
-        Fixed sum = row.start(seq[j]);
+        Fixed sum = row.start(seq[j], t != s);
         for (;; ++j) {
           const double count = faces(a) + faces(seq[j]);
-          const double v = count > 0 ? double(sum) / kTermUnit / count : 0;
+          const Fixed all = t == s ? sum : sum + own[s][i] + own[t][j];
+          const double v = count > 0 ? double(all) / kTermUnit / count : 0;
           const size_t c = first[t] + j;
           d[r * n + c] = d[c * n + r] = v;
           if (j + 1 == seq.size()) break;

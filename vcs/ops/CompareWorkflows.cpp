@@ -99,7 +99,7 @@ std::string cache_key(const std::string& path, const std::vector<Chain>& chains,
       << '\n';
   const auto& d = o.distance;
   s << d.unmatched_weight << ' ' << d.geometric_weight << ' ' << d.adjacency_weight << ' ' << d.faces_only << ' '
-    << d.absolute_normals << ' ' << o.align_timelines << '\n';
+    << d.absolute_normals << ' ' << o.align_timelines << ' ' << o.max_aligned_matches << '\n';
   return std::string(kCachePrefix) + objects::sha256(s.str()).hex();
 }
 
