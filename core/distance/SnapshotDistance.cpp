@@ -237,27 +237,49 @@ std::vector<double> snapshot_distances(const std::vector<std::vector<LabelledGra
   for (size_t s = 0; s < sequences.size(); ++s)
     for (const auto& g : sequences[s]) own[s].push_back(terms.own(g, owner));
   std::vector<double> d(n * n, 0.0);
-  auto faces = [](const LabelledGraph& g) { return double(g.graph->face_count()); };
+  auto put = [&](size_t r, const LabelledGraph& a, size_t t, size_t j, Fixed sum) {
+    const double count = double(a.graph->face_count() + sequences[t][j].graph->face_count());
+    const size_t c = first[t] + j;
+    d[r * n + c] = d[c * n + r] = count > 0 ? double(sum) / kTermUnit / count : 0;
+  };
+  // Rows in blocks of consecutive snapshots of one sequence, which walk every later
+  // sequence in step: each snapshot's data is read by the whole block while it is in
+  // cache (the graphs of long workflows are far larger than the caches).
+  constexpr size_t kBlock = 16;
+  std::vector<size_t> blocks;  // first row of each block
+  for (size_t s = 0; s < sequences.size(); ++s)
+    for (size_t i = 0; i < sequences[s].size(); i += kBlock) blocks.push_back(first[s] + i);
   std::atomic<size_t> next{0};
   auto work = [&] {
-    for (size_t r; (r = next.fetch_add(1)) < n;) {
-      const auto [s, i] = rows[r];
-      const LabelledGraph& a = sequences[s][i];
-      Row row(a, label_count, owner, terms);
-      // The upper triangle: the rest of a's own sequence, then every later one.
-      for (size_t t = s; t < sequences.size(); ++t) {
-        const auto& seq = sequences[t];
-        size_t j = t == s ? i + 1 : 0;
-        if (j >= seq.size()) continue;
-        Fixed sum = row.start(seq[j], t != s);
-        for (;; ++j) {
-          const double count = faces(a) + faces(seq[j]);
-          const Fixed all = t == s ? sum : sum + own[s][i] + own[t][j];
-          const double v = count > 0 ? double(all) / kTermUnit / count : 0;
-          const size_t c = first[t] + j;
-          d[r * n + c] = d[c * n + r] = v;
+    for (size_t b; (b = next.fetch_add(1)) < blocks.size();) {
+      const size_t s = rows[blocks[b]].first, r0 = blocks[b], r1 = std::min(r0 + kBlock, first[s + 1]);
+      std::vector<Row> block;
+      block.reserve(r1 - r0);
+      for (size_t r = r0; r < r1; ++r) block.emplace_back(sequences[s][rows[r].second], label_count, owner, terms);
+      // The rest of each row's own sequence, in full where labels are its own.
+      for (size_t r = r0; r < r1; ++r) {
+        const auto& seq = sequences[s];
+        const size_t i = rows[r].second;
+        if (i + 1 >= seq.size()) continue;
+        Fixed sum = block[r - r0].start(seq[i + 1], false);
+        for (size_t j = i + 1;; ++j) {
+          put(r, seq[i], s, j, sum);
           if (j + 1 == seq.size()) break;
-          sum += row.step(seq[j + 1], changes[t][j + 1]);
+          sum += block[r - r0].step(seq[j + 1], changes[s][j + 1]);
+        }
+      }
+      // Every later sequence: shared labels only, the rest is each side's own terms.
+      std::vector<Fixed> sums(r1 - r0);
+      for (size_t t = s + 1; t < sequences.size(); ++t) {
+        const auto& seq = sequences[t];
+        for (size_t r = r0; r < r1; ++r) sums[r - r0] = block[r - r0].start(seq[0], true);
+        for (size_t j = 0;; ++j) {
+          for (size_t r = r0; r < r1; ++r) {
+            const size_t i = rows[r].second;
+            put(r, sequences[s][i], t, j, sums[r - r0] + own[s][i] + own[t][j]);
+          }
+          if (j + 1 == seq.size()) break;
+          for (size_t r = r0; r < r1; ++r) sums[r - r0] += block[r - r0].step(seq[j + 1], changes[t][j + 1]);
         }
       }
     }
