@@ -32,38 +32,54 @@ void parallel_for(size_t n, unsigned threads, const Job& job) {
 
 }  // namespace
 
-std::vector<int32_t> intra_step(const Workflow& w, size_t s, const CrossCompOptions& o) {
-  const Mesh *prev = w.snapshots[s - 1], *cur = w.snapshots[s];
-  if (prev != cur) return matching::match_meshes(*prev, *cur, o.intra).face_b_to_a;
-  std::vector<int32_t> same(cur->face_count());
+WorkflowGraphs::WorkflowGraphs(const std::vector<Workflow>& workflows, unsigned threads) {
+  std::vector<const Mesh*> meshes;
+  std::vector<std::vector<size_t>> index(workflows.size());
+  for (size_t w = 0; w < workflows.size(); ++w) {
+    const auto& snaps = workflows[w].snapshots;
+    for (size_t s = 0; s < snaps.size(); ++s) {
+      if (s == 0 || snaps[s] != snaps[s - 1]) meshes.push_back(snaps[s]);
+      index[w].push_back(meshes.size() - 1);
+    }
+  }
+  graphs_.resize(meshes.size());
+  parallel_for(meshes.size(), threads, [&](size_t i) { graphs_[i] = distance::build_mesh_graph(*meshes[i]); });
+  at_.resize(workflows.size());
+  for (size_t w = 0; w < workflows.size(); ++w)
+    for (size_t i : index[w]) at_[w].push_back(&graphs_[i]);
+}
+
+std::vector<int32_t> intra_step(const WorkflowGraphs& g, size_t w, size_t s, const CrossCompOptions& o) {
+  if (!g.unchanged(w, s)) return matching::match_graphs(g.at(w, s - 1), g.at(w, s), o.intra).face_b_to_a;
+  std::vector<int32_t> same(g.at(w, s).face_count());
   for (size_t f = 0; f < same.size(); ++f) same[f] = static_cast<int32_t>(f);
   return same;
 }
 
-std::vector<std::vector<int32_t>> intra_steps(const Workflow& w, const CrossCompOptions& o) {
-  std::vector<std::vector<int32_t>> steps(w.snapshots.size());
-  for (size_t s = 1; s < w.snapshots.size(); ++s) steps[s] = intra_step(w, s, o);
+std::vector<std::vector<int32_t>> intra_steps(const WorkflowGraphs& g, size_t w, const CrossCompOptions& o) {
+  std::vector<std::vector<int32_t>> steps(g.snapshots(w));
+  for (size_t s = 1; s < steps.size(); ++s) steps[s] = intra_step(g, w, s, o);
   return steps;
 }
 
-std::vector<int32_t> inter_final(const Workflow& reference, const Workflow& w, const CrossCompOptions& o) {
-  return matching::match_meshes(*reference.snapshots.back(), *w.snapshots.back(), o.inter).face_b_to_a;
+std::vector<int32_t> inter_final(const WorkflowGraphs& g, size_t w, const CrossCompOptions& o) {
+  return matching::match_graphs(g.at(0, g.snapshots(0) - 1), g.at(w, g.snapshots(w) - 1), o.inter).face_b_to_a;
 }
 
-std::vector<std::pair<size_t, size_t>> aligned_places(const Workflow& reference,
+std::vector<std::pair<size_t, size_t>> aligned_places(const WorkflowGraphs& g, size_t w,
                                                       const std::vector<std::vector<int32_t>>& reference_steps,
-                                                      const Workflow& w, const std::vector<std::vector<int32_t>>& steps,
+                                                      const std::vector<std::vector<int32_t>>& steps,
                                                       const CrossCompOptions& o) {
-  auto shapes = [](const Workflow& wf) {
+  auto shapes = [&](size_t wf) {
     std::vector<ShapeSignature> out;
-    for (size_t s = 0; s < wf.snapshots.size(); ++s)
-      out.push_back(s && wf.snapshots[s] == wf.snapshots[s - 1] ? out.back() : shape_signature(*wf.snapshots[s]));
+    for (size_t s = 0; s < g.snapshots(wf); ++s)
+      out.push_back(s && g.unchanged(wf, s) ? out.back() : shape_signature(*g.at(wf, s).mesh));
     return out;
   };
   auto creates = [](const std::vector<std::vector<int32_t>>& st, size_t s) {
     return s == 0 || std::find(st[s].begin(), st[s].end(), kUnmatched) != st[s].end();
   };
-  const std::vector<size_t> partner = align_shapes(shapes(reference), shapes(w));
+  const std::vector<size_t> partner = align_shapes(shapes(0), shapes(w));
   // Where to match: wherever either side created faces since the last such place.
   std::vector<std::pair<size_t, size_t>> places;
   bool pending = false;
@@ -71,7 +87,7 @@ std::vector<std::pair<size_t, size_t>> aligned_places(const Workflow& reference,
     pending = pending || creates(reference_steps, i);
     for (; seen <= partner[i]; ++seen) pending = pending || creates(steps, seen);
     // The finals are matched by inter_final.
-    if (!pending || (i + 1 == partner.size() && partner[i] + 1 == w.snapshots.size())) continue;
+    if (!pending || (i + 1 == partner.size() && partner[i] + 1 == g.snapshots(w))) continue;
     places.emplace_back(i, partner[i]);
     pending = false;
   }
@@ -89,18 +105,17 @@ namespace {
 // shares its predecessor's, left empty).
 using PositionHashes = std::vector<std::vector<std::vector<uint64_t>>>;
 
-PositionHashes position_hashes(const std::vector<Workflow>& workflows, unsigned threads) {
-  PositionHashes out(workflows.size());
+PositionHashes position_hashes(const WorkflowGraphs& g, unsigned threads) {
+  PositionHashes out(g.workflows());
   std::vector<std::pair<size_t, size_t>> jobs;
-  for (size_t w = 0; w < workflows.size(); ++w) {
-    const auto& snaps = workflows[w].snapshots;
-    out[w].resize(snaps.size());
-    for (size_t s = 0; s < snaps.size(); ++s)
-      if (s == 0 || snaps[s] != snaps[s - 1]) jobs.emplace_back(w, s);
+  for (size_t w = 0; w < g.workflows(); ++w) {
+    out[w].resize(g.snapshots(w));
+    for (size_t s = 0; s < g.snapshots(w); ++s)
+      if (s == 0 || !g.unchanged(w, s)) jobs.emplace_back(w, s);
   }
   parallel_for(jobs.size(), threads, [&](size_t j) {
     auto [w, s] = jobs[j];
-    out[w][s] = matching::face_position_hashes(distance::build_mesh_graph(*workflows[w].snapshots[s]));
+    out[w][s] = matching::face_position_hashes(g.at(w, s));
   });
   return out;
 }
@@ -109,19 +124,17 @@ PositionHashes position_hashes(const std::vector<Workflow>& workflows, unsigned 
 // where the intra-correspondence has none, the label of the latest face of the workflow
 // at exactly its position that no face of this snapshot carries (an undo brings back the
 // faces it restores, not new ones), or else a new one.
-uint32_t local_labels(const std::vector<Workflow>& workflows, const Correspondences& c, const PositionHashes& hashes,
-                      Labels& out) {
-  out.label.resize(workflows.size());
+uint32_t local_labels(const WorkflowGraphs& g, const Correspondences& c, const PositionHashes& hashes, Labels& out) {
+  out.label.resize(g.workflows());
   uint32_t next = 0;
   std::vector<uint32_t> in_snapshot;  // label -> the last snapshot (+1) that carries it
-  for (size_t w = 0; w < workflows.size(); ++w) {
-    const auto& snaps = workflows[w].snapshots;
+  for (size_t w = 0; w < g.workflows(); ++w) {
     auto& lab = out.label[w];
-    lab.resize(snaps.size());
+    lab.resize(g.snapshots(w));
     std::unordered_map<uint64_t, uint32_t> latest;  // position hash -> label
-    for (size_t s = 0; s < snaps.size(); ++s) {
-      lab[s].assign(snaps[s]->face_count(), UINT32_MAX);
-      const bool same = s && snaps[s] == snaps[s - 1];
+    for (size_t s = 0; s < lab.size(); ++s) {
+      lab[s].assign(g.at(w, s).face_count(), UINT32_MAX);
+      const bool same = s && g.unchanged(w, s);
       for (size_t f = 0; f < lab[s].size(); ++f) {
         int32_t p = s ? c.steps[w][s][f] : kUnmatched;
         if (p != kUnmatched) lab[s][f] = lab[s - 1][static_cast<size_t>(p)];
@@ -206,18 +219,18 @@ void unite_matched(const std::vector<uint32_t>& reference, const std::vector<uin
 
 }  // namespace
 
-Labels label_faces(const std::vector<Workflow>& workflows, const Correspondences& c, unsigned threads) {
+Labels label_faces(const WorkflowGraphs& g, const Correspondences& c, unsigned threads) {
   Labels out;
-  const PositionHashes hashes = position_hashes(workflows, threads);
-  const uint32_t next = local_labels(workflows, c, hashes, out);
+  const PositionHashes hashes = position_hashes(g, threads);
+  const uint32_t next = local_labels(g, c, hashes, out);
   std::vector<uint32_t> owner(next);  // the workflow a local label belongs to
-  for (size_t w = 0; w < workflows.size(); ++w)
+  for (size_t w = 0; w < g.workflows(); ++w)
     for (const auto& snap : out.label[w])
       for (uint32_t l : snap) owner[l] = static_cast<uint32_t>(w);
   // The finals first (the thesis's inter-correspondence), then exact identity, then the
   // matches along the way in time order: where they disagree, the earlier one holds.
   TaskFaces sets(owner);
-  for (size_t w = 1; w < workflows.size(); ++w) unite_matched(out.label[0].back(), out.label[w].back(), c.finals[w], sets);
+  for (size_t w = 1; w < g.workflows(); ++w) unite_matched(out.label[0].back(), out.label[w].back(), c.finals[w], sets);
   unite_identical(out, hashes, sets);
   for (size_t w = 1; w < c.aligned.size(); ++w)
     for (const AlignedMatch& m : c.aligned[w])
@@ -244,32 +257,18 @@ Labels label_faces(const std::vector<Workflow>& workflows, const Correspondences
   return out;
 }
 
-std::vector<double> distance_matrix(const std::vector<Workflow>& workflows, const Labels& labels,
-                                    const CrossCompOptions& o) {
-  // Graphs of the distinct snapshots (an unchanged snapshot shares its predecessor's).
-  std::vector<std::vector<size_t>> graph_of(workflows.size());
-  std::vector<const Mesh*> meshes;
-  for (size_t w = 0; w < workflows.size(); ++w) {
-    const auto& snaps = workflows[w].snapshots;
-    for (size_t s = 0; s < snaps.size(); ++s) {
-      if (s == 0 || snaps[s] != snaps[s - 1]) meshes.push_back(snaps[s]);
-      graph_of[w].push_back(meshes.size() - 1);
-    }
-  }
-  std::vector<MeshGraph> graphs(meshes.size());
-  parallel_for(meshes.size(), o.threads, [&](size_t i) { graphs[i] = distance::build_mesh_graph(*meshes[i]); });
+std::vector<double> distance_matrix(const WorkflowGraphs& g, const Labels& labels, const CrossCompOptions& o) {
   // One unit for the whole matrix: the average edge over all the snapshots.
   double length = 0;
   uint64_t edges = 0;
-  for (const auto& g : graphs) length += g.edge_length_sum, edges += g.edge_count;
+  for (const auto& graph : g.distinct()) length += graph.edge_length_sum, edges += graph.edge_count;
   distance::SnapshotDistanceOptions so;
   so.terms = o.distance;
   so.scale = edges && length > 0 && std::isfinite(length) ? double(edges) / length : 1;
   so.threads = o.threads;
-  std::vector<std::vector<distance::LabelledGraph>> sequences(workflows.size());
-  for (size_t w = 0; w < workflows.size(); ++w)
-    for (size_t s = 0; s < workflows[w].snapshots.size(); ++s)
-      sequences[w].push_back({&graphs[graph_of[w][s]], &labels.label[w][s]});
+  std::vector<std::vector<distance::LabelledGraph>> sequences(g.workflows());
+  for (size_t w = 0; w < g.workflows(); ++w)
+    for (size_t s = 0; s < g.snapshots(w); ++s) sequences[w].push_back({&g.at(w, s), &labels.label[w][s]});
   return distance::snapshot_distances(sequences, static_cast<uint32_t>(labels.global + labels.local), so);
 }
 
@@ -319,6 +318,7 @@ Comparison compare_workflows(const std::vector<Workflow>& workflows, const Cross
   for (const auto& w : workflows)
     if (w.snapshots.empty()) throw std::invalid_argument("compare_workflows: a workflow without snapshots");
   const size_t k = workflows.size();
+  const WorkflowGraphs g(workflows, o.threads);
   Correspondences cor;
   cor.steps.resize(k);
   cor.finals.resize(k);
@@ -326,31 +326,31 @@ Comparison compare_workflows(const std::vector<Workflow>& workflows, const Cross
   // Jobs: every step of every workflow, and each final against the reference's.
   std::vector<std::pair<size_t, size_t>> steps;
   for (size_t w = 0; w < k; ++w) {
-    cor.steps[w].resize(workflows[w].snapshots.size());
-    for (size_t s = 1; s < workflows[w].snapshots.size(); ++s) steps.emplace_back(w, s);
+    cor.steps[w].resize(g.snapshots(w));
+    for (size_t s = 1; s < g.snapshots(w); ++s) steps.emplace_back(w, s);
   }
   parallel_for(steps.size() + k - 1, o.threads, [&](size_t job) {
-    if (job < steps.size()) cor.steps[steps[job].first][steps[job].second] = intra_step(workflows[steps[job].first], steps[job].second, o);
-    else cor.finals[job - steps.size() + 1] = inter_final(workflows[0], workflows[job - steps.size() + 1], o);
+    if (job < steps.size()) cor.steps[steps[job].first][steps[job].second] = intra_step(g, steps[job].first, steps[job].second, o);
+    else cor.finals[job - steps.size() + 1] = inter_final(g, job - steps.size() + 1, o);
   });
   if (o.align_timelines) {
     std::vector<std::pair<size_t, size_t>> matches;  // (workflow, index in cor.aligned[workflow])
     for (size_t w = 1; w < k; ++w)
-      for (auto [i, j] : aligned_places(workflows[0], cor.steps[0], workflows[w], cor.steps[w], o)) {
+      for (auto [i, j] : aligned_places(g, w, cor.steps[0], cor.steps[w], o)) {
         matches.emplace_back(w, cor.aligned[w].size());
         cor.aligned[w].push_back({i, j, {}});
       }
     parallel_for(matches.size(), o.threads, [&](size_t job) {
-      AlignedMatch& m = cor.aligned[matches[job].first][matches[job].second];
-      const Mesh &ref = *workflows[0].snapshots[m.reference_snapshot], &own = *workflows[matches[job].first].snapshots[m.snapshot];
-      m.face_to_reference = matching::match_meshes(ref, own, o.inter).face_b_to_a;
+      auto [w, index] = matches[job];
+      AlignedMatch& m = cor.aligned[w][index];
+      m.face_to_reference = matching::match_graphs(g.at(0, m.reference_snapshot), g.at(w, m.snapshot), o.inter).face_b_to_a;
     });
   }
   Comparison c;
-  c.labels = label_faces(workflows, cor, o.threads);
+  c.labels = label_faces(g, cor, o.threads);
   c.first.push_back(0);
-  for (const auto& w : workflows) c.first.push_back(c.first.back() + w.snapshots.size());
-  c.distance = distance_matrix(workflows, c.labels, o);
+  for (size_t w = 0; w < k; ++w) c.first.push_back(c.first.back() + g.snapshots(w));
+  c.distance = distance_matrix(g, c.labels, o);
   return c;
 }
 

@@ -34,6 +34,7 @@
 
 #include "core/Mesh.h"
 #include "core/distance/EditDistance.h"
+#include "core/distance/MeshGraph.h"
 #include "core/matching/MeshMatching.h"
 
 namespace mvcs::core::crosscomp {
@@ -86,16 +87,35 @@ struct Labels {
   size_t global = 0, local = 0;
 };
 
-// The faces of each snapshot paired with those of the one before: for each face of
-// snapshot s (s >= 1), its face in snapshot s-1 or distance::kUnmatched. step[0] is
-// empty. The intra-correspondence, computable once per workflow and reusable;
-// intra_step is one of its steps (1 <= s < the snapshot count).
-std::vector<std::vector<int32_t>> intra_steps(const Workflow& w, const CrossCompOptions& options);
-std::vector<int32_t> intra_step(const Workflow& w, size_t s, const CrossCompOptions& options);
+// The workflows' snapshots as the cores read them: each distinct mesh's graph
+// (distance::build_mesh_graph) built once, on `threads` threads; an unchanged snapshot
+// (the same pointer twice in a row) shares its predecessor's. Owns the graphs; the
+// meshes must outlive it.
+class WorkflowGraphs {
+ public:
+  WorkflowGraphs(const std::vector<Workflow>& workflows, unsigned threads);
+  size_t workflows() const { return at_.size(); }
+  size_t snapshots(size_t w) const { return at_[w].size(); }
+  const distance::MeshGraph& at(size_t w, size_t s) const { return *at_[w][s]; }
+  // Whether snapshot s (>= 1) of workflow w is its predecessor unchanged.
+  bool unchanged(size_t w, size_t s) const { return at_[w][s] == at_[w][s - 1]; }
+  // Every distinct graph once.
+  const std::vector<distance::MeshGraph>& distinct() const { return graphs_; }
+
+ private:
+  std::vector<distance::MeshGraph> graphs_;
+  std::vector<std::vector<const distance::MeshGraph*>> at_;
+};
+
+// The faces of snapshot s (>= 1) of workflow w paired with those of the one before: for
+// each face, its face in snapshot s-1 or distance::kUnmatched. One step of the
+// intra-correspondence; intra_steps has them all (steps[0] empty).
+std::vector<int32_t> intra_step(const WorkflowGraphs& g, size_t w, size_t s, const CrossCompOptions& options);
+std::vector<std::vector<int32_t>> intra_steps(const WorkflowGraphs& g, size_t w, const CrossCompOptions& options);
 
 // For each face of workflow w's final snapshot, the face of the reference's final
-// (workflows[0]'s) it corresponds to, or kUnmatched.
-std::vector<int32_t> inter_final(const Workflow& reference, const Workflow& w, const CrossCompOptions& options);
+// (workflow 0's) it corresponds to, or kUnmatched.
+std::vector<int32_t> inter_final(const WorkflowGraphs& g, size_t w, const CrossCompOptions& options);
 
 // Snapshot `snapshot` of a workflow matched to snapshot `reference_snapshot` of the
 // reference: for each of its faces, the reference's face or kUnmatched.
@@ -108,9 +128,9 @@ struct AlignedMatch {
 // workflows' intra_steps: pairs (reference snapshot, w's snapshot) in time order, at
 // most options.max_aligned_matches. Matching each with options.inter gives the
 // AlignedMatch.
-std::vector<std::pair<size_t, size_t>> aligned_places(const Workflow& reference,
+std::vector<std::pair<size_t, size_t>> aligned_places(const WorkflowGraphs& g, size_t w,
                                                       const std::vector<std::vector<int32_t>>& reference_steps,
-                                                      const Workflow& w, const std::vector<std::vector<int32_t>>& steps,
+                                                      const std::vector<std::vector<int32_t>>& steps,
                                                       const CrossCompOptions& options);
 
 // What label_faces joins: per workflow, its intra_steps; its final matched to the
@@ -123,13 +143,12 @@ struct Correspondences {
 };
 
 // The face labels (see above); `threads` for the position hashes.
-Labels label_faces(const std::vector<Workflow>& workflows, const Correspondences& correspondences, unsigned threads = 2);
+Labels label_faces(const WorkflowGraphs& g, const Correspondences& correspondences, unsigned threads = 2);
 
 // The n x n matrix (row-major, n = all snapshots, workflows concatenated in order) of
 // regularized snapshot edit distances: symmetric, zero on the diagonal, >= 0. Labels
 // must be unique within each snapshot (label_faces' are).
-std::vector<double> distance_matrix(const std::vector<Workflow>& workflows, const Labels& labels,
-                                    const CrossCompOptions& options);
+std::vector<double> distance_matrix(const WorkflowGraphs& g, const Labels& labels, const CrossCompOptions& options);
 
 struct Comparison {
   Labels labels;

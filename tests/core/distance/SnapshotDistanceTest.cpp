@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <filesystem>
+#include <memory>
 #include <stdexcept>
 
 #include "core/crosscomp/CrossComp.h"
@@ -19,7 +20,7 @@ struct Labelled {
   std::vector<std::vector<Mesh>> meshes;
   std::vector<crosscomp::Workflow> workflows;
   crosscomp::Labels labels;
-  std::vector<std::vector<MeshGraph>> graphs;
+  std::unique_ptr<crosscomp::WorkflowGraphs> graphs;
 
   Labelled() {
     for (int a : {0, 2, 4}) {
@@ -34,23 +35,20 @@ struct Labelled {
       auto& w = workflows.emplace_back();
       for (const auto& mesh : m) w.snapshots.push_back(&mesh);
     }
+    graphs = std::make_unique<crosscomp::WorkflowGraphs>(workflows, 2);
     crosscomp::CrossCompOptions o;
     crosscomp::Correspondences c;
-    for (const auto& w : workflows) {
-      c.steps.push_back(crosscomp::intra_steps(w, o));
-      c.finals.push_back(crosscomp::inter_final(workflows[0], w, o));
+    for (size_t w = 0; w < workflows.size(); ++w) {
+      c.steps.push_back(crosscomp::intra_steps(*graphs, w, o));
+      c.finals.push_back(crosscomp::inter_final(*graphs, w, o));
       c.aligned.emplace_back();
     }
-    labels = crosscomp::label_faces(workflows, c);
-    for (const auto& m : meshes) {
-      auto& g = graphs.emplace_back();
-      for (const auto& mesh : m) g.push_back(build_mesh_graph(mesh));
-    }
+    labels = crosscomp::label_faces(*graphs, c);
   }
   std::vector<std::vector<LabelledGraph>> sequences() const {
-    std::vector<std::vector<LabelledGraph>> out(graphs.size());
-    for (size_t w = 0; w < graphs.size(); ++w)
-      for (size_t s = 0; s < graphs[w].size(); ++s) out[w].push_back({&graphs[w][s], &labels.label[w][s]});
+    std::vector<std::vector<LabelledGraph>> out(graphs->workflows());
+    for (size_t w = 0; w < out.size(); ++w)
+      for (size_t s = 0; s < graphs->snapshots(w); ++s) out[w].push_back({&graphs->at(w, s), &labels.label[w][s]});
     return out;
   }
   uint32_t label_count() const { return uint32_t(labels.global + labels.local); }
@@ -137,11 +135,11 @@ TEST(SnapshotDistance, BadLabelsAreRefused) {
   std::vector<uint32_t> twice = s.labels.label[0][5];
   ASSERT_GE(twice.size(), 2u);
   twice[1] = twice[0];
-  std::vector<std::vector<LabelledGraph>> seq{{{&s.graphs[0][5], &twice}}};
+  std::vector<std::vector<LabelledGraph>> seq{{{&s.graphs->at(0, 5), &twice}}};
   EXPECT_THROW(snapshot_distances(seq, s.label_count(), {}), std::invalid_argument);
   std::vector<uint32_t> beyond = s.labels.label[0][5];
   beyond[0] = s.label_count();
-  seq = {{{&s.graphs[0][5], &beyond}}};
+  seq = {{{&s.graphs->at(0, 5), &beyond}}};
   EXPECT_THROW(snapshot_distances(seq, s.label_count(), {}), std::invalid_argument);
 }
 
