@@ -24,7 +24,9 @@ using core::crosscomp::Comparison;
 using core::crosscomp::CrossCompOptions;
 
 constexpr std::string_view kCachePrefix = "compare/";
-constexpr std::string_view kCacheMagic = "mvcs crosscomp 3";
+// In every cache key and entry: a new number whenever the labels or the distances are
+// computed differently, so that no result of an older algorithm is read back.
+constexpr std::string_view kCacheMagic = "mvcs crosscomp 4";
 
 std::string operation_of(const objects::Commit& c) {
   if (!c.operations.empty()) return c.operations.back().op + " (" + c.operations.back().tag + ")";
