@@ -33,6 +33,7 @@ const std::vector<CommandInfo>& command_table() {
     {"revert", cmd_revert, "Make a commit that undoes an earlier one"},
     {"cherry-pick", cmd_cherry_pick, "Apply the changes of existing commits, meshes region by region"},
     {"bisect", cmd_bisect, "Find the commit that broke something, by binary search"},
+    {"reflog", cmd_reflog, "Show where HEAD and branches have been (HEAD@{N}); expire entries"},
     {"stash", cmd_stash, "Set local changes aside and bring them back"},
     {"lint", cmd_lint, "Check meshes for NaN, non-manifold edges, degenerate faces (plumbing)"},
     {"summarize", cmd_summarize, "Summarize a mesh's history as steps (3DFlow) or its operations (MeshFlow)"},

@@ -31,6 +31,7 @@ int cmd_merge(Args& a);
 int cmd_resolve(Args& a);
 int cmd_revert(Args& a);
 int cmd_stash(Args& a);
+int cmd_reflog(Args& a);
 int cmd_lint(Args& a);
 int cmd_summarize(Args& a);
 int cmd_import_sequence(Args& a);

@@ -47,11 +47,9 @@ void print_oneline(std::ostream& out, const vcs::LogEntry& e, const Decorations&
       << "\n";
 }
 
-namespace {
 void write_signature(JsonWriter& w, const objects::Signature& s) {
   w.begin_object().field("name", s.name).field("email", s.email).field("time", s.time).field("tz", s.tz_minutes).end_object();
 }
-}  // namespace
 
 void write_commit(JsonWriter& w, const vcs::LogEntry& e, bool with_changes) {
   const auto& c = e.commit;

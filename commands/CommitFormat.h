@@ -24,6 +24,9 @@ void print_stat(std::ostream& out, const std::vector<vcs::PathChange>& changes, 
                 bool note = true);
 void print_oneline(std::ostream& out, const vcs::LogEntry& e, const Decorations& d, const std::string& prefix);
 
+// {"name","email","time":UNIX_SECONDS,"tz":MINUTES_EAST_OF_UTC}
+void write_signature(JsonWriter& w, const objects::Signature& s);
+
 // {"id","parents","author":{name,email,time,tz},"committer":{..},"message","operations":[..]
 //  [,"changes":[..]]}
 void write_commit(JsonWriter& w, const vcs::LogEntry& e, bool with_changes);

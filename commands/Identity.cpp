@@ -54,16 +54,20 @@ objects::Signature with_date(objects::Signature s, const std::string& date) {
   return s;
 }
 
-objects::Signature current_identity(vcs::Repository& repo) {
+namespace {
+
+objects::Signature identity_from(const vcs::Config* repo_config, bool required) {
   objects::Signature s;
   vcs::Config global = global_config();
   auto pick = [&](const char* env, const char* key) -> std::optional<std::string> {
     if (const char* v = std::getenv(env); v && *v) return std::string(v);
-    if (auto v = repo.config().get(key)) return v;
+    if (repo_config)
+      if (auto v = repo_config->get(key)) return v;
     return global.get(key);
   };
   auto name = pick("MVCS_AUTHOR_NAME", "user.name");
   auto email = pick("MVCS_AUTHOR_EMAIL", "user.email");
+  if ((!name || !email) && !required) name = email = "";
   if (!name || !email)
     throw vcs::Error(vcs::ErrorCode::BadInput,
                      "author identity unknown\n\n  mvcs config --global user.name \"Your Name\"\n"
@@ -77,6 +81,21 @@ objects::Signature current_identity(vcs::Repository& repo) {
   localtime_r(&now, &local);
   s.tz_minutes = int32_t(local.tm_gmtoff / 60);
   return s;
+}
+
+}  // namespace
+
+objects::Signature current_identity(vcs::Repository& repo) { return identity_from(&repo.config(), true); }
+
+objects::Signature reflog_identity(const vcs::Config* repo_config) {
+  try {
+    return identity_from(repo_config, false);
+  } catch (const vcs::Error& e) {
+    if (e.code() != vcs::ErrorCode::BadInput) throw;
+    objects::Signature s;  // a bad date or config must not stop commands that only read
+    s.time = int64_t(std::time(nullptr));
+    return s;
+  }
 }
 
 objects::Signature identity_if_known(vcs::Repository& repo) {

@@ -21,6 +21,11 @@ objects::Signature current_identity(vcs::Repository& repo);
 // need one only sometimes (a merge that fast-forwards makes no commit).
 objects::Signature identity_if_known(vcs::Repository& repo);
 
+// Who moves refs, for reflog entries: current_identity() read with `repo_config` (or
+// only the environment and global config without one), else, when none is configured,
+// an empty name and email; the current time (or MVCS_AUTHOR_DATE) either way.
+objects::Signature reflog_identity(const vcs::Config* repo_config);
+
 // "@1700000000 +0100", "1700000000", or ISO 8601 "2026-12-12T05:34:46Z" / "...+01:00".
 objects::Signature with_date(objects::Signature s, const std::string& date);
 

@@ -1,6 +1,7 @@
 #include <iostream>
 
 #include "commands/Commands.h"
+#include "commands/Identity.h"
 #include "commands/RemoteOptions.h"
 #include "commands/TerminalProgress.h"
 #include "commands/TransferReport.h"
@@ -24,7 +25,7 @@ int cmd_clone(Args& a) {
     if (dir.empty()) dir = vcs::default_clone_dir(src);
     if (!quiet) std::cerr << "Cloning into " << (bare ? "bare repository " : "") << "'" << dir << "'...\n";
     TerminalProgress progress(quiet, progress_choice);
-    vcs::CloneResult r = vcs::clone(src, dir, bare, connect, progress.get());
+    vcs::CloneResult r = vcs::clone(src, dir, bare, connect, progress.get(), reflog_identity(nullptr));
     if (!quiet) {
       print_received(r.fetched);
       if (r.fetched.remote.refs.empty()) std::cerr << "warning: You appear to have cloned an empty repository.\n";

@@ -42,7 +42,7 @@ int cmd_reset(Args& a) {
       vcs::ResetResult r = vcs::reset(repo, rev.value_or("HEAD"), mode, progress.get());
       if (quiet) return kOk;
       if (mode == vcs::ResetMode::Hard) {
-        std::cout << "HEAD is now at " << r.commit.short_hex(7) << "\n";
+        std::cout << "HEAD is now at " << r.commit.short_hex(7) << " " << r.subject << "\n";
         return kOk;
       }
     }

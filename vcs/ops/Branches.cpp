@@ -39,7 +39,9 @@ ObjectId create_branch(Repository& repo, const std::string& name, const std::str
   std::string ref = std::string(kBranchPrefix) + name;
   if (t.refs.raw(ref)) throw Error(ErrorCode::AlreadyExists, "a branch named '" + name + "' already exists");
   ObjectId id = resolve_commit(t.store, t.refs, start);
-  t.refs.update(ref, id, std::nullopt);
+  // git names HEAD's branch when the start is HEAD: "branch: Created from main".
+  const std::string from = start == "HEAD" ? t.refs.head_branch_name().value_or(start) : start;
+  t.refs.update(ref, id, std::nullopt, "branch: Created from " + from);
   t.commit();
   return id;
 }
@@ -72,9 +74,7 @@ void rename_branch(Repository& repo, const std::string& old_name, const std::str
   if (existing && !force) throw Error(ErrorCode::AlreadyExists, "a branch named '" + new_name + "' already exists");
   if (existing && t.refs.head_branch() == to)
     throw Error(ErrorCode::Refused, "cannot force update the current branch '" + new_name + "'");
-  t.refs.update(to, *id, existing);
-  t.refs.remove(from, id);
-  if (t.refs.head_branch() == from) t.refs.set_symbolic(kHead, to);
+  t.refs.rename(from, to, existing, "Branch: renamed " + from + " to " + to);
   t.commit();
   Config& c = repo.config();
   const std::string old_prefix = "branch." + old_name + ".";

@@ -137,7 +137,7 @@ void move_work_tree(Repository& repo, RepoTransaction& t, const std::optional<Ob
 }  // namespace
 
 SwitchResult switch_to(Repository& repo, const std::string& name, bool detach, bool create,
-                       const std::optional<std::string>& start, Progress* progress) {
+                       const std::optional<std::string>& start, Progress* progress, const std::string& reason) {
   RepoTransaction t(repo, true);
   refuse_during_merge(*t.txn, "switch branches");
   SwitchResult r;
@@ -148,7 +148,7 @@ SwitchResult switch_to(Repository& repo, const std::string& name, bool detach, b
     if (!valid_ref_name(name)) throw Error(ErrorCode::BadRevision, "'" + name + "' is not a valid branch name");
     if (t.refs.raw(ref)) throw Error(ErrorCode::AlreadyExists, "a branch named '" + name + "' already exists");
     r.commit = resolve_commit(t.store, t.refs, start.value_or("HEAD"));
-    t.refs.update(ref, r.commit, std::nullopt);
+    t.refs.update(ref, r.commit, std::nullopt, reason.empty() ? "branch: Created from " + start.value_or("HEAD") : reason);
     r.created = true;
   } else if (detach) {
     r.commit = resolve_commit(t.store, t.refs, name);
@@ -163,8 +163,10 @@ SwitchResult switch_to(Repository& repo, const std::string& name, bool detach, b
   }
   if (!detach) r.branch = name;
   move_work_tree(repo, t, head, r, progress);
-  if (detach) t.refs.set_detached(kHead, r.commit);
-  else t.refs.set_symbolic(kHead, ref);
+  const std::string from = t.refs.head_branch_name().value_or(head ? head->hex() : std::string("(unborn)"));
+  const std::string moving = reason.empty() ? "checkout: moving from " + from + " to " + name : reason;
+  if (detach) t.refs.set_detached(kHead, r.commit, moving);
+  else t.refs.set_symbolic(kHead, ref, moving);
   t.commit();
   return r;
 }
@@ -235,7 +237,7 @@ std::vector<std::string> restore(Repository& repo, const std::vector<std::string
 }
 
 SwitchResult fast_forward(Repository& repo, const ObjectId& target, const std::optional<ObjectId>& expected_head,
-                          Progress* progress) {
+                          Progress* progress, const std::string& reason) {
   RepoTransaction t(repo, true);
   SwitchResult r;
   std::optional<ObjectId> head = t.refs.resolve(kHead);
@@ -243,7 +245,7 @@ SwitchResult fast_forward(Repository& repo, const ObjectId& target, const std::o
   r.commit = target;
   r.branch = t.refs.head_branch_name();
   move_work_tree(repo, t, head, r, progress);
-  t.refs.update_head(target, head);
+  t.refs.update_head(target, head, reason);
   t.commit();
   return r;
 }

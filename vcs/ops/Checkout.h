@@ -28,15 +28,20 @@ struct SwitchResult {
 // Switches to branch `name`, or with `detach`, to the commit `name` names.
 // With `create`, first makes branch `name` at `start` (default HEAD).
 // Raises Error(WouldOverwrite) listing the paths in the way, Error(NotFound) etc.
+// The reflog says git's "checkout: moving from A to B" (and "branch: Created from START"
+// for a new branch), or `reason` for both when given (clone's "clone: from URL").
 SwitchResult switch_to(Repository& repo, const std::string& name, bool detach, bool create,
-                       const std::optional<std::string>& start, Progress* progress = nullptr);
+                       const std::optional<std::string>& start, Progress* progress = nullptr,
+                       const std::string& reason = {});
 
 // Moves HEAD (its branch, or HEAD itself when detached) from `expected_head` to `target`
 // and the work tree and index with it, in one transaction, refusing like switch_to() when
 // local changes are in the way, and with Error(RefConflict) when HEAD is not
-// `expected_head`. The caller has checked that this is a fast-forward.
+// `expected_head`. The caller has checked that this is a fast-forward. `reason` is the
+// reflog message ("merge feature: Fast-forward").
 SwitchResult fast_forward(Repository& repo, const objects::ObjectId& target,
-                          const std::optional<objects::ObjectId>& expected_head, Progress* progress = nullptr);
+                          const std::optional<objects::ObjectId>& expected_head, Progress* progress = nullptr,
+                          const std::string& reason = {});
 
 struct RestoreOptions {
   std::optional<std::string> source;  // a revision; default: the index for the work

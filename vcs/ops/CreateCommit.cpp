@@ -181,7 +181,8 @@ CommitResult create_commit(Repository& repo, const CommitOptions& o, Progress* p
     r.message = c.message;
     if (o.amend) r.parent = c.parents.empty() ? std::nullopt : std::optional(c.parents[0]);
     r.id = t.store.put(objects::ObjectType::Commit, objects::encode_commit(c));
-    t.refs.update_head(r.id, base.head);
+    const char* kind = o.amend ? "commit (amend): " : base.head ? "commit: " : "commit (initial): ";
+    t.refs.update_head(r.id, base.head, kind + reflog_subject(c.message));
     t.commit();
   } catch (...) {
     if (saved) put_back(repo, *saved);

@@ -229,11 +229,11 @@ ImportResult import_sequence(Repository& repo, const ImportOptions& o, Progress*
   }
   bar.advance(r.commits.size());
   if (to_branch) {
-    t.refs.update(branch_ref, *parent, std::nullopt);
+    t.refs.update(branch_ref, *parent, std::nullopt, "import-sequence: " + r.path);
   } else {
     final_entry.stat = final_file.stat;
     t.index.put(r.path, final_entry);
-    t.refs.update_head(*parent, original);
+    t.refs.update_head(*parent, original, "import-sequence: " + r.path);
   }
   t.commit();
   return r;

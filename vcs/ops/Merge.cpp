@@ -167,7 +167,10 @@ void commit_merge(RepoTransaction& t, const MergeState& state, const MergeOption
   r.message = c.message;
   r.kind = MergeResult::Kind::Merged;
   r.changes = compare_trees(t.chain, read_commit_files(t.store, state.orig_head), files);
-  t.refs.update_head(*r.commit, head);
+  const std::string reason = state.pick ? "cherry-pick: " + reflog_subject(c.message)
+                             : o.reflog_action.empty() ? "commit (merge): " + reflog_subject(c.message)
+                                                       : o.reflog_action + ": Merge made by the 'mesh' strategy.";
+  t.refs.update_head(*r.commit, head, reason);
   clear_merge_state(*t.txn);
 }
 
@@ -203,7 +206,7 @@ void fast_forward_merge(Repository& repo, const MergeOptions& o, MergeResult& r,
     RepoTransaction t(repo, false);
     before = read_commit_files(t.store, r.old_head);
   }
-  SwitchResult s = fast_forward(repo, r.theirs, r.old_head, progress);
+  SwitchResult s = fast_forward(repo, r.theirs, r.old_head, progress, o.reflog_action + ": Fast-forward");
   r.kind = MergeResult::Kind::FastForward;
   r.commit = r.theirs;
   r.files_written = s.files_written;
@@ -454,7 +457,9 @@ MergeResult merge(Repository& repo, const std::string& rev, const MergeOptions& 
     theirs = resolve_commit(t.store, t.refs, rev);
     label = label_for(t.refs, rev);
   }
-  return merge(repo, theirs, label, o, progress);
+  MergeOptions with_action = o;
+  if (with_action.reflog_action.empty()) with_action.reflog_action = "merge " + rev;
+  return merge(repo, theirs, label, with_action, progress);
 }
 
 MergeResult merge(Repository& repo, const ObjectId& theirs, const std::string& label, const MergeOptions& o,

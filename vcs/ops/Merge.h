@@ -55,6 +55,10 @@ struct MergeOptions {
   bool verify = true;  // run pre-merge-commit (post-merge always runs)
   std::vector<std::pair<std::string, std::string>> hook_env;
   core::matching::MatchOptions match;
+  // What the reflog calls this merge ("merge feature", "pull"): "ACTION: Fast-forward",
+  // "ACTION: Merge made by the 'mesh' strategy.". merge(REV) defaults it to "merge REV";
+  // empty (continue_merge: a merge committed after its conflicts), "commit (merge): SUBJECT".
+  std::string reflog_action;
 };
 
 struct PathMerge {

@@ -74,9 +74,10 @@ ResetResult reset(Repository& repo, const std::string& rev, ResetMode mode, Prog
   ResetResult r;
   r.previous = t.refs.resolve(kHead);
   r.commit = resolve_commit(t.store, t.refs, rev);
+  r.subject = reflog_subject(t.store.commit(r.commit).message);
   if (mode != ResetMode::Soft)
     reset_index_and_work(repo, t, read_commit_files(t.store, r.commit), mode == ResetMode::Hard, r, progress);
-  t.refs.update_head(r.commit, r.previous);
+  t.refs.update_head(r.commit, r.previous, "reset: moving to " + rev);
   clear_merge_state(*t.txn);  // as git: a reset ends a merge in progress
   t.commit();
   return r;

@@ -25,6 +25,7 @@ enum class ResetMode { Soft, Mixed, Hard };
 
 struct ResetResult {
   objects::ObjectId commit;                   // where HEAD now is
+  std::string subject;                        // its message's first line
   std::optional<objects::ObjectId> previous;  // where it was (nullopt: unborn)
   size_t files_written = 0, files_removed = 0;  // hard only
 };

@@ -134,7 +134,7 @@ RevertResult revert(Repository& repo, const std::string& rev, const RevertOption
   nc.message = "Revert \"" + subject + "\"\n\nThis reverts commit " + r.reverted.hex() + ".\n";
   r.commit.message = nc.message;
   r.commit.id = t.store.put(objects::ObjectType::Commit, objects::encode_commit(nc));
-  t.refs.update_head(r.commit.id, head);
+  t.refs.update_head(r.commit.id, head, "revert: " + reflog_subject(nc.message));
   t.commit();
   return r;
 }

@@ -107,6 +107,7 @@ StashPushResult stash_push(Repository& repo, const std::optional<std::string>& m
                                             r.entry.id.short_hex(7) + " and the work tree was left as it was");
   ResetResult counts;
   reset_index_and_work(repo, reset, head_files, true, counts);
+  reset.refs.log_head("reset: moving to HEAD");  // git's stash resets with `reset --hard`
   reset.commit();
   return r;
 }

@@ -21,7 +21,7 @@ std::string default_clone_dir(const std::string& url) {
 }
 
 CloneResult clone(const std::string& url, const fs::path& dir, bool bare, const ConnectOptions& connect,
-                  Progress* progress) {
+                  Progress* progress, const std::optional<objects::Signature>& mover) {
   parse_remote_url(url);  // refusals before anything is made
   std::error_code ec;
   bool existed = fs::exists(dir, ec);
@@ -31,6 +31,7 @@ CloneResult clone(const std::string& url, const fs::path& dir, bool bare, const 
   try {
     Repository repo = bare ? Repository::init_bare(dir) : Repository::init(dir);
     r.dir = bare ? repo.dir() : repo.work_tree();
+    if (mover && !bare) repo.set_ref_mover(*mover);
     Remote remote = add_remote(repo, std::string(kDefaultRemote), absolute_local_url(url));
     FetchSpec spec;
     spec.src_prefix = remote.src_prefix;
@@ -58,7 +59,7 @@ CloneResult clone(const std::string& url, const fs::path& dir, bool bare, const 
     if (!bare) {
       set_upstream(repo, branch, {std::string(kDefaultRemote), head});
       if (auto id = r.fetched.remote.find(head)) {
-        SwitchResult s = switch_to(repo, branch, false, true, remote.dst_prefix + branch, progress);
+        SwitchResult s = switch_to(repo, branch, false, true, remote.dst_prefix + branch, progress, "clone: from " + url);
         r.files_written = s.files_written;
         r.branch = branch;
       }

@@ -27,7 +27,9 @@ struct CloneResult {
 // The directory a clone of `url` makes by default: the last path component, less ".mvcs".
 std::string default_clone_dir(const std::string& url);
 
+// `mover` (not bare only): who moves the new repository's refs, for its reflog
+// (Repository::set_ref_mover); nullopt logs nothing.
 CloneResult clone(const std::string& url, const std::filesystem::path& dir, bool bare, const ConnectOptions& connect,
-                  Progress* progress = nullptr);
+                  Progress* progress = nullptr, const std::optional<objects::Signature>& mover = std::nullopt);
 
 }  // namespace mvcs::vcs

@@ -65,7 +65,7 @@ FetchResult fetch_over(Repository& repo, Channel& c, const FetchSpec& spec, Prog
       throw Error(ErrorCode::Refused, "refusing to fetch into the checked-out branch " + local_ref);
     RefChange ch{remote_ref, local_ref, old, id, false};
     if (old && !reaches(t.store, id, *old)) ch.forced = true;
-    t.refs.update(local_ref, id, old);
+    t.refs.update(local_ref, id, old, !old ? "fetch: storing head" : ch.forced ? "fetch: forced-update" : "fetch: fast-forward");
     r.updated.push_back(ch);
   }
   t.commit();

@@ -10,7 +10,9 @@ using objects::ObjectId;
 
 MergeResult integrate_fetched_head(Repository& repo, const ObjectId& fetched, const std::string& what,
                                    const MergeOptions& merge_options, Progress* progress) {
-  return merge(repo, fetched, "remote-tracking branch '" + what + "'", merge_options, progress);
+  MergeOptions o = merge_options;
+  o.reflog_action = "pull";
+  return merge(repo, fetched, "remote-tracking branch '" + what + "'", o, progress);
 }
 
 PullResult pull(Repository& repo, const std::optional<std::string>& remote_in, const std::optional<std::string>& branch_in,

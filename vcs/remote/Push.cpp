@@ -159,7 +159,7 @@ PushResult push(Repository& repo, const std::string& remote_or_url, const std::v
       if (p.remote_ref.rfind(remote->src_prefix, 0) != 0) continue;
       std::string tracking = remote->dst_prefix + p.remote_ref.substr(remote->src_prefix.size());
       auto old = t.refs.resolve(tracking);
-      if (old != p.new_id) t.refs.update(tracking, p.new_id, old);
+      if (old != p.new_id) t.refs.update(tracking, p.new_id, old, "update by push");
     }
     t.commit();
   }

@@ -13,7 +13,7 @@ namespace mvcs::vcs {
 
 struct RepoTransaction {
   RepoTransaction(Repository& repo, bool write)
-      : txn(repo.begin(write)), store(*txn, repo.settings().compression_level), refs(*txn), index(*txn),
+      : txn(repo.begin(write)), store(*txn, repo.settings().compression_level), refs(*txn, repo.ref_mover()), index(*txn),
         chain(store, repo.settings()), repo_(repo) {}
   // Commits; a repository of an older format first records the current one, since what
   // this transaction wrote may use it.

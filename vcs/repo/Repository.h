@@ -11,6 +11,8 @@
 #include <memory>
 #include <optional>
 
+#include "objects/Signature.h"
+
 #include "vcs/store/Backend.h"
 #include "vcs/store/LmdbBackend.h"
 #include "vcs/repo/Config.h"
@@ -56,6 +58,11 @@ class Repository {
   // Re-reads the settings from config() after it was changed in memory.
   void apply_config() { read_settings(); }
   Backend& backend() { return *backend_; }
+  // Who moves refs in this session: the identity and time written into reflog entries
+  // (vcs/store/RefLog.h). The commands layer sets it for a repository with a work tree,
+  // as git logs ref updates there (core.logAllRefUpdates); unset, nothing is logged.
+  void set_ref_mover(objects::Signature who) { mover_ = std::move(who); }
+  const objects::Signature* ref_mover() const { return mover_ ? &*mover_ : nullptr; }
   std::unique_ptr<Transaction> begin(bool write) { return backend_->begin(write); }
 
  private:
@@ -69,6 +76,7 @@ class Repository {
   StoreSettings settings_;
   bool bare_ = false;
   int format_version_ = kFormatVersion;
+  std::optional<objects::Signature> mover_;
 };
 
 }  // namespace mvcs::vcs

@@ -1,5 +1,6 @@
 #include "vcs/repo/Revision.h"
 
+#include <algorithm>
 #include <cctype>
 #include <vector>
 
@@ -55,6 +56,36 @@ std::optional<ObjectId> by_name(const ObjectStore& store, const Refs& refs, std:
   return by_short_id(store, name);
 }
 
+// NAME@{N}: the value NAME had N moves ago, from its reflog (vcs/store/RefLog.h).
+std::optional<ObjectId> by_reflog(const ObjectStore& store, const Refs& refs, std::string_view rev) {
+  size_t at = rev.find("@{");
+  if (at == rev.npos) return std::nullopt;
+  std::string_view spec = rev.substr(at + 2);
+  if (spec.empty() || spec.back() != '}')
+    throw Error(ErrorCode::BadRevision, "bad revision '" + std::string(rev) + "'");
+  spec.remove_suffix(1);
+  if (spec.empty() || spec.size() > 9 || !std::all_of(spec.begin(), spec.end(), [](char c) { return c >= '0' && c <= '9'; }))
+    throw Error(ErrorCode::BadRevision, "'" + std::string(rev) + "': only NAME@{N} (the N-th prior value) is supported");
+  const size_t n = std::stoul(std::string(spec));
+  std::string_view name = rev.substr(0, at);
+  if ((name == "stash" || name == "refs/stash") && refs.raw("refs/stash")) {
+    // The stash stack is the stash commits' third parents (vcs/ops/Stash.h), not a log.
+    ObjectId id = *refs.resolve("refs/stash");
+    for (size_t i = 0; i < n; ++i) {
+      objects::Commit c = store.commit(id);
+      if (c.parents.size() < 3) throw Error(ErrorCode::BadRevision, "stash@{" + std::to_string(n) + "} does not exist");
+      id = c.parents[2];
+    }
+    return id;
+  }
+  const std::string ref = log_ref_for(refs, name, rev);
+  std::vector<RefLogEntry> entries = refs.log(ref);
+  if (n < entries.size()) return entries[n].new_id;
+  if (n == entries.size() && !entries.empty() && entries.back().old_id) return entries.back().old_id;
+  throw Error(ErrorCode::BadRevision, "log for '" + short_ref_name(ref) + "' only has " + std::to_string(entries.size()) +
+                                          " entries");
+}
+
 ObjectId peel_to_commit(const ObjectStore& store, ObjectId id, std::string_view rev) {
   for (int i = 0; i < 16; ++i) {
     auto type = store.type_of(id);
@@ -70,8 +101,18 @@ ObjectId peel_to_commit(const ObjectStore& store, ObjectId id, std::string_view 
 
 }  // namespace
 
+std::string log_ref_for(const Refs& refs, std::string_view name, std::string_view rev) {
+  if (name.empty()) return refs.head_branch().value_or(std::string(kHead));
+  if (name == "HEAD" || name == "@") return std::string(kHead);
+  for (std::string candidate : {std::string(name), std::string(kBranchPrefix) + std::string(name),
+                                std::string(kRemotePrefix) + std::string(name)})
+    if (candidate.rfind("refs/", 0) == 0 && refs.raw(candidate)) return candidate;
+  throw Error(ErrorCode::BadRevision, "unknown revision '" + std::string(rev) + "'");
+}
+
 ObjectId resolve_object(const ObjectStore& store, const Refs& refs, std::string_view rev) {
-  auto id = by_name(store, refs, rev);
+  auto id = by_reflog(store, refs, rev);
+  if (!id) id = by_name(store, refs, rev);
   if (!id) throw Error(ErrorCode::BadRevision, "unknown revision '" + std::string(rev) + "'");
   return *id;
 }

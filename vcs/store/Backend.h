@@ -20,8 +20,9 @@ enum class Table : uint8_t {
   Index = 2,      // work-tree path -> staged entry
   Keyframes = 3,  // mesh delta id -> snapshot id of the mesh it produces
   State = 4,      // small named values (e.g. MERGE_HEAD, ORIG_HEAD)
+  RefLogs = 5,    // each logged ref's past values (vcs/store/RefLog.h)
 };
-inline constexpr int kTableCount = 5;
+inline constexpr int kTableCount = 6;
 
 class Transaction {
  public:

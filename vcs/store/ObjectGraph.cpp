@@ -11,6 +11,7 @@
 #include "objects/Commit.h"
 #include "vcs/base/Error.h"
 #include "vcs/store/Index.h"
+#include "vcs/store/RefLog.h"
 #include "vcs/store/Refs.h"
 
 namespace mvcs::vcs {
@@ -64,6 +65,16 @@ ObjectGraph walk_objects(const ObjectStore& store, bool verify, Progress* progre
   });
   txn.scan(Table::State, "", [&](std::string_view name, std::string_view value) {
     if (auto id = ObjectId::from_hex(value)) stack.emplace_back(*id, "state " + std::string(name));
+    return true;
+  });
+  RefLog(txn).for_each([&](std::string_view ref, size_t n, const std::optional<RefLogEntry>& e, std::string_view line) {
+    const std::string where = "reflog " + short_ref_name(ref) + "@{" + std::to_string(n) + "}";
+    if (!e) {
+      g.problems.push_back(where + ": malformed entry: " + std::string(line));
+      return true;
+    }
+    if (e->old_id) stack.emplace_back(*e->old_id, where);
+    stack.emplace_back(e->new_id, where);
     return true;
   });
   txn.scan(Table::Index, "", [&](std::string_view path, std::string_view value) {

@@ -1,7 +1,8 @@
 // The objects reachable from a repository's roots, and how mesh deltas chain.
 //
-// Roots are every ref (HEAD, branches, tags), every index entry and every value in the
-// State table that is an object id. Walking decodes each object to find what it
+// Roots are every ref (HEAD, branches, tags), both ids of every reflog entry (as git's gc
+// and fsck keep them), every index entry and every value in the State table that is an
+// object id. Walking decodes each object to find what it
 // references; a missing or undecodable object is reported, not thrown.
 #pragma once
 

@@ -62,7 +62,14 @@ std::optional<std::string> Refs::head_branch_name() const {
   return b->substr(kBranchPrefix.size());
 }
 
-void Refs::update(std::string_view name, const ObjectId& id, const std::optional<ObjectId>& expected) {
+void Refs::append_log(std::string_view name, const std::optional<ObjectId>& old_id, const ObjectId& new_id,
+                      std::string_view reason) {
+  if (!mover_ || !ref_is_logged(name)) return;
+  RefLog(txn_).append(name, RefLogEntry{old_id, new_id, *mover_, std::string(reason)});
+}
+
+void Refs::update(std::string_view name, const ObjectId& id, const std::optional<ObjectId>& expected,
+                  std::string_view reason) {
   auto v = raw(name);
   std::optional<ObjectId> current = v ? ObjectId::from_hex(*v) : std::nullopt;
   if (current != expected)
@@ -70,19 +77,28 @@ void Refs::update(std::string_view name, const ObjectId& id, const std::optional
                                             (expected ? expected->short_hex() : "none") + ", found " +
                                             (current ? current->short_hex() : "none") + ")");
   txn_.put(Table::Refs, name, id.hex());
+  append_log(name, current, id, reason);
+  if (head_branch() == name) append_log(kHead, current, id, reason);
 }
 
-void Refs::update_head(const ObjectId& id, const std::optional<ObjectId>& expected) {
-  if (auto branch = head_branch()) return update(*branch, id, expected);
+void Refs::update_head(const ObjectId& id, const std::optional<ObjectId>& expected, std::string_view reason) {
+  if (auto branch = head_branch()) return update(*branch, id, expected, reason);
   if (resolve(kHead) != expected) throw Error(ErrorCode::RefConflict, "HEAD moved meanwhile");
   txn_.put(Table::Refs, kHead, id.hex());
+  append_log(kHead, expected, id, reason);
 }
 
-void Refs::set_symbolic(std::string_view name, std::string_view target) {
+void Refs::set_symbolic(std::string_view name, std::string_view target, std::string_view reason) {
+  std::optional<ObjectId> before = resolve(name);
   txn_.put(Table::Refs, name, "ref: " + std::string(target));
+  if (auto after = resolve(name)) append_log(name, before, *after, reason);
 }
 
-void Refs::set_detached(std::string_view name, const ObjectId& id) { txn_.put(Table::Refs, name, id.hex()); }
+void Refs::set_detached(std::string_view name, const ObjectId& id, std::string_view reason) {
+  std::optional<ObjectId> before = raw(name) ? resolve(name) : std::nullopt;
+  txn_.put(Table::Refs, name, id.hex());
+  append_log(name, before, id, reason);
+}
 
 void Refs::remove(std::string_view name, const std::optional<ObjectId>& expected) {
   auto v = raw(name);
@@ -90,6 +106,28 @@ void Refs::remove(std::string_view name, const std::optional<ObjectId>& expected
   if (expected && ObjectId::from_hex(*v) != expected)
     throw Error(ErrorCode::RefConflict, "ref " + std::string(name) + " moved meanwhile");
   txn_.erase(Table::Refs, name);
+  RefLog(txn_).remove(name);
+}
+
+void Refs::rename(std::string_view from, std::string_view to, const std::optional<ObjectId>& expected,
+                  std::string_view reason) {
+  auto id = raw(from) ? resolve(from) : std::nullopt;
+  if (!id) throw Error(ErrorCode::NotFound, "no ref " + std::string(from));
+  auto current = raw(to) ? resolve(to) : std::nullopt;
+  if (current != expected) throw Error(ErrorCode::RefConflict, "ref " + std::string(to) + " moved meanwhile");
+  const bool was_head = head_branch() == from;
+  RefLog(txn_).rename(from, to);
+  txn_.erase(Table::Refs, from);
+  txn_.put(Table::Refs, to, id->hex());
+  append_log(to, id, *id, reason);
+  if (was_head) {
+    txn_.put(Table::Refs, kHead, "ref: " + std::string(to));
+    append_log(kHead, id, *id, reason);
+  }
+}
+
+void Refs::log_head(std::string_view reason) {
+  if (auto id = resolve(kHead)) append_log(kHead, id, *id, reason);
 }
 
 std::vector<std::pair<std::string, ObjectId>> Refs::list(std::string_view prefix) const {
