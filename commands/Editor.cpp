@@ -5,6 +5,7 @@
 
 #include "commands/ChangeFormat.h"
 #include "commands/Identity.h"
+#include "objects/SignatureDate.h"
 #include "vcs/base/AtomicFile.h"
 #include "vcs/base/Error.h"
 #include "vcs/base/Subprocess.h"
@@ -41,10 +42,11 @@ std::string editor_command(vcs::Repository& repo) {
   return "vi";
 }
 
-std::string commit_template(const vcs::Status& s) {
-  std::string out =
-      "\n# Please enter the commit message for your changes. Lines starting\n"
-      "# with '#' will be ignored, and an empty message aborts the commit.\n#\n";
+std::string commit_template(const vcs::Status& s, const objects::Commit* amended) {
+  std::string out = amended ? amended->message : std::string();
+  out += "\n# Please enter the commit message for your changes. Lines starting\n"
+         "# with '#' will be ignored, and an empty message aborts the commit.\n#\n";
+  if (amended) out += "# Date:      " + objects::format_date(amended->author) + "\n#\n";
   if (s.branch) out += "# On branch " + *s.branch + "\n";
   else out += "# HEAD detached\n";
   if (!s.head) out += "#\n# Initial commit\n#\n";

@@ -6,6 +6,7 @@
 
 #include <string>
 
+#include "objects/Commit.h"
 #include "vcs/ops/Status.h"
 #include "vcs/repo/Repository.h"
 
@@ -15,8 +16,10 @@ namespace mvcs::commands {
 std::string editor_command(vcs::Repository& repo);
 
 // git's commented template for a commit: a blank first line, the instructions, and the
-// branch and changes `s` lists, every line after the first starting with '#'.
-std::string commit_template(const vcs::Status& s);
+// branch and changes `s` lists, every line after the first starting with '#'. For
+// `commit --amend`, `amended` is the amended commit: its message comes first and its
+// author date is listed ("# Date:      Fri Dec 18 01:27:27 2026 +0000"), as git does.
+std::string commit_template(const vcs::Status& s, const objects::Commit* amended = nullptr);
 
 // `text` without its lines that start with '#' (the whitespace is create_commit's to clean).
 std::string strip_comments(const std::string& text);

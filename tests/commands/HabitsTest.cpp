@@ -58,8 +58,8 @@ TEST_F(Habits, AmendReplacesTheLastCommitKeepingParentAndAuthor) {
   EXPECT_EQ(c.at("author").at("name").get<std::string>(), kAuthorName);      // git keeps the author
   EXPECT_EQ(c.at("committer").at("name").get<std::string>(), "Other Artist");
   EXPECT_TRUE(h.status_clean());
-  // Without -m the message stays; the changes are counted against the parent.
-  h.must({"commit", "--amend", "-q"});
+  // With --no-edit the message stays; the changes are counted against the parent.
+  h.must({"commit", "--amend", "--no-edit", "-q"});
   Json again = h.log_json({"-n", "1", "--stat"}).at(0);
   EXPECT_EQ(again.at("message").get<std::string>(), "v3 with more\n");
   // The amended commit holds snapshot 200.

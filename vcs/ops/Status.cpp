@@ -73,13 +73,18 @@ std::vector<std::string> collapse_untracked(const std::vector<std::string>& untr
 
 }  // namespace
 
-Status status(Repository& repo, Progress* progress) {
+Status status(Repository& repo, Progress* progress, bool against_parent) {
   std::optional<RepoTransaction> tx(std::in_place, repo, false);
   RepoTransaction& t = *tx;
   Status s;
   s.branch = t.refs.head_branch_name();
   s.head = t.refs.resolve(kHead);
-  FlatTree head = read_commit_files(t.store, s.head);
+  std::optional<objects::ObjectId> base = s.head;
+  if (against_parent && base) {
+    auto parents = t.store.commit(*base).parents;
+    base = parents.empty() ? std::nullopt : std::optional(parents[0]);
+  }
+  FlatTree head = read_commit_files(t.store, base);
   auto index = t.index.all();
   FlatTree staged = staged_files(index);
   s.staged = compare_trees(t.chain, head, staged);

@@ -31,6 +31,8 @@ struct Status {
 
 // Changes nothing the user sees. Like git status, it refreshes the stat data of entries
 // it had to read and found unchanged, so the next status need not read them again.
-Status status(Repository& repo, Progress* progress = nullptr);
+// With `against_parent`, `staged` compares HEAD's first parent (nothing, for a root
+// commit) with the index instead: what `commit --amend` would commit, as its template lists.
+Status status(Repository& repo, Progress* progress = nullptr, bool against_parent = false);
 
 }  // namespace mvcs::vcs
