@@ -17,27 +17,19 @@ class GitCommitEditor : public ::testing::Test {
     ASSERT_EQ(t.mvcs({"add", "shape.obj"}).exit, 0);
     t.write_both("loose.txt", "x\n");
   }
-  // An editor script (in the sandbox's io/) that keeps what it was given in SAVE and
-  // writes MESSAGE as the message.
-  std::string editor(CliHarness& h, const std::string& name, const std::string& message) {
-    fs::path script = h.io() / name, save = h.io() / (name + ".seen");
-    write_whole_file(script, "#!/bin/sh\ncp \"$1\" '" + save.string() + "'\nprintf '" + message + "' > \"$1\"\n");
-    fs::permissions(script, fs::perms::owner_all);
-    return script.string();
-  }
-  std::string seen(CliHarness& h, const std::string& name) { return read_whole_file(h.io() / (name + ".seen")); }
   GitTwin t;
 };
 
 TEST_F(GitCommitEditor, TemplateAndMessageAsGits) {
   CliOptions g, m;
-  g.env = {{"GIT_EDITOR", editor(t.g, "ed", "Edited in the editor\\n\\n# a comment\\nbody line\\n")}};
-  m.env = {{"MVCS_EDITOR", editor(t.m, "ed", "Edited in the editor\\n\\n# a comment\\nbody line\\n")}};
+  g.env = {{"GIT_EDITOR", GitTwin::editor_script(t.g, "ed", "Edited in the editor\\n\\n# a comment\\nbody line\\n")}};
+  m.env = {{"MVCS_EDITOR", GitTwin::editor_script(t.m, "ed", "Edited in the editor\\n\\n# a comment\\nbody line\\n")}};
   CliResult gr = t.git({"commit", "-q"}, g), mr = t.mvcs({"commit", "-q"}, m);
   ASSERT_EQ(gr.exit, 0) << gr.describe();
   ASSERT_EQ(mr.exit, 0) << mr.describe();
   // The template: the same lines, the mesh's name for the text file's.
-  EXPECT_EQ(shape(seen(t.m, "ed")), shape(seen(t.g, "ed"))) << "git:\n" << seen(t.g, "ed") << "\nmvcs:\n" << seen(t.m, "ed");
+  const std::string gs = GitTwin::seen_by_editor(t.g, "ed"), ms = GitTwin::seen_by_editor(t.m, "ed");
+  EXPECT_EQ(shape(ms), shape(gs)) << "git:\n" << gs << "\nmvcs:\n" << ms;
   // The message without its comment lines.
   auto [gl, ml] = t.both({"log", "-1", "--format=%B"});
   EXPECT_EQ(ml.out, gl.out);
@@ -68,8 +60,8 @@ TEST_F(GitCommitEditor, EmptyMessageAborts) {
 }
 
 TEST_F(GitCommitEditor, EditorChosenAsGitChooses) {
-  std::string a = editor(t.m, "a", "by a\\n"), b = editor(t.m, "b", "by b\\n"), c = editor(t.m, "c", "by c\\n"),
-              d = editor(t.m, "d", "by d\\n");
+  std::string a = GitTwin::editor_script(t.m, "a", "by a\\n"), b = GitTwin::editor_script(t.m, "b", "by b\\n"), c = GitTwin::editor_script(t.m, "c", "by c\\n"),
+              d = GitTwin::editor_script(t.m, "d", "by d\\n");
   auto commit_with = [&](const std::vector<std::pair<std::string, std::string>>& env) {
     t.m.write("shape.obj", GitTwin::mesh_version(int(t.m.commit_ids().size()) + 3));
     EXPECT_EQ(t.mvcs({"add", "shape.obj"}).exit, 0);

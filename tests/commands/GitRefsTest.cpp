@@ -13,21 +13,16 @@ class GitRefs : public ::testing::Test {
     t.commit(0, "first");
     t.commit(1, "second");
   }
-  void in_both(const std::vector<std::string>& args) {
-    CliResult g = t.git(args), m = t.mvcs(args);
-    ASSERT_EQ(g.exit, 0) << g.describe();
-    ASSERT_EQ(m.exit, 0) << m.describe();
-  }
   GitTwin t;
 };
 
 TEST_F(GitRefs, BranchVerboseAndRename) {
-  in_both({"branch", "feature-long-name", "HEAD~1"});
+  t.in_both({"branch", "feature-long-name", "HEAD~1"});
   t.expect_same({"branch", "-v"});
   t.expect_same({"branch", "--verbose"});
-  in_both({"branch", "-m", "feature-long-name", "feat"});
+  t.in_both({"branch", "-m", "feature-long-name", "feat"});
   t.expect_same({"branch"});
-  in_both({"branch", "-m", "trunk"});  // the current branch
+  t.in_both({"branch", "-m", "trunk"});  // the current branch
   t.expect_same({"branch", "-v"});
   t.expect_same({"log", "-1", "--format=%d", "--decorate"});
   // Over an existing branch: refused, unless -M.
@@ -42,15 +37,15 @@ TEST_F(GitRefs, BranchVerboseAndRename) {
   auto [g3, m3] = t.both({"branch", "-M", "feat", "trunk"});
   EXPECT_EQ(g3.exit, 128);
   EXPECT_EQ(m3.exit, kExitError) << m3.describe();
-  in_both({"branch", "other"});
-  in_both({"branch", "-M", "feat", "other"});
+  t.in_both({"branch", "other"});
+  t.in_both({"branch", "-M", "feat", "other"});
   t.expect_same({"branch", "-v"});
 }
 
 TEST_F(GitRefs, TagListPatternAndShowAnnotated) {
-  in_both({"tag", "v1.0", "HEAD~1"});
-  in_both({"tag", "v1.1"});
-  in_both({"tag", "beta"});
+  t.in_both({"tag", "v1.0", "HEAD~1"});
+  t.in_both({"tag", "v1.1"});
+  t.in_both({"tag", "beta"});
   t.expect_same({"tag", "-l"});
   t.expect_same({"tag", "-l", "v1.*"});
   t.expect_same({"tag", "--list", "b*"});
@@ -89,7 +84,7 @@ TEST_F(GitRefs, StashShowAndPopPrintsStatus) {
   // apply, then pop: each prints the status it leaves, as git does; pop then drops it.
   for (const std::string action : {"apply", "pop"}) {
     SCOPED_TRACE(action);
-    if (action == "pop") in_both({"checkout", "--", "."});
+    if (action == "pop") t.in_both({"checkout", "--", "."});
     auto [g, m] = t.both({"stash", action});
     EXPECT_EQ(g.exit, 0) << g.describe();
     ASSERT_EQ(m.exit, 0) << m.describe();
@@ -101,17 +96,17 @@ TEST_F(GitRefs, StashShowAndPopPrintsStatus) {
 }
 
 TEST_F(GitRefs, MergeDashNMeansNoStat) {
-  in_both({"branch", "topic"});
-  in_both({"switch", "-q", "topic"});
+  t.in_both({"branch", "topic"});
+  t.in_both({"switch", "-q", "topic"});
   t.commit(2, "third");
-  in_both({"switch", "-q", "main"});
+  t.in_both({"switch", "-q", "main"});
   auto [g, m] = t.both({"merge", "-n", "topic"});
   ASSERT_EQ(m.exit, 0) << m.describe();
   EXPECT_EQ(g.exit, 0);
   EXPECT_EQ(split_lines(m.out).size(), split_lines(g.out).size()) << g.out << "\n----\n" << m.out;
   EXPECT_FALSE(contains(m.out, "file changed")) << m.out;
   EXPECT_FALSE(contains(g.out, "file changed")) << g.out;
-  in_both({"reset", "-q", "--hard", "HEAD~1"});
+  t.in_both({"reset", "-q", "--hard", "HEAD~1"});
   auto [g2, m2] = t.both({"merge", "topic"});
   EXPECT_TRUE(contains(m2.out, "1 file changed")) << m2.out;
   EXPECT_TRUE(contains(g2.out, "1 file changed")) << g2.out;

@@ -16,11 +16,9 @@
 #include <utility>
 #include <vector>
 
-#include "tests/commands/CliHarness.h"
+#include "tests/commands/GitSandbox.h"
 
 namespace mvcs::test {
-
-inline constexpr const char* kGit = "/usr/bin/git";
 
 // `text` with object ids (7 to 64 hex digits) written ID and the two sides' file names
 // (shape.txt, shape.obj; pic.png stays as it is) written shape.F.
@@ -31,24 +29,13 @@ inline std::string shape(const std::string& text) {
 
 class GitTwin {
  public:
-  GitTwin() {
-    m.init();
-    EXPECT_EQ(git({"init", "-q", "-b", "main"}).exit, 0);
-  }
+  GitTwin() { m.init(); }
 
-  // git in its sandbox, with the harness's identity and date (or `date`, Unix seconds).
+  // git in its sandbox, with the harness's identity and date (or `date`, Unix seconds);
+  // an editor that fails unless `o` names one.
   CliResult git(const std::vector<std::string>& args, CliOptions o = {}, int64_t date = 1700000000,
                 const std::string& author = kAuthorName) {
-    std::vector<std::string> argv{kGit};
-    argv.insert(argv.end(), args.begin(), args.end());
-    const std::string when = "@" + std::to_string(date) + " +0000";
-    std::vector<std::pair<std::string, std::string>> env{
-        {"GIT_AUTHOR_NAME", author}, {"GIT_AUTHOR_EMAIL", kAuthorEmail},   {"GIT_AUTHOR_DATE", when},
-        {"GIT_COMMITTER_NAME", author}, {"GIT_COMMITTER_EMAIL", kAuthorEmail}, {"GIT_COMMITTER_DATE", when},
-        {"GIT_CONFIG_NOSYSTEM", "1"},  {"GIT_PAGER", "cat"}, {"GIT_EDITOR", "false"}};
-    o.env.insert(o.env.begin(), env.begin(), env.end());
-    o.unset_env.insert(o.unset_env.end(), {"GIT_DIR", "GIT_WORK_TREE", "GIT_INDEX_FILE", "GIT_EXTERNAL_DIFF"});
-    return g.run_program(argv, o);
+    return git_.run(args, git_.with_git_env(std::move(o), date, author, "false"));
   }
   CliResult mvcs(const std::vector<std::string>& args, CliOptions o = {}, int64_t date = 1700000000,
                  const std::string& author = kAuthorName) {
@@ -58,6 +45,25 @@ class GitTwin {
   // The same command in both; "git" first.
   std::pair<CliResult, CliResult> both(const std::vector<std::string>& args, const CliOptions& o = {}) {
     return {git(args, o), mvcs(args, o)};
+  }
+
+  // Runs ARGS in both; both must succeed.
+  void in_both(const std::vector<std::string>& args) {
+    auto [g, m] = both(args);
+    ASSERT_EQ(g.exit, 0) << g.describe();
+    ASSERT_EQ(m.exit, 0) << m.describe();
+  }
+
+  // An editor script NAME in `h`'s io/ that keeps the file it was given (seen_by_editor())
+  // and writes MESSAGE (a printf format) as the message: for GIT_EDITOR and MVCS_EDITOR.
+  static std::string editor_script(CliHarness& h, const std::string& name, const std::string& message) {
+    fs::path script = h.io() / name, save = h.io() / (name + ".seen");
+    write_whole_file(script, "#!/bin/sh\ncp \"$1\" '" + save.string() + "'\nprintf '" + message + "' > \"$1\"\n");
+    fs::permissions(script, fs::perms::owner_all);
+    return script.string();
+  }
+  static std::string seen_by_editor(CliHarness& h, const std::string& name) {
+    return read_whole_file(h.io() / (name + ".seen"));
   }
 
   // Runs ARGS in both: git succeeds, mvcs exits as git did, and the outputs are equal
@@ -105,6 +111,9 @@ class GitTwin {
   }
 
   CliHarness m, g;
+
+ private:
+  GitSandbox git_{g, true};  // after g: it runs `git init` in g's work tree
 };
 
 }  // namespace mvcs::test
