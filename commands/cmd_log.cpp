@@ -1,10 +1,10 @@
 #include <ctime>
 #include <iostream>
-#include <regex>
 
 #include "commands/ChangeFormat.h"
 #include "commands/CommitFormat.h"
 #include "commands/Commands.h"
+#include "commands/DashCount.h"
 #include "commands/DateArgument.h"
 #include "commands/LogFormat.h"
 #include "commands/LogGraph.h"
@@ -33,30 +33,12 @@ void print_commit_patch(std::ostream& out, vcs::Repository& repo, const vcs::Log
   for (const auto& d : vcs::diff(repo, req)) print_patch(out, d, prefix);
 }
 
-// git's `log -5`: "-N" before "--" means "-n N".
-std::vector<std::string> expand_counts(const Args& a) {
-  static const std::regex count("-[0-9]+");
-  std::vector<std::string> out;
-  for (int i = 0; i < a.argc; ++i) {
-    std::string arg = a.argv[i];
-    if (i && std::regex_match(arg, count)) {
-      out.push_back("-n");
-      out.push_back(arg.substr(1));
-    } else {
-      out.push_back(arg);
-    }
-  }
-  return out;
-}
-
 }  // namespace
 
 int cmd_log(Args& given) {
-  std::vector<std::string> words = expand_counts(given);
+  std::vector<std::string> words;
   std::vector<char*> argv;
-  for (auto& w : words) argv.push_back(w.data());
-  Args a{int(argv.size()), argv.data(), given.after_dashdash};
-  a.describe = given.describe;  // help --man and completion read the options, run nothing
+  Args a = expand_dash_counts(given, words, argv);
   CLI::App app{"Show commits reachable from REV (default HEAD), newest first: REV..REV2 (in REV2, not REV), "
                "A...B (in either, not both), ^REV (not in REV). With -- PATH... (files, directories or "
                "globs like '*.png'), only commits that change them.", "log"};

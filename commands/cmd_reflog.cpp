@@ -4,6 +4,7 @@
 
 #include "commands/CommitFormat.h"
 #include "commands/Commands.h"
+#include "commands/DashCount.h"
 #include "commands/DateArgument.h"
 #include "commands/JsonWriter.h"
 #include "commands/UserPaths.h"
@@ -12,7 +13,10 @@
 
 namespace mvcs::commands {
 
-int cmd_reflog(Args& a) {
+int cmd_reflog(Args& given) {
+  std::vector<std::string> args;
+  std::vector<char*> argv;
+  Args a = expand_dash_counts(given, args, argv);
   CLI::App app{"Show where HEAD or a branch has been: reflog [show] [REF] (default HEAD), newest first, "
                "each as 'ID REF@{N}: reason'; REF@{N} names that value in any revision "
                "(`reset --hard HEAD@{1}` undoes a reset or an amend). reflog expire [--expire=WHEN] "
@@ -24,7 +28,7 @@ int cmd_reflog(Args& a) {
   bool quiet = false, json = false, all = false;
   std::string expire = "90.days.ago";
   app.add_option("action", words, "show (default), expire, delete or exists, then refs or REF@{N} entries");
-  app.add_option("-n,--max-count", max_count, "show: at most N entries");
+  app.add_option("-n,--max-count", max_count, "show: at most N entries (also -N)");
   app.add_flag("--json", json, "show: the entries as JSON (docs/json.md)");
   app.add_option("--expire", expire, "expire: drop entries older than this ('now', 'all', '2.weeks.ago', a date)");
   app.add_flag("--all", all, "expire: every log");

@@ -27,6 +27,7 @@ TEST_F(GitReflog, ABadResetIsUndoneWithHeadAtOne) {
   t.in_both({"reset", "-q", "--hard", "HEAD~2"});
   t.expect_same({"reflog"});
   t.expect_same({"reflog", "show", "-n", "2"});
+  t.expect_same({"reflog", "-2"});
   t.expect_same({"reflog", "main"});
   EXPECT_EQ(head_subject(false), "first\n");
   // HEAD@{1} is where HEAD was before the reset: resetting to it undoes the reset.
