@@ -72,6 +72,37 @@ TEST_F(GitReflog, OutOfRangeEntriesAndUnknownRefsAreErrors) {
   EXPECT_EQ(m4.exit, kExitNo);
 }
 
+TEST_F(GitReflog, ACommandThatFailsLeavesNoEntry) {
+  const std::string before = t.mvcs({"reflog"}).out;
+  auto [g, m] = t.both({"reset", "--hard", "nosuch"});
+  EXPECT_EQ(g.exit, 128);
+  EXPECT_EQ(m.exit, kExitError) << m.describe();
+  // A commit a pre-commit hook refuses.
+  t.write_version(4);
+  ASSERT_EQ(t.mvcs({"add", "shape.obj"}).exit, 0);
+  t.m.write(".mvcs/hooks/pre-commit", "#!/bin/sh\nexit 1\n");
+  fs::permissions(t.m.path(".mvcs/hooks/pre-commit"), fs::perms::owner_all);
+  CliResult refused = t.mvcs({"commit", "-m", "refused"});
+  EXPECT_EQ(refused.exit, kExitNo) << refused.describe();
+  // A switch that local changes are in the way of.
+  ASSERT_EQ(t.mvcs({"branch", "old", "HEAD~2"}).exit, 0);
+  CliResult blocked = t.mvcs({"switch", "old"});
+  EXPECT_EQ(blocked.exit, kExitError) << blocked.describe();
+  EXPECT_EQ(t.mvcs({"reflog"}).out, before);
+}
+
+TEST_F(GitReflog, DeleteDropsOneEntry) {
+  t.in_both({"reset", "-q", "--hard", "HEAD~1"});
+  t.in_both({"reflog", "delete", "HEAD@{1}"});
+  t.expect_same({"reflog"});
+  t.in_both({"reflog", "delete", "main@{0}", "main@{0}"});  // one after the other, as git
+  t.expect_same({"reflog", "main"});
+  auto [g, m] = t.both({"reflog", "delete", "HEAD"});
+  EXPECT_NE(g.exit, 0);
+  EXPECT_EQ(m.exit, kExitError) << m.describe();
+  EXPECT_TRUE(contains(m.err, "not a reflog entry: 'HEAD'")) << m.err;
+}
+
 TEST_F(GitReflog, EveryRefMoveIsLogged) {
   t.in_both({"switch", "-q", "-c", "side"});
   t.commit(3, "fourth");
