@@ -8,8 +8,19 @@
 
 namespace mvcs::commands {
 
-// `given` with each "-N" written "-n" "N". The result's argv points into `words` and
-// `argv`, which must outlive it; `describe` and what followed "--" are kept.
-Args expand_dash_counts(const Args& given, std::vector<std::string>& words, std::vector<char*>& argv);
+// `given` with each "-N" written "-n" "N"; args() points into this object (which
+// therefore neither copies nor moves) and keeps `describe` and what followed "--".
+class DashCountArgs {
+ public:
+  explicit DashCountArgs(const Args& given);
+  DashCountArgs(const DashCountArgs&) = delete;
+  DashCountArgs& operator=(const DashCountArgs&) = delete;
+  Args& args() { return args_; }
+
+ private:
+  std::vector<std::string> words_;
+  std::vector<char*> argv_;
+  Args args_;
+};
 
 }  // namespace mvcs::commands

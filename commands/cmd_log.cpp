@@ -36,9 +36,8 @@ void print_commit_patch(std::ostream& out, vcs::Repository& repo, const vcs::Log
 }  // namespace
 
 int cmd_log(Args& given) {
-  std::vector<std::string> words;
-  std::vector<char*> argv;
-  Args a = expand_dash_counts(given, words, argv);
+  DashCountArgs expanded(given);
+  Args& a = expanded.args();
   CLI::App app{"Show commits reachable from REV (default HEAD), newest first: REV..REV2 (in REV2, not REV), "
                "A...B (in either, not both), ^REV (not in REV). With -- PATH... (files, directories or "
                "globs like '*.png'), only commits that change them.", "log"};

@@ -14,9 +14,8 @@
 namespace mvcs::commands {
 
 int cmd_reflog(Args& given) {
-  std::vector<std::string> args;
-  std::vector<char*> argv;
-  Args a = expand_dash_counts(given, args, argv);
+  DashCountArgs expanded(given);
+  Args& a = expanded.args();
   CLI::App app{"Show where HEAD or a branch has been: reflog [show] [REF] (default HEAD), newest first, "
                "each as 'ID REF@{N}: reason'; REF@{N} names that value in any revision "
                "(`reset --hard HEAD@{1}` undoes a reset or an amend). reflog expire [--expire=WHEN] "
