@@ -125,6 +125,10 @@ void write_report(const WorkflowComparison& c) {
   const auto& r = c.result;
   std::cout << c.path << ": " << c.workflows.size() << " workflows, " << r.size() << " snapshots; labels "
             << r.labels.global << " global, " << r.labels.local << " local" << (c.from_cache ? " (cached)" : "")
+            << (c.matchings_reused ? "; " + std::to_string(c.matchings_reused) + " of " +
+                                         std::to_string(c.matchings_reused + c.matchings_computed) +
+                                         " matchings from earlier comparisons"
+                                   : "")
             << "\n";
   std::cout << std::fixed << std::setprecision(4);
   const auto& ref = c.workflows[0];

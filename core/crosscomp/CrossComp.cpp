@@ -313,7 +313,49 @@ std::vector<size_t> Comparison::spikes(size_t w, size_t to, size_t count) const 
   return peaks;
 }
 
-Comparison compare_workflows(const std::vector<Workflow>& workflows, const CrossCompOptions& o) {
+namespace {
+
+// Whether a kept map fits: one entry per face of b, each kUnmatched or a face of a, no
+// face of a twice.
+bool fits(const std::vector<int32_t>& map, const MeshGraph& a, const MeshGraph& b) {
+  if (map.size() != b.face_count()) return false;
+  std::vector<bool> used(a.face_count());
+  for (int32_t f : map) {
+    if (f == kUnmatched) continue;
+    if (f < 0 || uint32_t(f) >= a.face_count() || used[size_t(f)]) return false;
+    used[size_t(f)] = true;
+  }
+  return true;
+}
+
+// The matchings compare_workflows needs: each one's two snapshots and where it goes.
+struct Job {
+  SnapshotRef a, b;
+  bool inter;
+  std::vector<int32_t>* out;
+};
+
+// Fills each job's map from the cache where it fits, computes the rest on the threads,
+// and hands those to the cache.
+void run_matchings(const WorkflowGraphs& g, std::vector<Job> jobs, const CrossCompOptions& o, MatchCache* cache) {
+  auto graph = [&](SnapshotRef r) -> const MeshGraph& { return g.at(r.workflow, r.snapshot); };
+  std::vector<Job> todo;
+  for (Job& j : jobs) {
+    auto kept = cache ? cache->find(j.a, j.b, j.inter) : std::nullopt;
+    if (kept && fits(*kept, graph(j.a), graph(j.b))) *j.out = std::move(*kept);
+    else todo.push_back(j);
+  }
+  parallel_for(todo.size(), o.threads, [&](size_t k) {
+    const Job& j = todo[k];
+    *j.out = matching::match_graphs(graph(j.a), graph(j.b), j.inter ? o.inter : o.intra).face_b_to_a;
+  });
+  if (cache)
+    for (const Job& j : todo) cache->keep(j.a, j.b, j.inter, *j.out);
+}
+
+}  // namespace
+
+Comparison compare_workflows(const std::vector<Workflow>& workflows, const CrossCompOptions& o, MatchCache* cache) {
   if (workflows.empty()) throw std::invalid_argument("compare_workflows: no workflows");
   for (const auto& w : workflows)
     if (w.snapshots.empty()) throw std::invalid_argument("compare_workflows: a workflow without snapshots");
@@ -323,28 +365,25 @@ Comparison compare_workflows(const std::vector<Workflow>& workflows, const Cross
   cor.steps.resize(k);
   cor.finals.resize(k);
   cor.aligned.resize(k);
-  // Jobs: every step of every workflow, and each final against the reference's.
-  std::vector<std::pair<size_t, size_t>> steps;
+  // Every step of every workflow (an unchanged snapshot needs no matching), and each
+  // final against the reference's.
+  std::vector<Job> jobs;
   for (size_t w = 0; w < k; ++w) {
     cor.steps[w].resize(g.snapshots(w));
-    for (size_t s = 1; s < g.snapshots(w); ++s) steps.emplace_back(w, s);
+    for (size_t s = 1; s < g.snapshots(w); ++s)
+      if (g.unchanged(w, s)) cor.steps[w][s] = intra_step(g, w, s, o);
+      else jobs.push_back({{w, s - 1}, {w, s}, false, &cor.steps[w][s]});
   }
-  parallel_for(steps.size() + k - 1, o.threads, [&](size_t job) {
-    if (job < steps.size()) cor.steps[steps[job].first][steps[job].second] = intra_step(g, steps[job].first, steps[job].second, o);
-    else cor.finals[job - steps.size() + 1] = inter_final(g, job - steps.size() + 1, o);
-  });
+  for (size_t w = 1; w < k; ++w) jobs.push_back({{0, g.snapshots(0) - 1}, {w, g.snapshots(w) - 1}, true, &cor.finals[w]});
+  run_matchings(g, std::move(jobs), o, cache);
   if (o.align_timelines) {
-    std::vector<std::pair<size_t, size_t>> matches;  // (workflow, index in cor.aligned[workflow])
     for (size_t w = 1; w < k; ++w)
-      for (auto [i, j] : aligned_places(g, w, cor.steps[0], cor.steps[w], o)) {
-        matches.emplace_back(w, cor.aligned[w].size());
-        cor.aligned[w].push_back({i, j, {}});
-      }
-    parallel_for(matches.size(), o.threads, [&](size_t job) {
-      auto [w, index] = matches[job];
-      AlignedMatch& m = cor.aligned[w][index];
-      m.face_to_reference = matching::match_graphs(g.at(0, m.reference_snapshot), g.at(w, m.snapshot), o.inter).face_b_to_a;
-    });
+      for (auto [i, j] : aligned_places(g, w, cor.steps[0], cor.steps[w], o)) cor.aligned[w].push_back({i, j, {}});
+    std::vector<Job> along;
+    for (size_t w = 1; w < k; ++w)
+      for (AlignedMatch& m : cor.aligned[w])
+        along.push_back({{0, m.reference_snapshot}, {w, m.snapshot}, true, &m.face_to_reference});
+    run_matchings(g, std::move(along), o, cache);
   }
   Comparison c;
   c.labels = label_faces(g, cor, o.threads);

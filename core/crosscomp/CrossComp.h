@@ -30,6 +30,7 @@
 
 #include <cstddef>
 #include <cstdint>
+#include <optional>
 #include <vector>
 
 #include "core/Mesh.h"
@@ -176,8 +177,28 @@ struct Comparison {
   std::vector<size_t> spikes(size_t w, size_t to, size_t count) const;
 };
 
-// All of the above. Needs at least one workflow, each with at least one snapshot
-// (std::invalid_argument otherwise).
-Comparison compare_workflows(const std::vector<Workflow>& workflows, const CrossCompOptions& options = {});
+// A snapshot of one of the workflows compared.
+struct SnapshotRef {
+  size_t workflow = 0, snapshot = 0;
+};
+
+// Matchings kept from one comparison to the next (the caller's store; `mvcs compare`
+// keeps them in the repository, keyed by the two meshes): compare_workflows asks for
+// every matching it needs before computing it, and hands over every one it computed,
+// both from the calling thread. `inter`: matched with CrossCompOptions::inter (across
+// workflows) rather than ::intra. A map found is used only if it fits the two snapshots
+// (one entry per face of b, distinct faces of a or kUnmatched); else it is recomputed.
+class MatchCache {
+ public:
+  virtual ~MatchCache() = default;
+  // face_b_to_a of b matched to a, if kept.
+  virtual std::optional<std::vector<int32_t>> find(SnapshotRef a, SnapshotRef b, bool inter) = 0;
+  virtual void keep(SnapshotRef a, SnapshotRef b, bool inter, const std::vector<int32_t>& face_b_to_a) = 0;
+};
+
+// All of the above, with the matchings from `cache` where it has them. Needs at least
+// one workflow, each with at least one snapshot (std::invalid_argument otherwise).
+Comparison compare_workflows(const std::vector<Workflow>& workflows, const CrossCompOptions& options = {},
+                             MatchCache* cache = nullptr);
 
 }  // namespace mvcs::core::crosscomp

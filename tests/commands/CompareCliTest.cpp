@@ -91,6 +91,21 @@ TEST_F(CompareCli, ASecondCompareReadsTheCacheAndGivesTheSameResult) {
   EXPECT_TRUE(h_->must({"fsck"}).ok());
 }
 
+TEST_F(CompareCli, AnotherComparisonReusesTheMatchingsItShares) {
+  // artist0 and artist2 were matched in the fixture's comparison of all five: their
+  // steps, artist2's final and its matches along the way are kept in the repository.
+  std::vector<std::string> three{"compare", "artist0", "artist2", "artist4", "--path", "ship.obj"};
+  CliResult first = h_->must(three);
+  EXPECT_TRUE(contains(split_lines(first.out).at(0), " matchings from earlier comparisons")) << first.out;
+  EXPECT_FALSE(contains(first.out, "(cached)")) << first.out;
+  auto json = three;
+  json.push_back("--json");
+  Json cached = Json::parse(h_->must(json).out);
+  json.push_back("--no-cache");
+  EXPECT_EQ(cached, Json::parse(h_->must(json).out));
+  EXPECT_TRUE(h_->must({"fsck"}).ok());
+}
+
 TEST_F(CompareCli, ClosestRunsForwardWithTheAuthorsTimeline) {
   const Json& j = *json_;
   const Json& d = j.at("distance");

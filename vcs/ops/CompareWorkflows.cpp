@@ -12,6 +12,7 @@
 #include "objects/ContentHash.h"
 #include "objects/CorruptObject.h"
 #include "vcs/base/Error.h"
+#include "vcs/ops/StoredMatches.h"
 #include "vcs/repo/RepoTransaction.h"
 #include "vcs/repo/Revision.h"
 #include "vcs/store/FlatTree.h"
@@ -94,14 +95,7 @@ std::string cache_key(const std::string& path, const std::vector<Chain>& chains,
     for (const auto& id : c.workflow.commits) s << id.hex() << ' ';
     s << '\n';
   }
-  for (const auto* m : {&o.intra, &o.inter})
-    s << m->iterations << ' ' << m->backtrack_ratio << ' ' << m->geometric_weight << ' ' << m->geometric_decay << ' '
-      << m->knn << ' ' << m->max_seed_normal_term << ' ' << m->max_turn << ' ' << m->translation_tolerance << ' '
-      << m->topology_seeds << ' ' << m->colour_rounds << ' ' << m->absolute_normals << ' ' << m->final_free_pass
-      << '\n';
-  const auto& d = o.distance;
-  s << d.unmatched_weight << ' ' << d.geometric_weight << ' ' << d.adjacency_weight << ' ' << d.faces_only << ' '
-    << d.absolute_normals << ' ' << o.align_timelines << ' ' << o.max_aligned_matches << '\n';
+  s << compare_options_text(o);
   return std::string(kCachePrefix) + objects::sha256(s.str()).hex();
 }
 
@@ -213,7 +207,15 @@ WorkflowComparison compare_workflows(Repository& repo, const CompareOptions& o) 
           }
   std::vector<std::shared_ptr<const core::Mesh>> keep;
   auto workflows = load_meshes(t, chains, out.path, keep);
-  out.result = core::crosscomp::compare_workflows(workflows, o.crosscomp);
+  std::vector<std::vector<objects::ObjectId>> meshes;
+  for (const auto& c : chains) {
+    auto& m = meshes.emplace_back();
+    for (const auto& e : c.entries) m.push_back(e.id);
+  }
+  StoredMatches stored(t, std::move(meshes), compare_options_text(o.crosscomp));
+  out.result = core::crosscomp::compare_workflows(workflows, o.crosscomp, o.use_cache ? &stored : nullptr);
+  out.matchings_reused = stored.found();
+  out.matchings_computed = stored.kept();
   if (o.touching) find_touching(out, workflows, *o.touching);
   if (o.use_cache) {
     objects::ObjectId id = t.store.put(objects::ObjectType::Blob, encode(out.result));

@@ -10,7 +10,10 @@
 // table by a key over the path, every workflow's commits and every option that changes
 // the result (not threads), so it is reachable (gc keeps it, fsck checks it) and a second
 // comparison of the same workflows reads it instead of computing. A cache entry that does
-// not decode is computed again and replaced.
+// not decode is computed again and replaced. Below it, every matching (consecutive
+// snapshots, finals, matches along the way) is kept too (vcs/ops/StoredMatches.h), so a
+// workflow that gained a commit, or a comparison with one more workflow, reuses all the
+// matchings it shares with earlier comparisons.
 //
 // Errors (the repository is left as it was): Error(BadInput) for fewer than two refs or a
 // path that is not a mesh path or not a mesh in some commit; Error(BadRevision) for an
@@ -55,6 +58,9 @@ struct WorkflowComparison {
   std::vector<ComparedWorkflow> workflows;
   core::crosscomp::Comparison result;  // rows: the workflows' commits concatenated in order
   bool from_cache = false;
+  // Computed afresh (not from_cache): the matchings read from the repository and those
+  // computed and kept there (both 0 without the cache).
+  size_t matchings_reused = 0, matchings_computed = 0;
   // With options.touching: per workflow, indices into its commits, ascending; the radius used.
   std::vector<std::vector<size_t>> touching;
   double touching_radius = 0;
