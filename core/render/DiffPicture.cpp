@@ -4,6 +4,8 @@
 #include <cmath>
 #include <optional>
 
+#include "core/render/CloseUps.h"
+
 namespace mvcs::core::render {
 
 Image render_two_way(const Mesh& original, const Mesh& b, const matching::MeshDiff& d, const RenderOptions& options,
@@ -44,7 +46,7 @@ Image render_two_way(const Mesh& original, const Mesh& b, const matching::MeshDi
   if (!d.faces_attributes_changed.empty())
     legend.push_back({kAttributeOrange, "attributes: " + std::to_string(d.faces_attributes_changed.size()) + " faces"});
   if (!alignment.empty()) legend.push_back({kNeutralGray, alignment});
-  return render({pa, pb}, legend, options);
+  return render_with_close_ups({pa, pb}, legend, options);
 }
 
 }  // namespace mvcs::core::render

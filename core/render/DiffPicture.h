@@ -4,6 +4,8 @@
 // to how far they moved (interpolated across faces), faces whose attributes (uv, normals,
 // colours, material, ...; core/matching/ElementChange.h) changed while their corners
 // stayed put orange, everything else neutral gray; flat shaded with edges. The colours are core/render/Palette.h's.
+// Small or hidden changed spots (a sculpt stroke on a dense mesh) get close-up rows below
+// (core/render/CloseUps.h).
 #pragma once
 
 #include <string>

@@ -2,7 +2,12 @@
 // naming the two sides, the picture, git's external-diff protocol and bad input.
 #include <gtest/gtest.h>
 
+#include <algorithm>
+
+#include "core/MeshFile.h"
+#include "core/geometry/Vec3.h"
 #include "core/render/Image.h"
+#include "tests/SharedData.h"
 #include "tests/commands/CliHarness.h"
 
 namespace mvcs::test {
@@ -194,6 +199,34 @@ TEST_F(DiffRepoTest, ImageShowsBothSides) {
   size_t files = 0;
   for (const auto& e : fs::directory_iterator(h.io())) files += e.path().filename().string().find("diff.png") != std::string::npos;
   EXPECT_EQ(files, 1u);
+}
+
+TEST(DiffImage, AStrokeOnADenseMeshGetsACloseUp) {
+  // 30 vertices of the 70k-face bunny moved by a hair: a few pixels at the scale of the
+  // whole mesh, so the picture adds a row that frames the spot.
+  CliHarness h;
+  core::Mesh m = load_mesh("meshes/c3d_stanford-bunny.obj");
+  const core::geometry::Vec3 c = core::geometry::position(m, 1000);
+  std::vector<std::pair<double, uint32_t>> near;
+  for (uint32_t v = 0; v < m.vertex_count(); ++v)
+    near.push_back({core::geometry::distance2(core::geometry::position(m, v), c), v});
+  std::partial_sort(near.begin(), near.begin() + 30, near.end());
+  const double lift = core::geometry::distance(core::geometry::position(m, near[1].second), c) * 0.3;
+  for (size_t k = 0; k < 30; ++k) m.positions[3 * near[k].second + 1] += lift;
+  fs::path a = shared_data("meshes/c3d_stanford-bunny.obj"), b = h.io() / "stroke.obj", png = h.io() / "stroke.png";
+  write_whole_file(b, core::write_mesh(m));
+  CliResult r = h.run({"diff", "--no-index", a.string(), b.string(), "--image", png.string(), "--size", "800x600"});
+  ASSERT_EQ(r.exit, kExitNo) << r.describe();
+  core::render::Image img = core::render::read_png(png);
+  // Bluish pixels: a handful in the main row, hundreds in the close-up row below it.
+  size_t top = 0, bottom = 0;
+  for (int y = 0; y < img.height; ++y)
+    for (int x = 0; x < img.width; ++x) {
+      auto p = img.at(x, y);
+      if (p.b > p.r + 60 && p.b > p.g + 40) ++(y < img.height * 3 / 5 ? top : bottom);
+    }
+  EXPECT_GT(bottom, 200u) << "top " << top;
+  EXPECT_GT(bottom, top * 5) << "top " << top;
 }
 
 TEST_F(DiffRepoTest, GitExternalDriver) {
