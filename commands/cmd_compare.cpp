@@ -6,6 +6,7 @@
 #include "commands/ImageOptions.h"
 #include "commands/JsonWriter.h"
 #include "commands/SummaryLog.h"
+#include "commands/TerminalProgress.h"
 #include "commands/UserPaths.h"
 #include "core/crosscomp/Isomap.h"
 #include "vcs/base/AtomicFile.h"
@@ -173,6 +174,8 @@ int cmd_compare(Args& a) {
   add_image_options(app, image);
   app.add_flag("--json", json, "Print the machine-readable form (docs/json.md)");
   app.add_flag("--no-cache", no_cache, "Compute again, neither reading nor writing the cached result");
+  ProgressChoice progress_choice;
+  add_progress_options(app, progress_choice);
   return run_command(app, a, [&] {
     auto repo = open_here();
     for (const auto* out : {&heatmap, &finals})
@@ -191,7 +194,8 @@ int cmd_compare(Args& a) {
       auto t = parse_touching(touching);
       o.touching = vcs::CompareOptions::Region{t.point, t.radius};
     }
-    auto c = vcs::compare_workflows(repo, o);
+    TerminalProgress progress(false, progress_choice);
+    auto c = vcs::compare_workflows(repo, o, progress.get());
     std::vector<size_t> cursors;
     for (const auto& spec : at) {
       auto [w, n] = snapshot_named(c, spec, "--at");

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <atomic>
+#include <functional>
 #include <cmath>
 #include <iterator>
 #include <stdexcept>
@@ -18,16 +19,23 @@ namespace {
 using distance::kUnmatched;
 using distance::MeshGraph;
 
-// Runs job(i) for i in [0, n) on `threads` threads, each taking the next i.
+// Runs job(i) for i in [0, n) on `threads` threads, each taking the next i; `report`
+// (optional) hears how many are done, from the calling thread only.
 template <class Job>
-void parallel_for(size_t n, unsigned threads, const Job& job) {
-  std::atomic<size_t> next{0};
-  auto work = [&] {
-    for (size_t i; (i = next.fetch_add(1)) < n;) job(i);
+void parallel_for(size_t n, unsigned threads, const Job& job, const std::function<void(size_t)>& report = {}) {
+  std::atomic<size_t> next{0}, done{0};
+  auto work = [&](bool caller) {
+    for (size_t i; (i = next.fetch_add(1)) < n;) {
+      job(i);
+      const size_t d = done.fetch_add(1) + 1;
+      if (caller && report) report(d);
+    }
   };
   std::vector<std::jthread> pool;
-  for (unsigned t = 1; t < std::max(1u, threads); ++t) pool.emplace_back(work);
-  work();
+  for (unsigned t = 1; t < std::max(1u, threads); ++t) pool.emplace_back(work, false);
+  work(true);
+  pool.clear();
+  if (report) report(n);
 }
 
 }  // namespace
@@ -257,7 +265,8 @@ Labels label_faces(const WorkflowGraphs& g, const Correspondences& c, unsigned t
   return out;
 }
 
-std::vector<double> distance_matrix(const WorkflowGraphs& g, const Labels& labels, const CrossCompOptions& o) {
+std::vector<double> distance_matrix(const WorkflowGraphs& g, const Labels& labels, const CrossCompOptions& o,
+                                    CompareProgress* progress) {
   // One unit for the whole matrix: the average edge over all the snapshots.
   double length = 0;
   uint64_t edges = 0;
@@ -269,7 +278,13 @@ std::vector<double> distance_matrix(const WorkflowGraphs& g, const Labels& label
   std::vector<std::vector<distance::LabelledGraph>> sequences(g.workflows());
   for (size_t w = 0; w < g.workflows(); ++w)
     for (size_t s = 0; s < g.snapshots(w); ++s) sequences[w].push_back({&g.at(w, s), &labels.label[w][s]});
-  return distance::snapshot_distances(sequences, static_cast<uint32_t>(labels.global + labels.local), so);
+  size_t rows = 0;
+  for (const auto& seq : sequences) rows += seq.size();
+  if (progress) progress->stage("Comparing snapshots", rows);
+  return distance::snapshot_distances(sequences, static_cast<uint32_t>(labels.global + labels.local), so,
+                                      [&](size_t done) {
+                                        if (progress) progress->advance(done);
+                                      });
 }
 
 size_t Comparison::workflow_of(size_t row) const {
@@ -337,7 +352,8 @@ struct Job {
 
 // Fills each job's map from the cache where it fits, computes the rest on the threads,
 // and hands those to the cache.
-void run_matchings(const WorkflowGraphs& g, std::vector<Job> jobs, const CrossCompOptions& o, MatchCache* cache) {
+void run_matchings(const WorkflowGraphs& g, std::vector<Job> jobs, const CrossCompOptions& o, MatchCache* cache,
+                   CompareProgress* progress, std::string_view stage) {
   auto graph = [&](SnapshotRef r) -> const MeshGraph& { return g.at(r.workflow, r.snapshot); };
   std::vector<Job> todo;
   for (Job& j : jobs) {
@@ -345,17 +361,24 @@ void run_matchings(const WorkflowGraphs& g, std::vector<Job> jobs, const CrossCo
     if (kept && fits(*kept, graph(j.a), graph(j.b))) *j.out = std::move(*kept);
     else todo.push_back(j);
   }
-  parallel_for(todo.size(), o.threads, [&](size_t k) {
-    const Job& j = todo[k];
-    *j.out = matching::match_graphs(graph(j.a), graph(j.b), j.inter ? o.inter : o.intra).face_b_to_a;
-  });
+  if (progress) progress->stage(stage, todo.size());
+  parallel_for(
+      todo.size(), o.threads,
+      [&](size_t k) {
+        const Job& j = todo[k];
+        *j.out = matching::match_graphs(graph(j.a), graph(j.b), j.inter ? o.inter : o.intra).face_b_to_a;
+      },
+      [&](size_t done) {
+        if (progress) progress->advance(done);
+      });
   if (cache)
     for (const Job& j : todo) cache->keep(j.a, j.b, j.inter, *j.out);
 }
 
 }  // namespace
 
-Comparison compare_workflows(const std::vector<Workflow>& workflows, const CrossCompOptions& o, MatchCache* cache) {
+Comparison compare_workflows(const std::vector<Workflow>& workflows, const CrossCompOptions& o, MatchCache* cache,
+                             CompareProgress* progress) {
   if (workflows.empty()) throw std::invalid_argument("compare_workflows: no workflows");
   for (const auto& w : workflows)
     if (w.snapshots.empty()) throw std::invalid_argument("compare_workflows: a workflow without snapshots");
@@ -375,7 +398,7 @@ Comparison compare_workflows(const std::vector<Workflow>& workflows, const Cross
       else jobs.push_back({{w, s - 1}, {w, s}, false, &cor.steps[w][s]});
   }
   for (size_t w = 1; w < k; ++w) jobs.push_back({{0, g.snapshots(0) - 1}, {w, g.snapshots(w) - 1}, true, &cor.finals[w]});
-  run_matchings(g, std::move(jobs), o, cache);
+  run_matchings(g, std::move(jobs), o, cache, progress, "Matching snapshots");
   if (o.align_timelines) {
     for (size_t w = 1; w < k; ++w)
       for (auto [i, j] : aligned_places(g, w, cor.steps[0], cor.steps[w], o)) cor.aligned[w].push_back({i, j, {}});
@@ -383,13 +406,13 @@ Comparison compare_workflows(const std::vector<Workflow>& workflows, const Cross
     for (size_t w = 1; w < k; ++w)
       for (AlignedMatch& m : cor.aligned[w])
         along.push_back({{0, m.reference_snapshot}, {w, m.snapshot}, true, &m.face_to_reference});
-    run_matchings(g, std::move(along), o, cache);
+    run_matchings(g, std::move(along), o, cache, progress, "Matching workflows");
   }
   Comparison c;
   c.labels = label_faces(g, cor, o.threads);
   c.first.push_back(0);
   for (size_t w = 0; w < k; ++w) c.first.push_back(c.first.back() + g.snapshots(w));
-  c.distance = distance_matrix(g, c.labels, o);
+  c.distance = distance_matrix(g, c.labels, o, progress);
   return c;
 }
 

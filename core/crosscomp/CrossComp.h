@@ -31,6 +31,7 @@
 #include <cstddef>
 #include <cstdint>
 #include <optional>
+#include <string_view>
 #include <vector>
 
 #include "core/Mesh.h"
@@ -149,7 +150,17 @@ Labels label_faces(const WorkflowGraphs& g, const Correspondences& correspondenc
 // The n x n matrix (row-major, n = all snapshots, workflows concatenated in order) of
 // regularized snapshot edit distances: symmetric, zero on the diagonal, >= 0. Labels
 // must be unique within each snapshot (label_faces' are).
-std::vector<double> distance_matrix(const WorkflowGraphs& g, const Labels& labels, const CrossCompOptions& options);
+// How far a long comparison is: a stage and its total, then how many of it are done.
+// Called from the calling thread only.
+class CompareProgress {
+ public:
+  virtual ~CompareProgress() = default;
+  virtual void stage(std::string_view what, uint64_t total) = 0;
+  virtual void advance(uint64_t done) = 0;
+};
+
+std::vector<double> distance_matrix(const WorkflowGraphs& g, const Labels& labels, const CrossCompOptions& options,
+                                    CompareProgress* progress = nullptr);
 
 struct Comparison {
   Labels labels;
@@ -196,9 +207,10 @@ class MatchCache {
   virtual void keep(SnapshotRef a, SnapshotRef b, bool inter, const std::vector<int32_t>& face_b_to_a) = 0;
 };
 
-// All of the above, with the matchings from `cache` where it has them. Needs at least
-// one workflow, each with at least one snapshot (std::invalid_argument otherwise).
+// All of the above, with the matchings from `cache` where it has them, telling
+// `progress` (both optional). Needs at least one workflow, each with at least one
+// snapshot (std::invalid_argument otherwise).
 Comparison compare_workflows(const std::vector<Workflow>& workflows, const CrossCompOptions& options = {},
-                             MatchCache* cache = nullptr);
+                             MatchCache* cache = nullptr, CompareProgress* progress = nullptr);
 
 }  // namespace mvcs::core::crosscomp

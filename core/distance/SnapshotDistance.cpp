@@ -222,7 +222,7 @@ class Row {
 }  // namespace
 
 std::vector<double> snapshot_distances(const std::vector<std::vector<LabelledGraph>>& sequences, uint32_t label_count,
-                                       const SnapshotDistanceOptions& o) {
+                                       const SnapshotDistanceOptions& o, const std::function<void(size_t)>& rows_done) {
   const auto changes = sequence_changes(sequences, label_count);
   std::vector<std::pair<size_t, size_t>> rows;  // (sequence, index) of each row
   std::vector<size_t> first{0};
@@ -249,8 +249,8 @@ std::vector<double> snapshot_distances(const std::vector<std::vector<LabelledGra
   std::vector<size_t> blocks;  // first row of each block
   for (size_t s = 0; s < sequences.size(); ++s)
     for (size_t i = 0; i < sequences[s].size(); i += kBlock) blocks.push_back(first[s] + i);
-  std::atomic<size_t> next{0};
-  auto work = [&] {
+  std::atomic<size_t> next{0}, done{0};
+  auto work = [&](bool caller) {
     for (size_t b; (b = next.fetch_add(1)) < blocks.size();) {
       const size_t s = rows[blocks[b]].first, r0 = blocks[b], r1 = std::min(r0 + kBlock, first[s + 1]);
       std::vector<Row> block;
@@ -282,12 +282,15 @@ std::vector<double> snapshot_distances(const std::vector<std::vector<LabelledGra
           for (size_t r = r0; r < r1; ++r) sums[r - r0] += block[r - r0].step(seq[j + 1], changes[t][j + 1]);
         }
       }
+      const size_t rows_now = done.fetch_add(r1 - r0) + (r1 - r0);
+      if (caller && rows_done) rows_done(rows_now);
     }
   };
   std::vector<std::jthread> pool;
-  for (unsigned t = 1; t < std::max(1u, o.threads); ++t) pool.emplace_back(work);
-  work();
+  for (unsigned t = 1; t < std::max(1u, o.threads); ++t) pool.emplace_back(work, false);
+  work(true);
   pool.clear();
+  if (rows_done) rows_done(n);
   return d;
 }
 

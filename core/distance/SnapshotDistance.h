@@ -19,6 +19,7 @@
 #pragma once
 
 #include <cstdint>
+#include <functional>
 #include <vector>
 
 #include "core/distance/EditDistance.h"
@@ -49,7 +50,9 @@ inline constexpr double kTermUnit = 68719476736.0;  // 2^36
 // distances: 0 on the diagonal and for pairs with no faces, symmetric, >= 0. Each
 // sequence is a workflow's snapshots in time order (any order is correct; time order is
 // fast). std::invalid_argument for a label >= label_count or a label twice in a snapshot.
+// `rows_done` (optional) hears how many rows are done, from the calling thread only.
 std::vector<double> snapshot_distances(const std::vector<std::vector<LabelledGraph>>& sequences, uint32_t label_count,
-                                       const SnapshotDistanceOptions& options);
+                                       const SnapshotDistanceOptions& options,
+                                       const std::function<void(size_t)>& rows_done = {});
 
 }  // namespace mvcs::core::distance

@@ -75,11 +75,20 @@ TEST(ProgressCli, LongLocalCommandsReportTheirs) {
   CliResult diff = h.run({"diff", "--progress", "HEAD~100", "HEAD"});
   EXPECT_EQ(diff.exit, kExitNo) << diff.describe();
   EXPECT_TRUE(has_git_progress(diff.err, "Matching meshes")) << diff.err;
+  for (const char* a : {"artist0", "artist1"})
+    h.must({"import-sequence", shared_data(std::string("workflows/scout-task/") + a).string(), "--path", "ship.obj",
+            "--branch", a});
+  CliResult cmp = h.run({"compare", "artist0", "artist1", "--path", "ship.obj", "--progress"});
+  ASSERT_EQ(cmp.exit, kExitOk) << cmp.describe();
+  for (const char* stage : {"Loading snapshots", "Matching snapshots", "Matching workflows", "Comparing snapshots"})
+    EXPECT_TRUE(has_git_progress(cmp.err, stage)) << cmp.err;
   // Without --progress, stderr being a file: nothing but what the commands say.
   CliResult plain = h.run({"gc"});
   EXPECT_FALSE(contains(plain.err, "%")) << plain.err;
   CliResult plain_diff = h.run({"diff", "HEAD~100", "HEAD"});
   EXPECT_EQ(plain_diff.err, "") << plain_diff.describe();
+  CliResult plain_cmp = h.run({"compare", "artist0", "artist1", "--path", "ship.obj", "--no-cache"});
+  EXPECT_EQ(plain_cmp.err, "") << plain_cmp.describe();
 }
 
 }  // namespace

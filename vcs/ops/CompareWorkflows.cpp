@@ -158,11 +158,15 @@ std::optional<Comparison> decode(std::string_view bytes, const std::vector<Chain
 // owns them.
 std::vector<core::crosscomp::Workflow> load_meshes(RepoTransaction& t, const std::vector<Chain>& chains,
                                                    const std::string& path,
-                                                   std::vector<std::shared_ptr<const core::Mesh>>& keep) {
+                                                   std::vector<std::shared_ptr<const core::Mesh>>& keep,
+                                                   Progress* progress = nullptr) {
   std::vector<core::crosscomp::Workflow> workflows;
+  uint64_t total = 0, done = 0;
+  for (const auto& c : chains) total += c.entries.size();
+  ProgressScope scope(progress, "Loading snapshots", total);
   for (const auto& c : chains) {
     auto& wf = workflows.emplace_back();
-    for (size_t s = 0; s < c.entries.size(); ++s) {
+    for (size_t s = 0; s < c.entries.size(); ++s, scope.advance(++done)) {
       if (s && c.entries[s].id == c.entries[s - 1].id) {
         wf.snapshots.push_back(wf.snapshots.back());
         continue;
@@ -183,9 +187,31 @@ void find_touching(WorkflowComparison& out, const std::vector<core::crosscomp::W
   out.touching = core::crosscomp::touching_snapshots(workflows, out.result.labels, region.point, out.touching_radius);
 }
 
+// The core's stages as the command's progress: one Progress operation per stage.
+class StagedProgress final : public core::crosscomp::CompareProgress {
+ public:
+  explicit StagedProgress(Progress* p) : p_(p) {}
+  ~StagedProgress() override {
+    if (started_) p_->finish();
+  }
+  void stage(std::string_view what, uint64_t total) override {
+    if (!p_) return;
+    if (started_) p_->finish();
+    p_->start(what, total);
+    started_ = true;
+  }
+  void advance(uint64_t done) override {
+    if (started_) p_->advance(done);
+  }
+
+ private:
+  Progress* p_;
+  bool started_ = false;
+};
+
 }  // namespace
 
-WorkflowComparison compare_workflows(Repository& repo, const CompareOptions& o) {
+WorkflowComparison compare_workflows(Repository& repo, const CompareOptions& o, Progress* progress) {
   WorkflowComparison out;
   out.path = o.path;
   RepoTransaction t(repo, o.use_cache);
@@ -206,14 +232,15 @@ WorkflowComparison compare_workflows(Repository& repo, const CompareOptions& o) 
             return out;
           }
   std::vector<std::shared_ptr<const core::Mesh>> keep;
-  auto workflows = load_meshes(t, chains, out.path, keep);
+  auto workflows = load_meshes(t, chains, out.path, keep, progress);
   std::vector<std::vector<objects::ObjectId>> meshes;
   for (const auto& c : chains) {
     auto& m = meshes.emplace_back();
     for (const auto& e : c.entries) m.push_back(e.id);
   }
   StoredMatches stored(t, std::move(meshes), compare_options_text(o.crosscomp));
-  out.result = core::crosscomp::compare_workflows(workflows, o.crosscomp, o.use_cache ? &stored : nullptr);
+  StagedProgress stages(progress);
+  out.result = core::crosscomp::compare_workflows(workflows, o.crosscomp, o.use_cache ? &stored : nullptr, &stages);
   out.matchings_reused = stored.found();
   out.matchings_computed = stored.kept();
   if (o.touching) find_touching(out, workflows, *o.touching);

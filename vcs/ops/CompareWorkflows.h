@@ -27,6 +27,7 @@
 #include "core/crosscomp/CrossComp.h"
 #include "core/geometry/Vec3.h"
 #include "objects/ObjectId.h"
+#include "vcs/base/Progress.h"
 #include "vcs/repo/Repository.h"
 
 namespace mvcs::vcs {
@@ -66,6 +67,7 @@ struct WorkflowComparison {
   double touching_radius = 0;
 };
 
-WorkflowComparison compare_workflows(Repository& repo, const CompareOptions& options);
+// Reports its stages to `progress` (optional): loading, matching, comparing.
+WorkflowComparison compare_workflows(Repository& repo, const CompareOptions& options, Progress* progress = nullptr);
 
 }  // namespace mvcs::vcs
