@@ -164,7 +164,9 @@ int cmd_compare(Args& a) {
   bool json = false, no_cache = false;
   app.add_option("refs", refs, "The workflows' refs, the reference first")->required();
   app.add_option("--path", path_arg, "The mesh path (default: the reference's only mesh)");
-  app.add_option("--closest", closest, "REF:N: the closest snapshot of every other workflow to snapshot N of REF");
+  app.add_option("--closest", closest,
+                 "REF:N: the snapshot of every other workflow closest to snapshot N of REF at the same point of "
+                 "the task (cross-workflow scrubbing: it never runs back as N grows)");
   app.add_option("--touching", touching,
                  "Each workflow's commits changing faces within R of X,Y,Z or corresponding to faces there: X,Y,Z[:R]");
   app.add_option("--heatmap", heatmap, "Draw the distance matrix to OUT.png");

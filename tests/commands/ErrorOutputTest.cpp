@@ -82,7 +82,7 @@ TEST(ErrorOutput, ARemoteErrorIsPrintedOnceOverSsh) {
 TEST(ErrorOutput, PicturesArePngAndANameThatSaysOtherwiseIsRefused) {
   CliHarness h;
   h.copy_shared("meshes/igl_cube.off", "cube.off");
-  for (const std::string& name : {"cube.jpg", "cube.JPEG", "cube"}) {
+  for (const std::string name : {"cube.jpg", "cube.JPEG", "cube"}) {
     CliResult r = h.run({"render", "cube.off", "-o", "../io/" + name});
     EXPECT_EQ(r.exit, kExitError) << r.describe();
     EXPECT_TRUE(contains(r.err, "mvcs: error: cannot write '../io/" + name + "': pictures are PNG only")) << r.describe();

@@ -93,7 +93,9 @@ TEST_F(BoxshipBlame, FacesOlderRevisionsColoursAndErrors) {
   size_t total = 0;
   for (size_t i = 0; i < b.commits.size(); ++i) {
     total += b.commits[i].faces;
-    if (i) EXPECT_LT(b.commits[i - 1].step, b.commits[i].step);  // oldest first
+    if (i) {
+      EXPECT_LT(b.commits[i - 1].step, b.commits[i].step);  // oldest first
+    }
     for (int a = 0; a < 3; ++a) EXPECT_LE(b.commits[i].box.lo[a], b.commits[i].box.hi[a]);
   }
   EXPECT_EQ(total, last.face_count());
