@@ -77,7 +77,8 @@ std::vector<std::vector<Changes>> sequence_changes(const std::vector<std::vector
           }
       for (uint32_t q = 0; q < labels.size(); ++q) face[labels[q]] = int32_t(q);
     }
-    for (uint32_t l : *seq.back().labels) face[l] = kUnmatched;
+    if (!seq.empty())
+      for (uint32_t l : *seq.back().labels) face[l] = kUnmatched;
   }
   return out;
 }
@@ -272,6 +273,7 @@ std::vector<double> snapshot_distances(const std::vector<std::vector<LabelledGra
       std::vector<Fixed> sums(r1 - r0);
       for (size_t t = s + 1; t < sequences.size(); ++t) {
         const auto& seq = sequences[t];
+        if (seq.empty()) continue;
         for (size_t r = r0; r < r1; ++r) sums[r - r0] = block[r - r0].start(seq[0], true);
         for (size_t j = 0;; ++j) {
           for (size_t r = r0; r < r1; ++r) {

@@ -120,6 +120,11 @@ TEST(SnapshotDistance, TheOrderOfTheSequencesAndThreadsChangeNothing) {
   for (const auto& w : seq)
     for (const auto& g : w) single.push_back({g});
   EXPECT_EQ(a, snapshot_distances(single, s.label_count(), one));
+  // An empty sequence adds no rows.
+  auto with_empty = seq;
+  with_empty.insert(with_empty.begin() + 1, std::vector<LabelledGraph>{});
+  with_empty.emplace_back();
+  EXPECT_EQ(a, snapshot_distances(with_empty, s.label_count(), one));
   // Time reversed: other steps, the same sums.
   std::vector<std::vector<LabelledGraph>> reversed = seq;
   for (auto& w : reversed) std::reverse(w.begin(), w.end());
