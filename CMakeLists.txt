@@ -128,6 +128,7 @@ add_custom_command(TARGET mvcs POST_BUILD
   COMMAND $<TARGET_FILE:mvcs> help -q --man ${MVCS_GENERATED_SHARE}/man/man1
   VERBATIM)
 install(TARGETS mvcs RUNTIME DESTINATION bin)
+add_subdirectory(integrations/blender)
 install(FILES ${MVCS_GENERATED_SHARE}/bash-completion/completions/mvcs DESTINATION share/bash-completion/completions)
 install(DIRECTORY ${MVCS_GENERATED_SHARE}/man/man1 DESTINATION share/man)
 
@@ -153,6 +154,9 @@ else()
   add_test(NAME googletest_missing COMMAND sh -c
     "echo 'GoogleTest is not installed: run bash scripts/setup.sh --tests, then cmake again' >&2; exit 1")
 endif()
+
+# The Blender add-on's tests run in Blender itself (label blender).
+add_subdirectory(tests/integrations/blender)
 
 file(GLOB MVCS_BENCH_SOURCES CONFIGURE_DEPENDS bench/*.cpp)
 foreach(src ${MVCS_BENCH_SOURCES})

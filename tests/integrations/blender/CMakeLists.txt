@@ -1,0 +1,23 @@
+# Each test_*.py runs in headless Blender with the add-on installed from the build's zip
+# into a user folder of its own (BLENDER_USER_CONFIG/SCRIPTS under the build tree), so
+# nothing reaches the machine's Blender setup. Without Blender the tests fail loudly:
+# `bash scripts/setup.sh --tests` installs it.
+find_program(MVCS_BLENDER blender)
+file(GLOB MVCS_BLENDER_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/test_*.py)
+foreach(script ${MVCS_BLENDER_TESTS})
+  get_filename_component(name ${script} NAME_WE)
+  set(test blender_${name})
+  if(MVCS_BLENDER)
+    set(home ${CMAKE_BINARY_DIR}/blender-tests/${name})
+    add_test(NAME ${test}
+      COMMAND ${MVCS_BLENDER} -b --factory-startup --python-exit-code 1 --python ${script}
+              -- --mvcs $<TARGET_FILE:mvcs> --shared ${CMAKE_SOURCE_DIR}/../shared
+                 --addon ${MVCS_BLENDER_ZIP} --work ${home})
+    set_tests_properties(${test} PROPERTIES LABELS blender TIMEOUT 300
+      ENVIRONMENT "BLENDER_USER_CONFIG=${home}/config;BLENDER_USER_SCRIPTS=${home}/scripts;BLENDER_USER_DATAFILES=${home}/datafiles")
+  else()
+    add_test(NAME ${test} COMMAND sh -c
+      "echo 'Blender is not installed: run bash scripts/setup.sh --tests, then cmake again' >&2; exit 1")
+    set_tests_properties(${test} PROPERTIES LABELS blender)
+  endif()
+endforeach()
