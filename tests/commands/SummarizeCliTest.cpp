@@ -143,5 +143,24 @@ TEST(SummarizeCli, ImportSequenceRefusesBadInputAndLeavesTheRepositoryAlone) {
   EXPECT_TRUE(h.status_clean());
 }
 
+// A session imported within the racy window of its last file (a small one, as the
+// Blender add-on records) leaves a clean status: the index knows the file's bytes.
+TEST(SummarizeCli, ImportSequenceLeavesACleanStatusRightAway) {
+  CliHarness h;
+  h.init();
+  write_whole_file(h.io() / "s/0000.obj", "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\n");
+  write_whole_file(h.io() / "s/0001.obj", "v 0 0 0\nv 2 0 0\nv 0 1 0\nf 1 2 3\n");
+  write_whole_file(h.io() / "s/0002.obj", "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\n");
+  std::string steps;
+  for (int i = 0; i < 3; ++i)
+    steps += "{\"op\":\"move\",\"tag\":\"trans\",\"snapshot\":\"000" + std::to_string(i) +
+             ".obj\",\"camera\":[0,0,1],\"selection\":[]}\n";
+  write_whole_file(h.io() / "s/steps.jsonl", steps);
+  h.must({"import-sequence", "--path", "ship.obj", (h.io() / "s").string()});
+  std::string why;
+  EXPECT_TRUE(h.status_clean(&why)) << why;
+  EXPECT_EQ(h.must({"status", "-s"}).out, "");
+}
+
 }  // namespace
 }  // namespace mvcs::test

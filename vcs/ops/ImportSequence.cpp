@@ -208,7 +208,12 @@ ImportResult import_sequence(Repository& repo, const ImportOptions& o, Progress*
       wf.bytes = bytes;
       wf.mesh = core::read_mesh(bytes, *core::format_from_path(*g.snapshot), (dir / *g.snapshot).string());
       wf.content = id;
-      if (!to_branch && *g.snapshot == *final_snapshot && id == final_file.content) wf.stat = final_file.stat;
+      // The index entry of the final version must know the work file's bytes and stat, or
+      // a racy status re-hashes the file against an unknown id and calls it changed.
+      if (!to_branch && *g.snapshot == *final_snapshot && id == final_file.content) {
+        wf.stat = final_file.stat;
+        wf.file = final_file.file;
+      }
       IndexEntry e = stage_file(t.store, t.chain, wf, head, std::nullopt);
       FileEntry fe{e.kind, e.executable, e.id, e.content};
       tree[r.path] = fe;
