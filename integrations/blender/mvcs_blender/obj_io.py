@@ -39,12 +39,14 @@ def mesh_to_obj_text(mesh, name=None):
         c = v.co
         out.append("v %s %s %s\n" % (fmt(c[0]), fmt(c[1]), fmt(c[2])))
     uv_index = None
-    if mesh.uv_layers.active is not None:
-        uv_data = mesh.uv_layers.active.data
+    layer = mesh.uv_layers.active
+    if layer is not None and len(mesh.loops) and len(layer.data) == len(mesh.loops):
+        flat = [0.0] * (2 * len(mesh.loops))
+        layer.data.foreach_get("uv", flat)
         seen = {}
         uv_index = []
-        for loop in range(len(mesh.loops)):
-            key = (fmt(uv_data[loop].uv[0]), fmt(uv_data[loop].uv[1]))
+        for k in range(len(mesh.loops)):
+            key = (fmt(flat[2 * k]), fmt(flat[2 * k + 1]))
             i = seen.get(key)
             if i is None:
                 i = seen[key] = len(seen) + 1

@@ -213,6 +213,10 @@ class MVCS_OT_record_stop(bpy.types.Operator):
             # import-sequence makes a file's history from its first step, so a file the
             # branch already has gets the session as a workflow branch of its own.
             branch = "session-%s-%s" % (bpy.path.clean_name(s.object_name), time.strftime("%Y%m%d-%H%M%S"))
+            taken, _ = m.branches()
+            base, n = branch, 2
+            while branch in taken:
+                branch, n = "%s-%d" % (base, n), n + 1
             args += ["--branch", branch]
             where = "branch " + branch
         try:

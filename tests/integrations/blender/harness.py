@@ -104,7 +104,6 @@ def run(test):
     t0 = time.time()
     try:
         env = Env()
-        env.install_addon()
         test(env)
     except BaseException:
         traceback.print_exc()
