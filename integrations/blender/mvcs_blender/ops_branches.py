@@ -26,9 +26,9 @@ def require_clean(context):
         raise MvcsError("uncommitted changes in Blender (%s): commit them first" % ", ".join(dirty))
 
 
-def remove_conflict_objects(context, path, numbers=None):
+def remove_conflict_objects(context, path):
     for o in list(context.scene.objects):
-        if o.get(CONFLICT_PROP) == path and (numbers is None or o.get("mvcs_conflict") not in numbers):
+        if o.get(CONFLICT_PROP) == path:
             mesh = o.data
             bpy.data.objects.remove(o)
             if mesh.users == 0:

@@ -27,13 +27,11 @@ from .reporting import reports_errors
 _TAGS = (
     ("undo", ("ed.undo", "ed.redo", "ed.undo_history")),
     ("cam", ("view3d.rotate", "view3d.move", "view3d.zoom", "view3d.dolly", "view3d.view_",
-             "view3d.ndof", "view3d.walk", "view3d.fly", "view3d.camera", "view3d.localview",
-             "view3d.zoom_border", "view3d.view_center", "view3d.view_selected", "view3d.view_all")),
+             "view3d.ndof", "view3d.walk", "view3d.fly", "view3d.camera", "view3d.localview")),
     ("vis", ("mesh.hide", "mesh.reveal", "object.hide", "object.show", "view3d.toggle",
-             "view3d.clip", "wm.context_toggle", "object.hide_view")),
-    ("select", ("select", "view3d.select", "mesh.select", "object.select", "mesh.loop_select",
-                "mesh.edgering_select", "mesh.shortest_path")),
-    ("trans", ("transform.", "mesh.vertices_smooth", "mesh.smooth", "object.origin", "mesh.flip")),
+             "view3d.clip", "wm.context_toggle")),
+    ("select", ("mesh.shortest_path", "mesh.edgering_select")),  # and any name with "select"
+    ("trans", ("transform.", "mesh.vertices_smooth", "object.origin")),
     ("topo_c", ("mesh.primitive_", "object.add", "object.duplicate", "mesh.duplicate",
                 "object.join", "mesh.separate")),
     ("topo_b", ("mesh.edge_face_add", "mesh.merge", "mesh.remove_doubles", "mesh.fill",
@@ -50,9 +48,10 @@ def tag_of(op, changed):
     """The thesis's tag of an operator ("mesh.extrude_region" -> "topo_a"). An operator not
     listed counts as a topology edit when it changed the mesh, else as a view change."""
     for tag, names in _TAGS:
-        for n in names:
-            if op == n or op.startswith(n) or (n == "select" and "select" in op):
-                return tag
+        if tag == "select" and "select" in op:
+            return tag
+        if any(op.startswith(n) for n in names):
+            return tag
     return "topo_a" if changed else "vis"
 
 

@@ -53,10 +53,14 @@ def file_of(context, obj):
 
 
 def export(context, obj):
-    """Writes the object's mesh to its file in the work tree; returns the repo path."""
+    """Writes the object's mesh to its file in the work tree; returns the repo path. A file
+    that already holds this mesh (by value) is left as it is, so the bytes another tool
+    wrote (mvcs after a merge) are not rewritten for nothing."""
     path = tracked_path(obj)
     check_path(path)
     full = file_of(context, obj)
+    if not differs_from_file(context, obj):
+        return path
     os.makedirs(os.path.dirname(full), exist_ok=True)
     text = mesh_text(obj)
     with open(full, "w", encoding="utf-8", newline="\n") as f:

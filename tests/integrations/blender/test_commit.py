@@ -58,6 +58,14 @@ def test_commit(env):
     assert [c["message"] for c in log] == ["Moved, extruded, dissolved\n", "Suzanne as imported\n"], log
     assert len(bpy.context.scene.mvcs.log) == 2
 
+    # The committed file opened as a new tracked object is the same mesh.
+    bpy.ops.mvcs.open_file(path="models/suzanne.obj")
+    opened = bpy.context.active_object
+    assert opened is not obj and opened["mvcs_path"] == "models/suzanne.obj"
+    assert harness.blender_mesh(opened) == harness.blender_mesh(obj)
+    bpy.data.objects.remove(opened)
+    bpy.context.view_layer.objects.active = obj
+
     # Nothing changed: no empty commit.
     bpy.ops.mvcs.commit(message="again")
     assert len(env.json("log", "--json")) == 2
