@@ -36,12 +36,13 @@ def session_ops(rng):
     """A box-modelling session as (idname, call) pairs, in edit mode of the object."""
     o = bpy.ops
     yield "mesh.primitive_cube_add", lambda: o.mesh.primitive_cube_add(size=2)
+    yield "mesh.select_mode", lambda: o.mesh.select_mode(type="FACE")
     for i in range(30):
         r = rng.random()
         yield "view3d.view_orbit", lambda: in_view(lambda: o.view3d.view_orbit(angle=0.3, type="ORBITRIGHT"))
         if r < 0.1:
             yield "view3d.zoom", lambda: in_view(lambda: o.view3d.zoom(delta=1))
-        yield "mesh.select_random", lambda s=i: o.mesh.select_random(ratio=0.15, seed=s, action="SELECT")
+        yield "mesh.select_random", lambda s=i: o.mesh.select_random(ratio=0.3, seed=s, action="SELECT")
         if r < 0.25:
             yield "mesh.extrude_region_move", lambda: o.mesh.extrude_region_move(
                 TRANSFORM_OT_translate={"value": (0.0, 0.0, rng.uniform(0.2, 0.6))})
@@ -54,8 +55,10 @@ def session_ops(rng):
         elif r < 0.55:
             yield "mesh.delete", lambda: o.mesh.delete(type="FACE")
             yield "mesh.select_all", lambda: o.mesh.select_all(action="DESELECT")
+            yield "mesh.select_mode", lambda: o.mesh.select_mode(type="EDGE")
             yield "mesh.select_non_manifold", lambda: o.mesh.select_non_manifold()
             yield "mesh.edge_face_add", lambda: o.mesh.edge_face_add()
+            yield "mesh.select_mode", lambda: o.mesh.select_mode(type="FACE")
         elif r < 0.6:
             yield "mesh.hide", lambda: o.mesh.hide(unselected=False)
             yield "mesh.reveal", lambda: o.mesh.reveal()
@@ -94,9 +97,17 @@ def test_recording(env):
             continue  # an operator that finds nothing to do (an empty selection) is no step
         recording.note_operator(bpy.context, op)
     steps = list(recording.session().steps)
+    print("recorded %d steps, %d tags" % (len(steps), len({s["tag"] for s in steps})))
     bpy.ops.object.mode_set(mode="OBJECT")
     assert len(steps) >= 100, len(steps)
     assert {s["tag"] for s in steps} == TAGS, {s["tag"] for s in steps}
+    # Blender's undo really went back: an undo's snapshot is the mesh two steps before it.
+    folder = recording.session().dir
+    def snap(step):
+        return open(os.path.join(folder, step["snapshot"]), "rb").read()
+    undone = [i for i, s in enumerate(steps) if s["tag"] == "undo" and i >= 2 and
+              steps[i - 1]["snapshot"] != steps[i - 2]["snapshot"] and snap(steps[i]) == snap(steps[i - 2])]
+    assert undone, "no undo restored the mesh before the operator it undid"
     changes = sum(1 for a, b in zip([None] + steps, steps) if a is None or a["snapshot"] != b["snapshot"])
     bpy.ops.mvcs.record_stop()
     assert not bpy.context.scene.mvcs.recording
