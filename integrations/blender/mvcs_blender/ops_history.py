@@ -118,6 +118,33 @@ class MVCS_OT_clear_changes(bpy.types.Operator):
         return {"FINISHED"}
 
 
+def summarize(context, obj, n):
+    """The object's history as n steps (`mvcs summarize --steps n`, 3DFlow): one line per
+    step, its commits (indices, oldest 0) and faces, into the panel; returns the JSON."""
+    s = tracking.mvcs(context).run("summarize", "--json", "--no-progress", "--steps", str(n),
+                                   tracking.tracked_path(obj)).json()
+    lines = []
+    for i, step in enumerate(s["levels"][0]["steps"]):
+        commits = step["commits"]
+        shown = ",".join(str(c) for c in commits[:6]) + (",..." if len(commits) > 6 else "")
+        lines.append("step %d: commit%s %s, +%d -%d faces" % (
+            i + 1, "s" if len(commits) > 1 else "", shown, step["faces_added"], step["faces_deleted"]))
+    context.scene.mvcs.summary_text = "\n".join(lines)
+    return s
+
+
+def summary_level_changed(state, context):
+    """The panel's Steps slider re-summarizes as it moves (a property update cannot
+    report, so a failure is shown in the summary's place)."""
+    obj = context.active_object
+    if obj is None or not tracking.tracked_path(obj):
+        return
+    try:
+        summarize(context, obj, state.summary_level)
+    except (MvcsError, OSError) as e:
+        state.summary_text = str(e)
+
+
 class MVCS_OT_summarize(bpy.types.Operator):
     """Summarize the active object's history as the panel's number of steps (3DFlow)"""
     bl_idname = "mvcs.summarize"
@@ -129,18 +156,8 @@ class MVCS_OT_summarize(bpy.types.Operator):
     @reports_errors
     def execute(self, context):
         obj = tracked_active(context)
-        st = context.scene.mvcs
-        n = self.steps or st.summary_level
-        s = tracking.mvcs(context).run("summarize", "--json", "--no-progress", "--steps", str(n),
-                                       tracking.tracked_path(obj)).json()
-        level = s["levels"][0]
-        lines = []
-        for i, step in enumerate(level["steps"]):
-            first, last = step["commits"][0], step["commits"][-1]
-            span = "commit %d" % first if first == last else "commits %d-%d" % (first, last)
-            lines.append("step %d: %s, +%d -%d faces" % (i + 1, span, step["faces_added"], step["faces_deleted"]))
-        st.summary_text = "\n".join(lines)
-        self.report({"INFO"}, "%d commits in %d steps" % (len(s["commits"]), level["n"]))
+        s = summarize(context, obj, self.steps or context.scene.mvcs.summary_level)
+        self.report({"INFO"}, "%d commits in %d steps" % (len(s["commits"]), s["levels"][0]["n"]))
         return {"FINISHED"}
 
 

@@ -34,8 +34,14 @@ class MvcsSceneState(bpy.types.PropertyGroup):
     conflicts: bpy.props.CollectionProperty(type=MvcsConflict)
     diff_summary: bpy.props.StringProperty()
     recording: bpy.props.BoolProperty(default=False)
-    summary_level: bpy.props.IntProperty(name="Steps", default=8, min=1)
+    summary_level: bpy.props.IntProperty(name="Steps", default=8, min=1, soft_max=50,
+                                         update=lambda self, context: _summary_level_changed(self, context))
     summary_text: bpy.props.StringProperty()
+
+
+def _summary_level_changed(state, context):
+    from .ops_history import summary_level_changed
+    summary_level_changed(state, context)
 
 
 CLASSES = (MvcsLogEntry, MvcsConflict, MvcsSceneState)

@@ -102,11 +102,19 @@ def test_history(env):
     bpy.ops.mvcs.commit(message="back to v1")
     assert env.mvcs("show", "HEAD:" + PATH) == env.mvcs("show", id1 + ":" + PATH)
 
-    # Summarize three commits as two steps.
+    # The Steps slider summarizes three commits as two steps, then as three.
     st.summary_level = 2
-    bpy.ops.mvcs.summarize()
+    want = env.json("summarize", PATH, "--steps", "2", "--json")["levels"][0]["steps"]
     lines = st.summary_text.split("\n")
     assert len(lines) == 2 and lines[0].startswith("step 1: commit"), lines
+    for line, step in zip(lines, want):
+        assert line.endswith("+%d -%d faces" % (step["faces_added"], step["faces_deleted"])), (line, step)
+    st.summary_level = 3
+    assert len(st.summary_text.split("\n")) == 3, st.summary_text
+    bpy.ops.mvcs.summarize(steps=1)
+    one = env.json("summarize", PATH, "--steps", "1", "--json")["levels"][0]["steps"][0]
+    assert st.summary_text == "step 1: commits 0,1,2, +%d -%d faces" % (one["faces_added"], one["faces_deleted"]), \
+        st.summary_text
 
 
 harness.run(test_history)
