@@ -74,6 +74,7 @@ def show_attribute_colours(context):
             shading = area.spaces.active.shading
             shading.type = "SOLID"
             shading.color_type = "VERTEX"
+            shading.wireframe_color_type = "OBJECT"  # the overlay's wire in its red
 
 
 def deleted_overlay(context, obj, old_mesh, deleted):

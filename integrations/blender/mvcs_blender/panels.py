@@ -7,9 +7,9 @@ from . import tracking
 class MVCS_UL_log(bpy.types.UIList):
     def draw_item(self, context, layout, data, item, icon, active_data, active_propname, index):
         row = layout.row()
-        row.label(text=item.commit[:8])
-        row.label(text=item.message)
-        row.label(text="%s, %s" % (item.author, item.date))
+        split = row.split(factor=0.3)
+        split.label(text=item.commit[:8])
+        split.label(text=item.message)
 
 
 class _Panel:
@@ -38,8 +38,10 @@ class MVCS_PT_status(_Panel, bpy.types.Panel):
         row.operator("mvcs.commit")
         row.operator("mvcs.refresh", text="", icon="FILE_REFRESH")
         box = col.box()
-        box.label(text="OBJ keeps vertex order and n-gons; modifiers are not applied.")
-        box.label(text="Not stored: shape keys, skin weights, normals, materials.")
+        box.label(text="Vertex order and n-gons kept")
+        box.label(text="Modifiers not applied")
+        box.label(text="Not stored: shape keys,")
+        box.label(text="skin weights, normals, materials")
         if st.last_report:
             col.label(text=st.last_report)
 
@@ -50,15 +52,22 @@ class MVCS_PT_history(_Panel, bpy.types.Panel):
     def draw(self, context):
         st = context.scene.mvcs
         col = self.layout.column()
-        col.template_list("MVCS_UL_log", "", st, "log", st, "log_index", rows=5)
-        row = col.row()
-        row.operator("mvcs.load_version", text="Load as new object").mode = "NEW"
+        col.template_list("MVCS_UL_log", "", st, "log", st, "log_index", rows=4)
+        if 0 <= st.log_index < len(st.log):
+            entry = st.log[st.log_index]
+            col.label(text="%s, %s" % (entry.author, entry.date))
+        row = col.row(align=True)
+        row.operator("mvcs.load_version", text="Load beside").mode = "NEW"
         row.operator("mvcs.load_version", text="Replace mesh").mode = "REPLACE"
-        row = col.row()
-        row.operator("mvcs.show_changes", text="Show changes since")
+        row = col.row(align=True)
+        row.operator("mvcs.show_changes", text="Show changes")
         row.operator("mvcs.clear_changes", text="Clear")
         if st.diff_summary:
-            col.label(text=st.diff_summary)
+            head, _, counts = st.diff_summary.partition(": ")
+            col.label(text=head)
+            counts = counts.split(", ")
+            for i in range(0, len(counts), 2):
+                col.label(text=", ".join(counts[i:i + 2]))
         col.prop(st, "summary_level", slider=True)
         col.operator("mvcs.summarize")
         for line in st.summary_text.split("\n") if st.summary_text else []:
@@ -74,8 +83,8 @@ class MVCS_PT_branches(_Panel, bpy.types.Panel):
         col.prop(st, "new_branch")
         row = col.row()
         row.operator("mvcs.switch_branch", text="Switch").create = False
-        row.operator("mvcs.switch_branch", text="Create and switch").create = True
-        col.operator("mvcs.merge", text="Merge into current")
+        row.operator("mvcs.switch_branch", text="New branch").create = True
+        col.operator("mvcs.merge", text="Merge it here")
         if st.merging:
             col.label(text="Merge in progress")
             for c in st.conflicts:

@@ -32,6 +32,10 @@ class Layout:
 
     row = box = column
 
+    def split(self, factor=0.5, **_):
+        assert 0 < factor < 1
+        return self
+
     def label(self, text="", **_):
         self.log.append(("label", text))
 
@@ -79,7 +83,12 @@ def test_panels(env):
     log = draw_all(ctx)
     assert ("prop", '["mvcs_path"]') in log and ("label", "Branch: main") in log, log
     assert ("list", "log") in log and ("operator", "mvcs.record_start") in log
-    assert any(e[0] == "label" and "shape keys, skin weights" in e[1] for e in log)
+    entry = ctx.scene.mvcs.log[0]
+    assert ("label", "Blender Test, %s" % entry.date) in log, log
+    items = []
+    bpy.types.MVCS_UL_log.draw_item(None, ctx, Layout(items), ctx.scene.mvcs, entry, 0, None, "log_index", 0)
+    assert items == [("label", entry.commit[:8]), ("label", "base")], items
+    assert ("label", "Not stored: shape keys,") in log and ("label", "skin weights, normals, materials") in log
     # A merge in progress shows Keep ours / Keep theirs per conflict.
     bpy.ops.mvcs.switch_branch(branch="b", create=True)
     for v in obj.data.vertices[:20]:
