@@ -6,7 +6,8 @@
 #   bash scripts/setup.sh --tests   that, and what the test suite and benchmarks need
 #                                   (GoogleTest, git and strace to compare and kill with,
 #                                   python3-numpy for the shared test tools, Blender
-#                                   3.4 to record workflows with its own operators)
+#                                   3.4 to record workflows with its own operators and
+#                                   test the add-on, Xvfb to run it in a window)
 set -euo pipefail
 usage() { echo "usage: bash scripts/setup.sh [--tests]" >&2; exit 2; }
 tests=0
@@ -25,7 +26,7 @@ packages=(
   nlohmann-json3-dev
 )
 if [ "$tests" = 1 ]; then
-  packages+=(libgtest-dev git zstd python3 python3-numpy strace blender)
+  packages+=(libgtest-dev git zstd python3 python3-numpy strace blender xvfb xauth)
 fi
 missing=()
 for p in "${packages[@]}"; do

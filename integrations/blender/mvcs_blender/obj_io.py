@@ -29,38 +29,66 @@ def format_float(x):
     return repr(x)
 
 
-def mesh_to_obj_text(mesh, name=None):
-    """The OBJ text of a bpy.types.Mesh (object mode data): v, vt (first UV layer), f."""
-    out = ["# mvcs Blender add-on: vertex, polygon and loop order as in Blender\n"]
-    if name:
-        out.append("o %s\n" % name)
+def obj_text(positions, faces, corner_uvs=None):
+    """OBJ text: v per position, vt per distinct corner UV, f per face (1-based, in order).
+    positions: [(x, y, z)]; faces: [[vertex, ...]]; corner_uvs: None or, in step with
+    the faces' corners, [(u, v)] for all corners of all faces."""
     fmt = format_float
-    for v in mesh.vertices:
-        c = v.co
-        out.append("v %s %s %s\n" % (fmt(c[0]), fmt(c[1]), fmt(c[2])))
+    out = ["# mvcs Blender add-on: vertex, polygon and loop order as in Blender\n"]
+    out.extend("v %s %s %s\n" % (fmt(c[0]), fmt(c[1]), fmt(c[2])) for c in positions)
     uv_index = None
-    layer = mesh.uv_layers.active
-    if layer is not None and len(mesh.loops) and len(layer.data) == len(mesh.loops):
-        flat = [0.0] * (2 * len(mesh.loops))
-        layer.data.foreach_get("uv", flat)
-        seen = {}
-        uv_index = []
-        for k in range(len(mesh.loops)):
-            key = (fmt(flat[2 * k]), fmt(flat[2 * k + 1]))
+    if corner_uvs is not None:
+        seen, uv_index = {}, []
+        for u, v in corner_uvs:
+            key = (fmt(u), fmt(v))
             i = seen.get(key)
             if i is None:
                 i = seen[key] = len(seen) + 1
                 out.append("vt %s %s\n" % key)
             uv_index.append(i)
-    loop_verts = [l.vertex_index for l in mesh.loops]
-    for p in mesh.polygons:
-        start, n = p.loop_start, p.loop_total
+    k = 0
+    for f in faces:
         if uv_index is None:
-            out.append("f " + " ".join(str(loop_verts[k] + 1) for k in range(start, start + n)) + "\n")
+            out.append("f " + " ".join(str(v + 1) for v in f) + "\n")
         else:
-            out.append("f " + " ".join("%d/%d" % (loop_verts[k] + 1, uv_index[k])
-                                       for k in range(start, start + n)) + "\n")
+            out.append("f " + " ".join("%d/%d" % (v + 1, uv_index[k + c]) for c, v in enumerate(f)) + "\n")
+        k += len(f)
     return "".join(out)
+
+
+def mesh_arrays(mesh):
+    """Positions, faces (loop order) and corner UVs (active layer, or None) of a Mesh."""
+    co = [0.0] * (3 * len(mesh.vertices))
+    mesh.vertices.foreach_get("co", co)
+    positions = [(co[i], co[i + 1], co[i + 2]) for i in range(0, len(co), 3)]
+    loops = [0] * len(mesh.loops)
+    mesh.loops.foreach_get("vertex_index", loops)
+    faces = [loops[p.loop_start:p.loop_start + p.loop_total] for p in mesh.polygons]
+    uvs = None
+    layer = mesh.uv_layers.active
+    if layer is not None and len(mesh.loops) and len(layer.data) == len(mesh.loops):
+        flat = [0.0] * (2 * len(mesh.loops))
+        layer.data.foreach_get("uv", flat)
+        uvs = [(flat[i], flat[i + 1]) for i in range(0, len(flat), 2)]
+    return positions, faces, uvs
+
+
+def bmesh_arrays(bm):
+    """The same from an edit-mode BMesh (Blender 3.4 keeps edit-mode UVs only there), in
+    the order leaving edit mode writes the Mesh: vertices and faces as iterated."""
+    bm.verts.index_update()
+    positions = [tuple(v.co) for v in bm.verts]
+    faces = [[l.vert.index for l in f.loops] for f in bm.faces]
+    layer = bm.loops.layers.uv.active
+    uvs = None
+    if layer is not None and len(bm.faces):
+        uvs = [tuple(l[layer].uv) for f in bm.faces for l in f.loops]
+    return positions, faces, uvs
+
+
+def mesh_to_obj_text(mesh):
+    """The OBJ text of a bpy.types.Mesh (object mode data): v, vt (active UV map), f."""
+    return obj_text(*mesh_arrays(mesh))
 
 
 class ObjError(Exception):

@@ -7,9 +7,12 @@
 # Stopping runs import-sequence, so the commits carry the recorded operations.
 #
 # Where operators come from: in Blender's UI, the window manager lists the operators the
-# artist ran (window_manager.operators); a timer reads new entries while recording.
-# Blender does not list operators called from Python there, so scripts (and the tests)
-# call note_operator() after each operator they run — the same function the timer calls.
+# artist ran (window_manager.operators); a timer reads new entries while recording. It
+# does not list view navigation or undo, so the timer also looks at what changed with no
+# listed operator: the view moved ("view3d.navigate", cam), or the mesh went back to an
+# earlier state ("ed.undo", undo).
+# Blender lists no operator called from Python, so scripts (and the tests) call
+# note_operator() after each operator they run, the function the timer calls.
 import hashlib
 import json
 import os
@@ -26,7 +29,7 @@ from .reporting import reports_errors
 # Prefixes and names of operators, by the thesis's tags (first match wins).
 _TAGS = (
     ("undo", ("ed.undo", "ed.redo", "ed.undo_history")),
-    ("cam", ("view3d.rotate", "view3d.move", "view3d.zoom", "view3d.dolly", "view3d.view_",
+    ("cam", ("view3d.navigate", "view3d.rotate", "view3d.move", "view3d.zoom", "view3d.dolly", "view3d.view_",
              "view3d.ndof", "view3d.walk", "view3d.fly", "view3d.camera", "view3d.localview")),
     ("vis", ("mesh.hide", "mesh.reveal", "object.hide", "object.show", "view3d.toggle",
              "view3d.clip", "wm.context_toggle")),
@@ -85,13 +88,21 @@ class Session:
         self.steps = []
         self.snapshots = 0
         self.digest = None
+        self.digests = set()  # of every state so far, to tell an undo
         self.seen = set()
+        self.camera = camera_position(bpy.context)
         self.log = open(os.path.join(self.dir, "steps.jsonl"), "w", encoding="utf-8")
         self._snapshot(obj)
 
-    def _snapshot(self, obj):
+    def _object(self):
+        obj = bpy.data.objects.get(self.object_name)
+        if obj is None:
+            raise MvcsError("the recorded object '%s' is gone" % self.object_name)
+        return obj
+
+    def _snapshot(self, obj, text=None):
         """Writes a snapshot when the mesh differs from the last one; returns its name."""
-        text = tracking.mesh_text(obj)
+        text = tracking.mesh_text(obj) if text is None else text
         digest = hashlib.sha256(text.encode()).hexdigest()
         if digest != self.digest:
             name = "%04d.obj" % self.snapshots
@@ -99,19 +110,33 @@ class Session:
                 f.write(text)
             self.snapshots += 1
             self.digest = digest
+            self.digests.add(digest)
             return name, True
         return "%04d.obj" % (self.snapshots - 1), False
 
-    def note(self, context, op):
-        obj = bpy.data.objects.get(self.object_name)
-        if obj is None:
-            raise MvcsError("the recorded object '%s' is gone" % self.object_name)
-        snapshot, changed = self._snapshot(obj)
+    def note_unlisted(self, context):
+        """A change no listed operator made: a view move, an undo, another mesh edit."""
+        obj = self._object()
+        text = tracking.mesh_text(obj)
+        digest = hashlib.sha256(text.encode()).hexdigest()
+        if digest != self.digest:
+            # Back to an earlier state is an undo. Any other change is an operator still
+            # running (a modal extrude or move registers when it ends): its step comes then.
+            return self.note(context, "ed.undo", text) if digest in self.digests else None
+        camera = camera_position(context)
+        if max(abs(a - b) for a, b in zip(camera, self.camera)) > 1e-4:
+            return self.note(context, "view3d.navigate", text)
+        return None
+
+    def note(self, context, op, text=None):
+        obj = self._object()
+        snapshot, changed = self._snapshot(obj, text)
         if obj.mode == "EDIT":
             obj.update_from_editmode()
         selection = [v.index for v in obj.data.vertices if v.select][:64]
+        self.camera = camera_position(context)
         step = {"step": len(self.steps), "op": op, "tag": tag_of(op, changed), "snapshot": snapshot,
-                "camera": camera_position(context), "selection": selection}
+                "camera": self.camera, "selection": selection}
         self.log.write(json.dumps(step) + "\n")
         self.log.flush()
         self.steps.append(step)
@@ -136,20 +161,24 @@ def note_operator(context, op):
 
 
 def _poll_operators():
-    """Timer: new entries of window_manager.operators become steps."""
+    """Timer: new entries of window_manager.operators become steps, else what changed
+    without one. Polls about four times a second, less often when reading the mesh takes
+    long (a big mesh), so recording never takes more than a third of Blender's time."""
     if _session is None:
         return None
     context = bpy.context
+    started = time.monotonic()
     ops = list(context.window_manager.operators)
-    current = {o.as_pointer() for o in ops}
-    for o in ops:
-        if o.as_pointer() not in _session.seen and not o.bl_idname.startswith("MVCS_OT"):
-            try:
-                _session.note(context, idname_of(o))
-            except MvcsError as e:
-                print("mvcs recording:", e)
-    _session.seen = current
-    return 0.2
+    new = [o for o in ops if o.as_pointer() not in _session.seen and not o.bl_idname.startswith("MVCS_OT")]
+    _session.seen = {o.as_pointer() for o in ops}
+    try:
+        for o in new:
+            _session.note(context, idname_of(o))
+        if not new:
+            _session.note_unlisted(context)
+    except MvcsError as e:
+        context.scene.mvcs.last_report = "Recording: %s" % e
+    return max(0.25, 3 * (time.monotonic() - started))
 
 
 def path_is_new(m, path):

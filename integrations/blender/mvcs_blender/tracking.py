@@ -3,6 +3,7 @@
 # those files.
 import os
 
+import bmesh
 import bpy
 
 from . import obj_io
@@ -44,7 +45,7 @@ def check_path(path):
 def mesh_text(obj):
     """The OBJ text of the object's own mesh (edit-mode changes included, modifiers not)."""
     if obj.mode == "EDIT":
-        obj.update_from_editmode()
+        return obj_io.obj_text(*obj_io.bmesh_arrays(bmesh.from_edit_mesh(obj.data)))
     return obj_io.mesh_to_obj_text(obj.data)
 
 
