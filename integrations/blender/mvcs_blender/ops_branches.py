@@ -12,7 +12,7 @@ import bpy
 
 from . import obj_io, tracking
 from .mvcs_cli import MvcsError
-from .ops_commit import refresh_log, refresh_status
+from .ops_commit import refresh_all, refresh_status
 from .reporting import reports_errors
 
 CONFLICT_PROP = "mvcs_conflict_of"
@@ -72,6 +72,25 @@ def reload_all(context):
         load_work_file(context, o)
 
 
+def branch_name(op, context):
+    """The operator's branch, else the panel's Branch field."""
+    name = op.branch or context.scene.mvcs.new_branch
+    if not name:
+        raise MvcsError("name the branch in the Branch field")
+    return name
+
+
+def run_and_reload(context, *args):
+    """Runs an mvcs command that rewrites the work tree (switch, merge; exit 1 is a merge
+    stopped on conflicts), with Blender's tracked meshes committed before and reloaded
+    after. Returns the Result."""
+    require_clean(context)
+    r = tracking.mvcs(context).run(*args, ok_codes=(0, 1) if args[0] == "merge" else (0,))
+    reload_all(context)
+    refresh_all(context)
+    return r
+
+
 class MVCS_OT_switch_branch(bpy.types.Operator):
     """Switch to a branch (or create it) and load the tracked meshes from it"""
     bl_idname = "mvcs.switch_branch"
@@ -82,15 +101,8 @@ class MVCS_OT_switch_branch(bpy.types.Operator):
 
     @reports_errors
     def execute(self, context):
-        name = self.branch or context.scene.mvcs.new_branch
-        if not name:
-            raise MvcsError("name the branch")
-        require_clean(context)
-        m = tracking.mvcs(context)
-        m.run("switch", "-q", *(["-c", name] if self.create else [name]))
-        reload_all(context)
-        refresh_status(context)
-        refresh_log(context, context.active_object)
+        name = branch_name(self, context)
+        run_and_reload(context, "switch", "-q", *(["-c", name] if self.create else [name]))
         self.report({"INFO"}, "On branch %s" % name)
         return {"FINISHED"}
 
@@ -104,15 +116,8 @@ class MVCS_OT_merge(bpy.types.Operator):
 
     @reports_errors
     def execute(self, context):
-        name = self.branch or context.scene.mvcs.new_branch
-        if not name:
-            raise MvcsError("name the branch to merge")
-        require_clean(context)
-        m = tracking.mvcs(context)
-        r = m.run("merge", "--no-progress", name, ok_codes=(0, 1))
-        reload_all(context)
-        refresh_status(context)
-        refresh_log(context, context.active_object)
+        name = branch_name(self, context)
+        r = run_and_reload(context, "merge", "--no-progress", name)
         if r.code == 1:
             n = len(context.scene.mvcs.conflicts)
             self.report({"WARNING"}, "Merge stopped on %d conflict(s): keep ours or theirs for each" % n)
@@ -149,10 +154,8 @@ class MVCS_OT_merge_continue(bpy.types.Operator):
 
     @reports_errors
     def execute(self, context):
-        m = tracking.mvcs(context)
-        m.run("merge", "--continue", "--no-progress")
-        refresh_status(context)
-        refresh_log(context, context.active_object)
+        tracking.mvcs(context).run("merge", "--continue", "--no-progress")
+        refresh_all(context)
         self.report({"INFO"}, "Merge committed")
         return {"FINISHED"}
 

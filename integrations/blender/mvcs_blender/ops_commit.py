@@ -53,6 +53,12 @@ def refresh_log(context, obj):
     return entries
 
 
+def refresh_all(context):
+    """Status, then the active object's history, into the panels."""
+    refresh_status(context)
+    refresh_log(context, context.active_object)
+
+
 def commit_tracked(context, message):
     """Writes every tracked object to its file, stages and commits them. Returns the
     number of paths committed (0: nothing had changed)."""
@@ -127,8 +133,7 @@ class MVCS_OT_refresh(bpy.types.Operator):
 
     @reports_errors
     def execute(self, context):
-        refresh_status(context)
-        refresh_log(context, context.active_object)
+        refresh_all(context)
         return {"FINISHED"}
 
 
@@ -150,8 +155,7 @@ class MVCS_OT_commit(bpy.types.Operator):
         else:
             self.report({"INFO"}, "Committed %d file(s)" % n)
             st.message = ""
-        refresh_status(context)
-        refresh_log(context, context.active_object)
+        refresh_all(context)
         return {"FINISHED"}
 
 

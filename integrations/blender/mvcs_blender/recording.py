@@ -253,9 +253,8 @@ class MVCS_OT_record_stop(bpy.types.Operator):
             raise MvcsError("%s (the session is kept in %s)" % (e, s.dir))
         shutil.rmtree(s.dir, ignore_errors=True)
         self.report({"INFO"}, "Committed %d steps (%d snapshots) on %s" % (len(s.steps), s.snapshots, where))
-        from .ops_commit import refresh_log, refresh_status
-        refresh_status(context)
-        refresh_log(context, context.active_object)
+        from .ops_commit import refresh_all
+        refresh_all(context)
         return {"FINISHED"}
 
 

@@ -60,6 +60,19 @@ class Env:
         return mod
 
 
+def tracked_mesh(env, mesh, path, message):
+    """A fresh Blender with the add-on, one real mesh imported by Blender's own importer,
+    tracked as PATH and committed; returns the object."""
+    bpy.ops.wm.read_factory_settings(use_empty=True)
+    env.install_addon()
+    bpy.ops.wm.obj_import(filepath=env.mesh_path(mesh))
+    obj = bpy.context.selected_objects[0]
+    bpy.context.view_layer.objects.active = obj
+    bpy.ops.mvcs.track(path=path)
+    bpy.ops.mvcs.commit(message=message)
+    return obj
+
+
 def parse_obj(data):
     """Positions and faces (0-based vertex lists, in order) of OBJ text."""
     verts, faces = [], []

@@ -30,14 +30,8 @@ def edit_with_bmesh(obj):
 
 
 def test_commit(env):
-    bpy.ops.wm.read_factory_settings(use_empty=True)
-    env.install_addon()
-    bpy.ops.wm.obj_import(filepath=env.mesh_path("c3d_suzanne.obj"))
-    obj = bpy.context.selected_objects[0]
-    bpy.context.view_layer.objects.active = obj
-    bpy.ops.mvcs.track(path="models/suzanne.obj")
+    obj = harness.tracked_mesh(env, "c3d_suzanne.obj", "models/suzanne.obj", "Suzanne as imported")
     assert obj["mvcs_path"] == "models/suzanne.obj"
-    bpy.ops.mvcs.commit(message="Suzanne as imported")
     harness.assert_same(harness.parse_obj(env.mvcs("show", "HEAD:models/suzanne.obj")), obj, "first commit")
 
     # A modifier is not applied: the committed mesh stays the object's own.

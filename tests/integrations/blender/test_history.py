@@ -41,13 +41,7 @@ def colours(obj):
 
 
 def test_history(env):
-    bpy.ops.wm.read_factory_settings(use_empty=True)
-    env.install_addon()
-    bpy.ops.wm.obj_import(filepath=env.mesh_path("igl_horse_quad.obj"))
-    obj = bpy.context.selected_objects[0]
-    bpy.context.view_layer.objects.active = obj
-    bpy.ops.mvcs.track(path=PATH)
-    bpy.ops.mvcs.commit(message="v1")
+    obj = harness.tracked_mesh(env, "igl_horse_quad.obj", PATH, "v1")
     v1 = harness.blender_mesh(obj)
     edit(obj)
     bpy.ops.mvcs.commit(message="v2")

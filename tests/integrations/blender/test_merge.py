@@ -19,13 +19,7 @@ def move_first(obj, n, dx):
 
 
 def test_merge(env):
-    bpy.ops.wm.read_factory_settings(use_empty=True)
-    env.install_addon()
-    bpy.ops.wm.obj_import(filepath=env.mesh_path("c3d_suzanne.obj"))
-    obj = bpy.context.selected_objects[0]
-    bpy.context.view_layer.objects.active = obj
-    bpy.ops.mvcs.track(path=PATH)
-    bpy.ops.mvcs.commit(message="base")
+    obj = harness.tracked_mesh(env, "c3d_suzanne.obj", PATH, "base")
     base = harness.blender_mesh(obj)
     st = bpy.context.scene.mvcs
 

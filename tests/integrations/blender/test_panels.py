@@ -75,11 +75,10 @@ def test_panels(env):
     log = draw_all(ctx)
     assert ("operator", "mvcs.commit") in log and ("operator", "mvcs.track") not in log
     bpy.ops.wm.obj_import(filepath=env.mesh_path("c3d_suzanne.obj"))
-    obj = ctx.selected_objects[0]
-    ctx.view_layer.objects.active = obj
+    ctx.view_layer.objects.active = ctx.selected_objects[0]
     assert ("operator", "mvcs.track") in draw_all(ctx)
-    bpy.ops.mvcs.track(path="s.obj")
-    bpy.ops.mvcs.commit(message="base")
+    obj = harness.tracked_mesh(env, "c3d_suzanne.obj", "s.obj", "base")
+    ctx = bpy.context
     log = draw_all(ctx)
     assert ("prop", '["mvcs_path"]') in log and ("label", "Branch: main") in log, log
     assert ("list", "log") in log and ("operator", "mvcs.record_start") in log
