@@ -47,7 +47,9 @@ def refresh_log(context, obj):
         item = st.log.add()
         item.commit = c["id"]
         item.author = c["author"]["name"]
-        item.date = time.strftime("%Y-%m-%d %H:%M", time.gmtime(c["author"]["time"]))
+        tz = c["author"].get("tz", 0)  # the author's own clock, as git log shows it
+        item.date = time.strftime("%Y-%m-%d %H:%M", time.gmtime(c["author"]["time"] + 60 * tz)) + \
+            " %s%02d%02d" % ("-" if tz < 0 else "+", abs(tz) // 60, abs(tz) % 60)
         item.message = c["message"].strip().split("\n")[0]
     st.log_index = min(st.log_index, max(len(entries) - 1, 0))
     return entries
@@ -70,7 +72,7 @@ def commit_tracked(context, message):
     m = tracking.mvcs(context)
     status = m.status()
     if status.get("merge") is not None:
-        raise MvcsError("a merge is in progress: resolve its conflicts and finish it (Continue merge)")
+        raise MvcsError("a merge is in progress: keep ours or theirs for each conflict, then Finish merge")
     paths = [tracking.export(context, o) for o in objs]
     m.run("add", "--", *paths)
     staged = m.status().get("staged", [])
