@@ -59,6 +59,7 @@ class Mvcs:
         err = p.stderr.decode("utf-8", "replace")
         if p.returncode not in ok_codes:
             msg = err.strip() or (out.strip() if text else "") or "exit status %d" % p.returncode
+            msg = msg[len("mvcs: error: "):] if msg.startswith("mvcs: error: ") else msg
             raise MvcsError("mvcs %s: %s" % (args[0], msg))
         return Result(p.returncode, out, err)
 

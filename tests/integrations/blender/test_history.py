@@ -52,6 +52,15 @@ def test_history(env):
     assert [e.message for e in st.log] == ["v2", "v1"], [e.message for e in st.log]
     assert st.log[1].commit == id1 and st.log[1].author == "Blender Test"
 
+    # A revision mvcs does not know is an error report naming it, and loads nothing.
+    count = len(bpy.data.objects)
+    try:
+        bpy.ops.mvcs.load_version(revision="no-such-rev")
+        raise AssertionError("loading a missing revision did not fail")
+    except RuntimeError as e:
+        assert "mvcs show" in str(e) and "no-such-rev" in str(e), str(e)
+    assert len(bpy.data.objects) == count
+
     # Load v1 beside the current object, chosen in the history list.
     st.log_index = 1
     bpy.ops.mvcs.load_version(mode="NEW")

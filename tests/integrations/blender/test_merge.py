@@ -89,5 +89,35 @@ def test_merge(env):
     from_theirs = sum(1 for p in theirs[0][:20] if p in pos)
     assert from_ours > 0 and from_theirs > 0 and from_ours + from_theirs == 20, (from_ours, from_theirs)
 
+    # A branch that only moved the chin merges by fast-forward; the mesh follows.
+    bpy.ops.mvcs.switch_branch(branch="chin", create=True)
+    for v in obj.data.vertices[-10:]:
+        v.co.z -= 0.2
+    obj.data.update()
+    bpy.ops.mvcs.commit(message="chin down")
+    chin = harness.blender_mesh(obj)
+    bpy.ops.mvcs.switch_branch(branch="main")
+    assert harness.blender_mesh(obj) != chin
+    bpy.ops.mvcs.merge(branch="chin")
+    assert not st.merging and harness.blender_mesh(obj) == chin
+    assert env.json("status", "--json")["branch"] == "main"
+
+    # A conflicted merge aborted: the mesh, the branch and the conflict objects as before.
+    bpy.ops.mvcs.switch_branch(branch="again", create=True)
+    move_first(obj, 20, -0.2)
+    bpy.ops.mvcs.commit(message="again: brows left")
+    bpy.ops.mvcs.switch_branch(branch="main")
+    move_first(obj, 20, 0.2)
+    bpy.ops.mvcs.commit(message="main: brows right")
+    before = harness.blender_mesh(obj)
+    head = env.json("log", "--json", "-n", "1")[0]["id"]
+    bpy.ops.mvcs.merge(branch="again")
+    assert st.merging and any(o.get("mvcs_conflict_of") for o in bpy.data.objects)
+    bpy.ops.mvcs.merge_abort()
+    assert not st.merging and env.json("status", "--json")["merge"] is None
+    assert not any(o.get("mvcs_conflict_of") for o in bpy.data.objects), "conflict objects left after abort"
+    assert harness.blender_mesh(obj) == before
+    assert env.json("log", "--json", "-n", "1")[0]["id"] == head
+
 
 harness.run(test_merge)
