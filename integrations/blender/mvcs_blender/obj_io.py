@@ -86,11 +86,6 @@ def bmesh_arrays(bm):
     return positions, faces, uvs
 
 
-def mesh_to_obj_text(mesh):
-    """The OBJ text of a bpy.types.Mesh (object mode data): v, vt (active UV map), f."""
-    return obj_text(*mesh_arrays(mesh))
-
-
 class ObjError(Exception):
     pass
 
@@ -153,19 +148,21 @@ def parse_obj(text, path="<obj>"):
     return m
 
 
-def same_mesh(obj_mesh, mesh):
-    """Whether a parsed OBJ has the Blender mesh's vertex positions (as 32-bit floats) and
-    polygons (vertex lists in loop order), in the same order."""
-    if len(obj_mesh.vertices) != len(mesh.vertices) or len(obj_mesh.faces) != len(mesh.polygons):
+def same_mesh(obj_mesh, positions, faces, corner_uvs):
+    """Whether a parsed OBJ holds these arrays (as mesh_arrays gives them): the same
+    positions (as 32-bit floats), faces (vertex lists in loop order) and corner UVs, in
+    the same order."""
+    if obj_mesh.faces != faces or len(obj_mesh.vertices) != len(positions):
         return False
-    for p, v in zip(obj_mesh.vertices, mesh.vertices):
-        if tuple(_f32(x) for x in p) != tuple(v.co):
-            return False
-    loop_verts = [l.vertex_index for l in mesh.loops]
-    for f, poly in zip(obj_mesh.faces, mesh.polygons):
-        if f != loop_verts[poly.loop_start:poly.loop_start + poly.loop_total]:
-            return False
-    return True
+    if any(tuple(_f32(x) for x in p) != tuple(q) for p, q in zip(obj_mesh.vertices, positions)):
+        return False
+    if not faces:
+        return True
+    has_uvs = all(u is not None for u in obj_mesh.face_uvs)
+    if corner_uvs is None or not has_uvs:
+        return corner_uvs is None and not has_uvs
+    file_uvs = (obj_mesh.uvs[t] for f in obj_mesh.face_uvs for t in f)
+    return all((_f32(a[0]), _f32(a[1])) == tuple(b) for a, b in zip(file_uvs, corner_uvs))
 
 
 def read_obj(path):

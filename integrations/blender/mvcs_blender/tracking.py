@@ -42,11 +42,17 @@ def check_path(path):
         raise MvcsError("'%s': tracked meshes are OBJ files (.obj)" % path)
 
 
-def mesh_text(obj):
-    """The OBJ text of the object's own mesh (edit-mode changes included, modifiers not)."""
+def mesh_arrays(obj):
+    """Positions, faces and corner UVs of the object's own mesh (edit-mode changes
+    included, modifiers not)."""
     if obj.mode == "EDIT":
-        return obj_io.obj_text(*obj_io.bmesh_arrays(bmesh.from_edit_mesh(obj.data)))
-    return obj_io.mesh_to_obj_text(obj.data)
+        return obj_io.bmesh_arrays(bmesh.from_edit_mesh(obj.data))
+    return obj_io.mesh_arrays(obj.data)
+
+
+def mesh_text(obj):
+    """The OBJ text of the object's own mesh."""
+    return obj_io.obj_text(*mesh_arrays(obj))
 
 
 def file_of(context, obj):
@@ -71,13 +77,11 @@ def export(context, obj):
 
 def differs_from_file(context, obj):
     """Whether the object's mesh differs (by value: positions as 32-bit floats, faces as
-    vertex lists, in order) from its work-tree file; a missing file differs."""
+    vertex lists, UVs, in order) from its work-tree file; a missing file differs."""
     full = file_of(context, obj)
     if not os.path.isfile(full):
         return True
-    if obj.mode == "EDIT":
-        obj.update_from_editmode()
-    return not obj_io.same_mesh(obj_io.read_obj(full), obj.data)
+    return not obj_io.same_mesh(obj_io.read_obj(full), *mesh_arrays(obj))
 
 
 def set_mesh(obj, new_mesh):

@@ -51,6 +51,17 @@ def test_commit(env):
     log = env.json("log", "--json")
     assert [c["message"] for c in log] == ["Moved, extruded, dissolved\n", "Suzanne as imported\n"], log
     assert len(bpy.context.scene.mvcs.log) == 2
+    assert bpy.context.scene.mvcs.log[0].date.endswith(" +0000"), bpy.context.scene.mvcs.log[0].date
+
+    # UVs are kept, and a change of UVs alone is a change to commit.
+    obj.data.uv_layers.new(name="UVMap")
+    bpy.ops.mvcs.commit(message="UV map")
+    assert env.mvcs("show", "HEAD:models/suzanne.obj").count(b"\nvt ") > 0
+    obj.data.uv_layers.active.data[7].uv = (0.125, 0.75)
+    bpy.ops.mvcs.commit(message="One UV moved")
+    diff = env.json("diff", "--json", "HEAD~1", "HEAD", ok=(1,))["files"][0]
+    assert diff["faces_added"] == [] and len(diff["faces_attributes_changed"]) == 1, diff["faces_attributes_changed"]
+    harness.assert_same(harness.parse_obj(env.mvcs("show", "HEAD:models/suzanne.obj")), obj, "after the UV edit")
 
     # The committed file opened as a new tracked object is the same mesh.
     bpy.ops.mvcs.open_file(path="models/suzanne.obj")
@@ -62,7 +73,7 @@ def test_commit(env):
 
     # Nothing changed: no empty commit.
     bpy.ops.mvcs.commit(message="again")
-    assert len(env.json("log", "--json")) == 2
+    assert len(env.json("log", "--json")) == 4
 
     # Commit on save.
     bpy.context.preferences.addons["mvcs_blender"].preferences.commit_on_save = True
@@ -78,7 +89,7 @@ def test_commit(env):
     assert log[0]["message"] == "Save scene.blend\n", log[0]["message"]
     harness.assert_same(harness.parse_obj(env.mvcs("show", "HEAD:models/suzanne.obj")), obj, "commit on save")
     bpy.ops.wm.save_as_mainfile(filepath=blend)  # unchanged: no commit
-    assert len(env.json("log", "--json")) == 3
+    assert len(env.json("log", "--json")) == 5
 
     # mvcs's failures are reports (bpy turns an ERROR report into RuntimeError), not tracebacks.
     try:
@@ -92,7 +103,7 @@ def test_commit(env):
         raise AssertionError("a missing binary did not fail")
     except RuntimeError as e:
         assert "mvcs binary not found at '/nonexistent/mvcs'" in str(e), str(e)
-    assert len(env.json("log", "--json")) == 3
+    assert len(env.json("log", "--json")) == 5
 
 
 harness.run(test_commit)
