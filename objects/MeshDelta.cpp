@@ -2,55 +2,22 @@
 
 #include <algorithm>
 #include <tuple>
-#include <unordered_map>
 
-#include "core/MeshCheck.h"
 #include "objects/ByteReader.h"
 #include "objects/ByteWriter.h"
 #include "objects/CorruptObject.h"
+#include "objects/DeltaChain.h"
 #include "objects/LayoutCodec.h"
 #include "objects/MeshRecords.h"
+#include "objects/RecordCopy.h"
 
 namespace mvcs::objects {
-using core::Column;
 using core::kNone;
 using core::Mesh;
 
 namespace {
 
 constexpr uint32_t kUnmatched = UINT32_MAX;
-
-// Everything of `m` but its tables, with empty tables of the same schema.
-Mesh header_of(const Mesh& m) {
-  Mesh h;
-  h.take_file_fields(m);
-  h.texcoord_dim = m.texcoord_dim;
-  for (const auto* src : {&m.vertex_columns, &m.face_columns}) {
-    auto& dst = src == &m.vertex_columns ? h.vertex_columns : h.face_columns;
-    for (const Column& c : *src) {
-      Column e;
-      e.name = c.name;
-      e.type = c.type;
-      e.is_list = c.is_list;
-      e.count_type = c.count_type;
-      if (e.is_list) e.offsets = {0};
-      dst.push_back(std::move(e));
-    }
-  }
-  h.names = m.names;
-  h.polylines = m.polylines;
-  h.material_libraries = m.material_libraries;
-  return h;
-}
-
-bool same_schema(const std::vector<Column>& a, const std::vector<Column>& b) {
-  if (a.size() != b.size()) return false;
-  for (size_t i = 0; i < a.size(); ++i)
-    if (a[i].name != b[i].name || a[i].type != b[i].type || a[i].is_list != b[i].is_list ||
-        a[i].count_type != b[i].count_type)
-      return false;
-  return true;
-}
 
 std::vector<Run> runs_of(const std::vector<uint32_t>& match) {
   std::vector<Run> runs;
@@ -71,19 +38,6 @@ std::vector<uint32_t> added_indices(const std::vector<uint32_t>& match) {
   for (uint32_t c = 0; c < match.size(); ++c)
     if (match[c] == kUnmatched) out.push_back(c);
   return out;
-}
-
-// parent index -> child index for records the runs copy (first copy wins).
-std::vector<uint32_t> parent_to_child(const std::vector<Run>& runs, size_t parent_count) {
-  std::vector<uint32_t> map(parent_count, kNone);
-  uint32_t c = 0;
-  for (const Run& r : runs) {
-    if (!r.added)
-      for (uint32_t i = 0; i < r.length; ++i)
-        if (map[r.parent_start + i] == kNone) map[r.parent_start + i] = c + i;
-    c += r.length;
-  }
-  return map;
 }
 
 uint32_t mapped(const std::vector<uint32_t>& idx, size_t c, const std::vector<uint32_t>& map) {
@@ -119,108 +73,6 @@ std::vector<uint32_t> match_table(bool comparable, const Mesh& parent, const Mes
   return match_records(
       parent_count, child_count, [&](uint32_t c, uint32_t p) { return same(child, c, parent, p); },
       [&](uint32_t p) { return key(parent, p); }, [&](uint32_t c) { return key(child, c); });
-}
-
-// Appends records [first, first+count) of a column.
-void copy_values(Column& dst, const Column& src, size_t first, size_t count) {
-  if (!src.is_list) {
-    dst.values.insert(dst.values.end(), src.values.begin() + first, src.values.begin() + first + count);
-    return;
-  }
-  uint32_t base = uint32_t(dst.values.size()) - src.offsets[first];
-  dst.values.insert(dst.values.end(), src.values.begin() + src.offsets[first],
-                    src.values.begin() + src.offsets[first + count]);
-  for (size_t i = first + 1; i <= first + count; ++i) dst.offsets.push_back(src.offsets[i] + base);
-}
-
-struct FaceMaps {
-  const std::vector<uint32_t>* vertices = nullptr;  // nullptr: identity
-  const std::vector<uint32_t>* texcoords = nullptr;
-  const std::vector<uint32_t>* normals = nullptr;
-  const std::vector<uint32_t>* names = nullptr;
-};
-
-uint32_t through(const std::vector<uint32_t>* map, uint32_t i) {
-  if (!map || i == kNone) return i;
-  return i < map->size() ? (*map)[i] : kNone;
-}
-
-// Appends faces [first, first+count) of `src` to `dst`, translating indices by `maps`;
-// `fields` are dst's. Array by array, so long copy runs cost little more than memcpy.
-void append_faces(Mesh& dst, const Mesh& src, uint32_t first, uint32_t count, const FaceMaps& maps, uint8_t fields) {
-  if (count == 0) return;
-  uint32_t c0 = src.face_offsets[first], c1 = src.face_offsets[first + count];
-  uint32_t shift = uint32_t(dst.corner_vertices.size()) - c0;
-  for (uint32_t f = first + 1; f <= first + count; ++f) dst.face_offsets.push_back(src.face_offsets[f] + shift);
-  size_t at = dst.corner_vertices.size();
-  dst.corner_vertices.resize(at + (c1 - c0));
-  for (uint32_t c = c0; c < c1; ++c) {
-    uint32_t v = through(maps.vertices, src.corner_vertices[c]);
-    if (v == kNone) throw CorruptObject("mesh delta: copies a face whose vertex was not kept");
-    dst.corner_vertices[at + (c - c0)] = v;
-  }
-  auto corners = [&](uint8_t bit, std::vector<uint32_t>& d, const std::vector<uint32_t>& s,
-                     const std::vector<uint32_t>* map) {
-    if (!(fields & bit)) return;
-    if (s.empty()) {
-      d.insert(d.end(), c1 - c0, kNone);
-      return;
-    }
-    for (uint32_t c = c0; c < c1; ++c) d.push_back(through(map, s[c]));
-  };
-  corners(MeshRecordCodec::kCornerTexcoords, dst.corner_texcoords, src.corner_texcoords, maps.texcoords);
-  corners(MeshRecordCodec::kCornerNormals, dst.corner_normals, src.corner_normals, maps.normals);
-  for (size_t k = 0; k < dst.face_columns.size(); ++k) copy_values(dst.face_columns[k], src.face_columns[k], first, count);
-  auto state = [&](uint8_t bit, std::vector<uint32_t>& d, const std::vector<uint32_t>& s, bool names) {
-    if (!(fields & bit)) return;
-    if (s.empty()) {
-      d.insert(d.end(), count, names ? kNone : 0);
-      return;
-    }
-    for (uint32_t f = first; f < first + count; ++f) d.push_back(names ? through(maps.names, s[f]) : s[f]);
-  };
-  state(MeshRecordCodec::kObjects, dst.face_objects, src.face_objects, true);
-  state(MeshRecordCodec::kGroups, dst.face_groups, src.face_groups, true);
-  state(MeshRecordCodec::kMaterials, dst.face_materials, src.face_materials, true);
-  state(MeshRecordCodec::kSmoothing, dst.face_smoothing, src.face_smoothing, false);
-}
-
-void append_vertices(Mesh& dst, const Mesh& src, size_t first, size_t count) {
-  dst.positions.insert(dst.positions.end(), src.positions.begin() + 3 * first,
-                       src.positions.begin() + 3 * (first + count));
-  for (size_t k = 0; k < dst.vertex_columns.size(); ++k)
-    copy_values(dst.vertex_columns[k], src.vertex_columns[k], first, count);
-}
-
-size_t runs_total(const std::vector<Run>& runs) {
-  size_t n = 0;
-  for (const Run& r : runs) n += r.length;
-  return n;
-}
-
-size_t runs_added(const std::vector<Run>& runs) {
-  size_t n = 0;
-  for (const Run& r : runs) n += r.added ? r.length : 0;
-  return n;
-}
-
-// Applies `runs` to a fixed-width table of doubles.
-void apply_pool(std::vector<double>& out, const std::vector<double>* parent, size_t parent_count,
-                const std::vector<double>& added, const std::vector<Run>& runs, size_t dim,
-                const char* what) {
-  size_t next = 0;
-  for (const Run& r : runs) {
-    if (r.added) {
-      if ((next + r.length) * dim > added.size()) throw CorruptObject(std::string("mesh delta: too few new ") + what);
-      out.insert(out.end(), added.begin() + next * dim, added.begin() + (next + r.length) * dim);
-      next += r.length;
-    } else {
-      if (!parent || uint64_t(r.parent_start) + r.length > parent_count)
-        throw CorruptObject(std::string("mesh delta: copies ") + what + " the base does not have");
-      out.insert(out.end(), parent->begin() + size_t(r.parent_start) * dim,
-                 parent->begin() + (size_t(r.parent_start) + r.length) * dim);
-    }
-  }
 }
 
 void write_runs(ByteWriter& w, const std::vector<Run>& runs) {
@@ -317,6 +169,18 @@ std::pair<LayoutRef, core::layout::FileLayout> decode_layout_section(std::string
 
 }  // namespace
 
+size_t runs_total(const std::vector<Run>& runs) {
+  size_t n = 0;
+  for (const Run& r : runs) n += r.length;
+  return n;
+}
+
+size_t runs_added(const std::vector<Run>& runs) {
+  size_t n = 0;
+  for (const Run& r : runs) n += r.added ? r.length : 0;
+  return n;
+}
+
 MeshDelta compute_delta(const Mesh* parent, const Mesh& child, std::optional<ObjectId> base,
                         uint64_t base_depth) {
   static const Mesh kEmpty;
@@ -369,85 +233,8 @@ MeshDelta compute_delta(const Mesh* parent, const Mesh& child, std::optional<Obj
 }
 
 Mesh apply_delta(const Mesh* parent, const MeshDelta& d) {
-  static const Mesh kEmpty;
-  const Mesh& p = parent ? *parent : kEmpty;
-  if (p.vertex_count() != d.parent.vertices || p.texcoord_count() != d.parent.texcoords ||
-      p.normal_count() != d.parent.normals || p.face_count() != d.parent.faces)
-    throw CorruptObject("mesh delta: the base mesh has other table sizes than the delta expects");
-  Mesh child = header_of(d.added);
-  const Mesh& a = d.added;
-
-  // Vertices: positions and columns travel together.
-  {
-    size_t next = 0;
-    bool same = same_schema(p.vertex_columns, child.vertex_columns);
-    for (const Run& r : d.vertex_runs) {
-      if (r.added) {
-        if (next + r.length > a.vertex_count()) throw CorruptObject("mesh delta: too few new vertices");
-        append_vertices(child, a, next, r.length);
-        next += r.length;
-      } else {
-        if (!same) throw CorruptObject("mesh delta: copies vertices across a schema change");
-        if (uint64_t(r.parent_start) + r.length > p.vertex_count())
-          throw CorruptObject("mesh delta: copies vertices the base does not have");
-        append_vertices(child, p, r.parent_start, r.length);
-      }
-    }
-  }
-  if (p.texcoord_dim != child.texcoord_dim && runs_added(d.texcoord_runs) != runs_total(d.texcoord_runs))
-    throw CorruptObject("mesh delta: copies texcoords across a dimension change");
-  apply_pool(child.texcoords, &p.texcoords, p.texcoord_count(), a.texcoords, d.texcoord_runs,
-             child.texcoord_dim, "texcoords");
-  apply_pool(child.normals, &p.normals, p.normal_count(), a.normals, d.normal_runs, 3, "normals");
-
-  auto vmap = parent_to_child(d.vertex_runs, p.vertex_count());
-  auto tmap = parent_to_child(d.texcoord_runs, p.texcoord_count());
-  auto nmap = parent_to_child(d.normal_runs, p.normal_count());
-  std::unordered_map<std::string_view, uint32_t> child_names;
-  for (uint32_t i = 0; i < child.names.size(); ++i) child_names.emplace(child.names[i], i);
-  std::vector<uint32_t> name_map(p.names.size(), kNone);
-  for (uint32_t i = 0; i < p.names.size(); ++i)
-    if (auto it = child_names.find(p.names[i]); it != child_names.end()) name_map[i] = it->second;
-  FaceMaps maps{&vmap, &tmap, &nmap, &name_map};
-
-  bool faces_same = same_schema(p.face_columns, child.face_columns);
-  size_t new_count = runs_added(d.face_runs);
-  if (new_count + d.override_faces.size() != a.face_count())
-    throw CorruptObject("mesh delta: face records do not match its runs");
-  child.face_offsets.reserve(d.parent.faces + a.face_count() + 1);
-  child.corner_vertices.reserve(p.corner_count() + a.corner_count());
-  size_t next_new = 0, next_override = 0;
-  uint32_t c = 0;  // child index of the run's first face
-  for (const Run& r : d.face_runs) {
-    if (r.added) {
-      append_faces(child, a, uint32_t(next_new), r.length, {}, d.child_fields);
-      next_new += r.length;
-      c += r.length;
-      continue;
-    }
-    if (!faces_same) throw CorruptObject("mesh delta: copies faces across a schema change");
-    if (uint64_t(r.parent_start) + r.length > p.face_count())
-      throw CorruptObject("mesh delta: copies faces the base does not have");
-    // Copy the run in stretches between its override faces.
-    uint32_t done = 0;
-    while (done < r.length) {
-      uint32_t stop = r.length;
-      if (next_override < d.override_faces.size() && d.override_faces[next_override] < c + r.length)
-        stop = d.override_faces[next_override] - c;
-      if (stop < done) throw CorruptObject("mesh delta: override faces out of order");
-      append_faces(child, p, r.parent_start + done, stop - done, maps, d.child_fields);
-      done = stop;
-      if (done < r.length) {
-        append_faces(child, a, uint32_t(new_count + next_override++), 1, {}, d.child_fields);
-        ++done;
-      }
-    }
-    c += r.length;
-  }
-  if (next_override != d.override_faces.size()) throw CorruptObject("mesh delta: stray override");
-  if (std::string problem = core::mesh_problem(child); !problem.empty())
-    throw CorruptObject("mesh delta: rebuilt mesh is invalid: " + problem);
-  return child;
+  const MeshDelta* one[] = {&d};
+  return apply_chain(parent, one);
 }
 
 std::string encode_delta(const MeshDelta& d) {

@@ -61,8 +61,13 @@ struct MeshDelta {
 MeshDelta compute_delta(const core::Mesh* parent, const core::Mesh& child,
                         std::optional<ObjectId> base, uint64_t base_depth);
 
-// Rebuilds the child. Throws CorruptObject when the delta does not fit `parent`.
+// Rebuilds the child. Throws CorruptObject when the delta does not fit `parent`. (A chain
+// of deltas is rebuilt in one pass by objects/DeltaChain.h.)
 core::Mesh apply_delta(const core::Mesh* parent, const MeshDelta& delta);
+
+// Records a run list covers in all, and those it takes from the delta's new records.
+size_t runs_total(const std::vector<Run>& runs);
+size_t runs_added(const std::vector<Run>& runs);
 
 std::string encode_delta(const MeshDelta& delta);
 MeshDelta decode_delta(std::string_view bytes);  // throws CorruptObject

@@ -23,14 +23,15 @@ GcReport gc(Repository& repo, Progress* progress) {
 
     // Keyframes first: where keyframe_due() puts them along each chain, and nowhere else.
     std::vector<std::string> problems;
-    std::map<ObjectId, uint64_t> work;  // rebuild work of each version since its keyframe
+    std::map<ObjectId, uint64_t> work;  // chain work of each version since its keyframe
     std::set<ObjectId> wanted;
     for_each_mesh_version(
         t.store, g,
         [&](const ObjectId& id, const core::Mesh& mesh) {
           uint64_t elements = mesh.face_count() + mesh.vertex_count();
           const auto& base = g.delta_base.at(id);
-          uint64_t w = elements + (base && !wanted.count(*base) ? work[*base] : 0);
+          uint64_t w = (base && !wanted.count(*base) ? work[*base] : 0) +
+                       chain_step_work(t.store.delta_summary(id).parent, t.store.stored_size(id));
           if (keyframe_due(w, elements, repo.settings())) {
             wanted.insert(id);
             w = 0;

@@ -404,21 +404,11 @@ StoredPack check_and_store_pack(RepoTransaction& t, const StoreSettings& setting
     if (objects::mesh_content_id(*mesh) != delta_result(id))
       throw reject("mesh delta " + id.hex() + " does not rebuild the content it records");
     uint64_t elements = mesh->face_count() + mesh->vertex_count();
-    uint64_t w = elements;
+    uint64_t w = chain_step_work(objects::read_delta_summary(pack.objects[in_pack.at(id)].bytes).parent,
+                                 t.store.stored_size(id));
     if (auto base = base_of[id]) {
       auto it = work.find(*base);
-      if (it != work.end()) {
-        w += it->second;
-      } else if (!t.chain.keyframe(*base)) {
-        // An old base: count the versions back to its keyframe (or the chain's start).
-        uint64_t steps = 1;
-        std::optional<ObjectId> cur = t.store.delta_summary(*base).base;
-        while (cur && !t.chain.keyframe(*cur) && steps < 4096) {
-          ++steps;
-          cur = t.store.delta_summary(*cur).base;
-        }
-        w += steps * elements;
-      }
+      w += it != work.end() ? it->second : t.chain.chain_work(*base);  // an old base: walk back to its keyframe
     }
     if (keyframe_due(w, elements, settings)) {
       if (!t.chain.keyframe(id)) {

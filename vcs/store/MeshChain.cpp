@@ -6,6 +6,7 @@
 #include "core/MeshFile.h"
 #include "objects/CorruptObject.h"
 #include "vcs/base/Error.h"
+#include "objects/DeltaChain.h"
 #include "objects/MeshDelta.h"
 #include "objects/MeshSnapshot.h"
 
@@ -22,7 +23,17 @@ constexpr uint64_t kMaxLayoutHops = 16;
 uint64_t elements(const core::Mesh& m) { return m.face_count() + m.vertex_count(); }
 }  // namespace
 
-bool keyframe_due(uint64_t work, uint64_t elements, const StoreSettings& settings) {
+uint64_t chain_step_work(const objects::TableCounts& base, size_t stored_bytes) {
+  // Measured on the 496k-face ogre: decoding costs about one materialized element per
+  // byte of the encoding, which zstd keeps at about half; pulling index maps back, a
+  // quarter of an element per vertex, texcoord and normal of the base; reading an object
+  // at all, a few hundred.
+  constexpr uint64_t kObjectRead = 256, kBytesPerStoredByte = 2, kMapShare = 4;
+  return kObjectRead + kBytesPerStoredByte * stored_bytes + (base.vertices + base.texcoords + base.normals) / kMapShare;
+}
+
+bool keyframe_due(uint64_t chain_work, uint64_t elements, const StoreSettings& settings) {
+  const uint64_t work = chain_work + elements;
   return work > uint64_t(settings.keyframe_factor) * elements && work > uint64_t(settings.keyframe_floor);
 }
 
@@ -40,6 +51,18 @@ void MeshChain::remember(Cached entry) {
     }
   cache_.push_front(std::move(entry));
   if (cache_.size() > kCacheSize) cache_.pop_back();
+}
+
+uint64_t MeshChain::chain_work(const ObjectId& delta) const {
+  uint64_t work = 0;
+  std::optional<ObjectId> cur = delta;
+  for (uint64_t steps = 0; cur && !keyframe(*cur); ++steps) {
+    if (steps > (1u << 24)) throw objects::CorruptObject("mesh delta chain does not end");
+    objects::DeltaSummary s = store_.delta_summary(*cur);
+    work += chain_step_work(s.parent, store_.stored_size(*cur));
+    cur = s.base;
+  }
+  return work;
 }
 
 std::optional<ObjectId> MeshChain::keyframe(const ObjectId& delta) const {
@@ -88,10 +111,13 @@ MeshChain::Cached MeshChain::load_counting(const ObjectId& id) {
         id, d.layout_ref == objects::LayoutRef::Explicit ? d.layout : core::layout::FileLayout{}, uint64_t(i)};
     break;
   }
+  std::vector<const objects::MeshDelta*> oldest_first;
+  oldest_first.reserve(chain.size());
   for (auto it = chain.rbegin(); it != chain.rend(); ++it) {
-    mesh = std::make_shared<const core::Mesh>(objects::apply_delta(mesh.get(), it->second));
-    work += elements(*mesh);
+    oldest_first.push_back(&it->second);
+    work += chain_step_work(it->second.parent, store_.stored_size(it->first));
   }
+  if (!chain.empty()) mesh = std::make_shared<const core::Mesh>(objects::apply_chain(mesh.get(), oldest_first));
   Cached entry{id, mesh, work};
   remember(entry);
   return entry;
@@ -168,7 +194,8 @@ StoredMesh MeshChain::store(const core::Mesh& mesh, const ObjectId& content, con
   if (!reads_back.get())
     throw Error(ErrorCode::BadInput, "this mesh cannot be stored exactly (its encoding does not read back, a bug in "
                                      "mvcs to report); nothing was stored");
-  if (keyframe_due(work + elements(mesh), elements(mesh), settings_) && !keyframe(id)) write_keyframe(id, mesh);
+  work += chain_step_work(d.parent, store_.stored_size(id));
+  if (keyframe_due(work, elements(mesh), settings_) && !keyframe(id)) write_keyframe(id, mesh);
   return {id, content, d.faces_added, d.faces_deleted};
 }
 

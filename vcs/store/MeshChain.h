@@ -2,9 +2,9 @@
 //
 // Every stored version of a mesh is a delta object against its base version. load()
 // rebuilds a version from the nearest keyframe (a snapshot cached for a delta id in the
-// Keyframes table) or from the chain's start, and keeps the last few meshes it built so
-// that walking a history in order applies each delta once. Applying a delta copies the
-// whole mesh, so a version gets a keyframe when its rebuild work would pass the budget of
+// Keyframes table) or from the chain's start in one pass (objects/DeltaChain.h), and
+// keeps the last few meshes it built so that walking a history in order applies each
+// delta once. A version gets a keyframe when its rebuild work would pass the budget of
 // keyframe_due(); keyframes are a cache that gc may rebuild, never the only copy of a
 // version.
 #pragma once
@@ -16,15 +16,24 @@
 
 #include "core/Mesh.h"
 #include "core/layout/FileLayout.h"
+#include "objects/MeshDelta.h"
 #include "objects/ObjectId.h"
 #include "vcs/store/ObjectStore.h"
 #include "vcs/store/StoreSettings.h"
 
 namespace mvcs::vcs {
 
-// Whether a version of `elements` faces + vertices, whose rebuild from the last keyframe
-// copies `work` elements, should get a keyframe.
-bool keyframe_due(uint64_t work, uint64_t elements, const StoreSettings& settings);
+// What one version adds to the rebuild work of every later version of its chain, in
+// elements (faces + vertices) of materializing work, from its base's table sizes (the
+// delta's `parent`) and the bytes the store keeps for its delta: reading and decoding the
+// object, and one pass over the base's index maps (objects/DeltaChain.h). Measured by
+// bench/bench_chain.cpp.
+uint64_t chain_step_work(const objects::TableCounts& base, size_t stored_bytes);
+
+// Whether a version of `elements` faces + vertices should get a keyframe, when its chain
+// since the last keyframe (or the chain's start) costs `chain_work` (chain_step_work()
+// summed over the versions after the keyframe, this one included).
+bool keyframe_due(uint64_t chain_work, uint64_t elements, const StoreSettings& settings);
 
 struct StoredMesh {
   objects::ObjectId delta;    // the delta object
@@ -60,6 +69,10 @@ class MeshChain {
   StoredMesh store(const core::Mesh& mesh, const objects::ObjectId& content,
                    const std::optional<objects::ObjectId>& base, const core::layout::FileLayout& layout = {});
 
+  // chain_step_work() summed from the version after the last keyframe (or the chain's
+  // start) up to `delta`. Reads summaries only. Raises Error(MissingObject).
+  uint64_t chain_work(const objects::ObjectId& delta) const;
+
   // Snapshot id of a delta's keyframe, if one is cached.
   std::optional<objects::ObjectId> keyframe(const objects::ObjectId& delta) const;
   ObjectStore& store() const { return store_; }
@@ -69,7 +82,7 @@ class MeshChain {
   struct Cached {
     objects::ObjectId id;
     std::shared_ptr<const core::Mesh> mesh;
-    uint64_t work;  // elements copied to rebuild it from its last keyframe
+    uint64_t work;  // chain_step_work() summed over the deltas since its last keyframe
   };
   const Cached* cached(const objects::ObjectId& id) const;
   void remember(Cached entry);

@@ -8,8 +8,8 @@
 namespace mvcs::vcs {
 
 struct StoreSettings {
-  // A version gets a keyframe when rebuilding it from the last one would copy more than
-  // keyframe_factor times its own elements (faces + vertices), and more than
+  // A version gets a keyframe when rebuilding it from the last one would cost more than
+  // keyframe_factor times its own elements (faces + vertices; see MeshChain.h), and more than
   // keyframe_floor elements in all: about one snapshot's decoding work, never less than a
   // few milliseconds' (tiny meshes need no keyframes at all).
   int keyframe_factor = 12;

@@ -163,8 +163,10 @@ TEST_P(RepositoryFlow, RemoveAndRestore) {
 }
 
 TEST_P(RepositoryFlow, LongHistoryUsesKeyframesAndSurvivesGc) {
-  // boxship is small enough to need no keyframes; without a floor it gets them.
+  // boxship is small enough to need no keyframes, and its chain rebuilds in one pass at
+  // little more than one mesh's cost; with no floor and a budget of two meshes it gets them.
   repo_->config().set("core.keyframefloor", "0");
+  repo_->config().set("core.keyframefactor", "2");
   repo_->apply_config();
   std::vector<objects::ObjectId> commits;
   for (int i = 0; i <= 60; i += 2) {
@@ -175,7 +177,7 @@ TEST_P(RepositoryFlow, LongHistoryUsesKeyframesAndSurvivesGc) {
   FsckReport before = fsck(*repo_);
   EXPECT_TRUE(before.problems.empty()) << before.problems[0];
   EXPECT_EQ(before.mesh_versions, commits.size());
-  EXPECT_GE(before.keyframes, 1u) << "a keyframe whenever rebuilding copies 12 meshes' worth";
+  EXPECT_GE(before.keyframes, 1u) << "a keyframe whenever rebuilding costs two meshes' worth";
   GcReport g = gc(*repo_);
   EXPECT_EQ(g.objects_removed, 0u);
   FsckReport after = fsck(*repo_);
