@@ -8,7 +8,8 @@
 //     RUNS      default 5 (medians are printed)
 //
 // Each stroke moves the 200 vertices nearest a random vertex by up to 0.002, as
-// bench/stroke_session.py does. Printed: decoding the mesh as a snapshot (a keyframe
+// bench/stroke_session.py does. Printed: the first version's stored size (zstd -19) as
+// the file, as a snapshot and as its delta; decoding the mesh as a snapshot (a keyframe
 // load), rebuilding the first version from its delta, and rebuilding version k from the
 // first in one pass (apply_chain) and one delta at a time (apply_delta), for several k;
 // then the measured cost of one chain step in materialized elements, next to what
@@ -66,7 +67,8 @@ int main(int argc, char** argv) {
   fs::path mesh_path = argc > 1 ? fs::path(argv[1]) : bench::shared_data() / "meshes/derived_ogre_subdiv1.obj";
   int versions = argc > 2 ? std::atoi(argv[2]) : 100;
   int runs = argc > 3 ? std::atoi(argv[3]) : 5;
-  core::Mesh first = core::read_mesh(bench::read_all(mesh_path), core::MeshFormat::Obj, mesh_path.string());
+  core::Mesh first =
+      core::read_mesh(bench::read_all(mesh_path), *core::format_from_path(mesh_path.string()), mesh_path.string());
   const double elements = double(first.face_count() + first.vertex_count());
   std::mt19937 rng(1);
   std::vector<objects::MeshDelta> deltas;
@@ -80,6 +82,18 @@ int main(int argc, char** argv) {
   std::printf("%s: %zu faces, %zu vertices; %d strokes; load %s\n", mesh_path.filename().c_str(), first.face_count(),
               first.vertex_count(), versions, bench::load_average().c_str());
   std::string snap = objects::encode_snapshot(first);
+  {
+    // What the first version costs to keep, at gc's zstd level: the file itself, the
+    // snapshot encoding (corner deltas: what a first version cost before the window
+    // coding), and the first version's delta (corner windows).
+    auto z19 = [](const std::string& b) {
+      std::string z(ZSTD_compressBound(b.size()), '\0');
+      return ZSTD_compress(z.data(), z.size(), b.data(), b.size(), 19);
+    };
+    const std::string file = bench::read_all(mesh_path), first_delta = objects::encode_delta(deltas[0]);
+    std::printf("  stored at zstd -19: the file %zu bytes -> %zu; snapshot encoding %zu; first version's delta %zu\n",
+                file.size(), z19(file), z19(snap), z19(first_delta));
+  }
   double t_snap = time_ms(runs, [&] { (void)objects::decode_snapshot(snap); });
   double t_first = time_ms(runs, [&] { (void)objects::apply_delta(nullptr, deltas[0]); });
   std::printf("  decode snapshot              %8.1f ms\n  rebuild first version        %8.1f ms  (%.1f ns per element)\n",
@@ -113,7 +127,7 @@ int main(int argc, char** argv) {
       std::string bytes = objects::encode_delta(deltas[i]);
       std::string z(ZSTD_compressBound(bytes.size()), '\0');
       size_t stored = ZSTD_compress(z.data(), z.size(), bytes.data(), bytes.size(), 3);  // the store's level
-      counted += vcs::chain_step_work(deltas[i].parent, stored);
+      counted += vcs::chain_step_work(deltas[i].base, deltas[i].parent, stored);
     }
     std::printf("  one chain step: %.3f ms = %.0f elements of materializing; chain_step_work counts %.0f\n", per_step,
                 per_step / (t_first / elements), double(counted) / (k_last - 1));

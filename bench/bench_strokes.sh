@@ -12,7 +12,8 @@
 # Per version, in each VCS: copy the version over part.obj, then add + commit (the first
 # version apart: "first add"). Then `status` with the next stroke in the work tree, `log
 # --stat`, and `checkout HEAD~12 -- part.obj` (then back), each as the median of 5; then
-# `mvcs gc` and `git gc --aggressive`, and the bytes of .mvcs and .git. git runs with its
+# `mvcs gc` and `git gc --aggressive`, the bytes of .mvcs and .git, and checkouts of the
+# middle and the first version (median of 5). git runs with its
 # defaults; mvcs with its own verification and fsync. Ratios are mvcs / git.
 set -euo pipefail
 
@@ -48,7 +49,7 @@ timed() {
 median() { sort -g | awk '{ v[NR] = $1 } END { print (NR % 2) ? v[(NR + 1) / 2] : (v[NR / 2] + v[NR / 2 + 1]) / 2 }'; }
 ratio() { awk -v a="$1" -v b="$2" 'BEGIN { printf "%.2f", (b > 0 ? a / b : 0) }'; }
 
-declare -A FIRST COMMIT STATUS LOG CHECKOUT BYTES
+declare -A FIRST COMMIT STATUS LOG CHECKOUT BYTES OLD
 mvcs_commit() { "$MVCS" add part.obj && "$MVCS" commit -q -m "$1"; }
 git_commit() { "${GIT[@]}" add part.obj && "${GIT[@]}" commit -q -m "$1"; }
 for vcs in mvcs git; do
@@ -72,6 +73,13 @@ for vcs in mvcs git; do
   done | median)
   if [[ $vcs == mvcs ]]; then (cd "$dir" && "$MVCS" gc -q > /dev/null); BYTES[$vcs]=$(du -sb "$dir/.mvcs" | cut -f1)
   else (cd "$dir" && "${GIT[@]}" gc -q --aggressive); BYTES[$vcs]=$(du -sb "$dir/.git" | cut -f1); fi
+  # After gc, every depth of the chain: the middle and the first version.
+  for depth in $((VERSIONS / 2)) $((VERSIONS - 1)); do
+    OLD[$vcs,$depth]=$(for i in 1 2 3 4 5; do
+      timed "$dir" "${co[@]}" "HEAD~$depth" -- part.obj
+      (cd "$dir" && "${co[@]}" HEAD -- part.obj > /dev/null)
+    done | median)
+  done
 done
 
 echo "bench_strokes.sh: $VERSIONS versions of $(basename "$MESH"), one 200-vertex stroke each ($(nproc) cores, load $(cut -d' ' -f1 /proc/loadavg))"
@@ -82,4 +90,7 @@ row "first add + commit (s)" "${FIRST[mvcs]}" "${FIRST[git]}"
 row "add + commit of a stroke (s, median)" "${COMMIT[mvcs]}" "${COMMIT[git]}"
 row "status with a stroke (s, median)" "${STATUS[mvcs]}" "${STATUS[git]}"
 row "log --stat (s, median)" "${LOG[mvcs]}" "${LOG[git]}"
-row "checkout HEAD~12 -- part.obj (s)" "${CHECKOUT[mvcs]}" "${CHECKOUT[git]}"
+row "checkout HEAD~$back -- part.obj (s)" "${CHECKOUT[mvcs]}" "${CHECKOUT[git]}"
+for depth in $((VERSIONS / 2)) $((VERSIONS - 1)); do
+  row "after gc: checkout HEAD~$depth (s)" "${OLD[mvcs,$depth]}" "${OLD[git,$depth]}"
+done

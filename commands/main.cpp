@@ -1,4 +1,6 @@
 // mvcs: version control for polygonal meshes. Dispatches `mvcs COMMAND ARGS...`.
+#include <malloc.h>
+
 #include <cstdio>
 #include <string_view>
 
@@ -6,6 +8,12 @@
 
 int main(int argc, char** argv) {
   using namespace mvcs::commands;
+  // A command builds and drops meshes of hundreds of MB; glibc's default gives each large
+  // buffer its own mmap and returns it on free, so every rebuild faulted its pages in
+  // again (13% of a checkout of a 496k-face mesh, bench/bench_strokes.sh). Keep freed
+  // memory for reuse within the process instead.
+  mallopt(M_MMAP_THRESHOLD, 32 << 20);  // glibc's largest
+  mallopt(M_TRIM_THRESHOLD, 1 << 30);
   if (argc < 2) {
     print_usage(stderr);
     return kError;

@@ -1,6 +1,7 @@
 #include "objects/ByteReader.h"
 
 #include <bit>
+#include <cfloat>
 #include <charconv>
 #include <cstring>
 
@@ -59,8 +60,18 @@ double ByteReader::f64_bits() { return std::bit_cast<double>(u64le()); }
 
 namespace {
 
+static_assert(FLT_EVAL_METHOD == 0, "the decimal fast path needs double arithmetic in double precision");
+
 double compose_decimal(const ByteReader& r, int64_t mantissa, int64_t exponent) {
   if (exponent < -400 || exponent > 400) r.fail("decimal exponent out of range");
+  // Clinger's fast path: a mantissa below 2^53 and a power of ten up to 1e22 are both
+  // exact doubles, so one IEEE multiplication or division rounds the decimal correctly,
+  // as from_chars would (x86-64 computes in SSE2 doubles, rounding to nearest).
+  static constexpr double kPowers[] = {1e0,  1e1,  1e2,  1e3,  1e4,  1e5,  1e6,  1e7,  1e8,  1e9,  1e10, 1e11,
+                                       1e12, 1e13, 1e14, 1e15, 1e16, 1e17, 1e18, 1e19, 1e20, 1e21, 1e22};
+  constexpr int64_t kExact = int64_t(1) << 53;
+  if (mantissa > -kExact && mantissa < kExact && exponent >= -22 && exponent <= 22)
+    return exponent < 0 ? double(mantissa) / kPowers[-exponent] : double(mantissa) * kPowers[exponent];
   char buf[64];
   auto end = std::to_chars(buf, buf + 40, mantissa).ptr;
   *end++ = 'e';

@@ -108,10 +108,12 @@ std::vector<Run> read_runs(ByteReader& r, uint64_t child_count) {
   return runs;
 }
 
-constexpr uint8_t kHasBase = 1, kHasLayout = 2;
+// kCornerWindow: the new faces' corner vertices use CornerCoding::Window (mvcs writes
+// it on every delta; deltas without it were written before it existed).
+constexpr uint8_t kHasBase = 1, kHasLayout = 2, kCornerWindow = 4;
 
 void write_prefix(ByteWriter& w, const MeshDelta& d) {
-  w.u8((d.base ? kHasBase : 0) | (d.layout_ref != LayoutRef::Canonical ? kHasLayout : 0));
+  w.u8((d.base ? kHasBase : 0) | (d.layout_ref != LayoutRef::Canonical ? kHasLayout : 0) | kCornerWindow);
   if (d.base) w.id(*d.base);
   w.id(d.result);
   w.varint(d.depth);
@@ -133,8 +135,9 @@ void write_prefix(ByteWriter& w, const MeshDelta& d) {
 DeltaSummary read_prefix(ByteReader& r, std::string_view* layout = nullptr) {
   DeltaSummary s;
   uint8_t flags = r.u8();
-  if (flags & ~(kHasBase | kHasLayout)) r.fail("bad delta flags");
+  if (flags & ~(kHasBase | kHasLayout | kCornerWindow)) r.fail("bad delta flags");
   if (flags & kHasBase) s.base = r.id();
+  if (flags & kCornerWindow) s.corner_coding = CornerCoding::Window;
   s.result = r.id();
   s.depth = r.varint();
   s.faces_added = r.varint();
@@ -261,7 +264,7 @@ std::string encode_delta(const MeshDelta& d) {
     w.varint(uint64_t(int64_t(f) - prev - 1));
     prev = f;
   }
-  MeshRecordCodec::write_faces(w, d.added, {}, d.child_fields);
+  MeshRecordCodec::write_faces(w, d.added, {}, d.child_fields, CornerCoding::Window);
   return w.take();
 }
 
@@ -303,7 +306,7 @@ MeshDelta decode_delta(std::string_view bytes) {
   }
   if (runs_added(d.face_runs) + d.override_faces.size() != added.faces)
     r.fail("new face count differs from its runs");
-  MeshRecordCodec::read_faces(r, d.added, added.faces, added);
+  MeshRecordCodec::read_faces(r, d.added, added.faces, added, s.corner_coding);
   r.expect_done();
   if (d.added.corner_count() != added.corners) r.fail("corner count differs from the header");
   return d;

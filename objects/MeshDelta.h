@@ -18,6 +18,7 @@
 
 #include "core/Mesh.h"
 #include "core/layout/FileLayout.h"
+#include "objects/CornerCoding.h"
 #include "objects/MeshRecordCodec.h"
 #include "objects/ObjectId.h"
 
@@ -78,6 +79,7 @@ struct DeltaSummary {
   ObjectId result;
   uint64_t depth = 0, faces_added = 0, faces_deleted = 0;
   TableCounts parent;
+  CornerCoding corner_coding = CornerCoding::Delta;  // of its new faces' corner vertices
 };
 DeltaSummary read_delta_summary(std::string_view bytes);  // throws CorruptObject
 

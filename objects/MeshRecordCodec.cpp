@@ -318,18 +318,19 @@ void MeshRecordCodec::read_normals(ByteReader& r, Mesh& m, size_t n) {
   read_pool(r, m.normals, 3, false, n);
 }
 
-void MeshRecordCodec::write_faces(ByteWriter& w, const Mesh& m, std::span<const uint32_t> which,
-                                  uint8_t fields) {
+void MeshRecordCodec::write_faces(ByteWriter& w, const Mesh& m, std::span<const uint32_t> which, uint8_t fields,
+                                  CornerCoding coding) {
   size_t all = m.face_count();
   for_each_index(which, all, [&](uint32_t f) { w.varint(m.face_size(f)); });
-  int64_t prev = 0;
-  for_each_index(which, all, [&](uint32_t f) {
-    for (uint32_t c = m.face_offsets[f]; c < m.face_offsets[f + 1]; ++c) {
-      int64_t v = m.corner_vertices[c];
-      w.svarint(v - prev);
-      prev = v;
-    }
-  });
+  if (which.empty()) {
+    write_corner_vertices(w, m.corner_vertices, coding);
+  } else {
+    std::vector<uint32_t> corners;
+    for (uint32_t f : which)
+      corners.insert(corners.end(), m.corner_vertices.begin() + m.face_offsets[f],
+                     m.corner_vertices.begin() + m.face_offsets[f + 1]);
+    write_corner_vertices(w, corners, coding);
+  }
   auto corner_field = [&](uint8_t bit, const std::vector<uint32_t>& idx) {
     if (!(fields & bit)) return;
     int64_t p = 0;
@@ -354,7 +355,7 @@ void MeshRecordCodec::write_faces(ByteWriter& w, const Mesh& m, std::span<const 
   face_field(kSmoothing, m.face_smoothing, false);
 }
 
-void MeshRecordCodec::read_faces(ByteReader& r, Mesh& m, size_t n, const TableCounts& layout) {
+void MeshRecordCodec::read_faces(ByteReader& r, Mesh& m, size_t n, const TableCounts& layout, CornerCoding coding) {
   if (n > r.remaining()) r.fail("face count exceeds the bytes");
   size_t first_corner = m.corner_vertices.size();
   m.face_offsets.reserve(m.face_offsets.size() + n);
@@ -366,14 +367,7 @@ void MeshRecordCodec::read_faces(ByteReader& r, Mesh& m, size_t n, const TableCo
   }
   size_t corners = m.face_offsets.back() - first_corner;
   if (corners > r.remaining()) r.fail("corner count exceeds the bytes");
-  m.corner_vertices.reserve(m.corner_vertices.size() + corners);
-  int64_t prev = 0;
-  for (size_t c = 0; c < corners; ++c) {
-    int64_t v = prev + r.svarint();
-    if (v < 0 || v >= int64_t(kNone)) r.fail("vertex index out of range");
-    m.corner_vertices.push_back(uint32_t(v));
-    prev = v;
-  }
+  read_corner_vertices(r, corners, coding, m.corner_vertices);
   auto corner_field = [&](uint8_t bit, std::vector<uint32_t>& idx) {
     if (!(layout.flags & bit)) return;
     int64_t p = 0;

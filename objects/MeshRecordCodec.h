@@ -19,6 +19,7 @@
 #include "core/Mesh.h"
 #include "objects/ByteReader.h"
 #include "objects/ByteWriter.h"
+#include "objects/CornerCoding.h"
 
 namespace mvcs::objects {
 
@@ -49,14 +50,17 @@ class MeshRecordCodec {
   static void write_texcoords(ByteWriter& w, const core::Mesh& m, std::span<const uint32_t> which);
   static void write_normals(ByteWriter& w, const core::Mesh& m, std::span<const uint32_t> which);
   // Face records carry the fields in `fields`; a field absent from `m` is written as none.
+  // Corner vertices are coded as `coding` says (objects/CornerCoding.h); the reader must
+  // be told the same.
   static void write_faces(ByteWriter& w, const core::Mesh& m, std::span<const uint32_t> which,
-                          uint8_t fields);
+                          uint8_t fields, CornerCoding coding = CornerCoding::Delta);
 
   // Append `n` records to `m`; `corner_limit` bounds the corners a face block may claim.
   static void read_vertices(ByteReader& r, core::Mesh& m, size_t n);
   static void read_texcoords(ByteReader& r, core::Mesh& m, size_t n);
   static void read_normals(ByteReader& r, core::Mesh& m, size_t n);
-  static void read_faces(ByteReader& r, core::Mesh& m, size_t n, const TableCounts& layout);
+  static void read_faces(ByteReader& r, core::Mesh& m, size_t n, const TableCounts& layout,
+                         CornerCoding coding = CornerCoding::Delta);
 };
 
 }  // namespace mvcs::objects

@@ -31,7 +31,7 @@ GcReport gc(Repository& repo, Progress* progress) {
           uint64_t elements = mesh.face_count() + mesh.vertex_count();
           const auto& base = g.delta_base.at(id);
           uint64_t w = (base && !wanted.count(*base) ? work[*base] : 0) +
-                       chain_step_work(t.store.delta_summary(id).parent, t.store.stored_size(id));
+                       chain_step_work(base, t.store.delta_summary(id).parent, t.store.stored_size(id));
           if (keyframe_due(w, elements, repo.settings())) {
             wanted.insert(id);
             w = 0;

@@ -404,7 +404,7 @@ StoredPack check_and_store_pack(RepoTransaction& t, const StoreSettings& setting
     if (objects::mesh_content_id(*mesh) != delta_result(id))
       throw reject("mesh delta " + id.hex() + " does not rebuild the content it records");
     uint64_t elements = mesh->face_count() + mesh->vertex_count();
-    uint64_t w = chain_step_work(objects::read_delta_summary(pack.objects[in_pack.at(id)].bytes).parent,
+    uint64_t w = chain_step_work(base_of[id], objects::read_delta_summary(pack.objects[in_pack.at(id)].bytes).parent,
                                  t.store.stored_size(id));
     if (auto base = base_of[id]) {
       auto it = work.find(*base);

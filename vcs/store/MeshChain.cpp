@@ -23,7 +23,11 @@ constexpr uint64_t kMaxLayoutHops = 16;
 uint64_t elements(const core::Mesh& m) { return m.face_count() + m.vertex_count(); }
 }  // namespace
 
-uint64_t chain_step_work(const objects::TableCounts& base, size_t stored_bytes) {
+uint64_t chain_step_work(const std::optional<objects::ObjectId>& base_delta, const objects::TableCounts& base,
+                         size_t stored_bytes) {
+  // A chain's first version is decoded like a keyframe: what a keyframe would save is the
+  // work of the versions after it.
+  if (!base_delta) return 0;
   // Measured on the 496k-face ogre: decoding costs about one materialized element per
   // byte of the encoding, which zstd keeps at about half; pulling index maps back, a
   // quarter of an element per vertex, texcoord and normal of the base; reading an object
@@ -59,7 +63,7 @@ uint64_t MeshChain::chain_work(const ObjectId& delta) const {
   for (uint64_t steps = 0; cur && !keyframe(*cur); ++steps) {
     if (steps > (1u << 24)) throw objects::CorruptObject("mesh delta chain does not end");
     objects::DeltaSummary s = store_.delta_summary(*cur);
-    work += chain_step_work(s.parent, store_.stored_size(*cur));
+    work += chain_step_work(s.base, s.parent, store_.stored_size(*cur));
     cur = s.base;
   }
   return work;
@@ -115,7 +119,7 @@ MeshChain::Cached MeshChain::load_counting(const ObjectId& id) {
   oldest_first.reserve(chain.size());
   for (auto it = chain.rbegin(); it != chain.rend(); ++it) {
     oldest_first.push_back(&it->second);
-    work += chain_step_work(it->second.parent, store_.stored_size(it->first));
+    work += chain_step_work(it->second.base, it->second.parent, store_.stored_size(it->first));
   }
   if (!chain.empty()) mesh = std::make_shared<const core::Mesh>(objects::apply_chain(mesh.get(), oldest_first));
   Cached entry{id, mesh, work};
@@ -194,7 +198,7 @@ StoredMesh MeshChain::store(const core::Mesh& mesh, const ObjectId& content, con
   if (!reads_back.get())
     throw Error(ErrorCode::BadInput, "this mesh cannot be stored exactly (its encoding does not read back, a bug in "
                                      "mvcs to report); nothing was stored");
-  work += chain_step_work(d.parent, store_.stored_size(id));
+  work += chain_step_work(d.base, d.parent, store_.stored_size(id));
   if (keyframe_due(work, elements(mesh), settings_) && !keyframe(id)) write_keyframe(id, mesh);
   return {id, content, d.faces_added, d.faces_deleted};
 }
