@@ -18,6 +18,7 @@
 
 #include "core/Mesh.h"
 #include "core/layout/FileLayout.h"
+#include "objects/CornerCoding.h"
 #include "objects/MeshRecordCodec.h"
 #include "objects/ObjectId.h"
 
@@ -61,8 +62,13 @@ struct MeshDelta {
 MeshDelta compute_delta(const core::Mesh* parent, const core::Mesh& child,
                         std::optional<ObjectId> base, uint64_t base_depth);
 
-// Rebuilds the child. Throws CorruptObject when the delta does not fit `parent`.
+// Rebuilds the child. Throws CorruptObject when the delta does not fit `parent`. (A chain
+// of deltas is rebuilt in one pass by objects/DeltaChain.h.)
 core::Mesh apply_delta(const core::Mesh* parent, const MeshDelta& delta);
+
+// Records a run list covers in all, and those it takes from the delta's new records.
+size_t runs_total(const std::vector<Run>& runs);
+size_t runs_added(const std::vector<Run>& runs);
 
 std::string encode_delta(const MeshDelta& delta);
 MeshDelta decode_delta(std::string_view bytes);  // throws CorruptObject
@@ -73,6 +79,7 @@ struct DeltaSummary {
   ObjectId result;
   uint64_t depth = 0, faces_added = 0, faces_deleted = 0;
   TableCounts parent;
+  CornerCoding corner_coding = CornerCoding::Delta;  // of its new faces' corner vertices
 };
 DeltaSummary read_delta_summary(std::string_view bytes);  // throws CorruptObject
 
