@@ -65,7 +65,10 @@ AddResult add(Repository& repo, const std::vector<std::string>& specs, Progress*
     auto current = index.find(path);
     std::optional<IndexEntry> cur = current == index.end() ? std::nullopt : std::optional(current->second);
     std::optional<WorkFile> loaded;
-    WorkState state = cur ? compare_work_file(repo.work_tree(), path, *cur, &loaded) : WorkState::Modified;
+    auto h = head.find(path);
+    WorkState state =
+        cur ? compare_work_file(repo.work_tree(), path, *cur, &loaded, true, rebuild_base(t.chain, head, path))
+            : WorkState::Modified;
     if (state == WorkState::Deleted) {
       t.index.remove(path);
       result.removed.push_back(path);
@@ -79,7 +82,6 @@ AddResult add(Repository& repo, const std::vector<std::string>& specs, Progress*
     if (!loaded) loaded = read_work_file(repo.work_tree(), path);
     if (u != unmerged.end())
       unsettled += unsettled_conflicts(u->second, repo.work_tree(), loaded->mesh ? &*loaded->mesh : nullptr);
-    auto h = head.find(path);
     // An unchanged file that had to be re-read gets fresh stat data and nothing else.
     IndexEntry e = stage_file(t.store, t.chain, *loaded, h == head.end() ? std::nullopt : std::optional(h->second), cur);
     t.index.put(path, e);

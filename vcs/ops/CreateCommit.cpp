@@ -24,7 +24,8 @@ void stage_tracked(Repository& repo, RepoTransaction& t, IndexMap& index, const 
   for (auto it = index.begin(); it != index.end();) {
     bar.advance(++done);
     std::optional<WorkFile> loaded;
-    WorkState w = compare_work_file(repo.work_tree(), it->first, it->second, &loaded);
+    WorkState w =
+        compare_work_file(repo.work_tree(), it->first, it->second, &loaded, true, rebuild_base(t.chain, head, it->first));
     if (w == WorkState::Deleted) {
       t.index.remove(it->first);
       it = index.erase(it);

@@ -1,5 +1,7 @@
 #include "vcs/worktree/Staging.h"
 
+#include <future>
+
 #include "core/MeshFile.h"
 #include "vcs/base/Error.h"
 #include "vcs/worktree/WorkTree.h"
@@ -23,7 +25,8 @@ bool racy(const IndexEntry& e) {
 }
 
 WorkState compare_work_file(const std::filesystem::path& work_tree, const std::string& path,
-                            const IndexEntry& entry, std::optional<WorkFile>* loaded, bool with_layout) {
+                            const IndexEntry& entry, std::optional<WorkFile>* loaded, bool with_layout,
+                            const std::function<void()>& while_parsing) {
   FileStat st;
   bool exec = false;
   if (!stat_file(work_tree / path, st, exec)) return WorkState::Deleted;
@@ -37,7 +40,18 @@ WorkState compare_work_file(const std::filesystem::path& work_tree, const std::s
     if (entry.file) {
       if (f.file == *entry.file && f.kind == entry.kind && f.executable == entry.executable) return WorkState::Unchanged;
       if (loaded) {
-        parse_work_file(f, path, with_layout);
+        if (while_parsing && f.kind == EntryKind::Mesh) {
+          std::future<void> parsed = std::async(std::launch::async, [&] { parse_work_file(f, path, with_layout); });
+          try {
+            while_parsing();
+          } catch (...) {
+            parsed.wait();
+            throw;
+          }
+          parsed.get();
+        } else {
+          parse_work_file(f, path, with_layout);
+        }
         *loaded = std::move(f);
       }
       return WorkState::Modified;
@@ -66,6 +80,13 @@ WorkState compare_work_bytes(const std::filesystem::path& work_tree, const std::
   const WorkFile& f = **read;
   const bool same = entry.file && f.file == *entry.file && f.kind == entry.kind && f.executable == entry.executable;
   return same ? WorkState::Unchanged : WorkState::Modified;
+}
+
+std::function<void()> rebuild_base(MeshChain& chain, const FlatTree& head, const std::string& path) {
+  auto h = head.find(path);
+  if (h == head.end() || h->second.kind != EntryKind::Mesh) return {};
+  const objects::ObjectId base = h->second.id;
+  return [&chain, base] { chain.load(base); };
 }
 
 IndexEntry stage_file(ObjectStore& store, MeshChain& chain, const WorkFile& file,
