@@ -205,6 +205,20 @@ std::array<double, 9> rotation(const Vec3& from, const Vec3& to, const Vec3& fal
           t * x * z - s * y, t * y * z + s * x, t * z * z + c};
 }
 
+// The colours of the vertices `kept` (q's, by p's indices) that have a size, relative to
+// the largest size among them (Panel::vertex_amounts).
+void redraw_amounts(const Panel& p, const std::vector<uint32_t>& kept, Panel& q) {
+  double largest = 0;
+  for (uint32_t v : kept)
+    if (std::isfinite(p.vertex_amounts[v])) largest = std::max(largest, p.vertex_amounts[v]);
+  if (q.vertex_colors.empty()) q.vertex_colors.assign(kept.size(), kNeutralGray);
+  for (size_t i = 0; i < kept.size(); ++i) {
+    const double a = p.vertex_amounts[kept[i]];
+    if (!(a > 0)) continue;
+    q.vertex_colors[i] = blend(kNeutralGray, p.amount_color, std::isfinite(a) && largest > 0 ? a / largest : 1.0);
+  }
+}
+
 // Panel `p` cut to the faces whose centroid is within `radius` of `centre`, turned by `r`
 // about `centre`; its mesh goes to `out`.
 Panel cut(const Panel& p, const Vec3& centre, double radius, const std::array<double, 9>& r, Mesh& out) {
@@ -213,7 +227,7 @@ Panel cut(const Panel& p, const Vec3& centre, double radius, const std::array<do
   q.caption = p.caption;
   const Mesh nothing;
   geometry::MeshBuilder cut(nothing);  // positions and faces only: that is what is drawn
-  std::vector<uint32_t> id(m.vertex_count(), kNone), corners;
+  std::vector<uint32_t> id(m.vertex_count(), kNone), corners, kept;
   for (uint32_t f = 0; f < m.face_count(); ++f) {
     Vec3 c, n;
     if (!face_geometry(m, f, c, n) || norm(sub(c, centre)) > radius) continue;
@@ -224,6 +238,7 @@ Panel cut(const Panel& p, const Vec3& centre, double radius, const std::array<do
         Vec3 d = sub(position(m, v), centre), turned;
         for (int i = 0; i < 3; ++i) turned[i] = centre[i] + r[3 * i] * d[0] + r[3 * i + 1] * d[1] + r[3 * i + 2] * d[2];
         id[v] = cut.add_vertex(turned);
+        kept.push_back(v);
         if (!p.vertex_colors.empty()) q.vertex_colors.push_back(p.vertex_colors[v]);
       }
       corners.push_back(id[v]);
@@ -233,6 +248,7 @@ Panel cut(const Panel& p, const Vec3& centre, double radius, const std::array<do
   }
   out = cut.finish();
   q.mesh = &out;
+  if (!p.vertex_amounts.empty()) redraw_amounts(p, kept, q);
   return q;
 }
 
@@ -249,7 +265,8 @@ Image render_with_close_ups(const std::vector<Panel>& panels, const std::vector<
   if (options.width < 320 || options.height < 300) return render(panels, legend, options);
   for (const Panel& p : panels)  // render() names the mismatch; close-ups must not index past it
     if (!p.mesh || (!p.face_colors.empty() && p.face_colors.size() != p.mesh->face_count()) ||
-        (!p.vertex_colors.empty() && p.vertex_colors.size() != p.mesh->vertex_count()))
+        (!p.vertex_colors.empty() && p.vertex_colors.size() != p.mesh->vertex_count()) ||
+        (!p.vertex_amounts.empty() && p.vertex_amounts.size() != p.mesh->vertex_count()))
       return render(panels, legend, options);
 
   Box whole;

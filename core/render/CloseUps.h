@@ -10,7 +10,9 @@
 // the panels' box diagonal, or when most of its faces are behind other faces from the
 // camera (a coarse depth map per panel). Up to kMaxCloseUps of them, those with the most
 // changed faces, each get a row below the main one: every panel cut to a ball around the
-// spot (faces whose centroid lies inside), framed by its own camera. When the spot faces
+// spot (faces whose centroid lies inside), framed by its own camera, with the panels'
+// vertex_amounts (a diff's moves) drawn relative to the largest among the vertices it
+// shows (Renderer.h). When the spot faces
 // away from the viewer (its summed normal, pointing to the side of its plane with less of
 // the surrounding surface, whatever the faces' orientation), all panels of the row are
 // turned by one rotation about the spot's centre so that it faces the viewer; a hidden

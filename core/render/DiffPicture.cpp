@@ -20,12 +20,18 @@ Image render_two_way(const Mesh& original, const Mesh& b, const matching::MeshDi
            caption_a};
   Panel pb{&b, std::vector<Rgba>(b.face_count(), kUseVertexColors), std::vector<Rgba>(b.vertex_count(), kNeutralGray),
            caption_b};
-  // Saturation is proportional to the move; the largest move is full blue.
-  if (d.max_move > 0)
-    for (const auto& m : d.vertices_moved) {
+  // Saturation is proportional to the move; the largest move is full blue, in the whole
+  // picture and, in a close-up, the largest move of its region.
+  pa.vertex_amounts.assign(a.vertex_count(), 0);
+  pb.vertex_amounts.assign(b.vertex_count(), 0);
+  pa.amount_color = pb.amount_color = kMovedBlue;
+  for (const auto& m : d.vertices_moved) {
+    pa.vertex_amounts[m.a] = pb.vertex_amounts[m.b] = std::isfinite(m.distance) ? m.distance : INFINITY;
+    if (d.max_move > 0) {
       double t = std::isfinite(m.distance) ? m.distance / d.max_move : 1.0;
       pa.vertex_colors[m.a] = pb.vertex_colors[m.b] = blend(kNeutralGray, kMovedBlue, t);
     }
+  }
   // A moved corner changes a face's normals too; the move is the news there, so orange
   // marks only faces whose attributes changed while their corners stayed put.
   std::vector<uint8_t> moved_a(a.vertex_count(), 0);

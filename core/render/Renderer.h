@@ -57,6 +57,13 @@ struct Panel {
   std::vector<Rgba> face_colors;
   std::vector<Rgba> vertex_colors;
   std::string caption;  // drawn centred under the panel; may be empty
+  // Optional, empty or mesh->vertex_count() entries (0: none; infinite: the largest): a
+  // per-vertex size, such as a move's length, that close-ups (CloseUps.h) draw relative
+  // to the region they show. A close-up redraws each vertex with a size as neutral gray
+  // blended toward amount_color by size / the largest size among its vertices, so a small
+  // change is as vivid in its close-up as the largest change is in the whole picture.
+  std::vector<double> vertex_amounts;
+  Rgba amount_color{};
 };
 
 struct LegendEntry {

@@ -229,6 +229,38 @@ TEST(DiffImage, AStrokeOnADenseMeshGetsACloseUp) {
   EXPECT_GT(bottom, top * 5) << "top " << top;
 }
 
+TEST(DiffImage, AStrokeBesideALargeMoveIsVividInItsCloseUp) {
+  // One vertex pulled far out and, elsewhere, a stroke of 30 vertices moved a hundred
+  // times less: in the whole picture the stroke is all but gray (blue is scaled to the
+  // largest move), in its close-up it is scaled to its own largest move.
+  CliHarness h;
+  core::Mesh m = load_mesh("meshes/c3d_stanford-bunny.obj");
+  const core::geometry::Vec3 c = core::geometry::position(m, 1000);
+  std::vector<std::pair<double, uint32_t>> near;
+  for (uint32_t v = 0; v < m.vertex_count(); ++v)
+    near.push_back({core::geometry::distance2(core::geometry::position(m, v), c), v});
+  std::partial_sort(near.begin(), near.begin() + 30, near.end());
+  const double lift = core::geometry::distance(core::geometry::position(m, near[1].second), c) * 0.3;
+  for (size_t k = 0; k < 30; ++k) m.positions[3 * near[k].second + 1] += lift;
+  const uint32_t far = std::max_element(near.begin() + 30, near.end())->second;  // the farthest from the stroke
+  m.positions[3 * far + 2] += 100 * lift;
+  fs::path a = shared_data("meshes/c3d_stanford-bunny.obj"), b = h.io() / "two.obj", png = h.io() / "two.png";
+  write_whole_file(b, core::write_mesh(m));
+  CliResult r = h.run({"diff", "--no-index", a.string(), b.string(), "--image", png.string(), "--size", "800x600"});
+  ASSERT_EQ(r.exit, kExitNo) << r.describe();
+  core::render::Image img = core::render::read_png(png);
+  // The close-up rows (below the top two fifths) hold the stroke, some 1,600 pixels of
+  // vivid blue; scaled to the spike's move it would be gray, and only the spike's thin
+  // line (about 100 pixels) would be blue.
+  size_t vivid_below = 0;
+  for (int y = img.height * 2 / 5; y < img.height; ++y)
+    for (int x = 0; x < img.width; ++x) {
+      auto p = img.at(x, y);
+      if (p.b > p.r + 60 && p.b > p.g + 40) ++vivid_below;
+    }
+  EXPECT_GT(vivid_below, 1000u);
+}
+
 TEST_F(DiffRepoTest, GitExternalDriver) {
   h.remove(".mvcs");
   auto git = [&](const std::vector<std::string>& args, const CliOptions& o = {}) {
