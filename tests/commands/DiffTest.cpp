@@ -201,18 +201,33 @@ TEST_F(DiffRepoTest, ImageShowsBothSides) {
   EXPECT_EQ(files, 1u);
 }
 
-TEST(DiffImage, AStrokeOnADenseMeshGetsACloseUp) {
-  // 30 vertices of the 70k-face bunny moved by a hair: a few pixels at the scale of the
-  // whole mesh, so the picture adds a row that frames the spot.
-  CliHarness h;
-  core::Mesh m = load_mesh("meshes/c3d_stanford-bunny.obj");
+// The 70k-face bunny with a stroke: the 30 vertices nearest vertex 1000 lifted by 0.3 of
+// their spacing (`lift`); `far` is the vertex farthest from the stroke.
+struct BunnyStroke {
+  core::Mesh mesh;
+  double lift = 0;
+  uint32_t far = 0;
+};
+BunnyStroke bunny_stroke() {
+  BunnyStroke b;
+  core::Mesh& m = b.mesh;
+  m = load_mesh("meshes/c3d_stanford-bunny.obj");
   const core::geometry::Vec3 c = core::geometry::position(m, 1000);
   std::vector<std::pair<double, uint32_t>> near;
   for (uint32_t v = 0; v < m.vertex_count(); ++v)
     near.push_back({core::geometry::distance2(core::geometry::position(m, v), c), v});
   std::partial_sort(near.begin(), near.begin() + 30, near.end());
-  const double lift = core::geometry::distance(core::geometry::position(m, near[1].second), c) * 0.3;
-  for (size_t k = 0; k < 30; ++k) m.positions[3 * near[k].second + 1] += lift;
+  b.lift = core::geometry::distance(core::geometry::position(m, near[1].second), c) * 0.3;
+  for (size_t k = 0; k < 30; ++k) m.positions[3 * near[k].second + 1] += b.lift;
+  b.far = std::max_element(near.begin() + 30, near.end())->second;
+  return b;
+}
+
+TEST(DiffImage, AStrokeOnADenseMeshGetsACloseUp) {
+  // 30 vertices of the 70k-face bunny moved by a hair: a few pixels at the scale of the
+  // whole mesh, so the picture adds a row that frames the spot.
+  CliHarness h;
+  core::Mesh m = bunny_stroke().mesh;
   fs::path a = shared_data("meshes/c3d_stanford-bunny.obj"), b = h.io() / "stroke.obj", png = h.io() / "stroke.png";
   write_whole_file(b, core::write_mesh(m));
   CliResult r = h.run({"diff", "--no-index", a.string(), b.string(), "--image", png.string(), "--size", "800x600"});
@@ -234,16 +249,9 @@ TEST(DiffImage, AStrokeBesideALargeMoveIsVividInItsCloseUp) {
   // times less: in the whole picture the stroke is all but gray (blue is scaled to the
   // largest move), in its close-up it is scaled to its own largest move.
   CliHarness h;
-  core::Mesh m = load_mesh("meshes/c3d_stanford-bunny.obj");
-  const core::geometry::Vec3 c = core::geometry::position(m, 1000);
-  std::vector<std::pair<double, uint32_t>> near;
-  for (uint32_t v = 0; v < m.vertex_count(); ++v)
-    near.push_back({core::geometry::distance2(core::geometry::position(m, v), c), v});
-  std::partial_sort(near.begin(), near.begin() + 30, near.end());
-  const double lift = core::geometry::distance(core::geometry::position(m, near[1].second), c) * 0.3;
-  for (size_t k = 0; k < 30; ++k) m.positions[3 * near[k].second + 1] += lift;
-  const uint32_t far = std::max_element(near.begin() + 30, near.end())->second;  // the farthest from the stroke
-  m.positions[3 * far + 2] += 100 * lift;
+  BunnyStroke stroke = bunny_stroke();
+  core::Mesh& m = stroke.mesh;
+  m.positions[3 * stroke.far + 2] += 100 * stroke.lift;
   fs::path a = shared_data("meshes/c3d_stanford-bunny.obj"), b = h.io() / "two.obj", png = h.io() / "two.png";
   write_whole_file(b, core::write_mesh(m));
   CliResult r = h.run({"diff", "--no-index", a.string(), b.string(), "--image", png.string(), "--size", "800x600"});
