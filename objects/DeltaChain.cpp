@@ -182,8 +182,9 @@ struct IndexMaps {
   }
 };
 
-// parent_to_child() of `runs`, followed through `upper` unless it is the identity, in
-// one pass into `out` (reused: a pass per level is most of a chain step's cost).
+// parent_to_child() of `runs` (the first copy wins, as apply_delta() maps faces), then
+// followed through `upper` unless it is the identity, into `out` (reused: a pass per
+// level is most of a chain step's cost).
 void pull_back(const std::vector<Run>& runs, uint64_t below, const std::vector<uint32_t>& upper, bool identity,
                std::vector<uint32_t>& out) {
   out.assign(below, kNone);
@@ -191,13 +192,13 @@ void pull_back(const std::vector<Run>& runs, uint64_t below, const std::vector<u
   for (const Run& r : runs) {
     if (!r.added) {
       uint32_t* to = out.data() + r.parent_start;
-      if (identity)
-        for (uint32_t i = 0; i < r.length; ++i) to[i] = to[i] == kNone ? c + i : to[i];
-      else
-        for (uint32_t i = 0; i < r.length; ++i) to[i] = to[i] == kNone ? upper[c + i] : to[i];
+      for (uint32_t i = 0; i < r.length; ++i) to[i] = to[i] == kNone ? c + i : to[i];
     }
     c += r.length;
   }
+  if (!identity)
+    for (uint32_t& i : out)
+      if (i != kNone) i = i < upper.size() ? upper[i] : kNone;
 }
 
 // Turns `maps` (of delta d's version) into the maps of the version below d; `spare`'s

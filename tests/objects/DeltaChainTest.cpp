@@ -207,5 +207,22 @@ TEST(DeltaChain, AChainThatDoesNotFitItsBaseIsRejected) {
   EXPECT_THROW(apply_chain(nullptr, first_twice), CorruptObject);
 }
 
+TEST(DeltaChain, AFaceKeepsTheFirstCopyOfItsVertexAlongTheChain) {
+  // Version 1 copies vertex 0 twice (to 0 and 3); a copied face takes the first copy.
+  // Version 2 drops that copy and keeps the other, and still copies the face: applied
+  // delta by delta that fails (the face's vertex was not kept), so the chain must too.
+  core::Mesh base = core::read_mesh("v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\n", core::MeshFormat::Obj, "t.obj");
+  MeshDelta d1 = compute_delta(&base, base, ObjectId{}, 1);
+  d1.vertex_runs = {objects::Run{3, false, 0}, objects::Run{1, false, 0}};
+  MeshDelta d2 = d1;
+  d2.parent.vertices = 4;
+  d2.vertex_runs = {objects::Run{3, false, 1}};
+  core::Mesh v1 = apply_delta(&base, d1);
+  ASSERT_EQ(v1.vertex_count(), 4u);
+  EXPECT_THROW(apply_delta(&v1, d2), CorruptObject);
+  const MeshDelta* chain[] = {&d1, &d2};
+  EXPECT_THROW(apply_chain(&base, chain), CorruptObject);
+}
+
 }  // namespace
 }  // namespace mvcs::objects
