@@ -30,8 +30,9 @@ GcReport gc(Repository& repo, Progress* progress) {
         [&](const ObjectId& id, const core::Mesh& mesh) {
           uint64_t elements = mesh.face_count() + mesh.vertex_count();
           const auto& base = g.delta_base.at(id);
-          uint64_t w = (base && !wanted.count(*base) ? work[*base] : 0) +
-                       chain_step_work(base, t.store.delta_summary(id).parent, t.store.stored_size(id));
+          size_t bytes = 0;
+          const objects::TableCounts parent = t.store.delta_summary(id, &bytes).parent;
+          uint64_t w = (base && !wanted.count(*base) ? work[*base] : 0) + chain_step_work(base, parent, bytes);
           if (keyframe_due(w, elements, repo.settings())) {
             wanted.insert(id);
             w = 0;

@@ -24,16 +24,15 @@ uint64_t elements(const core::Mesh& m) { return m.face_count() + m.vertex_count(
 }  // namespace
 
 uint64_t chain_step_work(const std::optional<objects::ObjectId>& base_delta, const objects::TableCounts& base,
-                         size_t stored_bytes) {
+                         size_t encoded_bytes) {
   // A chain's first version is decoded like a keyframe: what a keyframe would save is the
   // work of the versions after it.
   if (!base_delta) return 0;
   // Measured on the 496k-face ogre: decoding costs about one materialized element per
-  // byte of the encoding, which zstd keeps at about half; pulling index maps back, a
-  // quarter of an element per vertex, texcoord and normal of the base; reading an object
-  // at all, a few hundred.
-  constexpr uint64_t kObjectRead = 256, kBytesPerStoredByte = 2, kMapShare = 4;
-  return kObjectRead + kBytesPerStoredByte * stored_bytes + (base.vertices + base.texcoords + base.normals) / kMapShare;
+  // byte of the encoding; pulling index maps back, a quarter of an element per vertex,
+  // texcoord and normal of the base; reading an object at all, a few hundred.
+  constexpr uint64_t kObjectRead = 256, kMapShare = 4;
+  return kObjectRead + encoded_bytes + (base.vertices + base.texcoords + base.normals) / kMapShare;
 }
 
 bool keyframe_due(uint64_t chain_work, uint64_t elements, const StoreSettings& settings) {
@@ -62,8 +61,9 @@ uint64_t MeshChain::chain_work(const ObjectId& delta) const {
   std::optional<ObjectId> cur = delta;
   for (uint64_t steps = 0; cur && !keyframe(*cur); ++steps) {
     if (steps > (1u << 24)) throw objects::CorruptObject("mesh delta chain does not end");
-    objects::DeltaSummary s = store_.delta_summary(*cur);
-    work += chain_step_work(s.base, s.parent, store_.stored_size(*cur));
+    size_t bytes = 0;
+    objects::DeltaSummary s = store_.delta_summary(*cur, &bytes);
+    work += chain_step_work(s.base, s.parent, bytes);
     cur = s.base;
   }
   return work;
@@ -100,7 +100,9 @@ MeshChain::Cached MeshChain::load_counting(const ObjectId& id) {
           objects::decode_snapshot(store_.read(*snap, ObjectType::MeshSnapshot).bytes));
       break;
     }
-    objects::MeshDelta d = store_.delta(*cur);
+    size_t bytes = 0;
+    objects::MeshDelta d = store_.delta(*cur, &bytes);
+    work += chain_step_work(d.base, d.parent, bytes);
     std::optional<ObjectId> base = d.base;
     chain.emplace_back(*cur, std::move(d));
     if (chain.size() > (1u << 24)) throw objects::CorruptObject("mesh delta chain does not end");
@@ -117,10 +119,7 @@ MeshChain::Cached MeshChain::load_counting(const ObjectId& id) {
   }
   std::vector<const objects::MeshDelta*> oldest_first;
   oldest_first.reserve(chain.size());
-  for (auto it = chain.rbegin(); it != chain.rend(); ++it) {
-    oldest_first.push_back(&it->second);
-    work += chain_step_work(it->second.base, it->second.parent, store_.stored_size(it->first));
-  }
+  for (auto it = chain.rbegin(); it != chain.rend(); ++it) oldest_first.push_back(&it->second);
   if (!chain.empty()) mesh = std::make_shared<const core::Mesh>(objects::apply_chain(mesh.get(), oldest_first));
   Cached entry{id, mesh, work};
   remember(entry);
@@ -198,7 +197,7 @@ StoredMesh MeshChain::store(const core::Mesh& mesh, const ObjectId& content, con
   if (!reads_back.get())
     throw Error(ErrorCode::BadInput, "this mesh cannot be stored exactly (its encoding does not read back, a bug in "
                                      "mvcs to report); nothing was stored");
-  work += chain_step_work(d.base, d.parent, store_.stored_size(id));
+  work += chain_step_work(d.base, d.parent, bytes.size());
   if (keyframe_due(work, elements(mesh), settings_) && !keyframe(id)) write_keyframe(id, mesh);
   return {id, content, d.faces_added, d.faces_deleted};
 }

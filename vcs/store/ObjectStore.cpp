@@ -89,10 +89,16 @@ size_t ObjectStore::stored_size(const ObjectId& id) const {
   return v ? v->size() : 0;
 }
 
-std::string ObjectStore::read_prefix(const ObjectId& id, size_t n) const {
+std::string ObjectStore::read_prefix(const ObjectId& id, size_t n, size_t* whole_size) const {
   auto v = txn_.get(Table::Objects, id.raw());
   if (!v) throw Error(ErrorCode::MissingObject, "missing object " + id.hex());
   if (v->size() < 2 || uint8_t((*v)[0]) != kValueFormat) throw CorruptObject("object " + id.hex() + ": unknown storage format");
+  if (whole_size) {
+    unsigned long long size = ZSTD_getFrameContentSize(v->data() + 2, v->size() - 2);
+    if (size == ZSTD_CONTENTSIZE_ERROR || size == ZSTD_CONTENTSIZE_UNKNOWN)
+      throw CorruptObject("object " + id.hex() + ": does not decompress");
+    *whole_size = size_t(size);
+  }
   std::string out(n, '\0');
   ZSTD_DCtx* ctx = ZSTD_createDCtx();
   ZSTD_inBuffer in{v->data() + 2, v->size() - 2, 0};
@@ -120,8 +126,9 @@ objects::Tree ObjectStore::tree(const ObjectId& id) const {
 objects::Tag ObjectStore::tag(const ObjectId& id) const {
   return objects::decode_tag(read(id, ObjectType::Tag).bytes);
 }
-objects::MeshDelta ObjectStore::delta(const ObjectId& id) const {
+objects::MeshDelta ObjectStore::delta(const ObjectId& id, size_t* encoded_size) const {
   StoredObject o = read(id, ObjectType::MeshDelta, false);
+  if (encoded_size) *encoded_size = o.bytes.size();
   // A delta is the largest object a checkout reads: its hash is checked on a second
   // core while it decodes, and a mismatch discards what was decoded.
   std::future<bool> hashes =
@@ -130,10 +137,10 @@ objects::MeshDelta ObjectStore::delta(const ObjectId& id) const {
   if (!hashes.get()) throw CorruptObject("object " + id.hex() + ": bytes do not match its id");
   return d;
 }
-objects::DeltaSummary ObjectStore::delta_summary(const ObjectId& id) const {
+objects::DeltaSummary ObjectStore::delta_summary(const ObjectId& id, size_t* encoded_size) const {
   if (type_of(id) != ObjectType::MeshDelta) read(id, ObjectType::MeshDelta);  // raises the right error
   // The prefix is at most 1 + 32 + 32 + 7 varints; no need to inflate a whole mesh.
-  return objects::read_delta_summary(read_prefix(id, 160));
+  return objects::read_delta_summary(read_prefix(id, 160, encoded_size));
 }
 
 }  // namespace mvcs::vcs

@@ -45,13 +45,15 @@ class ObjectStore {
   StoredObject read(const objects::ObjectId& id, objects::ObjectType expected, bool verify = true) const;
   size_t stored_size(const objects::ObjectId& id) const;  // bytes kept, 0 if absent
   // The first `n` bytes of an object (fewer if it is shorter), decompressing no more.
-  std::string read_prefix(const objects::ObjectId& id, size_t n) const;
+  // `whole_size` (if set) receives the size of all the object's bytes.
+  std::string read_prefix(const objects::ObjectId& id, size_t n, size_t* whole_size = nullptr) const;
 
   objects::Commit commit(const objects::ObjectId& id) const;
   objects::Tree tree(const objects::ObjectId& id) const;
   objects::Tag tag(const objects::ObjectId& id) const;
-  objects::MeshDelta delta(const objects::ObjectId& id) const;
-  objects::DeltaSummary delta_summary(const objects::ObjectId& id) const;
+  // `encoded_size` (if set) receives the size of the delta's encoding (uncompressed).
+  objects::MeshDelta delta(const objects::ObjectId& id, size_t* encoded_size = nullptr) const;
+  objects::DeltaSummary delta_summary(const objects::ObjectId& id, size_t* encoded_size = nullptr) const;
 
   Transaction& transaction() const { return txn_; }
 
