@@ -129,10 +129,17 @@ objects::Tag ObjectStore::tag(const ObjectId& id) const {
 objects::MeshDelta ObjectStore::delta(const ObjectId& id, size_t* encoded_size) const {
   StoredObject o = read(id, ObjectType::MeshDelta, false);
   if (encoded_size) *encoded_size = o.bytes.size();
-  // A delta is the largest object a checkout reads: its hash is checked on a second
-  // core while it decodes, and a mismatch discards what was decoded.
-  std::future<bool> hashes =
-      std::async(std::launch::async, [&o, &id] { return objects::hash_object(o.type, o.bytes) == id; });
+  auto matches = [&o, &id] { return objects::hash_object(o.type, o.bytes) == id; };
+  // A large delta (a first version, a keyframe) has its hash checked on a second core
+  // while it decodes; a mismatch discards what was decoded. A small one is hashed in
+  // place: a chain of 200 strokes would otherwise start 200 threads, and on a busy
+  // machine each hand-over waits for a time slice (0.2 s of a 0.01 s status).
+  constexpr size_t kParallelHashBytes = 1 << 20;
+  if (o.bytes.size() < kParallelHashBytes) {
+    if (!matches()) throw CorruptObject("object " + id.hex() + ": bytes do not match its id");
+    return objects::decode_delta(o.bytes);
+  }
+  std::future<bool> hashes = std::async(std::launch::async, matches);
   objects::MeshDelta d = objects::decode_delta(o.bytes);
   if (!hashes.get()) throw CorruptObject("object " + id.hex() + ": bytes do not match its id");
   return d;
