@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <charconv>
+#include <cmath>
 #include <cstring>
 
 namespace mvcs::core::layout {
@@ -48,14 +49,54 @@ void candidates(std::string_view t, std::vector<NumberStyle>& out) {
   }
 }
 
+// printf("%.*f", p, value) without the general algorithm, for values whose exact
+// product with 10^p lies well inside a double's integers: the computed product is then
+// within half an ulp of the exact one, so away from a tie (.5) both round to the same
+// integer, which is written with the point inserted. Returns 0 where it cannot be sure
+// (near a tie, too large, not finite, p > 15); the caller then uses to_chars. A text mesh
+// of decimals read back (2.027000 is 2.0269999999999997...) is never near a tie.
+size_t format_fixed_fast(double value, uint8_t p, char* out) {
+  static constexpr double kPow10[] = {1e0, 1e1, 1e2,  1e3,  1e4,  1e5,  1e6,  1e7,
+                                      1e8, 1e9, 1e10, 1e11, 1e12, 1e13, 1e14, 1e15};
+  if (p > 15) return 0;
+  const double y = std::fabs(value) * kPow10[p];
+  if (!(y < 0x1p52)) return 0;
+  const double whole = std::floor(y);
+  const double frac = y - whole;  // exact below 2^52
+  if (std::fabs(frac - 0.5) <= y * 0x1p-52 + 0x1p-1074) return 0;
+  uint64_t m = uint64_t(whole) + (frac > 0.5);
+  char digits[24];
+  char* end = digits + sizeof digits;
+  char* d = end;
+  do {
+    *--d = char('0' + m % 10);
+    m /= 10;
+  } while (m);
+  while (size_t(end - d) <= p) *--d = '0';  // at least one digit before the point
+  char* o = out;
+  if (std::signbit(value)) *o++ = '-';
+  const size_t before = size_t(end - d) - p;
+  std::memcpy(o, d, before);
+  o += before;
+  if (p) {
+    *o++ = '.';
+    std::memcpy(o, d + before, p);
+    o += p;
+  }
+  return size_t(o - out);
+}
+
 }  // namespace
 
 size_t format(double value, const NumberStyle& style, char* out) {
   constexpr size_t kRoom = 400;
-  std::to_chars_result r;
+  std::to_chars_result r{out, std::errc()};
   switch (style.kind) {
     case NumberStyle::Kind::Shortest: r = std::to_chars(out, out + kRoom, value); break;
-    case NumberStyle::Kind::Fixed: r = std::to_chars(out, out + kRoom, value, std::chars_format::fixed, style.precision); break;
+    case NumberStyle::Kind::Fixed:
+      if (size_t n = format_fixed_fast(value, style.precision, out)) return n;
+      r = std::to_chars(out, out + kRoom, value, std::chars_format::fixed, style.precision);
+      break;
     case NumberStyle::Kind::Scientific:
       r = std::to_chars(out, out + kRoom, value, std::chars_format::scientific, style.precision);
       return pad_exponent(out, size_t(r.ptr - out), style.exponent_digits);
