@@ -58,11 +58,10 @@ uint64_t ByteReader::count(uint64_t limit) {
 float ByteReader::f32() { return std::bit_cast<float>(u32le()); }
 double ByteReader::f64_bits() { return std::bit_cast<double>(u64le()); }
 
-namespace {
-
 static_assert(FLT_EVAL_METHOD == 0, "the decimal fast path needs double arithmetic in double precision");
 
-double compose_decimal(const ByteReader& r, int64_t mantissa, int64_t exponent) {
+double ByteReader::compose_decimal(int64_t mantissa, int64_t exponent) const {
+  const ByteReader& r = *this;
   if (exponent < -400 || exponent > 400) r.fail("decimal exponent out of range");
   // Clinger's fast path: a mantissa below 2^53 and a power of ten up to 1e22 are both
   // exact doubles, so one IEEE multiplication or division rounds the decimal correctly,
@@ -81,6 +80,8 @@ double compose_decimal(const ByteReader& r, int64_t mantissa, int64_t exponent) 
   return v;
 }
 
+namespace {
+
 int64_t unzigzag(uint64_t z) { return int64_t(z >> 1) ^ -int64_t(z & 1); }
 
 }  // namespace
@@ -89,7 +90,7 @@ double ByteReader::decimal() {
   uint64_t h = varint();
   if (h == 0) return f64_bits();
   int64_t exponent = unzigzag(h - 1);
-  return compose_decimal(*this, svarint(), exponent);
+  return compose_decimal(svarint(), exponent);
 }
 
 double ByteReader::decimal_delta(DecimalStream& s) {
@@ -101,7 +102,7 @@ double ByteReader::decimal_delta(DecimalStream& s) {
     s.exponent = unzigzag(h - 2);
     s.mantissa = svarint();
   }
-  return compose_decimal(*this, s.mantissa, s.exponent);
+  return compose_decimal(s.mantissa, s.exponent);
 }
 
 float ByteReader::f32_delta(uint32_t& prev) {

@@ -26,10 +26,6 @@ void ByteWriter::varint(uint64_t v) {
 void ByteWriter::f32(float v) { u32le(std::bit_cast<uint32_t>(v)); }
 void ByteWriter::f64_bits(double v) { u64le(std::bit_cast<uint64_t>(v)); }
 
-namespace {
-
-// x = mantissa * 10^exponent with the digits of the shortest round-trip form, or false
-// for values without one (NaN, Inf, -0.0).
 bool split_decimal(double v, int64_t& mantissa, int64_t& exponent) {
   if (!std::isfinite(v) || (v == 0.0 && std::signbit(v))) return false;
   char buf[64];
@@ -57,6 +53,8 @@ bool split_decimal(double v, int64_t& mantissa, int64_t& exponent) {
   mantissa = negative ? -m : m;
   return true;
 }
+
+namespace {
 
 uint64_t zigzag(int64_t v) { return uint64_t(v << 1) ^ uint64_t(v >> 63); }
 

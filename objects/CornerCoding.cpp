@@ -7,6 +7,7 @@
 #include <unordered_map>
 
 #include "core/Mesh.h"
+#include "objects/EntropyBytes.h"
 
 namespace mvcs::objects {
 
@@ -22,17 +23,6 @@ void write_deltas(ByteWriter& w, std::span<const uint32_t> corners) {
     w.svarint(int64_t(v) - prev);
     prev = v;
   }
-}
-
-// Bytes an order-0 entropy coder would need: close to what zstd's literal stage makes of
-// symbol and varint streams, and cheap enough to decide the mode with.
-double entropy_bytes(std::string_view bytes) {
-  std::array<double, 256> count{};
-  for (unsigned char c : bytes) ++count[c];
-  double bits = 0;
-  for (double n : count)
-    if (n > 0) bits -= n * std::log2(n / double(bytes.size()));
-  return bits / 8;
 }
 
 }  // namespace
@@ -85,7 +75,7 @@ void read_corner_vertices(ByteReader& r, size_t n, CornerCoding coding, std::vec
     if (v < 0 || v >= int64_t(core::kNone)) r.fail("vertex index out of range");
     return uint32_t(v);
   };
-  const uint8_t mode = coding == CornerCoding::Delta ? kDeltaMode : r.u8();
+  const uint8_t mode = coding == CornerCoding::Delta ? uint8_t(kDeltaMode) : r.u8();
   if (mode == kDeltaMode) {
     int64_t prev = 0;
     for (size_t c = 0; c < n; ++c) out.push_back(uint32_t(prev = check(prev + r.svarint())));

@@ -9,6 +9,7 @@
 #include "objects/DeltaChain.h"
 #include "objects/LayoutCodec.h"
 #include "objects/MeshRecords.h"
+#include "objects/PositionPrediction.h"
 #include "objects/RecordCopy.h"
 
 namespace mvcs::objects {
@@ -110,10 +111,13 @@ std::vector<Run> read_runs(ByteReader& r, uint64_t child_count) {
 
 // kCornerWindow: the new faces' corner vertices use CornerCoding::Window (mvcs writes
 // it on every delta; deltas without it were written before it existed).
-constexpr uint8_t kHasBase = 1, kHasLayout = 2, kCornerWindow = 4;
+// kPredictedPositions: the new vertices' positions follow the face block as predicted
+// positions (objects/PositionPrediction.h); only in a delta without base.
+constexpr uint8_t kHasBase = 1, kHasLayout = 2, kCornerWindow = 4, kPredictedPositions = 8;
 
-void write_prefix(ByteWriter& w, const MeshDelta& d) {
-  w.u8((d.base ? kHasBase : 0) | (d.layout_ref != LayoutRef::Canonical ? kHasLayout : 0) | kCornerWindow);
+void write_prefix(ByteWriter& w, const MeshDelta& d, bool predicted_positions) {
+  w.u8((d.base ? kHasBase : 0) | (d.layout_ref != LayoutRef::Canonical ? kHasLayout : 0) | kCornerWindow |
+       (predicted_positions ? kPredictedPositions : 0));
   if (d.base) w.id(*d.base);
   w.id(d.result);
   w.varint(d.depth);
@@ -135,9 +139,11 @@ void write_prefix(ByteWriter& w, const MeshDelta& d) {
 DeltaSummary read_prefix(ByteReader& r, std::string_view* layout = nullptr) {
   DeltaSummary s;
   uint8_t flags = r.u8();
-  if (flags & ~(kHasBase | kHasLayout | kCornerWindow)) r.fail("bad delta flags");
+  if (flags & ~(kHasBase | kHasLayout | kCornerWindow | kPredictedPositions)) r.fail("bad delta flags");
+  if ((flags & kPredictedPositions) && (flags & kHasBase)) r.fail("predicted positions in a delta with a base");
   if (flags & kHasBase) s.base = r.id();
   if (flags & kCornerWindow) s.corner_coding = CornerCoding::Window;
+  s.predicted_positions = flags & kPredictedPositions;
   s.result = r.id();
   s.depth = r.varint();
   s.faces_added = r.varint();
@@ -242,7 +248,9 @@ Mesh apply_delta(const Mesh* parent, const MeshDelta& d) {
 
 std::string encode_delta(const MeshDelta& d) {
   ByteWriter w;
-  write_prefix(w, d);
+  // A first version is a whole mesh: its positions may be predicted from its faces.
+  const std::optional<std::string> predicted = d.base ? std::nullopt : encode_predicted_positions(d.added);
+  write_prefix(w, d, predicted.has_value());
   // The header announces the child's table sizes; compute them from the runs.
   // The header announces the sizes of `added` (the new records); the child's follow.
   MeshRecordCodec::write_header(w, d.added);
@@ -252,7 +260,7 @@ std::string encode_delta(const MeshDelta& d) {
   w.varint(runs_total(d.face_runs));
   w.u8(d.child_fields);
   write_runs(w, d.vertex_runs);
-  MeshRecordCodec::write_vertices(w, d.added, {});
+  MeshRecordCodec::write_vertices(w, d.added, {}, !predicted);
   write_runs(w, d.texcoord_runs);
   MeshRecordCodec::write_texcoords(w, d.added, {});
   write_runs(w, d.normal_runs);
@@ -265,6 +273,7 @@ std::string encode_delta(const MeshDelta& d) {
     prev = f;
   }
   MeshRecordCodec::write_faces(w, d.added, {}, d.child_fields, CornerCoding::Window);
+  if (predicted) w.raw(*predicted);
   return w.take();
 }
 
@@ -288,7 +297,7 @@ MeshDelta decode_delta(std::string_view bytes) {
   added.flags = d.child_fields;
   d.vertex_runs = read_runs(r, child_v);
   if (runs_added(d.vertex_runs) != added.vertices) r.fail("new vertex count differs from its runs");
-  MeshRecordCodec::read_vertices(r, d.added, added.vertices);
+  MeshRecordCodec::read_vertices(r, d.added, added.vertices, !s.predicted_positions);
   d.texcoord_runs = read_runs(r, child_t);
   if (runs_added(d.texcoord_runs) != added.texcoords) r.fail("new texcoord count differs from its runs");
   MeshRecordCodec::read_texcoords(r, d.added, added.texcoords);
@@ -307,6 +316,7 @@ MeshDelta decode_delta(std::string_view bytes) {
   if (runs_added(d.face_runs) + d.override_faces.size() != added.faces)
     r.fail("new face count differs from its runs");
   MeshRecordCodec::read_faces(r, d.added, added.faces, added, s.corner_coding);
+  if (s.predicted_positions) decode_predicted_positions(r, d.added);
   r.expect_done();
   if (d.added.corner_count() != added.corners) r.fail("corner count differs from the header");
   return d;

@@ -80,6 +80,7 @@ struct DeltaSummary {
   uint64_t depth = 0, faces_added = 0, faces_deleted = 0;
   TableCounts parent;
   CornerCoding corner_coding = CornerCoding::Delta;  // of its new faces' corner vertices
+  bool predicted_positions = false;  // its new vertices' positions are predicted (no base)
 };
 DeltaSummary read_delta_summary(std::string_view bytes);  // throws CorruptObject
 

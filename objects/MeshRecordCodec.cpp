@@ -289,14 +289,19 @@ void read_pool(ByteReader& r, std::vector<double>& values, size_t dim, bool floa
 
 }  // namespace
 
-void MeshRecordCodec::write_vertices(ByteWriter& w, const Mesh& m, std::span<const uint32_t> which) {
+void MeshRecordCodec::write_positions(ByteWriter& w, const Mesh& m, std::span<const uint32_t> which) {
   write_pool(w, m.positions, 3, m.positions_are_float32, which, m.vertex_count());
+}
+
+void MeshRecordCodec::write_vertices(ByteWriter& w, const Mesh& m, std::span<const uint32_t> which, bool positions) {
+  if (positions) write_positions(w, m, which);
   write_columns(w, m.vertex_columns, which, m.vertex_count());
 }
 
-void MeshRecordCodec::read_vertices(ByteReader& r, Mesh& m, size_t n) {
+void MeshRecordCodec::read_vertices(ByteReader& r, Mesh& m, size_t n, bool positions) {
   if (n > r.remaining()) r.fail("vertex count exceeds the bytes");
-  read_pool(r, m.positions, 3, m.positions_are_float32, n);
+  if (positions) read_pool(r, m.positions, 3, m.positions_are_float32, n);
+  else m.positions.resize(m.positions.size() + 3 * n);
   read_columns(r, m.vertex_columns, n);
 }
 

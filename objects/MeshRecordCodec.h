@@ -45,8 +45,13 @@ class MeshRecordCodec {
   // Resets `m` to the header's schema with empty tables; returns the announced counts.
   static TableCounts read_header(ByteReader& r, core::Mesh& m);
 
-  // Records of the given indices (all records in order when `which` is empty).
-  static void write_vertices(ByteWriter& w, const core::Mesh& m, std::span<const uint32_t> which);
+  // Records of the given indices (all records in order when `which` is empty). Without
+  // `positions` a vertex block holds its columns only (the positions are coded
+  // elsewhere: objects/PositionPrediction.h), and the reader leaves them 0.
+  static void write_vertices(ByteWriter& w, const core::Mesh& m, std::span<const uint32_t> which,
+                             bool positions = true);
+  // The vertex block's positions alone.
+  static void write_positions(ByteWriter& w, const core::Mesh& m, std::span<const uint32_t> which);
   static void write_texcoords(ByteWriter& w, const core::Mesh& m, std::span<const uint32_t> which);
   static void write_normals(ByteWriter& w, const core::Mesh& m, std::span<const uint32_t> which);
   // Face records carry the fields in `fields`; a field absent from `m` is written as none.
@@ -56,7 +61,7 @@ class MeshRecordCodec {
                           uint8_t fields, CornerCoding coding = CornerCoding::Delta);
 
   // Append `n` records to `m`; `corner_limit` bounds the corners a face block may claim.
-  static void read_vertices(ByteReader& r, core::Mesh& m, size_t n);
+  static void read_vertices(ByteReader& r, core::Mesh& m, size_t n, bool positions = true);
   static void read_texcoords(ByteReader& r, core::Mesh& m, size_t n);
   static void read_normals(ByteReader& r, core::Mesh& m, size_t n);
   static void read_faces(ByteReader& r, core::Mesh& m, size_t n, const TableCounts& layout,
