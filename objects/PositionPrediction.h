@@ -12,8 +12,10 @@
 // Contract
 // - encode_predicted_positions() returns the bytes when the positions can be coded so
 //   (decimal positions, all finite and none −0.0, one power of ten for all with every
-//   integer below 10^17, every corner index below the vertex count) and an entropy
-//   estimate says they are smaller than the delta coding's; nullopt otherwise.
+//   integer below 10^17, every corner index below the vertex count) and the integer
+//   domain is estimated to pay against the decimal coding; nullopt otherwise. Each axis
+//   is predicted from the faces or from the vertex before, whichever an entropy estimate
+//   finds smaller.
 // - decode_predicted_positions() reads them into `m.positions`, which holds
 //   3 × vertex_count() values already, from `m`'s faces (already read); malformed bytes
 //   or corner indices out of range raise CorruptObject through `r`.
