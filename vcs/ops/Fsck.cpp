@@ -68,9 +68,14 @@ FsckReport check(Repository& repo, Progress* progress) {
         if (content != g.delta_result.at(id))
           r.problems.push_back("mesh delta " + id.hex() + " rebuilds content " + content.hex() +
                                ", not the " + g.delta_result.at(id).hex() + " it records");
-        if (auto snap = t.chain.keyframe(id)) {
+        if (auto kf = t.chain.keyframe(id)) {
           ++r.keyframes;
-          if (*snap != content) r.problems.push_back("keyframe of " + id.hex() + " is not the mesh it caches");
+          try {
+            if (objects::mesh_content_id(t.chain.keyframe_mesh(*kf)) != content)
+              r.problems.push_back("keyframe of " + id.hex() + " is not the mesh it caches");
+          } catch (const std::exception& e) {
+            r.problems.push_back("keyframe " + kf->hex() + " of " + id.hex() + ": " + e.what());
+          }
         }
         return true;
       },

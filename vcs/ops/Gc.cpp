@@ -36,7 +36,9 @@ GcReport gc(Repository& repo, Progress* progress) {
           if (keyframe_due(w, elements, repo.settings())) {
             wanted.insert(id);
             w = 0;
-            if (!t.chain.keyframe(id)) {
+            // A keyframe from before keyframes were deltas is a whole snapshot: rewritten.
+            const auto kf = t.chain.keyframe(id);
+            if (!kf || t.store.type_of(*kf) == ObjectType::MeshSnapshot) {
               t.chain.write_keyframe(id, mesh);
               ++r.keyframes_written;
             }
@@ -48,12 +50,12 @@ GcReport gc(Repository& repo, Progress* progress) {
     if (!problems.empty()) throw Error(ErrorCode::Refused, "gc refused: " + problems.front());
 
     // Then one sweep: keyframes not wanted, and objects neither reachable nor the
-    // snapshot of a kept keyframe.
-    std::set<ObjectId> kept_snapshots;
+    // object of a kept keyframe.
+    std::set<ObjectId> kept_keyframes;
     std::vector<std::string> doomed, doomed_keyframes;
     t.txn->scan(Table::Keyframes, "", [&](std::string_view key, std::string_view value) {
       if (key.size() == ObjectId::kSize && wanted.count(ObjectId::from_raw(key)) && value.size() == ObjectId::kSize)
-        kept_snapshots.insert(ObjectId::from_raw(value));
+        kept_keyframes.insert(ObjectId::from_raw(value));
       else
         doomed_keyframes.emplace_back(key);
       return true;
@@ -62,7 +64,7 @@ GcReport gc(Repository& repo, Progress* progress) {
       r.bytes_before += value.size();
       ObjectId id = ObjectId::from_raw(key);
       auto it = g.reachable.find(id);
-      bool keep = kept_snapshots.count(id) || (it != g.reachable.end() && it->second != ObjectType::MeshSnapshot);
+      bool keep = kept_keyframes.count(id) || (it != g.reachable.end() && !g.keyframe_only.count(id));
       if (!keep) doomed.emplace_back(key);
       return true;
     });

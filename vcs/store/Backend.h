@@ -18,7 +18,7 @@ enum class Table : uint8_t {
   Objects = 0,    // object id (32 raw bytes) -> stored object bytes
   Refs = 1,       // ref name ("HEAD", "refs/heads/main") -> ref value
   Index = 2,      // work-tree path -> staged entry
-  Keyframes = 3,  // mesh delta id -> snapshot id of the mesh it produces
+  Keyframes = 3,  // mesh delta id -> id of an object caching the mesh it produces
   State = 4,      // small named values (e.g. MERGE_HEAD, ORIG_HEAD)
   RefLogs = 5,    // each logged ref's past values (vcs/store/RefLog.h)
 };

@@ -75,9 +75,23 @@ std::optional<ObjectId> MeshChain::keyframe(const ObjectId& delta) const {
   return ObjectId::from_raw(*v);
 }
 
+// A keyframe is the mesh as a first version, in the canonical layout: the layout
+// comes from the chain, the keyframe only spares rebuilding the mesh.
 void MeshChain::write_keyframe(const ObjectId& delta, const core::Mesh& mesh) {
-  ObjectId snap = store_.put(ObjectType::MeshSnapshot, objects::encode_snapshot(mesh));
-  store_.transaction().put(Table::Keyframes, delta.raw(), snap.raw());
+  const objects::MeshDelta whole = objects::compute_delta(nullptr, mesh, std::nullopt, 0);
+  const std::string bytes = objects::encode_delta(whole);
+  if (objects::decode_delta(bytes) != whole)
+    throw Error(ErrorCode::BadInput, "this mesh's keyframe does not read back (a bug in mvcs to report)");
+  ObjectId kf = store_.put(ObjectType::MeshDelta, bytes);
+  store_.transaction().put(Table::Keyframes, delta.raw(), kf.raw());
+}
+
+core::Mesh MeshChain::keyframe_mesh(const ObjectId& keyframe) const {
+  if (store_.type_of(keyframe) == ObjectType::MeshSnapshot)
+    return objects::decode_snapshot(store_.read(keyframe, ObjectType::MeshSnapshot).bytes);
+  const objects::MeshDelta whole = store_.delta(keyframe);
+  if (whole.base) throw objects::CorruptObject("keyframe " + keyframe.hex() + " is a delta with a base");
+  return objects::apply_delta(nullptr, whole);
 }
 
 std::shared_ptr<const core::Mesh> MeshChain::load(const ObjectId& id) { return load_counting(id).mesh; }
@@ -95,9 +109,8 @@ MeshChain::Cached MeshChain::load_counting(const ObjectId& id) {
       work = c->work;
       break;
     }
-    if (auto snap = keyframe(*cur)) {
-      mesh = std::make_shared<const core::Mesh>(
-          objects::decode_snapshot(store_.read(*snap, ObjectType::MeshSnapshot).bytes));
+    if (auto kf = keyframe(*cur)) {
+      mesh = std::make_shared<const core::Mesh>(keyframe_mesh(*kf));
       break;
     }
     size_t bytes = 0;

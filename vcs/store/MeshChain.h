@@ -1,10 +1,10 @@
 // Meshes as chains of deltas, with keyframes (docs/format.md, "Keyframes").
 //
 // Every stored version of a mesh is a delta object against its base version. load()
-// rebuilds a version from the nearest keyframe (a snapshot cached for a delta id in the
-// Keyframes table) or from the chain's start in one pass (objects/DeltaChain.h), and
-// keeps the last few meshes it built so that walking a history in order applies each
-// delta once. A version gets a keyframe when its rebuild work would pass the budget of
+// rebuilds a version from the nearest keyframe (the mesh, cached for a delta id in the
+// Keyframes table as a delta without base) or from the chain's start in one pass
+// (objects/DeltaChain.h), and keeps the last few meshes it built so that walking a
+// history in order applies each delta once. A version gets a keyframe when its rebuild work would pass the budget of
 // keyframe_due(); keyframes are a cache that gc may rebuild, never the only copy of a
 // version.
 #pragma once
@@ -75,9 +75,14 @@ class MeshChain {
   // start) up to `delta`. Reads summaries only. Raises Error(MissingObject).
   uint64_t chain_work(const objects::ObjectId& delta) const;
 
-  // Snapshot id of a delta's keyframe, if one is cached.
+  // The id of the object caching a delta's mesh (its keyframe), if one is cached.
   std::optional<objects::ObjectId> keyframe(const objects::ObjectId& delta) const;
+  // The mesh a keyframe object holds: a delta without base (what write_keyframe()
+  // stores: predicted positions and corner windows, 1.30 MB on the 496k-face ogre), or a
+  // snapshot (repositories from before). Raises CorruptObject for anything else.
+  core::Mesh keyframe_mesh(const objects::ObjectId& keyframe) const;
   ObjectStore& store() const { return store_; }
+  // Caches `mesh`, which `delta` produces, as a keyframe. Verified to read back first.
   void write_keyframe(const objects::ObjectId& delta, const core::Mesh& mesh);
 
  private:

@@ -145,8 +145,14 @@ ObjectGraph walk_objects(const ObjectStore& store, bool verify, Progress* progre
       g.problems.push_back("keyframe entry with a malformed key or value");
       return true;
     }
-    ObjectId delta = ObjectId::from_raw(key), snap = ObjectId::from_raw(value);
-    if (g.reachable.count(delta)) g.reachable.emplace(snap, ObjectType::MeshSnapshot);
+    ObjectId delta = ObjectId::from_raw(key), kf = ObjectId::from_raw(value);
+    if (!g.reachable.count(delta) || g.reachable.count(kf)) return true;
+    if (auto type = store.type_of(kf)) {
+      g.reachable.emplace(kf, *type);
+      g.keyframe_only.insert(kf);
+    } else {
+      g.problems.push_back("keyframe " + kf.hex() + " of mesh delta " + delta.hex() + " is missing");
+    }
     return true;
   });
   return g;

@@ -19,7 +19,10 @@
 namespace mvcs::vcs {
 
 struct ObjectGraph {
+  // Reachable objects with their types; the keyframes of reachable deltas among them.
   std::map<objects::ObjectId, objects::ObjectType> reachable;
+  // Objects reachable only as keyframes (a cache: gc keeps those still wanted).
+  std::set<objects::ObjectId> keyframe_only;
   // Mesh deltas: each one's base (absent for first versions) and expected content id.
   std::map<objects::ObjectId, std::optional<objects::ObjectId>> delta_base;
   std::map<objects::ObjectId, objects::ObjectId> delta_result;

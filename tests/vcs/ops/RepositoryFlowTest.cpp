@@ -178,6 +178,19 @@ TEST_P(RepositoryFlow, LongHistoryUsesKeyframesAndSurvivesGc) {
   EXPECT_TRUE(before.problems.empty()) << before.problems[0];
   EXPECT_EQ(before.mesh_versions, commits.size());
   EXPECT_GE(before.keyframes, 1u) << "a keyframe whenever rebuilding costs two meshes' worth";
+  {
+    // Keyframes are deltas without base (tests/vcs/store/MeshChainTest.cpp: smaller).
+    RepoTransaction t(*repo_, false);
+    size_t seen = 0;
+    t.txn->scan(Table::Keyframes, "", [&](std::string_view, std::string_view value) {
+      const objects::ObjectId kf = objects::ObjectId::from_raw(value);
+      EXPECT_EQ(t.store.type_of(kf), objects::ObjectType::MeshDelta);
+      EXPECT_FALSE(t.store.delta_summary(kf).base);
+      ++seen;
+      return true;
+    });
+    EXPECT_EQ(seen, before.keyframes);
+  }
   GcReport g = gc(*repo_);
   EXPECT_EQ(g.objects_removed, 0u);
   FsckReport after = fsck(*repo_);
@@ -189,6 +202,65 @@ TEST_P(RepositoryFlow, LongHistoryUsesKeyframesAndSurvivesGc) {
     restore(*repo_, {"ship.obj"}, o);
     EXPECT_EQ(mesh_at("ship.obj"), mesh_of(boxship(int(2 * k)))) << k;
   }
+}
+
+// A repository from before keyframes were deltas holds snapshots as keyframes: they
+// still rebuild their versions and pass fsck, a damaged one is reported, and gc rewrites
+// them as deltas.
+TEST_P(RepositoryFlow, SnapshotKeyframesFromOlderRepositoriesStillServeAndGcRewritesThem) {
+  std::vector<objects::ObjectId> commits;
+  for (int i = 0; i <= 6; i += 2) {
+    put("ship.obj", boxship(i));
+    if (i == 0) add(*repo_, {""});
+    commits.push_back(commit("step " + std::to_string(i)));
+  }
+  objects::ObjectId delta;
+  {
+    RepoTransaction t(*repo_, true);
+    delta = t.store.tree(t.store.commit(commits[2]).tree).entries.at(0).id;
+    const core::Mesh mesh = mesh_of(boxship(4));
+    const objects::ObjectId snap = t.store.put(objects::ObjectType::MeshSnapshot, objects::encode_snapshot(mesh));
+    t.txn->put(Table::Keyframes, delta.raw(), snap.raw());
+    t.commit();
+  }
+  FsckReport f = fsck(*repo_);
+  EXPECT_TRUE(f.problems.empty()) << f.problems[0];
+  EXPECT_EQ(f.keyframes, 1u);
+  RestoreOptions o;
+  o.source = commits[3].hex();
+  o.staged = true;
+  restore(*repo_, {"ship.obj"}, o);
+  EXPECT_EQ(mesh_at("ship.obj"), mesh_of(boxship(6)));
+  {
+    // A keyframe that is not the mesh it claims to cache is reported.
+    RepoTransaction t(*repo_, true);
+    const objects::ObjectId wrong =
+        t.store.put(objects::ObjectType::MeshSnapshot, objects::encode_snapshot(mesh_of(boxship(0))));
+    const auto right = t.txn->get(Table::Keyframes, delta.raw());
+    t.txn->put(Table::Keyframes, delta.raw(), wrong.raw());
+    t.commit();
+    EXPECT_FALSE(fsck(*repo_).problems.empty());
+    RepoTransaction back(*repo_, true);
+    back.txn->put(Table::Keyframes, delta.raw(), *right);
+    back.commit();
+  }
+  repo_->config().set("core.keyframefloor", "0");
+  repo_->config().set("core.keyframefactor", "1");
+  repo_->apply_config();
+  gc(*repo_);
+  RepoTransaction t(*repo_, false);
+  size_t snapshots = 0, deltas = 0;
+  t.txn->scan(Table::Keyframes, "", [&](std::string_view, std::string_view value) {
+    const auto type = t.store.type_of(objects::ObjectId::from_raw(value));
+    snapshots += type == objects::ObjectType::MeshSnapshot;
+    deltas += type == objects::ObjectType::MeshDelta;
+    return true;
+  });
+  EXPECT_EQ(snapshots, 0u);
+  EXPECT_GE(deltas, 1u);
+  FsckReport after = fsck(*repo_);
+  EXPECT_TRUE(after.problems.empty()) << after.problems[0];
+  EXPECT_EQ(after.dangling, 0u);
 }
 
 INSTANTIATE_TEST_SUITE_P(Stores, RepositoryFlow, ::testing::Values(true, false),
