@@ -3,8 +3,9 @@
 // Usage: bench_repo_bytes [DIR] [--total | --split]
 //   DIR     a work tree or any directory inside one (default .)
 //   --total print only the sum of stored value sizes (Objects + Keyframes), in bytes
-//   --split print one line: value bytes of snapshots (keyframes' objects), deltas,
-//           trees, commits, blobs+tags, the Keyframes table, and the total
+//   --split print one line: value bytes of snapshots (keyframes of older repositories),
+//           deltas (keyframes now among them), trees, commits, blobs+tags, the
+//           Keyframes table, and the total
 //
 // Opens the repository through the library (vcs::Repository::open, begin(false)) and
 // sums the value sizes of Table::Objects (per object type) and Table::Keyframes; keys
