@@ -31,11 +31,11 @@ struct Rules {
 };
 
 // Each vertex's corners in corner order (faces in block order, then place in the face),
-// as what the rules read of them: the face, the next and previous corners' vertices, and
-// in a face of 4 the opposite corner's (kNone otherwise). Faces of fewer than 3 corners
-// are left out. Contiguous per vertex, one record per corner, for speed.
+// as what the rules read of them: the next and previous corners' vertices, and in a face
+// of 4 the opposite corner's (kNone otherwise). Faces of fewer than 3 corners are left
+// out. Contiguous per vertex, one small record per corner, for speed.
 struct Occurrence {
-  uint32_t face, next, prev, opposite;
+  uint32_t next, prev, opposite;
 };
 struct Occurrences {
   std::vector<uint32_t> start;  // n + 1 offsets into at
@@ -58,7 +58,7 @@ Occurrences occurrences(const core::Mesh& m, size_t n) {
     const uint32_t f0 = off[f], k = off[f + 1] - f0;
     if (k < 3) continue;
     for (uint32_t i = 0; i < k; ++i)
-      o.at[slot[cv[f0 + i]]++] = {f, cv[f0 + (i + 1) % k], cv[f0 + (i + k - 1) % k],
+      o.at[slot[cv[f0 + i]]++] = {cv[f0 + (i + 1) % k], cv[f0 + (i + k - 1) % k],
                                   k == 4 ? cv[f0 + (i + 2) % 4] : kNone};
   }
   return o;
@@ -66,12 +66,12 @@ Occurrences occurrences(const core::Mesh& m, size_t n) {
 
 bool usable(uint32_t x, uint32_t a, uint32_t b, uint32_t v) { return x < v && x != a && x != b; }
 
-// Across edge (a, b) of face f: in the first other face with that edge (in a's corner
-// order), a's other neighbour there, if usable for v; kNone when there is none.
-uint32_t across(const Occurrences& o, uint32_t a, uint32_t b, uint32_t f, uint32_t v) {
+// Across edge (a, b): at the first corner of a (in a's corner order) that has b as a
+// neighbour and whose other neighbour x is usable for v, x; kNone when there is none.
+// (In v's own triangle that other neighbour is v itself, which is never usable.)
+uint32_t across(const Occurrences& o, uint32_t a, uint32_t b, uint32_t v) {
   for (uint32_t j = o.start[a]; j < o.start[a + 1]; ++j) {
     const Occurrence& g = o.at[j];
-    if (g.face == f) continue;
     const uint32_t x = g.next == b ? g.prev : g.prev == b ? g.next : kNone;
     if (x != kNone && usable(x, a, b, v)) return x;
   }
@@ -84,7 +84,7 @@ bool parallelogram(const Occurrences& o, uint32_t v, Rule& r) {
   for (uint32_t i = o.start[v]; i < o.start[v + 1]; ++i) {
     const Occurrence& c = o.at[i];
     if (c.next >= v || c.prev >= v || c.next == c.prev) continue;
-    uint32_t x = across(o, c.next, c.prev, c.face, v);
+    uint32_t x = across(o, c.next, c.prev, v);
     if (x == kNone && c.opposite != kNone && usable(c.opposite, c.next, c.prev, v)) x = c.opposite;
     if (x != kNone) {
       r = {kParallelogram, c.next, c.prev, x};
