@@ -52,6 +52,14 @@ void check_image_path(const std::string& path) {
                                                    std::filesystem::path(out).replace_extension(".png").string() + ")");
 }
 
+std::string shown_path(const std::string& user_path) {
+  std::filesystem::path p(user_path);
+  if (!p.is_absolute()) return p.lexically_normal().generic_string();
+  std::error_code ec;
+  std::filesystem::path here = std::filesystem::current_path(ec);
+  return (ec ? p.filename() : p.lexically_proximate(here)).generic_string();
+}
+
 void write_image(const std::string& path, const core::render::Image& image) {
   vcs::write_file_atomic(path, core::render::encode_png(image));
 }

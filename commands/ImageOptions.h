@@ -28,6 +28,11 @@ core::render::RenderOptions render_options(const ImageOptions& o);
 // or its extension is not .png (any case): pictures are PNG only, so x.jpg is refused.
 void check_image_path(const std::string& path);
 
+// A path the user typed as a picture names it: relative to the current directory (an
+// absolute path is made relative to it), never absolute, so that a saved picture says
+// what it shows without the machine's directories.
+std::string shown_path(const std::string& user_path);
+
 // Writes `image` to `path` as a PNG, replacing it atomically (vcs::write_file_atomic).
 // vcs::Error(Io) naming the file when it cannot.
 void write_image(const std::string& path, const core::render::Image& image);

@@ -63,7 +63,7 @@ int cmd_blame(Args& a) {
       auto view = core::render::parse_view(view_name);
       if (!view) throw Error(ErrorCode::BadInput, "unknown view '" + view_name + "' (use front, side, top or iso)");
       io.render.view = *view;
-      io.label = path;  // as typed, as render and diff label their pictures
+      io.label = shown_path(path);
       check_image_path(image);
     }
     vcs::Blame b = vcs::blame(repo, repo_paths(repo, {path})[0], rev);

@@ -1,3 +1,4 @@
+#include <algorithm>
 #include <filesystem>
 #include <iostream>
 
@@ -17,6 +18,7 @@
 #include "core/render/ThreeWayPicture.h"
 #include "vcs/base/AtomicFile.h"
 #include "vcs/history/Diff.h"
+#include "vcs/pictures/PictureTitle.h"
 #include "vcs/repo/MergeTolerance.h"
 
 namespace mvcs::commands {
@@ -42,15 +44,65 @@ void write_json(const std::vector<vcs::PathDiff>& diffs) {
   std::cout << w.str() << "\n";
 }
 
+// Files as a picture names them: their common directory (as shown_path gives it; "."
+// for the current one) and each file's path below it, so that captions stay short.
+std::pair<std::string, std::vector<std::string>> shown_files(const std::vector<std::string>& files) {
+  std::vector<std::filesystem::path> shown;
+  for (const auto& f : files) shown.push_back(shown_path(f));
+  std::filesystem::path common = shown[0].parent_path();
+  for (const auto& p : shown)
+    while (!common.empty() && std::mismatch(common.begin(), common.end(), p.begin(), p.end()).first != common.end())
+      common = common.parent_path();
+  std::vector<std::string> names;
+  for (const auto& p : shown) names.push_back(ascii(p.lexically_relative(common.empty() ? "." : common).generic_string()));
+  return {ascii(common.empty() ? "." : common.generic_string()), names};
+}
+
+// The files' names alone when those tell them apart (captions under narrow panels),
+// else `names` as they are.
+std::vector<std::string> short_names(const std::vector<std::string>& names) {
+  std::vector<std::string> out;
+  for (const auto& n : names) out.push_back(std::filesystem::path(n).filename().string());
+  for (size_t i = 0; i < out.size(); ++i)
+    for (size_t j = i + 1; j < out.size(); ++j)
+      if (out[i] == out[j]) return names;
+  return out;
+}
+
+// What a diff picture shows: the path, the two sides in the title ("1a2b3c4 'subject'",
+// "work tree"), the captions (default: a side up to its subject), the view.
+struct DiffTitle {
+  std::string path, old_side, new_side, old_caption = {}, new_caption = {};
+};
+
 void write_diff_image(const std::string& out, const core::Mesh& a, const core::Mesh& b,
-                      const core::matching::MeshDiff& d, const ImageOptions& image) {
-  std::string original = "original", note;
+                      const core::matching::MeshDiff& d, const ImageOptions& image, const DiffTitle& what) {
+  auto caption = [](const std::string& given, const std::string& side) {
+    return given.empty() ? side.substr(0, side.find(" '")) : given;
+  };
+  std::string original = caption(what.old_caption, what.old_side), derivative = caption(what.new_caption, what.new_side);
+  std::string note;
   if (!d.alignment.empty()) {
-    original = "original, aligned";
+    original += ", aligned";
     note = "aligned: " + ascii(d.alignment.whole ? transform_reading(d.alignment.transforms[0].transform)
                                                  : transform_summary(d.alignment));
   }
-  write_image(out, core::render::render_two_way(a, b, d, render_options(image), original, "derivative", note));
+  core::render::RenderOptions o = render_options(image);
+  o.title = {"diff of " + ascii(what.path) + ", " + core::render::view_name(o.view),
+             "from " + ascii(what.old_side) + " to " + ascii(what.new_side)};
+  write_image(out, core::render::render_two_way(a, b, d, o, ascii(original), ascii(derivative), note));
+}
+
+// A side of a repository diff as the picture names it.
+std::string side_label(vcs::Repository& repo, const vcs::DiffSide& side) {
+  using K = vcs::DiffSide::Kind;
+  switch (side.kind) {
+    case K::WorkTree: return "work tree";
+    case K::Index: return "index";
+    case K::Empty: return "nothing";
+    case K::Commit: break;
+  }
+  return vcs::commit_label(repo, std::string_view(side.revision));
 }
 
 // GIT_EXTERNAL_DIFF: path old-file old-hex old-mode new-file new-hex new-mode. git
@@ -86,7 +138,7 @@ int git_driver(const std::vector<std::string>& args, const core::matching::Match
 // is a directory; it must exist) one picture per changed mesh, DIR/PATH.png; else the first changed
 // mesh's, saying which when there are more.
 void write_diff_images(const std::string& image_path, const ImageOptions& image,
-                       const std::vector<vcs::PathDiff>& diffs) {
+                       const std::vector<vcs::PathDiff>& diffs, const std::string& old_side, const std::string& new_side) {
   std::vector<const vcs::PathDiff*> meshes;
   for (const auto& d : diffs)
     if (d.mesh_diff && d.old_file && d.new_file && d.old_file->mesh && d.new_file->mesh) meshes.push_back(&d);
@@ -94,7 +146,8 @@ void write_diff_images(const std::string& image_path, const ImageOptions& image,
   std::error_code ec;
   const bool into_dir = image_path.back() == '/' || std::filesystem::is_directory(image_path, ec);
   auto draw = [&](const vcs::PathDiff& d, const std::string& out) {
-    write_diff_image(out, *d.old_file->mesh_data, *d.new_file->mesh_data, *d.mesh_diff, image);
+    write_diff_image(out, *d.old_file->mesh_data, *d.new_file->mesh_data, *d.mesh_diff, image,
+                     {d.path, old_side, new_side});
   };
   if (!into_dir) {
     draw(*meshes[0], image_path);
@@ -126,6 +179,11 @@ int three_way(const std::vector<std::string>& files, const std::string& image_pa
   options.tolerance = vcs::merge_tolerance_at(std::filesystem::current_path());
   auto r = core::merge::merge_meshes(base, ours, theirs, options);
   if (!image_path.empty()) {
+    auto [where, names] = shown_files(files);
+    render.title = {"three-way merge" + (where == "." ? std::string() : " of files in " + where) + ", " +
+                        core::render::view_name(render.view),
+                    "base " + names[0] + ", ours " + names[1] + ", theirs " + names[2]};
+    for (auto& line : render.title) line = ascii(line);
     write_image(image_path, core::render::render_three_way(base, ours, theirs, r, render));
   }
   for (const auto& c : r.conflicts)
@@ -218,7 +276,12 @@ int cmd_diff(Args& a) {
       auto same = vcs::SameMesh::No;
       if (d.unchanged() && !ignore_attributes && vcs::read_file(operands[0]) != vcs::read_file(operands[1]))
         same = vcs::same_mesh_kind(ma, mb);
-      if (!image_path.empty()) write_diff_image(image_path, ma, mb, d, image);
+      if (!image_path.empty()) {
+        auto [where, names] = shown_files({operands[0], operands[1]});
+        auto captions = short_names(names);
+        write_diff_image(image_path, ma, mb, d, image,
+                         {where == "." ? "two files" : "files in " + where, names[0], names[1], captions[0], captions[1]});
+      }
       if (json) {
         JsonWriter w;
         w.begin_object();
@@ -261,7 +324,8 @@ int cmd_diff(Args& a) {
     req.matching = matching;
     TerminalProgress progress(quiet || json, progress_choice);
     auto diffs = vcs::diff(repo, req, progress.get());
-    if (!image_path.empty()) write_diff_images(image_path, image, diffs);
+    if (!image_path.empty())
+      write_diff_images(image_path, image, diffs, side_label(repo, req.old_side), side_label(repo, req.new_side));
     if (json)
       write_json(diffs);
     else if (quiet)

@@ -11,6 +11,7 @@
 #include "core/render/Renderer.h"
 #include "vcs/base/Error.h"
 #include "vcs/history/ReadMeshAt.h"
+#include "vcs/pictures/PictureTitle.h"
 #include "vcs/worktree/WorkTree.h"
 
 namespace mvcs::commands {
@@ -26,11 +27,13 @@ std::shared_ptr<const core::Mesh> read_mesh_file(const std::string& user_path) {
   return std::make_shared<const core::Mesh>(core::load_mesh_file(user_path));
 }
 
-// REV:PATH or PATH@REV from a repository.
-std::shared_ptr<const core::Mesh> read_mesh_revision(const std::string& target) {
+// REV:PATH or PATH@REV from a repository; `shown` becomes "PATH at 1a2b3c4 'subject'".
+std::shared_ptr<const core::Mesh> read_mesh_revision(const std::string& target, std::string& shown) {
   auto repo = open_here();
   return read_revision_path(repo, target, [&](const std::string& rev, const std::string& path) {
-    return vcs::read_mesh_at(repo, std::string_view(rev), path);
+    auto mesh = vcs::read_mesh_at(repo, std::string_view(rev), path);
+    shown = path + " at " + vcs::commit_label(repo, std::string_view(rev));
+    return mesh;
   });
 }
 
@@ -54,14 +57,16 @@ int cmd_render(Args& a) {
     std::error_code ec;
     std::shared_ptr<const core::Mesh> mesh;
     fs::file_status st = fs::status(target, ec);
+    std::string shown = shown_path(target);
     if (fs::is_regular_file(st)) mesh = read_mesh_file(target);
     else if (fs::is_directory(st)) throw Error(ErrorCode::BadInput, "'" + target + "' is a directory, not a mesh file");
-    else if (target.find_first_of(":@") != std::string::npos) mesh = read_mesh_revision(target);
+    else if (target.find_first_of(":@") != std::string::npos) mesh = read_mesh_revision(target, shown);
     else throw Error(ErrorCode::NotFound, "'" + target + "' does not exist (to render a stored version, use REV:PATH)");
 
     core::render::Panel panel;
     panel.mesh = mesh.get();
-    panel.caption = target + "  (" + std::to_string(mesh->face_count()) + " faces)";
+    panel.caption = std::to_string(mesh->face_count()) + " faces";
+    o.title = {shown + ", " + core::render::view_name(o.view)};
     core::render::Image image = core::render::render({panel}, {}, o);
     write_image(output, image);
     if (!quiet) std::cout << "wrote " << output << " (" << o.width << "x" << o.height << ")\n";

@@ -11,7 +11,6 @@
 #include "core/geometry/Box.h"
 #include "core/geometry/MeshBuilder.h"
 #include "core/geometry/Polygon.h"
-#include "core/render/BitmapFont.h"
 #include "core/render/ViewBasis.h"
 
 namespace mvcs::core::render {
@@ -37,15 +36,19 @@ struct ChangedFace {
   uint32_t face;
   Vec3 centroid;
   Vec3 normal;  // Newell normal, length twice the area
+  uint8_t focus = kFocusFirstSide;
+  Box corners;  // of its corners: a spot is as large as its faces, not their centroids
 };
 
-bool changed(const Panel& p, uint32_t f) {
-  if (!p.face_colors.empty() && p.face_colors[f].a != 0) return !(p.face_colors[f] == kNeutralGray);
-  if (p.vertex_colors.empty()) return false;
+uint8_t focus_of(const Panel& p, uint32_t f) {
+  if (!p.close_up_focus.empty()) return p.close_up_focus[f];
+  if (!p.face_colors.empty() && p.face_colors[f].a != 0)
+    return p.face_colors[f] == kNeutralGray ? kFocusNone : kFocusFirstSide;
+  if (p.vertex_colors.empty()) return kFocusNone;
   const Mesh& m = *p.mesh;
   for (uint32_t k = m.face_offsets[f]; k < m.face_offsets[f + 1]; ++k)
-    if (!(p.vertex_colors[m.corner_vertices[k]] == kNeutralGray)) return true;
-  return false;
+    if (!(p.vertex_colors[m.corner_vertices[k]] == kNeutralGray)) return kFocusFirstSide;
+  return kFocusNone;
 }
 
 // A drawn face's centroid and Newell normal; false for faces the renderer skips.
@@ -68,6 +71,7 @@ struct Spot {
   bool hidden = false;       // most of it is behind other faces from the camera
   std::optional<Vec3> facing;  // the way the spot faces, when it is one patch
   std::vector<uint32_t> members;  // its changed faces (indices into the list of them)
+  uint8_t focus = kFocusMinor;    // the first in close-up order among its faces' (kFocus*)
 };
 
 // A coarse depth map of each panel as the camera sees it: per cell of a grid over the
@@ -180,9 +184,10 @@ std::vector<Spot> find_spots(const std::vector<ChangedFace>& faces, double cell,
       spots.emplace_back();
     }
     Spot& s = spots[spot_of[r]];
-    s.box.add(faces[i].centroid);
+    s.box.add(faces[i].corners);
     ++s.faces;
     s.members.push_back(uint32_t(i));
+    s.focus = std::min(s.focus, faces[i].focus);
     for (int k = 0; k < 3; ++k) s.outward[k] += faces[i].normal[k];
     s.normal_length += norm(faces[i].normal);
   }
@@ -215,7 +220,7 @@ void redraw_amounts(const Panel& p, const std::vector<uint32_t>& kept, Panel& q)
   for (size_t i = 0; i < kept.size(); ++i) {
     const double a = p.vertex_amounts[kept[i]];
     if (!(a > 0)) continue;
-    q.vertex_colors[i] = blend(kNeutralGray, p.amount_color, std::isfinite(a) && largest > 0 ? a / largest : 1.0);
+    q.vertex_colors[i] = move_color(p.amount_color, std::isfinite(a) && largest > 0 ? a / largest : 1.0);
   }
 }
 
@@ -225,6 +230,8 @@ Panel cut(const Panel& p, const Vec3& centre, double radius, const std::array<do
   const Mesh& m = *p.mesh;
   Panel q;
   q.caption = p.caption;
+  q.shaded = p.shaded;
+  q.outline_color = p.outline_color;
   const Mesh nothing;
   geometry::MeshBuilder cut(nothing);  // positions and faces only: that is what is drawn
   std::vector<uint32_t> id(m.vertex_count(), kNone), corners, kept;
@@ -245,11 +252,41 @@ Panel cut(const Panel& p, const Vec3& centre, double radius, const std::array<do
     }
     cut.add_face(corners);
     if (!p.face_colors.empty()) q.face_colors.push_back(p.face_colors[f]);
+    if (!p.outline_faces.empty()) q.outline_faces.push_back(p.outline_faces[f]);
   }
   out = cut.finish();
   q.mesh = &out;
   if (!p.vertex_amounts.empty()) redraw_amounts(p, kept, q);
   return q;
+}
+
+// Up to kMaxCloseUps of `spots` (largest first) in close-up order: conflicts, then each
+// side's largest in turn, then minor changes; a spot inside the ball of one chosen
+// before is seen there already.
+std::vector<Spot> choose(std::vector<Spot> spots) {
+  std::vector<Spot> chosen;
+  std::vector<uint8_t> taken(spots.size(), 0);
+  auto take = [&](size_t i) {
+    taken[i] = 1;
+    for (const Spot& c : chosen)
+      if (norm(sub(spots[i].box.centre(), c.box.centre())) < c.radius) return;
+    if (chosen.size() < size_t(kMaxCloseUps)) chosen.push_back(spots[i]);
+  };
+  for (size_t i = 0; i < spots.size(); ++i)
+    if (spots[i].focus == kFocusConflict) take(i);
+  for (bool more = true; more;) {  // one of each side per round
+    more = false;
+    for (uint8_t side : {kFocusFirstSide, kFocusSecondSide})
+      for (size_t i = 0; i < spots.size(); ++i)
+        if (!taken[i] && spots[i].focus == side) {
+          take(i);
+          more = true;
+          break;
+        }
+  }
+  for (size_t i = 0; i < spots.size(); ++i)
+    if (!taken[i]) take(i);
+  return chosen;
 }
 
 void paste(Image& dst, const Image& src, int y0) {
@@ -266,7 +303,9 @@ Image render_with_close_ups(const std::vector<Panel>& panels, const std::vector<
   for (const Panel& p : panels)  // render() names the mismatch; close-ups must not index past it
     if (!p.mesh || (!p.face_colors.empty() && p.face_colors.size() != p.mesh->face_count()) ||
         (!p.vertex_colors.empty() && p.vertex_colors.size() != p.mesh->vertex_count()) ||
-        (!p.vertex_amounts.empty() && p.vertex_amounts.size() != p.mesh->vertex_count()))
+        (!p.vertex_amounts.empty() && p.vertex_amounts.size() != p.mesh->vertex_count()) ||
+        (!p.close_up_focus.empty() && p.close_up_focus.size() != p.mesh->face_count()) ||
+        (!p.outline_faces.empty() && p.outline_faces.size() != p.mesh->face_count()))
       return render(panels, legend, options);
 
   Box whole;
@@ -276,8 +315,10 @@ Image render_with_close_ups(const std::vector<Panel>& panels, const std::vector<
     for (uint32_t v = 0; v < m.vertex_count(); ++v)
       if (drawable(m, v)) whole.add(position(m, v));
     for (uint32_t f = 0; f < m.face_count(); ++f) {
-      ChangedFace c{i, f, {}, {}};
-      if (changed(panels[i], f) && face_geometry(m, f, c.centroid, c.normal)) faces.push_back(c);
+      ChangedFace c{i, f, {}, {}, focus_of(panels[i], f), {}};
+      if (c.focus == kFocusNone || !face_geometry(m, f, c.centroid, c.normal)) continue;
+      for (uint32_t k = m.face_offsets[f]; k < m.face_offsets[f + 1]; ++k) c.corners.add(position(m, m.corner_vertices[k]));
+      faces.push_back(c);
     }
   }
   const double diag = whole.diagonal();
@@ -297,12 +338,16 @@ Image render_with_close_ups(const std::vector<Panel>& panels, const std::vector<
     s.hidden = seen < s.members.size() / 2;
   }
   std::erase_if(spots, [&](const Spot& s) { return !s.hidden && s.box.diagonal() >= kCloseUpSpot * diag; });
-  if (spots.size() > size_t(kMaxCloseUps)) spots.resize(kMaxCloseUps);
+  spots = choose(std::move(spots));
   if (spots.empty()) return render(panels, legend, options);
 
   const int rows = int(spots.size());
-  const int close_h = int(options.height * (rows == 1 ? 0.4 : 0.3));
+  // The main row keeps room for its title and legend.
+  const int close_h = int(options.height * (rows == 1 ? 0.38 : 0.26));
   RenderOptions main_o = options, close_o = options;
+  // Labels as large in every row as in a picture of the full size.
+  main_o.text_scale = close_o.text_scale =
+      options.text_scale > 0 ? options.text_scale : std::min(options.width, options.height) < 320 ? 1 : 2;
   main_o.height = options.height - rows * close_h;
   close_o.height = close_h;
   Image out;
@@ -311,7 +356,6 @@ Image render_with_close_ups(const std::vector<Panel>& panels, const std::vector<
   out.rgba.assign(size_t(out.width) * size_t(out.height) * 4, 0);
   paste(out, render(panels, legend, main_o), 0);
 
-  const Rgba ink = ink_on(options.background);
   for (int s = 0; s < rows; ++s) {
     const Spot& spot = spots[s];
     Vec3 centre = spot.box.centre();
@@ -330,10 +374,19 @@ Image render_with_close_ups(const std::vector<Panel>& panels, const std::vector<
     std::vector<Panel> cut_panels;
     for (size_t i = 0; i < panels.size(); ++i) cut_panels.push_back(cut(panels[i], centre, radius, r, meshes[i]));
     int y0 = main_o.height + s * close_h;
-    paste(out, render(cut_panels, {}, close_o), y0);
+    close_o.title.clear();
+    std::vector<TextBox> boxes;
+    close_o.text_boxes = options.text_boxes ? &boxes : nullptr;
+    // The row's label is a legend of words: beside the panels or above them, whichever
+    // leaves them larger.
+    const std::vector<LegendEntry> label{
+        {Rgba{0, 0, 0, 0}, "close-up " + std::to_string(s + 1) + (turned ? ", turned to face you" : "")}};
+    paste(out, render(cut_panels, label, close_o), y0);
+    for (TextBox& b : boxes) {
+      b.y0 += y0, b.y1 += y0;
+      options.text_boxes->push_back(std::move(b));
+    }
     for (int x = 0; x < out.width; ++x) out.set(x, y0, kRuleGray);
-    int scale = std::min(options.width, close_h) < 320 ? 1 : 2;
-    draw_text(out, 6, y0 + 6, "close-up " + std::to_string(s + 1) + (turned ? ", turned to face you" : ""), ink, scale);
   }
   return out;
 }

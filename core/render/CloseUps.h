@@ -3,13 +3,16 @@
 // faces is a few pixels at the scale that frames the whole mesh, and a change on the far
 // side is not seen at all.
 //
-// A face counts as changed when its face colour is set and is not neutral gray, or when
-// it takes vertex colours and one of its corners is not neutral gray. The changed faces
+// A face counts as changed when its close_up_focus is not kFocusNone or, without one,
+// when its face colour is set and is not neutral gray, or when it takes vertex colours
+// and one of its corners is not neutral gray. The changed faces
 // of all panels (the panels share one coordinate frame, as a diff's or merge's meshes do)
 // are clustered in space. A cluster gets a close-up when its box is under kCloseUpSpot of
 // the panels' box diagonal, or when most of its faces are behind other faces from the
-// camera (a coarse depth map per panel). Up to kMaxCloseUps of them, those with the most
-// changed faces, each get a row below the main one: every panel cut to a ball around the
+// camera (a coarse depth map per panel). Up to kMaxCloseUps of them each get a row below
+// the main one, chosen by the panels' close_up_focus (Renderer.h): spots with a conflict
+// first, then the largest spot of each side in turn, then minor ones (attributes only),
+// faces marked kFocusNone never, and no spot that a close-up already chosen shows; every panel cut to a ball around the
 // spot (faces whose centroid lies inside), framed by its own camera, with the panels'
 // vertex_amounts (a diff's moves) drawn relative to the largest among the vertices it
 // shows (Renderer.h). When the spot faces
@@ -17,7 +20,7 @@
 // the surrounding surface, whatever the faces' orientation), all panels of the row are
 // turned by one rotation about the spot's centre so that it faces the viewer; a hidden
 // spot with no one facing is seen from behind. Rows are labelled "close-up N" (", turned
-// to face you" when turned) top left; the main row keeps the legend and the larger share
+// to face you" when turned) in a box of their own, beside or above the row's panels; the main row keeps the legend and the larger share
 // of the height. Images under 320x300 pixels get no close-ups.
 //
 // Errors as render(): RenderError. The panels' meshes are only read.

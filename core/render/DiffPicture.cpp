@@ -20,37 +20,59 @@ Image render_two_way(const Mesh& original, const Mesh& b, const matching::MeshDi
            caption_a};
   Panel pb{&b, std::vector<Rgba>(b.face_count(), kUseVertexColors), std::vector<Rgba>(b.vertex_count(), kNeutralGray),
            caption_b};
-  // Saturation is proportional to the move; the largest move is full blue, in the whole
-  // picture and, in a close-up, the largest move of its region.
+  // Saturation grows with the move from a floor (move_color); the largest move is full
+  // blue, in the whole picture and, in a close-up, the largest move of its region.
   pa.vertex_amounts.assign(a.vertex_count(), 0);
   pb.vertex_amounts.assign(b.vertex_count(), 0);
-  pa.amount_color = pb.amount_color = kMovedBlue;
+  pa.amount_color = pb.amount_color = kMoved;
   for (const auto& m : d.vertices_moved) {
     pa.vertex_amounts[m.a] = pb.vertex_amounts[m.b] = std::isfinite(m.distance) ? m.distance : INFINITY;
     if (d.max_move > 0) {
       double t = std::isfinite(m.distance) ? m.distance / d.max_move : 1.0;
-      pa.vertex_colors[m.a] = pb.vertex_colors[m.b] = blend(kNeutralGray, kMovedBlue, t);
+      pa.vertex_colors[m.a] = pb.vertex_colors[m.b] = move_color(kMoved, t);
     }
   }
   // A moved corner changes a face's normals too; the move is the news there, so orange
   // marks only faces whose attributes changed while their corners stayed put.
+  size_t attribute_faces = 0;
   std::vector<uint8_t> moved_a(a.vertex_count(), 0);
   for (const auto& m : d.vertices_moved) moved_a[m.a] = 1;
   for (const auto& [fa, fb] : d.faces_attributes_changed) {
     bool moved = false;
     for (uint32_t k = a.face_offsets[fa]; k < a.face_offsets[fa + 1]; ++k) moved |= moved_a[a.corner_vertices[k]] != 0;
-    if (!moved) pa.face_colors[fa] = pb.face_colors[fb] = kAttributeOrange;
+    if (moved) continue;
+    pa.face_colors[fa] = pb.face_colors[fb] = kAttributes;
+    ++attribute_faces;
   }
-  for (uint32_t f : d.faces_deleted) pa.face_colors[f] = kDeletedRed;
-  for (uint32_t f : d.faces_added) pb.face_colors[f] = kAddedGreen;
+  for (uint32_t f : d.faces_deleted) pa.face_colors[f] = kDeleted;
+  for (uint32_t f : d.faces_added) pb.face_colors[f] = kAdded;
+  // Close-ups go to changes of shape before changes of attributes only.
+  for (Panel* p : {&pa, &pb}) {
+    p->close_up_focus.assign(p->mesh->face_count(), kFocusNone);
+    for (size_t f = 0; f < p->mesh->face_count(); ++f) {
+      const Rgba c = p->face_colors[f];
+      if (c == kAttributes) p->close_up_focus[f] = kFocusMinor;
+      else if (c.a != 0) p->close_up_focus[f] = kFocusFirstSide;
+      else
+        for (uint32_t k = p->mesh->face_offsets[f]; k < p->mesh->face_offsets[f + 1]; ++k)
+          if (p->vertex_amounts[p->mesh->corner_vertices[k]] > 0) p->close_up_focus[f] = kFocusFirstSide;
+    }
+  }
 
+  // Only what the picture shows, each in words.
   std::vector<LegendEntry> legend;
-  legend.push_back({kDeletedRed, "deleted: " + std::to_string(d.faces_deleted.size()) + " faces"});
-  legend.push_back({kAddedGreen, "added: " + std::to_string(d.faces_added.size()) + " faces"});
-  legend.push_back({kMovedBlue, "moved: " + std::to_string(d.vertices_moved.size()) + " vertices (max " +
-                                    legend_number(d.max_move) + ")"});
-  if (!d.faces_attributes_changed.empty())
-    legend.push_back({kAttributeOrange, "attributes: " + std::to_string(d.faces_attributes_changed.size()) + " faces"});
+  auto count = [](size_t n, const char* one, const char* many) { return std::to_string(n) + (n == 1 ? one : many); };
+  if (!d.faces_deleted.empty())
+    legend.push_back({kDeleted, "deleted: " + count(d.faces_deleted.size(), " face", " faces") + ", on " + caption_a});
+  if (!d.faces_added.empty())
+    legend.push_back({kAdded, "added: " + count(d.faces_added.size(), " face", " faces") + ", on " + caption_b});
+  if (!d.vertices_moved.empty())
+    legend.push_back({kMoved, "moved: " + count(d.vertices_moved.size(), " vertex", " vertices") + ", up to " +
+                                  legend_number(d.max_move) + " (deeper = farther)"});
+  if (attribute_faces)
+    legend.push_back({kAttributes, "uv, normals or material changed: " + count(attribute_faces, " face", " faces") +
+                                       ", shape kept"});
+  if (legend.empty()) legend.push_back({kNeutralGray, "no changes"});
   if (!alignment.empty()) legend.push_back({kNeutralGray, alignment});
   return render_with_close_ups({pa, pb}, legend, options);
 }

@@ -1,9 +1,12 @@
 // The picture of a two-way mesh diff (thesis ch. 4.5.2, Figure 4.1 top): the original
-// and the derivative side by side under one camera, deleted faces red in the original,
-// added faces green in the derivative, moved vertices blue with saturation proportional
-// to how far they moved (interpolated across faces), faces whose attributes (uv, normals,
-// colours, material, ...; core/matching/ElementChange.h) changed while their corners
-// stayed put orange, everything else neutral gray; flat shaded with edges. The colours are core/render/Palette.h's.
+// and the derivative side by side under one camera, deleted faces in the deleted colour
+// on the original, added faces in the added colour on the derivative, moved vertices
+// blue, deeper the farther they moved (move_color, interpolated across faces), faces
+// whose attributes (uv, normals, colours, material, ...; core/matching/ElementChange.h)
+// changed while their corners stayed put purple, everything else neutral gray; flat
+// shaded with edges. The colours are core/render/Palette.h's. The legend lists only
+// the kinds present, in words ("no changes" when there are none); options.title names
+// what is compared.
 // Small or hidden changed spots (a sculpt stroke on a dense mesh) get close-up rows below
 // (core/render/CloseUps.h).
 #pragma once

@@ -12,10 +12,17 @@ Rgba ink_on(Rgba background) {
   return luma > 128 ? kDarkInk : kLightInk;
 }
 
+Rgba move_color(Rgba hue, double fraction) {
+  if (!(fraction > 0)) return kNeutralGray;
+  return blend(kNeutralGray, hue, kMoveFloor + (1 - kMoveFloor) * std::min(1.0, fraction));
+}
+
 Rgba age_color(double t) {
-  static constexpr Rgba stops[] = {{30, 60, 160, 255}, {30, 160, 170, 255}, {240, 210, 60, 255}, {210, 40, 40, 255}};
-  t = std::clamp(t, 0.0, 1.0) * 3;
-  int i = std::min(2, int(t));
+  // viridis (matplotlib) at 0, 1/6, .., 1: lightness rises evenly, so order reads as time.
+  static constexpr Rgba stops[] = {{68, 1, 84, 255},    {65, 68, 135, 255},  {42, 120, 142, 255}, {34, 168, 132, 255},
+                                   {122, 209, 81, 255}, {189, 223, 38, 255}, {253, 231, 37, 255}};
+  t = std::clamp(t, 0.0, 1.0) * 6;
+  int i = std::min(5, int(t));
   return blend(stops[i], stops[i + 1], t - i);
 }
 

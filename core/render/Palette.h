@@ -3,17 +3,22 @@
 // close-ups (ThreeWayPicture.h, CloseUps.h), and the blame, merge and summary pictures
 // (vcs/pictures). Pictures take their colours from here and nowhere else.
 //
+// The seven colours of change are Okabe and Ito's colour-blind-safe set ("Color Universal
+// Design", 2008): each stays distinct from the others and from the neutral gray under
+// protanopia, deuteranopia and tritanopia, by hue and by lightness.
+//
 //   unchanged          neutral gray; also "no colour of its own" for a face or vertex
-//   deleted            red
-//   added              green
-//   moved              blue (pictures scale the saturation by how far: blend() from gray)
-//   attributes         orange: uv, normals or material changed, corners in place
+//   deleted            vermillion
+//   added              bluish green
+//   moved              blue; move_color() shades from gray by how far, relative to the
+//                      largest move shown, with a floor so that the smallest move shows
+//   attributes         reddish purple: uv, normals or material changed, corners in place
 //   conflict           yellow
-//   strong change      gold: where added surface lies farthest from what a step deleted
-//                      (the summary shades added green towards it)
-//   ours / theirs      a three-way picture tells the sides apart by brightness: ours'
-//                      edits in light tints of the colours above, theirs' in dark tints
-//   age                blame: dark blue (oldest) through teal and yellow to red (newest)
+//   ours / theirs      orange / sky blue: a three-way picture colours each side's edits
+//                      (faces it replaced on base, faces it made on its own mesh and on
+//                      the merged one, vertices it moved) in that side's colour
+//   age                blame: a perceptual ramp (viridis) from dark purple (oldest)
+//                      through blue and green to yellow (newest), lightness rising evenly
 //   distance           compare's heat map: black (none) through blue, green, red to dark red
 //   workflow           compare: the thesis's red, green, yellow, blue, purple, then more
 //   label              compare's finals: a fixed colour per face label; unmatched dark red
@@ -29,19 +34,13 @@
 namespace mvcs::core::render {
 
 inline constexpr Rgba kNeutralGray{190, 190, 190, 255};
-inline constexpr Rgba kDeletedRed{220, 50, 40, 255};
-inline constexpr Rgba kAddedGreen{50, 180, 70, 255};
-inline constexpr Rgba kMovedBlue{40, 90, 230, 255};
-inline constexpr Rgba kAttributeOrange{240, 150, 30, 255};
-inline constexpr Rgba kConflictYellow{250, 215, 20, 255};
-inline constexpr Rgba kStrongChangeGold{235, 175, 30, 255};
-
-inline constexpr Rgba kOursAddedGreen{150, 230, 140, 255};
-inline constexpr Rgba kTheirsAddedGreen{15, 115, 40, 255};
-inline constexpr Rgba kOursDeletedRed{255, 150, 140, 255};
-inline constexpr Rgba kTheirsDeletedRed{150, 15, 20, 255};
-inline constexpr Rgba kOursMovedBlue{120, 175, 255, 255};
-inline constexpr Rgba kTheirsMovedBlue{20, 35, 165, 255};
+inline constexpr Rgba kDeleted{213, 94, 0, 255};       // Okabe-Ito vermillion
+inline constexpr Rgba kAdded{0, 158, 115, 255};        // bluish green
+inline constexpr Rgba kMoved{0, 114, 178, 255};        // blue
+inline constexpr Rgba kAttributes{204, 121, 167, 255}; // reddish purple
+inline constexpr Rgba kConflict{240, 228, 66, 255};    // yellow
+inline constexpr Rgba kOurs{230, 159, 0, 255};         // orange
+inline constexpr Rgba kTheirs{86, 180, 233, 255};      // sky blue
 
 inline constexpr Rgba kBackgroundWhite{255, 255, 255, 255};
 inline constexpr Rgba kEdgeInk{40, 40, 40, 255};
@@ -51,6 +50,14 @@ inline constexpr Rgba kRuleGray{200, 200, 200, 255};  // lines between rows of a
 
 // Dark or light ink, whichever reads better on `background`.
 Rgba ink_on(Rgba background);
+
+// The least share of `hue` in a moved vertex's colour: a move of a thousandth of the
+// largest still reads as a move.
+inline constexpr double kMoveFloor = 0.45;
+
+// A vertex that moved `fraction` (0..1, clamped) of the largest move shown: gray for 0,
+// else gray blended towards `hue` by kMoveFloor + (1 - kMoveFloor) * fraction.
+Rgba move_color(Rgba hue, double fraction);
 
 // Blame's age ramp at t in [0, 1] (clamped): 0 the oldest, 1 the newest.
 Rgba age_color(double t);

@@ -13,6 +13,9 @@ namespace {
 // Brightness of a face lit by one directional light from either side, over an ambient
 // floor high enough that faces edge-on to the light still show their colour.
 constexpr double kAmbient = 0.32, kDiffuse = 0.68;
+// An unshaded panel still turns a little with the light, so that its form reads while
+// every face keeps nearly its own colour.
+constexpr double kFlatAmbient = 0.85;
 // Float range with room for the view rotation and the centring: |x| <= 1e30 stays finite.
 constexpr double kFar = 1e30;
 
@@ -22,6 +25,21 @@ bool face_drawable(const Mesh& m, size_t f, const std::vector<std::uint8_t>& fin
   for (uint32_t c = b; c < e; ++c)
     if (!finite[m.corner_vertices[c]]) return false;
   return true;
+}
+
+// Every vertex's position relative to `centre` along the view's axes (0 for the ones
+// beyond float range; their faces are not drawn).
+std::vector<float> view_coordinates(const Mesh& m, const ViewBasis& basis, const geometry::Vec3& centre) {
+  std::vector<float> xyz(3 * m.vertex_count(), 0.0f);
+  for (size_t v = 0; v < m.vertex_count(); ++v) {
+    const geometry::Vec3 p = geometry::position(m, uint32_t(v));
+    if (!(std::abs(p[0]) <= kFar && std::abs(p[1]) <= kFar && std::abs(p[2]) <= kFar)) continue;
+    const geometry::Vec3 d = geometry::sub(p, centre);
+    xyz[3 * v] = float(geometry::dot(basis.right, d));
+    xyz[3 * v + 1] = float(geometry::dot(basis.up, d));
+    xyz[3 * v + 2] = float(geometry::dot(basis.back, d));
+  }
+  return xyz;
 }
 
 // shade256: brightness in 1/256ths, at most 256.
@@ -37,6 +55,9 @@ PanelGeometry build_faces(const Panel& panel, const ViewBasis& basis, const std:
   if (!panel.face_colors.empty() && panel.face_colors.size() != nf)
     throw RenderError("panel '" + panel.caption + "': " + std::to_string(panel.face_colors.size()) +
                       " face colours for " + std::to_string(nf) + " faces");
+  if (!panel.outline_faces.empty() && panel.outline_faces.size() != nf)
+    throw RenderError("panel '" + panel.caption + "': " + std::to_string(panel.outline_faces.size()) +
+                      " outline marks for " + std::to_string(nf) + " faces");
   if (!panel.vertex_colors.empty() && panel.vertex_colors.size() != nv)
     throw RenderError("panel '" + panel.caption + "': " + std::to_string(panel.vertex_colors.size()) +
                       " vertex colours for " + std::to_string(nv) + " vertices");
@@ -55,15 +76,16 @@ PanelGeometry build_faces(const Panel& panel, const ViewBasis& basis, const std:
     for (uint32_t c = m.face_offsets[f]; c < m.face_offsets[f + 1]; ++c) bounds.add(geometry::position(m, m.corner_vertices[c]));
   }
   if (bounds.empty()) return g;  // nothing drawable
-  const geometry::Vec3 centre = bounds.centre();
+  const geometry::Vec3 centre = panel.frame.empty() ? bounds.centre() : panel.frame.centre();
 
-  g.vertex_xyz.assign(3 * nv, 0.0f);
-  for (size_t v = 0; v < nv; ++v) {
-    if (!g.vertex_finite[v]) continue;
-    const geometry::Vec3 d = geometry::sub(geometry::position(m, uint32_t(v)), centre);
-    g.vertex_xyz[3 * v] = float(geometry::dot(basis.right, d));
-    g.vertex_xyz[3 * v + 1] = float(geometry::dot(basis.up, d));
-    g.vertex_xyz[3 * v + 2] = float(geometry::dot(basis.back, d));
+  g.vertex_xyz = view_coordinates(m, basis, centre);
+  if (panel.ghost) {
+    PanelGeometry ghost;
+    ghost.vertex_xyz = view_coordinates(*panel.ghost, basis, centre);
+    ghost.vertex_finite.assign(panel.ghost->vertex_count(), 1);
+    for (size_t v = 0; v < panel.ghost->vertex_count(); ++v)
+      for (int k = 0; k < 3; ++k) ghost.vertex_finite[v] &= std::abs(panel.ghost->positions[3 * v + k]) <= kFar;
+    g.ghost_lines = build_edges(*panel.ghost, ghost);
   }
 
   size_t triangles = 0;
@@ -77,6 +99,15 @@ PanelGeometry build_faces(const Panel& panel, const ViewBasis& basis, const std:
   if (g.drawn_faces == 0) return g;
   for (size_t v = 0; v < nv; ++v)
     if (used[v]) g.box.add(geometry::Vec3{g.vertex_xyz[3 * v], g.vertex_xyz[3 * v + 1], g.vertex_xyz[3 * v + 2]});
+  if (!panel.frame.empty()) {
+    g.box = geometry::Box{};
+    for (int i = 0; i < 8; ++i) {
+      const geometry::Vec3 corner{i & 1 ? panel.frame.hi[0] : panel.frame.lo[0], i & 2 ? panel.frame.hi[1] : panel.frame.lo[1],
+                                  i & 4 ? panel.frame.hi[2] : panel.frame.lo[2]};
+      const geometry::Vec3 d = geometry::sub(corner, centre);
+      g.box.add(geometry::Vec3{geometry::dot(basis.right, d), geometry::dot(basis.up, d), geometry::dot(basis.back, d)});
+    }
+  }
 
   g.triangle_xyz.resize(triangles * 9);
   g.triangle_rgba.resize(triangles * 12);
@@ -94,7 +125,8 @@ PanelGeometry build_faces(const Panel& panel, const ViewBasis& basis, const std:
     double len = geometry::norm(n);
     double cosine = len > 0 ? std::abs(geometry::dot(n, light)) / len : 0.0;
     if (!std::isfinite(cosine)) cosine = 0;
-    unsigned shade = unsigned(std::lround(std::min(1.0, kAmbient + kDiffuse * cosine) * 256));
+    const double brightness = panel.shaded ? kAmbient + kDiffuse * cosine : kFlatAmbient + (1 - kFlatAmbient) * cosine;
+    unsigned shade = unsigned(std::lround(std::min(1.0, brightness) * 256));
 
     bool face_colour = !panel.face_colors.empty() && panel.face_colors[f].a != 0;
     bool vertex_colour = !face_colour && !panel.vertex_colors.empty();
@@ -125,6 +157,7 @@ PanelGeometry build_faces(const Panel& panel, const ViewBasis& basis, const std:
         sides.push_back(std::sqrt(dx * dx + dy * dy));
       }
   }
+  if (!panel.outline_faces.empty()) g.outline_lines = build_edges(m, g, &panel.outline_faces);
   if (!sides.empty()) {
     auto mid = sides.begin() + std::ptrdiff_t(sides.size() / 2);
     std::nth_element(sides.begin(), mid, sides.end());
@@ -133,12 +166,12 @@ PanelGeometry build_faces(const Panel& panel, const ViewBasis& basis, const std:
   return g;
 }
 
-std::vector<float> build_edges(const Mesh& m, const PanelGeometry& g) {
+std::vector<float> build_edges(const Mesh& m, const PanelGeometry& g, const std::vector<std::uint8_t>* region) {
   std::vector<std::uint64_t> keys;
   keys.reserve(m.corner_count());
   const std::uint32_t* cv = m.corner_vertices.data();
   for (size_t f = 0; f < m.face_count(); ++f) {
-    if (!face_drawable(m, f, g.vertex_finite)) continue;
+    if (!face_drawable(m, f, g.vertex_finite) || (region && !(*region)[f])) continue;
     uint32_t b = m.face_offsets[f], e = m.face_offsets[f + 1];
     for (uint32_t c = b; c < e; ++c) {
       std::uint64_t u = cv[c], v = cv[c + 1 == e ? b : c + 1];
@@ -148,6 +181,17 @@ std::vector<float> build_edges(const Mesh& m, const PanelGeometry& g) {
     }
   }
   std::sort(keys.begin(), keys.end());
+  if (region) {
+    // A side the region's faces share twice is inside it; once, on its boundary.
+    std::vector<std::uint64_t> boundary;
+    for (size_t i = 0; i < keys.size();) {
+      size_t j = i;
+      while (j < keys.size() && keys[j] == keys[i]) ++j;
+      if (j - i == 1) boundary.push_back(keys[i]);
+      i = j;
+    }
+    keys.swap(boundary);
+  }
   keys.erase(std::unique(keys.begin(), keys.end()), keys.end());
   std::vector<float> lines(keys.size() * 6);
   float* out = lines.data();

@@ -25,6 +25,8 @@ struct PanelGeometry {
   geometry::Box box;                       // of the drawn faces' corners, view coordinates
   double typical_edge = 0;                 // median projected polygon side, mesh units
   size_t drawn_faces = 0;
+  std::vector<float> ghost_lines;          // Panel::ghost's sides, as build_edges gives them
+  std::vector<float> outline_lines;        // the boundary of Panel::outline_faces, likewise
 
   // Per-vertex view coordinates and whether the vertex is finite, for build_edges().
   std::vector<float> vertex_xyz;
@@ -32,10 +34,14 @@ struct PanelGeometry {
 };
 
 // Validates the panel's colour arrays (RenderError on a size mismatch), lights each face
-// with `light` (a unit vector in mesh coordinates, two-sided) and fills the triangles.
+// with `light` (a unit vector in mesh coordinates, two-sided) and fills the triangles,
+// and the ghost's lines. With Panel::frame set, the reference point is its centre and
+// `box` its projected corners.
 PanelGeometry build_faces(const Panel& panel, const ViewBasis& basis, const std::array<double, 3>& light);
 
-// The distinct sides of the drawn polygons, 2 corners (3 floats each) per line.
-std::vector<float> build_edges(const Mesh& mesh, const PanelGeometry& geometry);
+// The distinct sides of the drawn polygons, 2 corners (3 floats each) per line; with
+// `region` (one mark per face), only the sides on the boundary of the marked faces.
+std::vector<float> build_edges(const Mesh& mesh, const PanelGeometry& geometry,
+                               const std::vector<std::uint8_t>* region = nullptr);
 
 }  // namespace mvcs::core::render

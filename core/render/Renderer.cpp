@@ -10,6 +10,7 @@
 #include "core/render/OsMesaContext.h"
 #include "core/render/OsMesaLibrary.h"
 #include "core/render/PanelGeometry.h"
+#include "core/render/TextFit.h"
 #include "core/render/ViewBasis.h"
 
 namespace mvcs::core::render {
@@ -27,6 +28,16 @@ std::optional<View> parse_view(std::string_view name) {
   if (name == "top") return View::top;
   if (name == "iso") return View::iso;
   return std::nullopt;
+}
+
+std::string view_name(View view) {
+  switch (view) {
+    case View::front: return "front view";
+    case View::side: return "side view";
+    case View::top: return "top view";
+    case View::iso: break;
+  }
+  return "iso view";
 }
 
 namespace {
@@ -83,23 +94,41 @@ void frame_rect(Image& img, int x0, int y0, int x1, int y1, Rgba c) {
   fill_rect(img, x1 - 1, y0, x1, y1, c);
 }
 
+// Text drawn and, when asked, its box recorded (RenderOptions::text_boxes).
+void put_text(Image& img, int x, int y, const std::string& text, Rgba ink, int scale, std::vector<TextBox>* boxes) {
+  if (text.empty()) return;
+  draw_text(img, x, y, text, ink, scale);
+  if (boxes) boxes->push_back({x, y, x + text_width(text, scale), y + text_height(scale), text});
+}
+
+// The legend's entries in `columns` columns (row by row), their labels cut to fit.
 struct LegendBox {
-  int width = 0, height = 0;
+  int width = 0, height = 0, columns = 1, column_width = 0;
+  int swatch = kSwatch + kLegendPad;  // room for a swatch and its gap; 0 when none has one
+  std::vector<std::string> labels;
 };
 
-LegendBox legend_size(const std::vector<LegendEntry>& legend, int text_scale) {
+// The legend within `room` pixels of width: one column, or as many as fit (`flow`).
+LegendBox legend_box(const std::vector<LegendEntry>& legend, int text_scale, int room, bool flow) {
   LegendBox b;
   if (legend.empty()) return b;
+  if (std::none_of(legend.begin(), legend.end(), [](const LegendEntry& e) { return e.color.a != 0; })) b.swatch = 0;
+  const int chrome = kLegendPad + b.swatch + kLegendPad;  // box side, swatch and gap, box side
   int label = 0;
-  for (const auto& e : legend) label = std::max(label, text_width(e.label, text_scale));
-  b.width = kLegendPad + kSwatch + kLegendPad + label + kLegendPad;
-  b.height = kLegendPad + int(legend.size()) * kLegendRow - (kLegendRow - kSwatch) + kLegendPad;
+  for (const auto& e : legend) {
+    b.labels.push_back(fit_text(e.label, std::max(0, room - chrome), text_scale));
+    label = std::max(label, text_width(b.labels.back(), text_scale));
+  }
+  b.column_width = b.swatch + label + 2 * kLegendPad;
+  if (flow) b.columns = std::clamp((room - kLegendPad) / b.column_width, 1, int(legend.size()));
+  int rows = (int(legend.size()) + b.columns - 1) / b.columns;
+  b.width = kLegendPad + b.columns * b.column_width - kLegendPad;
+  b.height = kLegendPad + rows * kLegendRow - (kLegendRow - kSwatch) + kLegendPad;
   return b;
 }
 
-void draw_legend(Image& img, const std::vector<LegendEntry>& legend, int x, int y, const RenderOptions& o,
-                 int text_scale) {
-  LegendBox b = legend_size(legend, text_scale);
+void draw_legend(Image& img, const std::vector<LegendEntry>& legend, const LegendBox& b, int x, int y,
+                 const RenderOptions& o, int text_scale) {
   if (!b.width) return;
   Rgba bg = o.background;
   bg.a = 255;
@@ -107,14 +136,16 @@ void draw_legend(Image& img, const std::vector<LegendEntry>& legend, int x, int 
   fill_rect(img, x, y, x + b.width, y + b.height, bg);
   frame_rect(img, x, y, x + b.width, y + b.height, ink);
   for (size_t i = 0; i < legend.size(); ++i) {
-    int ry = y + kLegendPad + int(i) * kLegendRow;
-    int sx = x + kLegendPad;
+    int ry = y + kLegendPad + int(i) / b.columns * kLegendRow;
+    int sx = x + kLegendPad + int(i) % b.columns * b.column_width;
     Rgba sw = legend[i].color;
-    sw.a = 255;
-    fill_rect(img, sx, ry, sx + kSwatch, ry + kSwatch, sw);
-    frame_rect(img, sx, ry, sx + kSwatch, ry + kSwatch, ink);
+    if (sw.a != 0) {
+      sw.a = 255;
+      fill_rect(img, sx, ry, sx + kSwatch, ry + kSwatch, sw);
+      frame_rect(img, sx, ry, sx + kSwatch, ry + kSwatch, ink);
+    }
     int ty = ry + (kSwatch - text_height(text_scale)) / 2 + 1;
-    draw_text(img, sx + kSwatch + kLegendPad, ty, legend[i].label, ink, text_scale);
+    put_text(img, sx + b.swatch, ty, b.labels[i], ink, text_scale, o.text_boxes);
   }
 }
 
@@ -149,32 +180,64 @@ Image render(const std::vector<Panel>& panels, const std::vector<LegendEntry>& l
   }
   double total_w = cursor, total_h = tallest;
 
-  // The pixel region the panels may fill: inside a margin, above the captions, and clear
-  // of the legend (beside it or below it, whichever leaves the larger scale).
-  // Font pixels per glyph pixel: 2 for readability, 1 on thumbnails.
-  int text_scale = std::min(o.width, o.height) < 320 ? 1 : 2;
-  bool captions = std::any_of(panels.begin(), panels.end(), [](const Panel& p) { return !p.caption.empty(); });
+  // Bands from the top: the title, the legend (beside the panels or across above them),
+  // the panels, their captions. Font pixels per glyph pixel: 2 for readability, 1 on
+  // thumbnails.
+  int text_scale = o.text_scale > 0 ? std::min(o.text_scale, 4) : std::min(o.width, o.height) < 320 ? 1 : 2;
+  const int line_h = text_height(text_scale) + 4;
   double margin = std::max(8.0, 0.04 * std::min(o.width, o.height));
-  double caption_band = captions ? text_height(text_scale) + 10.0 : 0.0;
-  LegendBox lb = legend_size(legend, text_scale);
-  int legend_x = int(std::min(margin, 10.0)), legend_y = legend_x;
-  Rect full{margin, margin, o.width - margin, o.height - margin - caption_band};
+  const int pad = int(std::min(margin, 10.0));
+  std::vector<std::string> title;
+  for (const auto& t : o.title)
+    for (auto& line : wrap_text(t, o.width - 2 * pad, text_scale, 2)) title.push_back(std::move(line));
+  const int legend_y = title.empty() ? pad : pad + int(title.size()) * line_h + 2;
+  const double top = title.empty() ? margin : std::max(margin, legend_y + margin / 2);
+  LegendBox column = legend_box(legend, text_scale, o.width - 2 * pad, false);
+  LegendBox across = legend_box(legend, text_scale, o.width - 2 * pad, true);
   auto scale_of = [&](const Rect& r) {
     if (r.w() <= 1 || r.h() <= 1) return 0.0;
     double sx = total_w > 0 ? r.w() / total_w : INFINITY, sy = total_h > 0 ? r.h() / total_h : INFINITY;
     double s = std::min(sx, sy);
     return std::isfinite(s) ? s : 1.0;
   };
-  Rect region = full;
-  if (lb.width) {
-    Rect below = full, beside = full;
-    below.y0 = std::max(full.y0, legend_y + lb.height + margin / 2);
-    beside.x0 = std::max(full.x0, legend_x + lb.width + margin / 2);
-    region = scale_of(below) >= scale_of(beside) ? below : beside;
-    if (scale_of(region) <= 0) region = full;  // a legend taller than the image: overlap it
+  struct Plan {
+    Rect region;
+    const LegendBox* legend;
+    double scale;
+  };
+  auto plan = [&](int caption_lines) {
+    Rect full{margin, top, o.width - margin, o.height - margin - caption_lines * line_h - (caption_lines ? 6 : 0)};
+    Plan p{full, &column, scale_of(full)};
+    if (column.width) {
+      Rect beside = full, below = full;
+      beside.x0 = std::max(full.x0, pad + column.width + margin / 2);
+      below.y0 = std::max(full.y0, legend_y + across.height + margin / 2);
+      p = scale_of(below) >= scale_of(beside) ? Plan{below, &across, scale_of(below)} : Plan{beside, &column, scale_of(beside)};
+      if (p.scale <= 0) p = Plan{full, &column, scale_of(full)};  // a legend taller than the image: overlap it
+    }
+    if (p.scale <= 0) p.scale = 1;
+    return p;
+  };
+  // Captions wrap onto a second line when one is wider than the room between its
+  // neighbours' centres; the second band is taken from the panels only then.
+  const bool captions = std::any_of(panels.begin(), panels.end(), [](const Panel& p) { return !p.caption.empty(); });
+  auto caption_room = [&](const Plan& p, size_t i) {
+    double origin = (p.region.x0 + p.region.x1) / 2 - total_w * p.scale / 2;
+    double centre = origin + slot_centre[i] * p.scale;
+    double lo = i ? (centre + origin + slot_centre[i - 1] * p.scale) / 2 + text_scale * 3 : 2.0;
+    double hi = i + 1 < panels.size() ? (centre + origin + slot_centre[i + 1] * p.scale) / 2 - text_scale * 3
+                                      : o.width - 2.0;
+    return std::pair{lo, std::max(lo, hi)};
+  };
+  int caption_lines = captions ? 1 : 0;
+  Plan chosen = plan(caption_lines);
+  for (size_t i = 0; captions && i < panels.size(); ++i) {
+    auto [lo, hi] = caption_room(chosen, i);
+    if (text_width(panels[i].caption, text_scale) > hi - lo) caption_lines = 2;
   }
-  double scale = scale_of(region);
-  if (scale <= 0) scale = 1;
+  if (caption_lines == 2) chosen = plan(2);
+  const Rect region = chosen.region;
+  const double scale = chosen.scale;
   double origin_x = (region.x0 + region.x1) / 2 - total_w * scale / 2;  // pixel x of layout x = 0
   double line_y = (region.y0 + region.y1) / 2;                           // pixel y of layout y = 0
 
@@ -240,36 +303,49 @@ Image render(const std::vector<Panel>& panels, const std::vector<LegendEntry>& l
         gl.glDepthMask(GL_TRUE);
         gl.glDisable(GL_BLEND);
       }
+      if (!g.outline_lines.empty()) {
+        gl.glVertexPointer(3, GL_FLOAT, 0, g.outline_lines.data());
+        for (int pass = 0; pass < 2; ++pass) {  // a dark rim, then the colour inside it
+          const Rgba c = pass ? panels[i].outline_color : kEdgeInk;
+          gl.glLineWidth(float(ss * (pass ? 3 : 5)));
+          gl.glColor4ub(c.r, c.g, c.b, 255);
+          gl.glDrawArrays(GL_LINES, 0, GLsizei(g.outline_lines.size() / 3));
+        }
+      }
+      if (!g.ghost_lines.empty()) {
+        // On top: the ghost is what is no longer there, often where new surface now is.
+        gl.glDisable(GL_DEPTH_TEST);
+        gl.glLineWidth(float(2 * ss));
+        const Rgba c = panels[i].ghost_color;
+        gl.glColor4ub(c.r, c.g, c.b, 255);
+        gl.glVertexPointer(3, GL_FLOAT, 0, g.ghost_lines.data());
+        gl.glDrawArrays(GL_LINES, 0, GLsizei(g.ghost_lines.size() / 3));
+        gl.glEnable(GL_DEPTH_TEST);
+      }
     }
     gl.glDisableClientState(GL_VERTEX_ARRAY);
     big = ctx.read_pixels();
   }
   Image img = downsample(big, ss);
 
-  // Captions centred under their panels, on one line below the tallest panel. Each may
-  // use the width up to halfway to its neighbours' centres (shifting within it) and is
-  // cut short with ".." beyond that, so captions of narrow panels never run together.
+  // Captions centred under their panels, below the tallest panel. Each may use the width
+  // up to halfway to its neighbours' centres (shifting within it), so captions of
+  // narrow panels never run together.
   Rgba ink = ink_on(o.background);
   int caption_y = int(std::lround(line_y + total_h * scale / 2 + 6));
-  caption_y = std::min(caption_y, o.height - text_height(text_scale) - 2);
+  caption_y = std::min(caption_y, o.height - caption_lines * line_h);
   for (size_t i = 0; i < panels.size(); ++i) {
-    if (panels[i].caption.empty()) continue;
+    auto [lo, hi] = caption_room(chosen, i);
     double centre = origin_x + slot_centre[i] * scale;
-    double lo = i ? (centre + origin_x + slot_centre[i - 1] * scale) / 2 : 0.0;
-    double hi = i + 1 < panels.size() ? (centre + origin_x + slot_centre[i + 1] * scale) / 2 : double(o.width);
-    lo += lo > 0 ? text_scale * 3 : 2;  // a space between neighbouring captions
-    hi -= hi < o.width ? text_scale * 3 : 2;
-    double room = std::max(0.0, hi - lo);
-    std::string text = panels[i].caption;
-    if (text_width(text, text_scale) > room) {
-      size_t fit = size_t(room / (kGlyphAdvance * text_scale));
-      text = fit > 2 ? text.substr(0, fit - 2) + ".." : text.substr(0, fit);
+    std::vector<std::string> lines = wrap_text(panels[i].caption, int(hi - lo), text_scale, caption_lines);
+    for (size_t k = 0; k < lines.size(); ++k) {
+      int w = text_width(lines[k], text_scale);
+      double x = std::clamp(centre - w / 2.0, lo, std::max(lo, hi - w));
+      put_text(img, int(std::lround(x)), caption_y + int(k) * line_h, lines[k], ink, text_scale, o.text_boxes);
     }
-    int w = text_width(text, text_scale);
-    double x = std::clamp(centre - w / 2.0, lo, std::max(lo, hi - w));
-    draw_text(img, int(std::lround(x)), caption_y, text, ink, text_scale);
   }
-  draw_legend(img, legend, legend_x, legend_y, o, text_scale);
+  for (size_t k = 0; k < title.size(); ++k) put_text(img, pad, pad + int(k) * line_h, title[k], ink, text_scale, o.text_boxes);
+  draw_legend(img, legend, *chosen.legend, pad, legend_y, o, text_scale);
   return img;
 }
 

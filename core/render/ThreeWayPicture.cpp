@@ -17,45 +17,50 @@ std::string faces(size_t n) { return std::to_string(n) + (n == 1 ? " face" : " f
 struct Moves {
   double max = 0;                       // over both sides: the one blue scale
   double ours_max = 0, theirs_max = 0;  // finite moves only
-  size_t ours = 0, theirs = 0;          // base vertices moved by each side
+  size_t ours = 0, theirs = 0;          // base vertices drawn moved by each side
 };
 
-// Gray, or the blue of the side that moved the vertex (ours first).
+// Gray, or the colour of the side that moved the vertex (ours first).
 Rgba vertex_color(const VertexMove& m, double max_move) {
-  auto tint = [&](double d, Rgba blue) {
-    double t = std::isfinite(d) && max_move > 0 ? d / max_move : 1.0;
-    return blend(kNeutralGray, blue, kThreeWayMoveFloor + (1 - kThreeWayMoveFloor) * t);
-  };
-  if (m.ours != 0) return tint(m.ours, kOursMovedBlue);
-  if (m.theirs != 0) return tint(m.theirs, kTheirsMovedBlue);
+  auto tint = [&](double d, Rgba side) { return move_color(side, std::isfinite(d) && max_move > 0 ? d / max_move : 1.0); };
+  if (m.ours != 0) return tint(m.ours, kOurs);
+  if (m.theirs != 0) return tint(m.theirs, kTheirs);
   return kNeutralGray;
 }
 
+// A face in the colour of the side that edited it (on base: replaced; elsewhere: made).
+Rgba face_color(uint8_t b) {
+  if (b & merge::kFaceInConflict) return kConflict;
+  if (b & merge::kFaceEditedByOurs) return kOurs;
+  if (b & merge::kFaceEditedByTheirs) return kTheirs;
+  return kUseVertexColors;
+}
+
 Panel panel(const Mesh& mesh, const std::vector<uint8_t>& face_bits, const std::vector<VertexMove>& moves,
-            double max_move, std::string caption, Rgba (*face_color)(uint8_t)) {
+            double max_move, std::string caption, bool outline_conflicts) {
   if (face_bits.size() != mesh.face_count() || moves.size() != mesh.vertex_count())
     throw RenderError("three-way picture: the merge labels do not match the " + caption + " mesh (" +
                       std::to_string(face_bits.size()) + " face labels for " + std::to_string(mesh.face_count()) +
                       " faces, " + std::to_string(moves.size()) + " vertex labels for " +
                       std::to_string(mesh.vertex_count()) + " vertices)");
   Panel p{&mesh, std::vector<Rgba>(mesh.face_count()), std::vector<Rgba>(mesh.vertex_count()), std::move(caption)};
-  for (size_t f = 0; f < face_bits.size(); ++f) p.face_colors[f] = face_color(face_bits[f]);
+  p.close_up_focus.resize(mesh.face_count());
+  for (size_t f = 0; f < face_bits.size(); ++f) {
+    uint8_t b = face_bits[f];
+    // A conflict over most of the mesh is its outline; inside it, each side's colours.
+    if (outline_conflicts && (b & merge::kFaceInConflict)) {
+      if (p.outline_faces.empty()) p.outline_faces.assign(mesh.face_count(), 0);
+      p.outline_faces[f] = 1;
+      b &= uint8_t(~merge::kFaceInConflict);
+    }
+    p.face_colors[f] = face_color(b);
+    p.close_up_focus[f] = b & merge::kFaceInConflict                                   ? kFocusConflict
+                          : b & (merge::kFaceEditedByOurs | merge::kFaceMovedByOurs)     ? kFocusFirstSide
+                          : b & (merge::kFaceEditedByTheirs | merge::kFaceMovedByTheirs) ? kFocusSecondSide
+                                                                                         : kFocusNone;
+  }
   for (size_t v = 0; v < moves.size(); ++v) p.vertex_colors[v] = vertex_color(moves[v], max_move);
   return p;
-}
-
-// Base: deletions red; the added-face colours are for the other panels.
-Rgba base_face(uint8_t b) {
-  if (b & merge::kFaceInConflict) return kConflictYellow;
-  if (b & merge::kFaceEditedByOurs) return kOursDeletedRed;
-  if (b & merge::kFaceEditedByTheirs) return kTheirsDeletedRed;
-  return kUseVertexColors;
-}
-Rgba added_face(uint8_t b) {
-  if (b & merge::kFaceInConflict) return kConflictYellow;
-  if (b & merge::kFaceEditedByOurs) return kOursAddedGreen;
-  if (b & merge::kFaceEditedByTheirs) return kTheirsAddedGreen;
-  return kUseVertexColors;
 }
 
 }  // namespace
@@ -67,51 +72,62 @@ Image render_three_way(const Mesh& base, const Mesh& ours, const Mesh& theirs, c
   for (const VertexMove& m : l.base_vertices) {
     if (std::isfinite(m.ours)) moves.ours_max = std::max(moves.ours_max, m.ours);
     if (std::isfinite(m.theirs)) moves.theirs_max = std::max(moves.theirs_max, m.theirs);
-    moves.ours += m.ours != 0;
-    moves.theirs += m.theirs != 0;
   }
   moves.max = std::max(moves.ours_max, moves.theirs_max);
-  size_t deleted[2] = {0, 0}, added[2] = {0, 0}, conflict_faces = 0;
-  for (uint8_t b : l.base_faces) {
-    deleted[0] += (b & merge::kFaceEditedByOurs) != 0;
-    deleted[1] += (b & merge::kFaceEditedByTheirs) != 0;
-    conflict_faces += (b & merge::kFaceInConflict) != 0;
-  }
-  for (uint8_t b : l.ours_faces) added[0] += (b & merge::kFaceEditedByOurs) != 0;
-  for (uint8_t b : l.theirs_faces) added[1] += (b & merge::kFaceEditedByTheirs) != 0;
+  size_t conflict_faces = 0;
+  for (uint8_t b : l.base_faces) conflict_faces += (b & merge::kFaceInConflict) != 0;
 
   std::string merged_caption =
       result.clean() ? "merged (clean)"
                      : "merged (" + std::to_string(result.conflicts.size()) +
                            (result.conflicts.size() == 1 ? " conflict)" : " conflicts)");
   std::vector<Panel> panels;
-  panels.push_back(panel(base, l.base_faces, l.base_vertices, moves.max, "base", base_face));
-  panels.push_back(panel(ours, l.ours_faces, l.ours_vertices, moves.max, "ours", added_face));
-  panels.push_back(panel(theirs, l.theirs_faces, l.theirs_vertices, moves.max, "theirs", added_face));
-  panels.push_back(panel(result.mesh, l.merged_faces, l.merged_vertices, moves.max, "merged", added_face));
-  panels.back().caption = merged_caption;
+  const bool outline = conflict_faces > kConflictOutline * double(base.face_count());
+  panels.push_back(panel(base, l.base_faces, l.base_vertices, moves.max, "base (coloured: what each side replaced)", outline));
+  panels.push_back(panel(ours, l.ours_faces, l.ours_vertices, moves.max, "ours", outline));
+  panels.push_back(panel(theirs, l.theirs_faces, l.theirs_vertices, moves.max, "theirs", outline));
+  panels.push_back(panel(result.mesh, l.merged_faces, l.merged_vertices, moves.max, merged_caption, outline));
   if (l.merged_origins.size() != result.mesh.face_count())
     throw RenderError("three-way picture: the merge labels do not match the merged mesh");
 
-  // Only what is there, so that the legend leaves the panels room on small images.
+  // The legend counts what is drawn in each side's colour (an edit inside a conflict is
+  // yellow): faces on base and on the side's own mesh, moved vertices on base faces that
+  // take vertex colours.
+  const Panel& on_base = panels[0];
+  auto drawn = [](const Panel& p, Rgba c) { return size_t(std::count(p.face_colors.begin(), p.face_colors.end(), c)); };
+  size_t deleted[2] = {drawn(on_base, kOurs), drawn(on_base, kTheirs)};
+  size_t added[2] = {drawn(panels[1], kOurs), drawn(panels[2], kTheirs)};
+  std::vector<uint8_t> shows_moves(base.vertex_count(), 0);
+  for (size_t f = 0; f < base.face_count(); ++f)
+    if (on_base.face_colors[f].a == 0)
+      for (uint32_t k = base.face_offsets[f]; k < base.face_offsets[f + 1]; ++k) shows_moves[base.corner_vertices[k]] = 1;
+  moves.ours = moves.theirs = 0;
+  for (size_t v = 0; v < base.vertex_count(); ++v) {
+    moves.ours += shows_moves[v] && l.base_vertices[v].ours != 0;
+    moves.theirs += shows_moves[v] && l.base_vertices[v].ours == 0 && l.base_vertices[v].theirs != 0;
+  }
+  // Only what is there, one line per side, in words.
   std::vector<LegendEntry> legend;
-  auto add = [&](size_t n, Rgba color, std::string label) {
-    if (n) legend.push_back({color, std::move(label)});
+  auto side = [&](const char* name, Rgba color, size_t made, size_t replaced, size_t moved) {
+    std::string text;
+    auto part = [&](size_t n, const std::string& what) {
+      if (n) text += (text.empty() ? "" : ", ") + std::to_string(n) + what;
+    };
+    part(made, made == 1 ? " face made" : " faces made");
+    part(replaced, " replaced");
+    part(moved, moved == 1 ? " vertex moved" : " vertices moved");
+    if (!text.empty()) legend.push_back({color, std::string(name) + ": " + text});
   };
-  auto vertices = [](size_t n, double largest) {
-    return std::to_string(n) + (n == 1 ? " vertex" : " vertices") + " (max " + legend_number(largest) + ")";
-  };
-  add(added[0], kOursAddedGreen, "ours added: " + faces(added[0]));
-  add(deleted[0], kOursDeletedRed, "ours deleted: " + faces(deleted[0]));
-  add(moves.ours, kOursMovedBlue, "ours moved: " + vertices(moves.ours, moves.ours_max));
-  add(added[1], kTheirsAddedGreen, "theirs added: " + faces(added[1]));
-  add(deleted[1], kTheirsDeletedRed, "theirs deleted: " + faces(deleted[1]));
-  add(moves.theirs, kTheirsMovedBlue, "theirs moved: " + vertices(moves.theirs, moves.theirs_max));
+  side("ours", kOurs, added[0], deleted[0], moves.ours);
+  side("theirs", kTheirs, added[1], deleted[1], moves.theirs);
   if (legend.empty()) legend.push_back({kNeutralGray, "no edits on either side"});
   if (!result.clean())
-    legend.push_back({kConflictYellow, std::to_string(result.conflicts.size()) +
-                                           (result.conflicts.size() == 1 ? " conflict: " : " conflicts: ") +
-                                           faces(conflict_faces) + " of base"});
+    legend.push_back({kConflict, std::to_string(result.conflicts.size()) +
+                                     (result.conflicts.size() == 1 ? " conflict: " : " conflicts: ") +
+                                     faces(conflict_faces) + " of base both sides edited" +
+                                     (conflict_faces == base.face_count() ? " (the whole mesh)"
+                                      : outline                           ? " (outlined)"
+                                                                          : "")});
   return render_with_close_ups(panels, legend, options);
 }
 

@@ -1,22 +1,23 @@
 // The picture of a three-way mesh diff and merge (thesis ch. 4.6, Figures 4.1 bottom and
-// 4.8): base, ours, theirs and the merged mesh side by side under one camera. The colours
-// follow the two-way picture (core/render/DiffPicture.h), with brightness telling the
-// side: ours' edits in light tints, theirs' in dark tints (core/render/Palette.h).
-//  - base: faces ours deleted (or replaced) light red, theirs' dark red; vertices moved
-//    light / dark blue.
-//  - ours: faces ours added light green; vertices it moved light blue. theirs: the same
-//    in dark green and dark blue.
-//  - merged: added faces green of the side they came from; moved vertices blue of the
-//    side whose move was applied.
-//  - conflicts: the faces of every conflict's region yellow, on all four panels.
+// 4.8): base, ours, theirs and the merged mesh side by side under one camera. Each side
+// has its own colour (core/render/Palette.h: ours orange, theirs sky blue):
+//  - base: the faces a side deleted or replaced, in that side's colour.
+//  - ours, theirs: the faces that side added, in its colour; the vertices it moved shaded
+//    towards its colour (move_color: deeper the farther, one scale for both sides, with
+//    a floor so that a small move on a big mesh still shows).
+//  - merged: added faces and applied moves in the colour of the side they came from.
+//  - conflicts: the faces of every conflict's region yellow, on all four panels; when
+//    they are more than kConflictOutline of base's faces, the regions' boundaries drawn
+//    as a yellow outline instead, so that each side's colours show inside.
+//  - close-ups (core/render/CloseUps.h) go to conflicts first, then to each side's
+//    largest edits in turn; faces no side edited never get one.
 //  - everything else neutral gray; flat shaded with edges, as render() draws.
-// Blue saturation grows with the move, one scale for both sides (the largest move is
-// full tint), and starts at kThreeWayMoveFloor so that a small move on a big mesh still
-// shows. A region both sides edited identically is shown as ours' on base and merged.
-// The legend counts each side's edits and the conflicts, listing only the kinds present
-// ("no edits on either side" when there are none); captions are "base", "ours",
-// "theirs" and "merged (N conflicts)" or "merged (clean)". Small changed spots on a big
-// mesh get close-up rows below the main one (core/render/CloseUps.h).
+// A region both sides edited identically is shown as ours' on base and merged. The
+// legend has one line per side that edited ("ours: 12 faces made, 8 replaced, 30
+// vertices moved"; "no edits on either side" when there are none) and one for the
+// conflicts; captions are "base (...)", "ours", "theirs" and "merged (N conflicts)" or
+// "merged (clean)". options.title names the path and revisions. Small changed spots on
+// a big mesh get close-up rows below the main one (core/render/CloseUps.h).
 #pragma once
 
 #include "core/Mesh.h"
@@ -25,8 +26,7 @@
 
 namespace mvcs::core::render {
 
-// The least tint of a moved vertex (0 gray .. 1 full blue).
-inline constexpr double kThreeWayMoveFloor = 0.45;
+inline constexpr double kConflictOutline = 0.5;  // of base's faces
 
 // Renders `result` (merge_meshes(base, ours, theirs), whose labels it reads). Throws
 // RenderError when the labels do not match the meshes' sizes, or as render() does.

@@ -9,6 +9,7 @@
 #include "core/render/Image.h"
 #include "tests/SharedData.h"
 #include "tests/commands/CliHarness.h"
+#include "tests/core/render/PaletteCounts.h"
 
 namespace mvcs::test {
 namespace {
@@ -183,7 +184,7 @@ TEST_F(DiffRepoTest, ImageShowsBothSides) {
   for (int y = 0; y < img.height; ++y)
     for (int x = 0; x < img.width; ++x) {
       auto c = img.at(x, y);
-      if (c.b > c.r + 60 && c.b > c.g + 40) (x < img.width / 2 ? left : right) = true;
+      if (hue_of(c, kTwoWayHues) == Hue::Moved) (x < img.width / 2 ? left : right) = true;
     }
   EXPECT_TRUE(left);
   EXPECT_TRUE(right);
@@ -238,7 +239,7 @@ TEST(DiffImage, AStrokeOnADenseMeshGetsACloseUp) {
   for (int y = 0; y < img.height; ++y)
     for (int x = 0; x < img.width; ++x) {
       auto p = img.at(x, y);
-      if (p.b > p.r + 60 && p.b > p.g + 40) ++(y < img.height * 3 / 5 ? top : bottom);
+      if (hue_of(p, kTwoWayHues) == Hue::Moved) ++(y < img.height * 3 / 5 ? top : bottom);
     }
   EXPECT_GT(bottom, 200u) << "top " << top;
   EXPECT_GT(bottom, top * 5) << "top " << top;
@@ -257,16 +258,13 @@ TEST(DiffImage, AStrokeBesideALargeMoveIsVividInItsCloseUp) {
   CliResult r = h.run({"diff", "--no-index", a.string(), b.string(), "--image", png.string(), "--size", "800x600"});
   ASSERT_EQ(r.exit, kExitNo) << r.describe();
   core::render::Image img = core::render::read_png(png);
-  // The close-up rows (below the top two fifths) hold the stroke, some 1,600 pixels of
-  // vivid blue; scaled to the spike's move it would be gray, and only the spike's thin
-  // line (about 100 pixels) would be blue.
+  // The close-up rows (below the top two fifths) hold the stroke, many pixels of vivid
+  // blue; scaled to the spike's move it would be the palest blue (the move floor), and
+  // only the spike's thin line would be vivid.
   size_t vivid_below = 0;
   for (int y = img.height * 2 / 5; y < img.height; ++y)
-    for (int x = 0; x < img.width; ++x) {
-      auto p = img.at(x, y);
-      if (p.b > p.r + 60 && p.b > p.g + 40) ++vivid_below;
-    }
-  EXPECT_GT(vivid_below, 1000u);
+    for (int x = 0; x < img.width; ++x) vivid_below += share_of(img.at(x, y), Hue::Moved) > 0.75;
+  EXPECT_GT(vivid_below, 300u);
 }
 
 TEST_F(DiffRepoTest, GitExternalDriver) {

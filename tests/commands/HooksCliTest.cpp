@@ -171,13 +171,14 @@ TEST_F(HooksCli, SampleThumbnailRendersChangedMeshes) {
   size_t files = 0;
   for (const auto& e : fs::directory_iterator(h.path(".mvcs/thumbnails"))) files += e.is_regular_file();
   EXPECT_EQ(files, 2u);  // notes.txt is no mesh
-  // The label names the commit ("1a2b3c4:ship.obj"), not "@HEAD", which is false once HEAD
-  // moves: the thumbnail is the very picture `render ID:PATH` draws, and not HEAD's.
+  // The title names the commit ("ship.obj at 1a2b3c4 'two meshes'"), never "@HEAD", which
+  // is false once HEAD moves: render resolves the revision, so the thumbnail is the very
+  // picture `render ID:PATH` and `render PATH@HEAD` draw while HEAD is that commit.
   h.must({"render", id + ":ship.obj", "-o", "../io/by-id.png", "--size", "256x192", "-q"});
   h.must({"render", "ship.obj@HEAD", "-o", "../io/at-head.png", "--size", "256x192", "-q"});
   std::string thumb = read_whole_file(h.path(".mvcs/thumbnails/" + id + "-ship.obj.png"));
   EXPECT_EQ(thumb, read_whole_file(h.io() / "by-id.png"));
-  EXPECT_NE(thumb, read_whole_file(h.io() / "at-head.png"));
+  EXPECT_EQ(thumb, read_whole_file(h.io() / "at-head.png"));
   EXPECT_TRUE(h.status_clean());
 }
 

@@ -1,6 +1,6 @@
 // One palette (core/render/Palette.h) in every picture: a kind of change has the same
-// colour in each picture that shows it. Read back from the legend swatches of the PNGs
-// the commands write: the two-way diff, the three-way diff, the summary and blame.
+// colour in each picture that shows it, read back from the PNGs the commands write (the
+// two-way diff, the three-way diff, the summary and blame) by their pixels.
 #include <gtest/gtest.h>
 
 #include <set>
@@ -9,15 +9,12 @@
 #include "core/render/Palette.h"
 #include "tests/SharedData.h"
 #include "tests/commands/CliHarness.h"
+#include "tests/core/render/PaletteCounts.h"
 
 namespace mvcs::test {
 namespace {
 
 using namespace core::render;
-
-// The inside of the legend's swatch in row `row` (the legend is boxed at (10, 10) with
-// 6 pixels of padding, 14-pixel swatches, 20 pixels a row).
-Rgba swatch(const Image& img, int row) { return img.at(23, 23 + 20 * row); }
 
 constexpr const char* kQuad = "v 0 0 0\nv 1 0 0\nv 1 1 0\nv 0 1 0\nf 1 2 3\nf 1 3 4\n";
 
@@ -26,32 +23,56 @@ TEST(PicturePalette, DiffPicturesShareTheColoursOfEachKindOfChange) {
   h.write("base.obj", kQuad);
   h.write("ours.obj", std::string(kQuad) + "v 2 0 0\nf 2 5 3\n");  // adds a face
   h.write("theirs.obj", "v 0 0 0\nv 1 0 0\nv 1 1 0\nv 0 1 0\nf 1 2 3\n");  // deletes one
-  fs::path two = h.io() / "two.png", three = h.io() / "three.png";
+  fs::path two = h.io() / "two.png", three = h.io() / "three.png", gone = h.io() / "gone.png";
   CliResult d = h.run({"diff", "--no-index", "base.obj", "ours.obj", "--image", two.string()});
   ASSERT_EQ(d.exit, kExitNo) << d.describe();
-  Image a = read_png(two);
-  EXPECT_EQ(swatch(a, 0), kDeletedRed);
-  EXPECT_EQ(swatch(a, 1), kAddedGreen);
-  EXPECT_EQ(swatch(a, 2), kMovedBlue);
+  auto a = count_hues(read_png(two), {}, kTwoWayHues);
+  EXPECT_GT(a[Hue::Added], 2000u);
+  EXPECT_EQ(a[Hue::Deleted] + a[Hue::Moved] + a[Hue::Attributes], 0u) << "only what the diff has";
+  CliResult g = h.run({"diff", "--no-index", "base.obj", "theirs.obj", "--image", gone.string()});
+  ASSERT_EQ(g.exit, kExitNo) << g.describe();
+  auto c = count_hues(read_png(gone), {}, kTwoWayHues);
+  EXPECT_GT(c[Hue::Deleted], 2000u);
+  EXPECT_EQ(c[Hue::Added] + c[Hue::Moved], 0u);
   CliResult t = h.run({"diff", "--three-way", "base.obj", "ours.obj", "theirs.obj", "--image", three.string()});
   ASSERT_EQ(t.exit, kExitOk) << t.describe();
-  Image b = read_png(three);
-  EXPECT_EQ(swatch(b, 0), kOursAddedGreen);
-  EXPECT_EQ(swatch(b, 1), kTheirsDeletedRed);
+  auto b = count_hues(read_png(three), {}, kThreeWayHues);
+  EXPECT_GT(b[Hue::Ours], 2000u) << "ours' added face, on ours and merged";
+  EXPECT_GT(b[Hue::Theirs], 1000u) << "theirs' deleted face, on base";
+  EXPECT_EQ(b[Hue::Conflict], 0u);
 }
 
-TEST(PicturePalette, SummaryAddsInTheDiffsGreen) {
+TEST(PicturePalette, SummaryAddsInTheDiffsColourAndGhostsWhatAStepDeleted) {
   CliHarness h;
   h.init();
   h.must({"import-sequence", shared_data("workflows/scout-task/artist4").string()});
   fs::path dir = h.io() / "shots";
-  h.must({"summarize", "artist4.obj", "--steps", "2", "--images", dir.string()});
-  Image step = read_png(dir / "step_01.png");
-  EXPECT_EQ(swatch(step, 0), kAddedGreen);
-  EXPECT_EQ(swatch(step, 1), kStrongChangeGold);
+  // Three steps: +6 -0 faces (the first cube), +67 -6 (the cube is cut up), +218 -67.
+  h.must({"summarize", "artist4.obj", "--steps", "3", "--images", dir.string()});
+  auto first = count_hues(read_png(dir / "step_01.png"), {}, kTwoWayHues);
+  EXPECT_GT(first[Hue::Added], 5000u);
+  EXPECT_EQ(first[Hue::Deleted], 0u) << "nothing deleted, no ghost";
+  for (const char* step : {"step_02.png", "step_03.png"}) {
+    auto n = count_hues(read_png(dir / step), {}, kTwoWayHues);
+    EXPECT_GT(n[Hue::Deleted], 400u) << step << ": the deleted faces' wire ghost";
+    EXPECT_GT(n[Hue::Added], 5000u) << step;
+  }
 }
 
-TEST(PicturePalette, BlameRunsTheAgeRamp) {
+TEST(PicturePalette, SummaryPanelsShareOneScale) {
+  CliHarness h;
+  h.init();
+  h.must({"import-sequence", shared_data("workflows/scout-task/artist4").string()});
+  fs::path dir = h.io() / "shots";
+  h.must({"summarize", "artist4.obj", "--steps", "3", "--images", dir.string()});
+  // The first step's cube is drawn at the scale of the whole level: small, where a
+  // camera of its own would fill the panel with it.
+  Image img = read_png(dir / "step_01.png");
+  auto n = count_hues(img, {}, kTwoWayHues);
+  EXPECT_LT(double(n[Hue::Added]), 0.15 * img.width * img.height);
+}
+
+TEST(PicturePalette, BlameRunsTheAgeRampFlat) {
   CliHarness h;
   h.init();
   for (int s : {20, 306}) {
@@ -61,16 +82,24 @@ TEST(PicturePalette, BlameRunsTheAgeRamp) {
   }
   h.must({"blame", "ship.obj", "--image", (h.io() / "blame.png").string()});
   Image img = read_png(h.io() / "blame.png");
-  std::set<std::array<int, 3>> rows, ramp;
-  for (int r = 0; r < 2; ++r) {
-    Rgba c = swatch(img, r);
-    rows.insert({c.r, c.g, c.b});
+  // Flat: faces are their commit's colour at 85% to 100% brightness, the oldest's and
+  // the newest's, and nothing between them.
+  auto near = [](Rgba c, Rgba age) {
+    for (double s = 0.85; s <= 1.001; s += 0.005)
+      if (std::abs(c.r - s * age.r) < 2.5 && std::abs(c.g - s * age.g) < 2.5 && std::abs(c.b - s * age.b) < 2.5) return true;
+    return false;
+  };
+  // Step 20's commit still owns one face of step 306's ship, the newest the other 564.
+  size_t between = 0;
+  for (auto [t, least] : {std::pair{0.0, 20u}, {1.0, 20000u}}) {
+    size_t flat = 0;
+    for (int y = 0; y < img.height; ++y)
+      for (int x = 0; x < img.width; ++x) flat += near(img.at(x, y), age_color(t));
+    EXPECT_GT(flat, least) << "age " << t;
   }
-  for (double t : {0.0, 1.0}) {
-    Rgba c = age_color(t);
-    ramp.insert({c.r, c.g, c.b});
-  }
-  EXPECT_EQ(rows, ramp);
+  for (int y = 0; y < img.height; ++y)
+    for (int x = 0; x < img.width; ++x) between += near(img.at(x, y), age_color(0.5));
+  EXPECT_LT(between, 50u) << "two commits, two colours";
 }
 
 }  // namespace

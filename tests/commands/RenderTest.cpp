@@ -27,10 +27,10 @@ size_t non_background(const Image& img, int rows) {
   return n;
 }
 
-// The drawing above the caption band (captions name the target, which differs).
-std::vector<std::uint8_t> above_caption(const Image& img) {
-  int rows = img.height - 40;
-  return std::vector<std::uint8_t>(img.rgba.begin(), img.rgba.begin() + std::ptrdiff_t(rows) * img.width * 4);
+// The drawing below the title band (the title names the target, which differs).
+std::vector<std::uint8_t> below_title(const Image& img) {
+  const std::ptrdiff_t title = 36;
+  return std::vector<std::uint8_t>(img.rgba.begin() + title * img.width * 4, img.rgba.end());
 }
 
 class RenderTest : public ::testing::Test {
@@ -90,7 +90,7 @@ TEST_F(RenderTest, EveryFormatAndAFileWithoutExtension) {
   h.copy_in(prusa(3), "part.obj");
   Image stl = render_ok({"part.stl", "--size", "320x240", "--view", "front", "--no-edges"}, "stl.png");
   Image obj = render_ok({"part.obj", "--size", "320x240", "--view", "front", "--no-edges"}, "obj.png");
-  EXPECT_EQ(above_caption(stl), above_caption(obj));
+  EXPECT_EQ(below_title(stl), below_title(obj));
 }
 
 TEST_F(RenderTest, EachViewShowsTheMeshDifferently) {
@@ -101,12 +101,12 @@ TEST_F(RenderTest, EachViewShowsTheMeshDifferently) {
     Image img = render_ok({"beast.obj", "--view", v, "--size", "400x300"}, std::string(v) + ".png");
     ASSERT_EQ(img.width, 400);
     EXPECT_GT(non_background(img, 260), 5000u);
-    for (const auto& other : seen) EXPECT_NE(above_caption(img), other);
-    seen.push_back(above_caption(img));
+    for (const auto& other : seen) EXPECT_NE(below_title(img), other);
+    seen.push_back(below_title(img));
   }
   // The default view is iso.
   Image dflt = render_ok({"beast.obj", "--size", "400x300"}, "default.png");
-  EXPECT_EQ(above_caption(dflt), seen.back());
+  EXPECT_EQ(below_title(dflt), seen.back());
   CliResult help = h.run({"render", "--help"});
   EXPECT_EQ(help.exit, 0);
   EXPECT_TRUE(contains(help.out, "--view")) << help.out;
@@ -136,20 +136,20 @@ TEST_F(RenderTest, RendersStoredVersionsByRevision) {
   };
   Image file1 = render_ok(with("v1.obj"), "file1.png");
   Image file14 = render_ok(with("parts/x.obj"), "file14.png");
-  EXPECT_NE(above_caption(file1), above_caption(file14));
+  EXPECT_NE(below_title(file1), below_title(file14));
   for (const std::string& rev : std::vector<std::string>{"HEAD~1", "first", ids[1], ids[1].substr(0, 8), "@~1", "main^"}) {
     SCOPED_TRACE(rev);
-    EXPECT_EQ(above_caption(render_ok(with("parts/x.obj@" + rev), "rev.png")), above_caption(file1));
+    EXPECT_EQ(below_title(render_ok(with("parts/x.obj@" + rev), "rev.png")), below_title(file1));
   }
-  EXPECT_EQ(above_caption(render_ok(with("parts/x.obj@HEAD"), "head.png")), above_caption(file14));
-  EXPECT_EQ(above_caption(render_ok(with("parts/x.obj@@"), "at.png")), above_caption(file14));
+  EXPECT_EQ(below_title(render_ok(with("parts/x.obj@HEAD"), "head.png")), below_title(file14));
+  EXPECT_EQ(below_title(render_ok(with("parts/x.obj@@"), "at.png")), below_title(file14));
   // Paths are relative to the current directory, like every command's.
   CliOptions in_parts;
   in_parts.cwd = "parts";
-  EXPECT_EQ(above_caption(render_ok(with("x.obj@first"), "sub.png", in_parts)), above_caption(file1));
+  EXPECT_EQ(below_title(render_ok(with("x.obj@first"), "sub.png", in_parts)), below_title(file1));
   // A deleted work file still renders from the history.
   h.remove("parts/x.obj");
-  EXPECT_EQ(above_caption(render_ok(with("parts/x.obj@HEAD"), "gone.png")), above_caption(file14));
+  EXPECT_EQ(below_title(render_ok(with("parts/x.obj@HEAD"), "gone.png")), below_title(file14));
 }
 
 TEST_F(RenderTest, ErrorsExitTwoWithAMessage) {

@@ -5,20 +5,10 @@
 
 #include "core/render/Palette.h"
 #include "objects/SignatureDate.h"
+#include "vcs/pictures/PictureTitle.h"
 
 namespace mvcs::vcs {
 using core::render::Rgba;
-
-namespace {
-
-std::string printable(std::string s, size_t max) {
-  s = s.substr(0, s.find('\n'));
-  for (char& c : s)
-    if (c < 32 || c > 126) c = '?';
-  return s.size() > max ? s.substr(0, max - 3) + "..." : s;
-}
-
-}  // namespace
 
 BlameColors blame_colors(const Blame& b, size_t max_legend) {
   BlameColors out;
@@ -42,7 +32,7 @@ BlameColors blame_colors(const Blame& b, size_t max_legend) {
     const BlameCommit& a = b.commits[lo];
     std::string label;
     if (hi - lo == 1) {
-      label = a.id.short_hex(7) + " " + objects::format_short_date(a.commit.author) + " " + printable(a.commit.message, 28) + " (" +
+      label = a.id.short_hex(7) + " " + objects::format_short_date(a.commit.author) + " " + printable_line(a.commit.message, 28) + " (" +
               std::to_string(faces) + (faces == 1 ? " face)" : " faces)");
     } else {
       label = a.id.short_hex(7) + ".." + b.commits[hi - 1].id.short_hex(7) + " (" + std::to_string(hi - lo) +
@@ -60,8 +50,12 @@ core::render::Image render_blame(const Blame& b, const BlameImageOptions& o) {
   core::render::Panel panel;
   panel.mesh = b.mesh.get();
   panel.face_colors = std::move(colors.face_colors);
-  panel.caption = (o.label.empty() ? b.path : o.label) + " at " + b.revision.short_hex(7);
-  return core::render::render({panel}, colors.legend, o.render);
+  panel.shaded = false;  // the colour is the commit's; edges still show the shape
+  core::render::RenderOptions ro = o.render;
+  ro.title = {"blame of " + printable_line(o.label.empty() ? b.path : o.label, 60) + " at " + b.revision.short_hex(7) + ", " +
+                  core::render::view_name(ro.view),
+              "each face in the colour of the commit that last made it, oldest dark, newest light"};
+  return core::render::render({panel}, colors.legend, ro);
 }
 
 }  // namespace mvcs::vcs

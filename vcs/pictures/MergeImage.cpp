@@ -3,6 +3,7 @@
 #include "core/render/ThreeWayPicture.h"
 #include "vcs/base/Error.h"
 #include "vcs/history/ReadMeshAt.h"
+#include "vcs/pictures/PictureTitle.h"
 
 namespace mvcs::vcs {
 
@@ -46,7 +47,11 @@ MergeImage merge_image(Repository& repo, const MergeResult& result, const std::o
   auto ours = read_either(repo, *result.old_head, *chosen);
   auto theirs = read_either(repo, result.theirs, *chosen);
   core::merge::MergeResult merged = core::merge::merge_meshes(*base, *ours, *theirs, mesh_merge_options(repo, options));
-  out.image = core::render::render_three_way(*base, *ours, *theirs, merged, render);
+  core::render::RenderOptions titled = render;
+  titled.title = {"merge of " + printable_line(chosen->path, 80) + ", " + core::render::view_name(render.view) +
+                      ", base " + result.base->short_hex(7),
+                  "ours " + commit_label(repo, *result.old_head), "theirs " + commit_label(repo, result.theirs)};
+  out.image = core::render::render_three_way(*base, *ours, *theirs, merged, titled);
   return out;
 }
 

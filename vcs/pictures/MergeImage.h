@@ -1,6 +1,7 @@
 // `mvcs merge --image`: the three-way picture (core/render/ThreeWayPicture.h) of a mesh a
-// merge changed on both sides: base, ours, theirs and the merged result, ours' edits in
-// light tints, theirs' in dark, conflicts yellow.
+// merge changed on both sides: base, ours, theirs and the merged result, each side's
+// edits in its colour, conflicts yellow, titled with the path, the base's id and both
+// sides' ids and subjects.
 #pragma once
 
 #include <optional>

@@ -311,7 +311,8 @@ TEST(Renderer, LegendIsDrawnTopLeft) {
   ASSERT_FALSE(green.empty());
   EXPECT_LT(blue.x1, 40);
   EXPECT_LT(blue.y1, 40);
-  EXPECT_GT(green.y0, blue.y1);  // entries top to bottom
+  // Entries in reading order: below, or right of it on the same row.
+  EXPECT_TRUE(green.y0 > blue.y1 || (green.x0 > blue.x1 && green.y0 == blue.y0));
   EXPECT_GE(blue.x1 - blue.x0, 8);  // a swatch, not a stray pixel
   // Labels right of the swatches, in dark ink.
   EXPECT_GT(count_in(with, blue.x1 + 2, blue.y0, 200, blue.y1 + 1, ink), 20u);

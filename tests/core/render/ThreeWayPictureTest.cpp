@@ -1,5 +1,5 @@
-// The three-way picture on merge_case.py triples of a shared mesh: ours' edits in light
-// tints, theirs' in dark tints, yellow exactly when there are conflicts, close-ups for
+// The three-way picture on merge_case.py triples of a shared mesh: ours' edits in ours'
+// colour, theirs' in theirs', yellow exactly when there are conflicts, close-ups for
 // small edits on a big mesh, and bad labels refused.
 #include <gtest/gtest.h>
 
@@ -11,6 +11,7 @@
 #include "core/geometry/Polygon.h"
 #include "core/merge/MeshMerge.h"
 #include "core/render/ThreeWayPicture.h"
+#include "tests/core/render/PaletteCounts.h"
 #include "tests/SharedData.h"
 #include "tests/commands/CliHarness.h"
 
@@ -35,75 +36,47 @@ Triple merge_case(CliHarness& h, const std::string& mesh, const std::string& e1,
   return {test::load_mesh(dir / "base.obj"), test::load_mesh(dir / "ours.obj"), test::load_mesh(dir / "theirs.obj")};
 }
 
-// Colour families, by channel ratios (lighting scales all three channels alike).
-enum class Tint { LightGreen, DarkGreen, LightRed, DarkRed, Yellow, Blue, Other };
-Tint tint_of(Rgba c) {
-  double r = c.r, g = c.g, b = c.b;
-  if (r + g + b < 60) return Tint::Other;  // edges and text
-  if (g > r && g > b) {
-    if (r / g > 0.45 && r / g < 0.85 && b / g > 0.4 && b / g < 0.8) return Tint::LightGreen;
-    if (r / g < 0.3 && b / g < 0.55) return Tint::DarkGreen;
-  }
-  if (r > g && r > b) {
-    if (g / r > 0.75 && g / r < 1.0 && b / r < 0.3) return Tint::Yellow;
-    if (g / r > 0.45 && g / r < 0.7 && b / r > 0.4 && b / r < 0.7) return Tint::LightRed;
-    if (g / r < 0.25 && b / r < 0.3) return Tint::DarkRed;
-  }
-  if (b > r + 30 && b > g + 15) return Tint::Blue;
-  return Tint::Other;
-}
+using test::count_hues;
+using test::Hue;
 
-// The legend box: framed in ink from its top-left corner near (10, 10).
-struct Box {
-  int x1 = 0, y1 = 0;
+// Pixels of each palette hue outside the labels, in rows [y0, y1).
+struct Picture {
+  Image image;
+  std::vector<TextBox> texts;
 };
-Box legend_box(const Image& img) {
-  auto dark = [&](int x, int y) {
-    Rgba c = img.at(x, y);
-    return c.r < 60 && c.g < 60 && c.b < 60;
-  };
-  for (int d = 0; d < 40; ++d)
-    if (dark(d, d)) {
-      Box b{d, d};
-      while (b.x1 + 1 < img.width && dark(b.x1 + 1, d)) ++b.x1;
-      while (b.y1 + 1 < img.height && dark(d, b.y1 + 1)) ++b.y1;
-      return b;
-    }
-  return {};
+Picture draw(const Mesh& base, const Mesh& ours, const Mesh& theirs, const merge::MergeResult& r,
+             RenderOptions o = RenderOptions{}) {
+  Picture p;
+  o.text_boxes = &p.texts;
+  p.image = render_three_way(base, ours, theirs, r, o);
+  return p;
+}
+std::map<Hue, size_t> count_tints(const Picture& p, int y0 = 0, int y1 = -1) {
+  return count_hues(p.image, p.texts, test::kThreeWayHues, y0, y1);
 }
 
-// Pixels of each tint outside the legend, in rows [y0, y1).
-std::map<Tint, size_t> count_tints(const Image& img, int y0 = 0, int y1 = -1) {
-  Box legend = legend_box(img);
-  if (y1 < 0) y1 = img.height;
-  std::map<Tint, size_t> n;
-  for (int y = y0; y < y1; ++y)
-    for (int x = 0; x < img.width; ++x)
-      if (x > legend.x1 || y > legend.y1) ++n[tint_of(img.at(x, y))];
-  return n;
-}
-
-TEST(ThreeWayPicture, ApartEditsInLightAndDarkTintsAndNoYellow) {
+TEST(ThreeWayPicture, EachSideInItsOwnColourAndNoYellowWithoutConflicts) {
   CliHarness h;
   Triple t = merge_case(h, "c3d_spot.obj", "poke", "delete", 3);
   merge::MergeResult r = merge::merge_meshes(t.base, t.ours, t.theirs);
   ASSERT_TRUE(r.clean());
-  Image img = render_three_way(t.base, t.ours, t.theirs, r, RenderOptions{});
-  EXPECT_EQ(img.width, 1024);
-  EXPECT_EQ(img.height, 768);
-  auto n = count_tints(img);
-  EXPECT_GT(n[Tint::LightGreen], 300u) << "ours' added faces, on ours and merged";
-  EXPECT_GT(n[Tint::LightRed], 300u) << "ours' replaced faces, on base";
-  EXPECT_GT(n[Tint::DarkRed], 300u) << "theirs' deleted faces, on base";
-  EXPECT_EQ(n[Tint::Yellow], 0u) << "no conflicts, no yellow";
-  // Theirs sculpts: dark blue, and the colours of poke stay light.
+  Picture p = draw(t.base, t.ours, t.theirs, r);
+  EXPECT_EQ(p.image.width, 1024);
+  EXPECT_EQ(p.image.height, 768);
+  auto n = count_tints(p);
+  EXPECT_GT(n[Hue::Ours], 600u) << "ours' replaced and added faces, on base, ours and merged";
+  EXPECT_GT(n[Hue::Theirs], 300u) << "theirs' deleted faces, on base";
+  EXPECT_EQ(n[Hue::Conflict], 0u) << "no conflicts, no yellow";
+  EXPECT_EQ(test::texts_with(p.texts, "conflict:"), 0u) << "and no legend line for them";
+  // Theirs sculpts: its moves in its colour, and ours' poke stays ours'.
   Triple s = merge_case(h, "c3d_spot.obj", "poke", "sculpt", 4);
   merge::MergeResult rs = merge::merge_meshes(s.base, s.ours, s.theirs);
   ASSERT_TRUE(rs.clean());
-  auto ns = count_tints(render_three_way(s.base, s.ours, s.theirs, rs, RenderOptions{}));
-  EXPECT_GT(ns[Tint::Blue], 300u);
-  EXPECT_GT(ns[Tint::LightGreen], 300u);
-  EXPECT_EQ(ns[Tint::Yellow], 0u);
+  Picture ps = draw(s.base, s.ours, s.theirs, rs);
+  auto ns = count_tints(ps);
+  EXPECT_GT(ns[Hue::Theirs], 300u);
+  EXPECT_GT(ns[Hue::Ours], 300u);
+  EXPECT_EQ(ns[Hue::Conflict], 0u);
 }
 
 TEST(ThreeWayPicture, ConflictsAreYellowOnAllPanels) {
@@ -111,13 +84,16 @@ TEST(ThreeWayPicture, ConflictsAreYellowOnAllPanels) {
   Triple t = merge_case(h, "c3d_spot.obj", "delete", "poke", 3, "--overlap");
   merge::MergeResult r = merge::merge_meshes(t.base, t.ours, t.theirs);
   ASSERT_FALSE(r.clean());
-  Image img = render_three_way(t.base, t.ours, t.theirs, r, RenderOptions{});
+  Picture p = draw(t.base, t.ours, t.theirs, r);
   // Four panels left to right: yellow in each quarter of the width.
-  Box legend = legend_box(img);
   size_t quarter[4] = {0, 0, 0, 0};
-  for (int y = 0; y < img.height; ++y)
-    for (int x = 0; x < img.width; ++x)
-      if ((x > legend.x1 || y > legend.y1) && tint_of(img.at(x, y)) == Tint::Yellow) ++quarter[x * 4 / img.width];
+  for (int q = 0; q < 4; ++q) {
+    Image slice = p.image;
+    for (int y = 0; y < slice.height; ++y)
+      for (int x = 0; x < slice.width; ++x)
+        if (x * 4 / slice.width != q) slice.set(x, y, kBackgroundWhite);
+    quarter[q] = count_hues(slice, p.texts, test::kThreeWayHues)[Hue::Conflict];
+  }
   for (int q = 0; q < 4; ++q) EXPECT_GT(quarter[q], 100u) << "quarter " << q;
 }
 
@@ -163,10 +139,10 @@ TEST(ThreeWayPicture, SmallEditsOnABigMeshGetACloseUp) {
   ASSERT_GT(ours.face_count(), base.face_count() - 500);  // a small edit: a few hundred faces of 32k
   merge::MergeResult r = merge::merge_meshes(base, ours, base);
   ASSERT_TRUE(r.clean());
-  Image img = render_three_way(base, ours, base, r, RenderOptions{});
-  int rule = first_rule(img);
-  ASSERT_GT(rule, img.height / 3) << "no close-up row";
-  size_t above = count_tints(img, 0, rule)[Tint::LightRed], below = count_tints(img, rule)[Tint::LightRed];
+  Picture p = draw(base, ours, base, r);
+  int rule = first_rule(p.image);
+  ASSERT_GT(rule, p.image.height / 3) << "no close-up row";
+  size_t above = count_tints(p, 0, rule)[Hue::Ours], below = count_tints(p, rule)[Hue::Ours];
   EXPECT_GT(below, 1000u) << "the deletion is seen in the close-up";
   EXPECT_GT(below, 10 * above) << "and is much larger there than in the whole view";
   // A merge_case edit (a tenth of the diagonal) is big enough already: no close-up.
@@ -182,10 +158,10 @@ TEST(ThreeWayPicture, EditsOnTheFarSideGetATurnedCloseUp) {
   Triple t = merge_case(h, "c3d_spot.obj", "delete", "sculpt", 5);
   merge::MergeResult r = merge::merge_meshes(t.base, t.ours, t.theirs);
   ASSERT_TRUE(r.clean());
-  Image img = render_three_way(t.base, t.ours, t.theirs, r, RenderOptions{});
-  int rule = first_rule(img);
-  ASSERT_GT(rule, img.height / 3) << "no close-up row";
-  size_t above = count_tints(img, 0, rule)[Tint::LightRed], below = count_tints(img, rule)[Tint::LightRed];
+  Picture p = draw(t.base, t.ours, t.theirs, r);
+  int rule = first_rule(p.image);
+  ASSERT_GT(rule, p.image.height / 3) << "no close-up row";
+  size_t above = count_tints(p, 0, rule)[Hue::Ours], below = count_tints(p, rule)[Hue::Ours];
   EXPECT_GT(below, 1000u);
   EXPECT_GT(below, 10 * above + 100);
 }
