@@ -88,8 +88,8 @@ void write_diff_image(const std::string& out, const core::Mesh& a, const core::M
                                                  : transform_summary(d.alignment));
   }
   core::render::RenderOptions o = render_options(image);
-  o.title = {"diff of " + ascii(what.path) + ", " + core::render::view_name(o.view),
-             "from " + ascii(what.old_side) + " to " + ascii(what.new_side)};
+  o.title = {"diff of " + ascii(what.path),
+             "from " + ascii(what.old_side) + " to " + ascii(what.new_side) + ", " + core::render::view_name(o.view)};
   write_image(out, core::render::render_two_way(a, b, d, o, ascii(original), ascii(derivative), note));
 }
 

@@ -289,12 +289,6 @@ std::vector<Spot> choose(std::vector<Spot> spots) {
   return chosen;
 }
 
-void paste(Image& dst, const Image& src, int y0) {
-  for (int y = 0; y < src.height && y0 + y < dst.height; ++y)
-    std::copy_n(&src.rgba[size_t(y) * size_t(src.width) * 4], size_t(std::min(src.width, dst.width)) * 4,
-                &dst.rgba[(size_t(y0 + y) * size_t(dst.width)) * 4]);
-}
-
 }  // namespace
 
 Image render_with_close_ups(const std::vector<Panel>& panels, const std::vector<LegendEntry>& legend,

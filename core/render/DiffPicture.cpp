@@ -5,6 +5,7 @@
 #include <optional>
 
 #include "core/render/CloseUps.h"
+#include "core/render/UvLayout.h"
 
 namespace mvcs::core::render {
 
@@ -16,10 +17,15 @@ Image render_two_way(const Mesh& original, const Mesh& b, const matching::MeshDi
   if (!d.alignment.empty())
     aligned = matching::aligned_mesh(distance::build_mesh_graph(original), distance::build_mesh_graph(b), d.alignment);
   const Mesh& a = aligned ? *aligned : original;
-  Panel pa{&a, std::vector<Rgba>(a.face_count(), kUseVertexColors), std::vector<Rgba>(a.vertex_count(), kNeutralGray),
-           caption_a};
-  Panel pb{&b, std::vector<Rgba>(b.face_count(), kUseVertexColors), std::vector<Rgba>(b.vertex_count(), kNeutralGray),
-           caption_b};
+  auto side = [](const Mesh& m, const std::string& caption) {
+    Panel p;
+    p.mesh = &m;
+    p.face_colors.assign(m.face_count(), kUseVertexColors);
+    p.vertex_colors.assign(m.vertex_count(), kNeutralGray);
+    p.caption = caption;
+    return p;
+  };
+  Panel pa = side(a, caption_a), pb = side(b, caption_b);
   // Saturation grows with the move from a floor (move_color); the largest move is full
   // blue, in the whole picture and, in a close-up, the largest move of its region.
   pa.vertex_amounts.assign(a.vertex_count(), 0);
@@ -34,7 +40,7 @@ Image render_two_way(const Mesh& original, const Mesh& b, const matching::MeshDi
   }
   // A moved corner changes a face's normals too; the move is the news there, so orange
   // marks only faces whose attributes changed while their corners stayed put.
-  size_t attribute_faces = 0;
+  std::vector<std::pair<uint32_t, uint32_t>> attribute_only;
   std::vector<uint8_t> moved_a(a.vertex_count(), 0);
   for (const auto& m : d.vertices_moved) moved_a[m.a] = 1;
   for (const auto& [fa, fb] : d.faces_attributes_changed) {
@@ -42,7 +48,7 @@ Image render_two_way(const Mesh& original, const Mesh& b, const matching::MeshDi
     for (uint32_t k = a.face_offsets[fa]; k < a.face_offsets[fa + 1]; ++k) moved |= moved_a[a.corner_vertices[k]] != 0;
     if (moved) continue;
     pa.face_colors[fa] = pb.face_colors[fb] = kAttributes;
-    ++attribute_faces;
+    attribute_only.push_back({fa, fb});
   }
   for (uint32_t f : d.faces_deleted) pa.face_colors[f] = kDeleted;
   for (uint32_t f : d.faces_added) pb.face_colors[f] = kAdded;
@@ -69,12 +75,26 @@ Image render_two_way(const Mesh& original, const Mesh& b, const matching::MeshDi
   if (!d.vertices_moved.empty())
     legend.push_back({kMoved, "moved: " + count(d.vertices_moved.size(), " vertex", " vertices") + ", up to " +
                                   legend_number(d.max_move) + " (deeper = farther)"});
-  if (attribute_faces)
-    legend.push_back({kAttributes, "uv, normals or material changed: " + count(attribute_faces, " face", " faces") +
-                                       ", shape kept"});
+  // A uv change has no shape to see: its texture-space layout gets a row of its own.
+  const bool uv_row = options.width >= 480 && options.height >= 480 && has_uv_view(a, b, attribute_only);
+  if (!attribute_only.empty())
+    legend.push_back({kAttributes, "uv, normals or material changed: " + count(attribute_only.size(), " face", " faces") +
+                                       ", shape kept" + (uv_row ? " (uv below)" : "")});
   if (legend.empty()) legend.push_back({kNeutralGray, "no changes"});
   if (!alignment.empty()) legend.push_back({kNeutralGray, alignment});
-  return render_with_close_ups({pa, pb}, legend, options);
+  if (!uv_row) return render_with_close_ups({pa, pb}, legend, options);
+  RenderOptions top = options;
+  const int uv_h = int(options.height * kUvRow);
+  top.height -= uv_h;
+  top.text_scale = options.text_scale > 0 ? options.text_scale : 2;
+  Image out;
+  out.width = options.width, out.height = options.height;
+  out.rgba.assign(size_t(out.width) * size_t(out.height) * 4, 255);
+  paste(out, render_with_close_ups({pa, pb}, legend, top), 0);
+  paste(out, render_uv_layout(a, b, attribute_only, caption_a, caption_b, options.width, uv_h, top.text_scale,
+                              options.text_boxes, top.height),
+        top.height);
+  return out;
 }
 
 }  // namespace mvcs::core::render

@@ -6,7 +6,9 @@
 // changed while their corners stayed put purple, everything else neutral gray; flat
 // shaded with edges. The colours are core/render/Palette.h's. The legend lists only
 // the kinds present, in words ("no changes" when there are none); options.title names
-// what is compared.
+// what is compared. When faces changed only in their attributes and have texcoords, the
+// bottom kUvRow of a picture at least 480x480 is their uv layout before and after
+// (core/render/UvLayout.h).
 // Small or hidden changed spots (a sculpt stroke on a dense mesh) get close-up rows below
 // (core/render/CloseUps.h).
 #pragma once
@@ -18,6 +20,8 @@
 #include "core/render/Renderer.h"
 
 namespace mvcs::core::render {
+
+inline constexpr double kUvRow = 0.32;  // of the height
 
 // Renders `d` (the diff of a to b). Captions name the sides. When d has an alignment, a
 // is drawn carried into b's frame (core/matching/Alignment.h), and `alignment` (printable

@@ -179,6 +179,12 @@ void fill_rect(Image& img, int x0, int y0, int x1, int y1, Rgba c) {
     for (int x = std::max(0, x0); x < std::min(img.width, x1); ++x) img.set(x, y, c);
 }
 
+void paste(Image& dst, const Image& src, int y0) {
+  for (int y = std::max(0, -y0); y < src.height && y0 + y < dst.height; ++y)
+    std::copy_n(&src.rgba[size_t(y) * size_t(src.width) * 4], size_t(std::min(src.width, dst.width)) * 4,
+                &dst.rgba[(size_t(y0 + y) * size_t(dst.width)) * 4]);
+}
+
 void draw_line(Image& img, int x0, int y0, int x1, int y1, Rgba c) {
   int dx = std::abs(x1 - x0), dy = -std::abs(y1 - y0), sx = x0 < x1 ? 1 : -1, sy = y0 < y1 ? 1 : -1, err = dx + dy;
   for (;;) {

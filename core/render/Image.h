@@ -28,6 +28,8 @@ struct Image {
 
 // Fills [x0, x1) x [y0, y1), clipped to the image.
 void fill_rect(Image& image, int x0, int y0, int x1, int y1, Rgba c);
+// Copies `src` into `dst` with its top-left corner at (0, y0), clipped to `dst`.
+void paste(Image& dst, const Image& src, int y0);
 // A one-pixel line from (x0, y0) to (x1, y1) (Bresenham), clipped to the image.
 void draw_line(Image& image, int x0, int y0, int x1, int y1, Rgba c);
 

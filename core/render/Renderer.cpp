@@ -149,6 +149,98 @@ void draw_legend(Image& img, const std::vector<LegendEntry>& legend, const Legen
   }
 }
 
+// Where everything goes, in bands from the top: the title, the legend (beside the
+// panels or across above them), the panels, their captions.
+struct Layout {
+  int text_scale = 2, line_h = 0, pad = 0, legend_y = 0, caption_lines = 0;
+  std::vector<std::string> title;
+  LegendBox legend;
+  Rect region{0, 0, 0, 0};
+  double scale = 1;
+  std::vector<std::pair<double, double>> caption_room;  // per panel: pixel x from, to
+  double origin_x() const { return (region.x0 + region.x1) / 2 - total_w * scale / 2; }  // layout x = 0
+  double line_y() const { return (region.y0 + region.y1) / 2; }                          // layout y = 0
+  double total_w = 0;
+};
+
+Layout plan_layout(const std::vector<Panel>& panels, const std::vector<LegendEntry>& legend, const RenderOptions& o,
+                   const std::vector<double>& slot_centre, double total_w, double total_h) {
+  Layout l;
+  l.total_w = total_w;
+  // Font pixels per glyph pixel: 2 for readability, 1 on thumbnails.
+  l.text_scale = o.text_scale > 0 ? std::min(o.text_scale, 4) : std::min(o.width, o.height) < 320 ? 1 : 2;
+  l.line_h = text_height(l.text_scale) + 4;
+  const double margin = std::max(8.0, 0.04 * std::min(o.width, o.height));
+  l.pad = int(std::min(margin, 10.0));
+  for (const auto& t : o.title)
+    for (auto& line : wrap_text(t, o.width - 2 * l.pad, l.text_scale, 2)) l.title.push_back(std::move(line));
+  l.legend_y = l.title.empty() ? l.pad : l.pad + int(l.title.size()) * l.line_h + 2;
+  const double top = l.title.empty() ? margin : std::max(margin, l.legend_y + margin / 2);
+  const LegendBox column = legend_box(legend, l.text_scale, o.width - 2 * l.pad, false);
+  const LegendBox across = legend_box(legend, l.text_scale, o.width - 2 * l.pad, true);
+  auto scale_of = [&](const Rect& r) {
+    if (r.w() <= 1 || r.h() <= 1) return 0.0;
+    double sx = total_w > 0 ? r.w() / total_w : INFINITY, sy = total_h > 0 ? r.h() / total_h : INFINITY;
+    double s = std::min(sx, sy);
+    return std::isfinite(s) ? s : 1.0;
+  };
+  auto plan = [&](int caption_lines) {
+    l.caption_lines = caption_lines;
+    Rect full{margin, top, o.width - margin, o.height - margin - caption_lines * l.line_h - (caption_lines ? 6 : 0)};
+    l.region = full, l.legend = column;
+    if (column.width) {
+      Rect beside = full, below = full;
+      beside.x0 = std::max(full.x0, l.pad + column.width + margin / 2);
+      below.y0 = std::max(full.y0, l.legend_y + across.height + margin / 2);
+      if (scale_of(below) >= scale_of(beside)) l.region = below, l.legend = across;
+      else l.region = beside;
+      if (scale_of(l.region) <= 0) l.region = full, l.legend = column;  // a legend taller than the image: overlap it
+    }
+    l.scale = scale_of(l.region) > 0 ? scale_of(l.region) : 1;
+    // Each caption may use the width up to halfway to its neighbours' centres.
+    l.caption_room.clear();
+    for (size_t i = 0; i < panels.size(); ++i) {
+      double centre = l.origin_x() + slot_centre[i] * l.scale;
+      double lo = i ? (centre + l.origin_x() + slot_centre[i - 1] * l.scale) / 2 + l.text_scale * 3 : 2.0;
+      double hi = i + 1 < panels.size() ? (centre + l.origin_x() + slot_centre[i + 1] * l.scale) / 2 - l.text_scale * 3
+                                        : o.width - 2.0;
+      l.caption_room.push_back({lo, std::max(lo, hi)});
+    }
+  };
+  // Captions wrap onto a second line when one is wider than its room; the second band
+  // is taken from the panels only then.
+  const bool captions = std::any_of(panels.begin(), panels.end(), [](const Panel& p) { return !p.caption.empty(); });
+  plan(captions ? 1 : 0);
+  for (size_t i = 0; captions && i < panels.size(); ++i)
+    if (text_width(panels[i].caption, l.text_scale) > l.caption_room[i].second - l.caption_room[i].first) {
+      plan(2);
+      break;
+    }
+  return l;
+}
+
+// Captions centred under their panels below the tallest one (shifting within their
+// room), the title and the legend.
+void draw_labels(Image& img, const Layout& l, const std::vector<Panel>& panels, const std::vector<LegendEntry>& legend,
+                 const RenderOptions& o, const std::vector<double>& slot_centre, double total_h) {
+  Rgba ink = ink_on(o.background);
+  int caption_y = int(std::lround(l.line_y() + total_h * l.scale / 2 + 6));
+  caption_y = std::min(caption_y, o.height - l.caption_lines * l.line_h);
+  for (size_t i = 0; i < panels.size(); ++i) {
+    auto [lo, hi] = l.caption_room[i];
+    double centre = l.origin_x() + slot_centre[i] * l.scale;
+    std::vector<std::string> lines = wrap_text(panels[i].caption, int(hi - lo), l.text_scale, l.caption_lines);
+    for (size_t k = 0; k < lines.size(); ++k) {
+      int w = text_width(lines[k], l.text_scale);
+      double x = std::clamp(centre - w / 2.0, lo, std::max(lo, hi - w));
+      put_text(img, int(std::lround(x)), caption_y + int(k) * l.line_h, lines[k], ink, l.text_scale, o.text_boxes);
+    }
+  }
+  for (size_t k = 0; k < l.title.size(); ++k)
+    put_text(img, l.pad, l.pad + int(k) * l.line_h, l.title[k], ink, l.text_scale, o.text_boxes);
+  draw_legend(img, legend, l.legend, l.pad, l.legend_y, o, l.text_scale);
+}
+
 }  // namespace
 
 Image render(const std::vector<Panel>& panels, const std::vector<LegendEntry>& legend, const RenderOptions& o) {
@@ -180,66 +272,8 @@ Image render(const std::vector<Panel>& panels, const std::vector<LegendEntry>& l
   }
   double total_w = cursor, total_h = tallest;
 
-  // Bands from the top: the title, the legend (beside the panels or across above them),
-  // the panels, their captions. Font pixels per glyph pixel: 2 for readability, 1 on
-  // thumbnails.
-  int text_scale = o.text_scale > 0 ? std::min(o.text_scale, 4) : std::min(o.width, o.height) < 320 ? 1 : 2;
-  const int line_h = text_height(text_scale) + 4;
-  double margin = std::max(8.0, 0.04 * std::min(o.width, o.height));
-  const int pad = int(std::min(margin, 10.0));
-  std::vector<std::string> title;
-  for (const auto& t : o.title)
-    for (auto& line : wrap_text(t, o.width - 2 * pad, text_scale, 2)) title.push_back(std::move(line));
-  const int legend_y = title.empty() ? pad : pad + int(title.size()) * line_h + 2;
-  const double top = title.empty() ? margin : std::max(margin, legend_y + margin / 2);
-  LegendBox column = legend_box(legend, text_scale, o.width - 2 * pad, false);
-  LegendBox across = legend_box(legend, text_scale, o.width - 2 * pad, true);
-  auto scale_of = [&](const Rect& r) {
-    if (r.w() <= 1 || r.h() <= 1) return 0.0;
-    double sx = total_w > 0 ? r.w() / total_w : INFINITY, sy = total_h > 0 ? r.h() / total_h : INFINITY;
-    double s = std::min(sx, sy);
-    return std::isfinite(s) ? s : 1.0;
-  };
-  struct Plan {
-    Rect region;
-    const LegendBox* legend;
-    double scale;
-  };
-  auto plan = [&](int caption_lines) {
-    Rect full{margin, top, o.width - margin, o.height - margin - caption_lines * line_h - (caption_lines ? 6 : 0)};
-    Plan p{full, &column, scale_of(full)};
-    if (column.width) {
-      Rect beside = full, below = full;
-      beside.x0 = std::max(full.x0, pad + column.width + margin / 2);
-      below.y0 = std::max(full.y0, legend_y + across.height + margin / 2);
-      p = scale_of(below) >= scale_of(beside) ? Plan{below, &across, scale_of(below)} : Plan{beside, &column, scale_of(beside)};
-      if (p.scale <= 0) p = Plan{full, &column, scale_of(full)};  // a legend taller than the image: overlap it
-    }
-    if (p.scale <= 0) p.scale = 1;
-    return p;
-  };
-  // Captions wrap onto a second line when one is wider than the room between its
-  // neighbours' centres; the second band is taken from the panels only then.
-  const bool captions = std::any_of(panels.begin(), panels.end(), [](const Panel& p) { return !p.caption.empty(); });
-  auto caption_room = [&](const Plan& p, size_t i) {
-    double origin = (p.region.x0 + p.region.x1) / 2 - total_w * p.scale / 2;
-    double centre = origin + slot_centre[i] * p.scale;
-    double lo = i ? (centre + origin + slot_centre[i - 1] * p.scale) / 2 + text_scale * 3 : 2.0;
-    double hi = i + 1 < panels.size() ? (centre + origin + slot_centre[i + 1] * p.scale) / 2 - text_scale * 3
-                                      : o.width - 2.0;
-    return std::pair{lo, std::max(lo, hi)};
-  };
-  int caption_lines = captions ? 1 : 0;
-  Plan chosen = plan(caption_lines);
-  for (size_t i = 0; captions && i < panels.size(); ++i) {
-    auto [lo, hi] = caption_room(chosen, i);
-    if (text_width(panels[i].caption, text_scale) > hi - lo) caption_lines = 2;
-  }
-  if (caption_lines == 2) chosen = plan(2);
-  const Rect region = chosen.region;
-  const double scale = chosen.scale;
-  double origin_x = (region.x0 + region.x1) / 2 - total_w * scale / 2;  // pixel x of layout x = 0
-  double line_y = (region.y0 + region.y1) / 2;                           // pixel y of layout y = 0
+  const Layout layout = plan_layout(panels, legend, o, slot_centre, total_w, total_h);
+  const double scale = layout.scale, origin_x = layout.origin_x(), line_y = layout.line_y();
 
   // Depth range over all panels, in pixels like x and y so the ortho box is isotropic.
   double zmin = -1, zmax = 1;
@@ -328,24 +362,7 @@ Image render(const std::vector<Panel>& panels, const std::vector<LegendEntry>& l
   }
   Image img = downsample(big, ss);
 
-  // Captions centred under their panels, below the tallest panel. Each may use the width
-  // up to halfway to its neighbours' centres (shifting within it), so captions of
-  // narrow panels never run together.
-  Rgba ink = ink_on(o.background);
-  int caption_y = int(std::lround(line_y + total_h * scale / 2 + 6));
-  caption_y = std::min(caption_y, o.height - caption_lines * line_h);
-  for (size_t i = 0; i < panels.size(); ++i) {
-    auto [lo, hi] = caption_room(chosen, i);
-    double centre = origin_x + slot_centre[i] * scale;
-    std::vector<std::string> lines = wrap_text(panels[i].caption, int(hi - lo), text_scale, caption_lines);
-    for (size_t k = 0; k < lines.size(); ++k) {
-      int w = text_width(lines[k], text_scale);
-      double x = std::clamp(centre - w / 2.0, lo, std::max(lo, hi - w));
-      put_text(img, int(std::lround(x)), caption_y + int(k) * line_h, lines[k], ink, text_scale, o.text_boxes);
-    }
-  }
-  for (size_t k = 0; k < title.size(); ++k) put_text(img, pad, pad + int(k) * line_h, title[k], ink, text_scale, o.text_boxes);
-  draw_legend(img, legend, *chosen.legend, pad, legend_y, o, text_scale);
+  draw_labels(img, layout, panels, legend, o, slot_centre, total_h);
   return img;
 }
 

@@ -43,7 +43,11 @@ Panel panel(const Mesh& mesh, const std::vector<uint8_t>& face_bits, const std::
                       std::to_string(face_bits.size()) + " face labels for " + std::to_string(mesh.face_count()) +
                       " faces, " + std::to_string(moves.size()) + " vertex labels for " +
                       std::to_string(mesh.vertex_count()) + " vertices)");
-  Panel p{&mesh, std::vector<Rgba>(mesh.face_count()), std::vector<Rgba>(mesh.vertex_count()), std::move(caption)};
+  Panel p;
+  p.mesh = &mesh;
+  p.face_colors.resize(mesh.face_count());
+  p.vertex_colors.resize(mesh.vertex_count());
+  p.caption = std::move(caption);
   p.close_up_focus.resize(mesh.face_count());
   for (size_t f = 0; f < face_bits.size(); ++f) {
     uint8_t b = face_bits[f];
@@ -83,7 +87,7 @@ Image render_three_way(const Mesh& base, const Mesh& ours, const Mesh& theirs, c
                            (result.conflicts.size() == 1 ? " conflict)" : " conflicts)");
   std::vector<Panel> panels;
   const bool outline = conflict_faces > kConflictOutline * double(base.face_count());
-  panels.push_back(panel(base, l.base_faces, l.base_vertices, moves.max, "base (coloured: what each side replaced)", outline));
+  panels.push_back(panel(base, l.base_faces, l.base_vertices, moves.max, "base: what each side changed", outline));
   panels.push_back(panel(ours, l.ours_faces, l.ours_vertices, moves.max, "ours", outline));
   panels.push_back(panel(theirs, l.theirs_faces, l.theirs_vertices, moves.max, "theirs", outline));
   panels.push_back(panel(result.mesh, l.merged_faces, l.merged_vertices, moves.max, merged_caption, outline));

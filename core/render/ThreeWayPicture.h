@@ -15,9 +15,10 @@
 // A region both sides edited identically is shown as ours' on base and merged. The
 // legend has one line per side that edited ("ours: 12 faces made, 8 replaced, 30
 // vertices moved"; "no edits on either side" when there are none) and one for the
-// conflicts; captions are "base (...)", "ours", "theirs" and "merged (N conflicts)" or
-// "merged (clean)". options.title names the path and revisions. Small changed spots on
-// a big mesh get close-up rows below the main one (core/render/CloseUps.h).
+// conflicts; captions are "base: what each side changed", "ours", "theirs" and
+// "merged (N conflicts)" or "merged (clean)". options.title names the path and
+// revisions. Small changed spots on a big mesh get close-up rows below the main one
+// (core/render/CloseUps.h).
 #pragma once
 
 #include "core/Mesh.h"

@@ -42,7 +42,7 @@ TEST(PicturePalette, DiffPicturesShareTheColoursOfEachKindOfChange) {
   EXPECT_EQ(b[Hue::Conflict], 0u);
 }
 
-TEST(PicturePalette, SummaryAddsInTheDiffsColourAndGhostsWhatAStepDeleted) {
+TEST(PicturePalette, SummaryAddsInTheDiffsColourGhostsWhatAStepDeletedAndSharesOneScale) {
   CliHarness h;
   h.init();
   h.must({"import-sequence", shared_data("workflows/scout-task/artist4").string()});
@@ -57,19 +57,9 @@ TEST(PicturePalette, SummaryAddsInTheDiffsColourAndGhostsWhatAStepDeleted) {
     EXPECT_GT(n[Hue::Deleted], 400u) << step << ": the deleted faces' wire ghost";
     EXPECT_GT(n[Hue::Added], 5000u) << step;
   }
-}
-
-TEST(PicturePalette, SummaryPanelsShareOneScale) {
-  CliHarness h;
-  h.init();
-  h.must({"import-sequence", shared_data("workflows/scout-task/artist4").string()});
-  fs::path dir = h.io() / "shots";
-  h.must({"summarize", "artist4.obj", "--steps", "3", "--images", dir.string()});
-  // The first step's cube is drawn at the scale of the whole level: small, where a
-  // camera of its own would fill the panel with it.
-  Image img = read_png(dir / "step_01.png");
-  auto n = count_hues(img, {}, kTwoWayHues);
-  EXPECT_LT(double(n[Hue::Added]), 0.15 * img.width * img.height);
+  // One camera and scale for all steps: the first step's cube is drawn at the scale of
+  // the whole level, small, where a camera of its own would fill the panel with it.
+  EXPECT_LT(double(first[Hue::Added]), 0.15 * 800 * 600);
 }
 
 TEST(PicturePalette, BlameRunsTheAgeRampFlat) {

@@ -35,8 +35,10 @@ BlameColors blame_colors(const Blame& b, size_t max_legend) {
       label = a.id.short_hex(7) + " " + objects::format_short_date(a.commit.author) + " " + printable_line(a.commit.message, 28) + " (" +
               std::to_string(faces) + (faces == 1 ? " face)" : " faces)");
     } else {
-      label = a.id.short_hex(7) + ".." + b.commits[hi - 1].id.short_hex(7) + " (" + std::to_string(hi - lo) +
-              " commits, " + std::to_string(faces) + (faces == 1 ? " face)" : " faces)");
+      const BlameCommit& z = b.commits[hi - 1];
+      label = objects::format_short_date(a.commit.author) + ".." + objects::format_short_date(z.commit.author) + " " +
+              a.id.short_hex(7) + ".." + z.id.short_hex(7) + " (" + std::to_string(hi - lo) + " commits, " +
+              std::to_string(faces) + (faces == 1 ? " face)" : " faces)");
     }
     out.legend.push_back({c, label});
   }

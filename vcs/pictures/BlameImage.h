@@ -2,12 +2,12 @@
 //
 // Colours run along a perceptual ramp from dark purple (the oldest commit owning faces)
 // through blue and green to yellow (the newest), evenly by position in the path's
-// history (core/render/Palette.h's age_color); faces are flat, unshaded, so a face's
-// colour is its commit's. The title names the path and revision. The legend has one entry
-// per commit ("short-id date subject (N faces)"), or, with more commits than
-// `max_legend`, that many bins of consecutive commits, each drawn in its middle's colour
-// ("first..last (K commits, N faces)"), and faces take their bin's colour so the legend
-// reads true.
+// history (core/render/Palette.h's age_color); faces are nearly flat (Panel::shaded
+// false), so a face's colour is its commit's. The title names the path, revision and
+// view. The legend has one entry per commit ("short-id date subject (N faces)"), or,
+// with more commits than `max_legend`, that many bins of consecutive commits, each
+// drawn in its middle's colour ("date..date first..last (K commits, N faces)"), and
+// faces take their bin's colour so the legend reads true.
 #pragma once
 
 #include <string>

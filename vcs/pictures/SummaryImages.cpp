@@ -78,7 +78,10 @@ std::vector<fs::path> write_summary_images(const vcs::PathSummary& s, const std:
     for (size_t v = 0; v < m.vertex_count(); ++v)
       if (step.vertex_added[v])
         vertex_colors[v] = top > 0 ? rd::move_color(rd::kAdded, step.strength[v] / top) : rd::kAdded;
-    rd::Panel panel{&m, face_colors, vertex_colors, ""};
+    rd::Panel panel;
+    panel.mesh = &m;
+    panel.face_colors = std::move(face_colors);
+    panel.vertex_colors = std::move(vertex_colors);
     panel.ghost = &ghosts[k];
     panel.frame = frame;
     char caption[160];

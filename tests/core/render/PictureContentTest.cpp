@@ -169,6 +169,26 @@ TEST(PictureContent, LabelsFitTheCanvasAndNeverTouchAMesh) {
   }
 }
 
+TEST(PictureContent, UvChangesGetTheirLayoutBeforeAndAfter) {
+  // minetest's chest: the lid's uvs move while its shape stays (and 8 vertices move by
+  // a hair): the picture gets a row of the changed faces' uv layout.
+  const std::string dir = "histories/minetest_game_chest_open/";
+  Picture p = two_way(test::load_mesh(dir + "0001.obj"), test::load_mesh(dir + "0002.obj"), 1024, 768);
+  ASSERT_EQ(texts_with(p.texts, "uv before"), 1u);
+  ASSERT_EQ(texts_with(p.texts, "uv after"), 1u);
+  int row = 0;
+  for (const TextBox& t : p.texts)
+    if (t.text.find("uv layout of the") == 0) row = t.y0;
+  ASSERT_GT(row, p.image.height / 2);
+  auto below = count_hues(p.image, p.texts, test::kTwoWayHues, row);
+  EXPECT_GT(below[Hue::Attributes], 500u) << "the changed faces' outlines";
+  EXPECT_EQ(below[Hue::Deleted] + below[Hue::Added] + below[Hue::Moved], 0u) << "nothing but uv there";
+  expect_labels_fit(p);
+  // No uv change, no uv row.
+  Picture q = two_way(test::load_mesh("merges/blender-noise-spot/base.obj"), test::load_mesh("merges/blender-noise-spot/ours.obj"));
+  EXPECT_EQ(texts_with(q.texts, "uv before"), 0u);
+}
+
 TEST(PictureContent, MergeCloseUpsShowTheConflictNotTheNoise) {
   Conflicted c = conflict_in_blender_noise();
   ASSERT_EQ(c.result.conflicts.size(), 1u);
