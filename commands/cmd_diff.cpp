@@ -224,7 +224,7 @@ int cmd_diff(Args& a) {
   app.add_flag("--no-index", no_index, "Compare two mesh files (any supported format) outside any repository");
   app.add_flag("--three-way", three_way_files,
                "Three-way diff of BASE OURS THEIRS (any supported formats), no repository: edit groups per "
-               "side, identical regions and conflicts; with --image, the picture (ours light, theirs dark, "
+               "side, identical regions and conflicts; with --image, the picture (ours orange, theirs sky blue, "
                "conflicts yellow, merged result beside)");
   app.add_flag("--ignore-attributes", ignore_attributes,
                "Geometry and topology only (like git diff -w): texcoords, normals, colours and other vertex "

@@ -35,8 +35,8 @@ int cmd_merge(Args& a) {
   bool with_stat = false;
   app.add_flag("--stat", with_stat, "A diffstat at the end (the default)");
   app.add_option("--image", image_path,
-                 "Also draw the three-way picture of a mesh both sides changed to this PNG: base, ours (light "
-                 "tints), theirs (dark tints), merged; conflicts yellow");
+                 "Also draw the three-way picture of a mesh both sides changed to this PNG: base, ours "
+                 "(orange), theirs (sky blue), merged; conflicts yellow");
   app.add_option("--image-path", image_mesh, "With --image: which mesh to draw (default: the first merged)");
   add_image_options(app, image);
   ProgressChoice progress_choice;

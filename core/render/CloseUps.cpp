@@ -256,6 +256,8 @@ Panel cut(const Panel& p, const Vec3& centre, double radius, const std::array<do
   }
   out = cut.finish();
   q.mesh = &out;
+  for (uint32_t v : p.marked_vertices)
+    if (v < id.size() && id[v] != kNone) q.marked_vertices.push_back(id[v]);
   if (!p.vertex_amounts.empty()) redraw_amounts(p, kept, q);
   return q;
 }

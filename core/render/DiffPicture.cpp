@@ -2,12 +2,48 @@
 
 #include <algorithm>
 #include <cmath>
+#include <memory>
 #include <optional>
 
+#include "core/geometry/Box.h"
 #include "core/render/CloseUps.h"
+#include "core/spatial/PointIndex.h"
 #include "core/render/UvLayout.h"
 
 namespace mvcs::core::render {
+namespace {
+
+// Merged and split vertices: a vertex a lost, or b gained, where the other mesh has a
+// vertex (within a millionth of the diagonal: a weld, not a new point). Marks them and
+// the vertex they sit on; returns how many were lost or gained.
+size_t mark_welds(const Mesh& a, const Mesh& b, const matching::MeshDiff& d, Panel& pa, Panel& pb) {
+  auto index = [](const Mesh& m) {
+    std::vector<geometry::Vec3> points;
+    std::vector<uint32_t> ids;
+    for (uint32_t v = 0; v < m.vertex_count(); ++v) points.push_back(geometry::position(m, v)), ids.push_back(v);
+    return std::make_unique<spatial::PointIndex>(std::move(points), std::move(ids));
+  };
+  geometry::Box box;
+  for (uint32_t v = 0; v < b.vertex_count(); ++v) box.add(geometry::position(b, v));
+  const double eps = 1e-6 * box.diagonal();
+  size_t welds = 0;
+  auto mark = [&](const std::vector<uint32_t>& gone, const Mesh& from, const Mesh& other, Panel& on, Panel& on_other) {
+    if (gone.empty() || other.vertex_count() == 0) return;
+    auto tree = index(other);
+    for (uint32_t v : gone) {
+      auto hits = tree->nearest(geometry::position(from, v), 1);
+      if (hits.empty() || hits[0].distance > eps) continue;
+      on.marked_vertices.push_back(v);
+      on_other.marked_vertices.push_back(hits[0].id);
+      ++welds;
+    }
+  };
+  mark(d.vertices_deleted, a, b, pa, pb);
+  mark(d.vertices_added, b, a, pb, pa);
+  return welds;
+}
+
+}  // namespace
 
 Image render_two_way(const Mesh& original, const Mesh& b, const matching::MeshDiff& d, const RenderOptions& options,
                      const std::string& caption_a, const std::string& caption_b, const std::string& alignment) {
@@ -38,7 +74,7 @@ Image render_two_way(const Mesh& original, const Mesh& b, const matching::MeshDi
       pa.vertex_colors[m.a] = pb.vertex_colors[m.b] = move_color(kMoved, t);
     }
   }
-  // A moved corner changes a face's normals too; the move is the news there, so orange
+  // A moved corner changes a face's normals too; the move is the news there, so purple
   // marks only faces whose attributes changed while their corners stayed put.
   std::vector<std::pair<uint32_t, uint32_t>> attribute_only;
   std::vector<uint8_t> moved_a(a.vertex_count(), 0);
@@ -52,6 +88,7 @@ Image render_two_way(const Mesh& original, const Mesh& b, const matching::MeshDi
   }
   for (uint32_t f : d.faces_deleted) pa.face_colors[f] = kDeleted;
   for (uint32_t f : d.faces_added) pb.face_colors[f] = kAdded;
+  const size_t welds = mark_welds(a, b, d, pa, pb);
   // Close-ups go to changes of shape before changes of attributes only.
   for (Panel* p : {&pa, &pb}) {
     p->close_up_focus.assign(p->mesh->face_count(), kFocusNone);
@@ -75,6 +112,8 @@ Image render_two_way(const Mesh& original, const Mesh& b, const matching::MeshDi
   if (!d.vertices_moved.empty())
     legend.push_back({kMoved, "moved: " + count(d.vertices_moved.size(), " vertex", " vertices") + ", up to " +
                                   legend_number(d.max_move) + " (deeper = farther)"});
+  if (welds)
+    legend.push_back({kMarkBlack, "merged or split: " + count(welds, " vertex", " vertices") + ", marked with crosses"});
   // A uv change has no shape to see: its texture-space layout gets a row of its own.
   const bool uv_row = options.width >= 480 && options.height >= 480 && has_uv_view(a, b, attribute_only);
   if (!attribute_only.empty())

@@ -4,11 +4,12 @@
 // blue, deeper the farther they moved (move_color, interpolated across faces), faces
 // whose attributes (uv, normals, colours, material, ...; core/matching/ElementChange.h)
 // changed while their corners stayed put purple, everything else neutral gray; flat
-// shaded with edges. The colours are core/render/Palette.h's. The legend lists only
-// the kinds present, in words ("no changes" when there are none); options.title names
-// what is compared. When faces changed only in their attributes and have texcoords, the
-// bottom kUvRow of a picture at least 480x480 is their uv layout before and after
-// (core/render/UvLayout.h).
+// shaded with edges. The colours are core/render/Palette.h's. Merged and split vertices
+// (one gone, or new, where the other mesh has a vertex) are marked with crosses on both
+// sides. The legend lists only the kinds present, in words ("no changes" when there are
+// none); options.title names what is compared. When faces changed only in their
+// attributes and have texcoords, the bottom kUvRow of a picture at least 480x480 is
+// their uv layout before and after (core/render/UvLayout.h).
 // Small or hidden changed spots (a sculpt stroke on a dense mesh) get close-up rows below
 // (core/render/CloseUps.h).
 #pragma once

@@ -17,6 +17,7 @@
 //   ours / theirs      orange / sky blue: a three-way picture colours each side's edits
 //                      (faces it replaced on base, faces it made on its own mesh and on
 //                      the merged one, vertices it moved) in that side's colour
+//   marked vertex      black cross on a white rim: a diff's merged or split vertices
 //   age                blame: a perceptual ramp (viridis) from dark purple (oldest)
 //                      through blue and green to yellow (newest), lightness rising evenly
 //   distance           compare's heat map: black (none) through blue, green, red to dark red
@@ -41,6 +42,8 @@ inline constexpr Rgba kAttributes{204, 121, 167, 255}; // reddish purple
 inline constexpr Rgba kConflict{240, 228, 66, 255};    // yellow
 inline constexpr Rgba kOurs{230, 159, 0, 255};         // orange
 inline constexpr Rgba kTheirs{86, 180, 233, 255};      // sky blue
+
+inline constexpr Rgba kMarkBlack{0, 0, 0, 255};      // crosses on marked vertices
 
 inline constexpr Rgba kBackgroundWhite{255, 255, 255, 255};
 inline constexpr Rgba kEdgeInk{40, 40, 40, 255};

@@ -158,6 +158,14 @@ PanelGeometry build_faces(const Panel& panel, const ViewBasis& basis, const std:
       }
   }
   if (!panel.outline_faces.empty()) g.outline_lines = build_edges(m, g, &panel.outline_faces);
+  // Crosses a twenty-fifth of the panel wide, in the view plane.
+  const float arm = float(0.02 * std::max(g.box.extent()[0], g.box.extent()[1]));
+  for (uint32_t v : panel.marked_vertices) {
+    if (v >= nv || !g.vertex_finite[v]) continue;
+    const float* c = &g.vertex_xyz[3 * size_t(v)];
+    const float cross[12] = {c[0] - arm, c[1], c[2], c[0] + arm, c[1], c[2], c[0], c[1] - arm, c[2], c[0], c[1] + arm, c[2]};
+    g.marker_lines.insert(g.marker_lines.end(), std::begin(cross), std::end(cross));
+  }
   if (!sides.empty()) {
     auto mid = sides.begin() + std::ptrdiff_t(sides.size() / 2);
     std::nth_element(sides.begin(), mid, sides.end());

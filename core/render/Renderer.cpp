@@ -356,6 +356,17 @@ Image render(const std::vector<Panel>& panels, const std::vector<LegendEntry>& l
         gl.glDrawArrays(GL_LINES, 0, GLsizei(g.ghost_lines.size() / 3));
         gl.glEnable(GL_DEPTH_TEST);
       }
+      if (!g.marker_lines.empty()) {
+        gl.glDisable(GL_DEPTH_TEST);
+        gl.glVertexPointer(3, GL_FLOAT, 0, g.marker_lines.data());
+        for (int pass = 0; pass < 2; ++pass) {  // a light rim, then the dark cross inside it
+          const Rgba c = pass ? kMarkBlack : kBackgroundWhite;
+          gl.glLineWidth(float(ss * (pass ? 2 : 5)));
+          gl.glColor4ub(c.r, c.g, c.b, 255);
+          gl.glDrawArrays(GL_LINES, 0, GLsizei(g.marker_lines.size() / 3));
+        }
+        gl.glEnable(GL_DEPTH_TEST);
+      }
     }
     gl.glDisableClientState(GL_VERTEX_ARRAY);
     big = ctx.read_pixels();

@@ -78,6 +78,9 @@ struct Panel {
   // coordinates (a summary step's deleted faces). Not owned; must outlive render().
   const Mesh* ghost = nullptr;
   Rgba ghost_color = kDeleted;
+  // Optional: vertices marked with a black cross on a white rim, on top (a diff's merged
+  // or split vertices). Indices into the mesh's vertices; out-of-range ones are ignored.
+  std::vector<uint32_t> marked_vertices;
   // Optional: the box, in mesh coordinates, that the camera frames in place of the
   // panel's own bounds, so that panels rendered one by one share one camera and scale
   // (a summary sheet's steps). Empty: the drawn faces' bounds.

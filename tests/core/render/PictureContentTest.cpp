@@ -189,6 +189,34 @@ TEST(PictureContent, UvChangesGetTheirLayoutBeforeAndAfter) {
   EXPECT_EQ(texts_with(q.texts, "uv before"), 0u);
 }
 
+// Pixels of the markers' black outside the labels (and the legend's swatch).
+size_t marker_pixels(const Picture& p) {
+  std::vector<uint8_t> text(size_t(p.image.width) * size_t(p.image.height), 0);
+  for (const TextBox& t : p.texts)
+    for (int y = std::max(0, t.y0 - 8); y < std::min(p.image.height, t.y1 + 8); ++y)
+      for (int x = std::max(0, t.x0 - 28); x < std::min(p.image.width, t.x1 + 4); ++x) text[size_t(y) * size_t(p.image.width) + size_t(x)] = 1;
+  size_t n = 0;
+  for (int y = 0; y < p.image.height; ++y)
+    for (int x = 0; x < p.image.width; ++x) n += !text[size_t(y) * size_t(p.image.width) + size_t(x)] && p.image.at(x, y) == kMarkBlack;
+  return n;
+}
+
+TEST(PictureContent, MergedVerticesAreMarked) {
+  // minetest's chest, third version: the lid's hinge edge loses two vertices, welded
+  // onto the ones beside them.
+  const std::string dir = "histories/minetest_game_chest_open/";
+  Mesh before = test::load_mesh(dir + "0002.obj"), after = test::load_mesh(dir + "0003.obj");
+  matching::MeshDiff d = matching::diff_meshes(before, after);
+  ASSERT_EQ(d.vertices_deleted.size(), 2u);
+  Picture p = two_way(before, after);
+  EXPECT_EQ(texts_with(p.texts, "merged or split: 2 vertices"), 1u);
+  EXPECT_GT(marker_pixels(p), 40u) << "the crosses";
+  // A move alone merges nothing: no crosses, no legend line.
+  Picture q = two_way(test::load_mesh("merges/blender-noise-spot/base.obj"), test::load_mesh("merges/blender-noise-spot/ours.obj"));
+  EXPECT_EQ(texts_with(q.texts, "merged or split"), 0u);
+  EXPECT_EQ(marker_pixels(q), 0u);
+}
+
 TEST(PictureContent, MergeCloseUpsShowTheConflictNotTheNoise) {
   Conflicted c = conflict_in_blender_noise();
   ASSERT_EQ(c.result.conflicts.size(), 1u);
