@@ -258,6 +258,12 @@ Panel cut(const Panel& p, const Vec3& centre, double radius, const std::array<do
   q.mesh = &out;
   for (uint32_t v : p.marked_vertices)
     if (v < id.size() && id[v] != kNone) q.marked_vertices.push_back(id[v]);
+  for (const auto& [v, n] : p.hedgehogs) {
+    if (v >= id.size() || id[v] == kNone) continue;
+    Vec3 turned;
+    for (int i = 0; i < 3; ++i) turned[i] = r[3 * i] * n[0] + r[3 * i + 1] * n[1] + r[3 * i + 2] * n[2];
+    q.hedgehogs.push_back({id[v], turned});
+  }
   if (!p.vertex_amounts.empty()) redraw_amounts(p, kept, q);
   return q;
 }

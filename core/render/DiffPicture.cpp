@@ -43,6 +43,39 @@ size_t mark_welds(const Mesh& a, const Mesh& b, const matching::MeshDiff& d, Pan
   return welds;
 }
 
+// The corner normals of face f with their corners' vertices, in face order (empty when
+// the mesh has none there).
+std::vector<std::pair<uint32_t, geometry::Vec3>> corner_normals(const Mesh& m, uint32_t f) {
+  std::vector<std::pair<uint32_t, geometry::Vec3>> out;
+  if (m.corner_normals.empty()) return out;
+  for (uint32_t k = m.face_offsets[f]; k < m.face_offsets[f + 1]; ++k)
+    if (const size_t n = m.corner_normals[k]; n != kNone && 3 * n + 2 < m.normals.size())
+      out.push_back({m.corner_vertices[k], {m.normals[3 * n], m.normals[3 * n + 1], m.normals[3 * n + 2]}});
+  return out;
+}
+
+// Normal changes have no shape to see: each attribute-only face whose normals changed
+// gets them drawn as hedgehog lines, before on a's side and after on b's. Returns how
+// many faces that is.
+size_t draw_changed_normals(const Mesh& a, const Mesh& b, const std::vector<std::pair<uint32_t, uint32_t>>& faces,
+                            Panel& pa, Panel& pb) {
+  auto normals_only = [](const std::vector<std::pair<uint32_t, geometry::Vec3>>& corners) {
+    std::vector<geometry::Vec3> out;
+    for (const auto& c : corners) out.push_back(c.second);
+    std::sort(out.begin(), out.end());  // as a set: the matched face may start elsewhere
+    return out;
+  };
+  size_t changed = 0;
+  for (const auto& [fa, fb] : faces) {
+    const auto na = corner_normals(a, fa), nb = corner_normals(b, fb);
+    if (normals_only(na) == normals_only(nb)) continue;
+    ++changed;
+    pa.hedgehogs.insert(pa.hedgehogs.end(), na.begin(), na.end());
+    pb.hedgehogs.insert(pb.hedgehogs.end(), nb.begin(), nb.end());
+  }
+  return changed;
+}
+
 }  // namespace
 
 Image render_two_way(const Mesh& original, const Mesh& b, const matching::MeshDiff& d, const RenderOptions& options,
@@ -89,6 +122,10 @@ Image render_two_way(const Mesh& original, const Mesh& b, const matching::MeshDi
   for (uint32_t f : d.faces_deleted) pa.face_colors[f] = kDeleted;
   for (uint32_t f : d.faces_added) pb.face_colors[f] = kAdded;
   const size_t welds = mark_welds(a, b, d, pa, pb);
+  // Beside a change of shape, recomputed normals (Blender's round an edit) would bury
+  // it in lines: hedgehogs are for diffs whose only change is attributes.
+  const bool attributes_only = d.faces_deleted.empty() && d.faces_added.empty() && d.vertices_moved.empty();
+  const size_t normals = attributes_only ? draw_changed_normals(a, b, attribute_only, pa, pb) : 0;
   // Close-ups go to changes of shape before changes of attributes only.
   for (Panel* p : {&pa, &pb}) {
     p->close_up_focus.assign(p->mesh->face_count(), kFocusNone);
@@ -114,6 +151,8 @@ Image render_two_way(const Mesh& original, const Mesh& b, const matching::MeshDi
                                   legend_number(d.max_move) + " (deeper = farther)"});
   if (welds)
     legend.push_back({kMarkBlack, "merged or split: " + count(welds, " vertex", " vertices") + ", marked with crosses"});
+  if (normals)
+    legend.push_back({kMarkBlack, "normals changed: " + count(normals, " face", " faces") + ", drawn as lines"});
   // A uv change has no shape to see: its texture-space layout gets a row of its own.
   const bool uv_row = options.width >= 480 && options.height >= 480 && has_uv_view(a, b, attribute_only);
   if (!attribute_only.empty())

@@ -166,6 +166,18 @@ PanelGeometry build_faces(const Panel& panel, const ViewBasis& basis, const std:
     const float cross[12] = {c[0] - arm, c[1], c[2], c[0] + arm, c[1], c[2], c[0], c[1] - arm, c[2], c[0], c[1] + arm, c[2]};
     g.marker_lines.insert(g.marker_lines.end(), std::begin(cross), std::end(cross));
   }
+  for (const auto& [v, n] : panel.hedgehogs) {
+    if (v >= nv || !g.vertex_finite[v]) continue;
+    const geometry::Vec3 d{geometry::dot(basis.right, n), geometry::dot(basis.up, n), geometry::dot(basis.back, n)};
+    const double len = geometry::norm(d);
+    if (!(len > 0) || !std::isfinite(len)) continue;
+    const float* c = &g.vertex_xyz[3 * size_t(v)];
+    const float k = float(arm / len);
+    const float line[6] = {c[0], c[1], c[2], c[0] + k * float(d[0]), c[1] + k * float(d[1]), c[2] + k * float(d[2])};
+    g.marker_lines.insert(g.marker_lines.end(), std::begin(line), std::end(line));
+    // The camera frames the lines too, so that none reaches into a label.
+    if (panel.frame.empty()) g.box.add(geometry::Vec3{line[3], line[4], line[5]});
+  }
   if (!sides.empty()) {
     auto mid = sides.begin() + std::ptrdiff_t(sides.size() / 2);
     std::nth_element(sides.begin(), mid, sides.end());

@@ -27,7 +27,8 @@ struct PanelGeometry {
   size_t drawn_faces = 0;
   std::vector<float> ghost_lines;          // Panel::ghost's sides, as build_edges gives them
   std::vector<float> outline_lines;        // the boundary of Panel::outline_faces, likewise
-  std::vector<float> marker_lines;         // a cross per Panel::marked_vertices, likewise
+  std::vector<float> marker_lines;         // a cross per Panel::marked_vertices and a line
+                                           // per Panel::hedgehogs, likewise
 
   // Per-vertex view coordinates and whether the vertex is finite, for build_edges().
   std::vector<float> vertex_xyz;

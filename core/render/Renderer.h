@@ -31,10 +31,12 @@
 #include <stdexcept>
 #include <string>
 #include <string_view>
+#include <utility>
 #include <vector>
 
 #include "core/Mesh.h"
 #include "core/geometry/Box.h"
+#include "core/geometry/Vec3.h"
 #include "core/render/Image.h"
 #include "core/render/Palette.h"
 
@@ -81,6 +83,10 @@ struct Panel {
   // Optional: vertices marked with a black cross on a white rim, on top (a diff's merged
   // or split vertices). Indices into the mesh's vertices; out-of-range ones are ignored.
   std::vector<uint32_t> marked_vertices;
+  // Optional: hedgehog lines, likewise drawn on top: from a vertex along a direction in
+  // the mesh's coordinates (a diff's changed normals; any length, drawn as long as a
+  // cross's arm). Out-of-range vertices and zero or non-finite directions are ignored.
+  std::vector<std::pair<uint32_t, geometry::Vec3>> hedgehogs;
   // Optional: the box, in mesh coordinates, that the camera frames in place of the
   // panel's own bounds, so that panels rendered one by one share one camera and scale
   // (a summary sheet's steps). Empty: the drawn faces' bounds.

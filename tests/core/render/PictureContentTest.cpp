@@ -217,6 +217,27 @@ TEST(PictureContent, MergedVerticesAreMarked) {
   EXPECT_EQ(marker_pixels(q), 0u);
 }
 
+TEST(PictureContent, NormalChangesAreDrawnAsHedgehogs) {
+  // Suzanne with the normals of one side of her head turned a quarter: the shape stays,
+  // so only hedgehog lines (before and after) and the legend show it.
+  const Mesh before = test::load_mesh("meshes/c3d_suzanne.obj");
+  ASSERT_FALSE(before.normals.empty());
+  Mesh after = before;
+  for (size_t n = 0; n < after.normals.size() / 3; ++n)
+    if (after.normals[3 * n] > 0.5) std::swap(after.normals[3 * n + 1], after.normals[3 * n + 2]);
+  const matching::MeshDiff d = matching::diff_meshes(before, after);
+  ASSERT_GT(d.faces_attributes_changed.size(), 10u);
+  ASSERT_TRUE(d.vertices_moved.empty());
+  Picture p = two_way(before, after);
+  EXPECT_EQ(texts_with(p.texts, "normals changed: "), 1u);
+  EXPECT_GT(marker_pixels(p), 200u) << "the hedgehog lines";
+  expect_labels_fit(p);
+  // A uv change keeps its normals: no lines, no legend line.
+  const std::string dir = "histories/minetest_game_chest_open/";
+  Picture q = two_way(test::load_mesh(dir + "0001.obj"), test::load_mesh(dir + "0002.obj"));
+  EXPECT_EQ(texts_with(q.texts, "normals changed"), 0u);
+}
+
 TEST(PictureContent, MergeCloseUpsShowTheConflictNotTheNoise) {
   Conflicted c = conflict_in_blender_noise();
   ASSERT_EQ(c.result.conflicts.size(), 1u);
