@@ -1,9 +1,11 @@
 # "Show changes since…": the face colours of the active mesh from a mesh diff in the
 # schema of `mvcs diff --json` (docs/json.md), with the current mesh as the diff's b side
-# and the older version as its a side. A face the diff adds is green; a face with a moved
-# vertex blue, darker the farther it moved (relative to the largest move); a face whose
-# attributes changed orange; others grey. Faces the older version had and the current
-# one does not come in as a red wire overlay object.
+# and the older version as its a side, in the palette of mvcs's own pictures
+# (core/render/Palette.h: Okabe and Ito's colour-blind-safe set). A face the diff adds is
+# bluish green; a face with a moved vertex blue, deeper the farther it moved (relative to
+# the largest move, from a floor so that the smallest move shows); a face whose attributes
+# changed reddish purple; others grey. Faces the older version had and the current one
+# does not come in as a vermillion wire overlay object.
 import bpy
 
 from . import obj_io
@@ -11,15 +13,28 @@ from . import obj_io
 ATTRIBUTE = "mvcs_changes"
 OVERLAY_PROP = "mvcs_changes_of"
 
-GREEN = (0.1, 0.8, 0.1, 1.0)
-ORANGE = (1.0, 0.5, 0.0, 1.0)
-GREY = (0.8, 0.8, 0.8, 1.0)
-RED = (1.0, 0.0, 0.0, 1.0)
+
+def linear(r, g, b):
+    """An sRGB colour given in bytes as the scene-linear RGBA a float colour attribute
+    holds (rounded to 3 decimals, as tests read them back)."""
+    def one(c):
+        c /= 255.0
+        return round(c / 12.92 if c <= 0.04045 else ((c + 0.055) / 1.055) ** 2.4, 3)
+    return (one(r), one(g), one(b), 1.0)
 
 
-def blue(t):
-    """Blue for a move of t in [0, 1] of the largest move: light for small, deep for large."""
-    return (0.6 * (1.0 - t), 0.7 * (1.0 - t) + 0.1, 1.0, 1.0)
+SRGB_GREY, SRGB_MOVED = (190, 190, 190), (0, 114, 178)
+ADDED = linear(0, 158, 115)
+ATTRIBUTES = linear(204, 121, 167)
+GREY = linear(*SRGB_GREY)
+DELETED = linear(213, 94, 0)
+
+
+def moved(t):
+    """Blue for a move of t in [0, 1] of the largest move: from 45% of the way from grey
+    for the smallest to the full blue for the largest, as core/render's move_color."""
+    w = 0.45 + 0.55 * min(max(t, 0.0), 1.0)
+    return linear(*[(1 - w) * g + w * m for g, m in zip(SRGB_GREY, SRGB_MOVED)])
 
 
 def face_kinds(diff, mesh):
@@ -49,7 +64,7 @@ def face_kinds(diff, mesh):
 
 
 def colour_of(kind, amount):
-    return {"added": GREEN, "attribute": ORANGE, None: GREY}.get(kind) or blue(amount)
+    return {"added": ADDED, "attribute": ATTRIBUTES, None: GREY}.get(kind) or moved(amount)
 
 
 def paint(mesh, kinds):
@@ -87,10 +102,10 @@ def deleted_overlay(context, obj, old_mesh, deleted):
     over.matrix_world = obj.matrix_world.copy()
     over.display_type = "WIRE"
     over.show_in_front = True
-    over.color = RED
+    over.color = DELETED
     over[OVERLAY_PROP] = obj.name
     mat = bpy.data.materials.get("mvcs deleted") or bpy.data.materials.new("mvcs deleted")
-    mat.diffuse_color = RED
+    mat.diffuse_color = DELETED
     mesh.materials.append(mat)
     return over
 

@@ -74,7 +74,8 @@ def test_history(env):
     bpy.ops.mvcs.show_changes(revision=id1)
     diff = [f for f in env.json("diff", "--json", id1, id2, ok=(1,))["files"] if f["path"] == PATH][0]
     c = colours(obj)
-    green, orange, grey = (0.1, 0.8, 0.1, 1.0), (1.0, 0.5, 0.0, 1.0), (0.8, 0.8, 0.8, 1.0)
+    from mvcs_blender import diff_colour
+    green, orange, grey = diff_colour.ADDED, diff_colour.ATTRIBUTES, diff_colour.GREY
     added = set(diff["faces_added"])
     moved_verts = {ib for _, ib, _ in diff["vertices_moved"]}
     moved_faces = {i for i, f in enumerate(v2[1]) if i not in added and moved_verts & set(f)}
