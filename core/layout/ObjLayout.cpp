@@ -7,7 +7,6 @@
 #include "core/ObjRecords.h"
 #include "core/OutputBuffer.h"
 #include "core/layout/TextLines.h"
-#include "core/layout/WritePlan.h"
 
 namespace mvcs::core::layout {
 namespace {
@@ -164,41 +163,6 @@ struct FaceState {
 
 uint32_t state_at(const std::vector<uint32_t>& v, size_t f) { return v.empty() ? kNone : v[f]; }
 
-// About how many bytes a number takes in `style`, with its separator.
-size_t number_bytes(const NumberStyle& style) {
-  switch (style.kind) {
-    case NumberStyle::Kind::Fixed: return style.precision + 4u;
-    case NumberStyle::Kind::Scientific: return style.precision + 8u;
-    case NumberStyle::Kind::General: return style.precision + 4u;
-    case NumberStyle::Kind::Shortest: break;
-  }
-  return 10;
-}
-
-size_t digits(size_t n) { return n < 10 ? 1 : 1 + digits(n / 10); }
-
-// An estimate of records [first, end) of `kind`, for sizing and splitting the work:
-// spelling a number costs about twice as much per byte as an index (measured on the ogre:
-// 19.6 ms for 248k vertex lines, 15.8 ms for 496k face lines).
-WritePlan::RunSize record_size(const Mesh& m, const ObjStyles& st, uint8_t kind, uint32_t first, uint32_t end) {
-  const size_t n = end - first;
-  auto numbers = [](size_t bytes) { return WritePlan::RunSize{bytes, 2 * bytes}; };
-  switch (kind) {
-    case kObjVertex:
-      return numbers(n * (3 + 3 * number_bytes(st.positions) + m.vertex_columns.size() * number_bytes(st.columns)));
-    case kObjTexcoord: return numbers(n * (4 + m.texcoord_dim * number_bytes(st.texcoords)));
-    case kObjNormal: return numbers(n * (4 + 3 * number_bytes(st.normals)));
-    case kObjFace: {
-      const size_t corner = 1 + digits(m.vertex_count()) +
-                            (m.corner_texcoords.empty() ? 0 : 1 + digits(m.texcoord_count())) +
-                            (m.corner_normals.empty() ? 0 : 1 + digits(m.normal_count()));
-      const size_t bytes = 2 * n + corner * (m.face_offsets[end] - m.face_offsets[first]);
-      return {bytes, bytes};
-    }
-    default: return {16 * n, 16 * n};
-  }
-}
-
 }  // namespace
 
 FileLayout extract_obj_layout(std::string_view bytes, const Mesh& m, const std::vector<NumberStyle>* given) {
@@ -245,41 +209,33 @@ std::string write_obj(const Mesh& m, const FileLayout& layout, LayoutFit fit) {
   if (layout.empty()) return core::write_obj(m);
   check_obj_writable(m);
   const ObjStyles st = styles_of(layout);
+  OutputBuffer out(m.positions.size() * 10 + m.corner_count() * 8 + m.texcoords.size() * 10 + m.normals.size() * 10 +
+                   1024);
+  if (fit == LayoutFit::Own) out.trust_styles();
   FaceState state;
-  WritePlan plan;
-  OutputBuffer statements(256);
   const std::vector<uint32_t> counts = {uint32_t(m.vertex_count()), uint32_t(m.texcoord_count()),
                                         uint32_t(m.normal_count()), uint32_t(m.face_count()),
                                         uint32_t(m.polylines.size())};
   walk(
       layout, counts,
       [&](const std::string& bytes) {
-        plan.text(bytes);
+        out.put(bytes);
         state.apply(bytes);
       },
       [&](uint8_t kind, uint32_t i, const std::string* exact) {
         if (kind == kObjFace) {
           const uint32_t want[3] = {state_at(m.face_objects, i), state_at(m.face_groups, i),
                                     state_at(m.face_materials, i)};
-          state.reconcile(statements, m, want, m.face_smoothing.empty() ? nullptr : &m.face_smoothing[i], st.eol);
+          state.reconcile(out, m, want, m.face_smoothing.empty() ? nullptr : &m.face_smoothing[i], st.eol);
         } else if (kind == kObjPolyline) {
           const Polyline& pl = m.polylines[i];
           const uint32_t want[3] = {pl.object, pl.group, pl.material};
-          state.reconcile(statements, m, want, nullptr, st.eol);
+          state.reconcile(out, m, want, nullptr, st.eol);
         }
-        if (statements.size()) {
-          plan.owned_text(statements.view());
-          statements.clear();
-        }
-        if (exact) plan.text(*exact);
-        else plan.record(kind, i);
+        if (exact) out.put(*exact);
+        else put_record(out, m, kind, i, st);
       });
-  return plan.write(
-      [&](OutputBuffer& out, uint8_t kind, uint32_t first, uint32_t end) {
-        for (uint32_t i = first; i < end; ++i) put_record(out, m, kind, i, st);
-      },
-      [&](uint8_t kind, uint32_t first, uint32_t end) { return record_size(m, st, kind, first, end); },
-      fit == LayoutFit::Own);
+  return out.take();
 }
 
 }  // namespace mvcs::core::layout
