@@ -1,11 +1,10 @@
 #include "objects/ByteReader.h"
 
 #include <bit>
-#include <cfloat>
-#include <charconv>
 #include <cstring>
 
 #include "objects/CorruptObject.h"
+#include "objects/Decimal.h"
 
 namespace mvcs::objects {
 
@@ -58,26 +57,11 @@ uint64_t ByteReader::count(uint64_t limit) {
 float ByteReader::f32() { return std::bit_cast<float>(u32le()); }
 double ByteReader::f64_bits() { return std::bit_cast<double>(u64le()); }
 
-static_assert(FLT_EVAL_METHOD == 0, "the decimal fast path needs double arithmetic in double precision");
-
-double ByteReader::compose_decimal(int64_t mantissa, int64_t exponent) const {
-  const ByteReader& r = *this;
-  if (exponent < -400 || exponent > 400) r.fail("decimal exponent out of range");
-  // Clinger's fast path: a mantissa below 2^53 and a power of ten up to 1e22 are both
-  // exact doubles, so one IEEE multiplication or division rounds the decimal correctly,
-  // as from_chars would (x86-64 computes in SSE2 doubles, rounding to nearest).
-  static constexpr double kPowers[] = {1e0,  1e1,  1e2,  1e3,  1e4,  1e5,  1e6,  1e7,  1e8,  1e9,  1e10, 1e11,
-                                       1e12, 1e13, 1e14, 1e15, 1e16, 1e17, 1e18, 1e19, 1e20, 1e21, 1e22};
-  constexpr int64_t kExact = int64_t(1) << 53;
-  if (mantissa > -kExact && mantissa < kExact && exponent >= -22 && exponent <= 22)
-    return exponent < 0 ? double(mantissa) / kPowers[-exponent] : double(mantissa) * kPowers[exponent];
-  char buf[64];
-  auto end = std::to_chars(buf, buf + 40, mantissa).ptr;
-  *end++ = 'e';
-  end = std::to_chars(end, buf + sizeof buf, exponent).ptr;
-  double v = 0;
-  if (std::from_chars(buf, end, v).ec != std::errc()) r.fail("bad decimal");
-  return v;
+double ByteReader::decimal_of(int64_t mantissa, int64_t exponent) const {
+  if (exponent < -400 || exponent > 400) fail("decimal exponent out of range");
+  const std::optional<double> v = compose_decimal(mantissa, exponent);
+  if (!v) fail("bad decimal");
+  return *v;
 }
 
 namespace {
@@ -90,7 +74,7 @@ double ByteReader::decimal() {
   uint64_t h = varint();
   if (h == 0) return f64_bits();
   int64_t exponent = unzigzag(h - 1);
-  return compose_decimal(svarint(), exponent);
+  return decimal_of(svarint(), exponent);
 }
 
 double ByteReader::decimal_delta(DecimalStream& s) {
@@ -102,7 +86,7 @@ double ByteReader::decimal_delta(DecimalStream& s) {
     s.exponent = unzigzag(h - 2);
     s.mantissa = svarint();
   }
-  return compose_decimal(s.mantissa, s.exponent);
+  return decimal_of(s.mantissa, s.exponent);
 }
 
 float ByteReader::f32_delta(uint32_t& prev) {

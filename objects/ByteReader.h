@@ -29,9 +29,9 @@ class ByteReader {
   double f64_bits();
   double decimal();
   double decimal_delta(DecimalStream& s);
-  // The double nearest mantissa × 10^exponent, exactly as std::from_chars reads
-  // "{mantissa}e{exponent}"; an exponent beyond ±400 is malformed.
-  double compose_decimal(int64_t mantissa, int64_t exponent) const;
+  // compose_decimal() (objects/Decimal.h) of a decimal read from the bytes; an exponent
+  // beyond ±400, or a value beyond a double's range, is malformed.
+  double decimal_of(int64_t mantissa, int64_t exponent) const;
   float f32_delta(uint32_t& prev_bits);
   std::string str();
   std::string_view view(size_t n);

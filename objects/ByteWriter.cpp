@@ -1,9 +1,9 @@
 #include "objects/ByteWriter.h"
 
 #include <bit>
-#include <cmath>
-#include <charconv>
 #include <cstring>
+
+#include "objects/Decimal.h"
 
 namespace mvcs::objects {
 
@@ -25,34 +25,6 @@ void ByteWriter::varint(uint64_t v) {
 
 void ByteWriter::f32(float v) { u32le(std::bit_cast<uint32_t>(v)); }
 void ByteWriter::f64_bits(double v) { u64le(std::bit_cast<uint64_t>(v)); }
-
-bool split_decimal(double v, int64_t& mantissa, int64_t& exponent) {
-  if (!std::isfinite(v) || (v == 0.0 && std::signbit(v))) return false;
-  char buf[64];
-  auto r = std::to_chars(buf, buf + sizeof buf, v, std::chars_format::scientific);
-  // buf = [-]d[.ddd]e[+-]xx
-  int64_t m = 0;
-  int digits_after_point = 0;
-  bool negative = false, after_point = false;
-  char* p = buf;
-  if (*p == '-') {
-    negative = true;
-    ++p;
-  }
-  for (; p < r.ptr && *p != 'e'; ++p) {
-    if (*p == '.') {
-      after_point = true;
-      continue;
-    }
-    m = m * 10 + (*p - '0');
-    if (after_point) ++digits_after_point;
-  }
-  int exp10 = 0;
-  std::from_chars(p + 1 + (p[1] == '+'), r.ptr, exp10);
-  exponent = int64_t(exp10) - digits_after_point;
-  mantissa = negative ? -m : m;
-  return true;
-}
 
 namespace {
 

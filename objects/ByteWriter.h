@@ -10,11 +10,6 @@
 
 namespace mvcs::objects {
 
-// x = mantissa × 10^exponent with the digits of x's shortest round-trip form (to_chars),
-// or false for values without one (NaN, ±Inf, −0.0). Any decimal of the same value, such
-// as mantissa × 10^k × 10^(exponent − k), reads back to x too.
-bool split_decimal(double x, int64_t& mantissa, int64_t& exponent);
-
 class ByteWriter {
  public:
   void u8(uint8_t v) { out_.push_back(char(v)); }

@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "objects/ByteWriter.h"
+#include "objects/Decimal.h"
 #include "objects/EntropyBytes.h"
 
 namespace mvcs::objects {
@@ -122,6 +123,9 @@ int64_t floor_div(__int128 x, int64_t d) {
   return int64_t(q);
 }
 
+// Predictor 0, and the rules' last resort: the vertex before (0 for the first).
+int64_t previous(const std::vector<int64_t>& q, uint32_t v, int k) { return v ? q[3 * size_t(v - 1) + k] : 0; }
+
 // The prediction of axis `k` of vertex v from the integers of the vertices before it.
 int64_t predict(const Rules& rules, const std::vector<int64_t>& q, uint32_t v, int k) {
   const Rule& r = rules.rule[v];
@@ -134,7 +138,7 @@ int64_t predict(const Rules& rules, const std::vector<int64_t>& q, uint32_t v, i
     }
     case kPrevious: break;
   }
-  return v ? q[3 * size_t(v - 1) + k] : 0;
+  return previous(q, v, k);
 }
 
 bool corners_below(const core::Mesh& m, size_t n) {
@@ -169,8 +173,7 @@ bool integers_exactly(const std::vector<double>& positions, std::vector<int64_t>
 // sample; each value is then rounded at it and accepted when it composes back to the
 // same bits (a correct form, whether or not the shortest), which is fast. Any value that
 // does not falls back to the exact path for all.
-bool integers(const ByteReader& composer, const std::vector<double>& positions, std::vector<int64_t>& q,
-              int64_t& exponent) {
+bool integers(const std::vector<double>& positions, std::vector<int64_t>& q, int64_t& exponent) {
   const size_t n = positions.size(), step = std::max<size_t>(1, n / 1024);
   exponent = INT64_MAX;
   for (size_t i = 0; i < n; i += step) {
@@ -185,7 +188,8 @@ bool integers(const ByteReader& composer, const std::vector<double>& positions, 
     const double x = positions[i], y = std::nearbyint(x * scale);
     if (!(std::fabs(y) < 0x1p53) || std::fabs(y) >= double(kLimit)) return integers_exactly(positions, q, exponent);
     q[i] = int64_t(y);
-    if (std::bit_cast<uint64_t>(composer.compose_decimal(q[i], exponent)) != std::bit_cast<uint64_t>(x))
+    const std::optional<double> back = compose_decimal(q[i], exponent);
+    if (!back || std::bit_cast<uint64_t>(*back) != std::bit_cast<uint64_t>(x))
       return integers_exactly(positions, q, exponent);
   }
   return true;
@@ -198,20 +202,19 @@ std::optional<std::string> encode_predicted_positions(const core::Mesh& m) {
   if (n == 0 || m.positions_are_float32 || !corners_below(m, n)) return std::nullopt;
   std::vector<int64_t> q;
   int64_t exponent = 0;
-  const ByteReader composer({}, "positions");
-  if (!integers(composer, m.positions, q, exponent)) return std::nullopt;
+  if (!integers(m.positions, q, exponent)) return std::nullopt;
   const Rules r = rules(m, n);
   ByteWriter w, chosen_sample, decimal_sample;
   w.svarint(exponent);
   constexpr size_t kRuns = 16;
   const size_t run = std::min<size_t>(n, 256);
-  std::vector<int64_t> faces(n), previous(n);
+  std::vector<int64_t> by_faces(n), by_previous(n);
   for (int k = 0; k < 3; ++k) {
     ByteWriter fw, pw;
     for (uint32_t v = 0; v < n; ++v) {
       const int64_t x = q[3 * size_t(v) + k];
-      fw.svarint(faces[v] = x - predict(r, q, v, k));
-      pw.svarint(previous[v] = x - (v ? q[3 * size_t(v - 1) + k] : 0));
+      fw.svarint(by_faces[v] = x - predict(r, q, v, k));
+      pw.svarint(by_previous[v] = x - previous(q, v, k));
     }
     const bool from_faces = entropy_bytes(fw.bytes()) < entropy_bytes(pw.bytes());
     w.u8(from_faces ? kFromFaces : kFromPrevious);
@@ -221,7 +224,7 @@ std::optional<std::string> encode_predicted_positions(const core::Mesh& m) {
       DecimalStream ds;
       for (size_t v = first; v < first + run; ++v) {
         decimal_sample.decimal_delta(m.positions[3 * v + k], ds);
-        chosen_sample.svarint(from_faces ? faces[v] : previous[v]);
+        chosen_sample.svarint(from_faces ? by_faces[v] : by_previous[v]);
       }
     }
   }
@@ -247,13 +250,13 @@ void decode_predicted_positions(ByteReader& r, core::Mesh& m) {
       faces = rules(m, n);
     }
     for (uint32_t v = 0; v < n; ++v) {
-      const int64_t pred = faces && predictor == kFromFaces ? predict(*faces, q, v, k) : (v ? q[3 * size_t(v - 1) + k] : 0);
+      const int64_t pred = predictor == kFromFaces ? predict(*faces, q, v, k) : previous(q, v, k);
       const __int128 x = __int128(r.svarint()) + pred;
       if (!in_range(x)) r.fail("predicted position out of range");
       q[3 * size_t(v) + k] = int64_t(x);
     }
   }
-  for (size_t i = 0; i < q.size(); ++i) m.positions[i] = r.compose_decimal(q[i], exponent);
+  for (size_t i = 0; i < q.size(); ++i) m.positions[i] = r.decimal_of(q[i], exponent);
 }
 
 }  // namespace mvcs::objects
