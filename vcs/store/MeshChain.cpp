@@ -75,14 +75,33 @@ std::optional<ObjectId> MeshChain::keyframe(const ObjectId& delta) const {
   return ObjectId::from_raw(*v);
 }
 
+ObjectId MeshChain::put_delta(const objects::MeshDelta& d, size_t& encoded_size) {
+  const std::string bytes = objects::encode_delta(d);
+  encoded_size = bytes.size();
+  // Nothing is stored that cannot be read back: the bytes must decode to this delta.
+  // The check runs on a second core while the store hashes and compresses; if it fails
+  // the caller's transaction, which holds the put, is never committed.
+  std::future<bool> reads_back = std::async(std::launch::async, [&bytes, &d] {
+    try {
+      return objects::decode_delta(bytes) == d;
+    } catch (const objects::CorruptObject&) {
+      return false;
+    }
+  });
+  const ObjectId id = store_.put(ObjectType::MeshDelta, bytes);
+  if (!reads_back.get())
+    throw Error(ErrorCode::BadInput, "this mesh cannot be stored exactly (its encoding does not read back, a bug in "
+                                     "mvcs to report); nothing was stored");
+  return id;
+}
+
 // A keyframe is the mesh as a first version, in the canonical layout: the layout
 // comes from the chain, the keyframe only spares rebuilding the mesh.
 void MeshChain::write_keyframe(const ObjectId& delta, const core::Mesh& mesh) {
-  const objects::MeshDelta whole = objects::compute_delta(nullptr, mesh, std::nullopt, 0);
-  const std::string bytes = objects::encode_delta(whole);
-  if (objects::decode_delta(bytes) != whole)
-    throw Error(ErrorCode::BadInput, "this mesh's keyframe does not read back (a bug in mvcs to report)");
-  ObjectId kf = store_.put(ObjectType::MeshDelta, bytes);
+  objects::MeshDelta whole = objects::compute_delta(nullptr, mesh, std::nullopt, 0);
+  whole.result = store_.delta_summary(delta).result;
+  size_t encoded = 0;
+  const ObjectId kf = put_delta(whole, encoded);
   store_.transaction().put(Table::Keyframes, delta.raw(), kf.raw());
 }
 
@@ -195,22 +214,9 @@ StoredMesh MeshChain::store(const core::Mesh& mesh, const ObjectId& content, con
     d.layout_ref = same ? objects::LayoutRef::SameAsBase : objects::LayoutRef::Explicit;
     if (!same) d.layout = layout;
   }
-  const std::string bytes = objects::encode_delta(d);
-  // Nothing is stored that cannot be read back: the bytes must decode to this delta.
-  // The check runs on a second core while the store hashes and compresses; if it fails
-  // the caller's transaction, which holds the put, is never committed.
-  std::future<bool> reads_back = std::async(std::launch::async, [&bytes, &d] {
-    try {
-      return objects::decode_delta(bytes) == d;
-    } catch (const objects::CorruptObject&) {
-      return false;
-    }
-  });
-  ObjectId id = store_.put(ObjectType::MeshDelta, bytes);
-  if (!reads_back.get())
-    throw Error(ErrorCode::BadInput, "this mesh cannot be stored exactly (its encoding does not read back, a bug in "
-                                     "mvcs to report); nothing was stored");
-  work += chain_step_work(d.base, d.parent, bytes.size());
+  size_t encoded = 0;
+  const ObjectId id = put_delta(d, encoded);
+  work += chain_step_work(d.base, d.parent, encoded);
   if (keyframe_due(work, elements(mesh), settings_) && !keyframe(id)) write_keyframe(id, mesh);
   return {id, content, d.faces_added, d.faces_deleted};
 }

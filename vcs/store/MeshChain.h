@@ -82,7 +82,8 @@ class MeshChain {
   // snapshot (repositories from before). Raises CorruptObject for anything else.
   core::Mesh keyframe_mesh(const objects::ObjectId& keyframe) const;
   ObjectStore& store() const { return store_; }
-  // Caches `mesh`, which `delta` produces, as a keyframe. Verified to read back first.
+  // Caches `mesh`, which the stored `delta` produces, as a keyframe recording the same
+  // content id. Verified to read back. Raises Error(MissingObject) for an unknown delta.
   void write_keyframe(const objects::ObjectId& delta, const core::Mesh& mesh);
 
  private:
@@ -94,6 +95,9 @@ class MeshChain {
   const Cached* cached(const objects::ObjectId& id) const;
   void remember(Cached entry);
   Cached load_counting(const objects::ObjectId& id);
+  // Encodes and stores `d`, checking on a second core that the bytes decode back to it
+  // (Error(BadInput) if not); their size goes to `encoded_size`.
+  objects::ObjectId put_delta(const objects::MeshDelta& d, size_t& encoded_size);
 
   ObjectStore& store_;
   const StoreSettings& settings_;

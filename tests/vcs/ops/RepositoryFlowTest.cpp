@@ -182,10 +182,11 @@ TEST_P(RepositoryFlow, LongHistoryUsesKeyframesAndSurvivesGc) {
     // Keyframes are deltas without base (tests/vcs/store/MeshChainTest.cpp: smaller).
     RepoTransaction t(*repo_, false);
     size_t seen = 0;
-    t.txn->scan(Table::Keyframes, "", [&](std::string_view, std::string_view value) {
+    t.txn->scan(Table::Keyframes, "", [&](std::string_view key, std::string_view value) {
       const objects::ObjectId kf = objects::ObjectId::from_raw(value);
       EXPECT_EQ(t.store.type_of(kf), objects::ObjectType::MeshDelta);
       EXPECT_FALSE(t.store.delta_summary(kf).base);
+      EXPECT_EQ(t.store.delta_summary(kf).result, t.store.delta_summary(objects::ObjectId::from_raw(key)).result);
       ++seen;
       return true;
     });

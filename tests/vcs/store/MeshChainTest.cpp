@@ -19,11 +19,13 @@ TEST(MeshChain, KeyframesAreCompactDeltasThatRebuildTheMesh) {
   RepoTransaction t(repo, true);
   for (const char* name : {"meshes/c3d_stanford-bunny.obj", "meshes/c3d_nefertiti.obj"}) {
     const core::Mesh mesh = test::load_mesh(name);
-    const objects::ObjectId some_delta = objects::mesh_content_id(mesh);
-    t.chain.write_keyframe(some_delta, mesh);
-    const auto kf = t.chain.keyframe(some_delta);
+    const objects::ObjectId content = objects::mesh_content_id(mesh);
+    const objects::ObjectId delta = t.chain.store(mesh, content, std::nullopt).delta;
+    t.chain.write_keyframe(delta, mesh);
+    const auto kf = t.chain.keyframe(delta);
     ASSERT_TRUE(kf) << name;
     EXPECT_EQ(t.store.type_of(*kf), objects::ObjectType::MeshDelta) << name;
+    EXPECT_EQ(t.store.delta_summary(*kf).result, content) << name << ": the keyframe names its mesh";
     EXPECT_EQ(t.chain.keyframe_mesh(*kf), mesh) << name;
     const objects::ObjectId snap = t.store.put(objects::ObjectType::MeshSnapshot, objects::encode_snapshot(mesh));
     const size_t stored = t.txn->get(Table::Objects, kf->raw())->size();
