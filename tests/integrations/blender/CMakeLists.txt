@@ -9,12 +9,18 @@ foreach(script ${MVCS_BLENDER_TESTS})
   set(test blender_${name})
   if(MVCS_BLENDER)
     set(home ${CMAKE_BINARY_DIR}/blender-tests/${name})
+    # Blender writes its crash report to $TMPDIR/blender.crash.txt: a folder per test keeps
+    # parallel tests' reports apart, and a failing run prints its report (where Blender
+    # crashed).
+    set(tmp ${CMAKE_BINARY_DIR}/blender-tests/${name}.tmp)
+    file(MAKE_DIRECTORY ${tmp})
     add_test(NAME ${test}
-      COMMAND ${MVCS_BLENDER} -b --factory-startup --python-exit-code 1 --python ${script}
+      COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/run_blender.sh
+              ${MVCS_BLENDER} -b --factory-startup --python-exit-code 1 --python ${script}
               -- --mvcs $<TARGET_FILE:mvcs> --shared ${CMAKE_SOURCE_DIR}/../shared
                  --addon ${MVCS_BLENDER_ZIP} --work ${home})
     set_tests_properties(${test} PROPERTIES LABELS blender TIMEOUT 300
-      ENVIRONMENT "BLENDER_USER_CONFIG=${home}/config;BLENDER_USER_SCRIPTS=${home}/scripts;BLENDER_USER_DATAFILES=${home}/datafiles")
+      ENVIRONMENT "TMPDIR=${tmp};BLENDER_USER_CONFIG=${home}/config;BLENDER_USER_SCRIPTS=${home}/scripts;BLENDER_USER_DATAFILES=${home}/datafiles")
   else()
     add_test(NAME ${test} COMMAND sh -c
       "echo 'Blender is not installed: run bash scripts/setup.sh --tests, then cmake again' >&2; exit 1")

@@ -97,7 +97,9 @@ def test_recording(env):
             continue  # an operator that finds nothing to do (an empty selection) is no step
         recording.note_operator(bpy.context, op)
     steps = list(recording.session().steps)
-    print("recorded %d steps, %d tags" % (len(steps), len({s["tag"] for s in steps})))
+    print("recorded %d steps, %d tags" % (len(steps), len({s["tag"] for s in steps})), flush=True)
+    # An undo may reload the object's data: a Python reference taken before it can dangle.
+    ship = bpy.data.objects["ship"]
     bpy.ops.object.mode_set(mode="OBJECT")
     assert len(steps) >= 100, len(steps)
     assert {s["tag"] for s in steps} == TAGS, {s["tag"] for s in steps}
