@@ -10,11 +10,12 @@
 #     MESH       default ../shared/data/meshes/derived_ogre_subdiv1.obj
 #
 # Per version, in each VCS: copy the version over part.obj, then add + commit (the first
-# version apart: "first add"). Then `status` with the next stroke in the work tree, `log
-# --stat`, and `checkout HEAD~12 -- part.obj` (then back), each as the median of 5; then
-# `mvcs gc` and `git gc --aggressive`, the bytes of .mvcs and .git, and checkouts of the
-# middle and the first version (median of 5). git runs with its
-# defaults; mvcs with its own verification and fsync. Ratios are mvcs / git.
+# version apart: "first add", the median of it and four more in fresh repositories).
+# Then `status` with the next stroke in the work tree, `log --stat`, and `checkout
+# HEAD~12 -- part.obj` (then back), each as the median of 5; then `mvcs gc` and
+# `git gc --aggressive`, the bytes of .mvcs and .git, and checkouts of the middle and the
+# first version (median of 5). git runs with its defaults; mvcs with its own
+# verification and fsync. Ratios are mvcs / git.
 set -euo pipefail
 
 ROOT=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
@@ -58,8 +59,18 @@ for vcs in mvcs git; do
   for ((n = 0; n < VERSIONS; n++)); do
     cp "$WORK/versions/$(printf %04d $n).obj" "$dir/part.obj"
     t=$(timed "$dir" ${vcs}_commit "stroke $n")
-    if ((n == 0)); then FIRST[$vcs]=$t; else commits+=("$t"); fi
+    if ((n == 0)); then first=("$t"); else commits+=("$t"); fi
   done
+  # The first add is one sample per repository: four more in fresh ones.
+  for i in 1 2 3 4; do
+    fresh=$WORK/fresh-$vcs
+    rm -rf "$fresh" && mkdir "$fresh"
+    if [[ $vcs == mvcs ]]; then (cd "$fresh" && "$MVCS" init -q); else (cd "$fresh" && "${GIT[@]}" init -q); fi
+    cp "$WORK/versions/0000.obj" "$fresh/part.obj"
+    first+=("$(timed "$fresh" ${vcs}_commit "stroke 0")")
+  done
+  rm -rf "$WORK/fresh-$vcs"
+  FIRST[$vcs]=$(printf '%s\n' "${first[@]}" | median)
   COMMIT[$vcs]=$(printf '%s\n' "${commits[@]}" | median)
   cp "$WORK/versions/$(printf %04d "$VERSIONS").obj" "$dir/part.obj"
   if [[ $vcs == mvcs ]]; then st=("$MVCS" status); lg=("$MVCS" log --stat); co=("$MVCS" checkout); else
@@ -86,7 +97,7 @@ echo "bench_strokes.sh: $VERSIONS versions of $(basename "$MESH"), one 200-verte
 printf '%-34s %12s %12s %8s\n' "" mvcs git ratio
 row() { printf '%-34s %12s %12s %8s\n' "$1" "$2" "$3" "$(ratio "$2" "$3")"; }
 row "storage after gc (bytes)" "${BYTES[mvcs]}" "${BYTES[git]}"
-row "first add + commit (s)" "${FIRST[mvcs]}" "${FIRST[git]}"
+row "first add + commit (s, median)" "${FIRST[mvcs]}" "${FIRST[git]}"
 row "add + commit of a stroke (s, median)" "${COMMIT[mvcs]}" "${COMMIT[git]}"
 row "status with a stroke (s, median)" "${STATUS[mvcs]}" "${STATUS[git]}"
 row "log --stat (s, median)" "${LOG[mvcs]}" "${LOG[git]}"
