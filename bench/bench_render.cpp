@@ -47,7 +47,9 @@ int main(int argc, char** argv) {
   std::printf("bench_render: %s, %zu faces, %zu vertices, %dx%d, %d runs, load %s\n", path.c_str(),
               big.face_count(), big.vertex_count(), o.width, o.height, runs, bench::load_average().c_str());
 
-  render::Panel p{&big, {}, {}, "large"};
+  render::Panel p;
+  p.mesh = &big;
+  p.caption = "large";
   render::Image image;
   double t_big = median_seconds(runs, [&] { image = render::render({p}, {}, o); });
   render::RenderOptions o1 = o;
@@ -55,10 +57,12 @@ int main(int argc, char** argv) {
   double t_big_ss1 = median_seconds(runs, [&] { render::render({p}, {}, o1); });
   // Per-face colours on two panels of the large mesh: what a diff render costs.
   render::Panel a = p, b = p;
-  a.face_colors.assign(big.face_count(), render::Rgba{220, 60, 50, 255});
-  b.vertex_colors.assign(big.vertex_count(), render::Rgba{60, 120, 220, 255});
-  double t_two = median_seconds(runs, [&] { render::render({a, b}, {{{220, 60, 50, 255}, "deleted"}}, o); });
-  render::Panel c{&cube, {}, {}, "cube"};
+  a.face_colors.assign(big.face_count(), render::kDeleted);
+  b.vertex_colors.assign(big.vertex_count(), render::kMoved);
+  double t_two = median_seconds(runs, [&] { render::render({a, b}, {{render::kDeleted, "deleted"}}, o); });
+  render::Panel c;
+  c.mesh = &cube;
+  c.caption = "cube";
   double t_cube = median_seconds(runs, [&] { render::render({c}, {}, o); });
   double t_cube_ss1 = median_seconds(runs, [&] { render::render({c}, {}, o1); });
   double t_png = median_seconds(runs, [&] { render::encode_png(image); });

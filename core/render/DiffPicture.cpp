@@ -141,22 +141,21 @@ Image render_two_way(const Mesh& original, const Mesh& b, const matching::MeshDi
 
   // Only what the picture shows, each in words.
   std::vector<LegendEntry> legend;
-  auto count = [](size_t n, const char* one, const char* many) { return std::to_string(n) + (n == 1 ? one : many); };
   if (!d.faces_deleted.empty())
-    legend.push_back({kDeleted, "deleted: " + count(d.faces_deleted.size(), " face", " faces") + ", on " + caption_a});
+    legend.push_back({kDeleted, "deleted: " + counted(d.faces_deleted.size(), "face", "faces") + ", on " + caption_a});
   if (!d.faces_added.empty())
-    legend.push_back({kAdded, "added: " + count(d.faces_added.size(), " face", " faces") + ", on " + caption_b});
+    legend.push_back({kAdded, "added: " + counted(d.faces_added.size(), "face", "faces") + ", on " + caption_b});
   if (!d.vertices_moved.empty())
-    legend.push_back({kMoved, "moved: " + count(d.vertices_moved.size(), " vertex", " vertices") + ", up to " +
+    legend.push_back({kMoved, "moved: " + counted(d.vertices_moved.size(), "vertex", "vertices") + ", up to " +
                                   legend_number(d.max_move) + " (deeper = farther)"});
   if (welds)
-    legend.push_back({kMarkBlack, "merged or split: " + count(welds, " vertex", " vertices") + ", marked with crosses"});
+    legend.push_back({kMarkBlack, "merged or split: " + counted(welds, "vertex", "vertices") + ", marked with crosses"});
   if (normals)
-    legend.push_back({kMarkBlack, "normals changed: " + count(normals, " face", " faces") + ", drawn as lines"});
+    legend.push_back({kMarkBlack, "normals changed: " + counted(normals, "face", "faces") + ", drawn as lines"});
   // A uv change has no shape to see: its texture-space layout gets a row of its own.
   const bool uv_row = options.width >= 480 && options.height >= 480 && has_uv_view(a, b, attribute_only);
   if (!attribute_only.empty())
-    legend.push_back({kAttributes, "uv, normals or material changed: " + count(attribute_only.size(), " face", " faces") +
+    legend.push_back({kAttributes, "uv, normals or material changed: " + counted(attribute_only.size(), "face", "faces") +
                                        ", shape kept" + (uv_row ? " (uv below)" : "")});
   if (legend.empty()) legend.push_back({kNeutralGray, "no changes"});
   if (!alignment.empty()) legend.push_back({kNeutralGray, alignment});

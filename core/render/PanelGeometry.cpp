@@ -27,17 +27,30 @@ bool face_drawable(const Mesh& m, size_t f, const std::vector<std::uint8_t>& fin
   return true;
 }
 
-// Every vertex's position relative to `centre` along the view's axes (0 for the ones
-// beyond float range; their faces are not drawn).
-std::vector<float> view_coordinates(const Mesh& m, const ViewBasis& basis, const geometry::Vec3& centre) {
+// Drawing is in floats: a coordinate beyond kFar (NaN and Inf included) could not be
+// placed, and is skipped with its faces.
+std::vector<std::uint8_t> finite_vertices(const Mesh& m) {
+  std::vector<std::uint8_t> finite(m.vertex_count());
+  const double* p = m.positions.data();
+  for (size_t v = 0; v < finite.size(); ++v)
+    finite[v] = std::abs(p[3 * v]) <= kFar && std::abs(p[3 * v + 1]) <= kFar && std::abs(p[3 * v + 2]) <= kFar;
+  return finite;
+}
+
+// A direction in mesh coordinates along the view's axes.
+geometry::Vec3 in_view(const ViewBasis& basis, const geometry::Vec3& d) {
+  return {geometry::dot(basis.right, d), geometry::dot(basis.up, d), geometry::dot(basis.back, d)};
+}
+
+// Every finite vertex's position relative to `centre` along the view's axes (0 for the
+// others; their faces are not drawn).
+std::vector<float> view_coordinates(const Mesh& m, const std::vector<std::uint8_t>& finite, const ViewBasis& basis,
+                                    const geometry::Vec3& centre) {
   std::vector<float> xyz(3 * m.vertex_count(), 0.0f);
   for (size_t v = 0; v < m.vertex_count(); ++v) {
-    const geometry::Vec3 p = geometry::position(m, uint32_t(v));
-    if (!(std::abs(p[0]) <= kFar && std::abs(p[1]) <= kFar && std::abs(p[2]) <= kFar)) continue;
-    const geometry::Vec3 d = geometry::sub(p, centre);
-    xyz[3 * v] = float(geometry::dot(basis.right, d));
-    xyz[3 * v + 1] = float(geometry::dot(basis.up, d));
-    xyz[3 * v + 2] = float(geometry::dot(basis.back, d));
+    if (!finite[v]) continue;
+    const geometry::Vec3 d = in_view(basis, geometry::sub(geometry::position(m, uint32_t(v)), centre));
+    for (int k = 0; k < 3; ++k) xyz[3 * v + k] = float(d[k]);
   }
   return xyz;
 }
@@ -62,12 +75,7 @@ PanelGeometry build_faces(const Panel& panel, const ViewBasis& basis, const std:
     throw RenderError("panel '" + panel.caption + "': " + std::to_string(panel.vertex_colors.size()) +
                       " vertex colours for " + std::to_string(nv) + " vertices");
 
-  const double* p = m.positions.data();
-  // Drawing is in floats: a coordinate beyond kFar (NaN and Inf included) could not be
-  // placed, and is skipped with its faces.
-  g.vertex_finite.assign(nv, 0);
-  for (size_t v = 0; v < nv; ++v)
-    g.vertex_finite[v] = std::abs(p[3 * v]) <= kFar && std::abs(p[3 * v + 1]) <= kFar && std::abs(p[3 * v + 2]) <= kFar;
+  g.vertex_finite = finite_vertices(m);
 
   // Bounds in mesh coordinates of the corners of drawable faces, for the reference point.
   geometry::Box bounds;
@@ -78,13 +86,11 @@ PanelGeometry build_faces(const Panel& panel, const ViewBasis& basis, const std:
   if (bounds.empty()) return g;  // nothing drawable
   const geometry::Vec3 centre = panel.frame.empty() ? bounds.centre() : panel.frame.centre();
 
-  g.vertex_xyz = view_coordinates(m, basis, centre);
+  g.vertex_xyz = view_coordinates(m, g.vertex_finite, basis, centre);
   if (panel.ghost) {
     PanelGeometry ghost;
-    ghost.vertex_xyz = view_coordinates(*panel.ghost, basis, centre);
-    ghost.vertex_finite.assign(panel.ghost->vertex_count(), 1);
-    for (size_t v = 0; v < panel.ghost->vertex_count(); ++v)
-      for (int k = 0; k < 3; ++k) ghost.vertex_finite[v] &= std::abs(panel.ghost->positions[3 * v + k]) <= kFar;
+    ghost.vertex_finite = finite_vertices(*panel.ghost);
+    ghost.vertex_xyz = view_coordinates(*panel.ghost, ghost.vertex_finite, basis, centre);
     g.ghost_lines = build_edges(*panel.ghost, ghost);
   }
 
@@ -104,8 +110,7 @@ PanelGeometry build_faces(const Panel& panel, const ViewBasis& basis, const std:
     for (int i = 0; i < 8; ++i) {
       const geometry::Vec3 corner{i & 1 ? panel.frame.hi[0] : panel.frame.lo[0], i & 2 ? panel.frame.hi[1] : panel.frame.lo[1],
                                   i & 4 ? panel.frame.hi[2] : panel.frame.lo[2]};
-      const geometry::Vec3 d = geometry::sub(corner, centre);
-      g.box.add(geometry::Vec3{geometry::dot(basis.right, d), geometry::dot(basis.up, d), geometry::dot(basis.back, d)});
+      g.box.add(in_view(basis, geometry::sub(corner, centre)));
     }
   }
 
@@ -168,7 +173,7 @@ PanelGeometry build_faces(const Panel& panel, const ViewBasis& basis, const std:
   }
   for (const auto& [v, n] : panel.hedgehogs) {
     if (v >= nv || !g.vertex_finite[v]) continue;
-    const geometry::Vec3 d{geometry::dot(basis.right, n), geometry::dot(basis.up, n), geometry::dot(basis.back, n)};
+    const geometry::Vec3 d = in_view(basis, n);
     const double len = geometry::norm(d);
     if (!(len > 0) || !std::isfinite(len)) continue;
     const float* c = &g.vertex_xyz[3 * size_t(v)];

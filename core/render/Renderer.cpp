@@ -4,7 +4,9 @@
 
 #include <algorithm>
 #include <cmath>
+#include <initializer_list>
 #include <string>
+#include <utility>
 
 #include "core/render/BitmapFont.h"
 #include "core/render/OsMesaContext.h"
@@ -21,6 +23,9 @@ std::string legend_number(double x) {
   return buf;
 }
 
+std::string counted(size_t n, const char* one, const char* many) {
+  return std::to_string(n) + " " + (n == 1 ? one : many);
+}
 
 std::optional<View> parse_view(std::string_view name) {
   if (name == "front") return View::front;
@@ -92,13 +97,6 @@ void frame_rect(Image& img, int x0, int y0, int x1, int y1, Rgba c) {
   fill_rect(img, x0, y1 - 1, x1, y1, c);
   fill_rect(img, x0, y0, x0 + 1, y1, c);
   fill_rect(img, x1 - 1, y0, x1, y1, c);
-}
-
-// Text drawn and, when asked, its box recorded (RenderOptions::text_boxes).
-void put_text(Image& img, int x, int y, const std::string& text, Rgba ink, int scale, std::vector<TextBox>* boxes) {
-  if (text.empty()) return;
-  draw_text(img, x, y, text, ink, scale);
-  if (boxes) boxes->push_back({x, y, x + text_width(text, scale), y + text_height(scale), text});
 }
 
 // The legend's entries in `columns` columns (row by row), their labels cut to fit.
@@ -301,6 +299,20 @@ Image render(const std::vector<Panel>& panels, const std::vector<LegendEntry>& l
     gl.glEnable(GL_DEPTH_TEST);
     gl.glDepthFunc(GL_LEQUAL);
     gl.glShadeModel(GL_SMOOTH);  // interpolates vertex colours; flat faces have equal corners
+    // Lines in passes of a colour and a width in output pixels (a rim, then the colour
+    // inside it); over everything when `on_top`.
+    auto draw_lines = [&](const std::vector<float>& lines, std::initializer_list<std::pair<Rgba, int>> passes,
+                          bool on_top) {
+      if (lines.empty()) return;
+      if (on_top) gl.glDisable(GL_DEPTH_TEST);
+      gl.glVertexPointer(3, GL_FLOAT, 0, lines.data());
+      for (const auto& [c, width] : passes) {
+        gl.glLineWidth(float(ss * width));
+        gl.glColor4ub(c.r, c.g, c.b, 255);
+        gl.glDrawArrays(GL_LINES, 0, GLsizei(lines.size() / 3));
+      }
+      if (on_top) gl.glEnable(GL_DEPTH_TEST);
+    };
     gl.glEnableClientState(GL_VERTEX_ARRAY);
     for (size_t i = 0; i < geometry.size(); ++i) {
       const PanelGeometry& g = geometry[i];
@@ -337,36 +349,10 @@ Image render(const std::vector<Panel>& panels, const std::vector<LegendEntry>& l
         gl.glDepthMask(GL_TRUE);
         gl.glDisable(GL_BLEND);
       }
-      if (!g.outline_lines.empty()) {
-        gl.glVertexPointer(3, GL_FLOAT, 0, g.outline_lines.data());
-        for (int pass = 0; pass < 2; ++pass) {  // a dark rim, then the colour inside it
-          const Rgba c = pass ? panels[i].outline_color : kEdgeInk;
-          gl.glLineWidth(float(ss * (pass ? 3 : 5)));
-          gl.glColor4ub(c.r, c.g, c.b, 255);
-          gl.glDrawArrays(GL_LINES, 0, GLsizei(g.outline_lines.size() / 3));
-        }
-      }
-      if (!g.ghost_lines.empty()) {
-        // On top: the ghost is what is no longer there, often where new surface now is.
-        gl.glDisable(GL_DEPTH_TEST);
-        gl.glLineWidth(float(2 * ss));
-        const Rgba c = panels[i].ghost_color;
-        gl.glColor4ub(c.r, c.g, c.b, 255);
-        gl.glVertexPointer(3, GL_FLOAT, 0, g.ghost_lines.data());
-        gl.glDrawArrays(GL_LINES, 0, GLsizei(g.ghost_lines.size() / 3));
-        gl.glEnable(GL_DEPTH_TEST);
-      }
-      if (!g.marker_lines.empty()) {
-        gl.glDisable(GL_DEPTH_TEST);
-        gl.glVertexPointer(3, GL_FLOAT, 0, g.marker_lines.data());
-        for (int pass = 0; pass < 2; ++pass) {  // a light rim, then the dark cross inside it
-          const Rgba c = pass ? kMarkBlack : kBackgroundWhite;
-          gl.glLineWidth(float(ss * (pass ? 2 : 5)));
-          gl.glColor4ub(c.r, c.g, c.b, 255);
-          gl.glDrawArrays(GL_LINES, 0, GLsizei(g.marker_lines.size() / 3));
-        }
-        gl.glEnable(GL_DEPTH_TEST);
-      }
+      draw_lines(g.outline_lines, {{kEdgeInk, 5}, {panels[i].outline_color, 3}}, false);  // a dark rim, then the colour
+      // On top: the ghost is what is no longer there, often where new surface now is.
+      draw_lines(g.ghost_lines, {{panels[i].ghost_color, 2}}, true);
+      draw_lines(g.marker_lines, {{kBackgroundWhite, 5}, {kMarkBlack, 2}}, true);  // a light rim, then the dark cross
     }
     gl.glDisableClientState(GL_VERTEX_ARRAY);
     big = ctx.read_pixels();

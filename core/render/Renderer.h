@@ -57,17 +57,17 @@ enum class View { front, side, top, iso };
 std::optional<View> parse_view(std::string_view name);  // "front", "side", "top", "iso"
 std::string view_name(View view);                       // "iso view", as titles say it
 
-// One mesh in the row. The colour of a face is face_colors[f] when that colour's alpha
-// is non-zero; otherwise it is vertex_colors interpolated across the face (a moved-
-// vertex gradient, a blame of vertices). With both arrays empty every face is neutral
-// gray. Sizes: face_colors is empty or has mesh->face_count() entries; vertex_colors is
-// empty or has mesh->vertex_count() entries.
 // What a close-up of a face would show (Panel::close_up_focus), in the order close-ups
 // are given (core/render/CloseUps.h): conflicts first, then the largest edits of each
 // side in turn, minor changes (attributes only) last; none never gets one.
 inline constexpr std::uint8_t kFocusNone = 0, kFocusConflict = 1, kFocusFirstSide = 2, kFocusSecondSide = 3,
                               kFocusMinor = 4;
 
+// One mesh in the row. The colour of a face is face_colors[f] when that colour's alpha
+// is non-zero; otherwise it is vertex_colors interpolated across the face (a moved-
+// vertex gradient, a blame of vertices). With both arrays empty every face is neutral
+// gray. Sizes: face_colors is empty or has mesh->face_count() entries; vertex_colors is
+// empty or has mesh->vertex_count() entries.
 struct Panel {
   const Mesh* mesh = nullptr;  // not owned; must outlive the render() call
   std::vector<Rgba> face_colors;
@@ -99,7 +99,7 @@ struct Panel {
   std::vector<double> vertex_amounts;
   Rgba amount_color{};
   // Optional, empty or mesh->face_count() entries: what a close-up of the face would be
-  // for (kFocus* below). Empty: every face with a colour of its own is a kFocusFirstSide
+  // for (kFocus* above). Empty: every face with a colour of its own is a kFocusFirstSide
   // edit.
   std::vector<std::uint8_t> close_up_focus;
   // Optional, empty or mesh->face_count() entries: the faces whose region's boundary is
@@ -122,6 +122,8 @@ struct LegendEntry {
 
 // A number as legends print it: three significant digits ("0.606", "7.8", "1.2e+03").
 std::string legend_number(double x);
+// A count as legends say it: "1 face", "3 faces" (`one` and `many` are the nouns).
+std::string counted(size_t n, const char* one, const char* many);
 
 struct RenderOptions {
   int width = 1024;  // pixels

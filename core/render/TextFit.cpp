@@ -41,4 +41,11 @@ std::vector<std::string> wrap_text(const std::string& text, int room, int scale,
   return lines;
 }
 
+void put_text(Image& image, int x, int y, const std::string& text, Rgba ink, int scale, std::vector<TextBox>* boxes,
+              int box_dy) {
+  if (text.empty()) return;
+  draw_text(image, x, y, text, ink, scale);
+  if (boxes) boxes->push_back({x, y + box_dy, x + text_width(text, scale), y + box_dy + text_height(scale), text});
+}
+
 }  // namespace mvcs::core::render

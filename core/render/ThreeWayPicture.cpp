@@ -12,13 +12,6 @@ namespace {
 
 using merge::VertexMove;
 
-std::string faces(size_t n) { return std::to_string(n) + (n == 1 ? " face" : " faces"); }
-
-struct Moves {
-  double max = 0;                       // over both sides: the one blue scale
-  double ours_max = 0, theirs_max = 0;  // finite moves only
-  size_t ours = 0, theirs = 0;          // base vertices drawn moved by each side
-};
 
 // Gray, or the colour of the side that moved the vertex (ours first).
 Rgba vertex_color(const VertexMove& m, double max_move) {
@@ -72,12 +65,10 @@ Panel panel(const Mesh& mesh, const std::vector<uint8_t>& face_bits, const std::
 Image render_three_way(const Mesh& base, const Mesh& ours, const Mesh& theirs, const merge::MergeResult& result,
                        const RenderOptions& options) {
   const merge::MergeLabels& l = result.labels;
-  Moves moves;
-  for (const VertexMove& m : l.base_vertices) {
-    if (std::isfinite(m.ours)) moves.ours_max = std::max(moves.ours_max, m.ours);
-    if (std::isfinite(m.theirs)) moves.theirs_max = std::max(moves.theirs_max, m.theirs);
-  }
-  moves.max = std::max(moves.ours_max, moves.theirs_max);
+  double max_move = 0;  // the largest finite move of either side: one scale for both
+  for (const VertexMove& m : l.base_vertices)
+    for (double d : {m.ours, m.theirs})
+      if (std::isfinite(d)) max_move = std::max(max_move, d);
   size_t conflict_faces = 0;
   for (uint8_t b : l.base_faces) conflict_faces += (b & merge::kFaceInConflict) != 0;
 
@@ -87,10 +78,10 @@ Image render_three_way(const Mesh& base, const Mesh& ours, const Mesh& theirs, c
                            (result.conflicts.size() == 1 ? " conflict)" : " conflicts)");
   std::vector<Panel> panels;
   const bool outline = conflict_faces > kConflictOutline * double(base.face_count());
-  panels.push_back(panel(base, l.base_faces, l.base_vertices, moves.max, "base: what each side changed", outline));
-  panels.push_back(panel(ours, l.ours_faces, l.ours_vertices, moves.max, "ours", outline));
-  panels.push_back(panel(theirs, l.theirs_faces, l.theirs_vertices, moves.max, "theirs", outline));
-  panels.push_back(panel(result.mesh, l.merged_faces, l.merged_vertices, moves.max, merged_caption, outline));
+  panels.push_back(panel(base, l.base_faces, l.base_vertices, max_move, "base: what each side changed", outline));
+  panels.push_back(panel(ours, l.ours_faces, l.ours_vertices, max_move, "ours", outline));
+  panels.push_back(panel(theirs, l.theirs_faces, l.theirs_vertices, max_move, "theirs", outline));
+  panels.push_back(panel(result.mesh, l.merged_faces, l.merged_vertices, max_move, merged_caption, outline));
   if (l.merged_origins.size() != result.mesh.face_count())
     throw RenderError("three-way picture: the merge labels do not match the merged mesh");
 
@@ -105,30 +96,30 @@ Image render_three_way(const Mesh& base, const Mesh& ours, const Mesh& theirs, c
   for (size_t f = 0; f < base.face_count(); ++f)
     if (on_base.face_colors[f].a == 0)
       for (uint32_t k = base.face_offsets[f]; k < base.face_offsets[f + 1]; ++k) shows_moves[base.corner_vertices[k]] = 1;
-  moves.ours = moves.theirs = 0;
+  size_t moved[2] = {0, 0};  // base vertices drawn in each side's colour (ours first)
   for (size_t v = 0; v < base.vertex_count(); ++v) {
-    moves.ours += shows_moves[v] && l.base_vertices[v].ours != 0;
-    moves.theirs += shows_moves[v] && l.base_vertices[v].ours == 0 && l.base_vertices[v].theirs != 0;
+    moved[0] += shows_moves[v] && l.base_vertices[v].ours != 0;
+    moved[1] += shows_moves[v] && l.base_vertices[v].ours == 0 && l.base_vertices[v].theirs != 0;
   }
   // Only what is there, one line per side, in words.
   std::vector<LegendEntry> legend;
   auto side = [&](const char* name, Rgba color, size_t made, size_t replaced, size_t moved) {
     std::string text;
-    auto part = [&](size_t n, const std::string& what) {
-      if (n) text += (text.empty() ? "" : ", ") + std::to_string(n) + what;
+    auto part = [&](size_t n, const char* one, const char* many) {
+      if (n) text += (text.empty() ? "" : ", ") + counted(n, one, many);
     };
-    part(made, made == 1 ? " face made" : " faces made");
-    part(replaced, " replaced");
-    part(moved, moved == 1 ? " vertex moved" : " vertices moved");
+    part(made, "face made", "faces made");
+    part(replaced, "replaced", "replaced");
+    part(moved, "vertex moved", "vertices moved");
     if (!text.empty()) legend.push_back({color, std::string(name) + ": " + text});
   };
-  side("ours", kOurs, added[0], deleted[0], moves.ours);
-  side("theirs", kTheirs, added[1], deleted[1], moves.theirs);
+  side("ours", kOurs, added[0], deleted[0], moved[0]);
+  side("theirs", kTheirs, added[1], deleted[1], moved[1]);
   if (legend.empty()) legend.push_back({kNeutralGray, "no edits on either side"});
   if (!result.clean())
     legend.push_back({kConflict, std::to_string(result.conflicts.size()) +
                                      (result.conflicts.size() == 1 ? " conflict: " : " conflicts: ") +
-                                     faces(conflict_faces) + " of base both sides edited" +
+                                     counted(conflict_faces, "face", "faces") + " of base both sides edited" +
                                      (conflict_faces == base.face_count() ? " (the whole mesh)"
                                       : outline                           ? " (outlined)"
                                                                           : "")});

@@ -80,8 +80,7 @@ Image render_uv_layout(const Mesh& a, const Mesh& b, const std::vector<std::pair
   const std::string label = "uv layout of the " + std::to_string(shown.size()) +
                             (shown.size() == 1 ? " face" : " faces") + " whose uv, normals or material changed";
   const std::string row = fit_text(label, width - 2 * pad, text_scale);
-  draw_text(img, pad, pad, row, ink, text_scale);
-  if (boxes) boxes->push_back({pad, y_offset + pad, pad + text_width(row, text_scale), y_offset + pad + text_height(text_scale), row});
+  put_text(img, pad, pad, row, ink, text_scale, boxes, y_offset);
 
   for (int half = 0; half < 2; ++half) {
     const Mesh& m = half ? b : a;
@@ -108,8 +107,7 @@ Image render_uv_layout(const Mesh& a, const Mesh& b, const std::vector<std::pair
         fit_text(std::string(half ? "uv after: " : "uv before: ") + (half ? caption_b : caption_a), width / 2 - 2 * pad, text_scale);
     const int cx = half * width / 2 + (width / 2 - text_width(caption, text_scale)) / 2;
     const int cy = std::min(height - line_h, fr.y0 + side + 4);
-    draw_text(img, cx, cy, caption, ink, text_scale);
-    if (boxes) boxes->push_back({cx, y_offset + cy, cx + text_width(caption, text_scale), y_offset + cy + text_height(text_scale), caption});
+    put_text(img, cx, cy, caption, ink, text_scale, boxes, y_offset);
   }
   return img;
 }

@@ -84,10 +84,9 @@ std::vector<fs::path> write_summary_images(const vcs::PathSummary& s, const std:
     panel.vertex_colors = std::move(vertex_colors);
     panel.ghost = &ghosts[k];
     panel.frame = frame;
-    char caption[160];
-    std::snprintf(caption, sizeof caption, "step %zu/%zu: %zu commits, +%zu -%zu faces", k + 1, steps.size(),
-                  steps[k].size(), step.stats.faces_added, step.stats.faces_deleted);
-    panel.caption = caption;
+    panel.caption = "step " + std::to_string(k + 1) + "/" + std::to_string(steps.size()) + ": " +
+                    rd::counted(steps[k].size(), "commit", "commits") + ", +" + std::to_string(step.stats.faces_added) +
+                    " -" + std::to_string(step.stats.faces_deleted) + " faces";
     std::vector<rd::LegendEntry> legend;
     if (step.stats.faces_added)
       legend.push_back({rd::kAdded, top > 0 ? "added faces: deeper where farther from what was deleted" : "added faces"});
