@@ -124,7 +124,7 @@ int main(int argc, char** argv) {
     double per_step = (tk - t1) / (k_last - 1);
     uint64_t counted = 0;
     for (int i = 2; i <= k_last; ++i)
-      counted += vcs::chain_step_work(deltas[i].base, deltas[i].parent, objects::encode_delta(deltas[i]).size());
+      counted += vcs::chain_step_work(deltas[i].base, objects::encode_delta(deltas[i]).size());
     std::printf("  one chain step: %.3f ms = %.0f elements of materializing; chain_step_work counts %.0f\n", per_step,
                 per_step / (t_first / elements), double(counted) / (k_last - 1));
   }

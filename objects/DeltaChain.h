@@ -3,9 +3,10 @@
 //
 // Applying deltas one at a time copies the whole mesh once per delta. apply_chain()
 // instead describes each table of the result as pieces of its sources (the base mesh,
-// or one delta's new records) by composing the deltas' run lists, pulls the index maps
-// back along the chain, and writes the result once. Its cost is about the result plus,
-// per delta, its runs, its new records and one pass over its base's index maps
+// or one delta's new records) by composing the deltas' run lists pairwise, pulls the
+// index maps back along the chain as stretches of records (arrays only where faces are
+// translated: a delta's new faces, and the base's), and writes the result once. Its cost
+// is about the result plus, per delta, its runs and its new records
 // (vcs::chain_step_work() counts it), so a long chain of small edits to a dense mesh
 // rebuilds at about the cost of the mesh.
 //

@@ -12,6 +12,7 @@
 #include "core/MeshFile.h"
 #include "objects/CorruptObject.h"
 #include "objects/MeshSnapshot.h"
+#include "objects/RecordCopy.h"
 #include "tests/SharedData.h"
 
 namespace mvcs::objects {
@@ -193,6 +194,101 @@ TEST(DeltaChain, RealHistoriesRebuildFromAnyEarlierVersion) {
     SCOPED_TRACE(name);
     expect_every_chain_rebuilds(versions);
   }
+}
+
+// Deltas written by hand: each copies its base's vertices in shuffled stretches (with
+// `twice`, some of them twice, overlapping others), adds vertices between them, keeps every face and adds a
+// few that use vertices of its own version. Every chain of them must give what the
+// deltas say one at a time, with faces taking the first copy of a vertex.
+class ShuffledDeltas {
+ public:
+  ShuffledDeltas(uint32_t seed, bool twice) : rng_(seed), twice_(twice) {}
+
+  MeshDelta next(const core::Mesh& parent) {
+    MeshDelta d = compute_delta(&parent, parent, ObjectId{}, 1);  // everything copied
+    const uint32_t n = uint32_t(parent.vertex_count());
+    std::vector<uint32_t> cuts{0, n};
+    for (int i = 0; i < 6; ++i) cuts.push_back(pick(n));
+    std::sort(cuts.begin(), cuts.end());
+    std::vector<Run> copies;
+    for (size_t i = 0; i + 1 < cuts.size(); ++i)
+      if (cuts[i + 1] > cuts[i]) copies.push_back({cuts[i + 1] - cuts[i], false, cuts[i]});
+    std::shuffle(copies.begin(), copies.end(), rng_);
+    for (int k = 0; twice_ && k < 3; ++k) {  // a part of the base copied again, anywhere
+      const uint32_t start = pick(n), length = 1 + pick(std::min(n - start, 40u));
+      copies.insert(copies.begin() + pick(uint32_t(copies.size()) + 1), Run{length, false, start});
+    }
+    d.vertex_runs.clear();
+    d.added.positions.clear();
+    for (const Run& r : copies) {
+      d.vertex_runs.push_back(r);
+      const uint32_t fresh = pick(3);
+      if (fresh) d.vertex_runs.push_back({fresh, true, 0});
+      for (uint32_t k = 0; k < 3 * fresh; ++k) d.added.positions.push_back(double(pick(1000)));
+    }
+    const uint32_t child_vertices = uint32_t(runs_total(d.vertex_runs)), new_faces = 1 + pick(3);
+    d.face_runs = {Run{uint32_t(parent.face_count()), false, 0}, Run{new_faces, true, 0}};
+    d.added.face_offsets = {0};
+    d.added.corner_vertices.clear();
+    for (uint32_t f = 0; f < new_faces; ++f) {
+      for (int k = 0; k < 3; ++k) d.added.corner_vertices.push_back(pick(child_vertices));
+      d.added.face_offsets.push_back(uint32_t(d.added.corner_vertices.size()));
+    }
+    return d;
+  }
+
+  // What `d` makes of `parent`, as its format says, written out here.
+  static core::Mesh expected(const core::Mesh& parent, const MeshDelta& d) {
+    core::Mesh m = parent;
+    m.positions.clear();
+    uint32_t fresh = 0;
+    for (const Run& r : d.vertex_runs)
+      for (uint32_t i = 0; i < r.length; ++i) {
+        const auto& from = r.added ? d.added.positions : parent.positions;
+        const size_t v = r.added ? fresh++ : r.parent_start + i;
+        m.positions.insert(m.positions.end(), from.begin() + 3 * v, from.begin() + 3 * v + 3);
+      }
+    const std::vector<uint32_t> to_child = parent_to_child(d.vertex_runs, parent.vertex_count());
+    for (uint32_t& v : m.corner_vertices) v = to_child[v];
+    for (size_t f = 0; f < d.added.face_count(); ++f) {
+      for (uint32_t c = d.added.face_offsets[f]; c < d.added.face_offsets[f + 1]; ++c)
+        m.corner_vertices.push_back(d.added.corner_vertices[c]);
+      m.face_offsets.push_back(uint32_t(m.corner_vertices.size()));
+    }
+    return m;
+  }
+
+ private:
+  uint32_t pick(uint32_t n) { return n ? std::uniform_int_distribution<uint32_t>(0, n - 1)(rng_) : 0; }
+
+  std::mt19937 rng_;
+  bool twice_;
+};
+
+TEST(DeltaChain, ShuffledAndDuplicatedCopiesRebuildAsTheDeltasSay) {
+  for (bool twice : {false, true})
+    for (uint32_t seed = 1; seed <= 20; ++seed) {
+      SCOPED_TRACE(std::string(twice ? "parts copied twice" : "shuffled") + ", seed " + std::to_string(seed));
+      ShuffledDeltas gen(seed, twice);
+      const core::Mesh suzanne = test::load_mesh("meshes/c3d_suzanne.obj");
+      core::Mesh base;  // its vertices and faces only
+      base.positions = suzanne.positions;
+      base.face_offsets = suzanne.face_offsets;
+      base.corner_vertices = suzanne.corner_vertices;
+      std::vector<core::Mesh> versions{base};
+      std::vector<MeshDelta> deltas;
+      for (int i = 0; i < 12; ++i) {
+        deltas.push_back(gen.next(versions.back()));
+        versions.push_back(ShuffledDeltas::expected(versions.back(), deltas.back()));
+        ASSERT_EQ(apply_delta(&versions[i], deltas.back()), versions.back()) << "delta " << i;
+      }
+      for (size_t from = 0; from < deltas.size(); ++from)
+        for (size_t to = from; to < deltas.size(); ++to) {
+          std::vector<const MeshDelta*> chain;
+          for (size_t k = from; k <= to; ++k) chain.push_back(&deltas[k]);
+          ASSERT_EQ(apply_chain(&versions[from], chain), versions[to + 1]) << "version " << to + 1 << " from " << from;
+        }
+    }
 }
 
 TEST(DeltaChain, AChainThatDoesNotFitItsBaseIsRejected) {

@@ -31,8 +31,8 @@ GcReport gc(Repository& repo, Progress* progress) {
           uint64_t elements = mesh.face_count() + mesh.vertex_count();
           const auto& base = g.delta_base.at(id);
           size_t bytes = 0;
-          const objects::TableCounts parent = t.store.delta_summary(id, &bytes).parent;
-          uint64_t w = (base && !wanted.count(*base) ? work[*base] : 0) + chain_step_work(base, parent, bytes);
+          t.store.delta_summary(id, &bytes);
+          uint64_t w = (base && !wanted.count(*base) ? work[*base] : 0) + chain_step_work(base, bytes);
           if (keyframe_due(w, elements, repo.settings())) {
             wanted.insert(id);
             w = 0;

@@ -405,7 +405,7 @@ StoredPack check_and_store_pack(RepoTransaction& t, const StoreSettings& setting
       throw reject("mesh delta " + id.hex() + " does not rebuild the content it records");
     uint64_t elements = mesh->face_count() + mesh->vertex_count();
     const std::string& bytes = pack.objects[in_pack.at(id)].bytes;
-    uint64_t w = chain_step_work(base_of[id], objects::read_delta_summary(bytes).parent, bytes.size());
+    uint64_t w = chain_step_work(base_of[id], bytes.size());
     if (auto base = base_of[id]) {
       auto it = work.find(*base);
       w += it != work.end() ? it->second : t.chain.chain_work(*base);  // an old base: walk back to its keyframe

@@ -23,16 +23,15 @@ constexpr uint64_t kMaxLayoutHops = 16;
 uint64_t elements(const core::Mesh& m) { return m.face_count() + m.vertex_count(); }
 }  // namespace
 
-uint64_t chain_step_work(const std::optional<objects::ObjectId>& base_delta, const objects::TableCounts& base,
-                         size_t encoded_bytes) {
+uint64_t chain_step_work(const std::optional<objects::ObjectId>& base_delta, size_t encoded_bytes) {
   // A chain's first version is decoded like a keyframe: what a keyframe would save is the
   // work of the versions after it.
   if (!base_delta) return 0;
-  // Measured on the 496k-face ogre: decoding costs about one materialized element per
-  // byte of the encoding; pulling index maps back, a quarter of an element per vertex,
-  // texcoord and normal of the base; reading an object at all, a few hundred.
-  constexpr uint64_t kObjectRead = 256, kMapShare = 4;
-  return kObjectRead + encoded_bytes + (base.vertices + base.texcoords + base.normals) / kMapShare;
+  // Measured on the 496k-face ogre: decoding a delta and composing its runs cost about
+  // two materialized elements per byte of its encoding; reading an object at all, a few
+  // hundred.
+  constexpr uint64_t kObjectRead = 256, kPerByte = 2;
+  return kObjectRead + kPerByte * encoded_bytes;
 }
 
 bool keyframe_due(uint64_t chain_work, uint64_t elements, const StoreSettings& settings) {
@@ -63,7 +62,7 @@ uint64_t MeshChain::chain_work(const ObjectId& delta) const {
     if (steps > (1u << 24)) throw objects::CorruptObject("mesh delta chain does not end");
     size_t bytes = 0;
     objects::DeltaSummary s = store_.delta_summary(*cur, &bytes);
-    work += chain_step_work(s.base, s.parent, bytes);
+    work += chain_step_work(s.base, bytes);
     cur = s.base;
   }
   return work;
@@ -134,7 +133,7 @@ MeshChain::Cached MeshChain::load_counting(const ObjectId& id) {
     }
     size_t bytes = 0;
     objects::MeshDelta d = store_.delta(*cur, &bytes);
-    work += chain_step_work(d.base, d.parent, bytes);
+    work += chain_step_work(d.base, bytes);
     std::optional<ObjectId> base = d.base;
     chain.emplace_back(*cur, std::move(d));
     if (chain.size() > (1u << 24)) throw objects::CorruptObject("mesh delta chain does not end");
@@ -216,7 +215,7 @@ StoredMesh MeshChain::store(const core::Mesh& mesh, const ObjectId& content, con
   }
   size_t encoded = 0;
   const ObjectId id = put_delta(d, encoded);
-  work += chain_step_work(d.base, d.parent, encoded);
+  work += chain_step_work(d.base, encoded);
   if (keyframe_due(work, elements(mesh), settings_) && !keyframe(id)) write_keyframe(id, mesh);
   return {id, content, d.faces_added, d.faces_deleted};
 }

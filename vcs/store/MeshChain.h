@@ -25,12 +25,11 @@ namespace mvcs::vcs {
 
 // What one version adds to the rebuild work of every later version of its chain, in
 // elements (faces + vertices) of materializing work, from its delta's base (`base_delta`,
-// none for a first version, which costs what a keyframe would), the base's table sizes
-// (the delta's `parent`) and the size of the delta's encoding (ObjectStore::delta() and
-// delta_summary() give it): reading and decoding the object, and one pass over the
-// base's index maps (objects/DeltaChain.h). Measured by bench/bench_chain.cpp.
-uint64_t chain_step_work(const std::optional<objects::ObjectId>& base_delta, const objects::TableCounts& base,
-                         size_t encoded_bytes);
+// none for a first version, which costs what a keyframe would) and the size of the
+// delta's encoding (ObjectStore::delta() and delta_summary() give it): reading the
+// object, decoding it and composing its runs with the chain's (objects/DeltaChain.h),
+// none of which touches the whole mesh. Measured by bench/bench_chain.cpp.
+uint64_t chain_step_work(const std::optional<objects::ObjectId>& base_delta, size_t encoded_bytes);
 
 // Whether a version of `elements` faces + vertices should get a keyframe, when its chain
 // since the last keyframe (or the chain's start) costs `chain_work` (chain_step_work()
