@@ -166,16 +166,28 @@ layout::FileLayout extract_layout(std::string_view bytes, const Mesh& mesh) {
   return verbatim;
 }
 
-std::string write_mesh(const Mesh& mesh, const layout::FileLayout& l, layout::LayoutFit fit) {
-  if (l.verbatim) return l.literals.empty() ? std::string() : l.literals.front();
-  if (l.empty()) return write_mesh(mesh);
+namespace {
+
+std::string write_with(const Mesh& mesh, const layout::FileLayout& l, layout::LayoutFit fit, const ByteSink* sink) {
+  if (l.verbatim) return hand_on(l.literals.empty() ? std::string() : l.literals.front(), sink);
+  if (l.empty()) return hand_on(write_mesh(mesh), sink);
   switch (mesh.format) {
-    case MeshFormat::Obj: return layout::write_obj(mesh, l, fit);
-    case MeshFormat::Ply: return layout::write_ply(mesh, l, fit);
-    case MeshFormat::Off: return layout::write_off(mesh, l, fit);
-    case MeshFormat::Stl: return layout::write_stl(mesh, l, fit);
+    case MeshFormat::Obj: return layout::write_obj(mesh, l, fit, sink);
+    case MeshFormat::Ply: return layout::write_ply(mesh, l, fit, sink);
+    case MeshFormat::Off: return layout::write_off(mesh, l, fit, sink);
+    case MeshFormat::Stl: return layout::write_stl(mesh, l, fit, sink);
   }
   throw std::invalid_argument("unknown mesh format");
+}
+
+}  // namespace
+
+std::string write_mesh(const Mesh& mesh, const layout::FileLayout& l, layout::LayoutFit fit) {
+  return write_with(mesh, l, fit, nullptr);
+}
+
+void write_mesh(const Mesh& mesh, const layout::FileLayout& l, layout::LayoutFit fit, const ByteSink& sink) {
+  write_with(mesh, l, fit, &sink);
 }
 
 std::string read_mesh_file_bytes(const std::filesystem::path& path, MeshFormat format, const std::string& name) {

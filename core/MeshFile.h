@@ -26,6 +26,7 @@
 #include <string>
 #include <string_view>
 
+#include "core/ByteSink.h"
 #include "core/Mesh.h"
 #include "core/ParseError.h"
 #include "core/layout/FileLayout.h"
@@ -63,6 +64,11 @@ layout::FileLayout extract_layout(std::string_view bytes, const Mesh& mesh);
 // gives back its bytes, whatever the mesh. Throws as write_mesh(mesh) does.
 std::string write_mesh(const Mesh& mesh, const layout::FileLayout& layout,
                        layout::LayoutFit fit = layout::LayoutFit::Adapted);
+
+// The same bytes, handed to `sink` as they are made (core/ByteSink.h), in pieces of at
+// most a few MiB for a layout's records; a verbatim layout and the canonical writer's
+// output in one piece. So a caller can write a large file while the rest is formatted.
+void write_mesh(const Mesh& mesh, const layout::FileLayout& layout, layout::LayoutFit fit, const ByteSink& sink);
 
 // Reads a mesh file's bytes from disk, refusing it as soon as what has been read decides
 // that the whole parse would fail: a text format's first NUL byte (OBJ, OFF, ASCII PLY

@@ -6,6 +6,9 @@
 //   "inf"/"-inf", "-0" for negative zero.
 // - put_scalar<T>() writes T's bytes in the requested byte order.
 // - take() returns the bytes written so far and leaves the buffer empty.
+// - With a sink (core/ByteSink.h), the bytes are handed to it in pieces of at most
+//   kSinkPiece as the buffer fills, and the rest by finish(); view() then holds only
+//   what was not handed on yet. Without one, finish() is take().
 #pragma once
 
 #include <algorithm>
@@ -17,13 +20,20 @@
 #include <string_view>
 
 #include "core/ByteOrder.h"
+#include "core/ByteSink.h"
 #include "core/layout/NumberStyle.h"
 
 namespace mvcs::core {
 
 class OutputBuffer {
  public:
-  explicit OutputBuffer(size_t expected_size = 0) { buf_.resize(expected_size < 256 ? 256 : expected_size); }
+  static constexpr size_t kSinkPiece = size_t(1) << 21;
+
+  // `sink`, if given, must outlive the buffer.
+  explicit OutputBuffer(size_t expected_size = 0, const ByteSink* sink = nullptr) : sink_(sink) {
+    if (sink_) expected_size = std::min(expected_size, kSinkPiece);
+    buf_.resize(expected_size < 256 ? 256 : expected_size);
+  }
 
   void put(char c) {
     room(1);
@@ -115,12 +125,29 @@ class OutputBuffer {
     return std::move(buf_);
   }
 
- private:
-  // Growth is geometric, so appends are amortised O(1); resize() zero-fills once per growth.
-  void room(size_t n) {
-    if (buf_.size() - size_ < n) buf_.resize(std::max(buf_.size() * 2, size_ + n));
+  // The bytes not handed to the sink yet, handed on now (the result is then empty), or
+  // without a sink take().
+  std::string finish() {
+    if (!sink_) return take();
+    if (size_) (*sink_)(view());
+    size_ = 0;
+    return {};
   }
 
+ private:
+  // Growth is geometric, so appends are amortised O(1); resize() zero-fills once per growth.
+  // With a sink the buffer is handed on instead, and grows only for a longer append.
+  void room(size_t n) {
+    if (buf_.size() - size_ >= n) return;
+    if (sink_ && size_) {
+      (*sink_)(view());
+      size_ = 0;
+      if (buf_.size() >= n) return;
+    }
+    buf_.resize(std::max(buf_.size() * 2, size_ + n));
+  }
+
+  const ByteSink* sink_ = nullptr;
   std::string buf_;
   size_t size_ = 0;
   bool check_styles_ = true;

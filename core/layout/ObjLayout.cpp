@@ -204,13 +204,13 @@ FileLayout extract_obj_layout(std::string_view bytes, const Mesh& m, const std::
   return b.finish(std::move(styles), probe.eol);
 }
 
-std::string write_obj(const Mesh& m, const FileLayout& layout, LayoutFit fit) {
-  if (layout.verbatim) return layout.literals.empty() ? std::string() : layout.literals[0];
-  if (layout.empty()) return core::write_obj(m);
+std::string write_obj(const Mesh& m, const FileLayout& layout, LayoutFit fit, const ByteSink* sink) {
+  if (layout.verbatim) return hand_on(layout.literals.empty() ? std::string() : layout.literals[0], sink);
+  if (layout.empty()) return hand_on(core::write_obj(m), sink);
   check_obj_writable(m);
   const ObjStyles st = styles_of(layout);
   OutputBuffer out(m.positions.size() * 10 + m.corner_count() * 8 + m.texcoords.size() * 10 + m.normals.size() * 10 +
-                   1024);
+                   1024, sink);
   if (fit == LayoutFit::Own) out.trust_styles();
   FaceState state;
   const std::vector<uint32_t> counts = {uint32_t(m.vertex_count()), uint32_t(m.texcoord_count()),
@@ -235,7 +235,7 @@ std::string write_obj(const Mesh& m, const FileLayout& layout, LayoutFit fit) {
         if (exact) out.put(*exact);
         else put_record(out, m, kind, i, st);
       });
-  return out.take();
+  return out.finish();
 }
 
 }  // namespace mvcs::core::layout

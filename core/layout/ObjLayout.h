@@ -14,6 +14,7 @@
 #include <string>
 #include <string_view>
 
+#include "core/ByteSink.h"
 #include "core/Mesh.h"
 #include "core/layout/FileLayout.h"
 
@@ -28,8 +29,10 @@ inline constexpr size_t kObjStreams = 4;  // positions, vertex columns, texcoord
 FileLayout extract_obj_layout(std::string_view bytes, const Mesh& mesh,
                               const std::vector<NumberStyle>* styles = nullptr);
 
-// `mesh` written as `layout` says. Throws std::invalid_argument for meshes OBJ cannot
+// `mesh` written as `layout` says; with a sink, handed to it as it is made (the
+// result is then empty). Throws std::invalid_argument for meshes OBJ cannot
 // hold, as write_obj() does.
-std::string write_obj(const Mesh& mesh, const FileLayout& layout, LayoutFit fit = LayoutFit::Adapted);
+std::string write_obj(const Mesh& mesh, const FileLayout& layout, LayoutFit fit = LayoutFit::Adapted,
+                      const ByteSink* sink = nullptr);
 
 }  // namespace mvcs::core::layout

@@ -102,10 +102,10 @@ FileLayout extract_off_layout(std::string_view bytes, const Mesh& m, const std::
   return b.finish(std::move(styles), probe.eol, {suffix[0], suffix[1]});
 }
 
-std::string write_off(const Mesh& m, const FileLayout& layout, LayoutFit fit) {
+std::string write_off(const Mesh& m, const FileLayout& layout, LayoutFit fit, const ByteSink* sink) {
   const Column* color = check_off_writable(m);
   const OffStyles st = styles_of(layout);
-  OutputBuffer out(m.positions.size() * 10 + m.corner_count() * 8 + 1024);
+  OutputBuffer out(m.positions.size() * 10 + m.corner_count() * 8 + 1024, sink);
   if (fit == LayoutFit::Own) out.trust_styles();
   walk(
       layout, {uint32_t(m.vertex_count()), uint32_t(m.face_count())}, [&](const std::string& bytes) { out.put(bytes); },
@@ -113,7 +113,7 @@ std::string write_off(const Mesh& m, const FileLayout& layout, LayoutFit fit) {
         if (exact) out.put(*exact);
         else put_record(out, m, kind, i, color, st);
       });
-  return out.take();
+  return out.finish();
 }
 
 }  // namespace mvcs::core::layout

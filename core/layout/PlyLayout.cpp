@@ -130,7 +130,7 @@ FileLayout extract_ply_layout(std::string_view bytes, const Mesh& m, const std::
   return l;
 }
 
-std::string write_ply(const Mesh& m, const FileLayout& layout, LayoutFit fit) {
+std::string write_ply(const Mesh& m, const FileLayout& layout, LayoutFit fit, const ByteSink* sink) {
   ply::PlyWriter w(m);
   const size_t nvf = w.fields(true).size(), nff = w.fields(false).size();
   std::vector<NumberStyle> styles = layout.styles;
@@ -139,7 +139,7 @@ std::string write_ply(const Mesh& m, const FileLayout& layout, LayoutFit fit) {
   const ply::Strips strips = has_strips ? ply::Strips::unflatten(layout.strips) : ply::Strips{};
   const std::vector<uint32_t> counts = {uint32_t(m.vertex_count()),
                                         uint32_t(has_strips ? strips.row_lengths.size() : m.face_count())};
-  OutputBuffer out(m.positions.size() * 6 + m.corner_count() * 6 + 1024);
+  OutputBuffer out(m.positions.size() * 6 + m.corner_count() * 6 + 1024, sink);
   if (fit == LayoutFit::Own) out.trust_styles();
   size_t strip_value = 0;
   walk(
@@ -155,7 +155,7 @@ std::string write_ply(const Mesh& m, const FileLayout& layout, LayoutFit fit) {
         if (kind == kPlyVertex) w.row(out, true, i, styles.data(), nvf, layout.eol);
         else w.row(out, false, i, styles.data() + nvf, nff, layout.eol);
       });
-  return out.take();
+  return out.finish();
 }
 
 }  // namespace mvcs::core::layout

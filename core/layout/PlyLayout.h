@@ -11,6 +11,7 @@
 #include <string>
 #include <string_view>
 
+#include "core/ByteSink.h"
 #include "core/Mesh.h"
 #include "core/layout/FileLayout.h"
 
@@ -24,7 +25,9 @@ inline constexpr uint8_t kPlyVertex = 0, kPlyFace = 1;
 FileLayout extract_ply_layout(std::string_view bytes, const Mesh& mesh,
                               const std::vector<NumberStyle>* styles = nullptr);
 
-// `mesh` written as `layout` says. Throws std::invalid_argument as write_ply() does.
-std::string write_ply(const Mesh& mesh, const FileLayout& layout, LayoutFit fit = LayoutFit::Adapted);
+// `mesh` written as `layout` says; with a sink, handed to it as it is made (the
+// result is then empty). Throws std::invalid_argument as write_ply() does.
+std::string write_ply(const Mesh& mesh, const FileLayout& layout, LayoutFit fit = LayoutFit::Adapted,
+                      const ByteSink* sink = nullptr);
 
 }  // namespace mvcs::core::layout

@@ -122,12 +122,12 @@ FileLayout extract_stl_layout(std::string_view bytes, const Mesh& m, const std::
   return b.finish(std::move(styles), probe.eol, std::move(indents));
 }
 
-std::string write_stl(const Mesh& m, const FileLayout& layout, LayoutFit fit) {
-  if (m.encoding != Encoding::Ascii) return core::write_stl(m);
+std::string write_stl(const Mesh& m, const FileLayout& layout, LayoutFit fit, const ByteSink* sink) {
+  if (m.encoding != Encoding::Ascii) return hand_on(core::write_stl(m), sink);
   check_stl_writable(m);
   const StlNormals normals = stl_normals(m);
   const StlStyles st = styles_of(layout);
-  OutputBuffer out(m.corner_count() * 60 + m.face_count() * 80 + 64);
+  OutputBuffer out(m.corner_count() * 60 + m.face_count() * 80 + 64, sink);
   if (fit == LayoutFit::Own) out.trust_styles();
   walk(
       layout, {uint32_t(m.face_count())}, [&](const std::string& bytes) { out.put(bytes); },
@@ -135,7 +135,7 @@ std::string write_stl(const Mesh& m, const FileLayout& layout, LayoutFit fit) {
         if (exact) out.put(*exact);
         else put_stl_facet(out, m, f, normals, st);
       });
-  return out.take();
+  return out.finish();
 }
 
 }  // namespace mvcs::core::layout

@@ -395,8 +395,10 @@ TEST_F(BranchTest, ARerunFinishesAKilledSwitchAndLeavesNoTemporaries) {
   h.must({"add", "."});
   h.must({"commit", "-q", "-m", "six parts"});
   h.must({"switch", "-q", "main"});
+  // Killed as the third work file is renamed into place (strace counts calls per thread,
+  // and the renames are the main thread's; each file's fsync is its writer's thread's).
   CliResult killed = h.run_program(
-      {"/usr/bin/strace", "-f", "-qq", "-o", "/dev/null", "-e", "inject=fsync:signal=KILL:when=3", MVCS_BINARY, "switch", "feat"});
+      {"/usr/bin/strace", "-f", "-qq", "-o", "/dev/null", "-e", "inject=rename:signal=KILL:when=3", MVCS_BINARY, "switch", "feat"});
   EXPECT_NE(killed.exit, 0) << killed.describe();
   EXPECT_EQ(head_branch(), "main");
   auto temporaries = [&] {

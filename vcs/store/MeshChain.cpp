@@ -180,10 +180,15 @@ const MeshChain::ResolvedLayout& MeshChain::resolve_layout(const ObjectId& id) {
   throw objects::CorruptObject("mesh delta takes its layout from a base it does not have");
 }
 
+// Every stored layout was verified against its version's mesh when it was stored: Own.
 std::string MeshChain::file_bytes(const ObjectId& delta) {
   std::shared_ptr<const core::Mesh> mesh = load(delta);
-  // Every stored layout was verified against its version's mesh when it was stored.
   return core::write_mesh(*mesh, layout(delta), core::layout::LayoutFit::Own);
+}
+
+void MeshChain::write_file(const ObjectId& delta, const core::ByteSink& sink) {
+  std::shared_ptr<const core::Mesh> mesh = load(delta);
+  core::write_mesh(*mesh, layout(delta), core::layout::LayoutFit::Own, sink);
 }
 
 bool MeshChain::same_bytes(const ObjectId& a, const ObjectId& b) {

@@ -14,6 +14,7 @@
 #include <optional>
 #include <utility>
 
+#include "core/ByteSink.h"
 #include "core/Mesh.h"
 #include "core/layout/FileLayout.h"
 #include "objects/MeshDelta.h"
@@ -58,6 +59,8 @@ class MeshChain {
 
   // The file's bytes: the mesh written as its layout says.
   std::string file_bytes(const objects::ObjectId& delta);
+  // The same bytes, handed to `sink` as they are written (core::write_mesh()).
+  void write_file(const objects::ObjectId& delta, const core::ByteSink& sink);
 
   // Whether two stored versions are the same file bytes: the same delta, or the same
   // mesh (content id) written with the same layout. The one rule for "this stored file

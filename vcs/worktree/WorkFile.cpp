@@ -101,5 +101,9 @@ std::string mesh_file_bytes(const core::Mesh& mesh) { return core::write_mesh(me
 
 objects::ObjectId file_id(std::string_view bytes) { return objects::hash_object(objects::ObjectType::Blob, bytes); }
 
+objects::ObjectId file_id(std::span<const std::string_view> parts) {
+  return objects::hash_object(objects::ObjectType::Blob, parts);
+}
+
 
 }  // namespace mvcs::vcs

@@ -5,7 +5,9 @@
 
 #include <filesystem>
 #include <optional>
+#include <span>
 #include <string>
+#include <string_view>
 
 #include "core/Mesh.h"
 #include "core/layout/FileLayout.h"
@@ -51,7 +53,8 @@ void parse_work_file(WorkFile& f, const std::string& repo_path, bool with_layout
 // The bytes a merge writes for a mesh it built (the canonical writer's).
 std::string mesh_file_bytes(const core::Mesh& mesh);
 
-// The blob id of a file's bytes.
+// The blob id of a file's bytes, whole or as consecutive parts.
 objects::ObjectId file_id(std::string_view bytes);
+objects::ObjectId file_id(std::span<const std::string_view> parts);
 
 }  // namespace mvcs::vcs

@@ -3,6 +3,9 @@
 #include <algorithm>
 #include <filesystem>
 #include <random>
+#include <string>
+#include <string_view>
+#include <utility>
 
 #include "core/MeshFile.h"
 #include "core/layout/FileLayout.h"
@@ -34,12 +37,29 @@ FileLayout codec_round_trip(const FileLayout& l) {
   return back;
 }
 
+// Pieces written through a sink (write_mesh() with one), and how many there were.
+std::pair<std::string, size_t> through_sink(const Mesh& m, const FileLayout& l) {
+  std::string joined;
+  size_t pieces = 0;
+  write_mesh(m, l, LayoutFit::Own, [&](std::string_view piece) {
+    EXPECT_FALSE(piece.empty());
+    joined += piece;
+    ++pieces;
+  });
+  return {joined, pieces};
+}
+
+size_t files_in_several_pieces = 0;
+
 // Parses `bytes`, extracts the layout, and checks that it gives back the bytes, also
-// after the layout's storage encoding.
+// after the layout's storage encoding and through a sink.
 FileLayout expect_exact(const std::string& bytes, MeshFormat format, const std::string& name) {
   Mesh m = read_mesh(bytes, format, name);
   FileLayout l = extract_layout(bytes, m);
   EXPECT_EQ(write_mesh(m, l, LayoutFit::Own), bytes) << name;
+  auto [joined, pieces] = through_sink(m, l);
+  EXPECT_EQ(joined, bytes) << name;
+  files_in_several_pieces += pieces > 1;
   // A file's own numbers read back in its styles, so the checked write agrees.
   EXPECT_EQ(write_mesh(m, l, LayoutFit::Adapted), bytes) << name;
   FileLayout back = codec_round_trip(l);
@@ -59,6 +79,18 @@ TEST(FileLayout, EveryFileOfTheSharedDataComesBackByteForByte) {
   EXPECT_GT(files, 1000u);
   // The regular forms cover every writer in the data: none needs its bytes kept whole.
   EXPECT_EQ(verbatim, 0u);
+  // The large ones were handed on in pieces as they were written.
+  EXPECT_GT(files_in_several_pieces, 0u);
+}
+
+TEST(FileLayout, ASinkGetsVerbatimAndCanonicalFilesInOnePiece) {
+  const Mesh m = read_mesh(read_file(shared_data() / "meshes/c3d_suzanne.obj"), MeshFormat::Obj, "suzanne.obj");
+  FileLayout verbatim;
+  verbatim.verbatim = true;
+  verbatim.literals = {"any bytes at all\n"};
+  verbatim.items = {{Item::Kind::Literal, 0, 0}};
+  EXPECT_EQ(through_sink(m, verbatim), std::make_pair(std::string("any bytes at all\n"), size_t(1)));
+  EXPECT_EQ(through_sink(m, FileLayout{}), std::make_pair(write_mesh(m), size_t(1)));
 }
 
 TEST(FileLayout, WriterStylesCostAFewBytes) {
