@@ -65,8 +65,8 @@ layout::FileLayout extract_layout(std::string_view bytes, const Mesh& mesh);
 std::string write_mesh(const Mesh& mesh, const layout::FileLayout& layout,
                        layout::LayoutFit fit = layout::LayoutFit::Adapted);
 
-// The same bytes, handed to `sink` as they are made (core/ByteSink.h), in pieces of at
-// most a few MiB for a layout's records; a verbatim layout and the canonical writer's
+// The same bytes, handed to `sink` as they are made (core/ByteSink.h), in pieces of
+// about 2 MiB for a layout's records; a verbatim layout and the canonical writer's
 // output in one piece. So a caller can write a large file while the rest is formatted.
 void write_mesh(const Mesh& mesh, const layout::FileLayout& layout, layout::LayoutFit fit, const ByteSink& sink);
 

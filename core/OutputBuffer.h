@@ -6,9 +6,10 @@
 //   "inf"/"-inf", "-0" for negative zero.
 // - put_scalar<T>() writes T's bytes in the requested byte order.
 // - take() returns the bytes written so far and leaves the buffer empty.
-// - With a sink (core/ByteSink.h), the bytes are handed to it in pieces of at most
-//   kSinkPiece as the buffer fills, and the rest by finish(); view() then holds only
-//   what was not handed on yet. Without one, finish() is take().
+// - With a sink (core/ByteSink.h), the bytes are handed to it in pieces of about
+//   kSinkPiece (longer only for a longer single append) as the buffer fills, and the
+//   rest by finish(); view() then holds only what was not handed on yet. Without one,
+//   finish() is take().
 #pragma once
 
 #include <algorithm>

@@ -22,7 +22,8 @@ namespace {
 // the base mesh, level s >= 1 the new records of the s-th delta. While one delta's table
 // is read, kBelow marks records copied from the version below it.
 constexpr uint32_t kBelow = UINT32_MAX;
-// In a Reach's pieces: result records that do not come from the version it describes.
+// In first_copies()' pieces: records of a delta that copy what an earlier one copied
+// already, which its indices do not pull back through.
 constexpr uint32_t kGone = UINT32_MAX - 1;
 struct Piece {
   uint32_t length = 0, level = 0, start = 0;
@@ -284,8 +285,10 @@ class Reach {
       if (x >= count_ || sparse_[x] != kNone) continue;
       auto it = std::upper_bound(stretches_.begin(), stretches_.end(), x,
                                  [](uint32_t v, const Stretch& s) { return v < s.from; });
-      if (it == stretches_.begin() || x - (--it)->from >= it->length) continue;
-      sparse_[x] = it->to + (x - it->from);
+      if (it == stretches_.begin()) continue;
+      const Stretch& s = *std::prev(it);
+      if (x - s.from >= s.length) continue;
+      sparse_[x] = s.to + (x - s.from);
       touched_.push_back(x);
     }
     return &sparse_;
