@@ -43,7 +43,7 @@ awk '/^v /{ if ($2 < -2.0) { printf "v %s %.6f %s\n", $2, $3 - 0.6, $4; next } }
 echo
 echo "\$ mvcs merge right-wing --image merge.png"
 "$mvcs" merge right-wing --image merge.png --size 1200x900
-echo "(the three-way picture: ours light, theirs dark, conflicts yellow, merged result last)"
+echo "(the three-way picture: ours orange, theirs sky blue, conflicts yellow, merged result last)"
 echo
 echo "\$ mvcs log --oneline --graph -n 4"
 "$mvcs" log --oneline --graph -n 4
