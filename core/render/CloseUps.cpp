@@ -339,7 +339,11 @@ Image render_with_close_ups(const std::vector<Panel>& panels, const std::vector<
     for (uint32_t i : s.members) seen += visibility.seen(faces[i].panel, faces[i].centroid);
     s.hidden = seen < s.members.size() / 2;
   }
-  std::erase_if(spots, [&](const Spot& s) { return !s.hidden && s.box.diagonal() >= kCloseUpSpot * diag; });
+  // A large hidden spot's ball would hold most of the mesh again: only a smaller second view.
+  std::erase_if(spots, [&](const Spot& s) {
+    const double d = s.box.diagonal();
+    return d >= kCloseUpSpot * diag && (!s.hidden || d >= kHiddenSpotMax * diag);
+  });
   spots = choose(std::move(spots));
   if (spots.empty()) return render(panels, legend, options);
 

@@ -9,7 +9,7 @@
 // of all panels (the panels share one coordinate frame, as a diff's or merge's meshes do)
 // are clustered in space. A cluster gets a close-up when its box is under kCloseUpSpot of
 // the panels' box diagonal, or when most of its faces are behind other faces from the
-// camera (a coarse depth map per panel). Up to kMaxCloseUps of them each get a row below
+// camera (a coarse depth map per panel) and its box is under kHiddenSpotMax of it. Up to kMaxCloseUps of them each get a row below
 // the main one, chosen by the panels' close_up_focus (Renderer.h): spots with a conflict
 // first, then the largest spot of each side in turn, then minor ones (attributes only),
 // faces marked kFocusNone never, and no spot that a close-up already chosen shows; every panel cut to a ball around the
@@ -32,7 +32,8 @@
 
 namespace mvcs::core::render {
 
-inline constexpr double kCloseUpSpot = 0.15;  // of the box diagonal
+inline constexpr double kCloseUpSpot = 0.15;    // of the box diagonal
+inline constexpr double kHiddenSpotMax = 0.5;   // of the box diagonal
 inline constexpr int kMaxCloseUps = 2;
 
 Image render_with_close_ups(const std::vector<Panel>& panels, const std::vector<LegendEntry>& legend,

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 
 #include "core/geometry/Box.h"
 #include "core/render/BitmapFont.h"
@@ -43,6 +44,31 @@ void outline(Image& img, const Mesh& m, uint32_t f, const Frame& fr, Rgba c, boo
     draw_line(img, x0, y0, x1, y1, c);
     if (bold) draw_line(img, x0 + 1, y0, x1 + 1, y1, c), draw_line(img, x0, y0 + 1, x1, y1 + 1, c);
   }
+}
+
+// A ring around face f's uv centroid when the face is smaller than the ring, so that a
+// face a few pixels small is found; kept within the frame's square, clear of the captions.
+void ring(Image& img, const Mesh& m, uint32_t f, const Frame& fr, Rgba c) {
+  constexpr double kRadius = 9;
+  const uint32_t b = m.face_offsets[f], e = m.face_offsets[f + 1];
+  if (b == e) return;
+  double x = 0, y = 0;
+  int lo_x = INT32_MAX, hi_x = INT32_MIN, lo_y = INT32_MAX, hi_y = INT32_MIN;
+  for (uint32_t k = b; k < e; ++k) {
+    auto [px, py] = fr.at(uv(m, k));
+    x += px, y += py;
+    lo_x = std::min(lo_x, px), hi_x = std::max(hi_x, px), lo_y = std::min(lo_y, py), hi_y = std::max(hi_y, py);
+  }
+  if (std::max(hi_x - lo_x, hi_y - lo_y) >= 2 * kRadius) return;
+  x /= double(e - b), y /= double(e - b);
+  constexpr int kSteps = 128;
+  for (double r : {kRadius, kRadius + 1})
+    for (int i = 0; i < kSteps; ++i) {
+      const double t = 6.283185307179586 * i / kSteps;
+      const int px = int(std::lround(x + r * std::cos(t))), py = int(std::lround(y + r * std::sin(t)));
+      if (px >= fr.x0 && px <= fr.x0 + fr.side && py >= fr.y0 && py <= fr.y0 + fr.side && px < img.width && py < img.height)
+        img.set(px, py, c);
+    }
 }
 
 }  // namespace
@@ -102,7 +128,7 @@ Image render_uv_layout(const Mesh& a, const Mesh& b, const std::vector<std::pair
     for (uint32_t f = 0; f < m.face_count(); ++f)
       if (!is_changed[f] && face_has_uv(m, f) && inside(f)) outline(img, m, f, fr, context, false);
     for (uint32_t f = 0; f < m.face_count(); ++f)
-      if (is_changed[f]) outline(img, m, f, fr, kAttributes, true);
+      if (is_changed[f]) outline(img, m, f, fr, kAttributes, true), ring(img, m, f, fr, kAttributes);
     const std::string caption =
         fit_text(std::string(half ? "uv after: " : "uv before: ") + (half ? caption_b : caption_a), width / 2 - 2 * pad, text_scale);
     const int cx = half * width / 2 + (width / 2 - text_width(caption, text_scale)) / 2;

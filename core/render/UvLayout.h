@@ -1,7 +1,7 @@
 // The texture-space view of a diff's uv changes: the uv layout of the faces whose
 // attributes changed with their corners in place, before (left) and after (right), in
-// one frame, as an artist's uv editor shows it. The changed faces are outlined in the
-// attributes colour (core/render/Palette.h), every other face with texcoords in light
+// one frame, as an artist's uv editor shows it. The changed faces are outlined and ringed
+// in the attributes colour (core/render/Palette.h), every other face with texcoords in light
 // gray for context, the unit square in the rule gray; each half is captioned ("uv
 // before: NAME", "uv after: NAME") in a band of its own. Drawn on the CPU (no OSMesa).
 //

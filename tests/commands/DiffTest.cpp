@@ -3,10 +3,12 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <vector>
 
 #include "core/MeshFile.h"
 #include "core/geometry/Vec3.h"
 #include "core/render/Image.h"
+#include "core/render/Palette.h"
 #include "tests/SharedData.h"
 #include "tests/commands/CliHarness.h"
 #include "tests/core/render/PaletteCounts.h"
@@ -265,6 +267,30 @@ TEST(DiffImage, AStrokeBesideALargeMoveIsVividInItsCloseUp) {
   for (int y = img.height * 2 / 5; y < img.height; ++y)
     for (int x = 0; x < img.width; ++x) vivid_below += share_of(img.at(x, y), Hue::Moved) > 0.75;
   EXPECT_GT(vivid_below, 300u);
+}
+
+TEST(DiffImage, AnEditAllOverTheMeshGetsNoCloseUpAndItsUvFacesAreRinged) {
+  // Boxship from step 200 to its last: changes all over the ship, front and back. A
+  // close-up of them would frame the whole ship again, smaller, so the picture keeps one
+  // row of meshes and the uv row, in which the two changed faces (a few pixels each) are
+  // ringed in the attributes colour.
+  CliHarness h;
+  fs::path png = h.io() / "ship.png";
+  CliResult r = h.run({"diff", "--no-index", test::boxship(200).string(), test::boxship(306).string(), "--image",
+                       png.string(), "--size", "800x600"});
+  ASSERT_EQ(r.exit, kExitNo) << r.describe();
+  core::render::Image img = core::render::read_png(png);
+  std::vector<int> rules;  // the rows below the first begin under a gray rule across the width
+  for (int y = 0; y < img.height; ++y) {
+    bool all = true;
+    for (int x = 0; x < img.width && all; ++x) all = img.at(x, y) == core::render::kRuleGray;
+    if (all && (rules.empty() || rules.back() != y - 1)) rules.push_back(y);
+  }
+  ASSERT_EQ(rules.size(), 1u) << "a close-up row besides the uv row";
+  size_t rings = 0;
+  for (int y = rules[0]; y < img.height; ++y)
+    for (int x = 0; x < img.width; ++x) rings += hue_of(img.at(x, y), kTwoWayHues) == Hue::Attributes;
+  EXPECT_GT(rings, 100u);
 }
 
 TEST_F(DiffRepoTest, GitExternalDriver) {
