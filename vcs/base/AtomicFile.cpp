@@ -45,10 +45,6 @@ Error write_error(const fs::path& file, int err) {
   return Error(ErrorCode::Io, file.string() + ": " + std::strerror(err));
 }
 
-}  // namespace
-
-namespace {
-
 // A new temporary file beside `file` (its directory created if missing), open for writing.
 int open_temporary(const fs::path& file, bool executable, fs::path& tmp) {
   std::error_code ec;

@@ -89,15 +89,16 @@ TEST_F(AtomicFileTest, AFailedWriteIsAnIoErrorAndLeavesTheOldFile) {
 }
 
 TEST_F(AtomicFileTest, AFileThatCannotBeCreatedIsAnIoError) {
-  fs::create_directories(dir_ / "ro");
-  fs::permissions(dir_ / "ro", fs::perms::owner_read | fs::perms::owner_exec);
-  if (::geteuid() == 0) {  // root writes anywhere: make the parent a file instead
-    fs::permissions(dir_ / "ro", fs::perms::owner_all);
-    fs::remove(dir_ / "ro");
-    write_file_atomic(dir_ / "ro", "a file, not a directory\n");
+  // Its directory is a file (which stops root too, unlike permissions).
+  write_file_atomic(dir_ / "models", "a file, not a directory\n");
+  try {
+    AtomicFileWriter w(dir_ / "models" / "part.obj", false);
+    ADD_FAILURE() << "created a file under a file";
+  } catch (const Error& e) {
+    EXPECT_EQ(e.code(), ErrorCode::Io);
+    EXPECT_NE(std::string(e.what()).find("part.obj"), std::string::npos) << e.what();
   }
-  EXPECT_THROW(AtomicFileWriter(dir_ / "ro" / "part.obj", false), Error);
-  fs::permissions(dir_ / "ro", fs::perms::owner_all);
+  EXPECT_EQ(read_file(target_), "old\n");
 }
 
 }  // namespace
