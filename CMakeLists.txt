@@ -12,6 +12,7 @@ add_compile_options(-Wall -Wextra -Wno-unused-parameter)
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(LMDB REQUIRED IMPORTED_TARGET lmdb)
 pkg_check_modules(ZSTD REQUIRED IMPORTED_TARGET libzstd)
+pkg_check_modules(LZMA REQUIRED IMPORTED_TARGET liblzma)
 pkg_check_modules(CRYPTOPP REQUIRED libcrypto++)
 # Crypto++ linked statically: as a shared library its ~30,000 symbol relocations cost
 # every command about 5 ms of start-up (docs/benchmarks.md, issue 13's status figures).
@@ -92,7 +93,7 @@ set(VCS_BELOW ${CORE_DIRS} objects)
 mvcs_layer(mvcs_vcs_base DIRS vcs/base MAY_INCLUDE ${VCS_BELOW}
   LINKS mvcs_objects)
 mvcs_layer(mvcs_vcs_store DIRS vcs/store MAY_INCLUDE ${VCS_BELOW} vcs/base
-  LINKS mvcs_vcs_base PkgConfig::LMDB nlohmann_json::nlohmann_json)
+  LINKS mvcs_vcs_base PkgConfig::LMDB PkgConfig::LZMA nlohmann_json::nlohmann_json)
 mvcs_layer(mvcs_vcs_repo DIRS vcs/repo MAY_INCLUDE ${VCS_BELOW} vcs/base vcs/store
   LINKS mvcs_vcs_store)
 mvcs_layer(mvcs_vcs_worktree DIRS vcs/worktree MAY_INCLUDE ${VCS_BELOW} vcs/base vcs/store vcs/repo

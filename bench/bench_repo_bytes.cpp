@@ -2,13 +2,14 @@
 //
 // Usage: bench_repo_bytes [DIR] [--total | --split]
 //   DIR     a work tree or any directory inside one (default .)
-//   --total print only the sum of stored value sizes (Objects + Keyframes), in bytes
+//   --total print only the sum of stored value sizes (Objects + Packs + Keyframes), in bytes
 //   --split print one line: value bytes of snapshots (keyframes of older repositories),
 //           deltas (keyframes now among them), trees, commits, blobs+tags, the
 //           Keyframes table, and the total
 //
 // Opens the repository through the library (vcs::Repository::open, begin(false)) and
-// sums the value sizes of Table::Objects (per object type) and Table::Keyframes; keys
+// sums the value sizes of Table::Objects (per object type), Table::Packs (packed objects
+// by their share of their block) and Table::Keyframes; keys
 // (32-byte ids) are counted apart. These are the bytes mvcs keeps, without the LMDB
 // page and B-tree overhead that `du` of .mvcs includes.
 #include <cstdio>
@@ -18,6 +19,7 @@
 
 #include "objects/ObjectType.h"
 #include "vcs/repo/Repository.h"
+#include "vcs/store/ObjectStore.h"
 
 int main(int argc, char** argv) {
   using namespace mvcs;
@@ -42,6 +44,22 @@ int main(int argc, char** argv) {
       e.second += v.size();
       return true;
     });
+    // Packed objects (vcs/store/ObjectPack.h) count their share of their block; the rest
+    // of the Packs table (the index, rounding) is counted with no type.
+    vcs::ObjectStore store(*txn);
+    const vcs::ObjectPack& pack = store.pack();
+    uint64_t packs = pack.stored_bytes(), shared = 0;
+    pack.for_each([&](const objects::ObjectId& id, const vcs::StoredObject& o) {
+      auto& e = by_type[int(o.type)];
+      size_t n = pack.stored_size(id);
+      ++e.first;
+      e.second += n;
+      shared += n;
+      ++objects;
+      return true;
+    });
+    by_type[0].second += packs - shared;
+    values += packs;
     txn->scan(vcs::Table::Keyframes, "", [&](std::string_view k, std::string_view v) {
       ++kf;
       kf_values += v.size();
@@ -56,7 +74,8 @@ int main(int argc, char** argv) {
       std::printf("%llu %llu %llu %llu %llu %llu %llu\n", bytes(objects::ObjectType::MeshSnapshot),
                   bytes(objects::ObjectType::MeshDelta), bytes(objects::ObjectType::Tree),
                   bytes(objects::ObjectType::Commit),
-                  bytes(objects::ObjectType::Blob) + bytes(objects::ObjectType::Tag), (unsigned long long)kf_values,
+                  bytes(objects::ObjectType::Blob) + bytes(objects::ObjectType::Tag) + bytes(objects::ObjectType(0)),
+                  (unsigned long long)kf_values,
                   (unsigned long long)(values + kf_values));
       return 0;
     }
@@ -74,7 +93,7 @@ int main(int argc, char** argv) {
     }
     std::printf("keyframes  %llu, value bytes %llu, key bytes %llu\n", (unsigned long long)kf,
                 (unsigned long long)kf_values, (unsigned long long)kf_keys);
-    std::printf("total      %llu value bytes (Objects + Keyframes)\n", (unsigned long long)(values + kf_values));
+    std::printf("total      %llu value bytes (Objects + Packs + Keyframes)\n", (unsigned long long)(values + kf_values));
   } catch (const std::exception& e) {
     std::fprintf(stderr, "bench_repo_bytes: %s\n", e.what());
     return 1;

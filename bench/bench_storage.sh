@@ -17,7 +17,7 @@
 #         measured: `du -sb .git/objects/pack` and `du -sb .git`
 #   zstd  whole-file zstd -19 per version (Git LFS's model): sum of `zstd -19 -c F | wc -c`
 # Commits use --allow-empty in both VCSs so that repeated versions still make commits.
-# Target: mvcs (.mvcs after gc) <= 0.5 x git's pack wherever the pack exceeds 100 KB.
+# Target (issue 17): mvcs (.mvcs after gc) <= 0.35 x git's pack wherever the pack exceeds 100 KB.
 # Timings are wall clock (date +%s.%N) of the whole commit loop and of gc.
 set -euo pipefail
 
@@ -134,7 +134,7 @@ for name in "${SETS[@]}"; do
 
   ratio=$(awk -v a="$mvcs_du" -v b="$git_pack" 'BEGIN { printf "%.3f", a / b }')
   if (( git_pack > 100 * 1024 )); then
-    target=$(awk -v a="$mvcs_du" -v b="$git_pack" 'BEGIN { print (a <= 0.5 * b) ? "OK" : "MISSED" }')
+    target=$(awk -v a="$mvcs_du" -v b="$git_pack" 'BEGIN { print (a <= 0.35 * b) ? "OK" : "MISSED" }')
   else
     target="n/a (pack<=100KB)"
   fi
@@ -161,7 +161,7 @@ for r in "${SPLIT[@]}"; do
   printf "$fmt2" "$a" "$b" "$c" "$d" "$e" "$f" "$g" "$h" "$i" "$j"
 done
 echo
-echo "mvcs_B: du -sb .mvcs after mvcs gc; mvcs_obj_B: stored value bytes (Objects + Keyframes) after gc;"
+echo "mvcs_B: du -sb .mvcs after mvcs gc; mvcs_obj_B: stored value bytes (Objects + Packs + Keyframes) after gc;"
 echo "git_pack_B: du -sb .git/objects/pack after git gc --aggressive; git_dir_B: du -sb .git;"
 echo "zstd19_B: sum over versions of zstd -19 -c FILE | wc -c; mvcs/pk: mvcs_B / git_pack_B;"
-echo "target: mvcs_B <= 0.5 x git_pack_B where git_pack_B > 100 KB; mvcs_s: commit loop + gc, seconds."
+echo "target: mvcs_B <= 0.35 x git_pack_B where git_pack_B > 100 KB; mvcs_s: commit loop + gc, seconds."

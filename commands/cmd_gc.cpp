@@ -8,7 +8,7 @@
 namespace mvcs::commands {
 
 int cmd_gc(Args& a) {
-  CLI::App app{"Drop unreachable objects, refresh mesh keyframes, recompress, and compact the store.", "gc"};
+  CLI::App app{"Drop unreachable objects, refresh mesh keyframes, pack small objects and reflogs, recompress, and compact the store.", "gc"};
   bool quiet = false;
   ProgressChoice progress_choice;
   add_progress_options(app, progress_choice);

@@ -20,7 +20,7 @@ for arg in "$@"; do
 done
 packages=(
   build-essential cmake pkg-config
-  liblmdb-dev libzstd-dev libcrypto++-dev libxxhash-dev
+  liblmdb-dev libzstd-dev liblzma-dev libcrypto++-dev libxxhash-dev
   libopenmesh-dev libnanoflann-dev libeigen3-dev
   libcli11-dev libosmesa6-dev libpng-dev
   nlohmann-json3-dev

@@ -408,7 +408,7 @@ TEST(CliBasicsTest, LogAndShowJsonShape) {
 }
 
 // A repository of format 1 (before file layouts) is read as it is; the first command that
-// writes records format 2, and files committed since come back byte for byte.
+// writes records the current format (3), and files committed since come back byte for byte.
 TEST(CliBasicsTest, FormatOneRepositoriesKeepWorking) {
   CliHarness h;
   h.init();
@@ -416,13 +416,13 @@ TEST(CliBasicsTest, FormatOneRepositoriesKeepWorking) {
   ASSERT_EQ(h.run({"add", "a.obj"}).exit, 0);
   ASSERT_EQ(h.run({"commit", "-q", "-m", "a"}).exit, 0);
   std::string config = h.read(".mvcs/config");
-  config.replace(config.find("formatversion = 2"), 17, "formatversion = 1");
+  config.replace(config.find("formatversion = 3"), 17, "formatversion = 1");
   h.write(".mvcs/config", config);
   EXPECT_EQ(h.run({"log", "--oneline"}).exit, 0);
   EXPECT_TRUE(contains(h.read(".mvcs/config"), "formatversion = 1")) << "reading rewrote the config";
   h.copy_shared("exports/spot_blender.obj", "b.obj");
   ASSERT_EQ(h.run({"add", "b.obj"}).exit, 0);
-  EXPECT_TRUE(contains(h.read(".mvcs/config"), "formatversion = 2")) << h.read(".mvcs/config");
+  EXPECT_TRUE(contains(h.read(".mvcs/config"), "formatversion = 3")) << h.read(".mvcs/config");
   ASSERT_EQ(h.run({"commit", "-q", "-m", "b"}).exit, 0);
   fs::remove(h.path("b.obj"));
   ASSERT_EQ(h.run({"restore", "b.obj"}).exit, 0);
@@ -437,10 +437,10 @@ TEST(CliBasicsTest, NewerFormatVersionIsRefused) {
   ASSERT_EQ(h.run({"add", "a.txt"}).exit, 0);
   ASSERT_EQ(h.run({"commit", "-q", "-m", "a"}).exit, 0);
   std::string config = h.read(".mvcs/config");
-  ASSERT_TRUE(contains(config, "formatversion = 2")) << config;
-  config.replace(config.find("formatversion = 2"), 17, "formatversion = 99");
+  ASSERT_TRUE(contains(config, "formatversion = 3")) << config;
+  config.replace(config.find("formatversion = 3"), 17, "formatversion = 99");
   h.write(".mvcs/config", config);
-  const std::string store_before = read_whole_file(h.path(".mvcs/store/data.mdb"));
+  const std::string store_before = read_whole_file(h.path(".mvcs/data.mdb"));
   h.write("b.txt", "b\n");
   for (std::vector<std::string> args : std::vector<std::vector<std::string>>{
            {"status"}, {"log"}, {"add", "b.txt"}, {"commit", "--allow-empty", "-m", "x"}, {"branch", "x"},
@@ -452,7 +452,7 @@ TEST(CliBasicsTest, NewerFormatVersionIsRefused) {
     EXPECT_TRUE(contains(r.err, "version")) << r.describe();
   }
   EXPECT_EQ(h.read(".mvcs/config"), config) << "the config of a newer repository was rewritten";
-  EXPECT_TRUE(read_whole_file(h.path(".mvcs/store/data.mdb")) == store_before) << "the store was written";
+  EXPECT_TRUE(read_whole_file(h.path(".mvcs/data.mdb")) == store_before) << "the store was written";
   // A garbage version is refused clearly too.
   std::string garbage = config;
   garbage.replace(garbage.find("formatversion = 99"), 18, "formatversion = x1");
@@ -478,7 +478,7 @@ TEST(CliBasicsTest, ConfigValuesWithNewlinesRoundTripAndTheRepositoryStillOpens)
   CliResult get = h.run({"config", "user.name"});
   EXPECT_EQ(get.exit, 0) << get.describe();
   EXPECT_EQ(get.out, hostile + "\n");
-  EXPECT_EQ(h.run({"config", "core.formatversion"}).out, "2\n") << h.read(".mvcs/config");
+  EXPECT_EQ(h.run({"config", "core.formatversion"}).out, "3\n") << h.read(".mvcs/config");
   EXPECT_EQ(h.run({"status"}).exit, 0) << h.read(".mvcs/config");
   EXPECT_EQ(h.run({"config", "user.email", "  spaced  "}).exit, 0);
   EXPECT_EQ(h.run({"config", "user.email"}).out, "  spaced  \n");
@@ -513,8 +513,8 @@ TEST(CliBasicsTest, ConfigSetGetUnsetList) {
   EXPECT_EQ(bad.exit, kExitError) << bad.describe();
   CliResult managed = h.run({"config", "core.formatversion", "1"});
   EXPECT_EQ(managed.exit, kExitError) << managed.describe();
-  EXPECT_TRUE(contains(h.read(".mvcs/config"), "formatversion = 2"));
-  EXPECT_EQ(h.run({"config", "core.formatversion"}).out, "2\n");
+  EXPECT_TRUE(contains(h.read(".mvcs/config"), "formatversion = 3"));
+  EXPECT_EQ(h.run({"config", "core.formatversion"}).out, "3\n");
 
   // --global goes to $HOME/.mvcsconfig (HOME is the sandbox's), or $MVCS_CONFIG_GLOBAL.
   EXPECT_EQ(h.run({"config", "--global", "user.name", "Global"}).exit, 0);

@@ -225,5 +225,43 @@ TEST_F(HistoryTest, FsckAndGcKeepEveryVersion) {
   expect_version("HEAD~5", 9);
 }
 
+// gc packs the small objects and the reflog (docs/format.md, "Packs"): short ids, log
+// --stat, the reflog, new commits on top, a clone and a second gc all work on what it
+// packed, and the repository is smaller.
+TEST_F(HistoryTest, PackedObjectsServeEveryCommand) {
+  const std::string stat_before = h.must({"log", "--stat"}).out;
+  const std::string reflog_before = h.must({"reflog"}).out;
+  const uintmax_t before = fs::file_size(h.path(".mvcs/data.mdb"));
+  ASSERT_EQ(h.run({"gc", "-q"}).exit, 0);
+  EXPECT_LT(fs::file_size(h.path(".mvcs/data.mdb")), before * 9 / 10);
+  EXPECT_EQ(h.must({"log", "--stat"}).out, stat_before);
+  EXPECT_EQ(h.must({"reflog"}).out, reflog_before);
+  EXPECT_EQ(h.must({"cat-object", "-t", id_of(3).substr(0, 8)}).out, "commit\n");
+  EXPECT_EQ(resolve(id_of(4).substr(0, 6)), id_of(4));
+  expect_version(id_of(2).substr(0, 10), 2);
+  if (::testing::Test::HasFatalFailure()) return;
+
+  // New loose objects beside the pack; then a second gc packs them too.
+  h.copy_in(version_file(1), "part.obj");
+  ASSERT_EQ(h.run({"commit", "-q", "-a", "-m", "back to v1"}).exit, 0);
+  EXPECT_EQ(h.must({"reflog"}).out.substr(0, 8), h.commit_ids().front().substr(0, 7) + " ");
+  EXPECT_EQ(h.run({"fsck", "-q"}).exit, 0);
+  ASSERT_EQ(h.run({"gc", "-q"}).exit, 0);
+  CliResult f = h.run({"fsck"});
+  EXPECT_EQ(f.exit, 0) << f.describe();
+  EXPECT_TRUE(contains(f.out, "checked " + std::to_string(3 * (kVersions + 1)) + " objects")) << f.out;
+  expect_version("HEAD~1", kVersions);
+  if (::testing::Test::HasFatalFailure()) return;
+
+  // A clone reads every object out of the pack.
+  const fs::path clone = h.root() / "clone";
+  CliResult c = h.run({"clone", "-q", h.work().string(), clone.string()});
+  ASSERT_EQ(c.exit, 0) << c.describe();
+  CliOptions there;
+  there.cwd = "../clone";
+  EXPECT_EQ(h.run({"fsck", "-q"}, there).exit, 0);
+  EXPECT_EQ(h.run({"log", "--format=%H"}, there).out, h.must({"log", "--format=%H"}).out);
+}
+
 }  // namespace
 }  // namespace mvcs::test

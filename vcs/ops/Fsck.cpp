@@ -81,11 +81,8 @@ FsckReport check(Repository& repo, Progress* progress) {
       },
       r.problems, progress);
 
-  size_t stored = 0;
-  t.txn->scan(Table::Objects, "", [&](std::string_view, std::string_view) {
-    ++stored;
-    return true;
-  });
+  for (auto& p : t.store.pack().check()) r.problems.push_back(std::move(p));
+  size_t stored = t.store.count();
   r.dangling = stored > r.objects ? stored - r.objects : 0;
   return r;
 }

@@ -3,15 +3,90 @@
 #include <map>
 #include <set>
 
+#include "objects/ContentHash.h"
 #include "objects/MeshSnapshot.h"
 #include "vcs/base/Error.h"
 #include "vcs/store/FlatTree.h"
 #include "vcs/store/ObjectGraph.h"
+#include "vcs/store/ObjectPack.h"
+#include "vcs/store/RefLog.h"
 #include "vcs/repo/RepoTransaction.h"
 
 namespace mvcs::vcs {
 using objects::ObjectId;
 using objects::ObjectType;
+
+namespace {
+
+uint64_t stored_bytes(Transaction& txn) {
+  uint64_t bytes = 0;
+  for (Table table : {Table::Objects, Table::Packs})
+    txn.scan(table, "", [&](std::string_view, std::string_view value) {
+      bytes += value.size();
+      return true;
+    });
+  return bytes;
+}
+
+// Pack order: by kind (commits, then tags, trees, deltas, snapshots, blobs), each in the
+// walk's order, so a block holds one kind's neighbours in history.
+std::vector<ObjectId> pack_order(const ObjectStore& store, const std::vector<ObjectId>& kept) {
+  const ObjectType kinds[] = {ObjectType::Commit, ObjectType::Tag, ObjectType::Tree,
+                              ObjectType::MeshDelta, ObjectType::MeshSnapshot, ObjectType::Blob};
+  std::map<ObjectType, std::vector<ObjectId>> by_kind;
+  for (const ObjectId& id : kept) by_kind[*store.type_of(id)].push_back(id);
+  std::vector<ObjectId> order;
+  for (ObjectType k : kinds) order.insert(order.end(), by_kind[k].begin(), by_kind[k].end());
+  return order;
+}
+
+// Every kept object small enough goes into a new pack, the others stay loose at the gc
+// level; loose copies of packed objects and everything not kept go. Each kept object is
+// read (and its hash checked) before, and read back from the new pack after: a pack
+// that does not give back every object it should is an error, and the transaction, with
+// everything gc did, is discarded.
+void repack(ObjectStore& store, const std::vector<ObjectId>& kept, int level, Progress* progress) {
+  Transaction& txn = store.transaction();
+  ObjectStore dense(txn, level);
+  PackWriter writer(txn);
+  std::set<ObjectId> packed, loose;
+  std::vector<ObjectId> order = pack_order(store, kept);
+  ProgressScope bar(progress, "Compressing objects", order.size());
+  uint64_t done = 0;
+  for (const ObjectId& id : order) {
+    bar.advance(++done);
+    StoredObject o = store.read(id);
+    if (o.bytes.size() <= kMaxPackedObject) {
+      writer.add(id, o.type, o.bytes);
+      packed.insert(id);
+    } else {
+      dense.put_with_id(id, o.type, o.bytes);
+      loose.insert(id);
+    }
+  }
+  writer.finish();
+  std::vector<std::string> doomed;
+  txn.scan(Table::Objects, "", [&](std::string_view key, std::string_view) {
+    if (!loose.count(ObjectId::from_raw(key))) doomed.emplace_back(key);
+    return true;
+  });
+  for (const auto& k : doomed) txn.erase(Table::Objects, k);
+  store.reload_pack();
+
+  ObjectPack fresh(txn);
+  auto problems = fresh.check();
+  size_t found = 0;
+  fresh.for_each([&](const ObjectId& id, const StoredObject& o) {
+    if (!packed.count(id) || objects::hash_object(o.type, o.bytes) != id)
+      problems.push_back("object " + id.hex() + " does not read back from the new pack");
+    ++found;
+    return problems.empty();
+  });
+  if (problems.empty() && found != packed.size()) problems.push_back("the new pack lost objects");
+  if (!problems.empty()) throw Error(ErrorCode::Io, "gc: " + problems.front() + "; nothing was changed");
+}
+
+}  // namespace
 
 GcReport gc(Repository& repo, Progress* progress) {
   GcReport r;
@@ -52,7 +127,7 @@ GcReport gc(Repository& repo, Progress* progress) {
     // Then one sweep: keyframes not wanted, and objects neither reachable nor the
     // object of a kept keyframe.
     std::set<ObjectId> kept_keyframes;
-    std::vector<std::string> doomed, doomed_keyframes;
+    std::vector<std::string> doomed_keyframes;
     t.txn->scan(Table::Keyframes, "", [&](std::string_view key, std::string_view value) {
       if (key.size() == ObjectId::kSize && wanted.count(ObjectId::from_raw(key)) && value.size() == ObjectId::kSize)
         kept_keyframes.insert(ObjectId::from_raw(value));
@@ -60,35 +135,20 @@ GcReport gc(Repository& repo, Progress* progress) {
         doomed_keyframes.emplace_back(key);
       return true;
     });
-    t.txn->scan(Table::Objects, "", [&](std::string_view key, std::string_view value) {
-      r.bytes_before += value.size();
-      ObjectId id = ObjectId::from_raw(key);
-      auto it = g.reachable.find(id);
-      bool keep = kept_keyframes.count(id) || (it != g.reachable.end() && !g.keyframe_only.count(id));
-      if (!keep) doomed.emplace_back(key);
-      return true;
-    });
     for (const auto& k : doomed_keyframes) t.txn->erase(Table::Keyframes, k);
-    for (const auto& k : doomed) t.txn->erase(Table::Objects, k);
-    r.objects_removed = doomed.size();
     r.keyframes_removed = doomed_keyframes.size();
-
-    // Recompress everything kept at the gc level.
-    ObjectStore dense(*t.txn, repo.settings().gc_level);
-    std::vector<ObjectId> ids;
-    t.txn->scan(Table::Objects, "", [&](std::string_view key, std::string_view) {
-      ids.push_back(ObjectId::from_raw(key));
-      return true;
-    });
-    ProgressScope bar(progress, "Compressing objects", ids.size());
-    uint64_t done = 0;
-    for (const ObjectId& id : ids) {
-      bar.advance(++done);
-      StoredObject o = t.store.read(id);
-      dense.put_with_id(id, o.type, o.bytes);
-      r.bytes_after += t.store.stored_size(id);
-    }
-    r.objects_kept = ids.size();
+    std::vector<ObjectId> kept;
+    for (const ObjectId& id : g.order)
+      if (!g.keyframe_only.count(id) || kept_keyframes.count(id)) kept.push_back(id);
+    for (const ObjectId& id : kept_keyframes)
+      if (!g.reachable.count(id)) kept.push_back(id);  // written by this gc
+    r.bytes_before = stored_bytes(*t.txn);
+    const size_t before = t.store.count();
+    repack(t.store, kept, repo.settings().gc_level, progress);
+    RefLog(*t.txn).pack(repo.settings().gc_level);
+    r.objects_kept = kept.size();
+    r.objects_removed = before - kept.size();
+    r.bytes_after = stored_bytes(*t.txn);
     t.commit();
   }
   r.compacted = repo.backend().compact();

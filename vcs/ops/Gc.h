@@ -1,4 +1,5 @@
-// `mvcs gc`: drop unreachable objects, refresh keyframes, recompress, compact the store.
+// `mvcs gc`: drop unreachable objects, refresh keyframes, pack the small objects and the
+// reflogs (vcs/store/ObjectPack.h, RefLog::pack), recompress the rest, compact the store.
 #pragma once
 
 #include <cstdint>

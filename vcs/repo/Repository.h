@@ -20,7 +20,8 @@
 
 namespace mvcs::vcs {
 
-inline constexpr int kFormatVersion = 2;
+// 3: gc's packs (Table::Packs, packed reflog entries); 2: file layouts. docs/format.md.
+inline constexpr int kFormatVersion = 3;
 
 class Repository {
  public:

@@ -32,8 +32,7 @@ std::optional<ObjectId> by_short_id(const ObjectStore& store, std::string_view h
   ObjectId lo = *ObjectId::from_hex(padded);
   std::string raw_prefix(lo.raw().substr(0, lower.size() / 2));
   std::vector<ObjectId> found;
-  store.transaction().scan(Table::Objects, raw_prefix, [&](std::string_view key, std::string_view) {
-    ObjectId id = ObjectId::from_raw(key);
+  store.for_each_id(raw_prefix, [&](const ObjectId& id) {
     if (id.hex().compare(0, lower.size(), lower) == 0) found.push_back(id);
     return found.size() < 2;
   });

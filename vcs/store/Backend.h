@@ -21,8 +21,9 @@ enum class Table : uint8_t {
   Keyframes = 3,  // mesh delta id -> id of an object caching the mesh it produces
   State = 4,      // small named values (e.g. MERGE_HEAD, ORIG_HEAD)
   RefLogs = 5,    // each logged ref's past values (vcs/store/RefLog.h)
+  Packs = 6,      // gc's blocks of small objects and their index (vcs/store/ObjectPack.h)
 };
-inline constexpr int kTableCount = 6;
+inline constexpr int kTableCount = 7;
 
 class Transaction {
  public:

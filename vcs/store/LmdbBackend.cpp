@@ -44,12 +44,19 @@ std::string piece_key(std::string_view main_key, uint32_t i) {
   return k;
 }
 
-// The pieces of a value: full pages, then inline-sized remainders.
+// The pieces of a value: full pages, then the remainder: in a page of its own when it is
+// more than half a page (inline, it would fill most of a leaf page, and a small store's
+// tree would grow a level: two leaves and a branch page instead of one leaf), else in
+// inline-sized pieces.
 std::vector<std::string_view> pieces_of(std::string_view v) {
   std::vector<std::string_view> out;
   while (v.size() >= kPagePayload) {
     out.push_back(v.substr(0, kPagePayload));
     v.remove_prefix(kPagePayload);
+  }
+  if (v.size() > kPagePayload / 2) {
+    out.push_back(v);
+    return out;
   }
   while (!v.empty()) {
     out.push_back(v.substr(0, kInline));

@@ -105,6 +105,7 @@ ObjectGraph walk_objects(const ObjectStore& store, bool verify, Progress* progre
         continue;
       }
       g.reachable.emplace(id, o->type);
+      g.order.push_back(id);
       bar.advance(g.reachable.size());
       switch (o->type) {
         case ObjectType::Commit: {
@@ -149,6 +150,7 @@ ObjectGraph walk_objects(const ObjectStore& store, bool verify, Progress* progre
     if (!g.reachable.count(delta) || g.reachable.count(kf)) return true;
     if (auto type = store.type_of(kf)) {
       g.reachable.emplace(kf, *type);
+      g.order.push_back(kf);
       g.keyframe_only.insert(kf);
     } else {
       g.problems.push_back("keyframe " + kf.hex() + " of mesh delta " + delta.hex() + " is missing");

@@ -21,6 +21,9 @@ namespace mvcs::vcs {
 struct ObjectGraph {
   // Reachable objects with their types; the keyframes of reachable deltas among them.
   std::map<objects::ObjectId, objects::ObjectType> reachable;
+  // The same ids in the order the walk reached them: down each history from its ref, so
+  // neighbours in history are neighbours here (gc packs in this order).
+  std::vector<objects::ObjectId> order;
   // Objects reachable only as keyframes (a cache: gc keeps those still wanted).
   std::set<objects::ObjectId> keyframe_only;
   // Mesh deltas: each one's base (absent for first versions) and expected content id.

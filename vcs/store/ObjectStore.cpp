@@ -1,5 +1,6 @@
 #include "vcs/store/ObjectStore.h"
 
+#include <algorithm>
 #include <future>
 
 #include <zstd.h>
@@ -7,6 +8,7 @@
 #include "objects/ContentHash.h"
 #include "objects/CorruptObject.h"
 #include "vcs/base/Error.h"
+#include "vcs/store/ZstdFrame.h"
 
 namespace mvcs::vcs {
 using objects::CorruptObject;
@@ -20,12 +22,10 @@ constexpr uint8_t kValueFormat = 1;
 constexpr unsigned long long kMaxObject = 1ull << 34;
 
 std::string compress(ObjectType type, std::string_view bytes, int level) {
-  std::string out(2 + ZSTD_compressBound(bytes.size()), '\0');
-  out[0] = char(kValueFormat);
-  out[1] = char(type);
-  size_t n = ZSTD_compress(out.data() + 2, out.size() - 2, bytes.data(), bytes.size(), level);
-  if (ZSTD_isError(n)) throw StorageError(std::string("zstd: ") + ZSTD_getErrorName(n));
-  out.resize(2 + n);
+  std::string out;
+  out.push_back(char(kValueFormat));
+  out.push_back(char(type));
+  append_zstd_frame(out, bytes, level);
   return out;
 }
 
@@ -34,14 +34,7 @@ StoredObject decompress(const ObjectId& id, std::string_view value) {
     throw CorruptObject("object " + id.hex() + ": unknown storage format");
   auto type = objects::type_from_byte(uint8_t(value[1]));
   if (!type) throw CorruptObject("object " + id.hex() + ": unknown type");
-  std::string_view frame = value.substr(2);
-  unsigned long long size = ZSTD_getFrameContentSize(frame.data(), frame.size());
-  if (size == ZSTD_CONTENTSIZE_ERROR || size == ZSTD_CONTENTSIZE_UNKNOWN || size > kMaxObject)
-    throw CorruptObject("object " + id.hex() + ": bad compressed frame");
-  StoredObject o{*type, std::string(size, '\0')};
-  size_t n = ZSTD_decompress(o.bytes.data(), o.bytes.size(), frame.data(), frame.size());
-  if (ZSTD_isError(n) || n != size) throw CorruptObject("object " + id.hex() + ": does not decompress");
-  return o;
+  return StoredObject{*type, inflate_zstd_frame(value.substr(2), kMaxObject, "object " + id.hex())};
 }
 
 }  // namespace
@@ -56,16 +49,52 @@ void ObjectStore::put_with_id(const ObjectId& id, ObjectType type, std::string_v
   txn_.put(Table::Objects, id.raw(), compress(type, bytes, level_));
 }
 
+bool ObjectStore::has(const ObjectId& id) const {
+  return txn_.contains(Table::Objects, id.raw()) || pack().contains(id);
+}
+
+const ObjectPack& ObjectStore::pack() const {
+  std::lock_guard<std::mutex> hold(pack_lock_);
+  if (!pack_) pack_ = std::make_unique<ObjectPack>(txn_);
+  return *pack_;
+}
+
+void ObjectStore::reload_pack() const {
+  std::lock_guard<std::mutex> hold(pack_lock_);
+  pack_.reset();
+}
+
 std::optional<ObjectType> ObjectStore::type_of(const ObjectId& id) const {
   auto v = txn_.get(Table::Objects, id.raw());
-  if (!v || v->size() < 2) return std::nullopt;
+  if (!v) return pack().type_of(id);
+  if (v->size() < 2) return std::nullopt;
   return objects::type_from_byte(uint8_t((*v)[1]));
 }
 
 std::optional<StoredObject> ObjectStore::get(const ObjectId& id) const {
   auto v = txn_.get(Table::Objects, id.raw());
-  if (!v) return std::nullopt;
+  if (!v) return pack().get(id);
   return decompress(id, *v);
+}
+
+void ObjectStore::for_each_id(std::string_view raw_prefix, const std::function<bool(const ObjectId&)>& visit) const {
+  std::vector<ObjectId> ids = pack().ids_with_prefix(raw_prefix);
+  txn_.scan(Table::Objects, raw_prefix, [&](std::string_view key, std::string_view) {
+    ids.push_back(ObjectId::from_raw(key));
+    return true;
+  });
+  std::sort(ids.begin(), ids.end());
+  for (const ObjectId& id : ids)
+    if (!visit(id)) return;
+}
+
+size_t ObjectStore::count() const {
+  size_t n = pack().size();
+  txn_.scan(Table::Objects, "", [&](std::string_view, std::string_view) {
+    ++n;
+    return true;
+  });
+  return n;
 }
 
 StoredObject ObjectStore::read(const ObjectId& id, bool verify) const {
@@ -86,12 +115,18 @@ StoredObject ObjectStore::read(const ObjectId& id, ObjectType expected, bool ver
 
 size_t ObjectStore::stored_size(const ObjectId& id) const {
   auto v = txn_.get(Table::Objects, id.raw());
-  return v ? v->size() : 0;
+  return v ? v->size() : pack().stored_size(id);
 }
 
 std::string ObjectStore::read_prefix(const ObjectId& id, size_t n, size_t* whole_size) const {
   auto v = txn_.get(Table::Objects, id.raw());
-  if (!v) throw Error(ErrorCode::MissingObject, "missing object " + id.hex());
+  if (!v) {
+    // A packed object is small (kMaxPackedObject): its block is inflated whole anyway.
+    auto o = pack().get(id);
+    if (!o) throw Error(ErrorCode::MissingObject, "missing object " + id.hex());
+    if (whole_size) *whole_size = o->bytes.size();
+    return o->bytes.substr(0, n);
+  }
   if (v->size() < 2 || uint8_t((*v)[0]) != kValueFormat) throw CorruptObject("object " + id.hex() + ": unknown storage format");
   if (whole_size) {
     unsigned long long size = ZSTD_getFrameContentSize(v->data() + 2, v->size() - 2);

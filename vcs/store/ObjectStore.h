@@ -1,11 +1,15 @@
 // Content-addressed objects on a Transaction: hashing, deduplication, zstd compression.
 //
-// The stored value of an object is: format byte (1), type byte, zstd frame of the bytes.
-// put() of bytes already present writes nothing. Readers decompress and, where asked,
+// The stored value of a loose object is: format byte (1), type byte, zstd frame of the
+// bytes; gc packs the small ones (vcs/store/ObjectPack.h), and reads find both, loose
+// first. put() of bytes already present (loose or packed) writes nothing. Readers decompress and, where asked,
 // re-hash (fsck and received objects always do). The store is a view on one transaction
 // and lives no longer than it.
 #pragma once
 
+#include <functional>
+#include <memory>
+#include <mutex>
 #include <optional>
 #include <string>
 #include <string_view>
@@ -17,13 +21,9 @@
 #include "objects/Tag.h"
 #include "objects/Tree.h"
 #include "vcs/store/Backend.h"
+#include "vcs/store/ObjectPack.h"
 
 namespace mvcs::vcs {
-
-struct StoredObject {
-  objects::ObjectType type;
-  std::string bytes;
-};
 
 class ObjectStore {
  public:
@@ -34,7 +34,7 @@ class ObjectStore {
   // Stores with a known id (received objects, recompression). The caller vouches for it.
   void put_with_id(const objects::ObjectId& id, objects::ObjectType type, std::string_view bytes);
 
-  bool has(const objects::ObjectId& id) const { return txn_.contains(Table::Objects, id.raw()); }
+  bool has(const objects::ObjectId& id) const;
   std::optional<objects::ObjectType> type_of(const objects::ObjectId& id) const;
   std::optional<StoredObject> get(const objects::ObjectId& id) const;
   // Throws Error(MissingObject) when absent, CorruptObject when undecodable or when the
@@ -55,11 +55,23 @@ class ObjectStore {
   objects::MeshDelta delta(const objects::ObjectId& id, size_t* encoded_size = nullptr) const;
   objects::DeltaSummary delta_summary(const objects::ObjectId& id, size_t* encoded_size = nullptr) const;
 
+  // Every stored id (loose and packed) whose raw bytes start with `raw_prefix`, in id
+  // order, until `visit` returns false.
+  void for_each_id(std::string_view raw_prefix, const std::function<bool(const objects::ObjectId&)>& visit) const;
+  // Objects stored, loose and packed.
+  size_t count() const;
+  // The pack as this transaction had it when first read; reload_pack() after writing
+  // a new one (vcs/store/ObjectPack.h).
+  const ObjectPack& pack() const;
+  void reload_pack() const;
+
   Transaction& transaction() const { return txn_; }
 
  private:
   Transaction& txn_;
   int level_;
+  mutable std::mutex pack_lock_;
+  mutable std::unique_ptr<ObjectPack> pack_;
 };
 
 }  // namespace mvcs::vcs

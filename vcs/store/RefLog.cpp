@@ -1,10 +1,16 @@
 #include "vcs/store/RefLog.h"
 
+#include <algorithm>
 #include <charconv>
 #include <cstdio>
 
+#include "objects/ByteReader.h"
+#include "objects/ByteWriter.h"
+#include "objects/CorruptObject.h"
+
 #include "vcs/base/Error.h"
 #include "vcs/store/Refs.h"
+#include "vcs/store/ZstdFrame.h"
 
 namespace mvcs::vcs {
 using objects::ObjectId;
@@ -16,6 +22,11 @@ namespace {
 // log oldest first (0x01 cannot occur in a ref name).
 constexpr char kSeparator = '\x01';
 const std::string kNone(64, '0');
+
+// gc's packed entries (RefLog::pack): under 0x01 alone, a key no log's prefix matches and
+// names() skips.
+const std::string kPackedKey(1, kSeparator);
+constexpr uint8_t kPackedFormat = 1;
 
 std::string entries_prefix(std::string_view ref) { return std::string(ref) + kSeparator; }
 
@@ -83,16 +94,84 @@ void RefLog::append(std::string_view ref, const RefLogEntry& e) {
   txn_.put(Table::RefLogs, ref, std::to_string(seq + 1));
 }
 
+std::vector<std::pair<std::string, std::string>> RefLog::packed() const {
+  std::vector<std::pair<std::string, std::string>> out;
+  auto v = txn_.get(Table::RefLogs, kPackedKey);
+  if (!v) return out;
+  try {
+    if (v->empty() || uint8_t((*v)[0]) != kPackedFormat) throw objects::CorruptObject("unknown format");
+    std::string bytes = inflate_zstd_frame(std::string_view(*v).substr(1), uint64_t(1) << 32, "the frame");
+    objects::ByteReader r(bytes, "packed reflog entries");
+    uint64_t count = r.count(bytes.size());
+    for (uint64_t i = 0; i < count; ++i) {
+      std::string key = r.str();
+      out.emplace_back(std::move(key), r.str());
+    }
+    r.expect_done();
+  } catch (const objects::CorruptObject& e) {
+    throw Error(ErrorCode::BadInput, std::string("the packed reflog entries: ") + e.what());
+  }
+  return out;
+}
+
+std::vector<std::pair<std::string, std::string>> RefLog::entries(std::string_view ref) const {
+  const std::string prefix = entries_prefix(ref);
+  std::vector<std::pair<std::string, std::string>> out;
+  for (auto& kv : packed())
+    if (kv.first.rfind(prefix, 0) == 0) out.push_back(std::move(kv));
+  txn_.scan(Table::RefLogs, prefix, [&](std::string_view key, std::string_view line) {
+    out.emplace_back(key, line);
+    return true;
+  });
+  // The keys order a log by sequence number (packed entries are the older ones).
+  std::sort(out.begin(), out.end());
+  return out;
+}
+
+void RefLog::unpack() {
+  auto all = packed();
+  if (all.empty() && !txn_.contains(Table::RefLogs, kPackedKey)) return;
+  for (const auto& [key, line] : all) txn_.put(Table::RefLogs, key, line);
+  txn_.erase(Table::RefLogs, kPackedKey);
+}
+
+size_t RefLog::pack(int level) {
+  auto all = packed();
+  std::vector<std::string> loose;
+  txn_.scan(Table::RefLogs, "", [&](std::string_view key, std::string_view line) {
+    if (key.find(kSeparator) != key.npos && key != kPackedKey) {
+      all.emplace_back(key, line);
+      loose.emplace_back(key);
+    }
+    return true;
+  });
+  for (const auto& k : loose) txn_.erase(Table::RefLogs, k);
+  if (all.empty()) {
+    txn_.erase(Table::RefLogs, kPackedKey);
+    return 0;
+  }
+  std::sort(all.begin(), all.end());
+  objects::ByteWriter w;
+  w.varint(all.size());
+  for (const auto& [key, line] : all) {
+    w.str(key);
+    w.str(line);
+  }
+  std::string value(1, char(kPackedFormat));
+  append_zstd_frame(value, w.bytes(), level, true);
+  txn_.put(Table::RefLogs, kPackedKey, value);
+  return all.size();
+}
+
 std::vector<RefLogEntry> RefLog::read(std::string_view ref) const {
   std::vector<RefLogEntry> out;
-  txn_.scan(Table::RefLogs, entries_prefix(ref), [&](std::string_view, std::string_view line) {
+  for (const auto& [key, line] : entries(ref)) {
     try {
       out.push_back(parse_ref_log_line(line));
     } catch (const Error& e) {
       throw Error(ErrorCode::BadInput, "the reflog of " + std::string(ref) + ": " + e.what());
     }
-    return true;
-  });
+  }
   return {out.rbegin(), out.rend()};
 }
 
@@ -108,6 +187,7 @@ std::vector<std::string> RefLog::names() const {
 }
 
 void RefLog::remove(std::string_view ref) {
+  unpack();
   std::vector<std::string> keys;
   txn_.scan(Table::RefLogs, entries_prefix(ref), [&](std::string_view key, std::string_view) {
     keys.emplace_back(key);
@@ -126,6 +206,7 @@ void RefLog::rename(std::string_view from, std::string_view to) {
 }
 
 size_t RefLog::drop(std::string_view ref, const std::function<bool(size_t, const RefLogEntry&)>& drop) {
+  unpack();
   std::vector<std::pair<std::string, RefLogEntry>> entries;  // oldest first
   txn_.scan(Table::RefLogs, entries_prefix(ref), [&](std::string_view key, std::string_view line) {
     entries.emplace_back(std::string(key), parse_ref_log_line(line));
@@ -145,10 +226,7 @@ void RefLog::for_each(const std::function<bool(std::string_view, size_t, const s
                                                std::string_view)>& visit) const {
   for (const std::string& ref : names()) {
     std::vector<std::string> lines;
-    txn_.scan(Table::RefLogs, entries_prefix(ref), [&](std::string_view, std::string_view line) {
-      lines.emplace_back(line);
-      return true;
-    });
+    for (auto& kv : entries(ref)) lines.push_back(std::move(kv.second));
     for (size_t i = 0; i < lines.size(); ++i) {
       std::optional<RefLogEntry> e;
       try {

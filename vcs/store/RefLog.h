@@ -8,7 +8,8 @@
 // Tags are not logged; refs/stash is not either (the stash stack is the stash commits'
 // third parents, vcs/ops/Stash.h). Entries stay until `reflog expire` or `reflog delete`
 // removes them, or their ref is deleted; they are roots for gc and fsck
-// (vcs/store/ObjectGraph.h). Stored form: docs/format.md, "Reflogs".
+// (vcs/store/ObjectGraph.h). gc packs them into one compressed record (pack()). Stored
+// form: docs/format.md, "Reflogs".
 #pragma once
 
 #include <functional>
@@ -65,8 +66,19 @@ class RefLog {
   // unparseable ones as nullopt with their raw line, until `visit` returns false.
   void for_each(const std::function<bool(std::string_view ref, size_t n, const std::optional<RefLogEntry>&,
                                          std::string_view line)>& visit) const;
+  // gc: moves every log's entries into one zstd frame at `level` (with those packed
+  // before), keeping their keys; reads see them as before, and the first command that
+  // removes, drops or renames entries puts them back as records first. Returns how many
+  // entries are packed.
+  size_t pack(int level);
 
  private:
+  // Every (key, line) of the packed frame; Error(BadInput) if it does not decode.
+  std::vector<std::pair<std::string, std::string>> packed() const;
+  // `ref`'s (key, line) pairs, loose and packed, oldest first.
+  std::vector<std::pair<std::string, std::string>> entries(std::string_view ref) const;
+  void unpack();
+
   Transaction& txn_;
 };
 

@@ -2,6 +2,8 @@
 // appended by Refs in the transaction that moves the ref, renamed, dropped and removed.
 #include <gtest/gtest.h>
 
+#include <zstd.h>
+
 #include "objects/ContentHash.h"
 #include "tests/vcs/StoreTest.h"
 #include "vcs/base/Error.h"
@@ -145,6 +147,92 @@ TEST_P(RefLogTest, RefsLogEveryMoveInTheSameTransaction) {
   refs.remove("refs/heads/main", std::nullopt);
   EXPECT_TRUE(refs.log("refs/heads/main").empty());
   EXPECT_FALSE(RefLog(*txn).exists("refs/heads/main"));
+}
+
+// gc packs every log's entries into one compressed record (RefLog::pack): reads see the
+// same logs, appends go on after them, and the edits that remove entries unpack first.
+TEST_P(RefLogTest, PackedEntriesReadAsBeforeAndStillEdit) {
+  auto txn = repo_->begin(true);
+  RefLog log(*txn);
+  for (int i = 0; i < 40; ++i) {
+    RefLogEntry e{i ? std::optional(id_of(std::to_string(i - 1))) : std::nullopt, id_of(std::to_string(i)), kWho,
+                  "commit: step " + std::to_string(i)};
+    log.append("HEAD", e);
+    log.append("refs/heads/main", e);
+  }
+  log.append("refs/heads/ab", {std::nullopt, id_of("x"), kWho, "other"});
+  const auto head = log.read("HEAD"), main = log.read("refs/heads/main"), ab = log.read("refs/heads/ab");
+  const auto names = log.names();
+
+  EXPECT_EQ(log.pack(19), 81u);
+  size_t records = 0;
+  txn->scan(Table::RefLogs, "", [&](std::string_view, std::string_view) {
+    ++records;
+    return true;
+  });
+  EXPECT_EQ(records, 4u) << "three counters and the packed entries";
+  EXPECT_EQ(log.read("HEAD"), head);
+  EXPECT_EQ(log.read("refs/heads/main"), main);
+  EXPECT_EQ(log.names(), names);
+  size_t visited = 0;
+  log.for_each([&](std::string_view ref, size_t n, const std::optional<RefLogEntry>& e, std::string_view) {
+    EXPECT_TRUE(e.has_value());
+    if (ref == "HEAD") EXPECT_EQ(*e, head.at(n));
+    ++visited;
+    return true;
+  });
+  EXPECT_EQ(visited, 81u);
+
+  // Appends after packing are newer; a second pack takes them in too.
+  log.append("HEAD", {id_of("39"), id_of("40"), kWho, "commit: after gc"});
+  EXPECT_EQ(log.read("HEAD").at(0).message, "commit: after gc");
+  EXPECT_EQ(log.read("HEAD").at(1), head.at(0));
+  EXPECT_EQ(log.pack(19), 82u);
+  EXPECT_EQ(log.read("HEAD").size(), 41u);
+
+  EXPECT_EQ(log.drop("HEAD", [](size_t n, const RefLogEntry&) { return n == 0; }), 1u);
+  EXPECT_EQ(log.read("HEAD"), head);
+  log.rename("refs/heads/ab", "refs/heads/b");
+  EXPECT_EQ(log.read("refs/heads/b"), ab);
+  EXPECT_FALSE(log.exists("refs/heads/ab"));
+  log.pack(19);
+  log.remove("refs/heads/main");
+  EXPECT_TRUE(log.read("refs/heads/main").empty());
+  EXPECT_EQ(log.read("HEAD"), head);
+  EXPECT_EQ(log.names(), (std::vector<std::string>{"HEAD", "refs/heads/b"}));
+
+  // A packed record that does not inflate is an error naming it, never an empty log.
+  log.pack(19);
+  txn->put(Table::RefLogs, std::string(1, '\x01'), std::string("\x01garbage"));
+  try {
+    log.read("HEAD");
+    ADD_FAILURE() << "a damaged packed record was read";
+  } catch (const Error& e) {
+    EXPECT_EQ(e.code(), ErrorCode::BadInput);
+    EXPECT_NE(std::string(e.what()).find("packed reflog"), std::string::npos) << e.what();
+  }
+}
+
+// docs/format.md, "Reflogs": the packed record's bytes, spelled out from the spec.
+TEST_P(RefLogTest, PackedEntriesBytesAreFrozen) {
+  auto txn = repo_->begin(true);
+  RefLog log(*txn);
+  const objects::Signature who{"A", "a@b", 5, 0};
+  log.append("HEAD", {std::nullopt, id_of("hello"), who, "commit (initial): x"});
+  log.append("refs/heads/main", {std::nullopt, id_of("hello"), who, "commit (initial): x"});
+  EXPECT_EQ(log.pack(19), 2u);
+  auto v = txn->get(Table::RefLogs, std::string(1, '\x01'));
+  ASSERT_TRUE(v);
+  ASSERT_EQ((*v)[0], '\x01');
+  std::string inflated(ZSTD_getFrameContentSize(v->data() + 1, v->size() - 1), '\0');
+  ASSERT_EQ(ZSTD_decompress(inflated.data(), inflated.size(), v->data() + 1, v->size() - 1), inflated.size());
+  // id_of("hello") is the blob "hello": docs/format.md's example id.
+  const std::string line = std::string(64, '0') + " 126390d95696a34c5198cace31e370cb9fd14442e4607f17ed2e257f8480b7c7" +
+                           " A <a@b> 5 +0000\tcommit (initial): x";
+  ASSERT_EQ(line.size(), 165u);  // varint a5 01
+  const std::string zeros(16, '0');
+  EXPECT_EQ(inflated, std::string("\x02") + "\x15HEAD\x01" + zeros + "\xa5\x01" + line + "\x20refs/heads/main\x01" +
+                          zeros + "\xa5\x01" + line);
 }
 
 INSTANTIATE_TEST_SUITE_P(Stores, RefLogTest, ::testing::Bool());
