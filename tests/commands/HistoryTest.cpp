@@ -3,9 +3,11 @@
 // and gc, through the real CLI.
 #include <gtest/gtest.h>
 
+#include <functional>
 #include <regex>
 
 #include "tests/commands/CliHarness.h"
+#include "vcs/repo/Repository.h"
 
 namespace mvcs::test {
 namespace {
@@ -261,6 +263,38 @@ TEST_F(HistoryTest, PackedObjectsServeEveryCommand) {
   there.cwd = "../clone";
   EXPECT_EQ(h.run({"fsck", "-q"}, there).exit, 0);
   EXPECT_EQ(h.run({"log", "--format=%H"}, there).out, h.must({"log", "--format=%H"}).out);
+
+  // A damaged block or index is an fsck problem (exit 1), and gc refuses to touch it.
+  auto poke = [&](const std::string& key, const std::function<void(std::string&)>& edit) {
+    auto repo = vcs::Repository::open(h.work());
+    auto txn = repo.begin(true);
+    std::string value = *txn->get(vcs::Table::Packs, key);
+    edit(value);
+    txn->put(vcs::Table::Packs, key, value);
+    txn->commit();
+  };
+  const std::string block0 = std::string("b") + std::string(7, '\0') + '\x02' + std::string(4, '\0');
+  std::string saved;
+  poke(block0, [&](std::string& v) {
+    saved = v;
+    v[v.size() / 2] ^= 0x20;
+  });
+  CliResult damaged = h.run({"fsck"});
+  EXPECT_EQ(damaged.exit, 1) << damaged.describe();
+  EXPECT_TRUE(contains(damaged.out + damaged.err, "pack block 0")) << damaged.describe();
+  CliResult refused = h.run({"gc"});
+  EXPECT_EQ(refused.exit, 2) << refused.describe();
+  poke(block0, [&](std::string& v) { v = saved; });
+  EXPECT_EQ(h.run({"fsck", "-q"}).exit, 0);
+  poke("i", [&](std::string& v) {
+    saved = v;
+    v.resize(v.size() - 1);
+  });
+  damaged = h.run({"fsck"});
+  EXPECT_EQ(damaged.exit, 1) << damaged.describe();
+  EXPECT_TRUE(contains(damaged.out + damaged.err, "pack index")) << damaged.describe();
+  poke("i", [&](std::string& v) { v = saved; });
+  EXPECT_EQ(h.run({"fsck", "-q"}).exit, 0);
 }
 
 }  // namespace

@@ -81,8 +81,13 @@ FsckReport check(Repository& repo, Progress* progress) {
       },
       r.problems, progress);
 
-  for (auto& p : t.store.pack().check()) r.problems.push_back(std::move(p));
-  size_t stored = t.store.count();
+  size_t stored = 0;
+  try {
+    for (auto& p : t.store.pack().check()) r.problems.push_back(std::move(p));
+    stored = t.store.count();
+  } catch (const objects::CorruptObject& e) {  // an index that does not parse
+    r.problems.push_back(e.what());
+  }
   r.dangling = stored > r.objects ? stored - r.objects : 0;
   return r;
 }

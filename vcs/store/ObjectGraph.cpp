@@ -89,10 +89,11 @@ ObjectGraph walk_objects(const ObjectStore& store, bool verify, Progress* progre
   });
 
   ProgressScope bar(progress, "Walking objects", 0);
+  std::set<ObjectId> damaged;  // reported once, however many objects name them
   while (!stack.empty()) {
     auto [id, from] = stack.back();
     stack.pop_back();
-    if (g.reachable.count(id)) continue;
+    if (g.reachable.count(id) || damaged.count(id)) continue;
     std::optional<StoredObject> o;
     try {
       o = store.get(id);
@@ -102,6 +103,7 @@ ObjectGraph walk_objects(const ObjectStore& store, bool verify, Progress* progre
       }
       if (verify && objects::hash_object(o->type, o->bytes) != id) {
         g.problems.push_back("object " + id.hex() + ": bytes do not match its id");
+        damaged.insert(id);
         continue;
       }
       g.reachable.emplace(id, o->type);
@@ -138,6 +140,7 @@ ObjectGraph walk_objects(const ObjectStore& store, bool verify, Progress* progre
       }
     } catch (const std::exception& e) {
       g.problems.push_back("object " + id.hex() + ": " + e.what());
+      damaged.insert(id);
     }
   }
   // Keyframes of reachable deltas are kept with them.

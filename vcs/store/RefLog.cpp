@@ -7,7 +7,6 @@
 #include "objects/ByteReader.h"
 #include "objects/ByteWriter.h"
 #include "objects/CorruptObject.h"
-
 #include "vcs/base/Error.h"
 #include "vcs/store/Refs.h"
 #include "vcs/store/ZstdFrame.h"
