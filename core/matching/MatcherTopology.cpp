@@ -2,11 +2,14 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <functional>
+#include <map>
 #include <optional>
 #include <unordered_map>
 
 #include "core/matching/ColourRefinement.h"
 #include "core/matching/Matcher.h"
+#include "core/matching/MinCostAssignment.h"
 
 namespace mvcs::core::matching::detail {
 
@@ -122,6 +125,113 @@ Propagation propagate(const MeshGraph& a, const MeshGraph& b, const std::vector<
   return out;
 }
 
+// Each unanchored part's image. Identical parts (the patches of a surface of revolution,
+// copies) compete for the same images: taken in part order, the first takes the image
+// another moved least under, and the rest follow. So each part's options are the images
+// of its pivot face that reach the most faces (a symmetry reaches as many), the least
+// moved one on each part of b; parts that share a part of b are assigned to b's parts
+// together, at the least total move (mean centroid distance per face). A part whose
+// option another took, or of a group too large to assign, gets the best of what is
+// left, as before.
+void choose_part_images(const MeshGraph& a, const MeshGraph& b, const std::vector<uint64_t>& ca,
+                        const std::vector<uint64_t>& cb, const std::vector<uint32_t>& parts_b,
+                        const std::vector<std::pair<uint32_t, uint32_t>>& pivots, const std::vector<uint8_t>& anchored,
+                        const std::function<std::vector<std::array<uint32_t, 2>>(uint32_t)>& images,
+                        const std::vector<int32_t>& fa, const std::vector<int32_t>& fb,
+                        const std::function<void(uint32_t, uint32_t, uint32_t)>& plant) {
+  struct Option {
+    uint32_t face, fb, rot;
+    size_t reach;
+    double moved;
+  };
+  constexpr size_t kMaxGroup = 512;  // rows of one assignment: O(rows^2 cols)
+  Scratch scratch(a, b);
+  std::vector<std::pair<uint32_t, uint32_t>> open;  // (part, pivot face)
+  std::vector<std::map<uint32_t, Option>> options;  // per open part: part of b -> option
+  for (auto [part, face] : pivots) {
+    if (anchored[part]) continue;
+    std::vector<Option> found;
+    size_t most = 0;
+    for (auto [image, rot] : images(face)) {
+      Propagation p = propagate(a, b, ca, cb, {face, image, rot}, fa, fb, scratch);
+      if (p.pairs.empty()) continue;
+      found.push_back({face, image, rot, p.pairs.size(), p.displacement / static_cast<double>(p.pairs.size())});
+      most = std::max(most, p.pairs.size());
+    }
+    std::map<uint32_t, Option> mine;
+    for (const Option& o : found) {
+      if (o.reach != most) continue;
+      auto [it, fresh] = mine.try_emplace(parts_b[o.fb], o);
+      if (!fresh && o.moved < it->second.moved) it->second = o;
+    }
+    open.push_back({part, face});
+    options.push_back(std::move(mine));
+  }
+  // Groups of open parts linked through the parts of b they may take.
+  std::vector<size_t> group(open.size());
+  for (size_t i = 0; i < open.size(); ++i) group[i] = i;
+  std::function<size_t(size_t)> root = [&](size_t i) { return group[i] == i ? i : group[i] = root(group[i]); };
+  std::unordered_map<uint32_t, size_t> first_taker;
+  for (size_t i = 0; i < open.size(); ++i)
+    for (const auto& [pb, o] : options[i]) {
+      auto [it, fresh] = first_taker.try_emplace(pb, i);
+      if (!fresh) group[root(i)] = root(it->second);
+    }
+  std::map<size_t, std::vector<size_t>> members;
+  for (size_t i = 0; i < open.size(); ++i) members[root(i)].push_back(i);
+  std::vector<std::pair<double, std::pair<size_t, Option>>> chosen;  // (moved, (open index, option))
+  for (const auto& [g, rows] : members) {
+    if (rows.size() > kMaxGroup) continue;
+    std::vector<uint32_t> cols;
+    double worst = 0;
+    for (size_t i : rows)
+      for (const auto& [pb, o] : options[i]) cols.push_back(pb), worst = std::max(worst, o.moved);
+    std::sort(cols.begin(), cols.end());
+    cols.erase(std::unique(cols.begin(), cols.end()), cols.end());
+    // One "none" column per row, dearer than any option; an impossible pair dearer still.
+    const double alone = 1 + 2 * worst, never = 4 * alone * static_cast<double>(rows.size() + 1);
+    const size_t width = cols.size() + rows.size();
+    std::vector<double> cost(rows.size() * width, never);
+    for (size_t r = 0; r < rows.size(); ++r) {
+      for (size_t c = 0; c < cols.size(); ++c) {
+        auto it = options[rows[r]].find(cols[c]);
+        if (it != options[rows[r]].end()) cost[r * width + c] = it->second.moved;
+      }
+      cost[r * width + cols.size() + r] = alone;
+    }
+    std::vector<size_t> column = min_cost_assignment(cost, rows.size(), width);
+    for (size_t r = 0; r < rows.size(); ++r)
+      if (column[r] < cols.size()) {
+        const Option& o = options[rows[r]].at(cols[column[r]]);
+        chosen.push_back({o.moved, {rows[r], o}});
+      }
+  }
+  std::sort(chosen.begin(), chosen.end(), [](const auto& x, const auto& y) { return x.first < y.first; });
+  std::vector<uint8_t> done(open.size(), 0);
+  for (const auto& [moved, pick] : chosen) {
+    const Option& o = pick.second;
+    Propagation p = propagate(a, b, ca, cb, {o.face, o.fb, o.rot}, fa, fb, scratch);
+    if (p.pairs.size() != o.reach) continue;
+    for (auto [f, g, rot] : p.pairs) plant(f, g, rot);
+    done[pick.first] = 1;
+  }
+  for (size_t i = 0; i < open.size(); ++i) {
+    if (done[i]) continue;
+    const uint32_t face = open[i].second;
+    std::optional<Propagation> best;
+    for (auto [image, rot] : images(face)) {
+      Propagation p = propagate(a, b, ca, cb, {face, image, rot}, fa, fb, scratch);
+      if (p.pairs.empty()) continue;
+      auto key = [](const Propagation& q) {
+        return std::pair{-static_cast<double>(q.pairs.size()), q.displacement / static_cast<double>(q.pairs.size())};
+      };
+      if (!best || key(p) < key(*best)) best = std::move(p);
+    }
+    if (best)
+      for (auto [f, g, rot] : best->pairs) plant(f, g, rot);
+  }
+}
+
 }  // namespace
 
 void Matcher::topology_seeds() {
@@ -223,22 +333,9 @@ void Matcher::topology_seeds() {
         rarest_class[part] * part_faces[part] <= kPropagationBudget)
       pivots.push_back({part, rarest[part]});
   std::sort(pivots.begin(), pivots.end());
-  Scratch scratch(a_, b_);
-  for (auto [part, face] : pivots) {
-    if (anchored[part]) continue;
-    std::optional<Propagation> best;
-    for (auto [fb, rot] : images(face, kMaxImagesWide)) {
-      Propagation p = propagate(a_, b_, ca, cb, {face, fb, rot}, fa_, fb_, scratch);
-      if (p.pairs.empty()) continue;
-      // Most faces reached, then least moved (per face): a symmetry reaches as many.
-      auto key = [](const Propagation& q) {
-        return std::pair{-static_cast<double>(q.pairs.size()), q.displacement / static_cast<double>(q.pairs.size())};
-      };
-      if (!best || key(p) < key(*best)) best = std::move(p);
-    }
-    if (best)
-      for (auto [fa, fb, rot] : best->pairs) plant(fa, fb, rot);
-  }
+  choose_part_images(
+      a_, b_, ca, cb, connected_components(b_), pivots, anchored,
+      [&](uint32_t face) { return images(face, kMaxImagesWide); }, fa_, fb_, plant);
   find_anchored();
   for (const Seed& s : seeds)
     if (s.ambiguity > 0 && !anchored[components_[s.fa]]) plant(s.fa, s.fb, s.rot);

@@ -71,7 +71,11 @@ TEST(DiffAligned, EditsPartsAndDeformationsMeetTheTargets) {
                                          {"c3d_beetle.obj", "part-rigid"}, {"c3d_spot.obj", "bend"},
                                          {"c3d_fandisk.obj", "twist"}, {"c3d_spot.obj", "inflate"},
                                          {"c3d_fandisk.obj", "pose"}, {"c3d_spot.obj", "heavy-sculpt"},
-                                         {"c3d_fandisk.obj", "heavy-sculpt"}}) {
+                                         {"c3d_fandisk.obj", "heavy-sculpt"},
+                                         // The lid's knob is four identical patches that all
+                                         // moved: taken in part order, the first took the
+                                         // image the last one moved least under (0.879).
+                                         {"c3d_teapot.obj", "heavy-sculpt"}}) {
     SCOPED_TRACE(k.mesh + " " + k.kind);
     Case c = run_case(h, k.mesh, k.kind, 1);
     EXPECT_GE(c.score.at("vertex_acc").get<double>(), 0.99);
