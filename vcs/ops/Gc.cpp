@@ -30,11 +30,14 @@ uint64_t stored_bytes(Transaction& txn) {
 
 // Pack order: by kind (commits, then tags, trees, deltas, snapshots, blobs), each in the
 // walk's order, so a block holds one kind's neighbours in history.
-std::vector<ObjectId> pack_order(const ObjectStore& store, const std::vector<ObjectId>& kept) {
+std::vector<ObjectId> pack_order(const ObjectStore& store, const ObjectGraph& g, const std::vector<ObjectId>& kept) {
   const ObjectType kinds[] = {ObjectType::Commit, ObjectType::Tag, ObjectType::Tree,
                               ObjectType::MeshDelta, ObjectType::MeshSnapshot, ObjectType::Blob};
   std::map<ObjectType, std::vector<ObjectId>> by_kind;
-  for (const ObjectId& id : kept) by_kind[*store.type_of(id)].push_back(id);
+  for (const ObjectId& id : kept) {
+    auto known = g.reachable.find(id);  // the walk read every kept object but this gc's keyframes
+    by_kind[known != g.reachable.end() ? known->second : *store.type_of(id)].push_back(id);
+  }
   std::vector<ObjectId> order;
   for (ObjectType k : kinds) order.insert(order.end(), by_kind[k].begin(), by_kind[k].end());
   return order;
@@ -45,12 +48,13 @@ std::vector<ObjectId> pack_order(const ObjectStore& store, const std::vector<Obj
 // read (and its hash checked) before, and read back from the new pack after: a pack
 // that does not give back every object it should is an error, and the transaction, with
 // everything gc did, is discarded.
-void repack(ObjectStore& store, const std::vector<ObjectId>& kept, int level, Progress* progress) {
+void repack(ObjectStore& store, const ObjectGraph& g, const std::vector<ObjectId>& kept, int level,
+            Progress* progress) {
   Transaction& txn = store.transaction();
   ObjectStore dense(txn, level);
   PackWriter writer(txn);
   std::set<ObjectId> packed, loose;
-  std::vector<ObjectId> order = pack_order(store, kept);
+  std::vector<ObjectId> order = pack_order(store, g, kept);
   ProgressScope bar(progress, "Compressing objects", order.size());
   uint64_t done = 0;
   for (const ObjectId& id : order) {
@@ -144,7 +148,7 @@ GcReport gc(Repository& repo, Progress* progress) {
       if (!g.reachable.count(id)) kept.push_back(id);  // written by this gc
     r.bytes_before = stored_bytes(*t.txn);
     const size_t before = t.store.count();
-    repack(t.store, kept, repo.settings().gc_level, progress);
+    repack(t.store, g, kept, repo.settings().gc_level, progress);
     RefLog(*t.txn).pack(repo.settings().gc_level);
     r.objects_kept = kept.size();
     r.objects_removed = before - kept.size();

@@ -113,11 +113,13 @@ std::vector<std::pair<std::string, std::string>> RefLog::packed() const {
   return out;
 }
 
-std::vector<std::pair<std::string, std::string>> RefLog::entries(std::string_view ref) const {
+std::vector<std::pair<std::string, std::string>> RefLog::entries(
+    std::string_view ref, const std::vector<std::pair<std::string, std::string>>& packed_entries) const {
   const std::string prefix = entries_prefix(ref);
   std::vector<std::pair<std::string, std::string>> out;
-  for (auto& kv : packed())
-    if (kv.first.rfind(prefix, 0) == 0) out.push_back(std::move(kv));
+  auto from = std::lower_bound(packed_entries.begin(), packed_entries.end(), prefix,
+                               [](const auto& kv, const std::string& p) { return kv.first < p; });
+  for (auto it = from; it != packed_entries.end() && it->first.rfind(prefix, 0) == 0; ++it) out.push_back(*it);
   txn_.scan(Table::RefLogs, prefix, [&](std::string_view key, std::string_view line) {
     out.emplace_back(key, line);
     return true;
@@ -164,7 +166,7 @@ size_t RefLog::pack(int level) {
 
 std::vector<RefLogEntry> RefLog::read(std::string_view ref) const {
   std::vector<RefLogEntry> out;
-  for (const auto& [key, line] : entries(ref)) {
+  for (const auto& [key, line] : entries(ref, packed())) {
     try {
       out.push_back(parse_ref_log_line(line));
     } catch (const Error& e) {
@@ -223,9 +225,10 @@ size_t RefLog::drop(std::string_view ref, const std::function<bool(size_t, const
 
 void RefLog::for_each(const std::function<bool(std::string_view, size_t, const std::optional<RefLogEntry>&,
                                                std::string_view)>& visit) const {
+  const auto packed_entries = packed();  // one frame for every log
   for (const std::string& ref : names()) {
     std::vector<std::string> lines;
-    for (auto& kv : entries(ref)) lines.push_back(std::move(kv.second));
+    for (auto& kv : entries(ref, packed_entries)) lines.push_back(std::move(kv.second));
     for (size_t i = 0; i < lines.size(); ++i) {
       std::optional<RefLogEntry> e;
       try {

@@ -75,8 +75,10 @@ class RefLog {
  private:
   // Every (key, line) of the packed frame; Error(BadInput) if it does not decode.
   std::vector<std::pair<std::string, std::string>> packed() const;
-  // `ref`'s (key, line) pairs, loose and packed, oldest first.
-  std::vector<std::pair<std::string, std::string>> entries(std::string_view ref) const;
+  // `ref`'s (key, line) pairs, loose and among `packed_entries` (packed()'s, sorted by
+  // key), oldest first.
+  std::vector<std::pair<std::string, std::string>> entries(
+      std::string_view ref, const std::vector<std::pair<std::string, std::string>>& packed_entries) const;
   void unpack();
 
   Transaction& txn_;
